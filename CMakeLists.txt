@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.22)
+project(robotics_testbed VERSION 0.1.0 LANGUAGES C CXX)
+
+option(TESTBED_WERROR "Treat warnings in the testbed's own code as errors" ON)
+option(TESTBED_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(TESTBED_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(TestbedDependencies)
+include(TestbedWarnings)
+
+# Where the bundled MJCF models and scenarios live; the CLI also resolves paths
+# relative to each scenario file, so this is only the default.
+set(TESTBED_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(models)
+add_subdirectory(sim)
+add_subdirectory(control)
+add_subdirectory(calib)
+add_subdirectory(planning)
+add_subdirectory(runner)
+
+if(TESTBED_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TESTBED_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,807 @@
+#!/usr/bin/env python3
+"""Writes the testbed's MJCF models (python3 standard library only).
+
+    python3 models/tools/write_frames.py          # rewrites models/*.xml
+    python3 models/tools/write_frames.py --check  # also prints q = 0 poses and
+                                                  # capsule clearances
+
+Every number that ties MuJoCo's kinematics to the project's nominal chains is
+computed here from the same tables as models/kinematics/robot_catalog.cc, so
+the two cannot drift apart silently (tests/models/mujoco_agreement_test.cc
+proves agreement to 1e-9 m / 1e-9 rad). Edit this script, not the XML.
+
+Frame rule. KinematicChain splits joint i (0-based) as
+    A_i(q) = before_i · Rz(q_i + theta_offset_i) · after_i
+with
+    DH:     before = I,           after = Tz(d)·Tx(a)·Rx(alpha)
+    MDH:    before = Rx(alpha)·Tx(a), after = Tz(d)
+    Hayati: before = I,           after = Tz(d)·Tx(a)·Rx(alpha)·Ry(beta).
+Link body i+1 sits in its parent (the base body for i = 0) at
+    P_i = (i == 0 ? I : after_{i-1}) · before_i · Rz(theta_offset_i)
+and carries a hinge at its origin about its z axis, so that its frame is
+before_i·Rz(q_i + theta_offset_i) after the previous link's frame, i.e. the
+chain's joint frame X_WJ[i] turned by the joint angle. The flange site sits in
+the last link body at after_{n-1} · X_NT. The base body's frame is the chain's
+base frame.
+
+Numbers are written as Python's shortest round-trip repr of the double, which
+MuJoCo's parser reads back to the identical double (17 significant digits are
+never needed beyond what repr prints); |x| < 1e-15 is written as 0.
+"""
+
+import math
+import os
+import sys
+
+DEG = math.pi / 180.0
+HERE = os.path.dirname(os.path.abspath(__file__))
+MODELS = os.path.dirname(HERE)
+
+# ---------------------------------------------------------------------------
+# 4x4 homogeneous transforms (row-major nested lists).
+
+
+def ident():
+    return [[1.0 if r == c else 0.0 for c in range(4)] for r in range(4)]
+
+
+def mul(*ts):
+    out = ident()
+    for t in ts:
+        out = [[sum(out[r][k] * t[k][c] for k in range(4)) for c in range(4)]
+               for r in range(4)]
+    return out
+
+
+def rotx(a):
+    c, s = math.cos(a), math.sin(a)
+    return [[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]]
+
+
+def roty(a):
+    c, s = math.cos(a), math.sin(a)
+    return [[c, 0, s, 0], [0, 1, 0, 0], [-s, 0, c, 0], [0, 0, 0, 1.0]]
+
+
+def rotz(a):
+    c, s = math.cos(a), math.sin(a)
+    return [[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]]
+
+
+def trans(x, y, z):
+    t = ident()
+    t[0][3], t[1][3], t[2][3] = x, y, z
+    return t
+
+
+def tz(d):
+    return trans(0, 0, d)
+
+
+def tx(a):
+    return trans(a, 0, 0)
+
+
+def position(t):
+    return [t[0][3], t[1][3], t[2][3]]
+
+
+def apply(t, p):
+    return [sum(t[r][k] * p[k] for k in range(3)) + t[r][3] for r in range(3)]
+
+
+def rotation_of(t):
+    return [[t[r][c] for c in range(3)] for r in range(3)]
+
+
+def quat_of(t):
+    """Unit quaternion (w, x, y, z), w >= 0, of the rotation part (Shepperd)."""
+    m = rotation_of(t)
+    tr = m[0][0] + m[1][1] + m[2][2]
+    if tr > 0:
+        s = 2.0 * math.sqrt(tr + 1.0)
+        q = [0.25 * s, (m[2][1] - m[1][2]) / s, (m[0][2] - m[2][0]) / s,
+             (m[1][0] - m[0][1]) / s]
+    elif m[0][0] > m[1][1] and m[0][0] > m[2][2]:
+        s = 2.0 * math.sqrt(1.0 + m[0][0] - m[1][1] - m[2][2])
+        q = [(m[2][1] - m[1][2]) / s, 0.25 * s, (m[0][1] + m[1][0]) / s,
+             (m[0][2] + m[2][0]) / s]
+    elif m[1][1] > m[2][2]:
+        s = 2.0 * math.sqrt(1.0 + m[1][1] - m[0][0] - m[2][2])
+        q = [(m[0][2] - m[2][0]) / s, (m[0][1] + m[1][0]) / s, 0.25 * s,
+             (m[1][2] + m[2][1]) / s]
+    else:
+        s = 2.0 * math.sqrt(1.0 + m[2][2] - m[0][0] - m[1][1])
+        q = [(m[1][0] - m[0][1]) / s, (m[0][2] + m[2][0]) / s,
+             (m[1][2] + m[2][1]) / s, 0.25 * s]
+    if q[0] < 0:
+        q = [-v for v in q]
+    n = math.sqrt(sum(v * v for v in q))
+    return [v / n for v in q]
+
+
+def num(x):
+    if abs(x) < 1e-15:
+        return "0"
+    s = repr(float(x))
+    return s[:-2] if s.endswith(".0") else s
+
+
+def vec(v):
+    return " ".join(num(x) for x in v)
+
+
+# ---------------------------------------------------------------------------
+# Kinematic tables: a transcription of models/kinematics/robot_catalog.cc.
+
+
+def mdh(a, alpha, d):
+    return dict(conv="mdh", a=a, alpha=alpha, d=d, theta=0.0, beta=0.0)
+
+
+def dh(d, theta, a, alpha):
+    return dict(conv="dh", a=a, alpha=alpha, d=d, theta=theta, beta=0.0)
+
+
+def hayati(theta, a, alpha, beta):
+    return dict(conv="hayati", a=a, alpha=alpha, d=0.0, theta=theta, beta=beta)
+
+
+def split(j):
+    """(before, after) exactly as SplitJoint in kinematic_chain.cc."""
+    if j["conv"] == "dh":
+        return ident(), mul(tz(j["d"]), tx(j["a"]), rotx(j["alpha"]))
+    if j["conv"] == "mdh":
+        return mul(rotx(j["alpha"]), tx(j["a"])), tz(j["d"])
+    return ident(), mul(tz(j["d"]), tx(j["a"]), rotx(j["alpha"]),
+                        roty(j["beta"]))
+
+
+PI = math.pi
+
+PANDA_JOINTS = [mdh(0, 0, 0.333), mdh(0, -PI / 2, 0), mdh(0, PI / 2, 0.316),
+                mdh(0.0825, PI / 2, 0), mdh(-0.0825, -PI / 2, 0.384),
+                mdh(0, PI / 2, 0), mdh(0.088, PI / 2, 0)]
+PANDA_TOOL = tz(0.107)
+PANDA_QMIN = [-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973]
+PANDA_QMAX = [2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973]
+PANDA_TAU = [87, 87, 87, 87, 12, 12, 12]
+
+KR5_JOINTS = [dh(0.335, 0, 0.075, 90 * DEG), hayati(0, 0.270, 0, 0),
+              dh(0, 90 * DEG, 0.090, 90 * DEG), dh(0.295, 0, 0, 90 * DEG),
+              dh(0, 180 * DEG, 0, 90 * DEG), dh(0.080, 0, 0, 0)]
+KR5_TOOL = ident()
+KR5_QMIN = [-170 * DEG, -190 * DEG, -119 * DEG, -190 * DEG, -120 * DEG,
+            -358 * DEG]
+KR5_QMAX = [170 * DEG, 45 * DEG, 165 * DEG, 190 * DEG, 120 * DEG, 358 * DEG]
+KR5_TAU = [150, 150, 80, 30, 30, 20]
+
+YUMI_JOINTS = [dh(0.110, 0, -0.030, -PI / 2), dh(0, 0, 0.030, PI / 2),
+               dh(0.2465, 0, 0.0405, -PI / 2), dh(0, 0, -0.0405, PI / 2),
+               dh(0.265, 0, 0.0135, -PI / 2), dh(0, 0, -0.027, PI / 2),
+               dh(0.032, 0, 0, 0)]
+YUMI_TOOL = ident()
+YUMI_LABELS = ["1", "2", "7", "3", "4", "5", "6"]  # ABB labels, chain order
+YUMI_QMIN = [-168.5 * DEG, -143.5 * DEG, -168.5 * DEG, -123.5 * DEG,
+             -290 * DEG, -88 * DEG, -229 * DEG]
+YUMI_QMAX = [168.5 * DEG, 43.5 * DEG, 168.5 * DEG, 80 * DEG, 290 * DEG,
+             138 * DEG, 229 * DEG]
+YUMI_TAU = [36, 36, 24, 24, 12, 12, 6]
+
+# Arm mounting in the torso (ABB's published description, yumi_joint_1_{r,l}
+# origins; URDF fixed-axis rpy, R = Rz(yaw)·Ry(pitch)·Rx(roll)).
+YUMI_MOUNT = {
+    "r": ((0.05355, -0.0725, 0.41492), (-0.9781, -0.5716, 2.3180)),
+    "l": ((0.05355, 0.07250, 0.41492), (0.9781, -0.5682, -2.3180)),
+}
+
+
+def urdf_pose(xyz, rpy):
+    r, p, y = rpy
+    return mul(trans(*xyz), rotz(y), roty(p), rotx(r))
+
+
+def link_frames(joints, tool):
+    """P_i (body i+1 in its parent) for every joint, and the flange pose."""
+    parts = [split(j) for j in joints]
+    frames = []
+    for i, (before, _) in enumerate(parts):
+        prev_after = ident() if i == 0 else parts[i - 1][1]
+        frames.append(mul(prev_after, before, rotz(joints[i]["theta"])))
+    flange = mul(parts[-1][1], tool)
+    return frames, flange
+
+
+def chain_fk(joints, tool, q):
+    x = ident()
+    for j, qi in zip(joints, q):
+        before, after = split(j)
+        x = mul(x, before, rotz(qi + j["theta"]), after)
+    return mul(x, tool)
+
+
+# ---------------------------------------------------------------------------
+# Mass properties.
+
+
+def capsule_inertia(p0, p1, r, m):
+    """COM and inertia (about the COM, in the body frame) of a solid capsule."""
+    axis = [b - a for a, b in zip(p0, p1)]
+    length = math.sqrt(sum(v * v for v in axis))
+    v_cyl = math.pi * r * r * length
+    v_sph = 4.0 / 3.0 * math.pi * r ** 3
+    m_cyl = m * v_cyl / (v_cyl + v_sph)
+    m_sph = m - m_cyl
+    i_ax = 0.5 * m_cyl * r * r + 0.4 * m_sph * r * r
+    i_tr = (m_cyl * (r * r / 4 + length * length / 12) +
+            m_sph * (0.4 * r * r + length * length / 4 + 3 * length * r / 8))
+    u = [v / length for v in axis] if length > 0 else [0.0, 0.0, 1.0]
+    inertia = [[i_tr * (1.0 if a == b else 0.0) + (i_ax - i_tr) * u[a] * u[b]
+                for b in range(3)] for a in range(3)]
+    com = [(a + b) / 2 for a, b in zip(p0, p1)]
+    return com, inertia
+
+
+def lump(capsules, mass):
+    """Mass properties of `mass` spread over capsules in proportion to volume."""
+    vols = []
+    for p0, p1, r in capsules:
+        length = math.dist(p0, p1)
+        vols.append(math.pi * r * r * length + 4.0 / 3.0 * math.pi * r ** 3)
+    parts = [capsule_inertia(p0, p1, r, mass * v / sum(vols))
+             for (p0, p1, r), v in zip(capsules, vols)]
+    masses = [mass * v / sum(vols) for v in vols]
+    com = [sum(mi * c[k] for mi, (c, _) in zip(masses, parts)) / mass
+           for k in range(3)]
+    total = [[0.0] * 3 for _ in range(3)]
+    for mi, (c, inertia) in zip(masses, parts):
+        d = [c[k] - com[k] for k in range(3)]
+        dd = sum(v * v for v in d)
+        for a in range(3):
+            for b in range(3):
+                total[a][b] += inertia[a][b] + mi * (
+                    (dd if a == b else 0.0) - d[a] * d[b])
+    return com, total
+
+
+def inertial_xml(mass, com, inertia, comment=None):
+    full = [inertia[0][0], inertia[1][1], inertia[2][2], inertia[0][1],
+            inertia[0][2], inertia[1][2]]
+    text = ('<inertial pos="%s" mass="%s" fullinertia="%s"/>'
+            % (vec([round(c, 6) for c in com]), num(mass),
+               " ".join("%.6g" % v for v in full)))
+    return ([f"<!-- {comment} -->"] if comment else []) + [text]
+
+
+# Franka Emika Panda link inertials: Gaz, Cognetti, Oliva, Robuffo Giordano,
+# De Luca, "Dynamic identification of the Franka Emika Panda robot with
+# retrieval of feasible parameters using penalty-based optimization", IEEE
+# RA-L 4(4), 2019 (the values their released model ships; the same numbers
+# are in MuJoCo Menagerie's panda.xml). Mass kg; COM m in Franka's link frame
+# i (Craig's MDH frame *including* Tz(d_i)); inertia kg m^2 about the COM,
+# axes of that frame, ordered ixx iyy izz ixy ixz iyz.
+GAZ_2019 = [
+    (4.970684, (3.875e-03, 2.081e-03, -4.762e-02),
+     (7.0337e-01, 7.0661e-01, 9.117e-03, -1.39e-04, 6.772e-03, 1.9169e-02)),
+    (0.646926, (-3.141e-03, -2.872e-02, 3.495e-03),
+     (7.962e-03, 2.811e-02, 2.5995e-02, -3.925e-03, 1.0254e-02, 7.04e-04)),
+    (3.228604, (2.7518e-02, 3.9252e-02, -6.6502e-02),
+     (3.7242e-02, 3.6155e-02, 1.083e-02, -4.761e-03, -1.1396e-02, -1.2805e-02)),
+    (3.587895, (-5.317e-02, 1.04419e-01, 2.7454e-02),
+     (2.5853e-02, 1.9552e-02, 2.8323e-02, 7.796e-03, -1.332e-03, 8.641e-03)),
+    (1.225946, (-1.1953e-02, 4.1065e-02, -3.8437e-02),
+     (3.5549e-02, 2.9474e-02, 8.627e-03, -2.117e-03, -4.037e-03, 2.29e-04)),
+    (1.666555, (6.0149e-02, -1.4117e-02, -1.0517e-02),
+     (1.964e-03, 4.354e-03, 5.433e-03, 1.09e-04, -1.158e-03, 3.41e-04)),
+    (0.735522, (1.0517e-02, -4.252e-03, 6.1597e-02),
+     (1.2516e-02, 1.0027e-02, 4.815e-03, -4.28e-04, -1.196e-03, -7.41e-04)),
+]
+
+
+def gaz_inertial(i):
+    """Gaz et al.'s link i+1 in body i+1's frame.
+
+    Body i+1's frame (frame rule above) is Franka's link frame i+1 moved by
+    Tz(-d_i) along the joint axis (MDH puts d_i after the joint rotation;
+    the rule puts the body origin before it). The rotation is the same, so
+    the inertia tensor is unchanged and the COM's z grows by d_i.
+    """
+    mass, gaz_com, full = GAZ_2019[i]
+    d = PANDA_JOINTS[i]["d"]
+    com = (gaz_com[0], gaz_com[1], gaz_com[2] + d)
+    shift = "" if d == 0 else (f"; COM z = Gaz's {num(gaz_com[2])} + d{i + 1} "
+                               f"({num(d)}) since this frame is Tz(-d{i + 1}) "
+                               f"from Franka's")
+    return [f"<!-- Gaz et al. 2019, link {i + 1}{shift} -->",
+            '<inertial pos="%s" mass="%s" fullinertia="%s"/>'
+            % (vec([round(c, 9) for c in com]), num(mass),
+               " ".join(num(v) for v in full))]
+
+
+# ---------------------------------------------------------------------------
+# Robot geometry. Capsules (p0, p1, radius) in each body's frame, written from
+# the same table numbers; comments say which physical part they stand for.
+
+
+def panda_spec():
+    d1, d3, d5 = 0.333, 0.316, 0.384
+    a4, a7 = 0.0825, 0.088
+    return dict(
+        name="panda", cls="panda", base="panda_link0",
+        base_caps=[((0, 0, 0.08), (0, 0, 0.14), 0.075),   # joint 1 pedestal
+                   ((-0.11, 0, 0.06), (-0.02, 0, 0.06), 0.055)],  # connector
+        base_mass=2.5,
+        base_comment=("link0 is welded to the world; Gaz et al. do not "
+                      "identify it. 2.5 kg spread over its capsules is an "
+                      "estimate (Franka quotes ~18 kg for the whole arm)"),
+        joints=PANDA_JOINTS, tool=PANDA_TOOL,
+        bodies=["panda_link%d" % k for k in range(1, 8)],
+        hinges=["panda_joint%d" % k for k in range(1, 8)],
+        motors=["panda_motor%d" % k for k in range(1, 8)],
+        qmin=PANDA_QMIN, qmax=PANDA_QMAX, tau=PANDA_TAU,
+        joint_class=["panda"] * 4 + ["panda_wrist"] * 3,
+        site="panda_flange",
+        caps=[
+            # link1: the column from link0 up to the shoulder (z1 = axis 1)
+            [((0, 0, 0.20), (0, 0, d1), 0.06)],
+            # link2: joint 2 housing (z2 = axis 2) and the shoulder piece
+            # towards the elbow (-y2 = direction of link3's z axis)
+            [((0, 0, -0.06), (0, 0, 0.06), 0.06),
+             ((0, 0, 0), (0, -0.12, 0), 0.06)],
+            # link3: upper arm along z3 and the elbow offset a4 along x3
+            [((0, 0, 0.12), (0, 0, d3), 0.06),
+             ((0, 0, d3), (a4, 0, d3), 0.055)],
+            # link4: joint 4 housing, offset -a4 back onto the forearm axis,
+            # start of the forearm (+y4 = direction of link5's z axis)
+            [((0, 0, -0.055), (0, 0, 0.055), 0.055),
+             ((0, 0, 0), (-a4, 0, 0), 0.055),
+             ((-a4, 0, 0), (-a4, 0.10, 0), 0.055)],
+            # link5: forearm along z5 up to the wrist (joint 6 at z5 = d5)
+            [((0, 0, 0.08), (0, 0, d5 - 0.114), 0.055)],
+            # link6: joint 6 housing and the a7 offset to the flange axis
+            [((0, 0, -0.05), (0, 0, 0.05), 0.05),
+             ((0, 0, 0), (a7, 0, 0), 0.05)],
+            # link7: flange stub along z7 (flange at 0.107)
+            [((0, 0, -0.02), (0, 0, 0.06), 0.04)],
+        ],
+        masses=None,  # Gaz et al.
+        rgba="0.93 0.93 0.95 1", base_rgba="0.35 0.35 0.38 1",
+    )
+
+
+def kr5_spec():
+    d1, a1, a2, a3, d4, d6 = 0.335, 0.075, 0.270, 0.090, 0.295, 0.080
+    return dict(
+        name="kr5", cls="kr5", base="kr5_base",
+        base_caps=[((0, 0, 0.09), (0, 0, 0.12), 0.09)],  # base frame / A1 gear
+        base_mass=6.5,
+        base_comment=("welded to the world; mass is part of the arm's 28 kg "
+                      "(estimate), inertia from its capsule"),
+        joints=KR5_JOINTS, tool=KR5_TOOL,
+        bodies=["kr5_link%d" % k for k in range(1, 7)],
+        hinges=["kr5_joint%d" % k for k in range(1, 7)],
+        motors=["kr5_motor%d" % k for k in range(1, 7)],
+        qmin=KR5_QMIN, qmax=KR5_QMAX, tau=KR5_TAU,
+        joint_class=["kr5"] * 3 + ["kr5_wrist"] * 3,
+        site="kr5_flange",
+        caps=[
+            # link1 (carousel): column along z1 = axis 1, offset a1 along x
+            [((0, 0, 0.25), (0, 0, d1), 0.09),
+             ((0, 0, d1), (a1, 0, d1), 0.08)],
+            # link2 (upper arm): A2 housing along z2 and the arm along x2
+            [((0, 0, -0.07), (0, 0, 0.07), 0.075),
+             ((0, 0, 0), (a2, 0, 0), 0.065)],
+            # link3 (arm housing): A3 housing and the a3 offset along x3
+            [((0, 0, -0.06), (0, 0, 0.06), 0.065),
+             ((0, 0, 0), (a3, 0, 0), 0.065)],
+            # link4 (forearm) along z4 = axis 4 towards the wrist centre
+            [((0, 0, 0.05), (0, 0, d4 - 0.075), 0.055)],
+            # link5 (wrist): A5 housing along z5 at the wrist centre
+            [((0, 0, -0.045), (0, 0, 0.045), 0.05)],
+            # link6: flange stub along z6 (flange at d6)
+            [((0, 0, 0.03), (0, 0, d6 - 0.01), 0.04)],
+        ],
+        # 28 kg in total with the base (KUKA's datasheet weight); the split
+        # over the links is an estimate.
+        masses=[7.0, 6.0, 4.0, 2.5, 1.5, 0.5],
+        rgba="1 0.45 0.05 1", base_rgba="0.2 0.2 0.22 1",
+    )
+
+
+def yumi_arm_spec(side):
+    d1, a1, a2, d3, a3, a4, d5, a5, a6, d7 = (
+        0.110, -0.030, 0.030, 0.2465, 0.0405, -0.0405, 0.265, 0.0135, -0.027,
+        0.032)
+    p = "yumi_" + side + "_"
+    return dict(
+        name="yumi_" + {"r": "right", "l": "left"}[side], cls="yumi",
+        base=p + "base",
+        base_caps=[((0, 0, -0.03), (0, 0, 0), 0.05)],  # shoulder mount flange
+        base_mass=0.5,
+        base_comment="shoulder mount, part of the torso (estimate)",
+        joints=YUMI_JOINTS, tool=YUMI_TOOL,
+        # Body yumi_<s>_linkK is the one moved by yumi_<s>_jointK (ABB's
+        # label), so the chain order is link1, link2, link7, link3, ...
+        labels=YUMI_LABELS,
+        bodies=[p + "link" + k for k in YUMI_LABELS],
+        hinges=[p + "joint" + k for k in YUMI_LABELS],
+        motors=[p + "motor" + k for k in YUMI_LABELS],
+        qmin=YUMI_QMIN, qmax=YUMI_QMAX, tau=YUMI_TAU,
+        joint_class=["yumi"] * 4 + ["yumi_wrist"] * 3,
+        site="flange_" + side,
+        caps=[
+            [((0, 0, 0.02), (0, 0, d1), 0.045),
+             ((0, 0, d1), (a1, 0, d1), 0.045)],
+            [((0, 0, -0.04), (0, 0, 0.04), 0.045),
+             ((0, 0, 0), (a2, 0, 0), 0.045)],
+            [((0, 0, 0.05), (0, 0, d3), 0.04),
+             ((0, 0, d3), (a3, 0, d3), 0.04)],
+            [((0, 0, -0.04), (0, 0, 0.04), 0.04),
+             ((0, 0, 0), (a4, 0, 0), 0.04)],
+            [((0, 0, 0.05), (0, 0, d5), 0.035),
+             ((0, 0, d5), (a5, 0, d5), 0.035)],
+            [((0, 0, -0.035), (0, 0, 0.035), 0.035),
+             ((0, 0, 0), (a6, 0, 0), 0.035)],
+            [((0, 0, 0), (0, 0, d7 - 0.01), 0.025)],
+        ],
+        # 8.1 kg per arm (ABB: 38 kg robot); the split is an estimate.
+        masses=[2.0, 1.6, 1.4, 1.2, 1.0, 0.6, 0.3],
+        rgba="0.78 0.80 0.84 1", base_rgba="0.55 0.57 0.62 1",
+    )
+
+
+YUMI_TORSO_CAPS = [((-0.03, -0.15, 0.08), (-0.03, 0.15, 0.08), 0.08),  # foot
+                   ((-0.03, 0, 0.12), (-0.03, 0, 0.36), 0.12)]          # body
+YUMI_TORSO_MASS = 20.8  # 38 kg robot - 2 x (8.1 kg arm + 0.5 kg mount)
+
+
+# ---------------------------------------------------------------------------
+# XML writers.
+
+HEADER = ("<!-- Generated by models/tools/write_frames.py from the tables of "
+          "models/kinematics/robot_catalog.cc; edit the script, not this "
+          "file. -->")
+
+
+def capsule_xml(caps, cls=None):
+    c = f' class="{cls}"' if cls else ""
+    return ['<geom%s fromto="%s %s" size="%s"/>' % (c, vec(p0), vec(p1), num(r))
+            for p0, p1, r in caps]
+
+
+def indent(lines, n):
+    return [" " * n + ln if ln else ln for ln in lines]
+
+
+def arm_bodies(spec):
+    """Nested link bodies of one chain (children of its base body)."""
+    frames, flange = link_frames(spec["joints"], spec["tool"])
+    n = len(frames)
+    opened = []
+    for i in range(n):
+        j = spec["joints"][i]
+        f = frames[i]
+        pos, q = position(f), quat_of(f)
+        conv = {"dh": "DH", "mdh": "MDH", "hayati": "Hayati"}[j["conv"]]
+        label = spec.get("labels")
+        desc = (f"joint {i + 1}"
+                + (f" (ABB joint {label[i]})" if label else "")
+                + f" ({conv}: a={num(j['a'])} alpha={num(j['alpha'])}"
+                f" d={num(j['d'])} theta0={num(j['theta'])}"
+                + (f" beta={num(j['beta'])}" if j["conv"] == "hayati" else "")
+                + ")")
+        body = [f"<!-- {desc}; P_{i} = "
+                + ("before_0" if i == 0 else f"after_{i - 1}·before_{i}")
+                + f"·Rz(theta0_{i}) -->"]
+        attrs = f'name="{spec["bodies"][i]}"'
+        if any(abs(v) >= 1e-15 for v in pos):
+            attrs += f' pos="{vec(pos)}"'
+        if abs(q[0] - 1.0) >= 1e-15:
+            attrs += f' quat="{vec(q)}"'
+        body.append(f"<body {attrs}>")
+        inner = []
+        if spec["masses"] is None:
+            inner += gaz_inertial(i)
+        else:
+            com, inertia = lump(spec["caps"][i], spec["masses"][i])
+            inner += inertial_xml(spec["masses"][i], com, inertia)
+        jc = spec["joint_class"][i]
+        inner.append(
+            f'<joint name="{spec["hinges"][i]}" class="{jc}" '
+            f'range="{num(spec["qmin"][i])} {num(spec["qmax"][i])}"/>')
+        inner += capsule_xml(spec["caps"][i])
+        if i == n - 1:
+            qf = quat_of(flange)
+            sattrs = f'name="{spec["site"]}" class="{spec["cls"]}_flange"'
+            sattrs += f' pos="{vec(position(flange))}"'
+            if abs(qf[0] - 1.0) >= 1e-15:
+                sattrs += f' quat="{vec(qf)}"'
+            inner.append("<!-- flange: after_%d · X_NT -->" % (n - 1))
+            inner.append(f"<site {sattrs}/>")
+        opened.append((body, inner))
+    # Nest from the innermost body outwards.
+    out = []
+    for body, inner in reversed(opened):
+        out = body + indent(inner + out, 2) + ["</body>"]
+    return out
+
+
+def base_body(spec, extra_attrs=""):
+    com, inertia = lump(spec["base_caps"], spec["base_mass"])
+    lines = [f'<body name="{spec["base"]}"{extra_attrs} '
+             f'childclass="{spec["cls"]}">']
+    inner = inertial_xml(spec["base_mass"], com, inertia, spec["base_comment"])
+    inner += capsule_xml(spec["base_caps"], spec["cls"] + "_base")
+    inner += arm_bodies(spec)
+    return lines + indent(inner, 2) + ["</body>"]
+
+
+def write(path, lines):
+    os.makedirs(os.path.dirname(os.path.join(MODELS, path)), exist_ok=True)
+    with open(os.path.join(MODELS, path), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def chain_file(title, body_lines):
+    return ([HEADER, f"<!-- {title} -->", "<mujoco>"] + indent(body_lines, 2)
+            + ["</mujoco>"])
+
+
+def common_file(cls, robot_title, arm_specs, damping, armature, rgba, base_rgba):
+    # Joint damping (N m s/rad) and armature (kg m^2): small, so that a
+    # joint-space PD loop at 1 kHz is stable on the lightest links.
+    lines = [HEADER,
+             f"<!-- {robot_title}: default classes and torque actuators. "
+             "Include at the top level (outside <worldbody>). -->",
+             "<mujoco>",
+             "  <default>",
+             "    <!-- Contact convention of the whole project: robot geoms "
+             "contype=2 conaffinity=1 (robot-robot",
+             "         contacts, self-collision included, are off in MuJoCo; "
+             "the planner checks them), world",
+             "         geoms contype=1 conaffinity=3. -->",
+             f'    <default class="{cls}">',
+             f'      <joint type="hinge" pos="0 0 0" axis="0 0 1" '
+             f'limited="true" damping="{damping[0]}" armature="{armature[0]}"/>',
+             f'      <geom type="capsule" contype="2" conaffinity="1" '
+             f'condim="3" group="0" rgba="{rgba}"/>',
+             f'      <motor gear="1" ctrllimited="true"/>',
+             f'      <default class="{cls}_wrist">',
+             f'        <joint damping="{damping[1]}" armature="{armature[1]}"/>',
+             "      </default>",
+             f'      <default class="{cls}_base">',
+             f'        <geom rgba="{base_rgba}"/>',
+             "      </default>",
+             f'      <default class="{cls}_flange">',
+             '        <site type="sphere" size="0.008" rgba="0.9 0.1 0.1 0.6" '
+             'group="3"/>',
+             "      </default>",
+             "    </default>",
+             "  </default>",
+             "  <actuator>",
+             "    <!-- One torque motor per joint, gear 1, ctrlrange = "
+             "+/- the catalog's tau_max (N m). -->"]
+    for spec in arm_specs:
+        for m, j, t in zip(spec["motors"], spec["hinges"], spec["tau"]):
+            lines.append(f'    <motor name="{m}" class="{cls}" joint="{j}" '
+                         f'ctrlrange="{num(-t)} {num(t)}"/>')
+    lines += ["  </actuator>", "</mujoco>"]
+    return lines
+
+
+def look_at(eye, target, up=(0, 0, 1)):
+    f = [t - e for e, t in zip(eye, target)]
+    n = math.sqrt(sum(v * v for v in f))
+    f = [v / n for v in f]
+    x = [f[1] * up[2] - f[2] * up[1], f[2] * up[0] - f[0] * up[2],
+         f[0] * up[1] - f[1] * up[0]]
+    n = math.sqrt(sum(v * v for v in x))
+    x = [v / n for v in x]
+    y = [x[1] * f[2] - x[2] * f[1], x[2] * f[0] - x[0] * f[2],
+         x[0] * f[1] - x[1] * f[0]]
+    return x + y
+
+
+def camera(name, eye, target, fovy=45):
+    xy = [round(v, 6) for v in look_at(eye, target)]
+    return (f'<camera name="{name}" mode="fixed" pos="{vec(eye)}" '
+            f'xyaxes="{vec(xy)}" fovy="{fovy}"/>')
+
+
+def world_preamble(model_name, floor_half):
+    return [
+        HEADER,
+        f'<mujoco model="{model_name}">',
+        '  <compiler angle="radian" inertiafromgeom="auto"/>',
+        "  <!-- 1 kHz; the implicit integrator treats joint damping "
+        "implicitly. -->",
+        '  <option timestep="0.001" integrator="implicit" gravity="0 0 -9.81"/>',
+        "  <visual>",
+        '    <global offwidth="1920" offheight="1080"/>',
+        '    <quality shadowsize="4096"/>',
+        '    <headlight ambient="0.3 0.3 0.3" diffuse="0.4 0.4 0.4" '
+        'specular="0.1 0.1 0.1"/>',
+        "  </visual>",
+        "  <default>",
+        "    <!-- World geoms (floor, tables, obstacles): contype=1 "
+        "conaffinity=3, so they touch each other",
+        "         and the robots (contype=2 conaffinity=1). -->",
+        '    <geom contype="1" conaffinity="3"/>',
+        '    <default class="world">',
+        '      <geom contype="1" conaffinity="3" condim="3"/>',
+        "    </default>",
+        "  </default>",
+        "  <asset>",
+        '    <texture name="floor_tex" type="2d" builtin="checker" '
+        'rgb1="0.30 0.33 0.36" rgb2="0.22 0.24 0.27" width="512" '
+        'height="512"/>',
+        '    <material name="floor_mat" texture="floor_tex" texrepeat="8 8" '
+        'reflectance="0.05"/>',
+        '    <texture name="sky_tex" type="skybox" builtin="gradient" '
+        'rgb1="0.55 0.65 0.75" rgb2="0.15 0.17 0.2" width="256" '
+        'height="256"/>',
+        "  </asset>",
+    ]
+
+
+def world_lights_floor(floor_half):
+    return [
+        f'<geom name="floor" class="world" type="plane" size="{floor_half} '
+        f'{floor_half} 0.05" material="floor_mat"/>',
+        '<light name="key_light" directional="true" pos="2 -1 4" '
+        'dir="-0.4 0.2 -1" diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2" '
+        'castshadow="true"/>',
+        '<light name="fill_light" directional="true" pos="-2 2 3" '
+        'dir="0.5 -0.5 -1" diffuse="0.3 0.3 0.3" specular="0 0 0" '
+        'castshadow="false"/>',
+    ]
+
+
+def main():
+    panda = panda_spec()
+    kr5 = kr5_spec()
+    yumi_r, yumi_l = yumi_arm_spec("r"), yumi_arm_spec("l")
+
+    # --- chains
+    write("panda/chain.xml", chain_file(
+        "Franka Emika Panda kinematic tree, rooted at panda_link0 (the chain "
+        "base; its origin is on the floor, joint 1 axis = z)",
+        base_body(panda)))
+    write("kr5/chain.xml", chain_file(
+        "KUKA KR5 sixx R650 kinematic tree, rooted at kr5_base (the chain "
+        "base; its origin is on the floor, joint 1 axis = z)",
+        base_body(kr5)))
+    torso_com, torso_inertia = lump(YUMI_TORSO_CAPS, YUMI_TORSO_MASS)
+    yumi_lines = ['<body name="yumi_body" childclass="yumi">']
+    inner = inertial_xml(YUMI_TORSO_MASS, torso_com, torso_inertia,
+                         "torso; estimate (robot 38 kg in total)")
+    inner += capsule_xml(YUMI_TORSO_CAPS, "yumi_base")
+    for side, spec in (("r", yumi_r), ("l", yumi_l)):
+        xyz, rpy = YUMI_MOUNT[side]
+        mount = urdf_pose(xyz, rpy)
+        q = quat_of(mount)
+        inner.append(f"<!-- {spec['name']} arm base = chain base: ABB's "
+                     f"yumi_joint_1_{side} origin xyz=({vec(xyz)}) "
+                     f"rpy=({vec(rpy)}), R = Rz(yaw)·Ry(pitch)·Rx(roll) -->")
+        inner += base_body(spec, f' pos="{vec(xyz)}" quat="{vec(q)}"')
+    yumi_lines += indent(inner, 2) + ["</body>"]
+    write("yumi/chain.xml", chain_file(
+        "ABB YuMi IRB 14000 kinematic tree: torso yumi_body (origin on the "
+        "floor, x forward towards the work area) holding the arm bases "
+        "yumi_r_base and yumi_l_base", yumi_lines))
+
+    # --- common
+    write("panda/common.xml", common_file(
+        "panda", "Franka Emika Panda", [panda], (0.5, 0.2), (0.1, 0.05),
+        panda["rgba"], panda["base_rgba"]))
+    write("kr5/common.xml", common_file(
+        "kr5", "KUKA KR5 sixx R650", [kr5], (1.0, 0.3), (0.1, 0.05),
+        kr5["rgba"], kr5["base_rgba"]))
+    write("yumi/common.xml", common_file(
+        "yumi", "ABB YuMi IRB 14000 (both arms)", [yumi_r, yumi_l],
+        (0.3, 0.1), (0.05, 0.02), yumi_r["rgba"], yumi_r["base_rgba"]))
+
+    # --- standalone models
+    standalone = {
+        "panda": ((2.0, 1.2, 1.4), (0.2, 0, 0.5)),
+        "kr5": ((1.8, 1.1, 1.2), (0.2, 0, 0.4)),
+        "yumi": ((1.6, 0.9, 1.1), (0.2, 0, 0.45)),
+    }
+    for robot, (eye, target) in standalone.items():
+        lines = world_preamble(robot, 3)
+        lines.append(f'  <include file="{robot}/common.xml"/>')
+        lines.append("  <worldbody>")
+        lines += indent(world_lights_floor(3), 4)
+        lines.append("    " + camera("overview", eye, target))
+        lines.append(f"    <!-- Chain base at the world origin. -->")
+        lines.append(f'    <include file="{robot}/chain.xml"/>')
+        lines += ["  </worldbody>", "</mujoco>"]
+        write(f"{robot}.xml", lines)
+
+    # --- scene
+    lines = world_preamble("testbed_scene", 5)
+    lines += ['  <include file="panda/common.xml"/>',
+              '  <include file="kr5/common.xml"/>',
+              '  <include file="yumi/common.xml"/>',
+              "  <worldbody>"]
+    body = world_lights_floor(5)
+    body += [camera("overview", (3.6, 0.0, 2.2), (0, 0, 0.4), 55),
+             camera("panda_view", (1.9, 0.9, 1.3), (0.2, 0, 0.5)),
+             camera("kr5_view", (1.7, -0.6, 1.1), (0.2, -1.5, 0.4)),
+             camera("yumi_view", (1.5, 2.3, 1.0), (0.2, 1.5, 0.45)),
+             "<!-- Include paths are relative to this file's directory "
+             "(MuJoCo 2.2 resolves them against the main model file). -->",
+             "<!-- Panda: base frame = world frame (planning scenarios use "
+             "the Panda base as world). -->",
+             '<body name="panda_mount">',
+             '  <include file="panda/chain.xml"/>',
+             "</body>",
+             "<!-- KR5 at (0, -1.5, 0), facing +x like the Panda. -->",
+             '<body name="kr5_mount" pos="0 -1.5 0">',
+             '  <include file="kr5/chain.xml"/>',
+             "</body>",
+             "<!-- YuMi at (0, 1.5, 0), not rotated: its torso frame already "
+             "has x pointing forward to the work area, like the others. -->",
+             '<body name="yumi_mount" pos="0 1.5 0">',
+             '  <include file="yumi/chain.xml"/>',
+             "</body>"]
+    lines += indent(body, 4) + ["  </worldbody>", "</mujoco>"]
+    write("scene.xml", lines)
+
+    if "--check" in sys.argv:
+        check([panda, kr5, yumi_r, yumi_l])
+
+
+# ---------------------------------------------------------------------------
+# Sanity checks (python only; the C++ test is the authority).
+
+
+def seg_dist(p0, p1, q0, q1):
+    """Distance between segments p0p1 and q0q1 (sampled, good to ~1e-4 m)."""
+    best = float("inf")
+    n = 40
+    for i in range(n + 1):
+        a = [p0[k] + (p1[k] - p0[k]) * i / n for k in range(3)]
+        for j in range(n + 1):
+            b = [q0[k] + (q1[k] - q0[k]) * j / n for k in range(3)]
+            best = min(best, math.dist(a, b))
+    return best
+
+
+def check(specs):
+    for spec in specs:
+        joints, tool = spec["joints"], spec["tool"]
+        for label, q in (("q=0", [0.0] * len(joints)),
+                         ("mid", [(a + b) / 2 for a, b in
+                                  zip(spec["qmin"], spec["qmax"])])):
+            x = chain_fk(joints, tool, q)
+            print(f"{spec['name']} {label}: flange p = {vec([round(v, 9) for v in position(x)])}"
+                  f"  R = {[[round(v, 6) for v in row] for row in rotation_of(x)]}")
+            # World capsules, per link (base = link 0), to check clearances.
+            frames, _ = link_frames(joints, tool)
+            caps = [[(p0, p1, r) for p0, p1, r in spec["base_caps"]]]
+            t = ident()
+            for i, f in enumerate(frames):
+                t = mul(t, f, rotz(q[i]))
+                caps.append([(apply(t, p0), apply(t, p1), r)
+                             for p0, p1, r in spec["caps"][i]])
+            worst = {}
+            for a in range(len(caps)):
+                for b in range(a + 2, len(caps)):
+                    sep = min(b - a, 3)
+                    for p0, p1, r in caps[a]:
+                        for q0, q1, s in caps[b]:
+                            gap = seg_dist(p0, p1, q0, q1) - r - s
+                            if gap < worst.get(sep, (float("inf"),))[0]:
+                                worst[sep] = (gap, (a, b))
+            for sep in sorted(worst):
+                gap, pair = worst[sep]
+                print(f"   min gap, links {'two' if sep == 2 else '>= three'}"
+                      f" apart: {gap:+.4f} m between links {pair}")
+            low = min(min(p0[2], p1[2]) - r for link in caps[1:]
+                      for p0, p1, r in link)
+            print(f"   lowest moving capsule point z = {low:.4f} (base frame)")
+
+
+if __name__ == "__main__":
+    main()

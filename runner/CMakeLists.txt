@@ -1,0 +1,27 @@
+# The scenario runner: YAML scenarios → world + steps → report.json, frames.
+# The only place that knows every module.
+add_library(testbed_runner
+  scenario/scenario_error.cc
+  scenario/yaml_reader.cc
+  scenario/scenario_loader.cc
+  steps/step_types.cc
+  steps/render_settings_parse.cc
+  steps/track_joint_trajectory_parse.cc
+  steps/track_joint_trajectory_step.cc
+  run/robot_servo.cc
+  run/frame_recorder.cc
+  run/run_context.cc
+  run/progress.cc
+  run/scenario_runner.cc
+  report/report.cc)
+target_include_directories(testbed_runner PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(testbed_runner PUBLIC
+  testbed_sim testbed_render testbed_control testbed_calib testbed_planning
+  ${TESTBED_YAML_TARGET} nlohmann_json::nlohmann_json)
+target_compile_definitions(testbed_runner PRIVATE TESTBED_VERSION="${PROJECT_VERSION}")
+testbed_target_defaults(testbed_runner)
+
+add_executable(testbed main.cc)
+target_link_libraries(testbed PRIVATE testbed_runner CLI11::CLI11)
+set_target_properties(testbed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+testbed_target_defaults(testbed)

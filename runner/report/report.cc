@@ -1,0 +1,109 @@
+#include "runner/report/report.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <Eigen/Core>
+#include <ceres/version.h>
+#include <mujoco/mujoco.h>
+#include <nlohmann/json.hpp>
+#include <ompl/config.h>
+
+namespace testbed::runner {
+namespace {
+
+std::string FormatValue(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.6g", v);
+  return buf;
+}
+
+std::string Bound(const ExpectationResult& e) {
+  if (e.min && e.max) return "in [" + FormatValue(*e.min) + ", " + FormatValue(*e.max) + "]";
+  if (e.min) return ">= " + FormatValue(*e.min);
+  return "<= " + FormatValue(*e.max);
+}
+
+}  // namespace
+
+std::string Report::ToJson() const {
+  nlohmann::ordered_json j;
+  j["scenario"] = scenario;
+  j["description"] = description;
+  j["seed"] = seed;
+  j["versions"] = versions;
+  j["metrics"] = nlohmann::ordered_json::object();
+  for (const auto& [name, value] : metrics) j["metrics"][name] = value;
+  j["expectations"] = nlohmann::ordered_json::array();
+  for (const ExpectationResult& e : expectations) {
+    nlohmann::ordered_json x;
+    x["metric"] = e.metric;
+    if (e.min) x["min"] = *e.min;
+    if (e.max) x["max"] = *e.max;
+    x["value"] = e.value ? nlohmann::ordered_json(*e.value) : nlohmann::ordered_json(nullptr);
+    x["passed"] = e.passed;
+    j["expectations"].push_back(x);
+  }
+  j["passed"] = passed;
+  return j.dump(2) + "\n";
+}
+
+std::string Report::SummaryTable() const {
+  std::ostringstream os;
+  size_t width = 6;
+  for (const auto& [name, value] : metrics) width = std::max(width, name.size());
+  os << "scenario " << scenario << " (seed " << seed << "): " << (passed ? "PASSED" : "FAILED")
+     << "\n";
+  char line[512];
+  std::snprintf(line, sizeof(line), "  %-*s %14s  %-18s %s\n", static_cast<int>(width), "metric",
+                "value", "expected", "verdict");
+  os << line;
+  for (const auto& [name, value] : metrics) {
+    const ExpectationResult* e = nullptr;
+    for (const ExpectationResult& x : expectations) {
+      if (x.metric == name) e = &x;
+    }
+    std::snprintf(line, sizeof(line), "  %-*s %14s  %-18s %s\n", static_cast<int>(width),
+                  name.c_str(), FormatValue(value).c_str(), e ? Bound(*e).c_str() : "",
+                  e ? (e->passed ? "ok" : "MISSED") : "");
+    os << line;
+  }
+  return os.str();
+}
+
+std::map<std::string, std::string> BuildVersions() {
+  return {
+      {"testbed", TESTBED_VERSION},
+      {"mujoco", mj_versionString()},
+      {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
+                    "." + std::to_string(EIGEN_MINOR_VERSION)},
+      {"ceres", CERES_VERSION_STRING},
+      {"ompl", std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) +
+                   "." + std::to_string(OMPL_PATCH_VERSION)},
+  };
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& text) {
+  const std::string temp = path + ".tmp";
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) {
+      throw std::runtime_error("cannot write " + temp + ": " + std::strerror(errno));
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    std::filesystem::remove(temp);
+    throw std::runtime_error("cannot rename " + temp + " to " + path + ": " + ec.message());
+  }
+}
+
+}  // namespace testbed::runner

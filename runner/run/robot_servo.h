@@ -1,0 +1,49 @@
+#pragma once
+// Keeps one simulated robot under joint control for the whole run: PD towards
+// its current reference plus feedforward from the controller's own nominal
+// model. Robots no step is driving simply hold their pose.
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "control/joint_pd_controller.h"
+#include "control/joint_trajectory.h"
+#include "control/nominal_dynamics.h"
+#include "runner/scenario/scenario.h"
+#include "sim/world.h"
+
+namespace testbed::runner {
+
+/// Default joint gains per robot (N·m/rad, N·m·s/rad), tuned for 1 kHz.
+void DefaultJointGains(const std::string& robot, Eigen::VectorXd* kp, Eigen::VectorXd* kd);
+
+class RobotServo {
+ public:
+  /// `nominal_mjcf`: the model file the controller believes in (no injected
+  /// errors, no scenario objects).
+  RobotServo(const sim::RobotBinding& robot, const std::string& nominal_mjcf);
+
+  const sim::RobotBinding& robot() const { return *robot_; }
+
+  /// Replaces gains (empty vectors restore the defaults) and feedforward.
+  void Configure(const Eigen::VectorXd& kp, const Eigen::VectorXd& kd, Feedforward feedforward);
+  /// Holds the robot where it is now, at rest.
+  void HoldCurrent(const sim::World& world);
+  /// Reference to track from the next control tick on.
+  control::JointReference& reference() { return reference_; }
+
+  /// Reads the encoders, computes the torque and writes it to the actuators.
+  void Update(sim::World& world);
+
+ private:
+  const sim::RobotBinding* robot_;
+  control::NominalDynamics dynamics_;
+  std::unique_ptr<control::JointPdController> pd_;
+  Feedforward feedforward_ = Feedforward::kGravity;
+  control::JointReference reference_;
+  Eigen::VectorXd q_, dq_, zero_, tau_ff_, tau_;
+};
+
+}  // namespace testbed::runner

@@ -1,0 +1,48 @@
+#include "runner/run/run_context.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace testbed::runner {
+
+RunContext::RunContext(const Scenario& scenario, std::uint64_t seed, FrameRecorder* recorder)
+    : scenario_(scenario), rng_(seed), recorder_(recorder) {
+  sim::World::Options options;
+  options.mjcf_path = scenario.world.model_path;
+  options.timestep_s = scenario.world.timestep_s;
+  options.objects = scenario.world.objects;
+  world_ = std::make_unique<sim::World>(options);
+  for (const std::string& name : scenario.robots) world_->Robot(name);  // throws if absent
+  // Every robot in the scene is servoed, listed or not: an unpowered arm
+  // would fall onto its neighbours.
+  for (const sim::RobotBinding& robot : world_->robots()) {
+    auto servo = std::make_unique<RobotServo>(robot, scenario.world.model_path);
+    servo->HoldCurrent(*world_);
+    servos_.push_back(std::move(servo));
+  }
+}
+
+RobotServo& RunContext::Servo(const std::string& robot) {
+  for (auto& servo : servos_) {
+    if (servo->robot().description->name == robot) return *servo;
+  }
+  throw std::invalid_argument("no servo for robot '" + robot + "'");
+}
+
+void RunContext::StepPhysics(bool control_tick) {
+  if (control_tick) {
+    for (auto& servo : servos_) servo->Update(*world_);
+  }
+  world_->Step();
+  if (recorder_ != nullptr) recorder_->MaybeCapture(*world_, {});
+}
+
+void RunContext::SetMetric(const std::string& step, const std::string& name, double value) {
+  const std::string key = step + "." + name;
+  if (!std::isfinite(value)) {
+    throw std::runtime_error("step '" + step + "' produced a non-finite value for " + key);
+  }
+  metrics_[key] = value;
+}
+
+}  // namespace testbed::runner

@@ -1,0 +1,52 @@
+#pragma once
+// What a step sees while it runs: the simulated world, the servos that keep
+// every robot under control, the frame recorder, the metrics it reports and
+// the scenario's seeded random stream.
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "runner/run/frame_recorder.h"
+#include "runner/run/robot_servo.h"
+#include "runner/scenario/scenario.h"
+#include "sim/world.h"
+
+namespace testbed::runner {
+
+class RunContext {
+ public:
+  RunContext(const Scenario& scenario, std::uint64_t seed, FrameRecorder* recorder);
+
+  const Scenario& scenario() const { return scenario_; }
+  sim::World& world() { return *world_; }
+  std::mt19937_64& rng() { return rng_; }
+  /// nullptr when rendering is off (--no-render).
+  FrameRecorder* recorder() { return recorder_; }
+  RobotServo& Servo(const std::string& robot);
+
+  /// One physics step: on a control tick every servo updates (torques are
+  /// held between ticks), then the world steps and a frame is captured if one
+  /// is due.
+  void StepPhysics(bool control_tick);
+  /// Progress of the current step in [0, 1], shown on a terminal.
+  std::function<void(double)> report_progress = [](double) {};
+
+  /// Records `<step>.<name>` = value; throws std::runtime_error if the value
+  /// is not finite (a metric must never be NaN).
+  void SetMetric(const std::string& step, const std::string& name, double value);
+  const std::map<std::string, double>& metrics() const { return metrics_; }
+
+ private:
+  const Scenario& scenario_;
+  std::unique_ptr<sim::World> world_;
+  std::vector<std::unique_ptr<RobotServo>> servos_;
+  std::mt19937_64 rng_;
+  FrameRecorder* recorder_;
+  std::map<std::string, double> metrics_;
+};
+
+}  // namespace testbed::runner

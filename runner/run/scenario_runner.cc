@@ -1,0 +1,110 @@
+#include "runner/run/scenario_runner.h"
+
+#include <chrono>
+#include <filesystem>
+#include <variant>
+
+#include <nlohmann/json.hpp>
+
+#include "runner/run/frame_recorder.h"
+#include "runner/run/progress.h"
+#include "runner/run/run_context.h"
+#include "runner/steps/track_joint_trajectory_step.h"
+#include "sim/world.h"
+
+namespace testbed::runner {
+namespace {
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+void RunStep(const StepSpec& step, RunContext& context) {
+  std::visit(Overloaded{[&](const TrackJointTrajectoryStep& s) {
+               RunTrackJointTrajectory(step.name, s, context);
+             }},
+             step.config);
+}
+
+std::vector<ExpectationResult> Evaluate(const Scenario& scenario,
+                                        const std::map<std::string, double>& metrics) {
+  std::vector<ExpectationResult> results;
+  for (const Expectation& e : scenario.expectations) {
+    ExpectationResult r{e.metric, e.min, e.max, std::nullopt, false};
+    if (auto it = metrics.find(e.metric); it != metrics.end()) {
+      r.value = it->second;
+      r.passed = (!e.min || it->second >= *e.min) && (!e.max || it->second <= *e.max);
+    }
+    results.push_back(r);
+  }
+  return results;
+}
+
+}  // namespace
+
+void CheckScenarioAgainstModel(const Scenario& scenario) {
+  sim::World::Options options;
+  options.mjcf_path = scenario.world.model_path;
+  options.timestep_s = scenario.world.timestep_s;
+  options.objects = scenario.world.objects;
+  const sim::World world(options);
+  for (const std::string& robot : scenario.robots) {
+    if (!world.HasRobot(robot)) {
+      throw std::runtime_error(scenario.file + ": robots: robot '" + robot + "' is not in model " +
+                               scenario.world.model_path);
+    }
+  }
+}
+
+Report RunScenario(const Scenario& scenario, const RunOptions& options) {
+  namespace fs = std::filesystem;
+  const fs::path out(options.out_dir);
+  fs::create_directories(out);
+  fs::remove(out / "report.json");
+  if (options.render) fs::remove_all(out / "frames");
+
+  const std::uint64_t seed = options.seed.value_or(scenario.seed);
+  FrameRecorder recorder((out / "frames").string());
+  RunContext context(scenario, seed, options.render ? &recorder : nullptr);
+  Progress progress(options.show_progress);
+
+  nlohmann::ordered_json timings;
+  timings["scenario"] = scenario.name;
+  const auto start = std::chrono::steady_clock::now();
+  for (size_t i = 0; i < scenario.steps.size(); ++i) {
+    const StepSpec& step = scenario.steps[i];
+    const int index = static_cast<int>(i);
+    const int count = static_cast<int>(scenario.steps.size());
+    context.report_progress = [&](double f) {
+      progress.Update(scenario.name, index, count, step.name, f);
+    };
+    const auto step_start = std::chrono::steady_clock::now();
+    RunStep(step, context);
+    timings["steps"][step.name + "_s"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
+  }
+  recorder.Finish();
+  progress.Done();
+  timings["frames"] = recorder.frames_captured();
+  timings["total_s"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  Report report;
+  report.scenario = scenario.name;
+  report.description = scenario.description;
+  report.seed = seed;
+  report.versions = BuildVersions();
+  report.metrics = context.metrics();
+  report.expectations = Evaluate(scenario, report.metrics);
+  report.passed = true;
+  for (const ExpectationResult& e : report.expectations) report.passed = report.passed && e.passed;
+
+  WriteFileAtomically((out / "timings.json").string(), timings.dump(2) + "\n");
+  WriteFileAtomically((out / "report.json").string(), report.ToJson());
+  return report;
+}
+
+}  // namespace testbed::runner

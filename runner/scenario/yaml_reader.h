@@ -1,0 +1,96 @@
+#pragma once
+// Strict, typed reading of YAML maps: every key must be known, every value of
+// the expected type and range, and every error names file:line:column, the
+// key path and what was expected.
+
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
+
+#include "runner/scenario/scenario_error.h"
+
+namespace testbed::runner {
+
+/// Inclusive numeric bounds for a value; unset ends are open.
+struct Range {
+  std::optional<double> min;
+  std::optional<double> max;
+  bool min_exclusive = false;
+
+  static Range Any() { return {}; }
+  static Range AtLeast(double v) { return {v, std::nullopt, false}; }
+  static Range Positive() { return {0.0, std::nullopt, true}; }
+  static Range Between(double lo, double hi) { return {lo, hi, false}; }
+  std::string Describe() const;
+  bool Contains(double v) const;
+};
+
+/// A YAML node with where it came from.
+class YamlValue {
+ public:
+  YamlValue(YAML::Node node, std::string key_path, std::string file);
+
+  const YAML::Node& node() const { return node_; }
+  const std::string& key_path() const { return key_path_; }
+  SourceLocation where() const;
+  [[noreturn]] void Fail(const std::string& message) const;
+
+  double AsNumber(const Range& range = Range::Any()) const;
+  std::int64_t AsInteger(const Range& range = Range::Any()) const;
+  bool AsBool() const;
+  std::string AsString() const;
+  /// A sequence of numbers; `size` < 0 accepts any non-empty length.
+  Eigen::VectorXd AsVector(int size = -1, const Range& range = Range::Any()) const;
+  std::vector<YamlValue> AsSequence() const;
+  bool IsMap() const { return node_.IsMap(); }
+  bool IsSequence() const { return node_.IsSequence(); }
+
+ private:
+  std::string Describe() const;  // "a number 3", "a sequence", ...
+  YAML::Node node_;
+  std::string key_path_;
+  std::string file_;
+};
+
+/// Reads the keys of one map; Finish() rejects any key that was not read.
+class MapReader {
+ public:
+  /// Fails unless `value` is a map.
+  explicit MapReader(const YamlValue& value);
+
+  const YamlValue& self() const { return self_; }
+  bool Has(const std::string& key) const;
+  /// The value at `key`; fails with "missing required key" if absent.
+  YamlValue Required(const std::string& key);
+  /// The value at `key`, or nullopt if absent.
+  std::optional<YamlValue> Optional(const std::string& key);
+
+  double Number(const std::string& key, double fallback, const Range& range = Range::Any());
+  std::int64_t Integer(const std::string& key, std::int64_t fallback,
+                       const Range& range = Range::Any());
+  bool Bool(const std::string& key, bool fallback);
+  std::string String(const std::string& key, const std::string& fallback);
+
+  /// Declares the accepted keys up front and fails at once on any other, so
+  /// that a misspelt key is reported before the errors it causes.
+  void AcceptOnly(std::initializer_list<const char*> keys);
+
+  /// Fails on the first key that no Required/Optional/… call asked for,
+  /// listing the keys this map accepts.
+  void Finish() const;
+
+ private:
+  YamlValue self_;
+  std::set<std::string> known_keys_;  // every key asked for, present or not
+};
+
+/// Parses `path` into a YAML document; a missing file or a syntax error
+/// becomes a ScenarioError with the position yaml-cpp reports.
+YamlValue LoadYamlFile(const std::string& path);
+
+}  // namespace testbed::runner

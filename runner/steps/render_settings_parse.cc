@@ -1,0 +1,30 @@
+#include "runner/steps/render_settings_parse.h"
+
+namespace testbed::runner {
+
+RenderSettings ParseRenderSettings(const YamlValue& value) {
+  MapReader r(value);
+  RenderSettings s;
+  if (auto camera = r.Optional("camera")) {
+    if (camera->node().IsScalar()) {
+      s.camera = camera->AsString();
+    } else {
+      MapReader c(*camera);
+      if (auto lookat = c.Optional("lookat_m")) s.lookat_m = lookat->AsVector(3);
+      s.distance_m = c.Number("distance_m", s.distance_m, Range::Positive());
+      s.azimuth_deg = c.Number("azimuth_deg", s.azimuth_deg, Range::Between(-360, 360));
+      s.elevation_deg = c.Number("elevation_deg", s.elevation_deg, Range::Between(-90, 90));
+      c.Finish();
+    }
+  }
+  // 16 px keeps GL happy; 3840×2160 bounds memory per frame (~25 MB RGB).
+  s.width_px = static_cast<int>(r.Integer("width_px", s.width_px, Range::Between(16, 3840)));
+  s.height_px = static_cast<int>(r.Integer("height_px", s.height_px, Range::Between(16, 2160)));
+  s.fps = r.Number("fps", s.fps, Range::Between(1, 1000));
+  s.max_frames = static_cast<int>(r.Integer("frames", s.max_frames, Range::Between(0, 100000)));
+  s.show_rangefinders = r.Bool("show_rangefinders", s.show_rangefinders);
+  r.Finish();
+  return s;
+}
+
+}  // namespace testbed::runner

@@ -1,0 +1,17 @@
+# MuJoCo adapter (owning handles, error handlers, model loading): shared by the
+# simulated world and by controllers that keep a nominal model of their own.
+add_library(testbed_mujoco mujoco_handles.cc)
+target_include_directories(testbed_mujoco PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(testbed_mujoco PUBLIC mujoco::mujoco)
+testbed_target_defaults(testbed_mujoco)
+
+# The simulated world: MuJoCo model of the actual robots, stepping, error
+# injection and sensors. Off-screen rendering lives in render/.
+add_library(testbed_sim
+  world.cc
+  world_object.cc)
+target_include_directories(testbed_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(testbed_sim PUBLIC testbed_mujoco testbed_models Eigen3::Eigen)
+testbed_target_defaults(testbed_sim)
+
+add_subdirectory(render)

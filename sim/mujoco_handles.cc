@@ -1,0 +1,58 @@
+#include "sim/mujoco_handles.h"
+
+#include <atomic>
+#include <filesystem>
+#include <mutex>
+
+namespace testbed::sim {
+namespace {
+
+std::atomic<int> g_warning_count{0};
+std::mutex g_warning_mutex;
+std::string g_last_warning;
+
+void ThrowOnError(const char* msg) { throw MujocoError(std::string("MuJoCo: ") + msg); }
+
+void RecordWarning(const char* msg) {
+  std::lock_guard<std::mutex> lock(g_warning_mutex);
+  g_last_warning = msg;
+  ++g_warning_count;
+}
+
+}  // namespace
+
+void InstallMujocoErrorHandlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_error = ThrowOnError;
+    mju_user_warning = RecordWarning;
+  });
+}
+
+int MujocoWarningCount() { return g_warning_count.load(); }
+
+std::string LastMujocoWarning() {
+  std::lock_guard<std::mutex> lock(g_warning_mutex);
+  return g_last_warning;
+}
+
+void ResetMujocoWarnings() {
+  std::lock_guard<std::mutex> lock(g_warning_mutex);
+  g_last_warning.clear();
+  g_warning_count = 0;
+}
+
+MjModelPtr LoadModel(const std::string& mjcf_path) {
+  InstallMujocoErrorHandlers();
+  if (!std::filesystem::is_regular_file(mjcf_path)) {
+    throw MujocoError("model file not found: " + mjcf_path);
+  }
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(mjcf_path.c_str(), nullptr, error, sizeof(error));
+  if (m == nullptr) {
+    throw MujocoError("cannot load " + mjcf_path + ": " + error);
+  }
+  return MjModelPtr(m);
+}
+
+}  // namespace testbed::sim

@@ -1,0 +1,174 @@
+#include "sim/world.h"
+
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+namespace testbed::sim {
+namespace {
+
+Eigen::Isometry3d PoseFrom(const mjtNum* pos, const mjtNum* mat) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(pos[0], pos[1], pos[2]);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) X.linear()(r, c) = mat[3 * r + c];
+  }
+  return X;
+}
+
+// MuJoCo 2.2 has no model-editing API: objects are added by composing a small
+// MJCF that includes the scene, served from a virtual file "in" the scene's
+// directory so that the scene's own relative includes still resolve.
+MjModelPtr LoadWithObjects(const World::Options& options) {
+  if (options.objects.empty()) return LoadModel(options.mjcf_path);
+  InstallMujocoErrorHandlers();
+  const std::filesystem::path scene = std::filesystem::absolute(options.mjcf_path);
+  if (!std::filesystem::is_regular_file(scene)) {
+    throw MujocoError("model file not found: " + options.mjcf_path);
+  }
+  std::string xml = "<mujoco><include file=\"" + scene.filename().string() +
+                    "\"/><worldbody>";
+  for (const WorldObject& object : options.objects) xml += ObjectToMjcf(object);
+  xml += "</worldbody></mujoco>";
+
+  const std::string composed_name = "testbed_composed_scene.xml";
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
+  if (mj_makeEmptyFileVFS(&vfs, composed_name.c_str(), static_cast<int>(xml.size())) != 0) {
+    throw MujocoError("cannot create the composed scene in MuJoCo's VFS");
+  }
+  const int file = mj_findFileVFS(&vfs, composed_name.c_str());
+  std::memcpy(vfs.filedata[file], xml.data(), xml.size());
+  const std::string path = (scene.parent_path() / composed_name).string();
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(path.c_str(), &vfs, error, sizeof(error));
+  mj_deleteVFS(&vfs);
+  if (m == nullptr) {
+    throw MujocoError("cannot load " + options.mjcf_path + " with the scenario's objects: " +
+                      error);
+  }
+  return MjModelPtr(m);
+}
+
+}  // namespace
+
+bool World::Options::IsValid(std::string* why) const {
+  if (mjcf_path.empty()) {
+    *why = "mjcf_path is empty";
+    return false;
+  }
+  if (!(timestep_s > 0.0 && timestep_s <= 0.01)) {
+    *why = "timestep_s must be in (0, 0.01] s, got " + std::to_string(timestep_s);
+    return false;
+  }
+  return true;
+}
+
+World::World(const Options& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("World: " + why);
+  model_ = LoadWithObjects(options);
+  model_->opt.timestep = options.timestep_s;
+  data_.reset(mj_makeData(model_.get()));
+  if (!data_) throw MujocoError("mj_makeData failed");
+  BindRobots();
+  ResetToHome();
+}
+
+void World::ResetToHome() {
+  for (const RobotBinding& robot : robots_) {
+    for (int i = 0; i < robot.num_joints(); ++i) {
+      data_->qpos[robot.qpos_address[i]] = robot.description->q_home_rad[i];
+      data_->qvel[robot.dof_address[i]] = 0.0;
+    }
+  }
+  mj_forward(model_.get(), data_.get());
+}
+
+void World::BindRobots() {
+  const mjModel* m = model_.get();
+  for (const models::RobotDescription* description : models::AllRobots()) {
+    const int base = mj_name2id(m, mjOBJ_BODY, description->base_body.c_str());
+    if (base < 0) continue;
+    RobotBinding binding;
+    binding.description = description;
+    binding.base_body = base;
+    binding.flange_site = mj_name2id(m, mjOBJ_SITE, description->flange_site.c_str());
+    for (int i = 0; i < description->num_joints(); ++i) {
+      const int joint = mj_name2id(m, mjOBJ_JOINT, description->joint_names[i].c_str());
+      const int actuator =
+          mj_name2id(m, mjOBJ_ACTUATOR, description->actuator_names[i].c_str());
+      if (joint < 0 || actuator < 0 || binding.flange_site < 0) {
+        throw std::invalid_argument("model has body '" + description->base_body +
+                                    "' but lacks joint '" + description->joint_names[i] +
+                                    "', actuator '" + description->actuator_names[i] +
+                                    "' or site '" + description->flange_site + "'");
+      }
+      binding.qpos_address.push_back(m->jnt_qposadr[joint]);
+      binding.dof_address.push_back(m->jnt_dofadr[joint]);
+      binding.actuator_id.push_back(actuator);
+    }
+    robots_.push_back(std::move(binding));
+  }
+}
+
+bool World::HasRobot(std::string_view name) const {
+  for (const RobotBinding& r : robots_) {
+    if (r.description->name == name) return true;
+  }
+  return false;
+}
+
+const RobotBinding& World::Robot(std::string_view name) const {
+  std::string present;
+  for (const RobotBinding& r : robots_) {
+    if (r.description->name == name) return r;
+    present += (present.empty() ? "" : ", ") + r.description->name;
+  }
+  throw std::invalid_argument("robot '" + std::string(name) +
+                              "' is not in the scene (present: " + present + ")");
+}
+
+Eigen::VectorXd World::JointPositions(const RobotBinding& robot) const {
+  Eigen::VectorXd q(robot.num_joints());
+  for (int i = 0; i < robot.num_joints(); ++i) q[i] = data_->qpos[robot.qpos_address[i]];
+  return q;
+}
+
+Eigen::VectorXd World::JointVelocities(const RobotBinding& robot) const {
+  Eigen::VectorXd dq(robot.num_joints());
+  for (int i = 0; i < robot.num_joints(); ++i) dq[i] = data_->qvel[robot.dof_address[i]];
+  return dq;
+}
+
+void World::ReadJointState(const RobotBinding& robot, Eigen::VectorXd* q,
+                           Eigen::VectorXd* dq) const {
+  for (int i = 0; i < robot.num_joints(); ++i) {
+    (*q)[i] = data_->qpos[robot.qpos_address[i]];
+    (*dq)[i] = data_->qvel[robot.dof_address[i]];
+  }
+}
+
+void World::SetJointState(const RobotBinding& robot, const Eigen::VectorXd& q,
+                          const Eigen::VectorXd& dq) {
+  for (int i = 0; i < robot.num_joints(); ++i) {
+    data_->qpos[robot.qpos_address[i]] = q[i];
+    data_->qvel[robot.dof_address[i]] = dq[i];
+  }
+  mj_forward(model_.get(), data_.get());
+}
+
+void World::SetTorques(const RobotBinding& robot, const Eigen::VectorXd& tau) {
+  for (int i = 0; i < robot.num_joints(); ++i) data_->ctrl[robot.actuator_id[i]] = tau[i];
+}
+
+Eigen::Isometry3d World::BasePose(const RobotBinding& robot) const {
+  return PoseFrom(data_->xpos + 3 * robot.base_body, data_->xmat + 9 * robot.base_body);
+}
+
+Eigen::Isometry3d World::FlangePose(const RobotBinding& robot) const {
+  return PoseFrom(data_->site_xpos + 3 * robot.flange_site,
+                  data_->site_xmat + 9 * robot.flange_site);
+}
+
+}  // namespace testbed::sim

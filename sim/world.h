@@ -1,0 +1,96 @@
+#pragma once
+// The simulated world: owns the MuJoCo model and data of the *actual* robots
+// (with whatever errors are injected into them) and steps them at a fixed
+// timestep. Only sensors and scoring read it; estimators never do.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "models/kinematics/robot_catalog.h"
+#include "sim/mujoco_handles.h"
+#include "sim/world_object.h"
+
+namespace testbed::sim {
+
+/// Where one robot of the catalog lives inside the loaded MuJoCo model.
+struct RobotBinding {
+  const models::RobotDescription* description = nullptr;
+  std::vector<int> qpos_address;  ///< per chain joint, into mjData::qpos
+  std::vector<int> dof_address;   ///< per chain joint, into qvel / qfrc
+  std::vector<int> actuator_id;   ///< per chain joint, into mjData::ctrl
+  int base_body = -1;
+  int flange_site = -1;
+
+  int num_joints() const { return static_cast<int>(qpos_address.size()); }
+};
+
+class World {
+ public:
+  struct Options {
+    /// MJCF of the scene; relative includes resolve against its directory.
+    std::string mjcf_path;
+    /// Physics timestep (s); overrides the file's <option timestep>.
+    double timestep_s = 0.001;
+    /// Static objects added to the scene's worldbody.
+    std::vector<WorldObject> objects;
+
+    bool IsValid(std::string* why) const;
+  };
+
+  /// Loads the scene; throws MujocoError (bad file) or std::invalid_argument
+  /// (bad options, object name clash).
+  explicit World(const Options& options);
+
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const mjModel* model() const { return model_.get(); }
+  const mjData* data() const { return data_.get(); }
+  /// Mutable access for error injection and sensors (sim/ only).
+  mjModel* mutable_model() { return model_.get(); }
+  mjData* mutable_data() { return data_.get(); }
+
+  /// Robots of the catalog found in the model, in catalog order.
+  const std::vector<RobotBinding>& robots() const { return robots_; }
+  bool HasRobot(std::string_view name) const;
+  /// Throws std::invalid_argument naming the robots present.
+  const RobotBinding& Robot(std::string_view name) const;
+
+  double time_s() const { return data_->time; }
+  double timestep_s() const { return model_->opt.timestep; }
+
+  /// Advances the physics by one timestep (mj_step).
+  void Step() { mj_step(model_.get(), data_.get()); }
+  /// Recomputes positions, velocities and sensors without advancing time.
+  void Forward() { mj_forward(model_.get(), data_.get()); }
+
+  Eigen::VectorXd JointPositions(const RobotBinding& robot) const;
+  Eigen::VectorXd JointVelocities(const RobotBinding& robot) const;
+  /// Non-allocating form for control loops: q and dq must be sized already.
+  void ReadJointState(const RobotBinding& robot, Eigen::VectorXd* q,
+                      Eigen::VectorXd* dq) const;
+  /// Sets joint positions (velocities to zero) and recomputes kinematics.
+  void SetJointState(const RobotBinding& robot, const Eigen::VectorXd& q,
+                     const Eigen::VectorXd& dq);
+  /// Puts every robot at its catalog home pose, at rest.
+  void ResetToHome();
+  /// Writes actuator commands (N·m); MuJoCo clamps to ctrlrange.
+  void SetTorques(const RobotBinding& robot, const Eigen::VectorXd& tau);
+
+  /// True pose of the robot's base body / flange site in the world.
+  Eigen::Isometry3d BasePose(const RobotBinding& robot) const;
+  Eigen::Isometry3d FlangePose(const RobotBinding& robot) const;
+
+ private:
+  void BindRobots();
+
+  MjModelPtr model_;
+  MjDataPtr data_;
+  std::vector<RobotBinding> robots_;
+};
+
+}  // namespace testbed::sim

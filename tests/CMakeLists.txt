@@ -1,0 +1,30 @@
+include(GoogleTest)
+
+# One test binary per module (tests/<module>/*_test.cc), discovered by ctest.
+function(testbed_add_module_tests module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
+  if(NOT sources)
+    return()
+  endif()
+  set(target ${module}_test)
+  add_executable(${target} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/test_helpers.cc)
+  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE
+    TESTBED_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/${module}/data"
+    TESTBED_CLI_PATH="$<TARGET_FILE:testbed>"
+    TESTBED_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+  testbed_target_defaults(${target})
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${module})
+endfunction()
+
+testbed_add_module_tests(models testbed_models testbed_sim)
+testbed_add_module_tests(sim testbed_sim testbed_render)
+testbed_add_module_tests(control testbed_control testbed_sim)
+testbed_add_module_tests(runner testbed_runner)
+
+# The CLI tests run the built `testbed` binary.
+if(TARGET runner_test)
+  add_dependencies(runner_test testbed)
+endif()

@@ -1,0 +1,153 @@
+// The CLI end to end: every class of bad input gives exit 2 and one precise
+// message (file:line:column, key path, what was expected); a valid file
+// passes; two runs with the same seed give byte-identical reports and frames.
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+CommandResult RunCli(const std::string& args) {
+  const std::string command = std::string(TESTBED_CLI_PATH) + " " + args + " 2>&1";
+  CommandResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer;
+  size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::string Data(const std::string& name) { return std::string(TESTBED_TEST_DATA_DIR) + "/" + name; }
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+struct BadInputCase {
+  const char* file;
+  const char* expected_message;  // must appear verbatim
+};
+
+class BadInputTest : public ::testing::TestWithParam<BadInputCase> {};
+
+TEST_P(BadInputTest, ExitsTwoWithPreciseMessage) {
+  const BadInputCase& c = GetParam();
+  for (const char* command : {"validate", "run --no-render"}) {
+    const CommandResult r = RunCli(std::string(command) + " " + Data(c.file));
+    EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.expected_message), std::string::npos)
+        << command << ": expected \"" << c.expected_message << "\" in:\n" << r.output;
+    // One message, not a cascade.
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryErrorClass, BadInputTest,
+    ::testing::Values(
+        BadInputCase{"unknown_key.yaml",
+                     "unknown_key.yaml:3:1: colour: unknown key 'colour' (expected one of:"},
+        BadInputCase{"wrong_type.yaml", "wrong_type.yaml:2:7: seed: expected an integer"},
+        BadInputCase{"out_of_range.yaml",
+                     "out_of_range.yaml:4:15: world.timestep_s: expected a number in [1e-05, 0.01], "
+                     "got 0.5"},
+        BadInputCase{"missing_model.yaml", "missing_model.yaml:4:10: world.model: model file not found"},
+        BadInputCase{"missing_steps.yaml", "missing_steps.yaml:1:1: missing required key 'steps'"},
+        BadInputCase{"unknown_step_type.yaml",
+                     "unknown_step_type.yaml:5:11: steps[0].type: unknown step type 'teleport' "
+                     "(expected one of: track_joint_trajectory)"},
+        BadInputCase{"outside_limits.yaml",
+                     "outside_limits.yaml:9:9: steps[0].waypoints_rad[1]: joint 4 = 0.5000 rad is "
+                     "outside the panda's limits [-3.0718, -0.0698]"},
+        BadInputCase{"unknown_metric.yaml",
+                     "unknown_metric.yaml:12:3: expect.track.speed_of_light: step 'track' "
+                     "(track_joint_trajectory) has no metric 'speed_of_light'"},
+        BadInputCase{"syntax_error.yaml", "syntax_error.yaml:3:"},
+        BadInputCase{"wrong_vector_size.yaml",
+                     "wrong_vector_size.yaml:8:9: steps[0].waypoints_rad[0]: expected a sequence of "
+                     "7 numbers, got a sequence of 3"},
+        BadInputCase{"robot_not_in_model.yaml", "robots: robot 'kr5' is not in model"}),
+    [](const auto& param_info) {
+      std::string name = param_info.param.file;
+      return name.substr(0, name.find('.'));
+    });
+
+TEST(CliTest, MissingScenarioFileExitsTwo) {
+  const CommandResult r = RunCli("validate " + Data("does_not_exist.yaml"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("does_not_exist.yaml"), std::string::npos) << r.output;
+}
+
+TEST(CliTest, ValidFileValidates) {
+  const CommandResult r = RunCli("validate " + Data("valid_panda.yaml"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+TEST(CliTest, HelpExitsZero) {
+  EXPECT_EQ(RunCli("--help").exit_code, 0);
+  EXPECT_EQ(RunCli("run --help").exit_code, 0);
+  EXPECT_EQ(RunCli("validate --help").exit_code, 0);
+}
+
+TEST(CliTest, RunsAreByteIdenticalAndReportIsComplete) {
+  const fs::path root = fs::temp_directory_path() / ("testbed_cli_test_" + std::to_string(getpid()));
+  fs::remove_all(root);
+  for (const char* run : {"a", "b"}) {
+    const CommandResult r = RunCli("run " + Data("valid_panda.yaml") + " --out " + (root / run).string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  const std::string report = ReadFile(root / "a" / "report.json");
+  EXPECT_EQ(report, ReadFile(root / "b" / "report.json"));
+  for (const char* key : {"\"scenario\": \"tiny_panda\"", "\"seed\": 42", "\"versions\"", "\"metrics\"",
+                          "\"track.joint_rms_rad\"", "\"expectations\"", "\"passed\": true"}) {
+    EXPECT_NE(report.find(key), std::string::npos) << key << " missing from\n" << report;
+  }
+  for (int i = 0; i < 3; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "frame_%05d.png", i);
+    ASSERT_TRUE(fs::exists(root / "a" / "frames" / name)) << name;
+    EXPECT_EQ(ReadFile(root / "a" / "frames" / name), ReadFile(root / "b" / "frames" / name)) << name;
+  }
+  EXPECT_FALSE(fs::exists(root / "a" / "frames" / "frame_00003.png"));
+  EXPECT_FALSE(fs::exists(root / "a" / "report.json.tmp"));
+  fs::remove_all(root);
+}
+
+TEST(CliTest, MissedExpectationExitsOne) {
+  const fs::path root = fs::temp_directory_path() / ("testbed_cli_missed_" + std::to_string(getpid()));
+  fs::create_directories(root);
+  // Same scenario, impossible bound.
+  std::string text = ReadFile(Data("valid_panda.yaml"));
+  text.replace(text.find("{max: 0.05}"), 11, "{max: 0.0}");
+  text.replace(text.find("../../../models/panda.xml"), 25, fs::path(Data("../../../models/panda.xml")).lexically_normal().string());
+  std::ofstream(root / "missed.yaml") << text;
+  const CommandResult r = RunCli("run " + (root / "missed.yaml").string() + " --no-render --out " +
+                                 (root / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("MISSED"), std::string::npos) << r.output;
+  EXPECT_NE(ReadFile(root / "out" / "report.json").find("\"passed\": false"), std::string::npos);
+  fs::remove_all(root);
+}
+
+}  // namespace

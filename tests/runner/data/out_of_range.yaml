@@ -1,0 +1,5 @@
+name: bad
+robots: [panda]
+world:
+  timestep_s: 0.5
+steps: []

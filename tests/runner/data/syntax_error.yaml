@@ -1,0 +1,3 @@
+name: bad
+robots: [panda
+steps: []

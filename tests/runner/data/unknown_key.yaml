@@ -1,0 +1,4 @@
+name: bad
+robots: [panda]
+colour: red
+steps: []

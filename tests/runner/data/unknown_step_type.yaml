@@ -1,0 +1,5 @@
+name: bad
+robots: [panda]
+steps:
+  - name: fly
+    type: teleport

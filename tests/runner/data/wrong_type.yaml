@@ -1,0 +1,4 @@
+name: bad
+seed: abc
+robots: [panda]
+steps: []
