@@ -4,7 +4,7 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc
 foreach(source ${bench_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE testbed_sim testbed_render testbed_control
+  target_link_libraries(${name} PRIVATE testbed_runner testbed_sim testbed_render testbed_control
                                         benchmark::benchmark benchmark::benchmark_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   testbed_target_defaults(${name})

@@ -28,7 +28,7 @@
     <geom name="floor" class="world" type="plane" size="5 5 0.05" material="floor_mat"/>
     <light name="key_light" directional="true" pos="2 -1 4" dir="-0.4 0.2 -1" diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2" castshadow="true"/>
     <light name="fill_light" directional="true" pos="-2 2 3" dir="0.5 -0.5 -1" diffuse="0.3 0.3 0.3" specular="0 0 0" castshadow="false"/>
-    <camera name="overview" mode="fixed" pos="3.6 0 2.2" xyaxes="0 1 0 -0.447214 0 0.894427" fovy="55"/>
+    <camera name="overview" mode="fixed" pos="2.9 0 1.6" xyaxes="0 1 0 -0.395829 0 0.918324" fovy="55"/>
     <camera name="panda_view" mode="fixed" pos="1.9 0.9 1.3" xyaxes="-0.467888 0.883788 0 -0.339385 -0.179675 0.923328" fovy="45"/>
     <camera name="kr5_view" mode="fixed" pos="1.7 -0.6 1.1" xyaxes="-0.514496 0.857493 0 -0.318577 -0.191146 0.928424" fovy="45"/>
     <camera name="yumi_view" mode="fixed" pos="1.5 2.3 1" xyaxes="-0.524097 0.851658 0 -0.288698 -0.17766 0.940792" fovy="45"/>

@@ -57,6 +57,11 @@ RobotDescription MakePanda() {
 
 RobotDescription MakeKr5() {
   // Seed 002 Table 1 (mm, deg → m, rad); joint 2 in Hayati form with β2 = 0.
+  // Limits are KUKA's ranges (A1 ±170°, A2 −190…45°, A3 −119…165°, A4 ±190°,
+  // A5 ±120°, A6 ±358°) expressed in the table's convention, in which θ2 and
+  // θ3 turn the opposite way to KUKA's A2 and A3 (θ2 = −A2, θ3 = −A3): so
+  // θ2 = +90° raises the upper arm and the home pose is KUKA's
+  // A2 = −90°, A3 = +90° with the flange pointing down.
   KinematicChain chain({Dh(0.335, 0, 0.075, 90 * kDeg),
                         Hayati(0, 0.270, 0, 0),
                         Dh(0, 90 * kDeg, 0.090, 90 * kDeg),
@@ -66,11 +71,11 @@ RobotDescription MakeKr5() {
   RobotDescription r{"kr5", std::move(chain), "kr5_base", "kr5_flange",
                      Names("kr5_joint", {"1", "2", "3", "4", "5", "6"}),
                      Names("kr5_motor", {"1", "2", "3", "4", "5", "6"}),
-                     Vec({-170 * kDeg, -190 * kDeg, -119 * kDeg, -190 * kDeg, -120 * kDeg, -358 * kDeg}),
-                     Vec({170 * kDeg, 45 * kDeg, 165 * kDeg, 190 * kDeg, 120 * kDeg, 358 * kDeg}),
+                     Vec({-170 * kDeg, -45 * kDeg, -165 * kDeg, -190 * kDeg, -120 * kDeg, -358 * kDeg}),
+                     Vec({170 * kDeg, 190 * kDeg, 119 * kDeg, 190 * kDeg, 120 * kDeg, 358 * kDeg}),
                      Vec({375 * kDeg, 300 * kDeg, 375 * kDeg, 410 * kDeg, 410 * kDeg, 660 * kDeg}),
                      Vec({150, 150, 80, 30, 30, 20}),
-                     Vec({0, -kPi / 2, 0, 0, kPi / 2, 0})};
+                     Vec({0, kPi / 2, -kPi / 2, 0, kPi / 2, 0})};
   return r;
 }
 

@@ -14,13 +14,13 @@
       <!-- joint 2 (Hayati: a=0.27 alpha=0 d=0 theta0=0 beta=0); P_1 = after_0·before_1·Rz(theta0_1) -->
       <body name="kr5_link2" pos="0.075 0 0.335" quat="0.7071067811865476 0.7071067811865475 0 0">
         <inertial pos="0.071207 0 0" mass="6" fullinertia="0.0244859 0.082841 0.0720253 0 0 0"/>
-        <joint name="kr5_joint2" class="kr5" range="-3.3161255787892263 0.7853981633974483"/>
+        <joint name="kr5_joint2" class="kr5" range="-0.7853981633974483 3.3161255787892263"/>
         <geom fromto="0 0 -0.07 0 0 0.07" size="0.075"/>
         <geom fromto="0 0 0 0.27 0 0" size="0.065"/>
         <!-- joint 3 (DH: a=0.09 alpha=1.5707963267948966 d=0 theta0=1.5707963267948966); P_2 = after_1·before_2·Rz(theta0_2) -->
         <body name="kr5_link3" pos="0.27 0 0" quat="0.7071067811865476 0 0 0.7071067811865475">
           <inertial pos="0.020739 0 0" mass="4" fullinertia="0.0137667 0.0192365 0.0131556 0 0 0"/>
-          <joint name="kr5_joint3" class="kr5" range="-2.076941809873252 2.8797932657906435"/>
+          <joint name="kr5_joint3" class="kr5" range="-2.8797932657906435 2.076941809873252"/>
           <geom fromto="0 0 -0.06 0 0 0.06" size="0.065"/>
           <geom fromto="0 0 0 0.09 0 0" size="0.065"/>
           <!-- joint 4 (DH: a=0 alpha=1.5707963267948966 d=0.295 theta0=0); P_3 = after_2·before_3·Rz(theta0_3) -->

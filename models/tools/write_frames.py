@@ -18,15 +18,16 @@ with
     Hayati: before = I,           after = Tz(d)·Tx(a)·Rx(alpha)·Ry(beta).
 Link body i+1 sits in its parent (the base body for i = 0) at
     P_i = (i == 0 ? I : after_{i-1}) · before_i · Rz(theta_offset_i)
-and carries a hinge at its origin about its z axis, so that its frame is
-before_i·Rz(q_i + theta_offset_i) after the previous link's frame, i.e. the
-chain's joint frame X_WJ[i] turned by the joint angle. The flange site sits in
-the last link body at after_{n-1} · X_NT. The base body's frame is the chain's
-base frame.
+and carries a hinge at its origin about its z axis, so that in the world its
+frame is X_WJ[i]·Rz(q_i + theta_offset_i), with X_WJ[i] the chain's joint
+frame (origin on joint i's axis, z along it). The flange site sits in the last
+link body at after_{n-1} · X_NT. The base body's frame is the chain's base
+frame. (For the Panda, body i+1 is therefore Franka's link frame i+1 moved by
+Tz(-d_i); see gaz_inertial.)
 
-Numbers are written as Python's shortest round-trip repr of the double, which
-MuJoCo's parser reads back to the identical double (17 significant digits are
-never needed beyond what repr prints); |x| < 1e-15 is written as 0.
+Numbers are written as Python's repr of the double: the shortest decimal that
+reads back to the identical double (what 17 significant digits guarantee, with
+fewer digits where they suffice); |x| < 1e-15 is written as 0.
 """
 
 import math
@@ -171,9 +172,11 @@ KR5_JOINTS = [dh(0.335, 0, 0.075, 90 * DEG), hayati(0, 0.270, 0, 0),
               dh(0, 90 * DEG, 0.090, 90 * DEG), dh(0.295, 0, 0, 90 * DEG),
               dh(0, 180 * DEG, 0, 90 * DEG), dh(0.080, 0, 0, 0)]
 KR5_TOOL = ident()
-KR5_QMIN = [-170 * DEG, -190 * DEG, -119 * DEG, -190 * DEG, -120 * DEG,
+# KUKA's A2/A3 ranges mirrored, since the table's theta2, theta3 turn the
+# opposite way to KUKA's A2, A3 (see robot_catalog.cc).
+KR5_QMIN = [-170 * DEG, -45 * DEG, -165 * DEG, -190 * DEG, -120 * DEG,
             -358 * DEG]
-KR5_QMAX = [170 * DEG, 45 * DEG, 165 * DEG, 190 * DEG, 120 * DEG, 358 * DEG]
+KR5_QMAX = [170 * DEG, 190 * DEG, 119 * DEG, 190 * DEG, 120 * DEG, 358 * DEG]
 KR5_TAU = [150, 150, 80, 30, 30, 20]
 
 YUMI_JOINTS = [dh(0.110, 0, -0.030, -PI / 2), dh(0, 0, 0.030, PI / 2),
@@ -446,7 +449,7 @@ def yumi_arm_spec(side):
         ],
         # 8.1 kg per arm (ABB: 38 kg robot); the split is an estimate.
         masses=[2.0, 1.6, 1.4, 1.2, 1.0, 0.6, 0.3],
-        rgba="0.78 0.80 0.84 1", base_rgba="0.55 0.57 0.62 1",
+        rgba="0.74 0.78 0.86 1", base_rgba="0.42 0.44 0.50 1",
     )
 
 
@@ -608,7 +611,7 @@ def camera(name, eye, target, fovy=45):
             f'xyaxes="{vec(xy)}" fovy="{fovy}"/>')
 
 
-def world_preamble(model_name, floor_half):
+def world_preamble(model_name):
     return [
         HEADER,
         f'<mujoco model="{model_name}">',
@@ -708,24 +711,24 @@ def main():
         "yumi": ((1.6, 0.9, 1.1), (0.2, 0, 0.45)),
     }
     for robot, (eye, target) in standalone.items():
-        lines = world_preamble(robot, 3)
+        lines = world_preamble(robot)
         lines.append(f'  <include file="{robot}/common.xml"/>')
         lines.append("  <worldbody>")
         lines += indent(world_lights_floor(3), 4)
         lines.append("    " + camera("overview", eye, target))
-        lines.append(f"    <!-- Chain base at the world origin. -->")
+        lines.append("    <!-- Chain base at the world origin. -->")
         lines.append(f'    <include file="{robot}/chain.xml"/>')
         lines += ["  </worldbody>", "</mujoco>"]
         write(f"{robot}.xml", lines)
 
     # --- scene
-    lines = world_preamble("testbed_scene", 5)
+    lines = world_preamble("testbed_scene")
     lines += ['  <include file="panda/common.xml"/>',
               '  <include file="kr5/common.xml"/>',
               '  <include file="yumi/common.xml"/>',
               "  <worldbody>"]
     body = world_lights_floor(5)
-    body += [camera("overview", (3.6, 0.0, 2.2), (0, 0, 0.4), 55),
+    body += [camera("overview", (2.9, 0.0, 1.6), (0, 0, 0.35), 55),
              camera("panda_view", (1.9, 0.9, 1.3), (0.2, 0, 0.5)),
              camera("kr5_view", (1.7, -0.6, 1.1), (0.2, -1.5, 0.4)),
              camera("yumi_view", (1.5, 2.3, 1.0), (0.2, 1.5, 0.45)),

@@ -7,13 +7,13 @@
          geoms contype=1 conaffinity=3. -->
     <default class="yumi">
       <joint type="hinge" pos="0 0 0" axis="0 0 1" limited="true" damping="0.3" armature="0.05"/>
-      <geom type="capsule" contype="2" conaffinity="1" condim="3" group="0" rgba="0.78 0.80 0.84 1"/>
+      <geom type="capsule" contype="2" conaffinity="1" condim="3" group="0" rgba="0.74 0.78 0.86 1"/>
       <motor gear="1" ctrllimited="true"/>
       <default class="yumi_wrist">
         <joint damping="0.1" armature="0.02"/>
       </default>
       <default class="yumi_base">
-        <geom rgba="0.55 0.57 0.62 1"/>
+        <geom rgba="0.42 0.44 0.50 1"/>
       </default>
       <default class="yumi_flange">
         <site type="sphere" size="0.008" rgba="0.9 0.1 0.1 0.6" group="3"/>

@@ -13,6 +13,8 @@
 namespace testbed::sim {
 namespace {
 
+constexpr int kDefaultFramebufferSize = 16;  // pixels, see the constructor
+
 // Checks the options before any member that depends on them is built.
 const OffscreenRenderer::Options& Validated(const mjModel* model,
                                             const OffscreenRenderer::Options& options) {
@@ -75,7 +77,9 @@ bool OffscreenRenderer::Options::IsValid(std::string* why) const {
 OffscreenRenderer::OffscreenRenderer(const mjModel* model, const Options& options)
     : model_(model),
       options_(Validated(model, options)),
-      gl_(options.width, options.height),
+      // MuJoCo draws into its own FBO, so the context's default framebuffer is
+      // never read: keep it tiny instead of 4 bytes per output pixel.
+      gl_(kDefaultFramebufferSize, kDefaultFramebufferSize),
       viewport_{0, 0, options.width, options.height},
       bottom_up_(3 * static_cast<std::size_t>(options.width) *
                  static_cast<std::size_t>(options.height)) {

@@ -89,7 +89,7 @@ class OffscreenRenderer {
 
   const mjModel* model_;
   Options options_;
-  OffscreenGlContext gl_;  // declared before con_ so it is destroyed after it
+  OffscreenGlContext gl_;  // declared before context_ so it is destroyed after it
   mjvScene scene_;
   mjrContext context_;
   mjvOption vis_options_;

@@ -223,7 +223,7 @@ TEST_F(RenderTest, FrameHasRequestedSize) {
   ASSERT_EQ(image.height, 700);
   ASSERT_EQ(image.rgb.size(), 1000u * 700u * 3u);
   const std::size_t corner = image.Offset(999, 699);
-  for (int c = 0; c < 3; ++c) EXPECT_GT(image.rgb[corner + c], 60) << "channel " << c;
+  for (int c = 0; c < 3; ++c) EXPECT_GT(static_cast<int>(image.rgb[corner + c]), 60) << "channel " << c;
   EXPECT_GT(LumaVariance(image), kMinNonBlankLumaVariance);
 }
 

@@ -1,0 +1,137 @@
+// Frame rate of off-screen rendering at 640x480 on the render test scene:
+// (a) MuJoCo's bare render loop against (b) our renderer feeding the
+// background PNG writer. Goal: (b) >= 0.8 x (a).
+//
+// Both run batches of kFramesPerIteration frames per benchmark iteration and
+// are timed in wall-clock time (UseRealTime): llvmpipe and the PNG encoder
+// work on other threads, so the main thread's CPU time would flatter both.
+// Report: the "fps" counter (also items_per_second).
+//
+// Scene: tests/sim/data/render_scene.xml, found next to this source file;
+// override with the environment variable TESTBED_RENDER_BENCH_SCENE.
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <mujoco/mujoco.h>
+#include <unistd.h>
+
+#include "sim/mujoco_handles.h"
+#include "sim/render/camera_spec.h"
+#include "sim/render/frame_sequence_writer.h"
+#include "sim/render/image.h"
+#include "sim/render/offscreen_gl_context.h"
+#include "sim/render/offscreen_renderer.h"
+#include "sim/render/overlay.h"
+
+namespace testbed::sim {
+namespace {
+
+constexpr int kWidth = 640;   // px
+constexpr int kHeight = 480;  // px
+// Frames per benchmark iteration: one "clip", long enough that creating and
+// finishing the frame writer is amortised as it would be in a real run.
+constexpr int kFramesPerIteration = 30;
+constexpr char kCamera[] = "front";
+
+std::string ScenePath() {
+  if (const char* path = std::getenv("TESTBED_RENDER_BENCH_SCENE")) return path;
+  return (std::filesystem::path(__FILE__).parent_path() / ".." / "tests" / "sim" / "data" /
+          "render_scene.xml")
+      .lexically_normal()
+      .string();
+}
+
+// The model and a forward-computed state, shared by both benchmarks.
+struct Scene {
+  MjModelPtr model;
+  MjDataPtr data;
+};
+
+const Scene& TestScene() {
+  static const Scene scene = [] {
+    Scene s;
+    s.model = LoadModel(ScenePath());
+    s.data.reset(mj_makeData(s.model.get()));
+    mj_forward(s.model.get(), s.data.get());
+    return s;
+  }();
+  return scene;
+}
+
+void ReportFrames(benchmark::State& state) {
+  const auto frames = static_cast<double>(state.iterations()) * kFramesPerIteration;
+  state.SetItemsProcessed(static_cast<std::int64_t>(frames));
+  state.counters["fps"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
+}
+
+// (a) What MuJoCo alone costs: update scene, render, read pixels back.
+void BM_BareMujocoRender(benchmark::State& state) {
+  const Scene& scene = TestScene();
+  const mjModel* m = scene.model.get();
+  OffscreenGlContext gl(16, 16);  // MuJoCo renders into its own FBO
+  mjvScene scn;
+  mjrContext con;
+  mjvOption opt;
+  mjvCamera cam;
+  mjv_defaultScene(&scn);
+  mjr_defaultContext(&con);
+  mjv_defaultOption(&opt);
+  mjv_defaultCamera(&cam);
+  mjv_makeScene(m, &scn, 2000);
+  mjr_makeContext(m, &con, mjFONTSCALE_100);  // the model's buffer is 640x480
+  mjr_setBuffer(mjFB_OFFSCREEN, &con);
+  cam.type = mjCAMERA_FIXED;
+  cam.fixedcamid = mj_name2id(m, mjOBJ_CAMERA, kCamera);
+  const mjrRect viewport{0, 0, kWidth, kHeight};
+  std::vector<unsigned char> rgb(3 * kWidth * kHeight);
+
+  for (auto _ : state) {
+    for (int i = 0; i < kFramesPerIteration; ++i) {
+      mjv_updateScene(m, scene.data.get(), &opt, nullptr, &cam, mjCAT_ALL, &scn);
+      mjr_render(viewport, &scn, &con);
+      mjr_readPixels(rgb.data(), nullptr, viewport, &con);
+      benchmark::DoNotOptimize(rgb.data());
+      benchmark::ClobberMemory();
+    }
+  }
+  ReportFrames(state);
+  mjr_freeContext(&con);
+  mjv_freeScene(&scn);
+}
+BENCHMARK(BM_BareMujocoRender)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+
+// (b) Our pipeline: OffscreenRenderer::Render (incl. the row flip) and
+// FrameSequenceWriter::Push, PNG encoding off-thread; Finish() is inside the
+// timed region, so every frame is on disk when an iteration ends.
+void BM_RendererWithFrameWriter(benchmark::State& state) {
+  const Scene& scene = TestScene();
+  OffscreenRenderer::Options options;
+  options.width = kWidth;
+  options.height = kHeight;
+  OffscreenRenderer renderer(scene.model.get(), options);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("testbed_render_bench_" + std::to_string(::getpid()));
+  const CameraSpec camera = NamedCamera{kCamera};
+  const Overlay overlay;
+
+  for (auto _ : state) {
+    FrameSequenceWriter writer(dir.string());
+    for (int i = 0; i < kFramesPerIteration; ++i) {
+      Image image;
+      renderer.Render(scene.data.get(), camera, overlay, &image);
+      writer.Push(std::move(image));
+    }
+    writer.Finish();
+  }
+  ReportFrames(state);
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_RendererWithFrameWriter)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+
+}  // namespace
+}  // namespace testbed::sim
