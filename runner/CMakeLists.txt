@@ -6,7 +6,6 @@ add_library(testbed_runner
   scenario/scenario_loader.cc
   steps/step_types.cc
   steps/render_settings_parse.cc
-  steps/track_joint_trajectory_parse.cc
   steps/track_joint_trajectory_step.cc
   run/robot_servo.cc
   run/frame_recorder.cc

@@ -3,7 +3,9 @@
 // every robot under control, the frame recorder, the metrics it reports and
 // the scenario's seeded random stream.
 
+#include <any>
 #include <functional>
+#include <stdexcept>
 #include <map>
 #include <memory>
 #include <random>
@@ -40,6 +42,25 @@ class RunContext {
   void SetMetric(const std::string& step, const std::string& name, double value);
   const std::map<std::string, double>& metrics() const { return metrics_; }
 
+  /// Results a step hands to later steps (a calibrated model, a planned
+  /// path), keyed by the producing step's name.
+  template <class T>
+  void Publish(const std::string& step, T value) {
+    artifacts_[step] = std::move(value);
+  }
+  /// The artifact `step` published; throws std::runtime_error naming what is
+  /// missing or mistyped (a scenario that orders its steps wrongly).
+  template <class T>
+  const T& Artifact(const std::string& step, const std::string& what) const {
+    const auto it = artifacts_.find(step);
+    if (it == artifacts_.end()) {
+      throw std::runtime_error("no step '" + step + "' has run before this one to provide " + what);
+    }
+    const T* value = std::any_cast<T>(&it->second);
+    if (value == nullptr) throw std::runtime_error("step '" + step + "' does not provide " + what);
+    return *value;
+  }
+
  private:
   const Scenario& scenario_;
   std::unique_ptr<sim::World> world_;
@@ -47,6 +68,7 @@ class RunContext {
   std::mt19937_64 rng_;
   FrameRecorder* recorder_;
   std::map<std::string, double> metrics_;
+  std::map<std::string, std::any> artifacts_;
 };
 
 }  // namespace testbed::runner

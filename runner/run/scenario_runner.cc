@@ -2,32 +2,16 @@
 
 #include <chrono>
 #include <filesystem>
-#include <variant>
 
 #include <nlohmann/json.hpp>
 
 #include "runner/run/frame_recorder.h"
 #include "runner/run/progress.h"
 #include "runner/run/run_context.h"
-#include "runner/steps/track_joint_trajectory_step.h"
 #include "sim/world.h"
 
 namespace testbed::runner {
 namespace {
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
-
-void RunStep(const StepSpec& step, RunContext& context) {
-  std::visit(Overloaded{[&](const TrackJointTrajectoryStep& s) {
-               RunTrackJointTrajectory(step.name, s, context);
-             }},
-             step.config);
-}
 
 std::vector<ExpectationResult> Evaluate(const Scenario& scenario,
                                         const std::map<std::string, double>& metrics) {
@@ -82,7 +66,7 @@ Report RunScenario(const Scenario& scenario, const RunOptions& options) {
       progress.Update(scenario.name, index, count, step.name, f);
     };
     const auto step_start = std::chrono::steady_clock::now();
-    RunStep(step, context);
+    step.step->Run(step.name, context);
     timings["steps"][step.name + "_s"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
   }

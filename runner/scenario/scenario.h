@@ -3,14 +3,15 @@
 // One struct per section (cf. DESIGN.md convention 12).
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "runner/scenario/scenario_error.h"
+#include "runner/steps/step.h"
 #include "sim/world_object.h"
 
 namespace testbed::runner {
@@ -32,26 +33,10 @@ struct RenderSettings {
 
 enum class Feedforward { kNone, kGravity, kInverseDynamics };
 
-/// `type: track_joint_trajectory`: one robot follows quintic segments through
-/// joint waypoints under PD control (plus optional feedforward) in MuJoCo.
-struct TrackJointTrajectoryStep {
-  std::string robot;
-  std::vector<Eigen::VectorXd> waypoints_rad;
-  std::vector<double> segment_durations_s;
-  Eigen::VectorXd kp_Nm_per_rad;   ///< empty: the robot's default gains
-  Eigen::VectorXd kd_Nms_per_rad;  ///< empty: the robot's default gains
-  Feedforward feedforward = Feedforward::kGravity;
-  double control_rate_hz = 1000.0;
-  double settle_s = 0.0;  ///< extra time holding the last waypoint
-  std::optional<RenderSettings> render;
-};
-
-using StepConfig = std::variant<TrackJointTrajectoryStep>;
-
 struct StepSpec {
   std::string name;
   std::string type;
-  StepConfig config;
+  std::shared_ptr<const Step> step;  ///< parsed and validated, ready to run
   SourceLocation where;
 };
 

@@ -89,7 +89,7 @@ StepSpec ParseStep(const YamlValue& value, const Scenario& scenario, std::set<st
     for (const StepTypeInfo& t : StepTypes()) known += (known.empty() ? "" : ", ") + t.type;
     type.Fail("unknown step type '" + step.type + "' (expected one of: " + known + ")");
   }
-  step.config = info->parse(r, scenario);
+  step.step = info->parse(r, scenario);
   r.Finish();
   return step;
 }
@@ -105,9 +105,10 @@ Expectation ParseExpectation(const YamlValue& key, const YamlValue& value,
     key.Fail("expected a metric named <step>.<metric> with a step of this scenario, got '" +
                metric + "'");
   }
-  const std::vector<std::string>& metrics = FindStepType(step->type)->metrics;
+  const StepTypeInfo& info = *FindStepType(step->type);
+  const std::vector<std::string>& metrics = info.metrics;
   const std::string name = metric.substr(dot + 1);
-  if (std::find(metrics.begin(), metrics.end(), name) == metrics.end()) {
+  if (!StepProducesMetric(info, name)) {
     std::string known;
     for (const std::string& m : metrics) known += (known.empty() ? "" : ", ") + m;
     key.Fail("step '" + step_name + "' (" + step->type + ") has no metric '" + name +

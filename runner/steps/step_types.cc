@@ -1,14 +1,13 @@
 #include "runner/steps/step_types.h"
 
-#include "runner/steps/track_joint_trajectory_parse.h"
+#include "runner/steps/track_joint_trajectory_step.h"
 
 namespace testbed::runner {
 
 const std::vector<StepTypeInfo>& StepTypes() {
+  // One line per step type.
   static const std::vector<StepTypeInfo> types = {
-      {"track_joint_trajectory",
-       "one robot follows joint waypoints under PD (+ feedforward) control",
-       TrackJointTrajectoryMetrics(), &ParseTrackJointTrajectory},
+      TrackJointTrajectoryStepType(),
   };
   return types;
 }
@@ -18,6 +17,14 @@ const StepTypeInfo* FindStepType(const std::string& type) {
     if (info.type == type) return &info;
   }
   return nullptr;
+}
+
+bool StepProducesMetric(const StepTypeInfo& info, const std::string& metric) {
+  for (const std::string& m : info.metrics) {
+    if (m == metric) return true;
+    if (!m.empty() && m.back() == '*' && metric.rfind(m.substr(0, m.size() - 1), 0) == 0) return true;
+  }
+  return false;
 }
 
 }  // namespace testbed::runner

@@ -1,25 +1,17 @@
 #pragma once
-// The step types a scenario may use: how each is parsed and which metrics it
-// produces (so that `expect:` can be checked before anything runs).
+// The registry of step types a scenario may use.
 
 #include <string>
 #include <vector>
 
-#include "runner/scenario/scenario.h"
-#include "runner/scenario/yaml_reader.h"
+#include "runner/steps/step.h"
 
 namespace testbed::runner {
-
-struct StepTypeInfo {
-  std::string type;
-  std::string summary;
-  std::vector<std::string> metrics;  ///< names without the "<step>." prefix
-  /// Reads the step's keys (other than name and type) from `reader`.
-  StepConfig (*parse)(MapReader& reader, const Scenario& scenario);
-};
 
 const std::vector<StepTypeInfo>& StepTypes();
 /// nullptr if unknown.
 const StepTypeInfo* FindStepType(const std::string& type);
+/// True if `metric` (without the step prefix) is one `info` produces.
+bool StepProducesMetric(const StepTypeInfo& info, const std::string& metric);
 
 }  // namespace testbed::runner

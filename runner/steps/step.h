@@ -1,0 +1,36 @@
+#pragma once
+// A step of a scenario: parsed from its YAML map, validated, then run against
+// the world. Each step type lives in its own file and is listed once in
+// step_types.cc.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runner/scenario/yaml_reader.h"
+
+namespace testbed::runner {
+
+class RunContext;
+struct Scenario;
+
+class Step {
+ public:
+  virtual ~Step() = default;
+  /// Runs the step; metrics are recorded as `<name>.<metric>` through
+  /// context.SetMetric. Throws on a run that cannot complete.
+  virtual void Run(const std::string& name, RunContext& context) const = 0;
+};
+
+struct StepTypeInfo {
+  std::string type;
+  std::string summary;
+  /// Metric names without the "<step>." prefix; a trailing '*' stands for any
+  /// suffix (for per-parameter metrics).
+  std::vector<std::string> metrics;
+  /// Reads the step's keys (other than name and type) from `reader`; the
+  /// scenario's robots and world are already parsed. Throws ScenarioError.
+  std::unique_ptr<Step> (*parse)(MapReader& reader, const Scenario& scenario);
+};
+
+}  // namespace testbed::runner
