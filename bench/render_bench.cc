@@ -7,9 +7,15 @@
 // work on other threads, so the main thread's CPU time would flatter both.
 // Report: the "fps" counter (also items_per_second).
 //
+// llvmpipe's raster thread count (environment variable LP_NUM_THREADS,
+// default: one per core) matters on small machines: on 2 cores the PNG worker
+// competes with two raster threads, and LP_NUM_THREADS=1 makes (b) faster in
+// absolute terms even though (a) gets slightly slower.
+//
 // Scene: tests/sim/data/render_scene.xml, found next to this source file;
 // override with the environment variable TESTBED_RENDER_BENCH_SCENE.
 
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -27,6 +33,7 @@
 #include "sim/render/offscreen_gl_context.h"
 #include "sim/render/offscreen_renderer.h"
 #include "sim/render/overlay.h"
+#include "sim/render/png_writer.h"
 
 namespace testbed::sim {
 namespace {
@@ -108,6 +115,8 @@ BENCHMARK(BM_BareMujocoRender)->Unit(benchmark::kMillisecond)->UseRealTime()->Mi
 // (b) Our pipeline: OffscreenRenderer::Render (incl. the row flip) and
 // FrameSequenceWriter::Push, PNG encoding off-thread; Finish() is inside the
 // timed region, so every frame is on disk when an iteration ends.
+// Argument: the PNG zlib level; 1 is the default (the figure to compare with
+// (a)), 0 (stored, ~900 kB per frame) shows what encoding CPU costs.
 void BM_RendererWithFrameWriter(benchmark::State& state) {
   const Scene& scene = TestScene();
   OffscreenRenderer::Options options;
@@ -119,8 +128,11 @@ void BM_RendererWithFrameWriter(benchmark::State& state) {
   const CameraSpec camera = NamedCamera{kCamera};
   const Overlay overlay;
 
+  FrameSequenceWriter::Options writer_options;
+  writer_options.png_compression_level = static_cast<int>(state.range(0));
+
   for (auto _ : state) {
-    FrameSequenceWriter writer(dir.string());
+    FrameSequenceWriter writer(dir.string(), writer_options);
     for (int i = 0; i < kFramesPerIteration; ++i) {
       Image image;
       renderer.Render(scene.data.get(), camera, overlay, &image);
@@ -131,7 +143,12 @@ void BM_RendererWithFrameWriter(benchmark::State& state) {
   ReportFrames(state);
   std::filesystem::remove_all(dir);
 }
-BENCHMARK(BM_RendererWithFrameWriter)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_RendererWithFrameWriter)
+    ->Arg(kPngCompressionLevel)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
 
 }  // namespace
 }  // namespace testbed::sim

@@ -1,5 +1,8 @@
-# Calibration: identification models and Jacobians, Ceres problems, design of
-# experiments, circle point method, eccentricities. Populated by the
-# calibration issues; the target exists now so the runner links one layout.
-add_library(testbed_calib INTERFACE)
-target_link_libraries(testbed_calib INTERFACE testbed_models Ceres::ceres)
+# Calibration: the complete/irreducible geometric model and its identification
+# Jacobian, design of experiments, Ceres identification; (later) the circle
+# point method and eccentricities.
+add_library(testbed_calib
+  geometric_model.cc)
+target_include_directories(testbed_calib PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(testbed_calib PUBLIC testbed_models Ceres::ceres Eigen3::Eigen)
+testbed_target_defaults(testbed_calib)

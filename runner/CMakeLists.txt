@@ -7,6 +7,8 @@ add_library(testbed_runner
   steps/step_types.cc
   steps/render_settings_parse.cc
   steps/track_joint_trajectory_step.cc
+  steps/plan_joint_path_step.cc
+  steps/execute_trajectory_step.cc
   run/robot_servo.cc
   run/frame_recorder.cc
   run/run_context.cc

@@ -3,6 +3,7 @@
 // a run that could not complete.
 
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <optional>
@@ -76,6 +77,10 @@ int Run(const std::vector<std::string>& files, const std::string& out,
 }  // namespace
 
 int main(int argc, char** argv) {
+  // PNG encoding runs beside the renderer; on a 2-core machine llvmpipe's own
+  // raster threads would starve it. One raster thread is faster end to end
+  // (bench/render_bench.cc). A value set by the user wins.
+  setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
   CLI::App app{"robotics testbed: runs scenario files headless, scores them against the "
                "simulated truth and renders off-screen frames.\n"
                "Exit status: 0 all expectations met, 1 a metric missed its expectation, "

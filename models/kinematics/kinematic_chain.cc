@@ -56,12 +56,28 @@ KinematicChain::KinematicChain(std::vector<JointGeometry> joints,
   after_.resize(joints_.size());
   for (size_t i = 0; i < joints_.size(); ++i) {
     SplitJoint(joints_[i], &before_[i], &after_[i]);
+    theta_offset_.push_back(joints_[i].theta_offset_rad);
   }
+}
+
+KinematicChain KinematicChain::FromTransforms(std::vector<Eigen::Isometry3d> before,
+                                              std::vector<Eigen::Isometry3d> after,
+                                              std::vector<double> theta_offset_rad,
+                                              const Eigen::Isometry3d& X_WB,
+                                              const Eigen::Isometry3d& X_NT) {
+  if (before.size() != after.size() || before.size() != theta_offset_rad.size()) {
+    throw std::invalid_argument("FromTransforms: before, after and theta_offset sizes differ");
+  }
+  KinematicChain chain({}, X_WB, X_NT);
+  chain.before_ = std::move(before);
+  chain.after_ = std::move(after);
+  chain.theta_offset_ = std::move(theta_offset_rad);
+  return chain;
 }
 
 ChainData KinematicChain::MakeData() const {
   ChainData data;
-  data.X_WJ.assign(joints_.size(), Eigen::Isometry3d::Identity());
+  data.X_WJ.assign(before_.size(), Eigen::Isometry3d::Identity());
   data.J_WT.setZero(6, num_joints());
   return data;
 }
@@ -77,7 +93,7 @@ void KinematicChain::ForwardKinematics(const Eigen::VectorXd& q,
   for (int i = 0; i < num_joints(); ++i) {
     X = X * before_[i];
     data->X_WJ[i] = X;
-    X = TimesRotZ(X, q[i] + joints_[i].theta_offset_rad) * after_[i];
+    X = TimesRotZ(X, q[i] + theta_offset_[i]) * after_[i];
   }
   data->X_WT = X * X_NT_;
 }

@@ -51,8 +51,20 @@ class KinematicChain {
                  const Eigen::Isometry3d& X_WB = Eigen::Isometry3d::Identity(),
                  const Eigen::Isometry3d& X_NT = Eigen::Isometry3d::Identity());
 
-  int num_joints() const { return static_cast<int>(joints_.size()); }
+  /// A chain given directly by its constant parts, A_i(q) = before[i] ·
+  /// Rz(q_i + theta_offset[i]) · after[i]: the form every identified model
+  /// (complete, irreducible) and every injected "actual" robot takes. Such a
+  /// chain has no joints() table.
+  static KinematicChain FromTransforms(std::vector<Eigen::Isometry3d> before,
+                                       std::vector<Eigen::Isometry3d> after,
+                                       std::vector<double> theta_offset_rad,
+                                       const Eigen::Isometry3d& X_WB,
+                                       const Eigen::Isometry3d& X_NT);
+
+  int num_joints() const { return static_cast<int>(before_.size()); }
+  /// The convention table the chain was built from (empty for FromTransforms).
   const std::vector<JointGeometry>& joints() const { return joints_; }
+  double theta_offset(int i) const { return theta_offset_[i]; }
   const Eigen::Isometry3d& X_WB() const { return X_WB_; }
   const Eigen::Isometry3d& X_NT() const { return X_NT_; }
 
@@ -70,7 +82,7 @@ class KinematicChain {
   /// Convenience (allocating) form: the tool pose X_WT(q).
   Eigen::Isometry3d ToolPose(const Eigen::VectorXd& q) const;
 
-  /// A_i's constant parts: A_i(q) = before_joint[i] · Rz(θ_i) · after_joint[i].
+  /// A_i's constant parts: A_i(q) = before_joint[i] · Rz(q_i + θ0_i) · after_joint[i].
   const Eigen::Isometry3d& before_joint(int i) const { return before_[i]; }
   const Eigen::Isometry3d& after_joint(int i) const { return after_[i]; }
 
@@ -80,6 +92,7 @@ class KinematicChain {
   Eigen::Isometry3d X_NT_;
   std::vector<Eigen::Isometry3d> before_;
   std::vector<Eigen::Isometry3d> after_;
+  std::vector<double> theta_offset_;
 };
 
 /// A_i(θ) of one joint, as the convention defines it.

@@ -34,7 +34,7 @@ void RunContext::StepPhysics(bool control_tick) {
     for (auto& servo : servos_) servo->Update(*world_);
   }
   world_->Step();
-  if (recorder_ != nullptr) recorder_->MaybeCapture(*world_, {});
+  if (recorder_ != nullptr) recorder_->MaybeCapture(*world_, overlay_);
 }
 
 void RunContext::SetMetric(const std::string& step, const std::string& name, double value) {

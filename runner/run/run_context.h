@@ -28,6 +28,9 @@ class RunContext {
   std::mt19937_64& rng() { return rng_; }
   /// nullptr when rendering is off (--no-render).
   FrameRecorder* recorder() { return recorder_; }
+  /// Decorations drawn on every captured frame (e.g. a planned path); a step
+  /// that sets it resets it when it is done.
+  sim::Overlay& overlay() { return overlay_; }
   RobotServo& Servo(const std::string& robot);
 
   /// One physics step: on a control tick every servo updates (torques are
@@ -67,6 +70,7 @@ class RunContext {
   std::vector<std::unique_ptr<RobotServo>> servos_;
   std::mt19937_64 rng_;
   FrameRecorder* recorder_;
+  sim::Overlay overlay_;
   std::map<std::string, double> metrics_;
   std::map<std::string, std::any> artifacts_;
 };

@@ -1,6 +1,8 @@
 #include "runner/steps/step_types.h"
 
 #include "runner/steps/track_joint_trajectory_step.h"
+#include "runner/steps/plan_joint_path_step.h"
+#include "runner/steps/execute_trajectory_step.h"
 
 namespace testbed::runner {
 
@@ -8,6 +10,8 @@ const std::vector<StepTypeInfo>& StepTypes() {
   // One line per step type.
   static const std::vector<StepTypeInfo> types = {
       TrackJointTrajectoryStepType(),
+      PlanJointPathStepType(),
+      ExecuteTrajectoryStepType(),
   };
   return types;
 }

@@ -7,7 +7,6 @@
 #include <system_error>
 #include <utility>
 
-#include "sim/render/png_writer.h"
 
 namespace testbed::sim {
 namespace {
@@ -31,6 +30,10 @@ bool FrameSequenceWriter::Options::IsValid(std::string* why) const {
   }
   if (queue_capacity < 1) {
     return fail("queue_capacity must be >= 1, got " + std::to_string(queue_capacity));
+  }
+  if (png_compression_level < 0 || png_compression_level > 9) {
+    return fail("png_compression_level must be in [0, 9], got " +
+                std::to_string(png_compression_level));
   }
   return true;
 }
@@ -140,7 +143,7 @@ void FrameSequenceWriter::WorkerLoop() {
     try {
       const std::filesystem::path path =
           std::filesystem::path(directory_) / FrameFileName(job.index);
-      WritePng(path.string(), job.image);
+      WritePng(path.string(), job.image, options_.png_compression_level);
       frames_written_.fetch_add(1);
     } catch (...) {
       {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sim/render/image.h"
+#include "sim/render/png_writer.h"
 
 namespace testbed::sim {
 
@@ -36,6 +37,8 @@ class FrameSequenceWriter {
     int first_index = 0;     ///< number in the first file name, >= 0
     int worker_threads = 1;  ///< PNG encoder threads, in [1, 64]
     int queue_capacity = 4;  ///< frames waiting for a worker, >= 1
+    /// zlib level in [0, 9] passed to WritePng; lower is faster and larger.
+    int png_compression_level = kPngCompressionLevel;
 
     /// True if every field is in range; otherwise false and, if `why` is not
     /// null, a sentence naming the offending field and value.

@@ -22,9 +22,11 @@ namespace testbed::sim {
 /// Output is deterministic: the same model, data, camera and overlay give
 /// byte-identical pixels, frame after frame and across renderer instances.
 ///
-/// Threading: one renderer must be used by one thread at a time; it may move
-/// between threads (Render makes its GL context current on the caller's
-/// thread). Separate renderers may run concurrently on separate threads.
+/// Threading: use a renderer from one thread at a time. Render makes the
+/// renderer's own GL context current on the calling thread, so several
+/// renderers can be interleaved on one thread, run concurrently on separate
+/// threads, or be handed to another thread between frames (with external
+/// synchronisation).
 class OffscreenRenderer {
  public:
   /// Construction parameters.
@@ -39,7 +41,8 @@ class OffscreenRenderer {
     /// [0, 16]; -1 keeps the model's <visual><quality offsamples> (default 4).
     int multisamples = -1;
 
-    /// Largest accepted width or height, pixels (llvmpipe's renderbuffer limit).
+    /// Largest accepted width or height, pixels: a sanity bound (llvmpipe
+    /// allows 16384, but 8192 x 8192 with 4x multisampling already needs ~2 GB).
     static constexpr int kMaxSize = 8192;
 
     /// True if every field is in range; otherwise false and, if `why` is not

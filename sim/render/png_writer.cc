@@ -48,10 +48,11 @@ struct ReadStructs {
   ~ReadStructs() { png_destroy_read_struct(&png, &info, nullptr); }
 };
 
-bool EncodeRgb(png_structp png, png_infop info, std::FILE* file, const Image& image) {
+bool EncodeRgb(png_structp png, png_infop info, std::FILE* file, const Image& image,
+               int compression_level) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_init_io(png, file);
-  png_set_compression_level(png, kPngCompressionLevel);
+  png_set_compression_level(png, compression_level);
   // One fixed filter: deterministic, much cheaper than libpng's adaptive
   // choice, and "up" suits rendered images (mostly vertically coherent).
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
@@ -92,6 +93,14 @@ bool ReadRows(png_structp png, png_bytepp rows) {
 }  // namespace
 
 void WritePng(const std::string& path, const Image& image) {
+  WritePng(path, image, kPngCompressionLevel);
+}
+
+void WritePng(const std::string& path, const Image& image, int compression_level) {
+  if (compression_level < 0 || compression_level > 9) {
+    throw std::invalid_argument("WritePng(" + path + "): compression level must be in [0, 9], got " +
+                                std::to_string(compression_level));
+  }
   if (image.width <= 0 || image.height <= 0 ||
       image.rgb.size() != 3 * static_cast<std::size_t>(image.width) *
                               static_cast<std::size_t>(image.height)) {
@@ -121,7 +130,7 @@ void WritePng(const std::string& path, const Image& image) {
     if (s.png != nullptr) s.info = png_create_info_struct(s.png);
     if (s.info == nullptr) fail("out of memory creating the libpng writer for " + tmp);
     errno = 0;
-    encoded = EncodeRgb(s.png, s.info, file.get(), image);
+    encoded = EncodeRgb(s.png, s.info, file.get(), image, compression_level);
   }
   if (!encoded) {
     const int error = errno;  // a failed fwrite inside libpng leaves errno set

@@ -48,7 +48,8 @@ const std::string kScenePath = std::string(TESTBED_TEST_DATA_DIR) + "/render_sce
 // variance 0, and rasterisation never dithers, so a uniform frame stays
 // exactly 0. The test scene puts objects with ~100 levels of contrast against
 // the background on well over 10% of the frame: variance >= 0.1 * 0.9 * 100²
-// = 900. 100 sits an order of magnitude below that and far above 0.
+// = 900 (measured: ~2200-2950 for the views used here). 100 sits an order of
+// magnitude below that and far above 0.
 constexpr double kMinNonBlankLumaVariance = 100.0;
 
 // Half-width of the band around a projected overlay within which all changed
@@ -274,6 +275,21 @@ TEST_F(RenderTest, SeparateRenderersGiveIdenticalPixels) {
   EXPECT_TRUE(a1 == a2);
 }
 
+TEST_F(RenderTest, MultisamplesOptionIsApplied) {
+  OffscreenRenderer default_samples(model_, {});
+  OffscreenRenderer::Options aliased;
+  aliased.multisamples = 0;
+  OffscreenRenderer no_samples(model_, aliased);
+  const Image smooth = RenderFront(default_samples);
+  const Image jagged = RenderFront(no_samples);
+  ASSERT_EQ(jagged.rgb.size(), smooth.rgb.size());
+  // Only object edges differ; the bulk of the frame is the same.
+  const DiffBox box = Diff(smooth, jagged);
+  EXPECT_GT(box.count, 0);
+  EXPECT_LT(box.count, smooth.width * smooth.height / 10);
+  EXPECT_TRUE(jagged == RenderFront(no_samples));
+}
+
 TEST_F(RenderTest, RowsAreTopDown) {
   OffscreenRenderer renderer(model_, {});
   const Image image = RenderFront(renderer);
@@ -396,6 +412,13 @@ TEST_F(RenderTest, OverlayBeyondSceneCapacityThrows) {
   EXPECT_THROW(renderer.Render(data_, NamedCamera{"front"}, overlay, &image), std::length_error);
   overlay.markers.resize(5);
   EXPECT_NO_THROW(renderer.Render(data_, NamedCamera{"front"}, overlay, &image));
+
+  // A scene too small for the model's own geoms: MuJoCo would drop some and
+  // only warn, so the renderer refuses instead.
+  OffscreenRenderer::Options tiny;
+  tiny.max_scene_geoms = 3;
+  OffscreenRenderer cramped(model_, tiny);
+  EXPECT_THROW(cramped.Render(data_, NamedCamera{"front"}, {}, &image), std::length_error);
 }
 
 TEST_F(RenderTest, PngRoundTripIsExactAndReproducible) {
@@ -414,6 +437,11 @@ TEST_F(RenderTest, PngRoundTripIsExactAndReproducible) {
   const Image odd = Gradient(37, 11, 5);
   WritePng(a.string(), odd);  // overwrites
   EXPECT_TRUE(ReadPng(a.string()) == odd);
+  for (int level : {0, 9}) {
+    WritePng(b.string(), image, level);
+    EXPECT_TRUE(ReadPng(b.string()) == image) << "level " << level;
+  }
+  EXPECT_THROW(WritePng(b.string(), image, 10), std::invalid_argument);
 }
 
 TEST_F(RenderTest, PngErrorsNameThePath) {
@@ -459,6 +487,7 @@ TEST_F(RenderTest, FrameSequenceWriterWritesNumberedFrames) {
     }
     writer.Finish();
     EXPECT_EQ(writer.frames_written(), 6);
+    EXPECT_THROW(writer.Push(Gradient(4, 4, 0)), std::logic_error);
   }
   ASSERT_EQ(FileNames(out), (std::vector<std::string>{"frame_00003.png", "frame_00004.png",
                                                       "frame_00005.png", "frame_00006.png",
