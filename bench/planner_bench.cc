@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <benchmark/benchmark.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
@@ -105,7 +106,9 @@ void BM_BareOmplRrtConnect(benchmark::State& state) {
     const auto t0 = std::chrono::steady_clock::now();
     auto ss = BareSetup();
     ss->setPlanner(std::make_shared<og::RRTConnect>(ss->getSpaceInformation()));
-    const ob::PlannerStatus status = ss->solve(60.0);
+    // A non-threaded time condition: Planner::solve(double ≥ 1 s) would start
+    // a timer thread per call, which is OMPL overhead, not the planner's.
+    const ob::PlannerStatus status = ss->solve(ob::timedPlannerTerminationCondition(60.0));
     times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     solved += status == ob::PlannerStatus::EXACT_SOLUTION;
   }

@@ -2,7 +2,9 @@
 # Jacobian, design of experiments, Ceres identification; (later) the circle
 # point method and eccentricities.
 add_library(testbed_calib
-  geometric_model.cc)
+  geometric_model.cc
+  identification.cc
+  pose_selection.cc)
 target_include_directories(testbed_calib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_calib PUBLIC testbed_models Ceres::ceres Eigen3::Eigen)
 testbed_target_defaults(testbed_calib)

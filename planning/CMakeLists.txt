@@ -1,5 +1,14 @@
 # Planning: IK, FCL collision world, OMPL planners, shortcutting, Bézier
-# smoothing, time parameterization. Populated by the planning issue; the target
-# exists now so the runner links one layout.
-add_library(testbed_planning INTERFACE)
-target_link_libraries(testbed_planning INTERFACE testbed_models testbed::ompl fcl)
+# smoothing, time parameterization (seed 001's planning part). Reads the
+# robot's collision geometry from a compiled nominal MuJoCo model, hence
+# testbed_mujoco; it never sees the simulated world.
+add_library(testbed_planning
+  collision_world.cc
+  inverse_kinematics.cc
+  joint_space_planner.cc
+  path_postprocessing.cc
+  seed_task.cc
+  time_parameterization.cc)
+target_include_directories(testbed_planning PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(testbed_planning PUBLIC testbed_models testbed_mujoco testbed::ompl fcl Eigen3::Eigen)
+testbed_target_defaults(testbed_planning)

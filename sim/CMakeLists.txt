@@ -9,7 +9,9 @@ testbed_target_defaults(testbed_mujoco)
 # injection and sensors. Off-screen rendering lives in render/.
 add_library(testbed_sim
   world.cc
-  world_object.cc)
+  world_object.cc
+  actual_geometry.cc
+  laser_tracker.cc)
 target_include_directories(testbed_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_sim PUBLIC testbed_mujoco testbed_models Eigen3::Eigen)
 testbed_target_defaults(testbed_sim)

@@ -55,6 +55,9 @@
                   <geom fromto="0 0 -0.02 0 0 0.06" size="0.04"/>
                   <!-- flange: after_6 · X_NT -->
                   <site name="panda_flange" class="panda_flange" pos="0 0 0.107"/>
+                  <site name="panda_reflector1" class="panda_reflector" pos="0.07 0 0.137" quat="0.9238795325112867 0 0.3826834323650898 0"/>
+                  <site name="panda_reflector2" class="panda_reflector" pos="-0.03499999999999999 0.06062177826491071 0.137" quat="0.9238795325112868 -0.33141357403559185 -0.19134171618254484 0"/>
+                  <site name="panda_reflector3" class="panda_reflector" pos="-0.03500000000000003 -0.06062177826491069 0.137" quat="0.9238795325112867 0.3314135740355917 -0.19134171618254506 0"/>
                 </body>
               </body>
             </body>

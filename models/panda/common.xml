@@ -18,6 +18,9 @@
       <default class="panda_flange">
         <site type="sphere" size="0.008" rgba="0.9 0.1 0.1 0.6" group="3"/>
       </default>
+      <default class="panda_reflector">
+        <site type="sphere" size="0.0075" rgba="0.85 0.85 0.2 1"/>
+      </default>
     </default>
   </default>
   <actuator>

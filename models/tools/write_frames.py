@@ -121,6 +121,15 @@ def quat_of(t):
     return [v / n for v in q]
 
 
+def quat_matrix(q):
+    """Homogeneous rotation of a unit quaternion (w, x, y, z)."""
+    w, x, y, z = q
+    return [[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y), 0],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x), 0],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y), 0],
+            [0, 0, 0, 1.0]]
+
+
 def num(x):
     if abs(x) < 1e-15:
         return "0"
@@ -344,6 +353,9 @@ def panda_spec():
         qmin=PANDA_QMIN, qmax=PANDA_QMAX, tau=PANDA_TAU,
         joint_class=["panda"] * 4 + ["panda_wrist"] * 3,
         site="panda_flange",
+        # Laser-tracker reflectors (SMR nests) on a plate at the flange:
+        # (name, position in the flange frame, outward normal = site +z).
+        reflectors=panda_reflectors(),
         caps=[
             # link1: the column from link0 up to the shoulder (z1 = axis 1)
             [((0, 0, 0.20), (0, 0, d1), 0.06)],
@@ -370,6 +382,23 @@ def panda_spec():
         masses=None,  # Gaz et al.
         rgba="0.93 0.93 0.95 1", base_rgba="0.35 0.35 0.38 1",
     )
+
+
+def panda_reflectors():
+    """Three nests 120 degrees apart, 0.07 m off the flange axis and 0.03 m
+    beyond the flange face, each tilted 45 degrees outwards so that a tracker
+    to the side sees it within a static reflector's acceptance cone."""
+    out = []
+    for k in range(3):
+        a = 2.0 * math.pi * k / 3.0
+        radial = [math.cos(a), math.sin(a), 0.0]
+        pos = [0.07 * radial[0], 0.07 * radial[1], 0.03]
+        # Rotation taking z onto normalize(radial + z): about the tangent.
+        tangent = [-math.sin(a), math.cos(a), 0.0]
+        half = math.pi / 8.0  # half of 45 degrees
+        quat = [math.cos(half)] + [math.sin(half) * t for t in tangent]
+        out.append(("panda_reflector%d" % (k + 1), pos, quat))
+    return out
 
 
 def kr5_spec():
@@ -432,6 +461,8 @@ def yumi_arm_spec(side):
         qmin=YUMI_QMIN, qmax=YUMI_QMAX, tau=YUMI_TAU,
         joint_class=["yumi"] * 4 + ["yumi_wrist"] * 3,
         site="flange_" + side,
+        # Seed 004's camera platform on the right flange (camera_platform.cc).
+        platform=("yumi_r_" if side == "r" else None),
         caps=[
             [((0, 0, 0.02), (0, 0, d1), 0.045),
              ((0, 0, d1), (a1, 0, d1), 0.045)],
@@ -521,12 +552,128 @@ def arm_bodies(spec):
                 sattrs += f' quat="{vec(qf)}"'
             inner.append("<!-- flange: after_%d · X_NT -->" % (n - 1))
             inner.append(f"<site {sattrs}/>")
+            for name, p_f, q_f in spec.get("reflectors", []):
+                # Reflector pose in the link body = flange · (p_f, q_f).
+                pose = mul(flange, trans(*p_f), quat_matrix(q_f))
+                inner.append(
+                    f'<site name="{name}" class="{spec["cls"]}_reflector" '
+                    f'pos="{vec(position(pose))}" quat="{vec(quat_of(pose))}"/>')
+            if i == n - 1 and spec.get("platform"):
+                inner += platform_body(spec["platform"], flange)
         opened.append((body, inner))
     # Nest from the innermost body outwards.
     out = []
     for body, inner in reversed(opened):
         out = body + indent(inner + out, 2) + ["</body>"]
     return out
+
+
+# ---------------------------------------------------------------------------
+# Seed 004's camera platform (§2.7, §3.2) on the YuMi's right flange: a
+# transcription of models/kinematics/camera_platform.cc (the C++ design the
+# controller knows; tests/sim/camera_platform_model_test.cc checks that the
+# MJCF sites agree). Frame P: origin at the semicircle's centre, z normal to
+# its plane, the arc through +x from -y to +y. The platform is a child body
+# of the last link, so the flange kinematics are unchanged; its sites carry
+# the rangefinders, which ignore their own body's geoms.
+
+PLATFORM_R = 0.135                      # sensor recess radius R
+PLATFORM_PAIRS = (0.0151, 0.0240, 0.0227)  # front, side, yaw pair separations
+PLATFORM_ALPHA = math.pi / 4            # extrusion sensor ray below the plane
+PLATFORM_P6 = (0.068, 0.0, 0.135)       # extrusion sensor position
+PLATFORM_MASS = 0.30                    # printed platform + 7 sensors + mux
+PLATFORM_BAND = 0.047                   # §3.2: semicircle height 47 mm
+# Flange in P: on top of the extrusion, z pointing down into the platform.
+PLATFORM_X_PF = None  # set in main() (needs the transform helpers)
+
+
+def inverse(t):
+    r = rotation_of(t)
+    p = position(t)
+    out = ident()
+    for a in range(3):
+        for b in range(3):
+            out[a][b] = r[b][a]
+        out[a][3] = -sum(r[b][a] * p[b] for b in range(3))
+    return out
+
+
+def z_onto(d):
+    """Rotation (4x4) taking +z onto the unit vector d (d != -z)."""
+    n = math.sqrt(sum(v * v for v in d))
+    d = [v / n for v in d]
+    axis = [-d[1], d[0], 0.0]  # z x d
+    s = math.sqrt(axis[0] ** 2 + axis[1] ** 2)
+    if s < 1e-15:
+        return ident()
+    angle = math.atan2(s, d[2])
+    h = angle / 2
+    return quat_matrix([math.cos(h)] + [math.sin(h) * a / s for a in axis])
+
+
+def platform_sensors(prefix):
+    """(site name, position in P, ray direction in P) of ToF sensors 0-6."""
+    r = PLATFORM_R
+    sf, ss, sy = (s / 2 for s in PLATFORM_PAIRS)
+    ca, sa = math.cos(PLATFORM_ALPHA), math.sin(PLATFORM_ALPHA)
+    return [(prefix + "tof0", (r, 0, sf), (-1, 0, 0)),
+            (prefix + "tof1", (r, 0, -sf), (-1, 0, 0)),
+            (prefix + "tof2", (0, r, ss), (0, -1, 0)),
+            (prefix + "tof3", (0, r, -ss), (0, -1, 0)),
+            (prefix + "tof4", (sy, -r, 0), (0, 1, 0)),
+            (prefix + "tof5", (-sy, -r, 0), (0, 1, 0)),
+            (prefix + "tof6", PLATFORM_P6, (-ca, 0, -sa))]
+
+
+def platform_caps():
+    """Capsules in P: the 47 mm band as ten capsules along the arc (from -100
+    to +100 degrees; the recesses sit inside it at radius R), the 47 mm wide
+    extrusion rising from the arc's apex, and the bar over the forehead that
+    carries the extrusion sensor and the flange."""
+    half = PLATFORM_BAND / 2
+    rc = PLATFORM_R + 0.020
+    caps = []
+    n = 10
+    for k in range(n):
+        a0 = math.radians(-100 + 200 * k / n)
+        a1 = math.radians(-100 + 200 * (k + 1) / n)
+        caps.append(((rc * math.cos(a0), rc * math.sin(a0), 0),
+                     (rc * math.cos(a1), rc * math.sin(a1), 0), half))
+    caps.append(((rc, 0, 0), (rc, 0, 0.145), half))
+    caps.append(((rc, 0, 0.145), (0.06, 0, 0.145), 0.0115))
+    return caps
+
+
+def platform_body(prefix, flange):
+    """The platform as a child body of the last link (at flange · X_FP)."""
+    x_fp = inverse(PLATFORM_X_PF)
+    pose = mul(flange, x_fp)
+    caps = platform_caps()
+    com, inertia = lump(caps, PLATFORM_MASS)
+    lines = ["<!-- seed 004 camera platform (semicircle + extrusion, §2.7/§3.2); "
+             "frame P = flange · X_FP, see models/kinematics/camera_platform.cc -->",
+             f'<body name="{prefix}platform" pos="{vec(position(pose))}" '
+             f'quat="{vec(quat_of(pose))}">']
+    inner = inertial_xml(PLATFORM_MASS, com, inertia,
+                         "printed platform with sensors and wiring (estimate)")
+    inner += capsule_xml(caps)
+    for name, p, d in platform_sensors(prefix):
+        site = mul(trans(*p), z_onto(d))
+        inner.append(f'<site name="{name}" class="yumi_tof" pos="{vec(position(site))}" '
+                     f'quat="{vec(quat_of(site))}"/>')
+    return lines + indent(inner, 2) + ["</body>"]
+
+
+def platform_sensor_xml(arm_specs):
+    """VL6180X stand-ins: MuJoCo rangefinders along each site's +z (noise,
+    resolution and limits are added by sim/vl6180x.cc with a seeded RNG)."""
+    names = [name for spec in arm_specs if spec.get("platform")
+             for name, _, _ in platform_sensors(spec["platform"])]
+    if not names:
+        return []
+    return (["  <sensor>"] +
+            [f'    <rangefinder name="{n}" site="{n}"/>' for n in names] +
+            ["  </sensor>"])
 
 
 def base_body(spec, extra_attrs=""):
@@ -579,6 +726,14 @@ def common_file(cls, robot_title, arm_specs, damping, armature, rgba, base_rgba)
              '        <site type="sphere" size="0.008" rgba="0.9 0.1 0.1 0.6" '
              'group="3"/>',
              "      </default>",
+             f'      <default class="{cls}_reflector">',
+             '        <site type="sphere" size="0.0075" rgba="0.85 0.85 0.2 1"/>',
+             "      </default>",
+             ] + ([f'      <default class="{cls}_tof">',
+                   '        <site type="box" size="0.0035 0.0025 0.001" '
+                   'rgba="0.1 0.1 0.1 1" group="3"/>',
+                   "      </default>"]
+                  if any(s.get("platform") for s in arm_specs) else []) + [
              "    </default>",
              "  </default>",
              "  <actuator>",
@@ -588,7 +743,7 @@ def common_file(cls, robot_title, arm_specs, damping, armature, rgba, base_rgba)
         for m, j, t in zip(spec["motors"], spec["hinges"], spec["tau"]):
             lines.append(f'    <motor name="{m}" class="{cls}" joint="{j}" '
                          f'ctrlrange="{num(-t)} {num(t)}"/>')
-    lines += ["  </actuator>", "</mujoco>"]
+    lines += ["  </actuator>"] + platform_sensor_xml(arm_specs) + ["</mujoco>"]
     return lines
 
 

@@ -76,7 +76,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInputCase{"missing_steps.yaml", "missing_steps.yaml:1:1: missing required key 'steps'"},
         BadInputCase{"unknown_step_type.yaml",
                      "unknown_step_type.yaml:5:11: steps[0].type: unknown step type 'teleport' "
-                     "(expected one of: track_joint_trajectory)"},
+                     "(expected one of: track_joint_trajectory"},  // more types follow
         BadInputCase{"outside_limits.yaml",
                      "outside_limits.yaml:9:9: steps[0].waypoints_rad[1]: joint 4 = 0.5000 rad is "
                      "outside the panda's limits [-3.0718, -0.0698]"},

@@ -1,0 +1,59 @@
+#pragma once
+// Least-squares identification of a GeometricModel's parameters from tracker
+// measurements with Ceres (Levenberg–Marquardt, the model's analytic
+// Jacobian, optional Huber loss), parameter covariance from
+// ceres::Covariance, and the Cramér–Rao bound for comparison.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "calib/geometric_model.h"
+#include "calib/measurement.h"
+
+namespace testbed::calib {
+
+struct IdentificationOptions {
+  int max_iterations = 100;
+  /// Huber loss threshold on whitened residuals (σ units); 0 disables it.
+  double huber_threshold_sigma = 0.0;
+  double function_tolerance = 1e-14;
+  double parameter_tolerance = 1e-14;
+  double gradient_tolerance = 1e-16;
+
+  bool IsValid(std::string* why) const;
+};
+
+struct IdentificationResult {
+  bool converged = false;
+  std::string termination;  ///< Ceres' termination type and message
+  int iterations = 0;
+  Eigen::VectorXd pi;          ///< estimated parameter deviations
+  Eigen::MatrixXd covariance;  ///< from ceres::Covariance (m², rad², m·rad)
+  double final_cost = 0.0;     ///< ½ Σ whitened residual²
+  int num_residuals = 0;
+  std::string FullReport() const;
+};
+
+/// Identifies `model`'s free parameters from `measurements`, starting at
+/// `pi0`. Never throws for non-convergence: `converged` and `termination`
+/// say what happened. Throws std::invalid_argument for too few readings
+/// (fewer scalar readings than parameters) or bad options.
+IdentificationResult Identify(const GeometricModel& model,
+                              const std::vector<PoseMeasurement>& measurements,
+                              const Eigen::VectorXd& pi0, const IdentificationOptions& options);
+
+/// Fisher information Σ_i J_iᵀ Σ_i⁻¹ J_i at `pi`; its inverse is the
+/// Cramér–Rao bound of any unbiased estimator.
+Eigen::MatrixXd FisherInformation(const GeometricModel& model,
+                                  const std::vector<PoseMeasurement>& measurements,
+                                  const Eigen::VectorXd& pi);
+
+/// Registration: the base transform (tracker → base) that best maps the
+/// nominal model's reflector positions onto the readings (Horn/Kabsch on all
+/// readings), used as the starting guess X_TB0.
+Eigen::Isometry3d RegisterBase(const GeometricModel& model,
+                               const std::vector<PoseMeasurement>& measurements);
+
+}  // namespace testbed::calib

@@ -1,0 +1,19 @@
+#pragma once
+// What the identification sees of one measured pose: the joint encoder
+// values and the tracker's Cartesian readings of the reflectors, with their
+// noise covariance (from the tracker's specification, not from the truth).
+
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace testbed::calib {
+
+struct PoseMeasurement {
+  Eigen::VectorXd q;                          ///< joint encoder values (rad)
+  std::vector<int> reflectors;                ///< which reflectors were read
+  std::vector<Eigen::Vector3d> p_T;           ///< readings in the tracker frame (m)
+  std::vector<Eigen::Matrix3d> covariance_T;  ///< per reading (m²)
+};
+
+}  // namespace testbed::calib

@@ -1,0 +1,153 @@
+#include "calib/pose_selection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+namespace testbed::calib {
+namespace {
+
+// Criterion to minimise for a design with information M (and its inverse).
+using Score = double (*)(const Eigen::MatrixXd& M, const Eigen::MatrixXd& W);
+
+double NegLogDet(const Eigen::MatrixXd& M, const Eigen::MatrixXd&) {
+  const Eigen::LLT<Eigen::MatrixXd> llt(M);
+  if (llt.info() != Eigen::Success) return std::numeric_limits<double>::infinity();
+  return -2.0 * llt.matrixLLT().diagonal().array().log().sum();
+}
+
+double TraceWMinv(const Eigen::MatrixXd& M, const Eigen::MatrixXd& W) {
+  const Eigen::LLT<Eigen::MatrixXd> llt(M);
+  if (llt.info() != Eigen::Success) return std::numeric_limits<double>::infinity();
+  return (llt.solve(W)).trace();
+}
+
+Eigen::MatrixXd Information(const std::vector<Eigen::MatrixXd>& J, const std::vector<int>& set) {
+  const Eigen::Index P = J.front().cols();
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(P, P);
+  for (int i : set) M.noalias() += J[static_cast<size_t>(i)].transpose() * J[static_cast<size_t>(i)];
+  return M;
+}
+
+// Generic exchange: for each selected pose, remove it and put back the
+// candidate that minimises the criterion (possibly itself). Uses rank-k
+// updates: for adding U = J_jᵀ to M,
+//   log det(M + UUᵀ) = log det M + log det(I + Uᵀ M⁻¹ U)
+//   tr(W (M + UUᵀ)⁻¹) = tr(W M⁻¹) − tr((I + Uᵀ M⁻¹ U)⁻¹ Uᵀ M⁻¹ W M⁻¹ U)
+PoseSelection Exchange(const std::vector<Eigen::MatrixXd>& J, const Eigen::MatrixXd& W, bool d_optimal,
+                       const PoseSelectionOptions& options) {
+  const int n = static_cast<int>(J.size());
+  if (n < options.num_poses) {
+    throw std::invalid_argument("only " + std::to_string(n) + " usable candidate poses for " +
+                                std::to_string(options.num_poses) + " measurement poses");
+  }
+  PoseSelection result = SelectRandom(n, options);
+  std::vector<int>& set = result.selected;
+  std::vector<char> in(static_cast<size_t>(n), 0);
+  for (int i : set) in[static_cast<size_t>(i)] = 1;
+  Eigen::MatrixXd M = Information(J, set);
+  const Score score = d_optimal ? &NegLogDet : &TraceWMinv;
+  if (!std::isfinite(score(M, W))) {
+    // A random start may be singular for small N: regularise the start only.
+    M += 1e-12 * M.diagonal().maxCoeff() * Eigen::MatrixXd::Identity(M.rows(), M.cols());
+  }
+  for (result.sweeps = 0; result.sweeps < options.max_sweeps; ++result.sweeps) {
+    bool changed = false;
+    for (size_t s = 0; s < set.size(); ++s) {
+      const int out = set[s];
+      const Eigen::MatrixXd M_minus =
+          M - J[static_cast<size_t>(out)].transpose() * J[static_cast<size_t>(out)];
+      const Eigen::LLT<Eigen::MatrixXd> llt(M_minus);
+      if (llt.info() != Eigen::Success) continue;  // this pose is essential
+      const Eigen::MatrixXd Minv = llt.solve(Eigen::MatrixXd::Identity(M.rows(), M.cols()));
+      const Eigen::MatrixXd G = d_optimal ? Eigen::MatrixXd() : Eigen::MatrixXd(Minv * W * Minv);
+      auto gain = [&](int candidate) {
+        const Eigen::MatrixXd& Jc = J[static_cast<size_t>(candidate)];
+        Eigen::MatrixXd S = Jc * Minv * Jc.transpose();  // Uᵀ M⁻¹ U
+        S.diagonal().array() += 1.0;
+        if (d_optimal) return std::log(S.determinant());
+        return (S.llt().solve(Jc * G * Jc.transpose())).trace();
+      };
+      // Larger gain is better for both criteria; an exchange must improve by
+      // more than rounding, so the loop cannot cycle.
+      int best = out;
+      double best_gain = gain(out);
+      const double threshold = 1e-9 * std::max(1.0, std::abs(best_gain));
+      for (int c = 0; c < n; ++c) {
+        if (in[static_cast<size_t>(c)]) continue;
+        const double g = gain(c);
+        if (g > best_gain + threshold) {
+          best_gain = g;
+          best = c;
+        }
+      }
+      if (best != out) {
+        in[static_cast<size_t>(out)] = 0;
+        in[static_cast<size_t>(best)] = 1;
+        set[s] = best;
+        M = M_minus + J[static_cast<size_t>(best)].transpose() * J[static_cast<size_t>(best)];
+        ++result.exchanges;
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  std::sort(set.begin(), set.end());
+  M = Information(J, set);
+  result.criterion = d_optimal ? -NegLogDet(M, W) : TraceWMinv(M, W);
+  if (!std::isfinite(result.criterion)) {
+    throw std::invalid_argument("the candidate poses cannot make every parameter identifiable");
+  }
+  return result;
+}
+
+}  // namespace
+
+PoseSelection SelectRandom(int num_candidates, const PoseSelectionOptions& options) {
+  if (num_candidates < options.num_poses) {
+    throw std::invalid_argument("only " + std::to_string(num_candidates) +
+                                " usable candidate poses for " + std::to_string(options.num_poses) +
+                                " measurement poses");
+  }
+  std::vector<int> all(static_cast<size_t>(num_candidates));
+  std::iota(all.begin(), all.end(), 0);
+  std::mt19937_64 rng(options.seed);
+  // Partial Fisher–Yates with our own draws: std::shuffle's use of the
+  // engine is implementation-defined, this is not.
+  for (int i = 0; i < options.num_poses; ++i) {
+    const std::uint64_t span = static_cast<std::uint64_t>(num_candidates - i);
+    const int j = i + static_cast<int>(rng() % span);
+    std::swap(all[static_cast<size_t>(i)], all[static_cast<size_t>(j)]);
+  }
+  PoseSelection result;
+  result.selected.assign(all.begin(), all.begin() + options.num_poses);
+  std::sort(result.selected.begin(), result.selected.end());
+  return result;
+}
+
+PoseSelection SelectDOptimal(const std::vector<Eigen::MatrixXd>& candidate_jacobians,
+                             const PoseSelectionOptions& options) {
+  return Exchange(candidate_jacobians, Eigen::MatrixXd(), true, options);
+}
+
+PoseSelection SelectTestPoseOptimal(const std::vector<Eigen::MatrixXd>& candidate_jacobians,
+                                    const std::vector<Eigen::MatrixXd>& test_jacobians,
+                                    const PoseSelectionOptions& options) {
+  if (test_jacobians.empty()) throw std::invalid_argument("the test-pose criterion needs test poses");
+  const Eigen::Index P = candidate_jacobians.front().cols();
+  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(P, P);
+  Eigen::Index rows = 0;
+  for (const Eigen::MatrixXd& Jt : test_jacobians) {
+    W.noalias() += Jt.transpose() * Jt;
+    rows += Jt.rows() / 3;
+  }
+  W /= static_cast<double>(rows);
+  return Exchange(candidate_jacobians, W, false, options);
+}
+
+}  // namespace testbed::calib

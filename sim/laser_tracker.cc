@@ -1,0 +1,101 @@
+#include "sim/laser_tracker.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace testbed::sim {
+
+bool LaserTrackerOptions::IsValid(std::string* why) const {
+  if (distance_sigma_m < 0 || distance_sigma_ppm < 0 || azimuth_sigma_rad < 0 ||
+      elevation_sigma_rad < 0) {
+    *why = "noise standard deviations must be >= 0";
+    return false;
+  }
+  if (!(acceptance_half_angle_rad > 0 && acceptance_half_angle_rad <= 3.14159265358979323846 / 2)) {
+    *why = "acceptance half-angle must be in (0, 90] degrees";
+    return false;
+  }
+  if (!(max_range_m > 0)) {
+    *why = "max range must be > 0";
+    return false;
+  }
+  return true;
+}
+
+Eigen::Vector3d SphericalToCartesian(double r, double azimuth, double elevation) {
+  return r * Eigen::Vector3d(std::cos(elevation) * std::cos(azimuth),
+                             std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+}
+
+Eigen::Vector3d TrackerReading::Cartesian() const {
+  return SphericalToCartesian(distance_m, azimuth_rad, elevation_rad);
+}
+
+Eigen::Matrix3d CartesianCovariance(const LaserTrackerOptions& noise, const Eigen::Vector3d& p_S) {
+  const double r = p_S.norm();
+  const double az = std::atan2(p_S.y(), p_S.x());
+  const double el = std::asin(p_S.z() / r);
+  // Columns: ∂p/∂r, ∂p/∂az, ∂p/∂el.
+  Eigen::Matrix3d J;
+  J.col(0) = SphericalToCartesian(1.0, az, el);
+  J.col(1) = r * Eigen::Vector3d(-std::cos(el) * std::sin(az), std::cos(el) * std::cos(az), 0.0);
+  J.col(2) = r * Eigen::Vector3d(-std::sin(el) * std::cos(az), -std::sin(el) * std::sin(az),
+                                 std::cos(el));
+  const double sr = noise.distance_sigma_m + noise.distance_sigma_ppm * 1e-6 * r;
+  const Eigen::Vector3d var(sr * sr, noise.azimuth_sigma_rad * noise.azimuth_sigma_rad,
+                            noise.elevation_sigma_rad * noise.elevation_sigma_rad);
+  return J * var.asDiagonal() * J.transpose();
+}
+
+LaserTracker::LaserTracker(const LaserTrackerOptions& options, std::uint64_t seed)
+    : options_(options), rng_(seed) {
+  std::string why;
+  if (!options_.IsValid(&why)) throw std::invalid_argument("laser tracker: " + why);
+}
+
+TrackerReading LaserTracker::Measure(const World& world, int site) {
+  const mjModel* m = world.model();
+  const mjData* d = world.data();
+  TrackerReading reading;
+  const Eigen::Vector3d p_W(d->site_xpos[3 * site], d->site_xpos[3 * site + 1],
+                            d->site_xpos[3 * site + 2]);
+  const Eigen::Vector3d o_W = options_.X_WS.translation();
+  const Eigen::Vector3d beam = p_W - o_W;
+  const double range = beam.norm();
+  if (range > options_.max_range_m) {
+    ++out_of_range_;
+    reading.status = TrackerReading::Status::kOutOfRange;
+    return reading;
+  }
+  // Line of sight: the first geom along the beam must not come before the
+  // reflector (1 mm of slack for the reflector's own nest).
+  const Eigen::Vector3d u = beam / range;
+  mjtNum pnt[3] = {o_W.x(), o_W.y(), o_W.z()};
+  mjtNum vec[3] = {u.x(), u.y(), u.z()};
+  int geom = -1;
+  const mjtNum hit = mj_ray(m, d, pnt, vec, nullptr, 1, -1, &geom);
+  if (hit >= 0 && hit < range - 1e-3) {
+    ++blocked_;
+    reading.status = TrackerReading::Status::kBlocked;
+    return reading;
+  }
+  if (options_.reflector == ReflectorType::kStaticReflector) {
+    const Eigen::Vector3d normal(d->site_xmat[9 * site + 2], d->site_xmat[9 * site + 5],
+                                 d->site_xmat[9 * site + 8]);
+    if (normal.dot(-u) < std::cos(options_.acceptance_half_angle_rad)) {
+      ++outside_acceptance_;
+      reading.status = TrackerReading::Status::kOutsideAcceptance;
+      return reading;
+    }
+  }
+  const Eigen::Vector3d p_S = options_.X_WS.inverse() * p_W;
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const double r = p_S.norm();
+  const double sr = options_.distance_sigma_m + options_.distance_sigma_ppm * 1e-6 * r;
+  reading.distance_m = r + sr * unit(rng_);
+  reading.azimuth_rad = std::atan2(p_S.y(), p_S.x()) + options_.azimuth_sigma_rad * unit(rng_);
+  reading.elevation_rad = std::asin(p_S.z() / r) + options_.elevation_sigma_rad * unit(rng_);
+  return reading;
+}
+
+}  // namespace testbed::sim
