@@ -77,7 +77,7 @@ PoseSelection Exchange(const std::vector<Eigen::MatrixXd>& J, const Eigen::Matri
       // more than rounding, so the loop cannot cycle.
       int best = out;
       double best_gain = gain(out);
-      const double threshold = 1e-9 * std::max(1.0, std::abs(best_gain));
+      const double threshold = 1e-9 * std::abs(best_gain);
       for (int c = 0; c < n; ++c) {
         if (in[static_cast<size_t>(c)]) continue;
         const double g = gain(c);

@@ -4,7 +4,15 @@
 add_library(testbed_control
   joint_trajectory.cc
   joint_pd_controller.cc
-  nominal_dynamics.cc)
+  nominal_dynamics.cc
+  median_filter.cc
+  axis_kalman.cc
+  discrete_pd.cc
+  quaternion_error.cc
+  pseudo_inverse.cc
+  tof_pose.cc
+  safety_supervisor.cc
+  head_follow_controller.cc)
 target_include_directories(testbed_control PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_control PUBLIC testbed_models testbed_mujoco Eigen3::Eigen)
 testbed_target_defaults(testbed_control)

@@ -48,7 +48,7 @@ int Validate(const std::vector<std::string>& files) {
 }
 
 int Run(const std::vector<std::string>& files, const std::string& out,
-        std::optional<std::uint64_t> seed, bool render) {
+        std::optional<std::uint64_t> seed, std::optional<int> trials, bool render) {
   std::vector<Scenario> scenarios;
   if (!LoadAll(files, &scenarios)) return kExitBadInput;
   int status = kExitPassed;
@@ -59,6 +59,7 @@ int Run(const std::vector<std::string>& files, const std::string& out,
                           ? out
                           : (std::filesystem::path(out.empty() ? "renders" : out) / s.name).string();
     options.seed = seed;
+    options.trials = trials;
     options.render = render;
     try {
       const testbed::runner::Report report = testbed::runner::RunScenario(s, options);
@@ -90,6 +91,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> run_files;
   std::string out;
   std::optional<std::uint64_t> seed;
+  std::optional<int> trials;
   bool no_render = false;
   CLI::App* run = app.add_subcommand("run", "Run scenarios and write DIR/report.json, "
                                             "DIR/timings.json and DIR/frames/");
@@ -98,6 +100,10 @@ int main(int argc, char** argv) {
                   "Output directory (one scenario: DIR; several: DIR/<scenario>; "
                   "default renders/<scenario>)");
   run->add_option("--seed", seed, "Override the scenarios' random seed");
+  run->add_option("--trials", trials,
+                  "Monte Carlo: repeat each scenario N times with new seeded draws and report "
+                  "summaries (overrides monte_carlo.trials)")
+      ->check(CLI::Range(1, 100000));
   run->add_flag("--no-render", no_render, "Skip all frame rendering");
 
   std::vector<std::string> validate_files;
@@ -112,6 +118,6 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? kExitPassed : kExitBadInput;
   }
-  if (*run) return Run(run_files, out, seed, !no_render);
+  if (*run) return Run(run_files, out, seed, trials, !no_render);
   return Validate(validate_files);
 }

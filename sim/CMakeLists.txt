@@ -11,7 +11,11 @@ add_library(testbed_sim
   world.cc
   world_object.cc
   actual_geometry.cc
-  laser_tracker.cc)
+  laser_tracker.cc
+  vl6180x.cc
+  head_path.cc
+  mocap_body.cc
+  joint_eccentricity.cc)
 target_include_directories(testbed_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_sim PUBLIC testbed_mujoco testbed_models Eigen3::Eigen)
 testbed_target_defaults(testbed_sim)

@@ -82,7 +82,7 @@ void World::ResetToHome() {
       data_->qvel[robot.dof_address[i]] = 0.0;
     }
   }
-  mj_forward(model_.get(), data_.get());
+  Forward();
 }
 
 void World::BindRobots() {
@@ -155,7 +155,7 @@ void World::SetJointState(const RobotBinding& robot, const Eigen::VectorXd& q,
     data_->qpos[robot.qpos_address[i]] = q[i];
     data_->qvel[robot.dof_address[i]] = dq[i];
   }
-  mj_forward(model_.get(), data_.get());
+  Forward();
 }
 
 void World::SetTorques(const RobotBinding& robot, const Eigen::VectorXd& tau) {

@@ -3,6 +3,7 @@
 // (with whatever errors are injected into them) and steps them at a fixed
 // timestep. Only sensors and scoring read it; estimators never do.
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -63,10 +64,24 @@ class World {
   double time_s() const { return data_->time; }
   double timestep_s() const { return model_->opt.timestep; }
 
-  /// Advances the physics by one timestep (mj_step).
-  void Step() { mj_step(model_.get(), data_.get()); }
-  /// Recomputes positions, velocities and sensors without advancing time.
-  void Forward() { mj_forward(model_.get(), data_.get()); }
+  /// Advances the physics by one timestep (mj_step), after the kinematics
+  /// hooks.
+  void Step() {
+    RunKinematicsHooks();
+    mj_step(model_.get(), data_.get());
+  }
+  /// Recomputes positions, velocities and sensors without advancing time
+  /// (after the kinematics hooks).
+  void Forward() {
+    RunKinematicsHooks();
+    mj_forward(model_.get(), data_.get());
+  }
+  /// Sim-side error injection that depends on the state (joint eccentricity,
+  /// backlash: sim/joint_eccentricity.h) registers a hook here; every hook
+  /// runs, in registration order, before each mj_step / mj_forward of Step,
+  /// Forward, SetJointState and ResetToHome, and may rewrite model geometry
+  /// from the current qpos / qvel.
+  void AddKinematicsHook(std::function<void(World&)> hook) { hooks_.push_back(std::move(hook)); }
 
   Eigen::VectorXd JointPositions(const RobotBinding& robot) const;
   Eigen::VectorXd JointVelocities(const RobotBinding& robot) const;
@@ -87,10 +102,14 @@ class World {
 
  private:
   void BindRobots();
+  void RunKinematicsHooks() {
+    for (const auto& hook : hooks_) hook(*this);
+  }
 
   MjModelPtr model_;
   MjDataPtr data_;
   std::vector<RobotBinding> robots_;
+  std::vector<std::function<void(World&)>> hooks_;
 };
 
 }  // namespace testbed::sim

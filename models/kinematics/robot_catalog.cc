@@ -51,7 +51,8 @@ RobotDescription MakePanda() {
                      Vec({2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973}),
                      Vec({2.1750, 2.1750, 2.1750, 2.1750, 2.6100, 2.6100, 2.6100}),
                      Vec({87, 87, 87, 87, 12, 12, 12}),
-                     Vec({0, -kPi / 4, 0, -3 * kPi / 4, 0, kPi / 2, kPi / 4})};
+                     Vec({0, -kPi / 4, 0, -3 * kPi / 4, 0, kPi / 2, kPi / 4}),
+                     {"panda_reflector1", "panda_reflector2", "panda_reflector3"}};
   return r;
 }
 
@@ -75,7 +76,8 @@ RobotDescription MakeKr5() {
                      Vec({170 * kDeg, 190 * kDeg, 119 * kDeg, 190 * kDeg, 120 * kDeg, 358 * kDeg}),
                      Vec({375 * kDeg, 300 * kDeg, 375 * kDeg, 410 * kDeg, 410 * kDeg, 660 * kDeg}),
                      Vec({150, 150, 80, 30, 30, 20}),
-                     Vec({0, kPi / 2, -kPi / 2, 0, kPi / 2, 0})};
+                     Vec({0, kPi / 2, -kPi / 2, 0, kPi / 2, 0}),
+                     {"kr5_target"}};
   return r;
 }
 
@@ -97,7 +99,8 @@ RobotDescription MakeYumiArm(const std::string& name, const std::string& side) {
                      Vec({180 * kDeg, 180 * kDeg, 180 * kDeg, 180 * kDeg,
                           400 * kDeg, 400 * kDeg, 400 * kDeg}),
                      Vec({36, 36, 24, 24, 12, 12, 6}),
-                     Vec({0, -kPi / 4, 0, -kPi / 4, 0, kPi / 4, 0})};
+                     Vec({0, -kPi / 4, 0, -kPi / 4, 0, kPi / 4, 0}),
+                     {}};
   return r;
 }
 

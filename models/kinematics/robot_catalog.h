@@ -27,6 +27,8 @@ struct RobotDescription {
   Eigen::VectorXd tau_max_Nm;
   /// A collision-free rest pose inside the limits, where runs start.
   Eigen::VectorXd q_home_rad;
+  /// MJCF sites of the laser-tracker reflectors on the last link (may be empty).
+  std::vector<std::string> reflector_sites;
 
   int num_joints() const { return chain.num_joints(); }
 };

@@ -416,6 +416,18 @@ def kr5_spec():
         qmin=KR5_QMIN, qmax=KR5_QMAX, tau=KR5_TAU,
         joint_class=["kr5"] * 3 + ["kr5_wrist"] * 3,
         site="kr5_flange",
+        # Seed 002's API active target on the last link: 0.1 m off the joint-6
+        # axis and 0.03 m beyond the flange face, so every circle of the
+        # circle point method has a useful radius (the motorised target faces
+        # the tracker, so its orientation does not matter).
+        reflectors=[("kr5_target", (0.1, 0.0, 0.03), (1.0, 0.0, 0.0, 0.0))],
+        # Three nests on the base plate (base frame, m) where the target is
+        # seated to measure the base frame (runner/steps/circle_point_step.cc
+        # holds the same nominal numbers).
+        base_nests=[("kr5_base_nest%d" % (k + 1),
+                     (0.2 * math.cos(2 * math.pi * k / 3),
+                      0.2 * math.sin(2 * math.pi * k / 3), 0.01))
+                    for k in range(3)],
         caps=[
             # link1 (carousel): column along z1 = axis 1, offset a1 along x
             [((0, 0, 0.25), (0, 0, d1), 0.09),
@@ -584,7 +596,7 @@ PLATFORM_P6 = (0.068, 0.0, 0.135)       # extrusion sensor position
 PLATFORM_MASS = 0.30                    # printed platform + 7 sensors + mux
 PLATFORM_BAND = 0.047                   # §3.2: semicircle height 47 mm
 # Flange in P: on top of the extrusion, z pointing down into the platform.
-PLATFORM_X_PF = None  # set in main() (needs the transform helpers)
+PLATFORM_X_PF = mul(trans(0.10, 0.0, 0.157), rotx(math.pi))
 
 
 def inverse(t):
@@ -676,12 +688,37 @@ def platform_sensor_xml(arm_specs):
             ["  </sensor>"])
 
 
+def head_body():
+    """Mocap head, frame H at the skull's centre (x forward, z up). At the
+    reference the platform frame P is H moved 0.04 m up (the semicircle at
+    forehead height); the plates are thin boxes facing the sensors: front
+    (pair 0/1 at 38 mm), both sides (pairs 2/3 and 4/5 at 52 mm) and the top
+    (extrusion sensor). World contact class: it touches the platform."""
+    skin = "0.93 0.80 0.70 1"
+    plate = "0.85 0.85 0.88 1"
+    return [
+        '<body name="head" mocap="true" pos="0.3 -0.4 0.31">',
+        f'  <geom name="head_skull" type="ellipsoid" size="0.092 0.078 0.12" rgba="{skin}"/>',
+        f'  <geom name="head_plate_front" type="box" pos="0.095 0 0.04" '
+        f'size="0.002 0.045 0.045" rgba="{plate}"/>',
+        f'  <geom name="head_plate_left" type="box" pos="0 0.081 0.04" '
+        f'size="0.045 0.002 0.045" rgba="{plate}"/>',
+        f'  <geom name="head_plate_right" type="box" pos="0 -0.081 0.04" '
+        f'size="0.045 0.002 0.045" rgba="{plate}"/>',
+        f'  <geom name="head_plate_top" type="box" pos="0.02 0 0.125" '
+        f'size="0.045 0.045 0.002" rgba="{plate}"/>',
+        "</body>"]
+
+
 def base_body(spec, extra_attrs=""):
     com, inertia = lump(spec["base_caps"], spec["base_mass"])
     lines = [f'<body name="{spec["base"]}"{extra_attrs} '
              f'childclass="{spec["cls"]}">']
     inner = inertial_xml(spec["base_mass"], com, inertia, spec["base_comment"])
     inner += capsule_xml(spec["base_caps"], spec["cls"] + "_base")
+    for name, p in spec.get("base_nests", []):
+        inner.append(f'<site name="{name}" class="{spec["cls"]}_reflector" '
+                     f'pos="{vec(p)}"/>')
     inner += arm_bodies(spec)
     return lines + indent(inner, 2) + ["</body>"]
 
@@ -905,6 +942,20 @@ def main():
              "</body>"]
     lines += indent(body, 4) + ["  </worldbody>", "</mujoco>"]
     write("scene.xml", lines)
+
+    # --- the head-following scene of seed 004: the YuMi alone, with a head
+    # (styrofoam-like skull plus the flat plates the thesis proposes in §5.1
+    # where the sensors measure) on a mocap body that the scenario moves.
+    lines = world_preamble("yumi_head")
+    lines.append('  <include file="yumi/common.xml"/>')
+    lines.append("  <worldbody>")
+    body = world_lights_floor(3)
+    body += [camera("overview", (1.6, 0.9, 1.1), (0.2, 0, 0.45)),
+             camera("head_view", (0.95, -0.95, 0.75), (0.30, -0.36, 0.33), 40),
+             '<include file="yumi/chain.xml"/>']
+    body += head_body()
+    lines += indent(body, 4) + ["  </worldbody>", "</mujoco>"]
+    write("yumi_head.xml", lines)
 
     if "--check" in sys.argv:
         check([panda, kr5, yumi_r, yumi_l])

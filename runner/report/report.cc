@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -31,11 +32,33 @@ std::string Bound(const ExpectationResult& e) {
 
 }  // namespace
 
+std::string Table::ToText() const {
+  std::vector<size_t> width(columns.size(), 0);
+  for (size_t c = 0; c < columns.size(); ++c) width[c] = columns[c].size();
+  for (const auto& row : rows) {
+    for (size_t c = 0; c < row.size() && c < width.size(); ++c) width[c] = std::max(width[c], row[c].size());
+  }
+  std::ostringstream os;
+  os << title << "\n";
+  auto line = [&](const std::vector<std::string>& cells) {
+    os << " ";
+    for (size_t c = 0; c < width.size(); ++c) {
+      const std::string cell = c < cells.size() ? cells[c] : "";
+      os << " " << std::string(width[c] - cell.size(), ' ') << cell;
+    }
+    os << "\n";
+  };
+  line(columns);
+  for (const auto& row : rows) line(row);
+  return os.str();
+}
+
 std::string Report::ToJson() const {
   nlohmann::ordered_json j;
   j["scenario"] = scenario;
   j["description"] = description;
   j["seed"] = seed;
+  j["trials"] = trials;
   j["versions"] = versions;
   j["metrics"] = nlohmann::ordered_json::object();
   for (const auto& [name, value] : metrics) j["metrics"][name] = value;
@@ -49,16 +72,26 @@ std::string Report::ToJson() const {
     x["passed"] = e.passed;
     j["expectations"].push_back(x);
   }
+  j["tables"] = nlohmann::ordered_json::array();
+  for (const Table& t : tables) {
+    nlohmann::ordered_json x;
+    x["title"] = t.title;
+    x["columns"] = t.columns;
+    x["rows"] = t.rows;
+    j["tables"].push_back(x);
+  }
   j["passed"] = passed;
   return j.dump(2) + "\n";
 }
 
 std::string Report::SummaryTable() const {
   std::ostringstream os;
+  for (const Table& t : tables) os << t.ToText() << "\n";
   size_t width = 6;
   for (const auto& [name, value] : metrics) width = std::max(width, name.size());
-  os << "scenario " << scenario << " (seed " << seed << "): " << (passed ? "PASSED" : "FAILED")
-     << "\n";
+  os << "scenario " << scenario << " (seed " << seed;
+  if (trials > 1) os << ", " << trials << " Monte Carlo trials";
+  os << "): " << (passed ? "PASSED" : "FAILED") << "\n";
   char line[512];
   std::snprintf(line, sizeof(line), "  %-*s %14s  %-18s %s\n", static_cast<int>(width), "metric",
                 "value", "expected", "verdict");

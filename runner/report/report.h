@@ -19,13 +19,25 @@ struct ExpectationResult {
   bool passed = false;
 };
 
+/// A table a step prints and stores in the report (values pre-formatted, so
+/// the text is identical on every run).
+struct Table {
+  std::string title;
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+
+  std::string ToText() const;
+};
+
 struct Report {
   std::string scenario;
   std::string description;
   std::uint64_t seed = 0;
+  int trials = 1;  ///< > 1: metrics are Monte Carlo summaries
   std::map<std::string, std::string> versions;
   std::map<std::string, double> metrics;  ///< sorted: stable output
   std::vector<ExpectationResult> expectations;
+  std::vector<Table> tables;
   bool passed = false;
 
   /// Pretty JSON text (2-space indent, trailing newline).

@@ -49,7 +49,15 @@ void FrameRecorder::MaybeCapture(const sim::World& world, const sim::Overlay& ov
   // boundary are not lost to rounding.
   if (world.time_s() + 0.5 * world.timestep_s() < next_frame_time_s_) return;
   sim::Image image;
-  renderer_->Render(world.data(), camera_, overlay, &image);
+  if (settings_.show_rangefinders && !overlay.show_rangefinder_rays) {
+    // The render block's show_rangefinders flag draws MuJoCo's rangefinder
+    // rays whatever overlay the step passes.
+    sim::Overlay with_rays = overlay;
+    with_rays.show_rangefinder_rays = true;
+    renderer_->Render(world.data(), camera_, with_rays, &image);
+  } else {
+    renderer_->Render(world.data(), camera_, overlay, &image);
+  }
   writer_->Push(std::move(image));
   ++frames_in_step_;
   ++frames_captured_;

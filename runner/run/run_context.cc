@@ -13,6 +13,11 @@ RunContext::RunContext(const Scenario& scenario, std::uint64_t seed, FrameRecord
   options.objects = scenario.world.objects;
   world_ = std::make_unique<sim::World>(options);
   for (const std::string& name : scenario.robots) world_->Robot(name);  // throws if absent
+  // Injected errors, then sensors, then every robot back at home on the
+  // (possibly changed) geometry.
+  for (const auto& feature : scenario.world.errors) feature->Apply(*this);
+  for (const auto& feature : scenario.world.sensors) feature->Apply(*this);
+  world_->ResetToHome();
   // Every robot in the scene is servoed, listed or not: an unpowered arm
   // would fall onto its neighbours.
   for (const sim::RobotBinding& robot : world_->robots()) {

@@ -4,6 +4,8 @@
 // the scenario's seeded random stream.
 
 #include <any>
+
+#include <Eigen/Core>
 #include <functional>
 #include <stdexcept>
 #include <map>
@@ -13,6 +15,7 @@
 #include <vector>
 
 #include "runner/run/frame_recorder.h"
+#include "runner/report/report.h"
 #include "runner/run/robot_servo.h"
 #include "runner/scenario/scenario.h"
 #include "sim/world.h"
@@ -45,6 +48,21 @@ class RunContext {
   void SetMetric(const std::string& step, const std::string& name, double value);
   const std::map<std::string, double>& metrics() const { return metrics_; }
 
+  /// A table for stdout and report.json.
+  void AddTable(Table table) { tables_.push_back(std::move(table)); }
+  const std::vector<Table>& tables() const { return tables_; }
+
+  /// An estimator's parameter errors against the truth and their Cramér–Rao
+  /// variances, for the Monte Carlo efficiency (CRLB trace / empirical MSE).
+  struct EstimationRecord {
+    Eigen::VectorXd errors;
+    Eigen::VectorXd crlb_variances;
+  };
+  void RecordEstimation(const std::string& step, EstimationRecord record) {
+    estimations_[step] = std::move(record);
+  }
+  const std::map<std::string, EstimationRecord>& estimations() const { return estimations_; }
+
   /// Results a step hands to later steps (a calibrated model, a planned
   /// path), keyed by the producing step's name.
   template <class T>
@@ -72,6 +90,8 @@ class RunContext {
   FrameRecorder* recorder_;
   sim::Overlay overlay_;
   std::map<std::string, double> metrics_;
+  std::vector<Table> tables_;
+  std::map<std::string, EstimationRecord> estimations_;
   std::map<std::string, std::any> artifacts_;
 };
 

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runner/run/frame_recorder.h"
+#include "runner/run/monte_carlo.h"
 #include "runner/run/progress.h"
 #include "runner/run/run_context.h"
 #include "sim/world.h"
@@ -18,7 +19,10 @@ std::vector<ExpectationResult> Evaluate(const Scenario& scenario,
   std::vector<ExpectationResult> results;
   for (const Expectation& e : scenario.expectations) {
     ExpectationResult r{e.metric, e.min, e.max, std::nullopt, false};
-    if (auto it = metrics.find(e.metric); it != metrics.end()) {
+    // Under --trials a plain metric name is judged on its Monte Carlo mean.
+    auto it = metrics.find(e.metric);
+    if (it == metrics.end()) it = metrics.find(e.metric + ".mean");
+    if (it != metrics.end()) {
       r.value = it->second;
       r.passed = (!e.min || it->second >= *e.min) && (!e.max || it->second <= *e.max);
     }
@@ -51,24 +55,41 @@ Report RunScenario(const Scenario& scenario, const RunOptions& options) {
   if (options.render) fs::remove_all(out / "frames");
 
   const std::uint64_t seed = options.seed.value_or(scenario.seed);
+  const int trials = options.trials.value_or(scenario.monte_carlo_trials);
   FrameRecorder recorder((out / "frames").string());
-  RunContext context(scenario, seed, options.render ? &recorder : nullptr);
   Progress progress(options.show_progress);
+  MonteCarloSummary summary;
+  std::map<std::string, double> metrics;
+  std::vector<Table> tables;
 
   nlohmann::ordered_json timings;
   timings["scenario"] = scenario.name;
   const auto start = std::chrono::steady_clock::now();
-  for (size_t i = 0; i < scenario.steps.size(); ++i) {
-    const StepSpec& step = scenario.steps[i];
-    const int index = static_cast<int>(i);
-    const int count = static_cast<int>(scenario.steps.size());
-    context.report_progress = [&](double f) {
-      progress.Update(scenario.name, index, count, step.name, f);
-    };
-    const auto step_start = std::chrono::steady_clock::now();
-    step.step->Run(step.name, context);
-    timings["steps"][step.name + "_s"] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
+  for (int trial = 0; trial < trials; ++trial) {
+    // A single run uses the seed itself; Monte Carlo trials derive theirs.
+    // Only the first trial renders and keeps its tables.
+    const std::uint64_t trial_seed = trials == 1 ? seed : TrialSeed(seed, trial);
+    RunContext context(scenario, trial_seed, options.render && trial == 0 ? &recorder : nullptr);
+    for (size_t i = 0; i < scenario.steps.size(); ++i) {
+      const StepSpec& step = scenario.steps[i];
+      const int index = static_cast<int>(i);
+      const int count = static_cast<int>(scenario.steps.size());
+      const std::string label = trials == 1 ? scenario.name
+                                            : scenario.name + " trial " + std::to_string(trial + 1) +
+                                                  "/" + std::to_string(trials);
+      context.report_progress = [&](double f) { progress.Update(label, index, count, step.name, f); };
+      const auto step_start = std::chrono::steady_clock::now();
+      step.step->Run(step.name, context);
+      if (trial == 0) {
+        timings["steps"][step.name + "_s"] =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
+      }
+    }
+    if (trial == 0) {
+      metrics = context.metrics();
+      tables = context.tables();
+    }
+    summary.AddTrial(context.metrics(), context.estimations());
   }
   recorder.Finish();
   progress.Done();
@@ -80,8 +101,10 @@ Report RunScenario(const Scenario& scenario, const RunOptions& options) {
   report.scenario = scenario.name;
   report.description = scenario.description;
   report.seed = seed;
+  report.trials = trials;
   report.versions = BuildVersions();
-  report.metrics = context.metrics();
+  report.metrics = trials == 1 ? metrics : summary.Metrics();
+  report.tables = tables;
   report.expectations = Evaluate(scenario, report.metrics);
   report.passed = true;
   for (const ExpectationResult& e : report.expectations) report.passed = report.passed && e.passed;

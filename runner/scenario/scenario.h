@@ -12,6 +12,7 @@
 
 #include "runner/scenario/scenario_error.h"
 #include "runner/steps/step.h"
+#include "runner/world/world_feature.h"
 #include "sim/world_object.h"
 
 namespace testbed::runner {
@@ -52,6 +53,10 @@ struct WorldSpec {
   std::string model_path;  ///< absolute, resolved against the scenario file
   double timestep_s = 0.001;
   std::vector<sim::WorldObject> objects;
+  /// `errors:` and `sensors:` entries, applied in this order before the steps.
+  std::vector<std::shared_ptr<const WorldFeature>> errors;
+  std::vector<std::shared_ptr<const WorldFeature>> sensors;
+  std::vector<std::string> sensor_names;
 };
 
 struct Scenario {
@@ -59,6 +64,7 @@ struct Scenario {
   std::string name;
   std::string description;
   std::uint64_t seed = 0;
+  int monte_carlo_trials = 1;  ///< `monte_carlo: {trials: N}`
   std::vector<std::string> robots;
   WorldSpec world;
   std::vector<StepSpec> steps;

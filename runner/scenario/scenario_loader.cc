@@ -7,6 +7,7 @@
 
 #include "models/kinematics/robot_catalog.h"
 #include "runner/scenario/yaml_reader.h"
+#include "runner/run/monte_carlo.h"
 #include "runner/steps/step_types.h"
 
 namespace testbed::runner {
@@ -53,12 +54,12 @@ sim::WorldObject ParseObject(const YamlValue& value, std::set<std::string>* name
   return o;
 }
 
-WorldSpec ParseWorld(std::optional<YamlValue> value, const std::string& file) {
-  WorldSpec world;
+WorldSpec ParseWorld(std::optional<YamlValue> value, const std::string& file, Scenario* scenario) {
+  WorldSpec& world = scenario->world;
   world.model_path = std::string(TESTBED_MODELS_DIR) + "/scene.xml";
   if (!value) return world;
   MapReader r(*value);
-  r.AcceptOnly({"model", "timestep_s", "objects"});
+  r.AcceptOnly({"model", "timestep_s", "objects", "errors", "sensors"});
   if (auto model = r.Optional("model")) {
     world.model_path = ResolvePath(file, model->AsString());
     if (!std::filesystem::is_regular_file(world.model_path)) {
@@ -69,6 +70,19 @@ WorldSpec ParseWorld(std::optional<YamlValue> value, const std::string& file) {
   if (auto objects = r.Optional("objects")) {
     std::set<std::string> names;
     for (const YamlValue& o : objects->AsSequence()) world.objects.push_back(ParseObject(o, &names));
+  }
+  if (auto errors = r.Optional("errors")) world.errors = ParseWorldFeatures(*errors, ErrorTypes(), *scenario);
+  if (auto sensors = r.Optional("sensors")) {
+    for (const YamlValue& s : sensors->AsSequence()) {
+      if (!s.IsMap() || !s.node()["name"]) s.Fail("expected a sensor with a 'name'");
+      const YamlValue name(s.node()["name"], s.key_path() + ".name", s.where().file);
+      const std::string text = ReadIdentifier(name, "a sensor name");
+      if (std::count(world.sensor_names.begin(), world.sensor_names.end(), text)) {
+        name.Fail("duplicate sensor name '" + text + "'");
+      }
+      world.sensor_names.push_back(text);
+    }
+    world.sensors = ParseWorldFeatures(*sensors, SensorTypes(), *scenario);
   }
   r.Finish();
   return world;
@@ -94,26 +108,7 @@ StepSpec ParseStep(const YamlValue& value, const Scenario& scenario, std::set<st
   return step;
 }
 
-Expectation ParseExpectation(const YamlValue& key, const YamlValue& value,
-                             const Scenario& scenario) {
-  const std::string metric = key.node().Scalar();
-  const size_t dot = metric.find('.');
-  const std::string step_name = metric.substr(0, dot);
-  const auto step = std::find_if(scenario.steps.begin(), scenario.steps.end(),
-                                 [&](const StepSpec& s) { return s.name == step_name; });
-  if (dot == std::string::npos || step == scenario.steps.end()) {
-    key.Fail("expected a metric named <step>.<metric> with a step of this scenario, got '" +
-               metric + "'");
-  }
-  const StepTypeInfo& info = *FindStepType(step->type);
-  const std::vector<std::string>& metrics = info.metrics;
-  const std::string name = metric.substr(dot + 1);
-  if (!StepProducesMetric(info, name)) {
-    std::string known;
-    for (const std::string& m : metrics) known += (known.empty() ? "" : ", ") + m;
-    key.Fail("step '" + step_name + "' (" + step->type + ") has no metric '" + name +
-               "' (it has: " + known + ")");
-  }
+Expectation ParseBounds(const std::string& metric, const YamlValue& value) {
   MapReader r(value);
   Expectation e;
   e.metric = metric;
@@ -126,17 +121,61 @@ Expectation ParseExpectation(const YamlValue& key, const YamlValue& value,
   return e;
 }
 
+// A metric name is <step>.<metric>; under Monte Carlo it is
+// <step>.<metric>.<summary> or <step>.efficiency / <step>.trials.
+Expectation ParseExpectation(const YamlValue& key, const YamlValue& value, const Scenario& scenario) {
+  const std::string metric = key.node().Scalar();
+  const size_t dot = metric.find('.');
+  const std::string step_name = metric.substr(0, dot);
+  const auto step = std::find_if(scenario.steps.begin(), scenario.steps.end(),
+                                 [&](const StepSpec& s) { return s.name == step_name; });
+  if (dot == std::string::npos || step == scenario.steps.end()) {
+    key.Fail("expected a metric named <step>.<metric> with a step of this scenario, got '" + metric + "'");
+  }
+  const StepTypeInfo& info = *FindStepType(step->type);
+  std::string name = metric.substr(dot + 1);
+  const bool monte_carlo = scenario.monte_carlo_trials > 1;
+  std::string suffix;
+  if (monte_carlo && name != "efficiency" && name != "trials") {
+    const size_t last = name.rfind('.');
+    const auto& suffixes = SummarySuffixes();
+    suffix = last == std::string::npos ? "" : name.substr(last + 1);
+    if (std::find(suffixes.begin(), suffixes.end(), suffix) == suffixes.end()) {
+      std::string known;
+      for (const std::string& s : suffixes) known += (known.empty() ? "" : ", ") + s;
+      key.Fail("under monte_carlo a metric needs a summary suffix (" + known +
+               ") or is <step>.efficiency, got '" + metric + "'");
+    }
+    name = name.substr(0, last);
+  }
+  const bool known = (monte_carlo && (name == "efficiency" || name == "trials")) ||
+                     StepProducesMetric(info, name);
+  if (!known) {
+    std::string list;
+    for (const std::string& m : info.metrics) list += (list.empty() ? "" : ", ") + m;
+    key.Fail("step '" + step_name + "' (" + step->type + ") has no metric '" + name + "' (it has: " +
+             list + ")");
+  }
+  return ParseBounds(metric, value);
+}
+
 }  // namespace
 
 Scenario LoadScenario(const std::string& path) {
   const YamlValue document = LoadYamlFile(path);
   MapReader r(document);
-  r.AcceptOnly({"name", "description", "seed", "robots", "world", "steps", "expect"});
+  r.AcceptOnly({"name", "description", "seed", "monte_carlo", "robots", "world", "steps", "expect"});
   Scenario s;
   s.file = path;
   s.name = ReadIdentifier(r.Required("name"), "a scenario name");
   s.description = r.String("description", "");
   s.seed = static_cast<std::uint64_t>(r.Integer("seed", 0, Range::Between(0, 9.007199254740992e15)));
+
+  if (auto mc = r.Optional("monte_carlo")) {
+    MapReader m(*mc);
+    s.monte_carlo_trials = static_cast<int>(m.Required("trials").AsInteger(Range::Between(1, 100000)));
+    m.Finish();
+  }
 
   const YamlValue robots = r.Required("robots");
   for (const YamlValue& robot : robots.AsSequence()) {
@@ -153,7 +192,7 @@ Scenario LoadScenario(const std::string& path) {
   }
   if (s.robots.empty()) robots.Fail("expected at least one robot");
 
-  s.world = ParseWorld(r.Optional("world"), path);
+  ParseWorld(r.Optional("world"), path, &s);
 
   const YamlValue steps = r.Required("steps");
   std::set<std::string> step_names;

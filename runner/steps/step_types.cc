@@ -1,8 +1,10 @@
 #include "runner/steps/step_types.h"
 
+#include "runner/steps/calibrate_geometry_step.h"
 #include "runner/steps/track_joint_trajectory_step.h"
 #include "runner/steps/plan_joint_path_step.h"
 #include "runner/steps/execute_trajectory_step.h"
+#include "runner/steps/follow_head_step.h"
 
 namespace testbed::runner {
 
@@ -10,8 +12,10 @@ const std::vector<StepTypeInfo>& StepTypes() {
   // One line per step type.
   static const std::vector<StepTypeInfo> types = {
       TrackJointTrajectoryStepType(),
+      CalibrateGeometryStepType(),
       PlanJointPathStepType(),
       ExecuteTrajectoryStepType(),
+      FollowHeadStepType(),
   };
   return types;
 }

@@ -1,0 +1,333 @@
+#include "calib/eccentricity.h"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include <ceres/ceres.h>
+
+#include "models/kinematics/elementary_transforms.h"
+
+namespace testbed::calib {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kErrors = 5;
+constexpr int kPerJoint = 15;
+
+Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d S;
+  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return S;
+}
+
+// Value and the three partials of one error in the given form.
+void ErrorTerm(const double* x15, int k, double q, EccentricModel::Form form, double* e, double d[3]) {
+  const double D = x15[k], p2 = x15[kErrors + k], p3 = x15[2 * kErrors + k];
+  if (form == EccentricModel::Form::kAmplitudePhase) {
+    const double s = std::sin(q + p3), c = std::cos(q + p3);
+    *e = D + p2 * s;
+    d[0] = 1.0;
+    d[1] = s;
+    d[2] = p2 * c;
+  } else {
+    const double s = std::sin(q), c = std::cos(q);
+    *e = D + p2 * s + p3 * c;
+    d[0] = 1.0;
+    d[1] = s;
+    d[2] = c;
+  }
+}
+
+// Eq. 18 as one Ceres residual block: r_ij = |u_ij^LT| − |u_ij^model| over
+// every pair i < j of [fixed points, readings]; one 15-parameter block per
+// joint. Point Jacobians are computed once per evaluation.
+class PairDistanceCost : public ceres::CostFunction {
+ public:
+  PairDistanceCost(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
+                   const std::vector<Eigen::Vector3d>& p_M, const std::vector<Eigen::Vector3d>& fixed_M,
+                   EccentricModel::Form form)
+      : model_(model), q_(q), form_(form), nfixed_(static_cast<int>(fixed_M.size())) {
+    measured_ = fixed_M;
+    measured_.insert(measured_.end(), p_M.begin(), p_M.end());
+    const long N = static_cast<long>(measured_.size());
+    set_num_residuals(static_cast<int>(N * (N - 1) / 2));
+    for (int j = 0; j < model.chain().num_joints(); ++j) mutable_parameter_block_sizes()->push_back(kPerJoint);
+    target_.reserve(static_cast<size_t>(num_residuals()));
+    for (long i = 0; i < N; ++i) {
+      for (long j = i + 1; j < N; ++j) {
+        target_.push_back((measured_[static_cast<size_t>(i)] - measured_[static_cast<size_t>(j)]).norm());
+      }
+    }
+    fixed_ = fixed_M;
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const int n = model_.chain().num_joints();
+    Eigen::VectorXd x(kPerJoint * n);
+    for (int j = 0; j < n; ++j) {
+      for (int k = 0; k < kPerJoint; ++k) x[kPerJoint * j + k] = parameters[j][k];
+    }
+    const size_t N = measured_.size();
+    std::vector<Eigen::Vector3d> m(N);
+    std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> J(N);
+    const bool want_J = jacobians != nullptr;
+    for (size_t i = 0; i < N; ++i) {
+      if (static_cast<int>(i) < nfixed_) {
+        m[i] = fixed_[i];
+        if (want_J) J[i] = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, kPerJoint * n);
+      } else {
+        m[i] = model_.Point(q_[i - static_cast<size_t>(nfixed_)], x, form_, want_J ? &J[i] : nullptr);
+      }
+    }
+    size_t r = 0;
+    Eigen::RowVectorXd g(kPerJoint * n);
+    for (size_t i = 0; i < N; ++i) {
+      for (size_t j = i + 1; j < N; ++j, ++r) {
+        const Eigen::Vector3d u = m[i] - m[j];
+        const double len = u.norm();
+        residuals[r] = target_[r] - len;
+        if (!want_J) continue;
+        const Eigen::RowVector3d uh = (u / len).transpose();
+        g.noalias() = -uh * (J[i] - J[j]);
+        for (int b = 0; b < n; ++b) {
+          if (jacobians[b] == nullptr) continue;
+          for (int k = 0; k < kPerJoint; ++k) jacobians[b][r * kPerJoint + static_cast<size_t>(k)] = g[kPerJoint * b + k];
+        }
+      }
+    }
+    return true;
+  }
+
+ private:
+  const EccentricModel& model_;
+  const std::vector<Eigen::VectorXd>& q_;
+  EccentricModel::Form form_;
+  int nfixed_;
+  std::vector<Eigen::Vector3d> measured_;
+  std::vector<Eigen::Vector3d> fixed_;
+  std::vector<double> target_;
+};
+
+struct StageResult {
+  ceres::Solver::Summary summary;
+};
+
+void Solve(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q, const std::vector<Eigen::Vector3d>& p,
+           const std::vector<Eigen::Vector3d>& fixed, EccentricModel::Form form, const EccentricityOptions& options,
+           Eigen::VectorXd* x, ceres::Solver::Summary* summary) {
+  const int n = model.chain().num_joints();
+  ceres::Problem::Options problem_options;
+  ceres::Problem problem(problem_options);
+  std::vector<double*> blocks;
+  for (int j = 0; j < n; ++j) blocks.push_back(x->data() + kPerJoint * j);
+  problem.AddResidualBlock(new PairDistanceCost(model, q, p, fixed, form), nullptr, blocks);
+  ceres::Solver::Options solver;
+  solver.minimizer_type = ceres::TRUST_REGION;
+  solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  solver.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+  solver.max_num_iterations = options.max_iterations;
+  solver.function_tolerance = options.function_tolerance;
+  solver.parameter_tolerance = options.parameter_tolerance;
+  solver.gradient_tolerance = options.gradient_tolerance;
+  solver.num_threads = 1;
+  solver.logging_type = ceres::SILENT;
+  ceres::Solve(solver, &problem, summary);
+}
+
+}  // namespace
+
+EccentricityParameters EccentricityParameters::Zero(int num_joints) {
+  return {Eigen::MatrixXd::Zero(num_joints, kErrors), Eigen::MatrixXd::Zero(num_joints, kErrors),
+          Eigen::MatrixXd::Zero(num_joints, kErrors)};
+}
+
+Eigen::VectorXd EccentricityParameters::ToVector() const {
+  const int n = num_joints();
+  Eigen::VectorXd x(kPerJoint * n);
+  for (int j = 0; j < n; ++j) {
+    for (int k = 0; k < kErrors; ++k) {
+      x[kPerJoint * j + k] = D(j, k);
+      x[kPerJoint * j + kErrors + k] = A(j, k);
+      x[kPerJoint * j + 2 * kErrors + k] = phi(j, k);
+    }
+  }
+  return x;
+}
+
+EccentricityParameters EccentricityParameters::FromVector(const Eigen::VectorXd& x, int num_joints) {
+  if (x.size() != kPerJoint * num_joints) {
+    throw std::invalid_argument("eccentricity vector of size " + std::to_string(x.size()) + " for " +
+                                std::to_string(num_joints) + " joints (expected 15 per joint)");
+  }
+  EccentricityParameters p = Zero(num_joints);
+  for (int j = 0; j < num_joints; ++j) {
+    for (int k = 0; k < kErrors; ++k) {
+      p.D(j, k) = x[kPerJoint * j + k];
+      p.A(j, k) = x[kPerJoint * j + kErrors + k];
+      p.phi(j, k) = x[kPerJoint * j + 2 * kErrors + k];
+    }
+  }
+  return p;
+}
+
+double EccentricityParameters::Evaluate(int joint, int error, double q) const {
+  return D(joint, error) + A(joint, error) * std::sin(q + phi(joint, error));
+}
+
+void EccentricityParameters::Normalise() {
+  for (int j = 0; j < num_joints(); ++j) {
+    for (int k = 0; k < kErrors; ++k) {
+      double& a = A(j, k);
+      double& f = phi(j, k);
+      f = std::remainder(f, 2.0 * kPi);  // (−π, π]
+      if (f > kPi / 2) {
+        f -= kPi;
+        a = -a;
+      } else if (f <= -kPi / 2) {
+        f += kPi;
+        a = -a;
+      }
+    }
+  }
+}
+
+EccentricModel::EccentricModel(models::KinematicChain chain, const Eigen::Vector3d& reflector_F)
+    : chain_(std::move(chain)), reflector_F_(reflector_F) {}
+
+Eigen::Vector3d EccentricModel::Point(const Eigen::VectorXd& q, const Eigen::VectorXd& x, Form form,
+                                      Eigen::Matrix<double, 3, Eigen::Dynamic>* J) const {
+  const int n = chain_.num_joints();
+  // Forward pass: T_pre[i] = frame in which E_i acts; E_i; the point.
+  std::vector<Eigen::Isometry3d> T_pre(static_cast<size_t>(n));
+  std::vector<double> e(static_cast<size_t>(kErrors * n));
+  std::vector<double> de(static_cast<size_t>(3 * kErrors * n));
+  Eigen::Isometry3d T = chain_.X_WB();
+  for (int i = 0; i < n; ++i) {
+    T = T * chain_.before_joint(i);
+    T_pre[static_cast<size_t>(i)] = T;
+    const double* xi = x.data() + kPerJoint * i;
+    for (int k = 0; k < kErrors; ++k) {
+      ErrorTerm(xi, k, q[i], form, &e[static_cast<size_t>(kErrors * i + k)], &de[static_cast<size_t>(3 * (kErrors * i + k))]);
+    }
+    const double* ei = &e[static_cast<size_t>(kErrors * i)];
+    Eigen::Isometry3d E = Eigen::Isometry3d::Identity();
+    E.translation() = Eigen::Vector3d(ei[0], ei[1], ei[2]);
+    E.linear() = (Eigen::AngleAxisd(ei[3], Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(ei[4], Eigen::Vector3d::UnitY()))
+                     .toRotationMatrix();
+    T = T * E * models::RotZ(q[i] + chain_.theta_offset(i)) * chain_.after_joint(i);
+  }
+  const Eigen::Vector3d p = T * (chain_.X_NT() * reflector_F_);
+  if (J == nullptr) return p;
+  J->setZero(3, kPerJoint * n);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Isometry3d& Tp = T_pre[static_cast<size_t>(i)];
+    const double* ei = &e[static_cast<size_t>(kErrors * i)];
+    const Eigen::Matrix3d Rx = Eigen::AngleAxisd(ei[3], Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const Eigen::Matrix3d Ry = Eigen::AngleAxisd(ei[4], Eigen::Vector3d::UnitY()).toRotationMatrix();
+    // v = E·w = Tp⁻¹·p; w = E⁻¹·v.
+    const Eigen::Vector3d v = Tp.inverse() * p;
+    const Eigen::Vector3d w = (Rx * Ry).transpose() * (v - Eigen::Vector3d(ei[0], ei[1], ei[2]));
+    Eigen::Matrix<double, 3, kErrors> dp_de;
+    dp_de.leftCols<3>() = Tp.linear();
+    dp_de.col(3) = Tp.linear() * (Rx * Skew(Eigen::Vector3d::UnitX()) * Ry * w);
+    dp_de.col(4) = Tp.linear() * (Rx * Ry * Skew(Eigen::Vector3d::UnitY()) * w);
+    for (int k = 0; k < kErrors; ++k) {
+      const double* d = &de[static_cast<size_t>(3 * (kErrors * i + k))];
+      J->col(kPerJoint * i + k) = dp_de.col(k) * d[0];
+      J->col(kPerJoint * i + kErrors + k) = dp_de.col(k) * d[1];
+      J->col(kPerJoint * i + 2 * kErrors + k) = dp_de.col(k) * d[2];
+    }
+  }
+  return p;
+}
+
+bool EccentricityOptions::IsValid(std::string* why) const {
+  if (max_iterations < 1) {
+    *why = "max_iterations must be at least 1";
+    return false;
+  }
+  if (!(function_tolerance > 0) || !(parameter_tolerance > 0) || !(gradient_tolerance > 0)) {
+    *why = "tolerances must be positive";
+    return false;
+  }
+  return true;
+}
+
+std::vector<Eigen::Vector3d> EccentricModelPoints(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
+                                                  const EccentricityParameters& p) {
+  const Eigen::VectorXd x = p.ToVector();
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(q.size());
+  for (const Eigen::VectorXd& qk : q) out.push_back(model.Point(qk, x, EccentricModel::Form::kAmplitudePhase, nullptr));
+  return out;
+}
+
+EccentricityResult IdentifyEccentricity(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
+                                        const std::vector<Eigen::Vector3d>& p_M,
+                                        const std::vector<Eigen::Vector3d>& fixed_M,
+                                        const EccentricityOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("eccentricity options: " + why);
+  const int n = model.chain().num_joints();
+  if (q.size() != p_M.size()) {
+    throw std::invalid_argument("eccentricity: " + std::to_string(q.size()) + " configurations and " +
+                                std::to_string(p_M.size()) + " readings");
+  }
+  const long N = static_cast<long>(q.size() + fixed_M.size());
+  if (N * (N - 1) / 2 < kPerJoint * n) {
+    throw std::invalid_argument("eccentricity: " + std::to_string(N) + " points give " +
+                                std::to_string(N * (N - 1) / 2) + " distances, fewer than the " +
+                                std::to_string(kPerJoint * n) + " parameters");
+  }
+  for (const Eigen::VectorXd& qk : q) {
+    if (qk.size() != n) throw std::invalid_argument("eccentricity: a configuration has the wrong size");
+  }
+  EccentricityResult result;
+  result.before = PairwiseDistanceErrors(p_M, ModelPoints(model.chain(), q, model.reflector_F()));
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(kPerJoint * n);
+  ceres::Solver::Summary summary;
+  bool first = true;
+  if (options.sine_cosine_start) {
+    Solve(model, q, p_M, fixed_M, EccentricModel::Form::kSineCosine, options, &x, &summary);
+    result.initial_cost = summary.initial_cost;
+    result.iterations += static_cast<int>(summary.iterations.size());
+    first = false;
+    // (D, a, b) → (D, A, φ): a·sin q + b·cos q = A·sin(q + φ), A = |(a, b)|, φ = atan2(b, a).
+    for (int j = 0; j < n; ++j) {
+      for (int k = 0; k < kErrors; ++k) {
+        double& a = x[kPerJoint * j + kErrors + k];
+        double& b = x[kPerJoint * j + 2 * kErrors + k];
+        const double A = std::hypot(a, b), phi = std::atan2(b, a);
+        a = A;
+        b = phi;
+      }
+    }
+  }
+  Solve(model, q, p_M, fixed_M, EccentricModel::Form::kAmplitudePhase, options, &x, &summary);
+  if (first) result.initial_cost = summary.initial_cost;
+  result.iterations += static_cast<int>(summary.iterations.size());
+  result.final_cost = summary.final_cost;
+  result.converged = summary.termination_type == ceres::CONVERGENCE;
+  result.termination = summary.message;
+  result.num_residuals = N * (N - 1) / 2;
+  result.parameters = EccentricityParameters::FromVector(x, n);
+  result.parameters.Normalise();
+  result.after = PairwiseDistanceErrors(p_M, EccentricModelPoints(model, q, result.parameters));
+  return result;
+}
+
+std::string EccentricityResult::FullReport() const {
+  char buf[512];
+  std::snprintf(buf, sizeof(buf),
+                "eccentricity LM: %s after %d iterations (%s); %ld distances; cost %.6g -> %.6g m^2; "
+                "distance error avg %.4f -> %.4f mm, max %.4f -> %.4f mm",
+                converged ? "converged" : "NOT converged", iterations, termination.c_str(), num_residuals,
+                initial_cost, final_cost, before.average_m * 1e3, after.average_m * 1e3, before.max_m * 1e3,
+                after.max_m * 1e3);
+  return buf;
+}
+
+}  // namespace testbed::calib

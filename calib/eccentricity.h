@@ -1,0 +1,104 @@
+#pragma once
+// Eccentricity identification of seed 002 §6: on top of the circle point
+// kinematics, each joint's five motion errors δx, δy, δz, εx, εy are modelled
+// as D + A·sin(θ + φ) (eqs. 12–17, T = 2π) and acting as the error matrix of
+// eq. 10–11 in the joint's frame; the 90-parameter vector X (D, A, φ for five
+// errors on six joints) is found by Ceres Levenberg–Marquardt on the
+// criterion of eq. 18 (all point pairs, tracker distance − model distance),
+// with the centres of circles 1, 3 and 5 as fixed points that the error
+// matrices do not move. Only tracker readings, encoder angles and the
+// circle-point model go in.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "calib/circle_point.h"
+#include "models/kinematics/kinematic_chain.h"
+
+namespace testbed::calib {
+
+/// X in matrix form: row = joint, column = error (δx, δy, δz, εx, εy); D and
+/// A in m (δ) or rad (ε), φ in rad.
+struct EccentricityParameters {
+  Eigen::MatrixXd D, A, phi;
+
+  static EccentricityParameters Zero(int num_joints);
+  int num_joints() const { return static_cast<int>(D.rows()); }
+  /// The seed's ordering: per joint Dδx…Dεy, Aδx…Aεy, φδx…φεy (15 per joint).
+  Eigen::VectorXd ToVector() const;
+  static EccentricityParameters FromVector(const Eigen::VectorXd& x, int num_joints);
+  /// D + A·sin(q + φ) of joint `joint`'s error `error` at joint angle q.
+  double Evaluate(int joint, int error, double q) const;
+  /// Rewrites every (A, φ) as the equivalent pair with φ in (−π/2, π/2]
+  /// (A may then be negative, as in the seed's Tables 6–7).
+  void Normalise();
+};
+
+/// The eccentric kinematic model: A_j = before_j · E_j(q_j) · Rz(q_j + θ0_j) ·
+/// after_j with E_j = T(δ)·Rx(εx)·Ry(εy) (seed 002 eq. 10 without the
+/// rotation), evaluated at the encoder angle q_j.
+class EccentricModel {
+ public:
+  /// `chain` has its base in the measurement frame M; `reflector_F` is the
+  /// reflector in the flange frame.
+  EccentricModel(models::KinematicChain chain, const Eigen::Vector3d& reflector_F);
+
+  const models::KinematicChain& chain() const { return chain_; }
+  const Eigen::Vector3d& reflector_F() const { return reflector_F_; }
+
+  /// Parametrisation of the 15 numbers per joint: the seed's (D, A, φ) or
+  /// the equivalent linear (D, a, b) with D + a·sin q + b·cos q.
+  enum class Form { kAmplitudePhase, kSineCosine };
+
+  /// The reflector in M at q for the 15n parameters `x` (in `form`); if `J`
+  /// is not null it receives ∂p/∂x (3 × 15n).
+  Eigen::Vector3d Point(const Eigen::VectorXd& q, const Eigen::VectorXd& x, Form form,
+                        Eigen::Matrix<double, 3, Eigen::Dynamic>* J) const;
+
+ private:
+  models::KinematicChain chain_;
+  Eigen::Vector3d reflector_F_;
+};
+
+struct EccentricityOptions {
+  int max_iterations = 60;  ///< per stage
+  /// Stage 1 solves the same criterion in the linear sine–cosine form from
+  /// X = 0 (where ∂/∂φ vanishes), then stage 2 polishes in the seed's (D, A,
+  /// φ) form; false runs stage 2 alone from X = 0, as the seed did.
+  bool sine_cosine_start = true;
+  double function_tolerance = 1e-12;
+  double parameter_tolerance = 1e-12;
+  double gradient_tolerance = 1e-16;
+
+  bool IsValid(std::string* why) const;
+};
+
+struct EccentricityResult {
+  EccentricityParameters parameters;  ///< normalised
+  bool converged = false;
+  std::string termination;
+  int iterations = 0;
+  long num_residuals = 0;
+  double initial_cost = 0.0;  ///< ½ Σ r² (m²)
+  double final_cost = 0.0;
+  DistanceErrors before;  ///< circle-point model, measured points only
+  DistanceErrors after;   ///< with the identified errors
+  std::string FullReport() const;
+};
+
+/// Identifies X from readings p_M at encoder angles q (same size, ≥ 3),
+/// with `fixed_M` prepended to both point lists (eq. 18's fixed points).
+/// Throws std::invalid_argument on bad input; non-convergence is reported in
+/// the result.
+EccentricityResult IdentifyEccentricity(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
+                                        const std::vector<Eigen::Vector3d>& p_M,
+                                        const std::vector<Eigen::Vector3d>& fixed_M,
+                                        const EccentricityOptions& options = {});
+
+/// The model's reflector positions for parameters `p` (seed form).
+std::vector<Eigen::Vector3d> EccentricModelPoints(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
+                                                  const EccentricityParameters& p);
+
+}  // namespace testbed::calib

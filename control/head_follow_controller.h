@@ -1,0 +1,126 @@
+#pragma once
+// The camera-platform controller of seed 004 §3.3 (figure 3.2), one call per
+// 250 Hz tick: seven ToF ranges → pose (§2.7) → moving median with k-sigma
+// rejection → per-axis Kalman (eq. 2.22) with the platform velocity measured
+// from the joint velocities through the Jacobian and rotated into the
+// platform frame → PD on Cartesian acceleration (eq. 2.13, 2.16) and on the
+// quaternion-log orientation error (eq. 2.18), gains by pole placement →
+// integrated to a Cartesian velocity → J⁺ by LU plus a null-space mid-ranging
+// P controller on ABB joint 7 (eq. 2.34–2.35) → integrated to joint
+// references → saturated to Table 3.2's limits. A SafetySupervisor turns a
+// lost sensor or an invalid estimate into a controlled stop.
+//
+// Inputs are only the ToF samples, the joint encoders and the nominal chain
+// (with the platform design as its tool); never the simulated truth.
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "control/axis_kalman.h"
+#include "control/discrete_pd.h"
+#include "control/median_filter.h"
+#include "control/pseudo_inverse.h"
+#include "control/safety_supervisor.h"
+#include "control/tof_pose.h"
+#include "models/kinematics/camera_platform.h"
+#include "models/kinematics/robot_catalog.h"
+
+namespace testbed::control {
+
+class HeadFollowController {
+ public:
+  struct Options {
+    double h_s = 0.004;  ///< control period (s): 250 Hz as in §3.1
+    bool median_enabled = true;
+    double median_k_sigma = 10.0;  ///< §4.3: 2 delays, 10 rejects outliers only
+    int median_window = 25;        ///< samples (0.1 s at 250 Hz)
+    Pose6 sigma = Table41Sigma();  ///< σ per axis for the rejection
+    /// §4.1–4.2: kp = 16, kv = 2 for position; kp = 1, kv = 1 for orientation.
+    AxisKalman::Options kalman_position{16.0, 2.0, 0.004};
+    AxisKalman::Options kalman_orientation{1.0, 1.0, 0.004};
+    double position_pole_rad_s = 2.0;     ///< double pole at −c (§4.3: 2)
+    double orientation_pole_rad_s = 0.5;  ///< double pole at −c (§4.3: 0.5)
+    double derivative_filter_N = 10.0;    ///< N of eq. 2.14
+    int midrange_joint = 2;               ///< chain index of ABB joint 7
+    double midrange_reference_rad = 0.0;
+    double midrange_gain_per_s = 0.5;     ///< P gain of the mid-ranging loop
+    int init_samples = 25;                ///< pose samples whose median is the reference
+    SafetySupervisor::Options safety;
+
+    bool IsValid(std::string* why) const;
+  };
+
+  enum class Mode { kIdle, kInitialising, kTracking, kStopping, kStopped };
+
+  /// `arm`: the nominal description (chain, limits); the platform design
+  /// becomes the chain's tool, so J and FK refer to the platform frame.
+  HeadFollowController(const models::RobotDescription& arm,
+                       const models::CameraPlatformDesign& design, Options options);
+
+  /// Holds the arm at q (at rest) and starts collecting reference samples.
+  void Start(const Eigen::VectorXd& q);
+  /// One control tick at time `now_s` with the latest ToF samples and the
+  /// encoder readings; updates q_ref() and dq_ref(). Allocation-free.
+  void Step(const std::array<TofSample, 7>& tof, double now_s, const Eigen::VectorXd& q,
+            const Eigen::VectorXd& dq);
+
+  const Eigen::VectorXd& q_ref() const { return q_ref_; }
+  const Eigen::VectorXd& dq_ref() const { return dq_ref_; }
+  Mode mode() const { return mode_; }
+  const SafetySupervisor& supervisor() const { return supervisor_; }
+
+  /// Diagnostics of the last tick.
+  const Pose6& measured_pose() const { return measured_; }
+  const Pose6& estimated_pose() const { return estimate_; }
+  const Pose6& reference_pose() const { return reference_; }
+  const std::array<bool, 6>& accepted() const { return accepted_; }
+  /// Cartesian velocity command ξ (base frame: linear; angular).
+  const Eigen::Matrix<double, 6, 1>& xi() const { return xi_; }
+  /// Ticks on which a joint reference was clipped to its limit, total.
+  long joint_limit_hits() const { return joint_limit_hits_; }
+  long rejected_samples() const { return rejected_samples_; }
+  const models::KinematicChain& chain() const { return chain_; }
+
+ private:
+  void Initialise(const std::array<TofSample, 7>& tof);
+  void Track(double now_s, const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
+  void Stop(double now_s);
+  void IntegrateAndSaturate();
+
+  const models::RobotDescription& arm_;
+  models::CameraPlatformDesign design_;
+  Options options_;
+  models::KinematicChain chain_;
+  models::ChainData chain_data_;
+  RedundancyResolver resolver_;
+  SafetySupervisor supervisor_;
+  std::vector<MovingMedianRejector> medians_;
+  std::vector<AxisKalman> kalman_;
+  DiscretePd3 pd_position_;
+  DiscretePd3 pd_orientation_;
+  Mode mode_ = Mode::kIdle;
+
+  std::array<double, 7> ranges_{};
+  std::vector<Pose6> init_buffer_;
+  std::vector<double> scratch_;
+  Pose6 measured_ = Pose6::Zero();
+  Pose6 estimate_ = Pose6::Zero();
+  Pose6 reference_ = Pose6::Zero();
+  Eigen::Quaterniond q_reference_ = Eigen::Quaterniond::Identity();
+  std::array<bool, 6> accepted_{};
+  Eigen::Matrix<double, 6, 1> u_ = Eigen::Matrix<double, 6, 1>::Zero();   // P frame
+  Eigen::Matrix<double, 6, 1> xi_ = Eigen::Matrix<double, 6, 1>::Zero();  // base frame
+  Eigen::Matrix<double, 6, 1> xi_measured_ = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::VectorXd q_ref_, dq_ref_, dq_stop_from_, b_;
+  long joint_limit_hits_ = 0;
+  long rejected_samples_ = 0;
+};
+
+const char* ModeName(HeadFollowController::Mode mode);
+
+}  // namespace testbed::control

@@ -1,0 +1,507 @@
+#include "runner/steps/calibrate_geometry_step.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+#include "calib/geometric_model.h"
+#include "calib/identification.h"
+#include "calib/pose_selection.h"
+#include "models/kinematics/robot_catalog.h"
+#include "runner/run/run_context.h"
+#include "runner/steps/calibration/candidate_poses.h"
+#include "runner/world/laser_tracker_sensor.h"
+
+namespace testbed::runner {
+namespace {
+
+using calib::GeometricModel;
+using calib::PoseMeasurement;
+
+std::string Fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), format, v);
+  return buf;
+}
+
+// ---- measuring (simulation side: the tracker reads the true robot) --------
+
+struct MeasuredSet {
+  std::vector<PoseMeasurement> poses;
+  int missed = 0;  // readings the tracker could not take
+};
+
+MeasuredSet Measure(sim::World& world, const sim::RobotBinding& robot, sim::LaserTracker& tracker,
+                    const std::vector<int>& sites, const std::vector<CandidatePose>& poses,
+                    const std::vector<int>& which) {
+  MeasuredSet out;
+  const sim::LaserTrackerOptions& spec = tracker.options();
+  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(robot.num_joints());
+  for (int index : which) {
+    const CandidatePose& pose = poses[static_cast<size_t>(index)];
+    world.SetJointState(robot, pose.q, rest);
+    PoseMeasurement m;
+    m.q = world.JointPositions(robot);  // the encoders
+    // Only the reflectors the plan expects to see are shot at; a planned
+    // reading the tracker cannot take is a gap, counted.
+    for (int k : pose.visible_reflectors) {
+      const sim::TrackerReading reading = tracker.Measure(world, sites[static_cast<size_t>(k)]);
+      if (!reading.ok()) {
+        ++out.missed;
+        continue;
+      }
+      m.reflectors.push_back(k);
+      m.p_T.push_back(reading.Cartesian());
+      // The covariance the estimator assumes: the tracker's specification at
+      // the measured point.
+      m.covariance_T.push_back(sim::CartesianCovariance(spec, m.p_T.back()));
+    }
+    if (!m.reflectors.empty()) out.poses.push_back(std::move(m));
+  }
+  return out;
+}
+
+std::vector<int> All(int n) {
+  std::vector<int> v(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) v[static_cast<size_t>(i)] = i;
+  return v;
+}
+
+// ---- estimator side ---------------------------------------------------------
+
+// Whitened identification Jacobian of a candidate (predicted-visible rows).
+Eigen::MatrixXd CandidateJacobian(const GeometricModel& model, const CandidatePose& c,
+                                  const sim::LaserTrackerOptions& spec, bool whiten) {
+  Eigen::VectorXd p;
+  Eigen::MatrixXd J;
+  model.PointsAndJacobian(c.q, Eigen::VectorXd::Zero(model.num_parameters()), &p, &J);
+  Eigen::MatrixXd out(3 * static_cast<Eigen::Index>(c.visible_reflectors.size()), J.cols());
+  for (size_t r = 0; r < c.visible_reflectors.size(); ++r) {
+    const int k = c.visible_reflectors[r];
+    Eigen::Matrix3d W = Eigen::Matrix3d::Identity();
+    if (whiten) {
+      W = sim::CartesianCovariance(spec, p.segment<3>(3 * k)).inverse().llt().matrixL().transpose();
+    }
+    out.middleRows(3 * static_cast<Eigen::Index>(r), 3) = W * J.middleRows(3 * k, 3);
+  }
+  return out;
+}
+
+struct Estimate {
+  GeometricModel model;
+  calib::IdentificationResult result;
+};
+
+Estimate IdentifyFrom(const GeometricModel& prior, const std::vector<PoseMeasurement>& measurements,
+                      const calib::IdentificationOptions& options, const std::string& what) {
+  GeometricModel model = prior;
+  model.set_X_TB0(calib::RegisterBase(prior, measurements));
+  calib::IdentificationResult r =
+      calib::Identify(model, measurements, Eigen::VectorXd::Zero(model.num_parameters()), options);
+  if (!r.converged) throw std::runtime_error(what + ": Ceres did not converge: " + r.termination);
+  return {model, r};
+}
+
+// Position errors of a model's predictions against `reference` points.
+struct ErrorStats {
+  double mean = 0, rms = 0, max = 0;
+};
+
+ErrorStats Errors(const Estimate& e, const std::vector<PoseMeasurement>& reference) {
+  ErrorStats s;
+  int n = 0;
+  Eigen::VectorXd p;
+  for (const PoseMeasurement& m : reference) {
+    e.model.Points(m.q, e.result.pi, &p);
+    for (size_t r = 0; r < m.reflectors.size(); ++r) {
+      const double err = (p.segment<3>(3 * m.reflectors[r]) - m.p_T[r]).norm();
+      s.mean += err;
+      s.rms += err * err;
+      s.max = std::max(s.max, err);
+      ++n;
+    }
+  }
+  s.mean /= n;
+  s.rms = std::sqrt(s.rms / n);
+  return s;
+}
+
+// ---- scoring side (reads the truth) -----------------------------------------
+
+// The true reflector positions in the true tracker frame at the same poses
+// and encoder values as `measured`.
+std::vector<PoseMeasurement> TruePoints(sim::World& world, const sim::RobotBinding& robot,
+                                        const Eigen::Isometry3d& X_WS_true, const std::vector<int>& sites,
+                                        const std::vector<PoseMeasurement>& measured) {
+  std::vector<PoseMeasurement> out = measured;
+  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(robot.num_joints());
+  for (PoseMeasurement& m : out) {
+    world.SetJointState(robot, m.q, rest);
+    m.reflectors.clear();
+    m.p_T.clear();
+    m.covariance_T.clear();
+    for (size_t k = 0; k < sites.size(); ++k) {
+      const Eigen::Vector3d p_W(Eigen::Map<const Eigen::Vector3d>(world.data()->site_xpos + 3 * sites[k]));
+      m.reflectors.push_back(static_cast<int>(k));
+      m.p_T.push_back(X_WS_true.inverse() * p_W);
+      m.covariance_T.push_back(1e-12 * Eigen::Matrix3d::Identity());
+    }
+  }
+  return out;
+}
+
+// The truth expressed in the estimator's own parameters: the noiseless fit of
+// the same model (same X_TB0) to the true points. Zero residual proves the
+// injected errors lie in the model.
+Eigen::VectorXd TruthEquivalent(const GeometricModel& model, const std::vector<PoseMeasurement>& truth,
+                                const Eigen::VectorXd& start) {
+  calib::IdentificationOptions options;
+  options.max_iterations = 200;
+  const calib::IdentificationResult r = calib::Identify(model, truth, start, options);
+  const double rms = std::sqrt(2.0 * r.final_cost / r.num_residuals) * 1e-6;  // σ = 1 µm
+  if (rms > 1e-9) {
+    throw std::runtime_error("the injected errors are not representable by the model (noiseless fit "
+                             "residual " + Fmt("%.3g", rms) + " m)");
+  }
+  return r.pi;
+}
+
+// Which irreducible parameter (and sign) a table entry maps onto, found by a
+// noiseless fit of a unit perturbation of the nominal table.
+std::pair<int, double> MapTableEntry(const models::RobotDescription& robot, const GeometricModel& model,
+                                     const std::vector<CandidatePose>& poses, const std::string& entry) {
+  std::vector<models::JointGeometry> joints = robot.chain.joints();
+  const size_t digit = entry.find_first_of("0123456789");
+  const std::string field = entry.substr(0, digit);
+  const int j = std::stoi(entry.substr(digit)) - 1;
+  const double h = 1e-5;
+  if (field == "q") joints[static_cast<size_t>(j)].theta_offset_rad += h;
+  else if (field == "a") joints[static_cast<size_t>(j)].a_m += h;
+  else if (field == "d") joints[static_cast<size_t>(j)].d_m += h;
+  else if (field == "alpha") joints[static_cast<size_t>(j)].alpha_rad += h;
+  const models::KinematicChain perturbed(joints, model.X_TB0(), robot.chain.X_NT());
+  std::vector<PoseMeasurement> truth;
+  const std::vector<Eigen::Vector3d> refl = model.Reflectors(Eigen::VectorXd::Zero(model.num_parameters()));
+  for (size_t i = 0; i < poses.size() && i < 60; ++i) {
+    PoseMeasurement m;
+    m.q = poses[i].q;
+    const Eigen::Isometry3d X = perturbed.ToolPose(m.q);
+    for (size_t k = 0; k < refl.size(); ++k) {
+      m.reflectors.push_back(static_cast<int>(k));
+      m.p_T.push_back(X * refl[k]);
+      m.covariance_T.push_back(1e-12 * Eigen::Matrix3d::Identity());
+    }
+    truth.push_back(m);
+  }
+  const Eigen::VectorXd pi = TruthEquivalent(model, truth, Eigen::VectorXd::Zero(model.num_parameters()));
+  Eigen::Index best = 0;
+  pi.cwiseAbs().maxCoeff(&best);
+  return {static_cast<int>(best), pi[best] / h};
+}
+
+// ---- parsing ------------------------------------------------------------------
+
+std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
+  CalibrateGeometryConfig c;
+  const YamlValue robot = r.Required("robot");
+  c.robot = robot.AsString();
+  if (std::find(scenario.robots.begin(), scenario.robots.end(), c.robot) == scenario.robots.end()) {
+    robot.Fail("robot '" + c.robot + "' is not listed under the scenario's 'robots'");
+  }
+  const models::RobotDescription& d = models::RobotByName(c.robot);
+  if (d.reflector_sites.empty()) robot.Fail("the " + c.robot + " carries no tracker reflectors");
+  const YamlValue tracker = r.Required("tracker");
+  c.tracker = tracker.AsString();
+  const auto& names = scenario.world.sensor_names;
+  if (std::find(names.begin(), names.end(), c.tracker) == names.end()) {
+    tracker.Fail("no sensor named '" + c.tracker + "' under world.sensors");
+  }
+  c.reflectors = static_cast<int>(
+      r.Integer("reflectors", c.reflectors, Range::Between(1, static_cast<double>(d.reflector_sites.size()))));
+  if (auto params = r.Optional("parameters")) {
+    const std::vector<calib::ModelParameter> irreducible = calib::IrreducibleParameters(d.chain, c.reflectors);
+    for (const YamlValue& p : params->AsSequence()) {
+      const std::string name = p.AsString();
+      try {
+        std::vector<std::string> one = {name};
+        GeometricModel(d.chain, std::vector<Eigen::Vector3d>(static_cast<size_t>(c.reflectors), Eigen::Vector3d::Zero()),
+                       one, Eigen::Isometry3d::Identity());
+      } catch (const std::invalid_argument& e) {
+        p.Fail(e.what());
+      }
+      c.parameters.push_back(name);
+    }
+  }
+  c.candidates = static_cast<int>(r.Integer("candidates", c.candidates, Range::Between(10, 100000)));
+  c.poses = static_cast<int>(r.Integer("poses", c.poses, Range::Between(1, 10000)));
+  if (c.poses > c.candidates) r.Required("poses").Fail("more poses than candidates");
+  if (auto design = r.Optional("design")) {
+    const std::string text = design->AsString();
+    if (text == "d_optimal") c.design = PoseDesign::kDOptimal;
+    else if (text == "test_pose") c.design = PoseDesign::kTestPose;
+    else if (text == "random") c.design = PoseDesign::kRandom;
+    else design->Fail("expected one of: d_optimal, test_pose, random; got '" + text + "'");
+  }
+  c.compare_designs = r.Bool("compare_designs", c.compare_designs);
+  c.test_poses = static_cast<int>(r.Integer("test_poses", c.test_poses, Range::Between(1, 10000)));
+  c.validation_poses = static_cast<int>(r.Integer("validation_poses", c.validation_poses, Range::Between(1, 10000)));
+  c.joint_margin_rad = r.Number("joint_margin_rad", c.joint_margin_rad, Range::Between(0, 0.5));
+  c.huber_threshold_sigma = r.Number("huber_threshold_sigma", c.huber_threshold_sigma, Range::Between(0, 100));
+  if (auto table = r.Optional("seed_table")) {
+    for (const YamlValue& e : table->AsSequence()) {
+      const std::string entry = e.AsString();
+      const size_t digit = entry.find_first_of("0123456789");
+      const std::string field = digit == std::string::npos ? entry : entry.substr(0, digit);
+      const int j = digit == std::string::npos ? 0 : std::atoi(entry.c_str() + digit);
+      if ((field != "q" && field != "a" && field != "d" && field != "alpha") || j < 1 || j > d.num_joints()) {
+        e.Fail("expected a table entry q<j>, a<j>, d<j> or alpha<j> with j in 1.." +
+               std::to_string(d.num_joints()) + ", got '" + entry + "'");
+      }
+      c.seed_table.push_back(entry);
+    }
+  }
+  return std::make_unique<CalibrateGeometryStep>(std::move(c));
+}
+
+const char* DesignName(PoseDesign d) {
+  switch (d) {
+    case PoseDesign::kDOptimal: return "d_optimal";
+    case PoseDesign::kTestPose: return "test_pose";
+    case PoseDesign::kRandom: return "random";
+  }
+  return "?";
+}
+
+}  // namespace
+
+StepTypeInfo CalibrateGeometryStepType() {
+  return {"calibrate_geometry",
+          "geometric calibration with the laser tracker: design of experiments, identification, "
+          "validation, scoring",
+          {"position_mean_before_mm", "position_rms_before_mm", "position_max_before_mm",
+           "position_mean_after_mm", "position_rms_after_mm", "position_max_after_mm",
+           "position_rms_after_true_mm", "position_max_after_true_mm", "tracker_noise_rms_mm",
+           "parameter_error_max_sigma", "parameter_error_rms_sigma", "sigma_over_crlb_max",
+           "rms_ratio_random_vs_optimal", "rms_ratio_test_pose_vs_optimal", "condition_number",
+           "parameters", "measurements", "missed_readings", "skipped_colliding",
+           "skipped_invisible", "seed_table_sign_errors", "seed_table_error_max_sigma"},
+          &Parse};
+}
+
+void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) const {
+  const CalibrateGeometryConfig& c = config_;
+  sim::World& world = context.world();
+  const sim::RobotBinding& robot = world.Robot(c.robot);
+  const models::RobotDescription& description = *robot.description;
+  const TrackerSensor& sensor = FindTrackerSensor(context, c.tracker);
+  sim::LaserTracker& tracker = *sensor.tracker;
+  const sim::LaserTrackerOptions& spec = tracker.options();  // noise and reflector type only
+  std::mt19937_64 rng(context.rng()());
+
+  // ---- estimator: candidates and design on the nominal model ----
+  NominalCell cell(context.scenario().world.model_path, context.scenario().world.objects, description,
+                   c.reflectors, sensor.X_WS_declared, spec);
+  std::vector<std::string> free = c.parameters;
+  if (free.empty()) {
+    for (const calib::ModelParameter& p : calib::IrreducibleParameters(description.chain, c.reflectors)) {
+      free.push_back(p.name);
+    }
+  }
+  const Eigen::Isometry3d X_TB_declared = sensor.X_WS_declared.inverse() * cell.X_WB();
+  const GeometricModel prior(description.chain, cell.reflectors_F(), free, X_TB_declared);
+
+  CandidateStats stats;
+  context.report_progress(0.0);
+  const std::vector<CandidatePose> candidates = cell.Draw(c.candidates, c.max_candidate_draws, c.joint_margin_rad, rng, &stats);
+  if (static_cast<int>(candidates.size()) < c.poses) {
+    throw std::runtime_error("only " + std::to_string(candidates.size()) + " usable candidate poses (" +
+                             std::to_string(stats.colliding) + " colliding, " + std::to_string(stats.invisible) +
+                             " invisible to the tracker, of " + std::to_string(stats.drawn) +
+                             " drawn); need " + std::to_string(c.poses));
+  }
+  CandidateStats other_stats;
+  const std::vector<CandidatePose> test = cell.Draw(c.test_poses, c.max_candidate_draws, c.joint_margin_rad, rng, &other_stats);
+  const std::vector<CandidatePose> validation =
+      cell.Draw(c.validation_poses, c.max_candidate_draws, c.joint_margin_rad, rng, &other_stats);
+  if (static_cast<int>(validation.size()) < c.validation_poses) {
+    throw std::runtime_error("could not draw " + std::to_string(c.validation_poses) + " visible validation poses");
+  }
+
+  std::vector<Eigen::MatrixXd> J_candidates;
+  for (const CandidatePose& p : candidates) J_candidates.push_back(CandidateJacobian(prior, p, spec, true));
+  std::vector<Eigen::MatrixXd> J_test;
+  for (const CandidatePose& p : test) J_test.push_back(CandidateJacobian(prior, p, spec, false));
+  calib::PoseSelectionOptions selection;
+  selection.num_poses = c.poses;
+  selection.seed = rng();
+  context.report_progress(0.1);
+
+  std::vector<PoseDesign> designs = {c.design};
+  if (c.compare_designs) {
+    for (PoseDesign d : {PoseDesign::kDOptimal, PoseDesign::kRandom, PoseDesign::kTestPose}) {
+      if (d != c.design) designs.push_back(d);
+    }
+  }
+  auto select = [&](PoseDesign d) {
+    switch (d) {
+      case PoseDesign::kDOptimal: return calib::SelectDOptimal(J_candidates, selection);
+      case PoseDesign::kTestPose: return calib::SelectTestPoseOptimal(J_candidates, J_test, selection);
+      case PoseDesign::kRandom: break;
+    }
+    return calib::SelectRandom(static_cast<int>(candidates.size()), selection);
+  };
+
+  // ---- measure and identify, per design ----
+  std::vector<int> sites;
+  for (int k = 0; k < c.reflectors; ++k) {
+    sites.push_back(mj_name2id(world.model(), mjOBJ_SITE, description.reflector_sites[static_cast<size_t>(k)].c_str()));
+  }
+  calib::IdentificationOptions options;
+  options.huber_threshold_sigma = c.huber_threshold_sigma;
+  std::vector<Estimate> estimates;
+  std::vector<MeasuredSet> measured;
+  for (size_t i = 0; i < designs.size(); ++i) {
+    const calib::PoseSelection chosen = select(designs[i]);
+    measured.push_back(Measure(world, robot, tracker, sites, candidates, chosen.selected));
+    estimates.push_back(IdentifyFrom(prior, measured.back().poses, options,
+                                     std::string("identification (") + DesignName(designs[i]) + " poses)"));
+    context.report_progress(0.2 + 0.6 * static_cast<double>(i + 1) / static_cast<double>(designs.size()));
+  }
+  const Estimate& after = estimates.front();
+  const std::vector<PoseMeasurement>& data = measured.front().poses;
+
+  // "Before": the nominal geometry with the base and reflectors registered.
+  std::vector<std::string> registration;
+  for (const calib::ModelParameter& p : prior.parameters()) {
+    if (p.group == calib::ModelParameter::Group::kBase || p.group == calib::ModelParameter::Group::kReflector) {
+      registration.push_back(p.name);
+    }
+  }
+  const GeometricModel nominal_prior(description.chain, cell.reflectors_F(), registration, X_TB_declared);
+  const Estimate before = IdentifyFrom(nominal_prior, data, options, "registration of the nominal model");
+
+  // Validation readings on fresh poses.
+  const MeasuredSet validation_set = Measure(world, robot, tracker, sites, validation, All(static_cast<int>(validation.size())));
+  const ErrorStats e_before = Errors(before, validation_set.poses);
+  const ErrorStats e_after = Errors(after, validation_set.poses);
+
+  // ---- scoring against the truth ----
+  const Eigen::Isometry3d X_WS_true = spec.X_WS;
+  const std::vector<PoseMeasurement> truth_validation =
+      TruePoints(world, robot, X_WS_true, sites, validation_set.poses);
+  std::vector<double> true_rms;
+  for (const Estimate& e : estimates) true_rms.push_back(Errors(e, truth_validation).rms);
+  const ErrorStats e_after_true = Errors(after, truth_validation);
+
+  std::vector<PoseMeasurement> truth_fit_set = TruePoints(world, robot, X_WS_true, sites, data);
+  truth_fit_set.insert(truth_fit_set.end(), truth_validation.begin(), truth_validation.end());
+  const Eigen::VectorXd pi_true = TruthEquivalent(after.model, truth_fit_set, after.result.pi);
+  const Eigen::VectorXd error = after.result.pi - pi_true;
+  const Eigen::VectorXd sigma = after.result.covariance.diagonal().cwiseSqrt();
+  const Eigen::MatrixXd crlb = calib::FisherInformation(after.model, data, pi_true).inverse();
+  const Eigen::VectorXd crlb_sigma = crlb.diagonal().cwiseSqrt();
+  context.RecordEstimation(name, {error, crlb.diagonal()});
+
+  double noise_sq = 0.0;
+  int noise_n = 0;
+  for (const PoseMeasurement& m : validation_set.poses) {
+    for (const Eigen::Matrix3d& cov : m.covariance_T) {
+      noise_sq += cov.trace();
+      ++noise_n;
+    }
+  }
+
+  // Condition number of the column-scaled stacked Jacobian of the design.
+  Eigen::MatrixXd stacked(0, prior.num_parameters());
+  for (const PoseMeasurement& m : data) {
+    Eigen::VectorXd p;
+    Eigen::MatrixXd J;
+    after.model.PointsAndJacobian(m.q, after.result.pi, &p, &J);
+    for (size_t r = 0; r < m.reflectors.size(); ++r) {
+      stacked.conservativeResize(stacked.rows() + 3, Eigen::NoChange);
+      stacked.bottomRows(3) = J.middleRows(3 * m.reflectors[r], 3);
+    }
+  }
+  const Eigen::VectorXd norms = stacked.colwise().norm().transpose();
+  const Eigen::MatrixXd scaled = stacked * norms.cwiseInverse().asDiagonal();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(scaled);
+  const double condition = svd.singularValues()(0) / svd.singularValues().tail(1)(0);
+
+  // ---- tables ----
+  Table params{"Parameters of " + description.name + " (" + std::to_string(prior.num_parameters()) +
+                   " irreducible, " + DesignName(designs.front()) + " poses; mm and mrad)",
+               {"parameter", "injected", "estimated", "sigma", "crlb", "|error|/sigma"},
+               {}};
+  double max_z = 0.0, sum_z2 = 0.0, max_ratio = 0.0;
+  for (int i = 0; i < prior.num_parameters(); ++i) {
+    const double z = std::abs(error[i]) / sigma[i];
+    max_z = std::max(max_z, z);
+    sum_z2 += z * z;
+    max_ratio = std::max(max_ratio, sigma[i] / crlb_sigma[i]);
+    params.rows.push_back({prior.parameters()[static_cast<size_t>(i)].name, Fmt("%+.4f", 1e3 * pi_true[i]),
+                           Fmt("%+.4f", 1e3 * after.result.pi[i]), Fmt("%.4f", 1e3 * sigma[i]),
+                           Fmt("%.4f", 1e3 * crlb_sigma[i]), Fmt("%.2f", z)});
+  }
+  context.AddTable(params);
+
+  double seed_sign_errors = 0, seed_max_z = 0;
+  if (!c.seed_table.empty()) {
+    Table seed{"Seed 001 table: recovered vs actual errors (m, rad)", {"parameter", "recovered", "actual", "sigma", "sign"}, {}};
+    for (const std::string& entry : c.seed_table) {
+      const auto [index, sign] = MapTableEntry(description, after.model, candidates, entry);
+      const double recovered = after.result.pi[index] * sign;
+      const double actual = pi_true[index] * sign;
+      const bool injected = std::abs(actual) > 1e-9;
+      const bool sign_ok = !injected || (recovered > 0) == (actual > 0);
+      if (!sign_ok && std::abs(actual) > 3 * sigma[index]) ++seed_sign_errors;
+      seed_max_z = std::max(seed_max_z, std::abs(recovered - actual) / sigma[index]);
+      seed.rows.push_back({entry + " (" + prior.parameters()[static_cast<size_t>(index)].name + ")",
+                           Fmt("%+.7f", recovered), Fmt("%+.7f", actual), Fmt("%.1e", sigma[index]),
+                           !injected ? "(none)" : sign_ok ? "right" : "WRONG"});
+    }
+    context.AddTable(seed);
+  }
+
+  // ---- metrics ----
+  auto mm = [](double m) { return 1e3 * m; };
+  context.SetMetric(name, "position_mean_before_mm", mm(e_before.mean));
+  context.SetMetric(name, "position_rms_before_mm", mm(e_before.rms));
+  context.SetMetric(name, "position_max_before_mm", mm(e_before.max));
+  context.SetMetric(name, "position_mean_after_mm", mm(e_after.mean));
+  context.SetMetric(name, "position_rms_after_mm", mm(e_after.rms));
+  context.SetMetric(name, "position_max_after_mm", mm(e_after.max));
+  context.SetMetric(name, "position_rms_after_true_mm", mm(e_after_true.rms));
+  context.SetMetric(name, "position_max_after_true_mm", mm(e_after_true.max));
+  context.SetMetric(name, "tracker_noise_rms_mm", mm(std::sqrt(noise_sq / noise_n)));
+  context.SetMetric(name, "parameter_error_max_sigma", max_z);
+  context.SetMetric(name, "parameter_error_rms_sigma", std::sqrt(sum_z2 / prior.num_parameters()));
+  context.SetMetric(name, "sigma_over_crlb_max", max_ratio);
+  context.SetMetric(name, "condition_number", condition);
+  context.SetMetric(name, "parameters", prior.num_parameters());
+  context.SetMetric(name, "measurements", static_cast<double>(data.size()));
+  context.SetMetric(name, "missed_readings", measured.front().missed + validation_set.missed);
+  context.SetMetric(name, "skipped_colliding", stats.colliding);
+  context.SetMetric(name, "skipped_invisible", stats.invisible);
+  for (size_t i = 1; i < designs.size(); ++i) {
+    if (designs[i] == PoseDesign::kRandom) context.SetMetric(name, "rms_ratio_random_vs_optimal", true_rms[i] / true_rms[0]);
+    if (designs[i] == PoseDesign::kTestPose) context.SetMetric(name, "rms_ratio_test_pose_vs_optimal", true_rms[i] / true_rms[0]);
+  }
+  if (!c.seed_table.empty()) {
+    context.SetMetric(name, "seed_table_sign_errors", seed_sign_errors);
+    context.SetMetric(name, "seed_table_error_max_sigma", seed_max_z);
+  }
+  // Publish the calibrated chain (in the world frame, through the declared
+  // tracker pose the estimator knows) for planning and control.
+  models::KinematicChain calibrated = after.model.ToChain(after.result.pi);
+  calibrated.set_base(sensor.X_WS_declared * calibrated.X_WB());
+  context.Publish(name, calibrated);
+  world.ResetToHome();
+  context.world().Forward();
+  context.Servo(c.robot).HoldCurrent(world);
+}
+
+}  // namespace testbed::runner

@@ -1,0 +1,36 @@
+#pragma once
+// Seed 002 on the simulated KUKA KR5 sixx R650:
+// `type: circle_point_calibration` runs the measurement protocol of Table 2
+// (each joint rotated alone from its start to its end angle in the given
+// number of points, the others held, a laser tracker reading the active
+// target on the last link; the base frame from three nests), the circle
+// point analysis (calib/circle_point.h: Table 3) and the accuracy criterion
+// (Table 4); optionally a parametric Monte Carlo of the table's σ.
+// `type: identify_eccentricity` identifies the 90 eccentricity parameters by
+// Levenberg–Marquardt on eq. 18 (calib/eccentricity.h: Tables 5–7).
+// Only the scoring blocks read the injected truth.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "calib/circle_point.h"
+#include "runner/steps/step.h"
+
+namespace testbed::runner {
+
+/// What circle_point_calibration publishes under its step name.
+struct CirclePointArtifact {
+  std::string robot;
+  std::vector<calib::JointSweep> sweeps;  ///< tracker frame M
+  calib::CirclePointResult result;
+  Eigen::Isometry3d X_MB = Eigen::Isometry3d::Identity();  ///< base frame from the nests
+  double cp_average_m = 0.0;  ///< circle-point distance error (Table 4)
+  double cp_max_m = 0.0;
+};
+
+StepTypeInfo CirclePointCalibrationStepType();
+StepTypeInfo IdentifyEccentricityStepType();
+
+}  // namespace testbed::runner

@@ -1,0 +1,60 @@
+#pragma once
+// `type: follow_head` (seed 004): the YuMi's right arm carries the camera
+// platform and follows a head moved along a scripted path, with the
+// HeadFollowController (control/head_follow_controller.h) at 250 Hz sending
+// (q, q̇) references to the arm's joint servo (PD + gravity at 1 kHz, the
+// "internal controller"). The seven VL6180X models (sim/vl6180x.h) are the
+// controller's only view of the head; scoring compares the true head pose
+// in the true platform frame with the pose the controller's reference
+// stands for. Optionally a sensor disconnects mid-run and the controlled
+// stop is scored.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "control/head_follow_controller.h"
+#include "runner/scenario/scenario.h"
+#include "runner/steps/step.h"
+#include "sim/head_path.h"
+#include "sim/vl6180x.h"
+
+namespace testbed::runner {
+
+struct FollowHeadConfig {
+  std::string robot = "yumi_right";
+  Eigen::VectorXd start_q_rad;
+  double init_s = 1.0;  ///< head at rest while the controller takes its reference
+  std::vector<sim::HeadPath::Offset6> path_offsets;  ///< m and rad (YAML: mm and deg)
+  std::vector<double> path_durations_s;
+  double hold_s = 2.0;  ///< head at rest after the path
+  std::array<sim::Vl6180xOptions, 7> sensors;
+  std::optional<int> disconnect_sensor;
+  double disconnect_time_s = 0.0;  ///< step time of the disconnection
+  control::HeadFollowController::Options controller;
+  double control_rate_hz = 250.0;
+  std::optional<RenderSettings> render;
+};
+
+class FollowHeadStep : public Step {
+ public:
+  explicit FollowHeadStep(FollowHeadConfig config) : config_(std::move(config)) {}
+  const FollowHeadConfig& config() const { return config_; }
+  void Run(const std::string& name, RunContext& context) const override;
+
+ private:
+  FollowHeadConfig config_;
+};
+
+StepTypeInfo FollowHeadStepType();
+
+/// Per-sensor Gaussian noise (m) that makes the §2.7 formulas reproduce seed
+/// 004 Table 4.1 on the platform's layout, given 1 mm quantisation
+/// (σ_eff² = σ² + res²/12): σ_x = σ_e,front/√2, σ_y = ½·σ_e,side (both side
+/// pairs), σ_z = σ_e,6·sin α.
+std::array<double, 7> Table41SensorNoise();
+
+}  // namespace testbed::runner

@@ -1,0 +1,87 @@
+#include "runner/world/laser_tracker_sensor.h"
+
+#include <cmath>
+#include <random>
+
+#include "models/kinematics/elementary_transforms.h"
+#include "runner/run/run_context.h"
+
+namespace testbed::runner {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+struct LaserTrackerConfig {
+  std::string name;
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rpy_rad = Eigen::Vector3d::Zero();
+  double placement_sigma_m = 0.02;
+  double placement_sigma_rad = 1.0 * kDeg;
+  sim::LaserTrackerOptions noise;
+};
+
+class LaserTrackerFeature : public WorldFeature {
+ public:
+  explicit LaserTrackerFeature(LaserTrackerConfig config) : config_(std::move(config)) {}
+
+  void Apply(RunContext& context) const override {
+    std::mt19937_64& rng = context.rng();
+    std::normal_distribution<double> unit(0.0, 1.0);
+    auto draw3 = [&](double sigma) -> Eigen::Vector3d {
+      const double x = unit(rng), y = unit(rng), z = unit(rng);
+      return Eigen::Vector3d(x, y, z) * sigma;
+    };
+    TrackerSensor sensor;
+    sensor.name = config_.name;
+    sensor.X_WS_declared = models::PoseFromXyzRpy(config_.position_m, config_.rpy_rad);
+    const Eigen::Vector3d dp = draw3(config_.placement_sigma_m);
+    const Eigen::Vector3d dr = draw3(config_.placement_sigma_rad);
+    sim::LaserTrackerOptions options = config_.noise;
+    options.X_WS = sensor.X_WS_declared * models::PoseFromXyzRpy(dp, dr);
+    sensor.tracker = std::make_shared<sim::LaserTracker>(options, rng());
+    context.Publish("sensor:" + config_.name, sensor);
+  }
+
+ private:
+  LaserTrackerConfig config_;
+};
+
+std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario&) {
+  LaserTrackerConfig c;
+  c.name = r.Required("name").AsString();
+  c.position_m = r.Required("position_m").AsVector(3);
+  if (auto rpy = r.Optional("rpy_deg")) c.rpy_rad = rpy->AsVector(3) * kDeg;
+  c.placement_sigma_m = r.Number("placement_sigma_m", c.placement_sigma_m, Range::Between(0, 1));
+  c.placement_sigma_rad =
+      r.Number("placement_sigma_deg", c.placement_sigma_rad / kDeg, Range::Between(0, 45)) * kDeg;
+  sim::LaserTrackerOptions& n = c.noise;
+  n.distance_sigma_m = r.Number("distance_sigma_m", n.distance_sigma_m, Range::Between(0, 0.01));
+  n.distance_sigma_ppm = r.Number("distance_sigma_ppm", n.distance_sigma_ppm, Range::Between(0, 1000));
+  n.azimuth_sigma_rad =
+      r.Number("azimuth_sigma_urad", n.azimuth_sigma_rad * 1e6, Range::Between(0, 1e4)) * 1e-6;
+  n.elevation_sigma_rad =
+      r.Number("elevation_sigma_urad", n.elevation_sigma_rad * 1e6, Range::Between(0, 1e4)) * 1e-6;
+  if (auto reflector = r.Optional("reflector")) {
+    const std::string text = reflector->AsString();
+    if (text == "static") n.reflector = sim::ReflectorType::kStaticReflector;
+    else if (text == "active") n.reflector = sim::ReflectorType::kActiveTarget;
+    else reflector->Fail("expected 'static' or 'active', got '" + text + "'");
+  }
+  n.acceptance_half_angle_rad =
+      r.Number("acceptance_half_angle_deg", n.acceptance_half_angle_rad / kDeg, Range::Between(1, 90)) *
+      kDeg;
+  n.max_range_m = r.Number("max_range_m", n.max_range_m, Range::Between(0.1, 100));
+  return std::make_unique<LaserTrackerFeature>(std::move(c));
+}
+
+}  // namespace
+
+WorldFeatureType LaserTrackerSensorType() {
+  return {"laser_tracker", "a virtual laser tracker (seed 002's API tracker by default)", &Parse};
+}
+
+const TrackerSensor& FindTrackerSensor(const RunContext& context, const std::string& name) {
+  return context.Artifact<TrackerSensor>("sensor:" + name, "a laser tracker named '" + name + "'");
+}
+
+}  // namespace testbed::runner

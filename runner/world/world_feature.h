@@ -1,0 +1,46 @@
+#pragma once
+// Things a scenario adds to the simulated world beyond static objects:
+// injected errors (`world.errors`) and sensors (`world.sensors`). Each entry
+// has a `type`; each type lives in its own file and is listed once in
+// world_feature_types.cc, like step types.
+//
+// An injection rewrites the simulated robot (sim/) and publishes its truth as
+// an artifact for scoring only; a sensor publishes itself as an artifact
+// ("sensor:<name>") for the steps that read it.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runner/scenario/yaml_reader.h"
+
+namespace testbed::runner {
+
+class RunContext;
+struct Scenario;
+
+class WorldFeature {
+ public:
+  virtual ~WorldFeature() = default;
+  /// Applied once, in file order (errors first, then sensors), after the
+  /// world is loaded and before any step runs; draws randomness from
+  /// context.rng().
+  virtual void Apply(RunContext& context) const = 0;
+};
+
+struct WorldFeatureType {
+  std::string type;
+  std::string summary;
+  /// Reads the entry's keys (other than type); robots and objects are known.
+  std::unique_ptr<WorldFeature> (*parse)(MapReader& reader, const Scenario& scenario);
+};
+
+const std::vector<WorldFeatureType>& ErrorTypes();
+const std::vector<WorldFeatureType>& SensorTypes();
+
+/// Parses a `world.errors` or `world.sensors` list; unknown types fail with
+/// the list of known ones.
+std::vector<std::shared_ptr<const WorldFeature>> ParseWorldFeatures(
+    const YamlValue& list, const std::vector<WorldFeatureType>& types, const Scenario& scenario);
+
+}  // namespace testbed::runner
