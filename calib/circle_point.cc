@@ -397,8 +397,10 @@ CirclePointResult AnalyseCirclePoint(const std::vector<JointSweep>& sweeps, cons
     std::vector<double> angles;
     for (const Eigen::VectorXd& q : s.q) {
       angles.push_back(q[j]);
-      for (int i = 0; i < n; ++i) {
-        if (i == j) continue;
+      // Axis j's position depends on the joints before it only: q_ref_i is
+      // joint i's mean while a later joint sweeps (the joints after the swept
+      // one may be held anywhere).
+      for (int i = 0; i < j; ++i) {
         result.q_ref_rad[i] += q[i];
         count[i] += 1.0;
       }

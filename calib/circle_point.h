@@ -96,7 +96,8 @@ struct CirclePointChain {
 /// to z_j (eq. 4–5). Frame 0: z along axis 1, origin the foot on axis 1 of the
 /// perpendicular from X_MB's origin, x the projection of X_MB's x axis.
 /// `q_ref_rad` is the configuration at which the axes were measured (each
-/// axis with the joints before it held there); θ0_j = θ_j − q_ref_j, wrapped
+/// axis with the joints before it held there; the joints after it do not
+/// move it); θ0_j = θ_j − q_ref_j, wrapped
 /// to within π of the nominal. Throws std::invalid_argument if a DH pair is
 /// parallel or sizes mismatch.
 CirclePointChain ChainFromAxes(const std::vector<JointAxis>& axes_M, const Eigen::Isometry3d& X_MB,

@@ -90,6 +90,13 @@ class PairDistanceCost : public ceres::CostFunction {
         const double len = u.norm();
         residuals[r] = target_[r] - len;
         if (!want_J) continue;
+        if (len < 1e-12) {  // coincident model points (repeated poses): no gradient
+          for (int b = 0; b < n; ++b) {
+            if (jacobians[b] == nullptr) continue;
+            for (int k = 0; k < kPerJoint; ++k) jacobians[b][r * kPerJoint + static_cast<size_t>(k)] = 0.0;
+          }
+          continue;
+        }
         const Eigen::RowVector3d uh = (u / len).transpose();
         g.noalias() = -uh * (J[i] - J[j]);
         for (int b = 0; b < n; ++b) {
@@ -111,8 +118,29 @@ class PairDistanceCost : public ceres::CostFunction {
   std::vector<double> target_;
 };
 
-struct StageResult {
-  ceres::Solver::Summary summary;
+// The minimum-norm prior: w·x_k/s_k on the D and A (or a, b) entries.
+class PriorCost : public ceres::SizedCostFunction<kPerJoint, kPerJoint> {
+ public:
+  PriorCost(const EccentricityOptions& o, EccentricModel::Form form) {
+    for (int k = 0; k < kPerJoint; ++k) {
+      const int error = k % kErrors;
+      const bool phase = form == EccentricModel::Form::kAmplitudePhase && k >= 2 * kErrors;
+      const double scale = error < 3 ? o.prior_scale_translation_m : o.prior_scale_rotation_rad;
+      weight_[k] = phase ? 0.0 : o.prior_weight_m / scale;
+    }
+  }
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    for (int k = 0; k < kPerJoint; ++k) residuals[k] = weight_[k] * parameters[0][k];
+    if (jacobians != nullptr && jacobians[0] != nullptr) {
+      for (int r = 0; r < kPerJoint; ++r) {
+        for (int k = 0; k < kPerJoint; ++k) jacobians[0][r * kPerJoint + k] = r == k ? weight_[k] : 0.0;
+      }
+    }
+    return true;
+  }
+
+ private:
+  double weight_[kPerJoint];
 };
 
 void Solve(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q, const std::vector<Eigen::Vector3d>& p,
@@ -124,6 +152,9 @@ void Solve(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q, c
   std::vector<double*> blocks;
   for (int j = 0; j < n; ++j) blocks.push_back(x->data() + kPerJoint * j);
   problem.AddResidualBlock(new PairDistanceCost(model, q, p, fixed, form), nullptr, blocks);
+  if (options.prior_weight_m > 0.0) {
+    for (double* b : blocks) problem.AddResidualBlock(new PriorCost(options, form), nullptr, b);
+  }
   ceres::Solver::Options solver;
   solver.minimizer_type = ceres::TRUST_REGION;
   solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
@@ -247,6 +278,10 @@ Eigen::Vector3d EccentricModel::Point(const Eigen::VectorXd& q, const Eigen::Vec
 bool EccentricityOptions::IsValid(std::string* why) const {
   if (max_iterations < 1) {
     *why = "max_iterations must be at least 1";
+    return false;
+  }
+  if (!(prior_weight_m >= 0) || !(prior_scale_translation_m > 0) || !(prior_scale_rotation_rad > 0)) {
+    *why = "prior_weight_m must be ≥ 0 and the prior scales positive";
     return false;
   }
   if (!(function_tolerance > 0) || !(parameter_tolerance > 0) || !(gradient_tolerance > 0)) {

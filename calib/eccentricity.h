@@ -68,6 +68,16 @@ struct EccentricityOptions {
   /// X = 0 (where ∂/∂φ vanishes), then stage 2 polishes in the seed's (D, A,
   /// φ) form; false runs stage 2 alone from X = 0, as the seed did.
   bool sine_cosine_start = true;
+  /// Criterion (18) alone leaves combinations of the 90 parameters
+  /// unobservable (a joint's constant δ against its neighbour's, sways
+  /// against radial errors, …), along which LM drifts into large values that
+  /// cancel. A weak minimum-norm prior pins them: residuals w·x_k/s_k for
+  /// every D and A (sine–cosine: D, a, b), with s = `prior_scale_*`; w in m,
+  /// so a parameter at its scale costs as much as a w error in one distance.
+  /// 0 disables it (the bare criterion).
+  double prior_weight_m = 1e-5;
+  double prior_scale_translation_m = 1e-4;
+  double prior_scale_rotation_rad = 1e-3;
   double function_tolerance = 1e-12;
   double parameter_tolerance = 1e-12;
   double gradient_tolerance = 1e-16;

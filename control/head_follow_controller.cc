@@ -67,6 +67,7 @@ HeadFollowController::HeadFollowController(const models::RobotDescription& arm,
   for (int i = 0; i < 6; ++i) {
     MovingMedianRejector::Options m;
     m.window = options_.median_window;
+    m.window_of_accepted = options_.median_window_of_accepted;
     m.k_sigma = options_.median_k_sigma;
     m.sigma = options_.sigma[i];
     medians_.emplace_back(m);
@@ -102,7 +103,7 @@ void HeadFollowController::Step(const std::array<TofSample, 7>& tof, double now_
     if (fault != SafetySupervisor::Fault::kNone) supervisor_.Trip(fault, now_s);
   }
   if (supervisor_.tripped()) {
-    Stop(now_s);
+    Stop(now_s, q, dq);
     return;
   }
   for (size_t i = 0; i < 7; ++i) ranges_[i] = tof[i].range_m;
@@ -153,7 +154,7 @@ void HeadFollowController::Track(double now_s, const Eigen::VectorXd& q,
   const SafetySupervisor::Fault fault = supervisor_.CheckEstimate(estimate_, reference_);
   if (fault != SafetySupervisor::Fault::kNone) {
     supervisor_.Trip(fault, now_s);
-    Stop(now_s);
+    Stop(now_s, q, dq);
     return;
   }
 
@@ -176,7 +177,7 @@ void HeadFollowController::Track(double now_s, const Eigen::VectorXd& q,
 
   if (!resolver_.Compute(chain_data_.J_WT)) {
     supervisor_.Trip(SafetySupervisor::Fault::kSingularJacobian, now_s);
-    Stop(now_s);
+    Stop(now_s, q, dq);
     return;
   }
   // Mid-ranging: a P controller on ABB joint 7, projected onto the null space.
@@ -214,9 +215,13 @@ void HeadFollowController::IntegrateAndSaturate() {
   if (hit || clipped) xi_.noalias() = chain_data_.J_WT * dq_ref_;
 }
 
-void HeadFollowController::Stop(double now_s) {
+void HeadFollowController::Stop(double now_s, const Eigen::VectorXd& q, const Eigen::VectorXd& dq) {
   if (mode_ != Mode::kStopping && mode_ != Mode::kStopped) {
-    dq_stop_from_ = dq_ref_;
+    // Stop from where the arm is, at the speed it has: restarting from the
+    // reference would let the internal controller catch up its tracking lag
+    // after the ramp (a second motion); the measured state needs none.
+    q_ref_ = q;
+    dq_stop_from_ = dq;
     mode_ = Mode::kStopping;
   }
   const double scale = supervisor_.StopScale(now_s);

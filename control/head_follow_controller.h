@@ -39,6 +39,7 @@ class HeadFollowController {
     bool median_enabled = true;
     double median_k_sigma = 10.0;  ///< §4.3: 2 delays, 10 rejects outliers only
     int median_window = 25;        ///< samples (0.1 s at 250 Hz)
+    bool median_window_of_accepted = true;  ///< see MovingMedianRejector::Options
     Pose6 sigma = Table41Sigma();  ///< σ per axis for the rejection
     /// §4.1–4.2: kp = 16, kv = 2 for position; kp = 1, kv = 1 for orientation.
     AxisKalman::Options kalman_position{16.0, 2.0, 0.004};
@@ -89,7 +90,7 @@ class HeadFollowController {
  private:
   void Initialise(const std::array<TofSample, 7>& tof);
   void Track(double now_s, const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
-  void Stop(double now_s);
+  void Stop(double now_s, const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
   void IntegrateAndSaturate();
 
   const models::RobotDescription& arm_;

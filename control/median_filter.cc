@@ -35,10 +35,7 @@ void MovingMedianRejector::Reset() {
   median_ = 0.0;
 }
 
-bool MovingMedianRejector::Push(double x) {
-  ring_[static_cast<size_t>(next_)] = x;
-  next_ = (next_ + 1) % options_.window;
-  count_ = std::min(count_ + 1, options_.window);
+void MovingMedianRejector::UpdateMedian() {
   std::copy(ring_.begin(), ring_.begin() + count_, scratch_.begin());
   const auto mid = scratch_.begin() + count_ / 2;
   std::nth_element(scratch_.begin(), mid, scratch_.begin() + count_);
@@ -50,8 +47,25 @@ bool MovingMedianRejector::Push(double x) {
     const double lower = *std::max_element(scratch_.begin(), mid);
     median_ = 0.5 * (lower + upper);
   }
+}
+
+void MovingMedianRejector::Insert(double x) {
+  ring_[static_cast<size_t>(next_)] = x;
+  next_ = (next_ + 1) % options_.window;
+  count_ = std::min(count_ + 1, options_.window);
+  UpdateMedian();
+}
+
+bool MovingMedianRejector::Push(double x) {
+  const double band = options_.k_sigma * options_.sigma;
+  if (options_.window_of_accepted) {
+    const bool accepted = count_ == 0 || options_.k_sigma <= 0.0 || std::abs(x - median_) <= band;
+    if (accepted) Insert(x);
+    return accepted;
+  }
+  Insert(x);
   if (options_.k_sigma <= 0.0) return true;
-  return std::abs(x - median_) <= options_.k_sigma * options_.sigma;
+  return std::abs(x - median_) <= band;
 }
 
 }  // namespace testbed::control

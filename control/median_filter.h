@@ -15,6 +15,11 @@ class MovingMedianRejector {
     int window = 25;        ///< samples in the moving window (odd is customary), ≥ 1
     double k_sigma = 10.0;  ///< reject when |x − median| > k_sigma · sigma; ≤ 0 disables rejection
     double sigma = 1.0;     ///< standard deviation of the measurement (its unit), > 0
+    /// true: a rejected sample is discarded, so the window holds accepted
+    /// samples only and the median is that of the filter's own output (the
+    /// thesis's "discards a measurement"; a too small k then delays a moving
+    /// signal, §4.3). false: every raw sample enters the window.
+    bool window_of_accepted = true;
 
     bool IsValid(std::string* why) const;
   };
@@ -22,9 +27,11 @@ class MovingMedianRejector {
   /// Throws std::invalid_argument if the options are invalid.
   explicit MovingMedianRejector(Options options);
 
-  /// Adds a raw sample to the window (accepted or not, so that the median
-  /// keeps following a moving signal) and returns whether it lies within
-  /// k·σ of the median of the window including it.
+  /// Tests a raw sample against the median and returns whether it lies within
+  /// k·σ of it. With window_of_accepted the median is that of the window
+  /// before the sample (the first sample is always accepted) and only an
+  /// accepted sample enters the window; otherwise every sample enters and
+  /// the median is that of the window including it.
   bool Push(double x);
   /// Median of the current window (0 before the first sample).
   double median() const { return median_; }
@@ -32,6 +39,9 @@ class MovingMedianRejector {
   void Reset();
 
  private:
+  void Insert(double x);
+  void UpdateMedian();
+
   Options options_;
   std::vector<double> ring_;
   std::vector<double> scratch_;

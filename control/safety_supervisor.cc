@@ -60,7 +60,12 @@ void SafetySupervisor::Trip(Fault fault, double now_s) {
 
 double SafetySupervisor::StopScale(double now_s) const {
   if (!tripped()) return 1.0;
-  return std::clamp(1.0 - (now_s - trip_time_s_) / options_.stop_ramp_s, 0.0, 1.0);
+  // Raised cosine: velocity and acceleration are continuous at both ends, so
+  // the internal controller is not jerked (a linear ramp makes the arm
+  // overshoot its decelerating reference and creep back).
+  constexpr double kPi = 3.14159265358979323846;
+  const double tau = std::clamp((now_s - trip_time_s_) / options_.stop_ramp_s, 0.0, 1.0);
+  return tau >= 1.0 ? 0.0 : 0.5 * (1.0 + std::cos(kPi * tau));
 }
 
 const char* FaultName(SafetySupervisor::Fault fault) {

@@ -4,10 +4,11 @@
 // down if the sensors lose connection). Watches every control tick for a lost
 // or stale sensor, a reading without target, and an invalid or implausible
 // pose estimate; the first fault latches and the controller brings the arm to
-// a controlled stop: the joint-velocity reference ramps linearly from its
-// value at the fault to zero within `stop_ramp_s`, keeping its direction, so
-// the platform only decelerates (it never starts a move, towards the head or
-// anywhere else) and travels at most |v|·stop_ramp_s/2 after the fault.
+// a controlled stop: from the measured joint state at the fault, the joint-
+// velocity reference falls to zero along a raised cosine within
+// `stop_ramp_s`, keeping its direction, so the platform only decelerates (it
+// never starts a move, towards the head or anywhere else) and travels
+// |v|·stop_ramp_s/2 after the fault.
 
 #include <array>
 #include <string>
@@ -61,7 +62,8 @@ class SafetySupervisor {
   bool tripped() const { return fault_ != Fault::kNone; }
   Fault fault() const { return fault_; }
   double trip_time_s() const { return trip_time_s_; }
-  /// Factor (1 → 0) applied to the velocity held at the trip, `now_s` after it.
+  /// Factor (1 → 0, raised cosine over stop_ramp_s) applied to the joint
+  /// velocity measured at the trip.
   double StopScale(double now_s) const;
   const Options& options() const { return options_; }
 

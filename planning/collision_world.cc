@@ -94,7 +94,7 @@ void LinkFrames(const models::KinematicChain& chain, const Eigen::VectorXd& q,
   chain.ForwardKinematics(q, data);
   (*X_WL)[0] = chain.X_WB();
   for (int i = 0; i < chain.num_joints(); ++i) {
-    (*X_WL)[i + 1] = data->X_WJ[i] * models::RotZ(q[i] + chain.joints()[i].theta_offset_rad);
+    (*X_WL)[i + 1] = data->X_WJ[i] * models::RotZ(q[i] + chain.theta_offset(i));
   }
 }
 

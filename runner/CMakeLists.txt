@@ -7,7 +7,10 @@ add_library(testbed_runner
   steps/step_types.cc
   steps/render_settings_parse.cc
   steps/track_joint_trajectory_step.cc
+  steps/circle_point_step.cc
+  steps/identify_eccentricity_step.cc
   steps/calibrate_geometry_step.cc
+  steps/summarize_metrics_step.cc
   steps/calibration/candidate_poses.cc
   steps/plan_joint_path_step.cc
   steps/execute_trajectory_step.cc
@@ -21,7 +24,8 @@ add_library(testbed_runner
   report/report.cc
   world/world_feature_types.cc
   world/laser_tracker_sensor.cc
-  world/robot_geometry_errors.cc)
+  world/robot_geometry_errors.cc
+  world/joint_eccentricity_errors.cc)
 target_include_directories(testbed_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_runner PUBLIC
   testbed_sim testbed_render testbed_control testbed_calib testbed_planning

@@ -23,7 +23,7 @@ testbed_add_module_tests(models testbed_models testbed_sim)
 testbed_add_module_tests(sim testbed_sim testbed_render)
 testbed_add_module_tests(control testbed_control testbed_sim)
 testbed_add_module_tests(planning testbed_planning testbed_sim)
-testbed_add_module_tests(calib testbed_calib)
+testbed_add_module_tests(calib testbed_calib testbed_sim)
 testbed_add_module_tests(runner testbed_runner)
 
 # The CLI tests run the built `testbed` binary.

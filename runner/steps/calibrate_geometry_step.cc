@@ -237,6 +237,8 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
     }
   }
   c.candidates = static_cast<int>(r.Integer("candidates", c.candidates, Range::Between(10, 100000)));
+  c.max_candidate_draws = static_cast<int>(
+      r.Integer("max_candidate_draws", c.max_candidate_draws, Range::Between(10, 10000000)));
   c.poses = static_cast<int>(r.Integer("poses", c.poses, Range::Between(1, 10000)));
   if (c.poses > c.candidates) r.Required("poses").Fail("more poses than candidates");
   if (auto design = r.Optional("design")) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstdio>
+#include <cstdlib>
 
 #include "models/kinematics/camera_platform.h"
 #include "models/kinematics/robot_catalog.h"
@@ -98,6 +100,12 @@ std::unique_ptr<Step> ParseFollowHead(MapReader& r, const Scenario& scenario) {
     }
   }
   c.init_s = r.Number("init_s", c.init_s, Range::Between(0.1, 10));
+  if (auto kp = r.Optional("servo_kp_Nm_per_rad")) {
+    c.servo_kp_Nm_per_rad = kp->AsVector(arm.num_joints(), Range::AtLeast(0));
+  }
+  if (auto kd = r.Optional("servo_kd_Nms_per_rad")) {
+    c.servo_kd_Nms_per_rad = kd->AsVector(arm.num_joints(), Range::AtLeast(0));
+  }
   c.hold_s = r.Number("hold_s", c.hold_s, Range::Between(0, 60));
 
   {
@@ -175,6 +183,12 @@ std::unique_ptr<Step> ParseFollowHead(MapReader& r, const Scenario& scenario) {
     o.median_enabled = m.Bool("median", o.median_enabled);
     o.median_k_sigma = m.Number("median_k_sigma", o.median_k_sigma, Range::Positive());
     o.median_window = static_cast<int>(m.Integer("median_window", o.median_window, Range::Between(1, 1001)));
+    if (auto w = m.Optional("median_window_holds")) {
+      const std::string text = w->AsString();
+      if (text == "accepted") o.median_window_of_accepted = true;
+      else if (text == "all") o.median_window_of_accepted = false;
+      else w->Fail("expected 'accepted' or 'all', got '" + text + "'");
+    }
     if (auto kp = m.Optional("kalman_position")) {
       const Eigen::VectorXd v = kp->AsVector(2, Range::Between(0, 200));
       o.kalman_position.kp_per_s = v[0];
@@ -244,7 +258,7 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
   mjData* d = world.mutable_data();
   const sim::RobotBinding& robot = world.Robot(cfg.robot);
   RobotServo& servo = context.Servo(cfg.robot);
-  servo.Configure({}, {}, Feedforward::kGravity);
+  servo.Configure(cfg.servo_kp_Nm_per_rad, cfg.servo_kd_Nms_per_rad, Feedforward::kGravity);
   const models::CameraPlatformDesign& design = models::YumiCameraPlatform();
 
   const sim::MocapBody head(m, "head");
@@ -385,6 +399,15 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
       const double w = std::sqrt(vel[0] * vel[0] + vel[1] * vel[1] + vel[2] * vel[2]);
       const double v = std::sqrt(vel[3] * vel[3] + vel[4] * vel[4] + vel[5] * vel[5]);
       if (v > kRestSpeed_m_s || w > kRestRate_rad_s) last_moving_time = t;
+      if (std::getenv("H6DBG") && (k % 10 == 0)) {
+        Eigen::VectorXd qq(n), dd(n);
+        world.ReadJointState(robot, &qq, &dd);
+        std::fprintf(stderr, "%.3f v=%.5f w=%.5f dq=", t, v, w);
+        for (int i = 0; i < n; ++i) std::fprintf(stderr, " %+.4f", dd[i]);
+        std::fprintf(stderr, " qerr=");
+        for (int i = 0; i < n; ++i) std::fprintf(stderr, " %+.5f", servo.reference().q[i] - qq[i]);
+        std::fprintf(stderr, " dqref=%+.4f mode=%s\n", servo.reference().dq.norm(), control::ModeName(controller.mode()));
+      }
       for (double r : true_ranges()) {
         if (r >= 0.0) min_distance_after_loss = std::min(min_distance_after_loss, r);
       }

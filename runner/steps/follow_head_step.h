@@ -36,6 +36,9 @@ struct FollowHeadConfig {
   double disconnect_time_s = 0.0;  ///< step time of the disconnection
   control::HeadFollowController::Options controller;
   double control_rate_hz = 250.0;
+  /// Gains of the arm's joint servo (the "internal controller"); empty: defaults.
+  Eigen::VectorXd servo_kp_Nm_per_rad;
+  Eigen::VectorXd servo_kd_Nms_per_rad;
   std::optional<RenderSettings> render;
 };
 

@@ -1,6 +1,8 @@
 #include "runner/steps/step_types.h"
 
 #include "runner/steps/calibrate_geometry_step.h"
+#include "runner/steps/summarize_metrics_step.h"
+#include "runner/steps/circle_point_step.h"
 #include "runner/steps/track_joint_trajectory_step.h"
 #include "runner/steps/plan_joint_path_step.h"
 #include "runner/steps/execute_trajectory_step.h"
@@ -12,7 +14,10 @@ const std::vector<StepTypeInfo>& StepTypes() {
   // One line per step type.
   static const std::vector<StepTypeInfo> types = {
       TrackJointTrajectoryStepType(),
+      CirclePointCalibrationStepType(),
+      IdentifyEccentricityStepType(),
       CalibrateGeometryStepType(),
+      SummarizeMetricsStepType(),
       PlanJointPathStepType(),
       ExecuteTrajectoryStepType(),
       FollowHeadStepType(),

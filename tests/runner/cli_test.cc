@@ -87,11 +87,32 @@ INSTANTIATE_TEST_SUITE_P(
         BadInputCase{"wrong_vector_size.yaml",
                      "wrong_vector_size.yaml:8:9: steps[0].waypoints_rad[0]: expected a sequence of "
                      "7 numbers, got a sequence of 3"},
-        BadInputCase{"robot_not_in_model.yaml", "robots: robot 'kr5' is not in model"}),
+        BadInputCase{"robot_not_in_model.yaml", "robots: robot 'kr5' is not in model"},
+        BadInputCase{"calibration_unknown_sensor.yaml",
+                     "calibration_unknown_sensor.yaml:9:14: steps[0].tracker: no sensor named "
+                     "'tracker' under world.sensors"},
+        BadInputCase{"calibration_not_identifiable.yaml",
+                     "calibration_not_identifiable.yaml:12:27: steps[0].parameters[1]: parameter "
+                     "'dq1' is not identifiable: joint 1's offset"},
+        BadInputCase{"unknown_error_type.yaml",
+                     "unknown_error_type.yaml:5:14: world.errors[0].type: unknown type "
+                     "'gravity_error' (expected one of: robot_geometry"}),
     [](const auto& param_info) {
       std::string name = param_info.param.file;
       return name.substr(0, name.find('.'));
     });
+
+TEST(CliTest, ImpossibleCalibrationStopsWithAClearMessage) {
+  // Valid on paper (validate passes), but no pose is visible to the tracker.
+  EXPECT_EQ(RunCli("validate " + Data("too_few_candidates.yaml")).exit_code, 0);
+  const CommandResult r = RunCli("run --no-render " + Data("too_few_candidates.yaml") + " --out " +
+                                 (std::filesystem::temp_directory_path() / "testbed_too_few").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("run did not complete: only 0 usable candidate poses ("), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("invisible to the tracker, of 300 drawn); need 20"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::temp_directory_path() / "testbed_too_few" / "report.json"));
+}
 
 TEST(CliTest, MissingScenarioFileExitsTwo) {
   const CommandResult r = RunCli("validate " + Data("does_not_exist.yaml"));

@@ -1,0 +1,457 @@
+#include "runner/steps/circle_point_step.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <random>
+
+#include "control/joint_trajectory.h"
+#include "models/kinematics/robot_catalog.h"
+#include "runner/run/run_context.h"
+#include "runner/world/laser_tracker_sensor.h"
+#include "sim/actual_geometry.h"
+#include "sim/laser_tracker.h"
+
+namespace testbed::runner {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+struct SweepSpec {
+  int joint = 0;  // 0-based
+  double start_rad = 0.0, end_rad = 0.0;
+  int points = 0;
+  Eigen::VectorXd hold_rad;  // the pose of the other joints
+};
+
+struct CirclePointConfig {
+  std::string robot, tracker, target_site;
+  std::vector<SweepSpec> sweeps;
+  double speed_fraction = 0.03;
+  double transfer_speed_fraction = 0.2;
+  double settle_s = 0.3;
+  std::vector<std::string> nest_sites;
+  std::vector<Eigen::Vector3d> nest_nominal_B;
+  int nest_readings = 5;
+  calib::CircleFitOptions fit;
+  int monte_carlo_trials = 0;
+  int runs = 1;  // repetitions of each sweep (Table 2's measured points are 2 runs)
+  int seed_test = 0;  // which of the seed's Table 3/4 columns to print beside ours
+};
+
+// Seed 002 Table 3: "Avg. 2–6" and "σ 2–6" (mm, deg), rows as Table3Rows gives them for the KR5.
+struct SeedRow {
+  const char* name;
+  double avg, sigma;
+  double tests[6];
+};
+const SeedRow kSeedTable3[] = {
+    {"d1", 335.2389, 0.0786, {332.8307, 335.2766, 335.3591, 335.1712, 335.1850, 335.2024}},
+    {"d3", -0.3457, 0.0047, {-0.5332, -0.3389, -0.3440, -0.3455, -0.3495, -0.3506}},
+    {"d4", 295.2779, 0.0312, {294.2804, 295.2578, 295.2325, 295.2997, 295.2996, 295.2997}},
+    {"d5", 0.0063, 0.0199, {0.1751, 0.0290, 0.0271, -0.0092, -0.0082, -0.0071}},
+    {"theta1", 0.0803, 0.0095, {0.1267, 0.0778, 0.0971, 0.0745, 0.0754, 0.0766}},
+    {"theta2", -0.0288, 0.0055, {-0.1459, -0.0236, -0.0225, -0.0344, -0.0332, -0.0301}},
+    {"theta3", 89.9488, 0.0054, {90.1702, 89.9429, 89.9436, 89.9552, 89.9525, 89.9498}},
+    {"theta4", 0.2123, 0.0037, {0.2016, 0.2071, 0.2095, 0.2151, 0.2150, 0.2147}},
+    {"theta5", 180.0611, 0.0009, {180.0416, 180.0626, 180.0611, 180.0604, 180.0609, 180.0605}},
+    {"a1", 74.8367, 0.0292, {74.7028, 74.8693, 74.8659, 74.8040, 74.8200, 74.8241}},
+    {"a2", 270.3405, 0.0142, {271.6223, 270.3284, 270.3301, 270.3621, 270.3476, 270.3344}},
+    {"a3", 90.2756, 0.0239, {89.8065, 90.2592, 90.2418, 90.2867, 90.2930, 90.2970}},
+    {"a4", -0.0318, 0.0056, {-0.2582, -0.0371, -0.0378, -0.0262, -0.0316, -0.0263}},
+    {"a5", -0.0003, 0.0122, {0.5201, 0.0114, 0.0145, -0.0103, -0.0106, -0.0065}},
+    {"alpha1", 90.0171, 0.0007, {90.0208, 90.0173, 90.0161, 90.0166, 90.0178, 90.0175}},
+    {"alpha2", 0.0077, 0.0021, {0.0063, 0.0051, 0.0057, 0.0089, 0.0096, 0.0090}},
+    {"alpha3", 89.9702, 0.0002, {89.9701, 89.9701, 89.9698, 89.9704, 89.9703, 89.9703}},
+    {"alpha4", 90.0290, 0.0022, {90.0366, 90.0269, 90.0263, 90.0301, 90.0304, 90.0313}},
+    {"alpha5", 90.0182, 0.0023, {90.0298, 90.0160, 90.0153, 90.0194, 90.0199, 90.0203}},
+    {"beta2", 0.0541, 0.0022, {0.0533, 0.0509, 0.0531, 0.0554, 0.0565, 0.0547}},
+};
+// Seed 002 Table 4: nominal avg, max; circle point avg, max (mm); improvement (%).
+const double kSeedTable4[6][5] = {{1.3444, 4.8369, 1.5587, 4.0045, -13.75}, {0.4619, 1.7168, 0.4031, 1.4906, 14.59},
+                                  {0.4883, 1.7035, 0.4152, 1.4652, 17.61}, {0.4363, 1.5403, 0.2901, 1.3057, 50.40},
+                                  {0.4406, 1.5653, 0.2946, 1.3151, 49.56}, {0.4399, 1.5716, 0.2907, 1.3083, 51.32}};
+
+const SeedRow* FindSeedRow(const std::string& name) {
+  for (const SeedRow& r : kSeedTable3) {
+    if (name == r.name) return &r;
+  }
+  return nullptr;
+}
+
+std::string F(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), format, v);
+  return buf;
+}
+
+class CirclePointStep : public Step {
+ public:
+  explicit CirclePointStep(CirclePointConfig config) : c_(std::move(config)) {}
+  void Run(const std::string& name, RunContext& context) const override;
+
+ private:
+  // Moves the servo's reference to `q` in a quintic at `fraction` of the
+  // robot's speed limits, then holds it for settle_s.
+  void MoveTo(RunContext& context, const Eigen::VectorXd& q, double fraction) const;
+  CirclePointConfig c_;
+};
+
+std::vector<std::string> Metrics() {
+  return {"points", "lost_readings", "ill_conditioned_circles", "distance_error_avg_nominal_mm",
+          "distance_error_max_nominal_mm", "distance_error_avg_cp_mm", "distance_error_max_cp_mm", "improvement_pct",
+          "dh_max_abs_error_mm", "dh_max_abs_error_deg", "dh_max_error_over_sigma", "dh_error_*", "dh_sigma_*",
+          "simulated_time_s"};
+}
+
+Eigen::VectorXd ReadVectorDeg(const YamlValue& v, int n) { return v.AsVector(n) * kDeg; }
+
+std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
+  CirclePointConfig c;
+  const YamlValue robot = r.Required("robot");
+  c.robot = robot.AsString();
+  if (std::find(scenario.robots.begin(), scenario.robots.end(), c.robot) == scenario.robots.end()) {
+    robot.Fail("robot '" + c.robot + "' is not listed under the scenario's 'robots'");
+  }
+  const models::RobotDescription& d = models::RobotByName(c.robot);
+  const int n = d.num_joints();
+  const YamlValue tracker = r.Required("tracker");
+  c.tracker = tracker.AsString();
+  if (std::find(scenario.world.sensor_names.begin(), scenario.world.sensor_names.end(), c.tracker) ==
+      scenario.world.sensor_names.end()) {
+    tracker.Fail("no sensor named '" + c.tracker + "' under world.sensors");
+  }
+  c.target_site = r.String("target_site", d.reflector_sites.empty() ? "" : d.reflector_sites.front());
+  // Angle convention of the sweeps: the table's θ, or KUKA's controller
+  // angles A (θ2 = −A2, θ3 = −A3 for the KR5, see robot_catalog.cc).
+  Eigen::VectorXd sign = Eigen::VectorXd::Ones(n);
+  const std::string convention = r.String("angles", "table");
+  if (convention == "kuka_controller") {
+    if (c.robot != "kr5") r.Required("angles").Fail("kuka_controller angles are the KR5's");
+    sign[1] = -1.0;
+    sign[2] = -1.0;
+  } else if (convention != "table") {
+    r.Required("angles").Fail("expected 'table' or 'kuka_controller', got '" + convention + "'");
+  }
+  const YamlValue sweeps = r.Required("sweeps");
+  const std::vector<YamlValue> items = sweeps.AsSequence();
+  if (static_cast<int>(items.size()) != n) {
+    sweeps.Fail("expected one sweep per joint (" + std::to_string(n) + "), in joint order");
+  }
+  for (int j = 0; j < n; ++j) {
+    MapReader s(items[static_cast<size_t>(j)]);
+    SweepSpec sw;
+    sw.joint = j;
+    const YamlValue joint = s.Required("joint");
+    if (joint.AsInteger() != j + 1) joint.Fail("expected joint " + std::to_string(j + 1) + " (sweeps in joint order)");
+    sw.start_rad = s.Required("start_deg").AsNumber() * kDeg * sign[j];
+    sw.end_rad = s.Required("end_deg").AsNumber() * kDeg * sign[j];
+    const YamlValue points = s.Required("points");
+    sw.points = static_cast<int>(points.AsInteger(Range::Between(1, 10000)));
+    for (const double q : {sw.start_rad, sw.end_rad}) {
+      if (q < d.q_min_rad[j] || q > d.q_max_rad[j]) {
+        s.self().Fail("joint " + std::to_string(j + 1) + " angle " + F("%.2f", q / kDeg) +
+                      " deg (table convention) is outside the limits [" + F("%.1f", d.q_min_rad[j] / kDeg) + ", " +
+                      F("%.1f", d.q_max_rad[j] / kDeg) + "]");
+      }
+    }
+    sw.hold_rad = d.q_home_rad;
+    if (auto hold = s.Optional("hold_deg")) {
+      sw.hold_rad = ReadVectorDeg(*hold, n).cwiseProduct(sign);
+      for (int i = 0; i < j; ++i) {
+        if (std::abs(sw.hold_rad[i] - d.q_home_rad[i]) > 1e-9) {
+          hold->Fail("joint " + std::to_string(i + 1) +
+                     " comes before the swept joint and must be held at home: every axis must be measured in the "
+                     "same configuration of the joints before it");
+        }
+      }
+    }
+    s.Finish();
+    c.sweeps.push_back(sw);
+  }
+  c.runs = static_cast<int>(r.Integer("runs", 1, Range::Between(1, 100)));
+  c.speed_fraction = r.Number("speed_percent", 3.0, Range::Between(0.01, 100)) / 100.0;
+  c.transfer_speed_fraction = r.Number("transfer_speed_percent", 20.0, Range::Between(0.01, 100)) / 100.0;
+  c.settle_s = r.Number("settle_s", c.settle_s, Range::Between(0, 10));
+  if (auto nests = r.Optional("base_nests")) {
+    MapReader b(*nests);
+    for (const YamlValue& s : b.Required("sites").AsSequence()) c.nest_sites.push_back(s.AsString());
+    for (const YamlValue& p : b.Required("nominal_m").AsSequence()) c.nest_nominal_B.push_back(p.AsVector(3));
+    if (c.nest_sites.size() != c.nest_nominal_B.size() || c.nest_sites.size() < 3) {
+      nests->Fail("expected at least 3 sites with one nominal position each");
+    }
+    c.nest_readings = static_cast<int>(b.Integer("readings", 5, Range::Between(1, 1000)));
+    b.Finish();
+  } else {
+    r.Required("base_nests");
+  }
+  c.fit.min_points = static_cast<int>(r.Integer("min_points", c.fit.min_points, Range::Between(3, 1000)));
+  c.fit.min_arc_deg = r.Number("min_arc_deg", c.fit.min_arc_deg, Range::Between(0, 359));
+  c.fit.max_center_sigma_m = r.Number("max_center_sigma_mm", c.fit.max_center_sigma_m * 1e3, Range::Positive()) * 1e-3;
+  c.monte_carlo_trials = static_cast<int>(r.Integer("monte_carlo_trials", 0, Range::Between(0, 10000)));
+  c.seed_test = static_cast<int>(r.Integer("seed_test", 0, Range::Between(0, 6)));
+  return std::make_unique<CirclePointStep>(std::move(c));
+}
+
+}  // namespace
+
+void CirclePointStep::MoveTo(RunContext& context, const Eigen::VectorXd& q, double fraction) const {
+  sim::World& world = context.world();
+  RobotServo& servo = context.Servo(c_.robot);
+  const models::RobotDescription& d = *world.Robot(c_.robot).description;
+  const Eigen::VectorXd q0 = servo.reference().q;
+  double duration = 0.05;
+  for (int i = 0; i < q.size(); ++i) {
+    duration = std::max(duration, 1.875 * std::abs(q[i] - q0[i]) / (fraction * d.dq_max_rad_s[i]));
+  }
+  const control::QuinticWaypointTrajectory trajectory({q0, q}, {duration});
+  const long steps = std::lround((duration + c_.settle_s) / world.timestep_s());
+  const double t0 = world.time_s();
+  for (long k = 0; k < steps; ++k) {
+    trajectory.Sample(world.time_s() - t0, &servo.reference());
+    context.StepPhysics(true);
+  }
+  servo.reference().q = q;
+  servo.reference().dq.setZero();
+  servo.reference().ddq.setZero();
+}
+
+namespace {
+
+// Draws a tracker reading's Cartesian noise for a point in the station frame.
+Eigen::Vector3d Noisy(const sim::LaserTrackerOptions& noise, const Eigen::Vector3d& p_S, std::mt19937_64& rng) {
+  const Eigen::Matrix3d L = sim::CartesianCovariance(noise, p_S).llt().matrixL();
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const double a = unit(rng), b = unit(rng), c = unit(rng);
+  return p_S + L * Eigen::Vector3d(a, b, c);
+}
+
+}  // namespace
+
+void CirclePointStep::Run(const std::string& name, RunContext& context) const {
+  sim::World& world = context.world();
+  const sim::RobotBinding& robot = world.Robot(c_.robot);
+  const models::RobotDescription& d = *robot.description;
+  const int n = robot.num_joints();
+  const TrackerSensor& sensor = FindTrackerSensor(context, c_.tracker);
+  sim::LaserTracker& tracker = *sensor.tracker;
+  const int target = mj_name2id(world.model(), mjOBJ_SITE, c_.target_site.c_str());
+  if (target < 0) throw std::runtime_error("the model has no target site '" + c_.target_site + "'");
+  RobotServo& servo = context.Servo(c_.robot);
+  servo.Configure(Eigen::VectorXd(), Eigen::VectorXd(), Feedforward::kGravity);
+  servo.HoldCurrent(world);
+  const double t_start = world.time_s();
+  const int blocked0 = tracker.blocked_count(), outside0 = tracker.outside_acceptance_count(),
+            range0 = tracker.out_of_range_count();
+
+  // 1. Base frame: the target seated in each base nest, averaged readings.
+  MoveTo(context, d.q_home_rad, c_.transfer_speed_fraction);
+  std::vector<Eigen::Vector3d> nests_M;
+  for (const std::string& site_name : c_.nest_sites) {
+    const int site = mj_name2id(world.model(), mjOBJ_SITE, site_name.c_str());
+    if (site < 0) throw std::runtime_error("the model has no base nest site '" + site_name + "'");
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int ok = 0;
+    world.Forward();
+    for (int k = 0; k < c_.nest_readings; ++k) {
+      const sim::TrackerReading reading = tracker.Measure(world, site);
+      if (!reading.ok()) continue;
+      sum += reading.Cartesian();
+      ++ok;
+    }
+    if (ok == 0) {
+      throw std::runtime_error("base nest '" + site_name +
+                               "' gave no tracker reading (line of sight blocked or out of range): move the tracker");
+    }
+    nests_M.push_back(sum / ok);
+  }
+  const Eigen::Isometry3d X_MB = calib::FitFrameFromPoints(c_.nest_nominal_B, nests_M);
+
+  // 2. The protocol: each joint alone, the others held.
+  CirclePointArtifact art;
+  art.robot = c_.robot;
+  art.X_MB = X_MB;
+  int lost = 0;
+  int total = 0;
+  std::vector<int> lost_per_joint(static_cast<size_t>(n), 0);
+  Eigen::VectorXd q(n), dq(n);
+  for (const SweepSpec& sw : c_.sweeps) {
+    calib::JointSweep sweep;
+    sweep.joint = sw.joint;
+    Eigen::VectorXd target_q = sw.hold_rad;
+    for (int run = 0; run < c_.runs; ++run) {
+    for (int k = 0; k < sw.points; ++k) {
+      // Seed Table 2: angle step = range / points, starting at the start angle.
+      target_q[sw.joint] = sw.start_rad + (sw.end_rad - sw.start_rad) * k / sw.points;
+      MoveTo(context, target_q, k == 0 ? c_.transfer_speed_fraction : c_.speed_fraction);
+      world.Forward();
+      ++total;
+      const sim::TrackerReading reading = tracker.Measure(world, target);
+      if (!reading.ok()) {
+        ++lost;
+        ++lost_per_joint[static_cast<size_t>(sw.joint)];
+        continue;
+      }
+      world.ReadJointState(robot, &q, &dq);
+      sweep.p_M.push_back(reading.Cartesian());
+      sweep.q.push_back(q);
+    }
+    }
+    art.sweeps.push_back(std::move(sweep));
+    MoveTo(context, d.q_home_rad, c_.transfer_speed_fraction);
+    context.report_progress(static_cast<double>(sw.joint + 1) / n);
+  }
+  const double simulated = world.time_s() - t_start;
+
+  // 3. Circle point analysis (estimator side: readings, encoders, nominal model).
+  const auto wall0 = std::chrono::steady_clock::now();
+  try {
+    art.result = calib::AnalyseCirclePoint(art.sweeps, X_MB, d.chain, c_.fit);
+  } catch (const std::invalid_argument& e) {
+    std::string gaps;
+    for (int j = 0; j < n; ++j) {
+      gaps += (j ? ", " : "") + std::to_string(art.sweeps[static_cast<size_t>(j)].p_M.size()) + "/" +
+              std::to_string(c_.runs * c_.sweeps[static_cast<size_t>(j)].points);
+    }
+    throw std::runtime_error(std::string("circle point analysis impossible: ") + e.what() +
+                             " (readings per joint: " + gaps + ")");
+  }
+  const double analysis_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall0).count();
+  std::vector<Eigen::VectorXd> all_q;
+  std::vector<Eigen::Vector3d> all_p;
+  for (const calib::JointSweep& s : art.sweeps) {
+    all_q.insert(all_q.end(), s.q.begin(), s.q.end());
+    all_p.insert(all_p.end(), s.p_M.begin(), s.p_M.end());
+  }
+  // Table 4: nominal model (nominal target offset) vs circle-point model.
+  models::KinematicChain nominal = d.chain;
+  nominal.set_base(X_MB);
+  const Eigen::Vector3d target_nominal_F = Eigen::Vector3d(0.1, 0.0, 0.03);
+  const calib::DistanceErrors nom =
+      calib::PairwiseDistanceErrors(all_p, calib::ModelPoints(nominal, all_q, target_nominal_F));
+  const calib::DistanceErrors cp =
+      calib::PairwiseDistanceErrors(all_p, calib::ModelPoints(art.result.model.chain, all_q, art.result.reflector_F));
+  art.cp_average_m = cp.average_m;
+  art.cp_max_m = cp.max_m;
+
+  // 4. Optional parametric Monte Carlo of the table's σ: synthetic readings
+  // of the circle-point model at the recorded angles with the tracker's
+  // datasheet noise, re-analysed.
+  const std::vector<calib::TableRow> rows = calib::Table3Rows(art.result.model.chain);
+  std::vector<double> sigma(rows.size(), 0.0);
+  if (c_.monte_carlo_trials > 0) {
+    sim::LaserTrackerOptions noise = tracker.options();
+    noise.X_WS = Eigen::Isometry3d::Identity();  // only the noise figures are used
+    std::mt19937_64 rng(context.rng()());
+    std::vector<double> sum(rows.size(), 0.0), sum2(rows.size(), 0.0);
+    for (int t = 0; t < c_.monte_carlo_trials; ++t) {
+      std::vector<calib::JointSweep> synthetic = art.sweeps;
+      for (calib::JointSweep& s : synthetic) {
+        const std::vector<Eigen::Vector3d> model =
+            calib::ModelPoints(art.result.model.chain, s.q, art.result.reflector_F);
+        for (size_t k = 0; k < model.size(); ++k) s.p_M[k] = Noisy(noise, model[k], rng);
+      }
+      std::vector<Eigen::Vector3d> nests;
+      for (const Eigen::Vector3d& p : c_.nest_nominal_B) {
+        const Eigen::Vector3d exact = X_MB * p;
+        nests.push_back(exact + (Noisy(noise, exact, rng) - exact) / std::sqrt(c_.nest_readings));
+      }
+      const calib::CirclePointResult trial =
+          calib::AnalyseCirclePoint(synthetic, calib::FitFrameFromPoints(c_.nest_nominal_B, nests), d.chain, c_.fit);
+      const std::vector<calib::TableRow> tr = calib::Table3Rows(trial.model.chain);
+      for (size_t k = 0; k < rows.size(); ++k) {
+        sum[k] += tr[k].value;
+        sum2[k] += tr[k].value * tr[k].value;
+      }
+    }
+    const double m = c_.monte_carlo_trials;
+    for (size_t k = 0; k < rows.size(); ++k) {
+      sigma[k] = std::sqrt(std::max(0.0, sum2[k] / m - (sum[k] / m) * (sum[k] / m)) * m / std::max(1.0, m - 1));
+    }
+  }
+
+  // 5. Scoring against the injected geometry (truth).
+  models::KinematicChain truth = d.chain;
+  try {
+    truth = context.Artifact<sim::ActualGeometry>("truth:geometry:" + c_.robot, "").chain;
+  } catch (const std::runtime_error&) {
+  }
+  const std::vector<calib::TableRow> truth_rows = calib::Table3Rows(truth);
+  const std::vector<calib::TableRow> nominal_rows = calib::Table3Rows(d.chain);
+
+  // Tables on stdout.
+  std::printf("\n[%s] circle point method, %d/%d readings (%d lost: blocked %d, outside acceptance %d, out of range %d),"
+              " %.1f s simulated, analysis %.1f ms\n",
+              name.c_str(), total - lost, total, lost, tracker.blocked_count() - blocked0,
+              tracker.outside_acceptance_count() - outside0, tracker.out_of_range_count() - range0, simulated,
+              analysis_ms);
+  std::printf("lost readings per joint sweep:");
+  for (int j = 0; j < n; ++j) std::printf(" %d", lost_per_joint[static_cast<size_t>(j)]);
+  std::printf("\n%s", art.result.FullReport().c_str());
+  std::printf("reflector in flange frame: (%.4f, %.4f, %.4f) mm (nominal 100, 0, 30)\n",
+              art.result.reflector_F.x() * 1e3, art.result.reflector_F.y() * 1e3, art.result.reflector_F.z() * 1e3);
+  std::printf("\nTable 3 layout. Circle Point kinematic parameters (mm, deg)\n");
+  std::printf("%-8s %10s %10s %10s %10s %10s %10s", "", "Nom.", "Seed avg", "Injected", "This test", "Error",
+              "Seed s2-6");
+  if (c_.monte_carlo_trials > 0) std::printf(" %10s %8s", "MC sigma", "|e|/sig");
+  if (c_.seed_test > 0) std::printf(" %10s", ("Seed t" + std::to_string(c_.seed_test)).c_str());
+  std::printf("\n");
+  double max_mm = 0.0, max_deg = 0.0, max_z = 0.0;
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const double err = rows[k].value - truth_rows[k].value;
+    const SeedRow* seed = FindSeedRow(rows[k].name);
+    std::printf("%-8s %10.4f %10.4f %10.4f %10.4f %10.4f %10.4f", (rows[k].name + " ").c_str(), nominal_rows[k].value,
+                seed ? seed->avg : 0.0, truth_rows[k].value, rows[k].value, err, seed ? seed->sigma : 0.0);
+    if (c_.monte_carlo_trials > 0) {
+      const double z = sigma[k] > 0 ? std::abs(err) / sigma[k] : 0.0;
+      max_z = std::max(max_z, z);
+      std::printf(" %10.4f %8.2f", sigma[k], z);
+      context.SetMetric(name, "dh_sigma_" + rows[k].name + "_" + rows[k].unit, sigma[k]);
+    }
+    if (c_.seed_test > 0 && seed) std::printf(" %10.4f", seed->tests[c_.seed_test - 1]);
+    std::printf("\n");
+    context.SetMetric(name, "dh_error_" + rows[k].name + "_" + rows[k].unit, err);
+    if (rows[k].unit == "mm") max_mm = std::max(max_mm, std::abs(err));
+    else max_deg = std::max(max_deg, std::abs(err));
+  }
+  const double improvement = 100.0 * (nom.average_m - cp.average_m) / cp.average_m;
+  std::printf("\nTable 4 layout. Error comparison between nominal and Circle Point parameters (%ld pairs)\n",
+              cp.pairs);
+  std::printf("%-12s %12s %12s %12s %12s %12s\n", "", "Nom avg mm", "Nom max mm", "CP avg mm", "CP max mm",
+              "Improvement");
+  std::printf("%-12s %12.4f %12.4f %12.4f %12.4f %11.2f%%\n", "this run", nom.average_m * 1e3, nom.max_m * 1e3,
+              cp.average_m * 1e3, cp.max_m * 1e3, improvement);
+  if (c_.seed_test > 0) {
+    const double* s = kSeedTable4[c_.seed_test - 1];
+    std::printf("%-12s %12.4f %12.4f %12.4f %12.4f %11.2f%%\n", ("seed test " + std::to_string(c_.seed_test)).c_str(),
+                s[0], s[1], s[2], s[3], s[4]);
+  }
+  std::fflush(stdout);
+
+  int ill = 0;
+  for (const calib::CircleFit& f : art.result.circles) ill += f.status != calib::CircleFit::Status::kOk;
+  context.SetMetric(name, "points", total - lost);
+  context.SetMetric(name, "lost_readings", lost);
+  context.SetMetric(name, "ill_conditioned_circles", ill);
+  context.SetMetric(name, "distance_error_avg_nominal_mm", nom.average_m * 1e3);
+  context.SetMetric(name, "distance_error_max_nominal_mm", nom.max_m * 1e3);
+  context.SetMetric(name, "distance_error_avg_cp_mm", cp.average_m * 1e3);
+  context.SetMetric(name, "distance_error_max_cp_mm", cp.max_m * 1e3);
+  context.SetMetric(name, "improvement_pct", improvement);
+  context.SetMetric(name, "dh_max_abs_error_mm", max_mm);
+  context.SetMetric(name, "dh_max_abs_error_deg", max_deg);
+  if (c_.monte_carlo_trials > 0) context.SetMetric(name, "dh_max_error_over_sigma", max_z);
+  context.SetMetric(name, "simulated_time_s", simulated);
+  context.Publish(name, std::move(art));
+}
+
+StepTypeInfo CirclePointCalibrationStepType() {
+  return {"circle_point_calibration",
+          "seed 002: joint-by-joint tracker sweeps, circle point DH/Hayati table, pair-distance criterion", Metrics(),
+          &Parse};
+}
+
+}  // namespace testbed::runner

@@ -1,0 +1,153 @@
+// `type: identify_eccentricity` (seed 002 §6–7): the 90 eccentricity
+// parameters by Levenberg–Marquardt on eq. 18, from the readings and the
+// model a circle_point_calibration step published.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "calib/eccentricity.h"
+#include "runner/run/run_context.h"
+#include "runner/steps/circle_point_step.h"
+#include "sim/joint_eccentricity.h"
+
+namespace testbed::runner {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+struct Config {
+  std::string from;
+  std::vector<int> fixed_circles = {0, 2, 4};  // centres of circles 1, 3, 5
+  calib::EccentricityOptions options;
+};
+
+class IdentifyEccentricityStep : public Step {
+ public:
+  explicit IdentifyEccentricityStep(Config c) : c_(std::move(c)) {}
+  void Run(const std::string& name, RunContext& context) const override;
+
+ private:
+  Config c_;
+};
+
+std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
+  Config c;
+  const YamlValue from = r.Required("from");
+  c.from = from.AsString();
+  bool found = false;
+  for (const StepSpec& s : scenario.steps) found = found || (s.name == c.from && s.type == "circle_point_calibration");
+  if (!found) from.Fail("no earlier circle_point_calibration step named '" + c.from + "'");
+  if (auto fixed = r.Optional("fixed_circles")) {
+    c.fixed_circles.clear();
+    const Eigen::VectorXd v = fixed->AsVector(-1, Range::Between(1, 64));
+    for (int i = 0; i < v.size(); ++i) c.fixed_circles.push_back(static_cast<int>(v[i]) - 1);
+  }
+  c.options.max_iterations = static_cast<int>(r.Integer("max_iterations", c.options.max_iterations, Range::Between(1, 1000)));
+  c.options.sine_cosine_start = r.Bool("sine_cosine_start", c.options.sine_cosine_start);
+  c.options.prior_weight_m = r.Number("prior_weight_um", c.options.prior_weight_m * 1e6, Range::Between(0, 1e6)) * 1e-6;
+  return std::make_unique<IdentifyEccentricityStep>(std::move(c));
+}
+
+void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context) const {
+  const CirclePointArtifact& art =
+      context.Artifact<CirclePointArtifact>(c_.from, "the circle point readings and model");
+  std::vector<Eigen::VectorXd> q;
+  std::vector<Eigen::Vector3d> p;
+  for (const calib::JointSweep& s : art.sweeps) {
+    q.insert(q.end(), s.q.begin(), s.q.end());
+    p.insert(p.end(), s.p_M.begin(), s.p_M.end());
+  }
+  std::vector<Eigen::Vector3d> fixed;
+  for (const int k : c_.fixed_circles) {
+    if (k >= static_cast<int>(art.result.circles.size())) {
+      throw std::runtime_error("fixed circle " + std::to_string(k + 1) + " does not exist");
+    }
+    fixed.push_back(art.result.circles[static_cast<size_t>(k)].center);
+  }
+  const calib::EccentricModel model(art.result.model.chain, art.result.reflector_F);
+  const auto wall0 = std::chrono::steady_clock::now();
+  calib::EccentricityResult result;
+  try {
+    result = calib::IdentifyEccentricity(model, q, p, fixed, c_.options);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("eccentricity identification impossible: ") + e.what());
+  }
+  const double solve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+
+  // Scoring: the injected eccentricities (truth), if any.
+  const int n = model.chain().num_joints();
+  std::vector<sim::JointMotionErrors> truth(static_cast<size_t>(n));
+  bool injected = false;
+  try {
+    truth = context.Artifact<std::vector<sim::JointMotionErrors>>("truth:eccentricity:" + art.robot, "");
+    injected = true;
+  } catch (const std::runtime_error&) {
+  }
+  auto first = [](const sim::PeriodicError& e, int which) {
+    if (which == 0) return e.offset;
+    if (e.terms.empty()) return 0.0;
+    return which == 1 ? e.terms.front().amplitude : e.terms.front().phase_rad;
+  };
+  std::printf("\n[%s] %s; solve %.2f s wall\n", name.c_str(), result.FullReport().c_str(), solve_s);
+  const char* titles[3] = {"Table 5 layout. Eccentricity displacement parameters D",
+                           "Table 6 layout. Eccentricity amplitude parameters A",
+                           "Table 7 layout. Eccentricity phase difference parameters phi (rad)"};
+  const char* cols[5] = {"dx (mm)", "dy (mm)", "dz (mm)", "ex (deg)", "ey (deg)"};
+  for (int t = 0; t < 3; ++t) {
+    std::printf("\n%s — injected%s / identified\n%-8s", titles[t], injected ? "" : " (none)", "");
+    for (int k = 0; k < 5; ++k) std::printf(" %25s", t == 2 ? cols[k] + 0 : cols[k]);
+    std::printf("\n");
+    const Eigen::MatrixXd& id = t == 0 ? result.parameters.D : t == 1 ? result.parameters.A : result.parameters.phi;
+    for (int j = 0; j < n; ++j) {
+      std::printf("Joint %d ", j + 1);
+      for (int k = 0; k < 5; ++k) {
+        const double unit = t == 2 ? 1.0 : (k < 3 ? 1e3 : 1.0 / kDeg);
+        std::printf(" %12.6f/%12.6f", first(truth[static_cast<size_t>(j)].errors[static_cast<size_t>(k)], t) * unit,
+                    id(j, k) * unit);
+      }
+      std::printf("\n");
+    }
+  }
+  // Error functions over each joint's swept range: injected vs identified.
+  std::printf("\nRMS over each sweep of identified − injected error function (um, urad):\n");
+  for (int j = 0; j < n; ++j) {
+    std::printf("Joint %d ", j + 1);
+    for (int k = 0; k < 5; ++k) {
+      double s2 = 0.0;
+      const calib::JointSweep& s = art.sweeps[static_cast<size_t>(j)];
+      for (const Eigen::VectorXd& qk : s.q) {
+        const double e = result.parameters.Evaluate(j, k, qk[j]) -
+                         truth[static_cast<size_t>(j)].errors[static_cast<size_t>(k)].Evaluate(qk[j]);
+        s2 += e * e;
+      }
+      std::printf(" %10.2f", 1e6 * std::sqrt(s2 / std::max<size_t>(1, s.q.size())));
+    }
+    std::printf("\n");
+  }
+  std::printf("\nDistance error after: average %.4f mm, max %.4f mm (circle point: %.4f / %.4f; seed 002 test 2: "
+              "0.4031 / 1.4906 -> 0.1096 / 0.8673)\n",
+              result.after.average_m * 1e3, result.after.max_m * 1e3, art.cp_average_m * 1e3, art.cp_max_m * 1e3);
+  std::fflush(stdout);
+
+  context.SetMetric(name, "distance_error_avg_mm", result.after.average_m * 1e3);
+  context.SetMetric(name, "distance_error_max_mm", result.after.max_m * 1e3);
+  context.SetMetric(name, "improvement_over_cp_pct",
+                    100.0 * (art.cp_average_m - result.after.average_m) / result.after.average_m);
+  context.SetMetric(name, "converged", result.converged ? 1.0 : 0.0);
+  context.SetMetric(name, "iterations", result.iterations);
+  context.SetMetric(name, "parameters", 15.0 * n);
+}
+
+}  // namespace
+
+StepTypeInfo IdentifyEccentricityStepType() {
+  return {"identify_eccentricity",
+          "seed 002: 90 joint-eccentricity parameters by Levenberg–Marquardt on the pair-distance criterion (eq. 18)",
+          {"distance_error_avg_mm", "distance_error_max_mm", "improvement_over_cp_pct", "converged", "iterations",
+           "parameters"},
+          &Parse};
+}
+
+}  // namespace testbed::runner

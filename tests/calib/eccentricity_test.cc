@@ -1,0 +1,188 @@
+// Eccentricity identification (seed 002 §6): the eccentric model's Jacobian
+// against central differences, its agreement with the simulated injection
+// (sim::JointEccentricity in MuJoCo), and Levenberg–Marquardt on eq. 18
+// recovering injected eccentricities from noiseless and noisy synthetic
+// readings, plus bad input.
+
+#include "calib/eccentricity.h"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "models/kinematics/robot_catalog.h"
+#include "sim/joint_eccentricity.h"
+#include "sim/world.h"
+#include "tests/test_helpers.h"
+
+namespace testbed::calib {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+// Eccentricities of the seed's size (δ ~ 0.1 mm, ε ~ 0.02°), seeded.
+EccentricityParameters RandomParameters(std::mt19937_64& rng) {
+  std::normal_distribution<double> u(0.0, 1.0);
+  EccentricityParameters p = EccentricityParameters::Zero(6);
+  for (int j = 0; j < 6; ++j) {
+    for (int k = 0; k < 5; ++k) {
+      const double s = k < 3 ? 1e-4 : 0.02 * kDeg;
+      p.D(j, k) = s * u(rng);
+      p.A(j, k) = s * u(rng);
+      p.phi(j, k) = 0.5 * u(rng);
+    }
+  }
+  return p;
+}
+
+// Each joint alone over most of its range, from the home pose.
+std::vector<Eigen::VectorXd> Protocol(int points) {
+  const Eigen::VectorXd home = models::Kr5().q_home_rad;
+  const double range[6][2] = {{167, -167}, {5, 162}, {-145, 114}, {177, -177}, {90, -90}, {178, -178}};
+  std::vector<Eigen::VectorXd> out;
+  for (int j = 0; j < 6; ++j) {
+    for (int k = 0; k < points; ++k) {
+      Eigen::VectorXd q = home;
+      if (j == 1) q[2] = 0.0;
+      q[j] = (range[j][0] + (range[j][1] - range[j][0]) * k / points) * kDeg;
+      out.push_back(q);
+    }
+  }
+  return out;
+}
+
+TEST(EccentricModel, JacobianMatchesCentralDifferences) {
+  std::mt19937_64 rng(1);
+  const EccentricModel model(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03));
+  const Eigen::VectorXd q = (Eigen::VectorXd(6) << 0.3, 1.2, -0.7, 0.4, 1.1, -0.2).finished();
+  for (const auto form : {EccentricModel::Form::kAmplitudePhase, EccentricModel::Form::kSineCosine}) {
+    // Parameters large enough (δ ~ 1 mm, ε ~ 1°) that the nonlinear terms count.
+    Eigen::VectorXd x = RandomParameters(rng).ToVector() * 10.0;
+    Eigen::Matrix<double, 3, Eigen::Dynamic> J;
+    model.Point(q, x, form, &J);
+    // Central differences with the shared step (≈ ∛ε): the point is O(1 m)
+    // and smooth in every parameter, so the shared tolerance holds.
+    const double h = testing::kCentralDifferenceStep;
+    Eigen::MatrixXd numeric(3, x.size());
+    for (int k = 0; k < x.size(); ++k) {
+      Eigen::VectorXd xp = x, xm = x;
+      xp[k] += h;
+      xm[k] -= h;
+      numeric.col(k) = (model.Point(q, xp, form, nullptr) - model.Point(q, xm, form, nullptr)) / (2 * h);
+    }
+    EXPECT_TRUE(testing::MatricesNear(numeric, J, testing::kCentralDifferenceTol));
+  }
+}
+
+TEST(EccentricModel, AgreesWithTheSimulatedInjection) {
+  sim::World::Options o;
+  o.mjcf_path = std::string(TESTBED_MODELS_DIR) + "/kr5.xml";
+  sim::World world(o);
+  const sim::RobotBinding& robot = world.Robot("kr5");
+  std::mt19937_64 rng(2);
+  const EccentricityParameters p = RandomParameters(rng);
+  std::vector<sim::JointMotionErrors> errors(6);
+  for (int j = 0; j < 6; ++j) {
+    for (int k = 0; k < 5; ++k) {
+      sim::PeriodicError& e = errors[static_cast<size_t>(j)].errors[static_cast<size_t>(k)];
+      e.offset = p.D(j, k);
+      e.terms = {{p.A(j, k), 2 * kPi, p.phi(j, k)}};
+    }
+  }
+  auto injection = std::make_shared<sim::JointEccentricity>(world, robot, models::Kr5().chain, errors);
+  sim::JointEccentricity::Install(world, injection);
+  const int site = mj_name2id(world.model(), mjOBJ_SITE, "kr5_target");
+  ASSERT_GE(site, 0);
+  const EccentricModel model(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03));
+  for (const Eigen::VectorXd& q : Protocol(3)) {
+    world.SetJointState(robot, q, Eigen::VectorXd::Zero(6));
+    const Eigen::Vector3d p_sim(world.data()->site_xpos[3 * site], world.data()->site_xpos[3 * site + 1],
+                                world.data()->site_xpos[3 * site + 2]);
+    const Eigen::Vector3d p_model = model.Point(q, p.ToVector(), EccentricModel::Form::kAmplitudePhase, nullptr);
+    EXPECT_LT((p_sim - p_model).norm(), 1e-12);
+  }
+}
+
+struct Synthetic {
+  std::vector<Eigen::VectorXd> q;
+  std::vector<Eigen::Vector3d> truth, measured, fixed;
+};
+
+Synthetic MakeData(const EccentricModel& model, const EccentricityParameters& p, int points, double noise,
+                   std::mt19937_64& rng) {
+  Synthetic s;
+  s.q = Protocol(points);
+  s.truth = EccentricModelPoints(model, s.q, p);
+  std::normal_distribution<double> n(0.0, noise);
+  for (const Eigen::Vector3d& x : s.truth) s.measured.push_back(x + Eigen::Vector3d(n(rng), n(rng), n(rng)) * (noise > 0));
+  // Three points the error matrices do not move (the seed uses circle centres).
+  s.fixed = {Eigen::Vector3d(0, 0, 0.2), Eigen::Vector3d(0.075, 0, 0.335), Eigen::Vector3d(0.2, 0.1, 0.6)};
+  return s;
+}
+
+TEST(IdentifyEccentricity, NoiselessDataRecoverTheInjectedMotion) {
+  std::mt19937_64 rng(3);
+  const EccentricModel model(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03));
+  const EccentricityParameters p = RandomParameters(rng);
+  const Synthetic s = MakeData(model, p, 12, 0.0, rng);
+  EccentricityOptions o;
+  o.prior_weight_m = 1e-9;  // barely there: noiseless data, exact fit wanted
+  const EccentricityResult r = IdentifyEccentricity(model, s.q, s.measured, s.fixed, o);
+  EXPECT_GT(r.before.average_m, 2e-5) << r.FullReport();
+  EXPECT_LT(r.after.average_m, 1e-8) << r.FullReport();
+  // Eq. 18 with three fixed points determines the points themselves (equal
+  // pair distances to three fixed points and each other fix a congruent
+  // cloud), so the injected motion is recovered wherever it was sampled,
+  // whatever unobservable combination of the 90 numbers produced it.
+  const std::vector<Eigen::Vector3d> fitted = EccentricModelPoints(model, s.q, r.parameters);
+  double worst = 0.0;
+  for (size_t k = 0; k < fitted.size(); ++k) worst = std::max(worst, (fitted[k] - s.truth[k]).norm());
+  EXPECT_LT(worst, 1e-7);
+}
+
+TEST(IdentifyEccentricity, NoisyDataReachTheNoiseFloor) {
+  std::mt19937_64 rng(5);
+  const EccentricModel model(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03));
+  const EccentricityParameters p = RandomParameters(rng);
+  const double sigma = 3.75e-6;  // the seed's tracker at 2.5 m
+  const Synthetic s = MakeData(model, p, 15, sigma, rng);
+  const EccentricityResult r = IdentifyEccentricity(model, s.q, s.measured, s.fixed, {});
+  // A pair distance error of two points with σ per axis has σ√2; its mean
+  // absolute value is √(2/π)·σ√2 ≈ 1.13σ = 4.2 µm; the fit absorbs a little.
+  EXPECT_LT(r.after.average_m, 1.2 * 1.13 * sigma) << r.FullReport();
+  EXPECT_GT(r.after.average_m, 0.6 * 1.13 * sigma) << r.FullReport();
+  // The motion itself: fitted points within a few σ of the true ones (RMS).
+  const std::vector<Eigen::Vector3d> fitted = EccentricModelPoints(model, s.q, r.parameters);
+  double ss = 0.0;
+  for (size_t k = 0; k < fitted.size(); ++k) ss += (fitted[k] - s.truth[k]).squaredNorm();
+  EXPECT_LT(std::sqrt(ss / fitted.size()), 3 * sigma);
+}
+
+TEST(IdentifyEccentricity, TooFewPointsAreRejected) {
+  const EccentricModel model(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03));
+  const std::vector<Eigen::VectorXd> q(5, models::Kr5().q_home_rad);
+  const std::vector<Eigen::Vector3d> p(5, Eigen::Vector3d::Zero());
+  EXPECT_THROW(IdentifyEccentricity(model, q, p, {}, {}), std::invalid_argument);
+  EXPECT_THROW(IdentifyEccentricity(model, q, std::vector<Eigen::Vector3d>(4), {}, {}), std::invalid_argument);
+}
+
+TEST(EccentricityParameters, NormaliseKeepsTheFunction) {
+  std::mt19937_64 rng(6);
+  EccentricityParameters p = RandomParameters(rng);
+  p.phi *= 6.0;  // far outside (−π/2, π/2]
+  EccentricityParameters n = p;
+  n.Normalise();
+  for (int j = 0; j < 6; ++j) {
+    for (int k = 0; k < 5; ++k) {
+      EXPECT_GT(n.phi(j, k), -kPi / 2);
+      EXPECT_LE(n.phi(j, k), kPi / 2);
+      for (const double q : {-2.0, 0.1, 1.7}) EXPECT_NEAR(n.Evaluate(j, k, q), p.Evaluate(j, k, q), 1e-15);
+    }
+  }
+  EXPECT_EQ(EccentricityParameters::FromVector(p.ToVector(), 6).ToVector(), p.ToVector());
+}
+
+}  // namespace
+}  // namespace testbed::calib

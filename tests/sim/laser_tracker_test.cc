@@ -1,0 +1,107 @@
+// The virtual laser tracker: unbiased readings whose scatter matches the
+// specified spherical noise, the line of sight, the static reflector's
+// acceptance cone, and seeded determinism.
+
+#include <gtest/gtest.h>
+
+#include "models/kinematics/elementary_transforms.h"
+#include "sim/laser_tracker.h"
+#include "sim/world.h"
+
+namespace testbed::sim {
+namespace {
+
+World MakeWorld(std::vector<WorldObject> objects = {}) {
+  World::Options options;
+  options.mjcf_path = std::string(TESTBED_MODELS_DIR) + "/panda.xml";
+  options.objects = std::move(objects);
+  return World(options);
+}
+
+int Site(const World& world, const char* name) { return mj_name2id(world.model(), mjOBJ_SITE, name); }
+
+LaserTrackerOptions FacingPanda() {
+  LaserTrackerOptions o;
+  o.X_WS = models::PoseFromXyzRpy({2.2, 1.0, 0.7}, {0.0, 0.0, 3.5});
+  o.reflector = ReflectorType::kActiveTarget;
+  return o;
+}
+
+TEST(LaserTrackerTest, ScatterMatchesTheSpecifiedCovariance) {
+  World world = MakeWorld();
+  LaserTracker tracker(FacingPanda(), 1);
+  const int site = Site(world, "panda_reflector1");
+  const Eigen::Vector3d p_W(Eigen::Map<const Eigen::Vector3d>(world.data()->site_xpos + 3 * site));
+  const Eigen::Vector3d p_S = tracker.options().X_WS.inverse() * p_W;
+  const int n = 4000;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const TrackerReading r = tracker.Measure(world, site);
+    ASSERT_TRUE(r.ok());
+    const Eigen::Vector3d e = r.Cartesian() - p_S;
+    mean += e;
+    scatter += e * e.transpose();
+  }
+  mean /= n;
+  scatter /= n;
+  const Eigen::Matrix3d expected = CartesianCovariance(tracker.options(), p_S);
+  // The 3-D RMS noise at ~2.5 m is ~6.5 µm (1.5 ppm, 1.5 µrad).
+  EXPECT_NEAR(std::sqrt(expected.trace()), 6.5e-6, 1.0e-6);
+  // Unbiased: the mean of n readings lies within 4 standard errors.
+  for (int a = 0; a < 3; ++a) EXPECT_LT(std::abs(mean[a]), 4.0 * std::sqrt(expected(a, a) / n)) << a;
+  // The sample covariance of n Gaussian readings is within ~4·√(2/n) ≈ 9 %.
+  EXPECT_NEAR(scatter.trace() / expected.trace(), 1.0, 0.09);
+}
+
+TEST(LaserTrackerTest, BlockedBeamGivesNoReadingAndIsCounted) {
+  // A wall between the station and the robot.
+  WorldObject wall;
+  wall.name = "wall";
+  wall.shape = ObjectShape::kBox;
+  wall.size_m = {0.02, 1.5, 1.5};
+  wall.position_m = {1.2, 0.5, 0.7};
+  wall.rpy_rad = {0.0, 0.0, 3.5 - 3.14159265};
+  World world = MakeWorld({wall});
+  LaserTracker tracker(FacingPanda(), 1);
+  const TrackerReading r = tracker.Measure(world, Site(world, "panda_reflector1"));
+  EXPECT_EQ(r.status, TrackerReading::Status::kBlocked);
+  EXPECT_EQ(tracker.blocked_count(), 1);
+}
+
+TEST(LaserTrackerTest, StaticReflectorHasAnAcceptanceCone) {
+  World world = MakeWorld();
+  LaserTrackerOptions options = FacingPanda();
+  options.reflector = ReflectorType::kStaticReflector;
+  // Station straight along reflector 1's normal: accepted; then 60° off it.
+  const int site = Site(world, "panda_reflector1");
+  const Eigen::Vector3d p(Eigen::Map<const Eigen::Vector3d>(world.data()->site_xpos + 3 * site));
+  const Eigen::Vector3d normal(world.data()->site_xmat[9 * site + 2], world.data()->site_xmat[9 * site + 5],
+                               world.data()->site_xmat[9 * site + 8]);
+  options.X_WS = Eigen::Isometry3d::Identity();
+  options.X_WS.translation() = p + 2.0 * normal;
+  LaserTracker along(options, 1);
+  EXPECT_EQ(along.Measure(world, site).status, TrackerReading::Status::kOk);
+  const Eigen::Vector3d side = normal.unitOrthogonal();
+  options.X_WS.translation() = p + 2.0 * (0.5 * normal + 0.866 * side);
+  LaserTracker off(options, 1);
+  const TrackerReading r = off.Measure(world, site);
+  EXPECT_NE(r.status, TrackerReading::Status::kOk);
+  EXPECT_EQ(off.outside_acceptance_count() + off.blocked_count(), 1);
+}
+
+TEST(LaserTrackerTest, SameSeedSameReadings) {
+  World world = MakeWorld();
+  LaserTracker a(FacingPanda(), 42);
+  LaserTracker b(FacingPanda(), 42);
+  const int site = Site(world, "panda_reflector2");
+  for (int i = 0; i < 5; ++i) {
+    const TrackerReading ra = a.Measure(world, site);
+    const TrackerReading rb = b.Measure(world, site);
+    EXPECT_EQ(ra.distance_m, rb.distance_m);
+    EXPECT_EQ(ra.azimuth_rad, rb.azimuth_rad);
+  }
+}
+
+}  // namespace
+}  // namespace testbed::sim
