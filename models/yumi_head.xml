@@ -21,14 +21,14 @@
     <material name="floor_mat" texture="floor_tex" texrepeat="8 8" reflectance="0.05"/>
     <texture name="sky_tex" type="skybox" builtin="gradient" rgb1="0.55 0.65 0.75" rgb2="0.15 0.17 0.2" width="256" height="256"/>
   </asset>
-  <include file="yumi/common.xml"/>
+  <include file="yumi/common_platform.xml"/>
   <worldbody>
     <geom name="floor" class="world" type="plane" size="3 3 0.05" material="floor_mat"/>
     <light name="key_light" directional="true" pos="2 -1 4" dir="-0.4 0.2 -1" diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2" castshadow="true"/>
     <light name="fill_light" directional="true" pos="-2 2 3" dir="0.5 -0.5 -1" diffuse="0.3 0.3 0.3" specular="0 0 0" castshadow="false"/>
     <camera name="overview" mode="fixed" pos="1.6 0.9 1.1" xyaxes="-0.540758 0.841178 0 -0.30601 -0.196721 0.931482" fovy="45"/>
     <camera name="head_view" mode="fixed" pos="0.95 -0.95 0.75" xyaxes="0.672106 0.740455 0 -0.319575 0.290076 0.902068" fovy="40"/>
-    <include file="yumi/chain.xml"/>
+    <include file="yumi/chain_platform.xml"/>
     <body name="head" mocap="true" pos="0.3 -0.4 0.31">
       <geom name="head_skull" type="ellipsoid" size="0.092 0.078 0.12" rgba="0.93 0.80 0.70 1"/>
       <geom name="head_plate_front" type="box" pos="0.095 0 0.04" size="0.002 0.045 0.045" rgba="0.85 0.85 0.88 1"/>

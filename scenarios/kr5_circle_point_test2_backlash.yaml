@@ -1,6 +1,8 @@
 # Seed 002 (circle point method + joint eccentricities), test 2 of Table 2 on the
 # simulated KUKA KR5 sixx R650.
-# Variant: backlash on (direction-dependent joint offsets).
+# Variant: backlash on (direction-dependent joint offsets). The eccentricity
+# model cannot represent a direction-dependent offset: this scenario reports
+# what is left (no 0.01 mm bound here, by design).
 # The robot *is* the seed's robot: its geometry is Table 3's "Avg. 2-6" column
 # (incl. beta2), injected as deviations from Table 1; its joint eccentricities
 # are the seed's identified Tables 5-7.
@@ -70,6 +72,7 @@ steps:
       sites: [kr5_base_nest1, kr5_base_nest2, kr5_base_nest3]
       nominal_m: [[0.2, 0, 0.01], [-0.1, 0.17320508075688776, 0.01], [-0.1, -0.17320508075688767, 0.01]]
       readings: 5
+    runs: 2     # Table 2's "measured points" are two runs of each sweep
     monte_carlo_trials: 0
     seed_test: 2
     sweeps:
@@ -84,4 +87,7 @@ steps:
     from: circle_point
     fixed_circles: [1, 3, 5]
 expect:
-  circle_point.points: {min: 1}
+  # Seed Table 4's ordering: nominal > circle point > circle point + eccentricity.
+  circle_point.improvement_pct: {min: 0}
+  eccentricity.improvement_over_cp_pct: {min: 0}
+  eccentricity.converged: {min: 1}

@@ -66,6 +66,7 @@ steps:
       sites: [kr5_base_nest1, kr5_base_nest2, kr5_base_nest3]
       nominal_m: [[0.2, 0, 0.01], [-0.1, 0.17320508075688776, 0.01], [-0.1, -0.17320508075688767, 0.01]]
       readings: 5
+    runs: 2     # Table 2's "measured points" are two runs of each sweep
     monte_carlo_trials: 0
     seed_test: 5
     sweeps:
@@ -80,4 +81,10 @@ steps:
     from: circle_point
     fixed_circles: [1, 3, 5]
 expect:
-  circle_point.points: {min: 1}
+  # Seed Table 4's ordering: nominal > circle point > circle point + eccentricity.
+  circle_point.improvement_pct: {min: 0}
+  eccentricity.improvement_over_cp_pct: {min: 0}
+  # Backlash off: the eccentricity model brings the average distance error to
+  # within a few times the tracker noise (the seed reached 0.11 mm).
+  eccentricity.distance_error_avg_mm: {max: 0.01}
+  eccentricity.converged: {min: 1}

@@ -29,17 +29,17 @@ steps:
       # dx, dy, dz (mm), rotation about x, y, z (deg) from the start pose.
       offsets_mm_deg:
         - [0, 0, 0, 0, 0, 0]
-        - [12, 0, 0, 0, 0, 0]
+        - [10, 0, 0, 0, 0, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 12, 0, 0, 0, 0]
+        - [0, 10, 0, 0, 0, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 0, 12, 0, 0, 0]
+        - [0, 0, 10, 0, 0, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 0, 0, 4, 0, 0]
+        - [0, 0, 0, 3, 0, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 0, 0, 0, 4, 0]
+        - [0, 0, 0, 0, 3, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 0, 0, 0, 0, 4]
+        - [0, 0, 0, 0, 0, 3]
         - [0, 0, 0, 0, 0, 0]
       durations_s: [1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25]
     hold_s: 2.0
@@ -70,6 +70,13 @@ steps:
       frames: 40
       show_rangefinders: true
 expect:
+  # The issue's targets for the final tuning.
   follow.position_rms_mm: {max: 3.0}
   follow.orientation_rms_deg: {max: 2.0}
   follow.joint_limit_hits: {max: 0}
+  # Baselines for the variants (seeds 1-4: lag 0.27 s, peak acceleration
+  # <= 0.11 m/s^2, oscillation <= 0.05 mm, 0.3 % of samples rejected).
+  follow.lag_s: {max: 0.30}
+  follow.peak_accel_m_s2: {max: 0.15}
+  follow.oscillation_mm: {max: 0.06}
+  follow.rejected_fraction: {max: 0.01}

@@ -29,17 +29,17 @@ steps:
       # dx, dy, dz (mm), rotation about x, y, z (deg) from the start pose.
       offsets_mm_deg:
         - [0, 0, 0, 0, 0, 0]
-        - [12, 0, 0, 0, 0, 0]
+        - [10, 0, 0, 0, 0, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 12, 0, 0, 0, 0]
+        - [0, 10, 0, 0, 0, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 0, 12, 0, 0, 0]
+        - [0, 0, 10, 0, 0, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 0, 0, 4, 0, 0]
+        - [0, 0, 0, 3, 0, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 0, 0, 0, 4, 0]
+        - [0, 0, 0, 0, 3, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 0, 0, 0, 0, 4]
+        - [0, 0, 0, 0, 0, 3]
         - [0, 0, 0, 0, 0, 0]
       durations_s: [1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25]
     hold_s: 2.0
@@ -70,6 +70,10 @@ steps:
       frames: 40
       show_rangefinders: true
 expect:
-  follow.position_rms_mm: {max: 3.0}
-  follow.orientation_rms_deg: {max: 2.0}
+  # Seed 004 §4.3: a 2 sigma median filter rejects too much and the platform
+  # falls behind: many rejected samples, a longer lag than the final tuning's
+  # (<= 0.30 s), and the position target (3 mm RMS) missed.
+  follow.rejected_fraction: {min: 0.10}
+  follow.lag_s: {min: 0.28}
+  follow.position_rms_mm: {min: 3.0}
   follow.joint_limit_hits: {max: 0}

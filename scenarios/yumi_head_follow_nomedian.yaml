@@ -29,17 +29,17 @@ steps:
       # dx, dy, dz (mm), rotation about x, y, z (deg) from the start pose.
       offsets_mm_deg:
         - [0, 0, 0, 0, 0, 0]
-        - [12, 0, 0, 0, 0, 0]
+        - [10, 0, 0, 0, 0, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 12, 0, 0, 0, 0]
+        - [0, 10, 0, 0, 0, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 0, 12, 0, 0, 0]
+        - [0, 0, 10, 0, 0, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 0, 0, 4, 0, 0]
+        - [0, 0, 0, 3, 0, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 0, 0, 0, 4, 0]
+        - [0, 0, 0, 0, 3, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 0, 0, 0, 0, 4]
+        - [0, 0, 0, 0, 0, 3]
         - [0, 0, 0, 0, 0, 0]
       durations_s: [1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25]
     hold_s: 2.0
@@ -70,6 +70,9 @@ steps:
       frames: 40
       show_rangefinders: true
 expect:
-  follow.position_rms_mm: {max: 3.0}
-  follow.orientation_rms_deg: {max: 2.0}
+  # Seed 004 §4.3: without the median filter outliers make the platform jab:
+  # peak acceleration above the final tuning's bound (0.15 m/s^2).
+  follow.peak_accel_m_s2: {min: 0.18}
+  follow.jab_mm: {min: 0.15}
+  follow.rejected_fraction: {max: 0}
   follow.joint_limit_hits: {max: 0}

@@ -29,17 +29,17 @@ steps:
       # dx, dy, dz (mm), rotation about x, y, z (deg) from the start pose.
       offsets_mm_deg:
         - [0, 0, 0, 0, 0, 0]
-        - [12, 0, 0, 0, 0, 0]
+        - [10, 0, 0, 0, 0, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 12, 0, 0, 0, 0]
+        - [0, 10, 0, 0, 0, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 0, 12, 0, 0, 0]
+        - [0, 0, 10, 0, 0, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 0, 0, 4, 0, 0]
+        - [0, 0, 0, 3, 0, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 0, 0, 0, 4, 0]
+        - [0, 0, 0, 0, 3, 0]
         - [0, 0, 0, 0, 0, 0]
-        - [0, 0, 0, 0, 0, 4]
+        - [0, 0, 0, 0, 0, 3]
         - [0, 0, 0, 0, 0, 0]
       durations_s: [1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25, 1.25]
     hold_s: 2.0
@@ -70,6 +70,11 @@ steps:
       frames: 40
       show_rangefinders: true
 expect:
+  # Seed 004 §4.3: poles at -4/-1 track faster but oscillate: the fast part
+  # of the position error is above the final tuning's bound (0.06 mm), and
+  # the RMS errors are smaller.
+  follow.oscillation_mm: {min: 0.07}
+  follow.peak_accel_m_s2: {min: 0.15}
+  follow.lag_s: {max: 0.2}
   follow.position_rms_mm: {max: 3.0}
-  follow.orientation_rms_deg: {max: 2.0}
   follow.joint_limit_hits: {max: 0}

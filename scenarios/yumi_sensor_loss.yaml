@@ -43,7 +43,7 @@ steps:
       rate_hz: 250
       position_pole_rad_s: 2.0
       orientation_pole_rad_s: 0.5
-      stop_ramp_s: 0.04
+      stop_ramp_s: 0.03
 expect:
   safety.stop_time_s: {max: 0.1}
   # The reference distance is the closest ToF range at the start (38 mm, the

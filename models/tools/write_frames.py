@@ -866,24 +866,33 @@ def main():
         "KUKA KR5 sixx R650 kinematic tree, rooted at kr5_base (the chain "
         "base; its origin is on the floor, joint 1 axis = z)",
         base_body(kr5)))
-    torso_com, torso_inertia = lump(YUMI_TORSO_CAPS, YUMI_TORSO_MASS)
-    yumi_lines = ['<body name="yumi_body" childclass="yumi">']
-    inner = inertial_xml(YUMI_TORSO_MASS, torso_com, torso_inertia,
-                         "torso; estimate (robot 38 kg in total)")
-    inner += capsule_xml(YUMI_TORSO_CAPS, "yumi_base")
-    for side, spec in (("r", yumi_r), ("l", yumi_l)):
-        xyz, rpy = YUMI_MOUNT[side]
-        mount = urdf_pose(xyz, rpy)
-        q = quat_of(mount)
-        inner.append(f"<!-- {spec['name']} arm base = chain base: ABB's "
-                     f"yumi_joint_1_{side} origin xyz=({vec(xyz)}) "
-                     f"rpy=({vec(rpy)}), R = Rz(yaw)·Ry(pitch)·Rx(roll) -->")
-        inner += base_body(spec, f' pos="{vec(xyz)}" quat="{vec(q)}"')
-    yumi_lines += indent(inner, 2) + ["</body>"]
-    write("yumi/chain.xml", chain_file(
-        "ABB YuMi IRB 14000 kinematic tree: torso yumi_body (origin on the "
-        "floor, x forward towards the work area) holding the arm bases "
-        "yumi_r_base and yumi_l_base", yumi_lines))
+    # The bare arms (yumi/chain.xml, in yumi.xml and scene.xml) and the right
+    # arm carrying seed 004's camera platform (yumi/chain_platform.xml and
+    # yumi/common_platform.xml with its rangefinders, in yumi_head.xml): the
+    # platform reaches 0.2 m below the flange, so it stays out of the scenes
+    # whose YuMi motions were planned without it.
+    yumi_r_bare = dict(yumi_r, platform=None)
+    for chain_name, right in (("chain.xml", yumi_r_bare), ("chain_platform.xml", yumi_r)):
+        torso_com, torso_inertia = lump(YUMI_TORSO_CAPS, YUMI_TORSO_MASS)
+        yumi_lines = ['<body name="yumi_body" childclass="yumi">']
+        inner = inertial_xml(YUMI_TORSO_MASS, torso_com, torso_inertia,
+                             "torso; estimate (robot 38 kg in total)")
+        inner += capsule_xml(YUMI_TORSO_CAPS, "yumi_base")
+        for side, spec in (("r", right), ("l", yumi_l)):
+            xyz, rpy = YUMI_MOUNT[side]
+            mount = urdf_pose(xyz, rpy)
+            q = quat_of(mount)
+            inner.append(f"<!-- {spec['name']} arm base = chain base: ABB's "
+                         f"yumi_joint_1_{side} origin xyz=({vec(xyz)}) "
+                         f"rpy=({vec(rpy)}), R = Rz(yaw)·Ry(pitch)·Rx(roll) -->")
+            inner += base_body(spec, f' pos="{vec(xyz)}" quat="{vec(q)}"')
+        yumi_lines += indent(inner, 2) + ["</body>"]
+        write("yumi/" + chain_name, chain_file(
+            "ABB YuMi IRB 14000 kinematic tree: torso yumi_body (origin on the "
+            "floor, x forward towards the work area) holding the arm bases "
+            "yumi_r_base and yumi_l_base"
+            + (" (right flange: seed 004 camera platform)" if right.get("platform") else ""),
+            yumi_lines))
 
     # --- common
     write("panda/common.xml", common_file(
@@ -893,8 +902,12 @@ def main():
         "kr5", "KUKA KR5 sixx R650", [kr5], (1.0, 0.3), (0.1, 0.05),
         kr5["rgba"], kr5["base_rgba"]))
     write("yumi/common.xml", common_file(
-        "yumi", "ABB YuMi IRB 14000 (both arms)", [yumi_r, yumi_l],
+        "yumi", "ABB YuMi IRB 14000 (both arms)", [yumi_r_bare, yumi_l],
         (0.3, 0.1), (0.05, 0.02), yumi_r["rgba"], yumi_r["base_rgba"]))
+    write("yumi/common_platform.xml", common_file(
+        "yumi", "ABB YuMi IRB 14000 (both arms, camera platform on the right)",
+        [yumi_r, yumi_l], (0.3, 0.1), (0.05, 0.02), yumi_r["rgba"],
+        yumi_r["base_rgba"]))
 
     # --- standalone models
     standalone = {
@@ -947,12 +960,12 @@ def main():
     # (styrofoam-like skull plus the flat plates the thesis proposes in §5.1
     # where the sensors measure) on a mocap body that the scenario moves.
     lines = world_preamble("yumi_head")
-    lines.append('  <include file="yumi/common.xml"/>')
+    lines.append('  <include file="yumi/common_platform.xml"/>')
     lines.append("  <worldbody>")
     body = world_lights_floor(3)
     body += [camera("overview", (1.6, 0.9, 1.1), (0.2, 0, 0.45)),
              camera("head_view", (0.95, -0.95, 0.75), (0.30, -0.36, 0.33), 40),
-             '<include file="yumi/chain.xml"/>']
+             '<include file="yumi/chain_platform.xml"/>']
     body += head_body()
     lines += indent(body, 4) + ["  </worldbody>", "</mujoco>"]
     write("yumi_head.xml", lines)

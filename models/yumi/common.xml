@@ -21,9 +21,6 @@
       <default class="yumi_reflector">
         <site type="sphere" size="0.0075" rgba="0.85 0.85 0.2 1"/>
       </default>
-      <default class="yumi_tof">
-        <site type="box" size="0.0035 0.0025 0.001" rgba="0.1 0.1 0.1 1" group="3"/>
-      </default>
     </default>
   </default>
   <actuator>
@@ -43,13 +40,4 @@
     <motor name="yumi_l_motor5" class="yumi" joint="yumi_l_joint5" ctrlrange="-12 12"/>
     <motor name="yumi_l_motor6" class="yumi" joint="yumi_l_joint6" ctrlrange="-6 6"/>
   </actuator>
-  <sensor>
-    <rangefinder name="yumi_r_tof0" site="yumi_r_tof0"/>
-    <rangefinder name="yumi_r_tof1" site="yumi_r_tof1"/>
-    <rangefinder name="yumi_r_tof2" site="yumi_r_tof2"/>
-    <rangefinder name="yumi_r_tof3" site="yumi_r_tof3"/>
-    <rangefinder name="yumi_r_tof4" site="yumi_r_tof4"/>
-    <rangefinder name="yumi_r_tof5" site="yumi_r_tof5"/>
-    <rangefinder name="yumi_r_tof6" site="yumi_r_tof6"/>
-  </sensor>
 </mujoco>

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 
 #include "models/kinematics/camera_platform.h"
 #include "models/kinematics/robot_catalog.h"
@@ -32,7 +30,7 @@ std::vector<std::string> Metrics() {
           "joint_limit_hits",      "min_joint_margin_deg",  "jab_mm",
           "peak_accel_m_s2",       "position_reversals",    "orientation_reversals",
           "orientation_overshoot_deg", "position_overshoot_mm", "rejected_fraction",
-          "midrange_error_deg",    "cycle_ticks",           "duration_s",
+          "midrange_error_deg",    "oscillation_mm",        "oscillation_deg",       "cycle_ticks",           "duration_s",
           "stop_time_s",           "detect_time_s",         "stop_distance_mm",
           "min_head_distance_mm",  "reference_distance_mm", "tripped"};
 }
@@ -399,15 +397,6 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
       const double w = std::sqrt(vel[0] * vel[0] + vel[1] * vel[1] + vel[2] * vel[2]);
       const double v = std::sqrt(vel[3] * vel[3] + vel[4] * vel[4] + vel[5] * vel[5]);
       if (v > kRestSpeed_m_s || w > kRestRate_rad_s) last_moving_time = t;
-      if (std::getenv("H6DBG") && (k % 10 == 0)) {
-        Eigen::VectorXd qq(n), dd(n);
-        world.ReadJointState(robot, &qq, &dd);
-        std::fprintf(stderr, "%.3f v=%.5f w=%.5f dq=", t, v, w);
-        for (int i = 0; i < n; ++i) std::fprintf(stderr, " %+.4f", dd[i]);
-        std::fprintf(stderr, " qerr=");
-        for (int i = 0; i < n; ++i) std::fprintf(stderr, " %+.5f", servo.reference().q[i] - qq[i]);
-        std::fprintf(stderr, " dqref=%+.4f mode=%s\n", servo.reference().dq.norm(), control::ModeName(controller.mode()));
-      }
       for (double r : true_ranges()) {
         if (r >= 0.0) min_distance_after_loss = std::min(min_distance_after_loss, r);
       }
@@ -480,14 +469,26 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
   // Jabs: the fast part of the position error (minus its centred 0.2 s
   // moving average) and the platform's peak acceleration (0.02 s differences).
   const int half = static_cast<int>(std::lround(0.1 / h));
-  double jab = 0;
+  double jab = 0, fast_p2 = 0, fast_r2 = 0;
+  long fast_n = 0;
   for (size_t i = static_cast<size_t>(half); i + static_cast<size_t>(half) < n_follow; ++i) {
-    Eigen::Vector3d avg = Eigen::Vector3d::Zero();
-    for (size_t j = i - static_cast<size_t>(half); j <= i + static_cast<size_t>(half); ++j) avg += e_pos[j];
+    Eigen::Vector3d avg = Eigen::Vector3d::Zero(), avg_r = Eigen::Vector3d::Zero();
+    for (size_t j = i - static_cast<size_t>(half); j <= i + static_cast<size_t>(half); ++j) {
+      avg += e_pos[j];
+      avg_r += e_rot[j];
+    }
     avg /= static_cast<double>(2 * half + 1);
+    avg_r /= static_cast<double>(2 * half + 1);
     jab = std::max(jab, (e_pos[i] - avg).norm());
+    fast_p2 += (e_pos[i] - avg).squaredNorm();
+    fast_r2 += (e_rot[i] - avg_r).squaredNorm();
+    ++fast_n;
   }
   context.SetMetric(step_name, "jab_mm", 1e3 * jab);
+  // Oscillation: RMS of the same fast part (above ~2.5 Hz) of the errors.
+  const double fn = static_cast<double>(std::max(fast_n, 1L));
+  context.SetMetric(step_name, "oscillation_mm", 1e3 * std::sqrt(fast_p2 / fn));
+  context.SetMetric(step_name, "oscillation_deg", std::sqrt(fast_r2 / fn) / kDeg);
   const size_t lag_a = static_cast<size_t>(std::max(1L, std::lround(0.02 / h)));
   double peak_accel = 0;
   for (size_t i = lag_a; i < n_follow; ++i) {

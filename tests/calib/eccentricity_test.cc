@@ -105,6 +105,36 @@ TEST(EccentricModel, AgreesWithTheSimulatedInjection) {
   }
 }
 
+TEST(JointEccentricity, BacklashLagsBehindTheLastMotion) {
+  sim::World::Options o;
+  o.mjcf_path = std::string(TESTBED_MODELS_DIR) + "/kr5.xml";
+  sim::World world(o);
+  const sim::RobotBinding& robot = world.Robot("kr5");
+  std::vector<sim::JointMotionErrors> errors(6);
+  const double b = 2e-3;
+  errors[3].backlash_rad = b;
+  auto injection = std::make_shared<sim::JointEccentricity>(world, robot, models::Kr5().chain, errors);
+  sim::JointEccentricity::Install(world, injection);
+  const int site = mj_name2id(world.model(), mjOBJ_SITE, "kr5_target");
+  const EccentricModel model(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03));
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(90);
+  const Eigen::VectorXd q = models::Kr5().q_home_rad;
+  auto target = [&]() {
+    return Eigen::Vector3d(world.data()->site_xpos[3 * site], world.data()->site_xpos[3 * site + 1],
+                           world.data()->site_xpos[3 * site + 2]);
+  };
+  for (const double direction : {1.0, -1.0}) {
+    Eigen::VectorXd dq = Eigen::VectorXd::Zero(6);
+    dq[3] = 0.1 * direction;
+    world.SetJointState(robot, q, dq);                     // moving: the side is set
+    world.SetJointState(robot, q, Eigen::VectorXd::Zero(6));  // at rest: it stays
+    EXPECT_EQ(injection->backlash_direction(3), static_cast<int>(direction));
+    Eigen::VectorXd lagging = q;
+    lagging[3] -= 0.5 * b * direction;
+    EXPECT_LT((target() - model.Point(lagging, zero, EccentricModel::Form::kAmplitudePhase, nullptr)).norm(), 1e-12);
+  }
+}
+
 struct Synthetic {
   std::vector<Eigen::VectorXd> q;
   std::vector<Eigen::Vector3d> truth, measured, fixed;
