@@ -27,9 +27,9 @@
     <light name="key_light" directional="true" pos="2 -1 4" dir="-0.4 0.2 -1" diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2" castshadow="true"/>
     <light name="fill_light" directional="true" pos="-2 2 3" dir="0.5 -0.5 -1" diffuse="0.3 0.3 0.3" specular="0 0 0" castshadow="false"/>
     <camera name="overview" mode="fixed" pos="1.6 0.9 1.1" xyaxes="-0.540758 0.841178 0 -0.30601 -0.196721 0.931482" fovy="45"/>
-    <camera name="head_view" mode="fixed" pos="0.95 -0.95 0.75" xyaxes="0.672106 0.740455 0 -0.319575 0.290076 0.902068" fovy="40"/>
+    <camera name="head_view" mode="fixed" pos="1 -0.95 0.62" xyaxes="0.707107 0.707107 0 -0.242424 0.242424 0.939394" fovy="38"/>
     <include file="yumi/chain_platform.xml"/>
-    <body name="head" mocap="true" pos="0.3 -0.4 0.31">
+    <body name="head" mocap="true" pos="0.4 -0.35 0.26">
       <geom name="head_skull" type="ellipsoid" size="0.092 0.078 0.12" rgba="0.93 0.80 0.70 1"/>
       <geom name="head_plate_front" type="box" pos="0.095 0 0.04" size="0.002 0.045 0.045" rgba="0.85 0.85 0.88 1"/>
       <geom name="head_plate_left" type="box" pos="0 0.081 0.04" size="0.045 0.002 0.045" rgba="0.85 0.85 0.88 1"/>

@@ -16,15 +16,16 @@ steps:
     type: follow_head
     robot: yumi_right
     # Physical joint order 1, 2, 7, 3, 4, 5, 6: the platform frames the head
-    # in front of the robot's right side, its plane horizontal.
-    start_q_rad: [0.41, -1.04, 0.56, -0.96, 0.53, 0.10, 0.89]
+    # in front of the robot's right side, its plane horizontal, the head facing
+    # away from the robot (the wrist above the forehead).
+    start_q_rad: [0.903, -1.491, -0.633, -0.468, 2.697, 1.400, 2.913]
     init_s: 1.0
     # The internal controller (joint PD + gravity at 1 kHz) stiffened like an
     # industrial position loop and tuned to the arm with its 0.3 kg platform:
-    # ζ ≈ 0.9 on the diagonal of the mass matrix at start_q (0.56, 0.52,
-    # 0.15, 0.22, 0.026, 0.033, 0.024 kg·m²).
+    # ζ ≈ 0.9 on the diagonal of the mass matrix at start_q (0.72, 0.61,
+    # 0.11, 0.21, 0.035, 0.032, 0.024 kg·m²).
     servo_kp_Nm_per_rad: [3000, 3000, 2000, 2000, 600, 600, 300]
-    servo_kd_Nms_per_rad: [74, 71, 31, 38, 7.1, 8.0, 4.8]
+    servo_kd_Nms_per_rad: [84, 77, 27, 37, 8.2, 7.9, 4.8]
     path:
       # dx, dy, dz (mm), rotation about x, y, z (deg) from the start pose.
       offsets_mm_deg:

@@ -30,3 +30,14 @@ testbed_add_module_tests(runner testbed_runner)
 if(TARGET runner_test)
   add_dependencies(runner_test testbed)
 endif()
+
+# Every scenario file is a regression test of its own expectations: it must
+# run headless and meet every bound (exit 0). Label "scenario".
+file(GLOB scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
+foreach(scenario ${scenario_files})
+  get_filename_component(scenario_name ${scenario} NAME_WE)
+  add_test(NAME scenario_${scenario_name}
+           COMMAND testbed run --no-render --out ${CMAKE_BINARY_DIR}/scenario_runs/${scenario_name}
+                   ${scenario})
+  set_tests_properties(scenario_${scenario_name} PROPERTIES LABELS scenario TIMEOUT 900)
+endforeach()

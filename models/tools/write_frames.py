@@ -697,7 +697,7 @@ def head_body():
     skin = "0.93 0.80 0.70 1"
     plate = "0.85 0.85 0.88 1"
     return [
-        '<body name="head" mocap="true" pos="0.3 -0.4 0.31">',
+        '<body name="head" mocap="true" pos="0.4 -0.35 0.26">',
         f'  <geom name="head_skull" type="ellipsoid" size="0.092 0.078 0.12" rgba="{skin}"/>',
         f'  <geom name="head_plate_front" type="box" pos="0.095 0 0.04" '
         f'size="0.002 0.045 0.045" rgba="{plate}"/>',
@@ -964,7 +964,7 @@ def main():
     lines.append("  <worldbody>")
     body = world_lights_floor(3)
     body += [camera("overview", (1.6, 0.9, 1.1), (0.2, 0, 0.45)),
-             camera("head_view", (0.95, -0.95, 0.75), (0.30, -0.36, 0.33), 40),
+             camera("head_view", (1.00, -0.95, 0.62), (0.38, -0.33, 0.30), 38),
              '<include file="yumi/chain_platform.xml"/>']
     body += head_body()
     lines += indent(body, 4) + ["  </worldbody>", "</mujoco>"]

@@ -33,7 +33,7 @@ class PlatformModelTest : public ::testing::Test {
     o.mjcf_path = std::string(TESTBED_MODELS_DIR) + "/yumi_head.xml";
     world_ = std::make_unique<sim::World>(o);
     q_ = Eigen::VectorXd(7);
-    q_ << 0.41, -1.04, 0.56, -0.96, 0.53, 0.10, 0.89;
+    q_ << 0.903, -1.491, -0.633, -0.468, 2.697, 1.400, 2.913;
     world_->SetJointState(world_->Robot("yumi_right"), q_, Eigen::VectorXd::Zero(7));
   }
   Eigen::Isometry3d X_WP() const {

@@ -1,0 +1,201 @@
+// The safety supervisor and the whole head-following controller without
+// physics: ranges come from flat plates around a head (ray–plane
+// intersections written here, independent of MuJoCo), the arm follows the
+// joint references exactly (a perfect internal controller), so the loop must
+// bring the head back to its reference pose, the mid-ranging must move ABB
+// joint 7 towards its reference through the null space, and a lost sensor
+// must stop the arm along a monotone deceleration.
+
+#include <array>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "control/head_follow_controller.h"
+#include "control/safety_supervisor.h"
+#include "models/kinematics/camera_platform.h"
+#include "models/kinematics/robot_catalog.h"
+
+namespace testbed::control {
+namespace {
+
+using Status = TofSample::Status;
+
+std::array<TofSample, 7> Samples(double range_m, double stamp_s, Status status = Status::kOk) {
+  std::array<TofSample, 7> s;
+  for (TofSample& x : s) x = {range_m, status, stamp_s};
+  return s;
+}
+
+TEST(SafetySupervisor, DetectsLostStaleAndMissingSamples) {
+  SafetySupervisor::Options o;
+  SafetySupervisor s(o);
+  EXPECT_EQ(s.CheckSensors(Samples(0.05, 1.0), 1.01), SafetySupervisor::Fault::kNone);
+  auto lost = Samples(0.05, 1.0);
+  lost[3].status = Status::kDisconnected;
+  EXPECT_EQ(s.CheckSensors(lost, 1.01), SafetySupervisor::Fault::kSensorLost);
+  EXPECT_EQ(s.CheckSensors(Samples(0.05, 1.0), 1.0 + o.max_sample_age_s + 0.001),
+            SafetySupervisor::Fault::kStaleSample);
+  auto none = Samples(0.05, 1.0);
+  none[6].status = Status::kNoTarget;
+  for (int k = 0; k < o.max_no_target_ticks; ++k) {
+    EXPECT_EQ(s.CheckSensors(none, 1.0), SafetySupervisor::Fault::kNone) << k;
+  }
+  EXPECT_EQ(s.CheckSensors(none, 1.0), SafetySupervisor::Fault::kNoTarget);
+  Pose6 ref = Pose6::Zero(), est = Pose6::Zero();
+  est[4] = 0.5;
+  EXPECT_EQ(s.CheckEstimate(est, ref), SafetySupervisor::Fault::kImplausibleEstimate);
+  est[4] = std::nan("");
+  EXPECT_EQ(s.CheckEstimate(est, ref), SafetySupervisor::Fault::kInvalidEstimate);
+}
+
+TEST(SafetySupervisor, StopScaleFallsMonotonicallyToZeroWithinTheRamp) {
+  SafetySupervisor::Options o;
+  o.stop_ramp_s = 0.04;
+  SafetySupervisor s(o);
+  EXPECT_EQ(s.StopScale(5.0), 1.0);  // not tripped
+  s.Trip(SafetySupervisor::Fault::kSensorLost, 2.0);
+  s.Trip(SafetySupervisor::Fault::kStaleSample, 2.01);  // the first fault latches
+  EXPECT_EQ(s.fault(), SafetySupervisor::Fault::kSensorLost);
+  double previous = 1.0;
+  for (int k = 0; k <= 12; ++k) {
+    const double v = s.StopScale(2.0 + 0.004 * k);
+    EXPECT_LE(v, previous);
+    previous = v;
+  }
+  EXPECT_DOUBLE_EQ(s.StopScale(2.0), 1.0);
+  EXPECT_NEAR(s.StopScale(2.02), 0.5, 1e-12);
+  EXPECT_EQ(s.StopScale(2.04), 0.0);
+}
+
+// Head model: planes (outward normal n, offset c: n·p = c) in the head frame
+// H of models/yumi_head.xml (plate faces towards the sensors).
+struct Plane {
+  Eigen::Vector3d n;
+  double c;
+};
+const std::array<Plane, 4>& HeadPlanes() {
+  static const std::array<Plane, 4> planes = {{{Eigen::Vector3d::UnitX(), 0.097},
+                                               {Eigen::Vector3d::UnitY(), 0.083},
+                                               {-Eigen::Vector3d::UnitY(), 0.083},
+                                               {Eigen::Vector3d::UnitZ(), 0.127}}};
+  return planes;
+}
+
+// Ranges from the platform at X_BP to the head at X_BH (base frame).
+std::array<double, 7> Ranges(const Eigen::Isometry3d& X_BP, const Eigen::Isometry3d& X_BH) {
+  const models::CameraPlatformDesign& d = models::YumiCameraPlatform();
+  std::array<double, 7> r{};
+  const Eigen::Isometry3d X_HP = X_BH.inverse() * X_BP;
+  for (size_t i = 0; i < 7; ++i) {
+    const Eigen::Vector3d o = X_HP * d.sensors[i].p_PS;
+    const Eigen::Vector3d dir = X_HP.linear() * d.sensors[i].ray_P;
+    double best = 1e9;
+    for (const Plane& p : HeadPlanes()) {
+      const double den = p.n.dot(dir);
+      if (den >= -1e-9) continue;
+      const double t = (p.c - p.n.dot(o)) / den;
+      if (t > 0) best = std::min(best, t);
+    }
+    r[i] = best;
+  }
+  return r;
+}
+
+class ControllerLoopTest : public ::testing::Test {
+ protected:
+  ControllerLoopTest()
+      : arm_(models::YumiRight()),
+        design_(models::YumiCameraPlatform()),
+        controller_(arm_, design_, Options()) {
+    q_ = Eigen::VectorXd(7);
+    q_ << 0.903, -1.491, -0.633, -0.468, 2.697, 1.400, 2.913;
+    chain_ = arm_.chain;
+    chain_.set_tool(design_.X_FP);
+    X_BH_ = chain_.ToolPose(q_);
+    X_BH_.translation() += X_BH_.linear() * Eigen::Vector3d(0, 0, -0.04);
+  }
+  static HeadFollowController::Options Options() {
+    HeadFollowController::Options o;
+    o.init_samples = 10;
+    o.midrange_gain_per_s = 1.0;
+    return o;
+  }
+  // One 250 Hz tick: the arm is where its reference was (perfect servo).
+  void Tick(double t, Status status = Status::kOk) {
+    const std::array<double, 7> r = Ranges(chain_.ToolPose(q_), X_BH_);
+    std::array<TofSample, 7> s;
+    for (size_t i = 0; i < 7; ++i) s[i] = {r[i], Status::kOk, t};
+    s[0].status = status;
+    controller_.Step(s, t, q_, dq_);
+    dq_ = controller_.dq_ref();
+    q_ = controller_.q_ref();
+  }
+  const models::RobotDescription& arm_;
+  models::CameraPlatformDesign design_;
+  HeadFollowController controller_;
+  models::KinematicChain chain_ = models::YumiRight().chain;
+  Eigen::VectorXd q_, dq_ = Eigen::VectorXd::Zero(7);
+  Eigen::Isometry3d X_BH_;
+};
+
+// After the reference is taken the head steps 5 mm along x and turns 2°
+// about z (base frame); the loop (double poles at −2 and −0.5) must bring the
+// head back to its reference in the platform frame: 30 s ≫ the slowest time
+// constant (2 s), so the residual must be < 2 % of the step.
+TEST_F(ControllerLoopTest, BringsTheHeadBackToItsReferencePose) {
+  controller_.Start(q_);
+  const Eigen::Isometry3d X_PH_ref = chain_.ToolPose(q_).inverse() * X_BH_;
+  double t = 0.0;
+  for (int k = 0; k < 20; ++k, t += 0.004) Tick(t);
+  ASSERT_EQ(controller_.mode(), HeadFollowController::Mode::kTracking);
+  X_BH_.translation() += Eigen::Vector3d(0.005, 0, 0);
+  X_BH_.linear() = Eigen::AngleAxisd(2.0 * 3.14159265358979 / 180, Eigen::Vector3d::UnitZ()) *
+                   X_BH_.linear();
+  const double q7_start = q_[2];
+  for (int k = 0; k < 7500; ++k, t += 0.004) Tick(t);
+  ASSERT_EQ(controller_.mode(), HeadFollowController::Mode::kTracking);
+  const Eigen::Isometry3d X_PH = chain_.ToolPose(q_).inverse() * X_BH_;
+  EXPECT_LT((X_PH.translation() - X_PH_ref.translation()).norm(), 1e-4);
+  EXPECT_LT(Eigen::AngleAxisd(X_PH.linear() * X_PH_ref.linear().transpose()).angle(),
+            0.02 * 2.0 * 3.14159265358979 / 180);
+  // Mid-ranging through the null space: ABB joint 7 moved towards 0.
+  EXPECT_LT(std::abs(q_[2]), 0.5 * std::abs(q7_start));
+  EXPECT_EQ(controller_.joint_limit_hits(), 0);
+}
+
+// A lost sensor while the arm moves: the joint velocity reference keeps the
+// direction of the measured velocity, never grows, reaches zero within
+// stop_ramp_s, and the reference travels at most |q̇|·T/2 (+ one tick).
+TEST_F(ControllerLoopTest, LostSensorStopsTheArmAlongItsOwnDirection) {
+  controller_.Start(q_);
+  double t = 0.0;
+  for (int k = 0; k < 20; ++k, t += 0.004) Tick(t);
+  X_BH_.translation() += Eigen::Vector3d(0.01, 0.0, 0.0);
+  for (int k = 0; k < 100; ++k, t += 0.004) Tick(t);
+  const Eigen::VectorXd dq0 = dq_, q0 = q_;
+  ASSERT_GT(dq0.norm(), 1e-3);
+  const double ramp = controller_.supervisor().options().stop_ramp_s;
+  double previous = dq0.norm();
+  int ticks = 0;
+  for (; ticks < 100; ++ticks, t += 0.004) {
+    Tick(t, Status::kDisconnected);
+    const Eigen::VectorXd& v = controller_.dq_ref();
+    EXPECT_LE(v.norm(), previous + 1e-12);
+    if (v.norm() > 0) {
+      EXPECT_NEAR(v.normalized().dot(dq0.normalized()), 1.0, 1e-9);
+    }
+    previous = v.norm();
+    if (controller_.mode() == HeadFollowController::Mode::kStopped) break;
+  }
+  EXPECT_EQ(controller_.supervisor().fault(), SafetySupervisor::Fault::kSensorLost);
+  EXPECT_EQ(controller_.mode(), HeadFollowController::Mode::kStopped);
+  EXPECT_LE(ticks * 0.004, ramp + 1e-9);
+  EXPECT_LE((q_ - q0).norm(), dq0.norm() * (ramp / 2 + 0.004) + 1e-12);
+  const Eigen::VectorXd q_stopped = q_;
+  for (int k = 0; k < 10; ++k, t += 0.004) Tick(t);  // stays stopped, even if the sensor returns
+  EXPECT_EQ((q_ - q_stopped).norm(), 0.0);
+}
+
+}  // namespace
+}  // namespace testbed::control
