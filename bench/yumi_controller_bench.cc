@@ -2,11 +2,11 @@
 // no physics) against the 4 ms budget of its 250 Hz loop (compare the
 // BM_HeadFollowControllerStep time with 4 000 000 ns), and its parts.
 
+#include <benchmark/benchmark.h>
+
 #include <array>
 #include <random>
 #include <vector>
-
-#include <benchmark/benchmark.h>
 
 #include "control/head_follow_controller.h"
 #include "control/median_filter.h"

@@ -27,8 +27,7 @@ AxisKalman::AxisKalman(Options options) : options_(options) {
   if (!options_.IsValid(&why)) throw std::invalid_argument("AxisKalman: " + why);
 }
 
-void AxisKalman::Update(double pose_measured, bool pose_valid, double velocity_measured,
-                        double u) {
+void AxisKalman::Update(double pose_measured, bool pose_valid, double velocity_measured, double u) {
   const double h = options_.h_s;
   const double pose_innovation = pose_valid ? options_.kp_per_s * (pose_measured - pose_) : 0.0;
   const double next_pose = pose_ + h * (-velocity_ + pose_innovation);

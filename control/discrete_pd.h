@@ -8,17 +8,16 @@
 // makes u the platform's acceleration) the gain is K = c². For orientation
 // the 2 of eq. 2.10 is folded into the gain: K = 2c².
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 namespace testbed::control {
 
 /// Gains of one PD loop.
 struct PdGains {
-  double K = 1.0;       ///< proportional gain (1/s² for acceleration output)
-  double Td_s = 1.0;    ///< derivative time (s)
-  double N = 10.0;      ///< derivative filter: high-frequency gain limit
+  double K = 1.0;     ///< proportional gain (1/s² for acceleration output)
+  double Td_s = 1.0;  ///< derivative time (s)
+  double N = 10.0;    ///< derivative filter: high-frequency gain limit
 };
 
 /// k = c², Td = 2/c for a double pole at −c (rad/s), times `gain_factor`

@@ -55,10 +55,10 @@ HeadFollowController::HeadFollowController(const models::RobotDescription& arm,
       chain_(arm.chain),
       resolver_(arm.num_joints()),
       supervisor_(options_.safety),
-      pd_position_(PdOptions(options_.position_pole_rad_s, options_.derivative_filter_N, 1.0,
-                             options_.h_s)),
-      pd_orientation_(PdOptions(options_.orientation_pole_rad_s, options_.derivative_filter_N,
-                                2.0, options_.h_s)) {
+      pd_position_(
+          PdOptions(options_.position_pole_rad_s, options_.derivative_filter_N, 1.0, options_.h_s)),
+      pd_orientation_(PdOptions(options_.orientation_pole_rad_s, options_.derivative_filter_N, 2.0,
+                                options_.h_s)) {
   if (options_.midrange_joint < 0 || options_.midrange_joint >= arm.num_joints()) {
     throw std::invalid_argument("HeadFollowController: midrange_joint out of range");
   }
@@ -227,8 +227,8 @@ void HeadFollowController::Stop(double now_s, const Eigen::VectorXd& q, const Ei
   const double scale = supervisor_.StopScale(now_s);
   dq_ref_ = scale * dq_stop_from_;
   for (int i = 0; i < arm_.num_joints(); ++i) {
-    q_ref_[i] = std::clamp(q_ref_[i] + options_.h_s * dq_ref_[i], arm_.q_min_rad[i],
-                           arm_.q_max_rad[i]);
+    q_ref_[i] =
+        std::clamp(q_ref_[i] + options_.h_s * dq_ref_[i], arm_.q_min_rad[i], arm_.q_max_rad[i]);
   }
   if (scale == 0.0) {
     dq_ref_.setZero();
@@ -238,11 +238,16 @@ void HeadFollowController::Stop(double now_s, const Eigen::VectorXd& q, const Ei
 
 const char* ModeName(HeadFollowController::Mode mode) {
   switch (mode) {
-    case HeadFollowController::Mode::kIdle: return "idle";
-    case HeadFollowController::Mode::kInitialising: return "initialising";
-    case HeadFollowController::Mode::kTracking: return "tracking";
-    case HeadFollowController::Mode::kStopping: return "stopping";
-    case HeadFollowController::Mode::kStopped: return "stopped";
+    case HeadFollowController::Mode::kIdle:
+      return "idle";
+    case HeadFollowController::Mode::kInitialising:
+      return "initialising";
+    case HeadFollowController::Mode::kTracking:
+      return "tracking";
+    case HeadFollowController::Mode::kStopping:
+      return "stopping";
+    case HeadFollowController::Mode::kStopped:
+      return "stopped";
   }
   return "unknown";
 }

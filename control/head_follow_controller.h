@@ -13,13 +13,12 @@
 // Inputs are only the ToF samples, the joint encoders and the nominal chain
 // (with the platform design as its tool); never the simulated truth.
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "control/axis_kalman.h"
 #include "control/discrete_pd.h"
@@ -37,10 +36,10 @@ class HeadFollowController {
   struct Options {
     double h_s = 0.004;  ///< control period (s): 250 Hz as in §3.1
     bool median_enabled = true;
-    double median_k_sigma = 10.0;  ///< §4.3: 2 delays, 10 rejects outliers only
-    int median_window = 25;        ///< samples (0.1 s at 250 Hz)
+    double median_k_sigma = 10.0;           ///< §4.3: 2 delays, 10 rejects outliers only
+    int median_window = 25;                 ///< samples (0.1 s at 250 Hz)
     bool median_window_of_accepted = true;  ///< see MovingMedianRejector::Options
-    Pose6 sigma = Table41Sigma();  ///< σ per axis for the rejection
+    Pose6 sigma = Table41Sigma();           ///< σ per axis for the rejection
     /// §4.1–4.2: kp = 16, kv = 2 for position; kp = 1, kv = 1 for orientation.
     AxisKalman::Options kalman_position{16.0, 2.0, 0.004};
     AxisKalman::Options kalman_orientation{1.0, 1.0, 0.004};
@@ -49,8 +48,8 @@ class HeadFollowController {
     double derivative_filter_N = 10.0;    ///< N of eq. 2.14
     int midrange_joint = 2;               ///< chain index of ABB joint 7
     double midrange_reference_rad = 0.0;
-    double midrange_gain_per_s = 0.5;     ///< P gain of the mid-ranging loop
-    int init_samples = 25;                ///< pose samples whose median is the reference
+    double midrange_gain_per_s = 0.5;  ///< P gain of the mid-ranging loop
+    int init_samples = 25;             ///< pose samples whose median is the reference
     SafetySupervisor::Options safety;
 
     bool IsValid(std::string* why) const;

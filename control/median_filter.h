@@ -14,7 +14,7 @@ class MovingMedianRejector {
   struct Options {
     int window = 25;        ///< samples in the moving window (odd is customary), ≥ 1
     double k_sigma = 10.0;  ///< reject when |x − median| > k_sigma · sigma; ≤ 0 disables rejection
-    double sigma = 1.0;     ///< standard deviation of the measurement (its unit), > 0
+    double sigma = 1.0;  ///< standard deviation of the measurement (its unit), > 0
     /// true: a rejected sample is discarded, so the window holds accepted
     /// samples only and the median is that of the filter's own output (the
     /// thesis's "discards a measurement"; a too small k then delays a moving

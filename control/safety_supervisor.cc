@@ -70,13 +70,20 @@ double SafetySupervisor::StopScale(double now_s) const {
 
 const char* FaultName(SafetySupervisor::Fault fault) {
   switch (fault) {
-    case SafetySupervisor::Fault::kNone: return "none";
-    case SafetySupervisor::Fault::kSensorLost: return "sensor_lost";
-    case SafetySupervisor::Fault::kNoTarget: return "no_target";
-    case SafetySupervisor::Fault::kStaleSample: return "stale_sample";
-    case SafetySupervisor::Fault::kInvalidEstimate: return "invalid_estimate";
-    case SafetySupervisor::Fault::kImplausibleEstimate: return "implausible_estimate";
-    case SafetySupervisor::Fault::kSingularJacobian: return "singular_jacobian";
+    case SafetySupervisor::Fault::kNone:
+      return "none";
+    case SafetySupervisor::Fault::kSensorLost:
+      return "sensor_lost";
+    case SafetySupervisor::Fault::kNoTarget:
+      return "no_target";
+    case SafetySupervisor::Fault::kStaleSample:
+      return "stale_sample";
+    case SafetySupervisor::Fault::kInvalidEstimate:
+      return "invalid_estimate";
+    case SafetySupervisor::Fault::kImplausibleEstimate:
+      return "implausible_estimate";
+    case SafetySupervisor::Fault::kSingularJacobian:
+      return "singular_jacobian";
   }
   return "unknown";
 }

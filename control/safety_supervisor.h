@@ -10,10 +10,9 @@
 // never starts a move, towards the head or anywhere else) and travels
 // |v|·stop_ramp_s/2 after the fault.
 
+#include <Eigen/Core>
 #include <array>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "control/tof_pose.h"
 
@@ -31,12 +30,12 @@ class SafetySupervisor {
  public:
   enum class Fault {
     kNone,
-    kSensorLost,        ///< a sensor stopped answering (I²C error)
-    kNoTarget,          ///< a sensor saw nothing in range for too long
-    kStaleSample,       ///< a sensor's newest sample is too old
-    kInvalidEstimate,   ///< the estimate is not finite
+    kSensorLost,           ///< a sensor stopped answering (I²C error)
+    kNoTarget,             ///< a sensor saw nothing in range for too long
+    kStaleSample,          ///< a sensor's newest sample is too old
+    kInvalidEstimate,      ///< the estimate is not finite
     kImplausibleEstimate,  ///< the estimate left the plausible region around the reference
-    kSingularJacobian,  ///< J·Jᵀ singular: J⁺ unusable
+    kSingularJacobian,     ///< J·Jᵀ singular: J⁺ unusable
   };
 
   struct Options {

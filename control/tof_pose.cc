@@ -10,8 +10,7 @@ Pose6 Table41Sigma() {
   return s;
 }
 
-Pose6 PoseFromRanges(const models::CameraPlatformDesign& design,
-                     const std::array<double, 7>& d) {
+Pose6 PoseFromRanges(const models::CameraPlatformDesign& design, const std::array<double, 7>& d) {
   const double R = design.sensor_radius_m;
   Pose6 p;
   p[0] = R - 0.5 * (d[0] + d[1]);

@@ -5,9 +5,8 @@
 // sensor, and each rotation from a sensor pair, θ = arctan((a − b)/y)
 // (eq. 2.37; the head is taken as flat between the two sensors of a pair).
 
-#include <array>
-
 #include <Eigen/Core>
+#include <array>
 
 #include "models/kinematics/camera_platform.h"
 

@@ -5,10 +5,9 @@
 // in the start frame, through waypoints joined by quintic blends (at rest at
 // every waypoint). Sim-side truth: only the world and the scoring see it.
 
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
 namespace testbed::sim {
 

@@ -3,10 +3,10 @@
 // the camera-platform scenarios). Mocap poses take effect at the next
 // mj_forward / mj_step.
 
-#include <string>
+#include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
-#include <mujoco/mujoco.h>
+#include <string>
 
 namespace testbed::sim {
 

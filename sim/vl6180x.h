@@ -9,27 +9,27 @@
 // MuJoCo's own sensor noise is not seedable, so all randomness here comes
 // from a std::mt19937_64 seeded from the run's RNG.
 
+#include <mujoco/mujoco.h>
+
 #include <cstdint>
 #include <limits>
 #include <random>
 #include <string>
 #include <vector>
 
-#include <mujoco/mujoco.h>
-
 namespace testbed::sim {
 
 struct Vl6180xOptions {
-  double min_range_m = 0.0;    ///< readings are clipped up to this
-  double max_range_m = 0.150;  ///< beyond (or no hit): "range overflow", no target
-  double resolution_m = 0.001; ///< the result register counts millimetres
-  double noise_sigma_m = 0.001;  ///< Gaussian noise before quantisation
+  double min_range_m = 0.0;          ///< readings are clipped up to this
+  double max_range_m = 0.150;        ///< beyond (or no hit): "range overflow", no target
+  double resolution_m = 0.001;       ///< the result register counts millimetres
+  double noise_sigma_m = 0.001;      ///< Gaussian noise before quantisation
   double outlier_probability = 0.0;  ///< per sample
   double outlier_min_m = 0.010;      ///< gross error magnitude, uniform in [min, max],
   double outlier_max_m = 0.050;      ///< random sign
   double update_rate_hz = 50.0;      ///< samples per second
   double phase_s = 0.0;              ///< time of the first sample
-  double latency_s = 0.008;          ///< ranging time: sample available this long after it was taken
+  double latency_s = 0.008;  ///< ranging time: sample available this long after it was taken
   /// From this time on the sensor no longer answers (I²C error).
   double disconnect_time_s = std::numeric_limits<double>::infinity();
 

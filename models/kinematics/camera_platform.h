@@ -6,18 +6,17 @@
 // drawing); models/tools/write_frames.py writes the same numbers into the
 // MJCF (tests/sim/camera_platform_model_test.cc proves they agree).
 
-#include <array>
-#include <string>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
+#include <string>
 
 namespace testbed::models {
 
 /// One ToF sensor recess: the ray starts at p_PS and runs along ray_P (unit),
 /// both in the platform frame P.
 struct TofMount {
-  std::string site;    ///< MJCF site (and rangefinder sensor) name
+  std::string site;  ///< MJCF site (and rangefinder sensor) name
   Eigen::Vector3d p_PS = Eigen::Vector3d::Zero();
   Eigen::Vector3d ray_P = Eigen::Vector3d::UnitZ();
 };
@@ -40,8 +39,8 @@ struct CameraPlatformDesign {
   double yaw_pair_separation_m = 0.0;    ///< s_yaw (along x_P)
   double extrusion_elevation_rad = 0.0;  ///< α: ray angle below the semicircle plane
   Eigen::Vector3d p_P_extrusion_sensor = Eigen::Vector3d::Zero();
-  double band_height_m = 0.047;          ///< §3.2: height of the semicircle (47 mm)
-  double mass_kg = 0.0;                  ///< platform with sensors and wiring
+  double band_height_m = 0.047;  ///< §3.2: height of the semicircle (47 mm)
+  double mass_kg = 0.0;          ///< platform with sensors and wiring
   std::array<TofMount, 7> sensors;
 };
 

@@ -24,15 +24,35 @@ constexpr double kRestSpeed_m_s = 1e-3;
 constexpr double kRestRate_rad_s = 0.5 * kDeg;
 
 std::vector<std::string> Metrics() {
-  return {"position_rms_mm",       "position_max_mm",       "orientation_rms_deg",
-          "orientation_max_deg",   "position_rms_vs_start_mm", "orientation_rms_vs_start_deg",
-          "reference_error_mm",    "reference_error_deg",   "lag_s",
-          "joint_limit_hits",      "min_joint_margin_deg",  "jab_mm",
-          "peak_accel_m_s2",       "position_reversals",    "orientation_reversals",
-          "orientation_overshoot_deg", "position_overshoot_mm", "rejected_fraction",
-          "midrange_error_deg",    "oscillation_mm",        "oscillation_deg",       "cycle_ticks",           "duration_s",
-          "stop_time_s",           "detect_time_s",         "stop_distance_mm",
-          "min_head_distance_mm",  "reference_distance_mm", "tripped"};
+  return {"position_rms_mm",
+          "position_max_mm",
+          "orientation_rms_deg",
+          "orientation_max_deg",
+          "position_rms_vs_start_mm",
+          "orientation_rms_vs_start_deg",
+          "reference_error_mm",
+          "reference_error_deg",
+          "lag_s",
+          "joint_limit_hits",
+          "min_joint_margin_deg",
+          "jab_mm",
+          "peak_accel_m_s2",
+          "position_reversals",
+          "orientation_reversals",
+          "orientation_overshoot_deg",
+          "position_overshoot_mm",
+          "rejected_fraction",
+          "midrange_error_deg",
+          "oscillation_mm",
+          "oscillation_deg",
+          "cycle_ticks",
+          "duration_s",
+          "stop_time_s",
+          "detect_time_s",
+          "stop_distance_mm",
+          "min_head_distance_mm",
+          "reference_distance_mm",
+          "tripped"};
 }
 
 Eigen::Vector3d RotationVector(const Eigen::Matrix3d& R) {
@@ -50,7 +70,8 @@ Eigen::Isometry3d Exp6(const sim::HeadPath::Offset6& d) {
 
 Eigen::Isometry3d BodyPose(const mjData* d, int body) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
+  X.translation() =
+      Eigen::Vector3d(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) X.linear()(r, c) = d->xmat[9 * body + 3 * r + c];
   }
@@ -62,9 +83,15 @@ control::TofSample ToControl(const sim::TofReading& r) {
   s.range_m = r.range_m;
   s.stamp_s = r.stamp_s;
   switch (r.status) {
-    case sim::TofStatus::kOk: s.status = control::TofSample::Status::kOk; break;
-    case sim::TofStatus::kNoTarget: s.status = control::TofSample::Status::kNoTarget; break;
-    case sim::TofStatus::kDisconnected: s.status = control::TofSample::Status::kDisconnected; break;
+    case sim::TofStatus::kOk:
+      s.status = control::TofSample::Status::kOk;
+      break;
+    case sim::TofStatus::kNoTarget:
+      s.status = control::TofSample::Status::kNoTarget;
+      break;
+    case sim::TofStatus::kDisconnected:
+      s.status = control::TofSample::Status::kDisconnected;
+      break;
   }
   return s;
 }
@@ -117,8 +144,8 @@ std::unique_ptr<Step> ParseFollowHead(MapReader& r, const Scenario& scenario) {
     }
     if (c.path_offsets.size() < 2) offsets.Fail("expected at least 2 offsets");
     const YamlValue durations = p.Required("durations_s");
-    const Eigen::VectorXd d = durations.AsVector(static_cast<int>(c.path_offsets.size() - 1),
-                                                 Range::Between(0.05, 600));
+    const Eigen::VectorXd d =
+        durations.AsVector(static_cast<int>(c.path_offsets.size() - 1), Range::Between(0.05, 600));
     c.path_durations_s.assign(d.data(), d.data() + d.size());
     p.Finish();
   }
@@ -135,8 +162,8 @@ std::unique_ptr<Step> ParseFollowHead(MapReader& r, const Scenario& scenario) {
       const Eigen::VectorXd v = n->AsVector(7, Range::Between(0, 50));
       for (size_t i = 0; i < 7; ++i) c.sensors[i].noise_sigma_m = 1e-3 * v[static_cast<long>(i)];
     }
-    const double p_out = m.Number("outlier_probability", c.sensors[0].outlier_probability,
-                                  Range::Between(0, 1));
+    const double p_out =
+        m.Number("outlier_probability", c.sensors[0].outlier_probability, Range::Between(0, 1));
     Eigen::Vector2d out_mm(10, 50);
     if (auto o = m.Optional("outlier_mm")) {
       out_mm = o->AsVector(2, Range::Between(0, 200));
@@ -180,12 +207,16 @@ std::unique_ptr<Step> ParseFollowHead(MapReader& r, const Scenario& scenario) {
     MapReader m(*f);
     o.median_enabled = m.Bool("median", o.median_enabled);
     o.median_k_sigma = m.Number("median_k_sigma", o.median_k_sigma, Range::Positive());
-    o.median_window = static_cast<int>(m.Integer("median_window", o.median_window, Range::Between(1, 1001)));
+    o.median_window =
+        static_cast<int>(m.Integer("median_window", o.median_window, Range::Between(1, 1001)));
     if (auto w = m.Optional("median_window_holds")) {
       const std::string text = w->AsString();
-      if (text == "accepted") o.median_window_of_accepted = true;
-      else if (text == "all") o.median_window_of_accepted = false;
-      else w->Fail("expected 'accepted' or 'all', got '" + text + "'");
+      if (text == "accepted")
+        o.median_window_of_accepted = true;
+      else if (text == "all")
+        o.median_window_of_accepted = false;
+      else
+        w->Fail("expected 'accepted' or 'all', got '" + text + "'");
     }
     if (auto kp = m.Optional("kalman_position")) {
       const Eigen::VectorXd v = kp->AsVector(2, Range::Between(0, 200));
@@ -202,11 +233,14 @@ std::unique_ptr<Step> ParseFollowHead(MapReader& r, const Scenario& scenario) {
   if (auto ctl = r.Optional("control")) {
     MapReader m(*ctl);
     c.control_rate_hz = m.Number("rate_hz", c.control_rate_hz, Range::Between(1, 1000));
-    o.position_pole_rad_s = m.Number("position_pole_rad_s", o.position_pole_rad_s, Range::Between(0.01, 100));
+    o.position_pole_rad_s =
+        m.Number("position_pole_rad_s", o.position_pole_rad_s, Range::Between(0.01, 100));
     o.orientation_pole_rad_s =
         m.Number("orientation_pole_rad_s", o.orientation_pole_rad_s, Range::Between(0.01, 100));
-    o.derivative_filter_N = m.Number("derivative_filter_N", o.derivative_filter_N, Range::Between(1, 1000));
-    o.midrange_gain_per_s = m.Number("midrange_gain_per_s", o.midrange_gain_per_s, Range::Between(0, 100));
+    o.derivative_filter_N =
+        m.Number("derivative_filter_N", o.derivative_filter_N, Range::Between(1, 1000));
+    o.midrange_gain_per_s =
+        m.Number("midrange_gain_per_s", o.midrange_gain_per_s, Range::Between(0, 100));
     o.midrange_reference_rad = m.Number("midrange_reference_rad", o.midrange_reference_rad,
                                         Range::Between(arm.q_min_rad[2], arm.q_max_rad[2]));
     o.safety.stop_ramp_s = m.Number("stop_ramp_s", o.safety.stop_ramp_s, Range::Between(0.004, 1));
@@ -223,7 +257,8 @@ std::unique_ptr<Step> ParseFollowHead(MapReader& r, const Scenario& scenario) {
   std::string why;
   if (!o.IsValid(&why)) r.self().Fail("invalid controller settings: " + why);
   if (c.disconnect_sensor && c.disconnect_time_s <= c.init_s) {
-    r.self().Fail("sensors.disconnect.time_s must come after init_s (the reference is taken first)");
+    r.self().Fail(
+        "sensors.disconnect.time_s must come after init_s (the reference is taken first)");
   }
   if (auto render = r.Optional("render")) c.render = ParseRenderSettings(*render);
   return std::make_unique<FollowHeadStep>(std::move(c));
@@ -314,7 +349,8 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
 
   const sim::HeadPath path(cfg.path_offsets, cfg.path_durations_s);
   control::HeadFollowController controller(*robot.description, design, cfg.controller);
-  const int period = static_cast<int>(std::lround(1.0 / (cfg.control_rate_hz * world.timestep_s())));
+  const int period =
+      static_cast<int>(std::lround(1.0 / (cfg.control_rate_hz * world.timestep_s())));
   const double path_start = cfg.init_s;
   const double duration = cfg.init_s + path.duration_s() + cfg.hold_s;
   const long total_steps = std::lround(duration / world.timestep_s());
@@ -405,7 +441,8 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
     // sensordata now holds the rangefinders at time t (computed before the
     // integration inside mj_step).
     sensors.Update(d, t0 + t);
-    if ((k & 255) == 0) context.report_progress(static_cast<double>(k) / static_cast<double>(total_steps));
+    if ((k & 255) == 0)
+      context.report_progress(static_cast<double>(k) / static_cast<double>(total_steps));
   }
   if (context.recorder()) context.recorder()->End();
   servo.HoldCurrent(world);
@@ -442,13 +479,15 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
   context.SetMetric(step_name, "orientation_max_deg", maxr / kDeg);
   context.SetMetric(step_name, "position_rms_vs_start_mm", 1e3 * std::sqrt(sp0 / nf));
   context.SetMetric(step_name, "orientation_rms_vs_start_deg", std::sqrt(sr0 / nf) / kDeg);
-  context.SetMetric(step_name, "reference_error_mm", 1e3 * (X_PH_ref.translation() - X_PH0.translation()).norm());
+  context.SetMetric(step_name, "reference_error_mm",
+                    1e3 * (X_PH_ref.translation() - X_PH0.translation()).norm());
   context.SetMetric(step_name, "reference_error_deg",
                     RotationVector(X_PH_ref.linear() * X_PH0.linear().transpose()).norm() / kDeg);
 
   // Lag: the shift τ ∈ [0, 1] s that best aligns where the platform is with
   // where it should be, over the following phase.
-  const int max_shift = std::min<int>(static_cast<int>(std::lround(1.0 / h)), static_cast<int>(n_follow) / 2);
+  const int max_shift =
+      std::min<int>(static_cast<int>(std::lround(1.0 / h)), static_cast<int>(n_follow) / 2);
   double best_cost = std::numeric_limits<double>::infinity();
   int best_shift = 0;
   for (int s = 0; s <= max_shift; ++s) {
@@ -463,7 +502,8 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
     }
   }
   context.SetMetric(step_name, "lag_s", best_shift * h);
-  context.SetMetric(step_name, "joint_limit_hits", static_cast<double>(controller.joint_limit_hits()));
+  context.SetMetric(step_name, "joint_limit_hits",
+                    static_cast<double>(controller.joint_limit_hits()));
   context.SetMetric(step_name, "min_joint_margin_deg", min_margin / kDeg);
 
   // Jabs: the fast part of the position error (minus its centred 0.2 s
@@ -492,7 +532,8 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
   const size_t lag_a = static_cast<size_t>(std::max(1L, std::lround(0.02 / h)));
   double peak_accel = 0;
   for (size_t i = lag_a; i < n_follow; ++i) {
-    peak_accel = std::max(peak_accel, (v_lin[i] - v_lin[i - lag_a]).norm() / (static_cast<double>(lag_a) * h));
+    peak_accel = std::max(peak_accel,
+                          (v_lin[i] - v_lin[i - lag_a]).norm() / (static_cast<double>(lag_a) * h));
   }
   context.SetMetric(step_name, "peak_accel_m_s2", peak_accel);
 
@@ -519,10 +560,12 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
   context.SetMetric(step_name, "position_overshoot_mm", 1e3 * pos_over);
   context.SetMetric(step_name, "orientation_overshoot_deg", rot_over / kDeg);
   const double ticks = std::max(1.0, static_cast<double>(n_follow) * 6.0);
-  context.SetMetric(step_name, "rejected_fraction", static_cast<double>(controller.rejected_samples()) / ticks);
+  context.SetMetric(step_name, "rejected_fraction",
+                    static_cast<double>(controller.rejected_samples()) / ticks);
   world.ReadJointState(robot, &q, &dq);
-  context.SetMetric(step_name, "midrange_error_deg",
-                    std::abs(q[cfg.controller.midrange_joint] - cfg.controller.midrange_reference_rad) / kDeg);
+  context.SetMetric(
+      step_name, "midrange_error_deg",
+      std::abs(q[cfg.controller.midrange_joint] - cfg.controller.midrange_reference_rad) / kDeg);
   context.SetMetric(step_name, "cycle_ticks", static_cast<double>(N));
   context.SetMetric(step_name, "duration_s", duration);
   context.SetMetric(step_name, "tripped", controller.supervisor().tripped() ? 1.0 : 0.0);

@@ -9,12 +9,11 @@
 // stands for. Optionally a sensor disconnects mid-run and the controlled
 // stop is scored.
 
+#include <Eigen/Core>
 #include <array>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "control/head_follow_controller.h"
 #include "runner/scenario/scenario.h"

@@ -3,11 +3,11 @@
 // the LU pseudo-inverse with its null-space projector (eq. 2.34–2.36) on the
 // YuMi's nominal Jacobian.
 
-#include <cmath>
-#include <random>
+#include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-#include <gtest/gtest.h>
+#include <cmath>
+#include <random>
 
 #include "control/discrete_pd.h"
 #include "control/pseudo_inverse.h"
@@ -82,12 +82,14 @@ TEST(QuaternionLog, IsHalfTheRotationVectorOfFiniteRotations) {
     const Eigen::Quaterniond q(Eigen::AngleAxisd(angle, axis));
     EXPECT_TRUE(MatricesNear(0.5 * angle * axis, QuaternionLog(q), 1e-12));
     // The same rotation written as −q: the error picks the short way round.
-    const Eigen::Quaterniond q_r(Eigen::AngleAxisd(u(rng) * kPi, Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized()));
+    const Eigen::Quaterniond q_r(
+        Eigen::AngleAxisd(u(rng) * kPi, Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized()));
     Eigen::Quaterniond q_total = q * q_r;
     q_total.coeffs() *= -1.0;
     EXPECT_TRUE(MatricesNear(0.5 * angle * axis, QuaternionLogError(q_total, q_r), 1e-12));
   }
-  EXPECT_TRUE(MatricesNear(Eigen::Vector3d::Zero(), QuaternionLog(Eigen::Quaterniond::Identity()), 0.0));
+  EXPECT_TRUE(
+      MatricesNear(Eigen::Vector3d::Zero(), QuaternionLog(Eigen::Quaterniond::Identity()), 0.0));
 }
 
 TEST(QuaternionLog, AnglesComposeAsRzRyRx) {
@@ -99,9 +101,8 @@ TEST(QuaternionLog, AnglesComposeAsRzRyRx) {
   EXPECT_TRUE(MatricesNear(expected, QuaternionFromAngles(a).toRotationMatrix(), 1e-14));
   // Small angles: log error ≈ half the angle vector.
   const Eigen::Vector3d s(1e-3, -2e-3, 1.5e-3);
-  EXPECT_TRUE(MatricesNear(0.5 * s,
-                           QuaternionLogError(QuaternionFromAngles(s), Eigen::Quaterniond::Identity()),
-                           5e-6));
+  EXPECT_TRUE(MatricesNear(
+      0.5 * s, QuaternionLogError(QuaternionFromAngles(s), Eigen::Quaterniond::Identity()), 5e-6));
 }
 
 // J·J⁺ = I, J·N = 0 (eq. 2.36), N idempotent and symmetric, J⁺ equal to the

@@ -2,11 +2,11 @@
 // rejection (§4) and the per-axis observer ("Kalman filter", eq. 2.21–2.22)
 // whose steady state follows from its gains analytically.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "control/axis_kalman.h"
 #include "control/median_filter.h"
@@ -30,7 +30,7 @@ TEST(MovingMedianRejector, MedianOfKnownWindows) {
   f.Push(2.0);
   EXPECT_DOUBLE_EQ(f.median(), 3.0);  // {1, 2, 4, 5}: mean of the middle two
   f.Push(3.0);
-  f.Push(100.0);                      // drops 5: {1, 4, 2, 3, 100}
+  f.Push(100.0);  // drops 5: {1, 4, 2, 3, 100}
   EXPECT_DOUBLE_EQ(f.median(), 3.0);
 }
 

@@ -6,12 +6,13 @@
 // joint 7 towards its reference through the null space, and a lost sensor
 // must stop the arm along a monotone deceleration.
 
-#include <array>
-#include <cmath>
+#include "control/head_follow_controller.h"
 
 #include <gtest/gtest.h>
 
-#include "control/head_follow_controller.h"
+#include <array>
+#include <cmath>
+
 #include "control/safety_supervisor.h"
 #include "models/kinematics/camera_platform.h"
 #include "models/kinematics/robot_catalog.h"
@@ -150,8 +151,8 @@ TEST_F(ControllerLoopTest, BringsTheHeadBackToItsReferencePose) {
   for (int k = 0; k < 20; ++k, t += 0.004) Tick(t);
   ASSERT_EQ(controller_.mode(), HeadFollowController::Mode::kTracking);
   X_BH_.translation() += Eigen::Vector3d(0.005, 0, 0);
-  X_BH_.linear() = Eigen::AngleAxisd(2.0 * 3.14159265358979 / 180, Eigen::Vector3d::UnitZ()) *
-                   X_BH_.linear();
+  X_BH_.linear() =
+      Eigen::AngleAxisd(2.0 * 3.14159265358979 / 180, Eigen::Vector3d::UnitZ()) * X_BH_.linear();
   const double q7_start = q_[2];
   for (int k = 0; k < 7500; ++k, t += 0.004) Tick(t);
   ASSERT_EQ(controller_.mode(), HeadFollowController::Mode::kTracking);

@@ -5,15 +5,16 @@
 // displacement (exactly for translations and for single-axis tilts of the
 // flat plates, to first order otherwise).
 
+#include "control/tof_pose.h"
+
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
 #include <array>
 #include <cmath>
 #include <random>
 #include <string>
 
-#include <gtest/gtest.h>
-#include <mujoco/mujoco.h>
-
-#include "control/tof_pose.h"
 #include "models/kinematics/camera_platform.h"
 #include "models/kinematics/robot_catalog.h"
 #include "sim/mocap_body.h"
@@ -49,8 +50,9 @@ class PlatformModelTest : public ::testing::Test {
     world_->Forward();
     std::array<double, 7> r{};
     for (int i = 0; i < 7; ++i) {
-      const int id = mj_name2id(world_->model(), mjOBJ_SENSOR,
-                                models::YumiCameraPlatform().sensors[static_cast<size_t>(i)].site.c_str());
+      const int id =
+          mj_name2id(world_->model(), mjOBJ_SENSOR,
+                     models::YumiCameraPlatform().sensors[static_cast<size_t>(i)].site.c_str());
       r[static_cast<size_t>(i)] = world_->data()->sensordata[world_->model()->sensor_adr[id]];
       EXPECT_GT(r[static_cast<size_t>(i)], 0.0) << "sensor " << i << " misses the head";
     }
@@ -72,7 +74,8 @@ TEST_F(PlatformModelTest, SitesAndFrameMatchTheDesign) {
   const models::RobotDescription& arm = models::YumiRight();
   for (int trial = 0; trial < 20; ++trial) {
     Eigen::VectorXd q(7);
-    for (int i = 0; i < 7; ++i) q[i] = arm.q_min_rad[i] + u(rng) * (arm.q_max_rad[i] - arm.q_min_rad[i]);
+    for (int i = 0; i < 7; ++i)
+      q[i] = arm.q_min_rad[i] + u(rng) * (arm.q_max_rad[i] - arm.q_min_rad[i]);
     world_->SetJointState(r, q, Eigen::VectorXd::Zero(7));
     models::KinematicChain chain = arm.chain;
     chain.set_base(world_->BasePose(r));
@@ -86,7 +89,8 @@ TEST_F(PlatformModelTest, SitesAndFrameMatchTheDesign) {
       ASSERT_GE(site, 0) << s.site;
       EXPECT_EQ(m->site_bodyid[site], body);
       EXPECT_TRUE(MatricesNear(X_WP * s.p_PS, Eigen::Vector3d(d->site_xpos + 3 * site), 1e-9));
-      const Eigen::Vector3d z(d->site_xmat[9 * site + 2], d->site_xmat[9 * site + 5], d->site_xmat[9 * site + 8]);
+      const Eigen::Vector3d z(d->site_xmat[9 * site + 2], d->site_xmat[9 * site + 5],
+                              d->site_xmat[9 * site + 8]);
       EXPECT_TRUE(MatricesNear(X_WP.linear() * s.ray_P, z, 1e-9));
     }
   }

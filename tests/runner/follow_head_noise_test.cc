@@ -3,11 +3,11 @@
 // §2.7 formulas reproduces seed 004 Table 4.1's standard deviations of x, y,
 // z, θ, ψ, φ measured at rest.
 
+#include <gtest/gtest.h>
+
 #include <array>
 #include <cmath>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "control/tof_pose.h"
 #include "models/kinematics/camera_platform.h"
@@ -35,7 +35,8 @@ TEST(FollowHeadNoise, DerivedPoseNoiseMatchesTable41) {
   // Off the millimetre grid, as a real head would be.
   X_PH.translation() += Eigen::Vector3d(0.00037, -0.00021, 0.00044);
   const sim::MocapBody head(world.model(), "head");
-  head.SetPose(world.mutable_data(), world.FlangePose(world.Robot("yumi_right")) * design.X_FP * X_PH);
+  head.SetPose(world.mutable_data(),
+               world.FlangePose(world.Robot("yumi_right")) * design.X_FP * X_PH);
   world.Forward();
 
   const std::array<double, 7> noise = Table41SensorNoise();
@@ -67,7 +68,8 @@ TEST(FollowHeadNoise, DerivedPoseNoiseMatchesTable41) {
   const control::Pose6 sigma = (sum2 / count - mean.cwiseProduct(mean)).cwiseSqrt();
   const control::Pose6 table = control::Table41Sigma();
   for (int a = 0; a < 6; ++a) {
-    EXPECT_NEAR(sigma[a] / table[a], 1.0, 0.06) << "axis " << a << ": " << sigma[a] << " vs " << table[a];
+    EXPECT_NEAR(sigma[a] / table[a], 1.0, 0.06)
+        << "axis " << a << ": " << sigma[a] << " vs " << table[a];
   }
 }
 

@@ -2,16 +2,17 @@
 // rangefinder conventions, 1 mm resolution, noise statistics, outliers,
 // range limits, sampling schedule and latency, disconnection, and seeding.
 
-#include <cmath>
-#include <string>
-#include <vector>
+#include "sim/vl6180x.h"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <cmath>
+#include <string>
+#include <vector>
+
 #include "sim/mocap_body.h"
 #include "sim/mujoco_handles.h"
-#include "sim/vl6180x.h"
 
 namespace testbed::sim {
 namespace {
