@@ -4,6 +4,7 @@ add_library(testbed_runner
   scenario/scenario_error.cc
   scenario/yaml_reader.cc
   scenario/scenario_loader.cc
+  scenario/scenario_fields.cc
   steps/step_types.cc
   steps/render_settings_parse.cc
   steps/track_joint_trajectory_step.cc

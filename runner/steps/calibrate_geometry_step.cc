@@ -1,3 +1,4 @@
+#include "runner/scenario/scenario_fields.h"
 #include "runner/steps/calibrate_geometry_step.h"
 
 #include <algorithm>
@@ -207,19 +208,10 @@ std::pair<int, double> MapTableEntry(const models::RobotDescription& robot, cons
 
 std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
   CalibrateGeometryConfig c;
-  const YamlValue robot = r.Required("robot");
-  c.robot = robot.AsString();
-  if (std::find(scenario.robots.begin(), scenario.robots.end(), c.robot) == scenario.robots.end()) {
-    robot.Fail("robot '" + c.robot + "' is not listed under the scenario's 'robots'");
-  }
+  c.robot = ReadScenarioRobot(r, scenario);
   const models::RobotDescription& d = models::RobotByName(c.robot);
-  if (d.reflector_sites.empty()) robot.Fail("the " + c.robot + " carries no tracker reflectors");
-  const YamlValue tracker = r.Required("tracker");
-  c.tracker = tracker.AsString();
-  const auto& names = scenario.world.sensor_names;
-  if (std::find(names.begin(), names.end(), c.tracker) == names.end()) {
-    tracker.Fail("no sensor named '" + c.tracker + "' under world.sensors");
-  }
+  if (d.reflector_sites.empty()) r.Required("robot").Fail("the " + c.robot + " carries no tracker reflectors");
+  c.tracker = ReadSensorName(r, scenario, "tracker");
   c.reflectors = static_cast<int>(
       r.Integer("reflectors", c.reflectors, Range::Between(1, static_cast<double>(d.reflector_sites.size()))));
   if (auto params = r.Optional("parameters")) {

@@ -1,3 +1,4 @@
+#include "runner/scenario/scenario_fields.h"
 #include "runner/steps/circle_point_step.h"
 
 #include <algorithm>
@@ -110,19 +111,10 @@ Eigen::VectorXd ReadVectorDeg(const YamlValue& v, int n) { return v.AsVector(n) 
 
 std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
   CirclePointConfig c;
-  const YamlValue robot = r.Required("robot");
-  c.robot = robot.AsString();
-  if (std::find(scenario.robots.begin(), scenario.robots.end(), c.robot) == scenario.robots.end()) {
-    robot.Fail("robot '" + c.robot + "' is not listed under the scenario's 'robots'");
-  }
+  c.robot = ReadScenarioRobot(r, scenario);
   const models::RobotDescription& d = models::RobotByName(c.robot);
   const int n = d.num_joints();
-  const YamlValue tracker = r.Required("tracker");
-  c.tracker = tracker.AsString();
-  if (std::find(scenario.world.sensor_names.begin(), scenario.world.sensor_names.end(), c.tracker) ==
-      scenario.world.sensor_names.end()) {
-    tracker.Fail("no sensor named '" + c.tracker + "' under world.sensors");
-  }
+  c.tracker = ReadSensorName(r, scenario, "tracker");
   c.target_site = r.String("target_site", d.reflector_sites.empty() ? "" : d.reflector_sites.front());
   // Angle convention of the sweeps: the table's θ, or KUKA's controller
   // angles A (θ2 = −A2, θ3 = −A3 for the KR5, see robot_catalog.cc).

@@ -1,3 +1,4 @@
+#include "runner/scenario/scenario_fields.h"
 #include "runner/steps/plan_joint_path_step.h"
 
 #include <algorithm>
@@ -26,13 +27,9 @@ std::vector<std::string> Metrics() {
 
 std::unique_ptr<Step> ParsePlanJointPath(MapReader& r, const Scenario& scenario) {
   PlanJointPathConfig step;
-  const YamlValue robot = r.Required("robot");
-  step.robot = robot.AsString();
-  if (std::find(scenario.robots.begin(), scenario.robots.end(), step.robot) == scenario.robots.end()) {
-    robot.Fail("robot '" + step.robot + "' is not listed under the scenario's 'robots'");
-  }
+  step.robot = ReadScenarioRobot(r, scenario);
   if (step.robot != "panda") {
-    robot.Fail("plan_joint_path knows acceleration limits for the panda only, got '" + step.robot + "'");
+    r.Required("robot").Fail("plan_joint_path knows acceleration limits for the panda only, got '" + step.robot + "'");
   }
   step.start_m = r.Required("start_m").AsVector(3, Range::Between(-5, 5));
   step.goal_m = r.Required("goal_m").AsVector(3, Range::Between(-5, 5));

@@ -1,3 +1,4 @@
+#include "runner/scenario/scenario_fields.h"
 #include "runner/steps/track_joint_trajectory_step.h"
 
 #include <algorithm>
@@ -25,12 +26,7 @@ std::vector<std::string> Metrics() {
 
 std::unique_ptr<Step> ParseTrackJointTrajectory(MapReader& r, const Scenario& scenario) {
   TrackJointTrajectoryConfig step;
-  const YamlValue robot = r.Required("robot");
-  step.robot = robot.AsString();
-  if (std::find(scenario.robots.begin(), scenario.robots.end(), step.robot) ==
-      scenario.robots.end()) {
-    robot.Fail("robot '" + step.robot + "' is not listed under the scenario's 'robots'");
-  }
+  step.robot = ReadScenarioRobot(r, scenario);
   const models::RobotDescription& description = models::RobotByName(step.robot);
   const int n = description.num_joints();
 

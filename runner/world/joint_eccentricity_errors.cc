@@ -1,3 +1,4 @@
+#include "runner/scenario/scenario_fields.h"
 #include "runner/world/joint_eccentricity_errors.h"
 
 #include <algorithm>
@@ -66,11 +67,7 @@ class EccentricityErrors : public WorldFeature {
 
 std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario& scenario) {
   Config c;
-  const YamlValue robot = r.Required("robot");
-  c.robot = robot.AsString();
-  if (std::find(scenario.robots.begin(), scenario.robots.end(), c.robot) == scenario.robots.end()) {
-    robot.Fail("robot '" + c.robot + "' is not listed under the scenario's 'robots'");
-  }
+  c.robot = ReadScenarioRobot(r, scenario);
   const int n = models::RobotByName(c.robot).num_joints();
   c.errors.assign(static_cast<size_t>(n), sim::JointMotionErrors{});
   const std::string preset = r.String("preset", "none");

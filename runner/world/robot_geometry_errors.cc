@@ -1,3 +1,4 @@
+#include "runner/scenario/scenario_fields.h"
 #include "runner/world/robot_geometry_errors.h"
 
 #include <algorithm>
@@ -122,11 +123,7 @@ class GeometryErrors : public WorldFeature {
 
 std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario& scenario) {
   GeometryErrorsConfig c;
-  const YamlValue robot = r.Required("robot");
-  c.robot = robot.AsString();
-  if (std::find(scenario.robots.begin(), scenario.robots.end(), c.robot) == scenario.robots.end()) {
-    robot.Fail("robot '" + c.robot + "' is not listed under the scenario's 'robots'");
-  }
+  c.robot = ReadScenarioRobot(r, scenario);
   const models::RobotDescription& d = models::RobotByName(c.robot);
   const int n = d.num_joints();
   if (auto table = r.Optional("table")) {
