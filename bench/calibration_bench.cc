@@ -19,19 +19,23 @@ using namespace testbed;
 
 calib::GeometricModel Model() {
   std::vector<std::string> names;
-  for (const auto& p : calib::IrreducibleParameters(models::Panda().chain, 3)) names.push_back(p.name);
-  return calib::GeometricModel(models::Panda().chain, {{0.07, 0, 0.137}, {-0.035, 0.06, 0.137}, {-0.035, -0.06, 0.137}},
+  for (const auto& p : calib::IrreducibleParameters(models::Panda().chain, 3))
+    names.push_back(p.name);
+  return calib::GeometricModel(models::Panda().chain,
+                               {{0.07, 0, 0.137}, {-0.035, 0.06, 0.137}, {-0.035, -0.06, 0.137}},
                                names, models::PoseFromXyzRpy({-2.0, 0.8, -0.5}, {0.0, 0.0, -2.7}));
 }
 
 Eigen::VectorXd RandomQ(std::mt19937_64& rng) {
   const auto& panda = models::Panda();
   Eigen::VectorXd q(7);
-  for (int i = 0; i < 7; ++i) q[i] = std::uniform_real_distribution<double>(panda.q_min_rad[i], panda.q_max_rad[i])(rng);
+  for (int i = 0; i < 7; ++i)
+    q[i] = std::uniform_real_distribution<double>(panda.q_min_rad[i], panda.q_max_rad[i])(rng);
   return q;
 }
 
-std::vector<calib::PoseMeasurement> Data(const calib::GeometricModel& model, const Eigen::VectorXd& truth, int poses) {
+std::vector<calib::PoseMeasurement> Data(const calib::GeometricModel& model,
+                                         const Eigen::VectorXd& truth, int poses) {
   std::mt19937_64 rng(1);
   std::normal_distribution<double> unit(0.0, 1.0);
   sim::LaserTrackerOptions noise;
@@ -44,7 +48,8 @@ std::vector<calib::PoseMeasurement> Data(const calib::GeometricModel& model, con
     for (int k = 0; k < 3; ++k) {
       const Eigen::Matrix3d cov = sim::CartesianCovariance(noise, p.segment<3>(3 * k));
       m.reflectors.push_back(k);
-      m.p_T.push_back(p.segment<3>(3 * k) + Eigen::Matrix3d(cov.llt().matrixL()) * Eigen::Vector3d(unit(rng), unit(rng), unit(rng)));
+      m.p_T.push_back(p.segment<3>(3 * k) + Eigen::Matrix3d(cov.llt().matrixL()) *
+                                                Eigen::Vector3d(unit(rng), unit(rng), unit(rng)));
       m.covariance_T.push_back(cov);
     }
     out.push_back(m);
@@ -61,11 +66,13 @@ void BM_IdentifyFullModel50Poses(benchmark::State& state) {
   const auto data = Data(model, truth, 50);
   int iterations = 0;
   for (auto _ : state) {
-    const calib::IdentificationResult r = calib::Identify(model, data, Eigen::VectorXd::Zero(model.num_parameters()), {});
+    const calib::IdentificationResult r =
+        calib::Identify(model, data, Eigen::VectorXd::Zero(model.num_parameters()), {});
     iterations += r.iterations;
     benchmark::DoNotOptimize(r.pi.data());
   }
-  state.counters["lm_iterations_per_solve"] = static_cast<double>(iterations) / static_cast<double>(state.iterations());
+  state.counters["lm_iterations_per_solve"] =
+      static_cast<double>(iterations) / static_cast<double>(state.iterations());
 }
 
 void BM_IdentificationJacobian(benchmark::State& state) {

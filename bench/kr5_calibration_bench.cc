@@ -37,7 +37,8 @@ Data MakeData(const std::vector<int>& points) {
       e.phi(j, k) = seed[static_cast<size_t>(j)].errors[static_cast<size_t>(k)].terms[0].phase_rad;
     }
   }
-  const double range[6][2] = {{167, -167}, {5, 162}, {-145, 114}, {177, -177}, {90, -90}, {178, -178}};
+  const double range[6][2] = {{167, -167}, {5, 162},  {-145, 114},
+                              {177, -177}, {90, -90}, {178, -178}};
   std::mt19937_64 rng(1);
   std::normal_distribution<double> noise(0.0, 3.75e-6);
   Data d;
@@ -49,7 +50,8 @@ Data MakeData(const std::vector<int>& points) {
       for (int k = 0; k < points[static_cast<size_t>(j)]; ++k) {
         Eigen::VectorXd q = home;
         if (j == 1) q[2] = 0.0;
-        q[j] = (range[j][0] + (range[j][1] - range[j][0]) * k / points[static_cast<size_t>(j)]) * kDeg;
+        q[j] =
+            (range[j][0] + (range[j][1] - range[j][0]) * k / points[static_cast<size_t>(j)]) * kDeg;
         s.q.push_back(q);
       }
     }
@@ -69,7 +71,8 @@ const std::vector<int> kTest3 = {30, 15, 25, 30, 15, 30};
 void BM_CirclePointAnalysis(benchmark::State& state) {
   const Data d = MakeData(state.range(0) == 2 ? kTest2 : kTest3);
   for (auto _ : state) {
-    auto r = testbed::calib::AnalyseCirclePoint(d.sweeps, Eigen::Isometry3d::Identity(), testbed::models::Kr5().chain);
+    auto r = testbed::calib::AnalyseCirclePoint(d.sweeps, Eigen::Isometry3d::Identity(),
+                                                testbed::models::Kr5().chain);
     benchmark::DoNotOptimize(r);
   }
   state.SetLabel(std::to_string(d.p.size()) + " readings");
@@ -78,16 +81,19 @@ BENCHMARK(BM_CirclePointAnalysis)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)
 
 void BM_EccentricitySolve90(benchmark::State& state) {
   const Data d = MakeData(state.range(0) == 2 ? kTest2 : kTest3);
-  const auto cp = testbed::calib::AnalyseCirclePoint(d.sweeps, Eigen::Isometry3d::Identity(), testbed::models::Kr5().chain);
+  const auto cp = testbed::calib::AnalyseCirclePoint(d.sweeps, Eigen::Isometry3d::Identity(),
+                                                     testbed::models::Kr5().chain);
   const EccentricModel model(cp.model.chain, cp.reflector_F);
-  const std::vector<Eigen::Vector3d> fixed = {cp.circles[0].center, cp.circles[2].center, cp.circles[4].center};
+  const std::vector<Eigen::Vector3d> fixed = {cp.circles[0].center, cp.circles[2].center,
+                                              cp.circles[4].center};
   int iterations = 0;
   for (auto _ : state) {
     const auto r = testbed::calib::IdentifyEccentricity(model, d.q, d.p, fixed, {});
     iterations = r.iterations;
     benchmark::DoNotOptimize(r);
   }
-  state.SetLabel(std::to_string(d.p.size()) + " readings, " + std::to_string(iterations) + " LM iterations");
+  state.SetLabel(std::to_string(d.p.size()) + " readings, " + std::to_string(iterations) +
+                 " LM iterations");
 }
 BENCHMARK(BM_EccentricitySolve90)->Arg(2)->Arg(3)->Unit(benchmark::kSecond)->Iterations(1);
 

@@ -63,7 +63,8 @@ std::shared_ptr<og::SimpleSetup> BareSetup() {
     const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
     return world->IsCollisionFree(Eigen::Map<const Eigen::VectorXd>(v, 7));
   });
-  ss->getSpaceInformation()->setStateValidityCheckingResolution(kResolutionRad / space->getMaximumExtent());
+  ss->getSpaceInformation()->setStateValidityCheckingResolution(kResolutionRad /
+                                                                space->getMaximumExtent());
   ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
   for (unsigned i = 0; i < 7; ++i) {
     start[i] = task.q_start[i];
@@ -88,8 +89,10 @@ void BM_PipelineRrtConnect(benchmark::State& state) {
     options.motion_resolution_rad = kResolutionRad;
     options.seed = seed++;
     const auto t0 = std::chrono::steady_clock::now();
-    const auto r = testbed::planning::PlanJointPath(task.q_start, task.q_goal, task.q_min, task.q_max, valid, options);
-    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    const auto r = testbed::planning::PlanJointPath(task.q_start, task.q_goal, task.q_min,
+                                                    task.q_max, valid, options);
+    times.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     solved += r.solved();
     benchmark::DoNotOptimize(r.path.data());
   }
@@ -109,7 +112,8 @@ void BM_BareOmplRrtConnect(benchmark::State& state) {
     // A non-threaded time condition: Planner::solve(double ≥ 1 s) would start
     // a timer thread per call, which is OMPL overhead, not the planner's.
     const ob::PlannerStatus status = ss->solve(ob::timedPlannerTerminationCondition(60.0));
-    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    times.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     solved += status == ob::PlannerStatus::EXACT_SOLUTION;
   }
   state.counters["median_ms"] = Median(times);
@@ -125,7 +129,8 @@ void BM_PostProcessing(benchmark::State& state) {
     return world->IsCollisionFree(q);
   };
   testbed::planning::PlannerOptions options;
-  const auto plan = testbed::planning::PlanJointPath(task.q_start, task.q_goal, task.q_min, task.q_max, valid, options);
+  const auto plan = testbed::planning::PlanJointPath(task.q_start, task.q_goal, task.q_min,
+                                                     task.q_max, valid, options);
   std::mt19937_64 rng(1);
   for (auto _ : state) {
     const auto shortcut = testbed::planning::ShortcutPath(plan.path, valid, rng);
@@ -165,7 +170,8 @@ void BM_OmplBenchmarkLog(benchmark::State& state) {
       }
       std::string name = planner.name.substr(planner.name.find('_') + 1);
       state.counters[name + "_median_ms"] = Median(times);
-      state.counters[name + "_success"] = static_cast<double>(solved) / static_cast<double>(planner.runs.size());
+      state.counters[name + "_success"] =
+          static_cast<double>(solved) / static_cast<double>(planner.runs.size());
     }
   }
 }

@@ -28,7 +28,8 @@ std::string Fmt(const char* format, double a, double b = 0.0, double c = 0.0, do
 class CircleResidual : public ceres::SizedCostFunction<1, 3> {
  public:
   CircleResidual(double x, double y) : x_(x), y_(y) {}
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
     const double* p = parameters[0];
     const double dx = x_ - p[0], dy = y_ - p[1];
     const double rho = std::hypot(dx, dy);
@@ -61,23 +62,25 @@ struct Frame {
 
 PlaneFit FitPlane(const std::vector<Eigen::Vector3d>& points, double collinear_tol_m) {
   const int n = static_cast<int>(points.size());
-  if (n < 3) throw std::invalid_argument("plane fit: " + std::to_string(n) + " points, at least 3 needed");
+  if (n < 3)
+    throw std::invalid_argument("plane fit: " + std::to_string(n) + " points, at least 3 needed");
   PlaneFit fit;
   for (const Eigen::Vector3d& p : points) fit.centroid += p;
   fit.centroid /= n;
   Eigen::MatrixXd A(n, 3);
-  for (int k = 0; k < n; ++k) A.row(k) = (points[static_cast<size_t>(k)] - fit.centroid).transpose();
+  for (int k = 0; k < n; ++k)
+    A.row(k) = (points[static_cast<size_t>(k)] - fit.centroid).transpose();
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinV);
   const Eigen::Vector3d s = svd.singularValues();
   const double scale = std::sqrt(static_cast<double>(n));
   if (s[0] <= collinear_tol_m * scale) {
-    throw std::invalid_argument("plane fit: the " + std::to_string(n) + " points coincide (spread " +
-                                Fmt("%.3g m)", s[0] / scale));
+    throw std::invalid_argument("plane fit: the " + std::to_string(n) +
+                                " points coincide (spread " + Fmt("%.3g m)", s[0] / scale));
   }
   if (s[1] <= collinear_tol_m * scale) {
-    throw std::invalid_argument("plane fit: the " + std::to_string(n) +
-                                " points are collinear (RMS off their line " + Fmt("%.3g m", s[1] / scale) +
-                                "), so they define no plane or circle");
+    throw std::invalid_argument(
+        "plane fit: the " + std::to_string(n) + " points are collinear (RMS off their line " +
+        Fmt("%.3g m", s[1] / scale) + "), so they define no plane or circle");
   }
   fit.normal = svd.matrixV().col(2).normalized();
   fit.rms_m = s[2] / scale;
@@ -100,8 +103,8 @@ bool CircleFitOptions::IsValid(std::string* why) const {
   return true;
 }
 
-CircleFit FitCircle(const std::vector<Eigen::Vector3d>& points, const std::vector<double>& joint_angles_rad,
-                    const CircleFitOptions& options) {
+CircleFit FitCircle(const std::vector<Eigen::Vector3d>& points,
+                    const std::vector<double>& joint_angles_rad, const CircleFitOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("circle fit options: " + why);
   const int n = static_cast<int>(points.size());
@@ -111,7 +114,8 @@ CircleFit FitCircle(const std::vector<Eigen::Vector3d>& points, const std::vecto
   }
   if (n < options.min_points) {
     throw std::invalid_argument("circle fit: " + std::to_string(n) + " points, at least " +
-                                std::to_string(options.min_points) + " needed (3 points fit any circle exactly)");
+                                std::to_string(options.min_points) +
+                                " needed (3 points fit any circle exactly)");
   }
   CircleFit fit;
   fit.num_points = n;
@@ -140,13 +144,15 @@ CircleFit FitCircle(const std::vector<Eigen::Vector3d>& points, const std::vecto
   double p[3] = {-def[0] / 2.0, -def[1] / 2.0, 0.0};
   const double r2 = p[0] * p[0] + p[1] * p[1] - def[2];
   if (!(r2 > 0.0) || !std::isfinite(r2)) {
-    throw std::invalid_argument("circle fit: the " + std::to_string(n) + " projected points admit no circle");
+    throw std::invalid_argument("circle fit: the " + std::to_string(n) +
+                                " projected points admit no circle");
   }
   p[2] = std::sqrt(r2);
   // Geometric refinement.
   ceres::Problem problem;
   for (int k = 0; k < n; ++k) {
-    problem.AddResidualBlock(new CircleResidual(x[static_cast<size_t>(k)], y[static_cast<size_t>(k)]), nullptr, p);
+    problem.AddResidualBlock(
+        new CircleResidual(x[static_cast<size_t>(k)], y[static_cast<size_t>(k)]), nullptr, p);
   }
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::DENSE_QR;
@@ -174,37 +180,42 @@ CircleFit FitCircle(const std::vector<Eigen::Vector3d>& points, const std::vecto
   fit.center = plane.centroid + p[0] * u + p[1] * v;
   std::sort(angles.begin(), angles.end());
   double largest_gap = angles.front() + 2.0 * kPi - angles.back();
-  for (size_t k = 1; k < angles.size(); ++k) largest_gap = std::max(largest_gap, angles[k] - angles[k - 1]);
+  for (size_t k = 1; k < angles.size(); ++k)
+    largest_gap = std::max(largest_gap, angles[k] - angles[k - 1]);
   fit.arc_deg = (2.0 * kPi - largest_gap) / kDeg;
-  const double s2 = std::max(n > 3 ? rss / (n - 3) : 0.0, options.point_sigma_m * options.point_sigma_m);
+  const double s2 =
+      std::max(n > 3 ? rss / (n - 3) : 0.0, options.point_sigma_m * options.point_sigma_m);
   const Eigen::Matrix3d JtJ = J.transpose() * J;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(JtJ);
   const double lambda_min = eig.eigenvalues()[0];
   if (lambda_min > 1e-12 * eig.eigenvalues()[2]) {
     const Eigen::Matrix2d cov = (s2 * JtJ.inverse()).topLeftCorner<2, 2>();
-    fit.center_sigma_m = std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvalues()[1]);
+    fit.center_sigma_m =
+        std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cov).eigenvalues()[1]);
   } else {
     fit.center_sigma_m = 1e3;  // singular: reported as such below
   }
   // Axis orientation from the encoder: increasing angle turns counter-clockwise.
   double sense = 0.0;
   for (int k = 0; k + 1 < n; ++k) {
-    const double dq = joint_angles_rad[static_cast<size_t>(k + 1)] - joint_angles_rad[static_cast<size_t>(k)];
+    const double dq =
+        joint_angles_rad[static_cast<size_t>(k + 1)] - joint_angles_rad[static_cast<size_t>(k)];
     if (dq == 0.0) continue;
     const Eigen::Vector3d a = points[static_cast<size_t>(k)] - fit.center;
     const Eigen::Vector3d c = points[static_cast<size_t>(k + 1)] - fit.center;
     sense += (dq > 0 ? 1.0 : -1.0) * a.cross(c).dot(plane.normal);
   }
   if (sense == 0.0) {
-    throw std::invalid_argument("circle fit: the joint angle does not change over the " + std::to_string(n) +
-                                " readings, so the rotation sense is unknown");
+    throw std::invalid_argument("circle fit: the joint angle does not change over the " +
+                                std::to_string(n) + " readings, so the rotation sense is unknown");
   }
   fit.axis = sense > 0.0 ? plane.normal : Eigen::Vector3d(-plane.normal);
   if (fit.arc_deg < options.min_arc_deg) {
     fit.status = CircleFit::Status::kIllConditioned;
     fit.message = "arc of " + Fmt("%.1f", fit.arc_deg) + " deg with " + std::to_string(n) +
                   " points is shorter than " + Fmt("%.1f", options.min_arc_deg) +
-                  " deg: the centre is known to only " + Fmt("%.3g", fit.center_sigma_m * 1e3) + " mm (1 sigma)";
+                  " deg: the centre is known to only " + Fmt("%.3g", fit.center_sigma_m * 1e3) +
+                  " mm (1 sigma)";
   } else if (fit.center_sigma_m > options.max_center_sigma_m) {
     fit.status = CircleFit::Status::kIllConditioned;
     fit.message = "centre sigma " + Fmt("%.3g", fit.center_sigma_m * 1e3) + " mm exceeds " +
@@ -215,14 +226,16 @@ CircleFit FitCircle(const std::vector<Eigen::Vector3d>& points, const std::vecto
 }
 
 CirclePointChain ChainFromAxes(const std::vector<JointAxis>& axes_M, const Eigen::Isometry3d& X_MB,
-                               const models::KinematicChain& nominal, const Eigen::VectorXd& q_ref_rad) {
+                               const models::KinematicChain& nominal,
+                               const Eigen::VectorXd& q_ref_rad) {
   const int n = nominal.num_joints();
   const std::vector<models::JointGeometry>& table = nominal.joints();
-  if (table.empty()) throw std::invalid_argument("ChainFromAxes: the nominal chain has no convention table");
+  if (table.empty())
+    throw std::invalid_argument("ChainFromAxes: the nominal chain has no convention table");
   if (static_cast<int>(axes_M.size()) != n || q_ref_rad.size() != n) {
     throw std::invalid_argument("ChainFromAxes: " + std::to_string(axes_M.size()) + " axes and " +
-                                std::to_string(q_ref_rad.size()) + " reference angles for " + std::to_string(n) +
-                                " joints");
+                                std::to_string(q_ref_rad.size()) + " reference angles for " +
+                                std::to_string(n) + " joints");
   }
   for (const models::JointGeometry& g : table) {
     if (g.convention == models::JointConvention::kModifiedDenavitHartenberg) {
@@ -235,7 +248,8 @@ CirclePointChain ChainFromAxes(const std::vector<JointAxis>& axes_M, const Eigen
   f.origin = axes_M[0].point + (X_MB.translation() - axes_M[0].point).dot(f.z) * f.z;
   const Eigen::Vector3d xB = X_MB.linear().col(0);
   f.x = xB - xB.dot(f.z) * f.z;
-  if (f.x.norm() < 1e-6) throw std::invalid_argument("ChainFromAxes: the base x axis is parallel to axis 1");
+  if (f.x.norm() < 1e-6)
+    throw std::invalid_argument("ChainFromAxes: the base x axis is parallel to axis 1");
   f.x.normalize();
   CirclePointChain out;
   out.X_M0.linear().col(0) = f.x;
@@ -256,13 +270,15 @@ CirclePointChain ChainFromAxes(const std::vector<JointAxis>& axes_M, const Eigen
       const double den = zB.dot(zA);
       if (std::abs(den) < 1e-6) {
         throw std::invalid_argument("ChainFromAxes: axes " + std::to_string(i + 1) + " and " +
-                                    std::to_string(i + 2) + " are not nearly parallel (Hayati joint)");
+                                    std::to_string(i + 2) +
+                                    " are not nearly parallel (Hayati joint)");
       }
       const double s = (f.origin - pB).dot(zA) / den;
       const Eigen::Vector3d P = pB + s * zB;
       Eigen::Vector3d x = P - f.origin;
       const double a = x.norm();
-      if (a < 1e-9) throw std::invalid_argument("ChainFromAxes: Hayati joint with a = 0 has no x direction");
+      if (a < 1e-9)
+        throw std::invalid_argument("ChainFromAxes: Hayati joint with a = 0 has no x direction");
       x /= a;
       const Eigen::Vector3d y = zA.cross(x);
       const double beta = std::asin(std::clamp(zB.dot(x), -1.0, 1.0));
@@ -283,9 +299,9 @@ CirclePointChain ChainFromAxes(const std::vector<JointAxis>& axes_M, const Eigen
     } else {
       const Eigen::Vector3d c = zA.cross(zB);
       if (c.norm() < 1e-6) {
-        throw std::invalid_argument("ChainFromAxes: axes " + std::to_string(i + 1) + " and " +
-                                    std::to_string(i + 2) +
-                                    " are parallel, so their DH common normal is undefined (use a Hayati joint)");
+        throw std::invalid_argument(
+            "ChainFromAxes: axes " + std::to_string(i + 1) + " and " + std::to_string(i + 2) +
+            " are parallel, so their DH common normal is undefined (use a Hayati joint)");
       }
       Eigen::Vector3d x = c.normalized();
       double alpha = std::atan2(c.dot(x), zA.dot(zB));
@@ -318,11 +334,12 @@ CirclePointChain ChainFromAxes(const std::vector<JointAxis>& axes_M, const Eigen
   return out;
 }
 
-Eigen::Vector3d FitReflectorInFlange(const models::KinematicChain& chain, const std::vector<Eigen::VectorXd>& q,
+Eigen::Vector3d FitReflectorInFlange(const models::KinematicChain& chain,
+                                     const std::vector<Eigen::VectorXd>& q,
                                      const std::vector<Eigen::Vector3d>& p_M) {
   if (q.size() != p_M.size() || q.empty()) {
-    throw std::invalid_argument("FitReflectorInFlange: " + std::to_string(q.size()) + " configurations and " +
-                                std::to_string(p_M.size()) + " points");
+    throw std::invalid_argument("FitReflectorInFlange: " + std::to_string(q.size()) +
+                                " configurations and " + std::to_string(p_M.size()) + " points");
   }
   models::ChainData data = chain.MakeData();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -336,8 +353,9 @@ Eigen::Vector3d FitReflectorInFlange(const models::KinematicChain& chain, const 
 DistanceErrors PairwiseDistanceErrors(const std::vector<Eigen::Vector3d>& measured,
                                       const std::vector<Eigen::Vector3d>& model) {
   if (measured.size() != model.size() || measured.size() < 2) {
-    throw std::invalid_argument("distance criterion: " + std::to_string(measured.size()) + " measured and " +
-                                std::to_string(model.size()) + " model points (need equal counts ≥ 2)");
+    throw std::invalid_argument("distance criterion: " + std::to_string(measured.size()) +
+                                " measured and " + std::to_string(model.size()) +
+                                " model points (need equal counts ≥ 2)");
   }
   DistanceErrors out;
   double sum = 0.0;
@@ -353,7 +371,8 @@ DistanceErrors PairwiseDistanceErrors(const std::vector<Eigen::Vector3d>& measur
   return out;
 }
 
-std::vector<Eigen::Vector3d> ModelPoints(const models::KinematicChain& chain, const std::vector<Eigen::VectorXd>& q,
+std::vector<Eigen::Vector3d> ModelPoints(const models::KinematicChain& chain,
+                                         const std::vector<Eigen::VectorXd>& q,
                                          const Eigen::Vector3d& r_F) {
   models::ChainData data = chain.MakeData();
   std::vector<Eigen::Vector3d> out;
@@ -369,18 +388,20 @@ std::string CirclePointResult::FullReport() const {
   std::ostringstream os;
   for (size_t j = 0; j < circles.size(); ++j) {
     const CircleFit& c = circles[j];
-    os << Fmt("circle %.0f: %2.0f points over %6.1f deg, radius %8.3f mm", static_cast<double>(j + 1),
-              c.num_points, c.arc_deg, c.radius_m * 1e3)
-       << Fmt(", plane RMS %6.2f um, circle RMS %6.2f um, centre sigma %7.3f um", c.plane_rms_m * 1e6,
-              c.circle_rms_m * 1e6, c.center_sigma_m * 1e6);
+    os << Fmt("circle %.0f: %2.0f points over %6.1f deg, radius %8.3f mm",
+              static_cast<double>(j + 1), c.num_points, c.arc_deg, c.radius_m * 1e3)
+       << Fmt(", plane RMS %6.2f um, circle RMS %6.2f um, centre sigma %7.3f um",
+              c.plane_rms_m * 1e6, c.circle_rms_m * 1e6, c.center_sigma_m * 1e6);
     if (c.status != CircleFit::Status::kOk) os << "  ILL-CONDITIONED: " << c.message;
     os << "\n";
   }
   return os.str();
 }
 
-CirclePointResult AnalyseCirclePoint(const std::vector<JointSweep>& sweeps, const Eigen::Isometry3d& X_MB,
-                                     const models::KinematicChain& nominal, const CircleFitOptions& options) {
+CirclePointResult AnalyseCirclePoint(const std::vector<JointSweep>& sweeps,
+                                     const Eigen::Isometry3d& X_MB,
+                                     const models::KinematicChain& nominal,
+                                     const CircleFitOptions& options) {
   const int n = nominal.num_joints();
   if (static_cast<int>(sweeps.size()) != n) {
     throw std::invalid_argument("circle point: " + std::to_string(sweeps.size()) + " sweeps for " +
@@ -391,8 +412,9 @@ CirclePointResult AnalyseCirclePoint(const std::vector<JointSweep>& sweeps, cons
   Eigen::VectorXd count = Eigen::VectorXd::Zero(n);
   for (int j = 0; j < n; ++j) {
     const JointSweep& s = sweeps[static_cast<size_t>(j)];
-    if (s.joint != j) throw std::invalid_argument("circle point: sweep " + std::to_string(j) + " is of joint " +
-                                                  std::to_string(s.joint + 1));
+    if (s.joint != j)
+      throw std::invalid_argument("circle point: sweep " + std::to_string(j) + " is of joint " +
+                                  std::to_string(s.joint + 1));
     if (s.q.size() != s.p_M.size()) throw std::invalid_argument("circle point: sweep sizes differ");
     std::vector<double> angles;
     for (const Eigen::VectorXd& q : s.q) {
@@ -443,9 +465,12 @@ std::vector<TableRow> Table3Rows(const models::KinematicChain& chain) {
       rows.push_back({name("d", j), "mm", t[static_cast<size_t>(j)].d_m * 1e3});
     }
   }
-  for (int j = 0; j + 1 < n; ++j) rows.push_back({name("theta", j), "deg", t[static_cast<size_t>(j)].theta_offset_rad / kDeg});
-  for (int j = 0; j + 1 < n; ++j) rows.push_back({name("a", j), "mm", t[static_cast<size_t>(j)].a_m * 1e3});
-  for (int j = 0; j + 1 < n; ++j) rows.push_back({name("alpha", j), "deg", t[static_cast<size_t>(j)].alpha_rad / kDeg});
+  for (int j = 0; j + 1 < n; ++j)
+    rows.push_back({name("theta", j), "deg", t[static_cast<size_t>(j)].theta_offset_rad / kDeg});
+  for (int j = 0; j + 1 < n; ++j)
+    rows.push_back({name("a", j), "mm", t[static_cast<size_t>(j)].a_m * 1e3});
+  for (int j = 0; j + 1 < n; ++j)
+    rows.push_back({name("alpha", j), "deg", t[static_cast<size_t>(j)].alpha_rad / kDeg});
   for (int j = 0; j + 1 < n; ++j) {
     if (t[static_cast<size_t>(j)].convention == models::JointConvention::kHayati) {
       rows.push_back({name("beta", j), "deg", t[static_cast<size_t>(j)].beta_rad / kDeg});
@@ -459,7 +484,8 @@ Eigen::Isometry3d FitFrameFromPoints(const std::vector<Eigen::Vector3d>& nominal
   const size_t n = nominal_B.size();
   if (n < 3 || measured_M.size() != n) {
     throw std::invalid_argument("frame fit: " + std::to_string(n) + " nominal and " +
-                                std::to_string(measured_M.size()) + " measured points (need ≥ 3 each)");
+                                std::to_string(measured_M.size()) +
+                                " measured points (need ≥ 3 each)");
   }
   Eigen::Vector3d cb = Eigen::Vector3d::Zero(), cm = Eigen::Vector3d::Zero();
   for (size_t k = 0; k < n; ++k) {

@@ -32,8 +32,8 @@ struct PlaneFit {
 PlaneFit FitPlane(const std::vector<Eigen::Vector3d>& points, double collinear_tol_m = 1e-6);
 
 struct CircleFitOptions {
-  int min_points = 4;          ///< fewer: std::invalid_argument (3 fit any circle exactly)
-  double min_arc_deg = 20.0;   ///< shorter arcs: status kIllConditioned
+  int min_points = 4;         ///< fewer: std::invalid_argument (3 fit any circle exactly)
+  double min_arc_deg = 20.0;  ///< shorter arcs: status kIllConditioned
   /// Point noise σ (m) assumed for the centre uncertainty when the residuals
   /// are smaller (noiseless data); the seed-002 tracker: 3.75 µm.
   double point_sigma_m = 3.75e-6;
@@ -54,9 +54,9 @@ struct CircleFit {
   /// reflector counter-clockwise about it (right-hand rule).
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   double radius_m = 0.0;
-  double plane_rms_m = 0.0;   ///< out-of-plane RMS
-  double circle_rms_m = 0.0;  ///< in-plane radial RMS after refinement
-  double arc_deg = 0.0;       ///< angular span of the points about the centre
+  double plane_rms_m = 0.0;     ///< out-of-plane RMS
+  double circle_rms_m = 0.0;    ///< in-plane radial RMS after refinement
+  double arc_deg = 0.0;         ///< angular span of the points about the centre
   double center_sigma_m = 0.0;  ///< 1σ of the in-plane centre (largest axis)
   int num_points = 0;
   int iterations = 0;  ///< Ceres iterations of the geometric refinement
@@ -66,7 +66,8 @@ struct CircleFit {
 /// the encoder readings, used only to orient the axis. Throws
 /// std::invalid_argument for too few points, collinear points, mismatched
 /// sizes, or joint angles that do not change.
-CircleFit FitCircle(const std::vector<Eigen::Vector3d>& points, const std::vector<double>& joint_angles_rad,
+CircleFit FitCircle(const std::vector<Eigen::Vector3d>& points,
+                    const std::vector<double>& joint_angles_rad,
                     const CircleFitOptions& options = {});
 
 /// A joint axis line: a point on it and its oriented unit direction.
@@ -101,12 +102,14 @@ struct CirclePointChain {
 /// to within π of the nominal. Throws std::invalid_argument if a DH pair is
 /// parallel or sizes mismatch.
 CirclePointChain ChainFromAxes(const std::vector<JointAxis>& axes_M, const Eigen::Isometry3d& X_MB,
-                               const models::KinematicChain& nominal, const Eigen::VectorXd& q_ref_rad);
+                               const models::KinematicChain& nominal,
+                               const Eigen::VectorXd& q_ref_rad);
 
 /// The reflector's position in the flange frame that best fits the readings
 /// p_k for the chain (whose base is in M) at the encoder angles q_k: the
 /// least-squares solution mean_k X_MF(q_k)⁻¹·p_k.
-Eigen::Vector3d FitReflectorInFlange(const models::KinematicChain& chain, const std::vector<Eigen::VectorXd>& q,
+Eigen::Vector3d FitReflectorInFlange(const models::KinematicChain& chain,
+                                     const std::vector<Eigen::VectorXd>& q,
                                      const std::vector<Eigen::Vector3d>& p_M);
 
 /// The seed-002 accuracy criterion (§5, Table 4): over every pair i < j,
@@ -121,7 +124,8 @@ DistanceErrors PairwiseDistanceErrors(const std::vector<Eigen::Vector3d>& measur
                                       const std::vector<Eigen::Vector3d>& model);
 
 /// Model points X_MF(q_k)·r_F.
-std::vector<Eigen::Vector3d> ModelPoints(const models::KinematicChain& chain, const std::vector<Eigen::VectorXd>& q,
+std::vector<Eigen::Vector3d> ModelPoints(const models::KinematicChain& chain,
+                                         const std::vector<Eigen::VectorXd>& q,
                                          const Eigen::Vector3d& r_F);
 
 /// One joint's sweep: reflector readings (M frame) and the encoder angles of
@@ -147,8 +151,10 @@ struct CirclePointResult {
 /// The whole analysis: circle per sweep, axes, DH table, reflector offset.
 /// `sweeps` must hold one sweep per joint of `nominal`, in order. Throws
 /// std::invalid_argument on bad input (see FitCircle, ChainFromAxes).
-CirclePointResult AnalyseCirclePoint(const std::vector<JointSweep>& sweeps, const Eigen::Isometry3d& X_MB,
-                                     const models::KinematicChain& nominal, const CircleFitOptions& options = {});
+CirclePointResult AnalyseCirclePoint(const std::vector<JointSweep>& sweeps,
+                                     const Eigen::Isometry3d& X_MB,
+                                     const models::KinematicChain& nominal,
+                                     const CircleFitOptions& options = {});
 
 /// The rows of seed 002 Table 3 for a chain in the nominal's conventions:
 /// d1, d3, d4, d5, θ1–θ5, a1–a5, α1–α5, β2 for the KR5; in general every d_j

@@ -24,7 +24,8 @@ Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
 }
 
 // Value and the three partials of one error in the given form.
-void ErrorTerm(const double* x15, int k, double q, EccentricModel::Form form, double* e, double d[3]) {
+void ErrorTerm(const double* x15, int k, double q, EccentricModel::Form form, double* e,
+               double d[3]) {
   const double D = x15[k], p2 = x15[kErrors + k], p3 = x15[2 * kErrors + k];
   if (form == EccentricModel::Form::kAmplitudePhase) {
     const double s = std::sin(q + p3), c = std::cos(q + p3);
@@ -47,24 +48,27 @@ void ErrorTerm(const double* x15, int k, double q, EccentricModel::Form form, do
 class PairDistanceCost : public ceres::CostFunction {
  public:
   PairDistanceCost(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
-                   const std::vector<Eigen::Vector3d>& p_M, const std::vector<Eigen::Vector3d>& fixed_M,
-                   EccentricModel::Form form)
+                   const std::vector<Eigen::Vector3d>& p_M,
+                   const std::vector<Eigen::Vector3d>& fixed_M, EccentricModel::Form form)
       : model_(model), q_(q), form_(form), nfixed_(static_cast<int>(fixed_M.size())) {
     measured_ = fixed_M;
     measured_.insert(measured_.end(), p_M.begin(), p_M.end());
     const long N = static_cast<long>(measured_.size());
     set_num_residuals(static_cast<int>(N * (N - 1) / 2));
-    for (int j = 0; j < model.chain().num_joints(); ++j) mutable_parameter_block_sizes()->push_back(kPerJoint);
+    for (int j = 0; j < model.chain().num_joints(); ++j)
+      mutable_parameter_block_sizes()->push_back(kPerJoint);
     target_.reserve(static_cast<size_t>(num_residuals()));
     for (long i = 0; i < N; ++i) {
       for (long j = i + 1; j < N; ++j) {
-        target_.push_back((measured_[static_cast<size_t>(i)] - measured_[static_cast<size_t>(j)]).norm());
+        target_.push_back(
+            (measured_[static_cast<size_t>(i)] - measured_[static_cast<size_t>(j)]).norm());
       }
     }
     fixed_ = fixed_M;
   }
 
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
     const int n = model_.chain().num_joints();
     Eigen::VectorXd x(kPerJoint * n);
     for (int j = 0; j < n; ++j) {
@@ -79,7 +83,8 @@ class PairDistanceCost : public ceres::CostFunction {
         m[i] = fixed_[i];
         if (want_J) J[i] = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, kPerJoint * n);
       } else {
-        m[i] = model_.Point(q_[i - static_cast<size_t>(nfixed_)], x, form_, want_J ? &J[i] : nullptr);
+        m[i] =
+            model_.Point(q_[i - static_cast<size_t>(nfixed_)], x, form_, want_J ? &J[i] : nullptr);
       }
     }
     size_t r = 0;
@@ -93,7 +98,8 @@ class PairDistanceCost : public ceres::CostFunction {
         if (len < 1e-12) {  // coincident model points (repeated poses): no gradient
           for (int b = 0; b < n; ++b) {
             if (jacobians[b] == nullptr) continue;
-            for (int k = 0; k < kPerJoint; ++k) jacobians[b][r * kPerJoint + static_cast<size_t>(k)] = 0.0;
+            for (int k = 0; k < kPerJoint; ++k)
+              jacobians[b][r * kPerJoint + static_cast<size_t>(k)] = 0.0;
           }
           continue;
         }
@@ -101,7 +107,8 @@ class PairDistanceCost : public ceres::CostFunction {
         g.noalias() = -uh * (J[i] - J[j]);
         for (int b = 0; b < n; ++b) {
           if (jacobians[b] == nullptr) continue;
-          for (int k = 0; k < kPerJoint; ++k) jacobians[b][r * kPerJoint + static_cast<size_t>(k)] = g[kPerJoint * b + k];
+          for (int k = 0; k < kPerJoint; ++k)
+            jacobians[b][r * kPerJoint + static_cast<size_t>(k)] = g[kPerJoint * b + k];
         }
       }
     }
@@ -129,11 +136,13 @@ class PriorCost : public ceres::SizedCostFunction<kPerJoint, kPerJoint> {
       weight_[k] = phase ? 0.0 : o.prior_weight_m / scale;
     }
   }
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
     for (int k = 0; k < kPerJoint; ++k) residuals[k] = weight_[k] * parameters[0][k];
     if (jacobians != nullptr && jacobians[0] != nullptr) {
       for (int r = 0; r < kPerJoint; ++r) {
-        for (int k = 0; k < kPerJoint; ++k) jacobians[0][r * kPerJoint + k] = r == k ? weight_[k] : 0.0;
+        for (int k = 0; k < kPerJoint; ++k)
+          jacobians[0][r * kPerJoint + k] = r == k ? weight_[k] : 0.0;
       }
     }
     return true;
@@ -143,9 +152,10 @@ class PriorCost : public ceres::SizedCostFunction<kPerJoint, kPerJoint> {
   double weight_[kPerJoint];
 };
 
-void Solve(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q, const std::vector<Eigen::Vector3d>& p,
-           const std::vector<Eigen::Vector3d>& fixed, EccentricModel::Form form, const EccentricityOptions& options,
-           Eigen::VectorXd* x, ceres::Solver::Summary* summary) {
+void Solve(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
+           const std::vector<Eigen::Vector3d>& p, const std::vector<Eigen::Vector3d>& fixed,
+           EccentricModel::Form form, const EccentricityOptions& options, Eigen::VectorXd* x,
+           ceres::Solver::Summary* summary) {
   const int n = model.chain().num_joints();
   ceres::Problem::Options problem_options;
   ceres::Problem problem(problem_options);
@@ -188,10 +198,12 @@ Eigen::VectorXd EccentricityParameters::ToVector() const {
   return x;
 }
 
-EccentricityParameters EccentricityParameters::FromVector(const Eigen::VectorXd& x, int num_joints) {
+EccentricityParameters EccentricityParameters::FromVector(const Eigen::VectorXd& x,
+                                                          int num_joints) {
   if (x.size() != kPerJoint * num_joints) {
-    throw std::invalid_argument("eccentricity vector of size " + std::to_string(x.size()) + " for " +
-                                std::to_string(num_joints) + " joints (expected 15 per joint)");
+    throw std::invalid_argument("eccentricity vector of size " + std::to_string(x.size()) +
+                                " for " + std::to_string(num_joints) +
+                                " joints (expected 15 per joint)");
   }
   EccentricityParameters p = Zero(num_joints);
   for (int j = 0; j < num_joints; ++j) {
@@ -241,12 +253,14 @@ Eigen::Vector3d EccentricModel::Point(const Eigen::VectorXd& q, const Eigen::Vec
     T_pre[static_cast<size_t>(i)] = T;
     const double* xi = x.data() + kPerJoint * i;
     for (int k = 0; k < kErrors; ++k) {
-      ErrorTerm(xi, k, q[i], form, &e[static_cast<size_t>(kErrors * i + k)], &de[static_cast<size_t>(3 * (kErrors * i + k))]);
+      ErrorTerm(xi, k, q[i], form, &e[static_cast<size_t>(kErrors * i + k)],
+                &de[static_cast<size_t>(3 * (kErrors * i + k))]);
     }
     const double* ei = &e[static_cast<size_t>(kErrors * i)];
     Eigen::Isometry3d E = Eigen::Isometry3d::Identity();
     E.translation() = Eigen::Vector3d(ei[0], ei[1], ei[2]);
-    E.linear() = (Eigen::AngleAxisd(ei[3], Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(ei[4], Eigen::Vector3d::UnitY()))
+    E.linear() = (Eigen::AngleAxisd(ei[3], Eigen::Vector3d::UnitX()) *
+                  Eigen::AngleAxisd(ei[4], Eigen::Vector3d::UnitY()))
                      .toRotationMatrix();
     T = T * E * models::RotZ(q[i] + chain_.theta_offset(i)) * chain_.after_joint(i);
   }
@@ -256,8 +270,10 @@ Eigen::Vector3d EccentricModel::Point(const Eigen::VectorXd& q, const Eigen::Vec
   for (int i = 0; i < n; ++i) {
     const Eigen::Isometry3d& Tp = T_pre[static_cast<size_t>(i)];
     const double* ei = &e[static_cast<size_t>(kErrors * i)];
-    const Eigen::Matrix3d Rx = Eigen::AngleAxisd(ei[3], Eigen::Vector3d::UnitX()).toRotationMatrix();
-    const Eigen::Matrix3d Ry = Eigen::AngleAxisd(ei[4], Eigen::Vector3d::UnitY()).toRotationMatrix();
+    const Eigen::Matrix3d Rx =
+        Eigen::AngleAxisd(ei[3], Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const Eigen::Matrix3d Ry =
+        Eigen::AngleAxisd(ei[4], Eigen::Vector3d::UnitY()).toRotationMatrix();
     // v = E·w = Tp⁻¹·p; w = E⁻¹·v.
     const Eigen::Vector3d v = Tp.inverse() * p;
     const Eigen::Vector3d w = (Rx * Ry).transpose() * (v - Eigen::Vector3d(ei[0], ei[1], ei[2]));
@@ -280,7 +296,8 @@ bool EccentricityOptions::IsValid(std::string* why) const {
     *why = "max_iterations must be at least 1";
     return false;
   }
-  if (!(prior_weight_m >= 0) || !(prior_scale_translation_m > 0) || !(prior_scale_rotation_rad > 0)) {
+  if (!(prior_weight_m >= 0) || !(prior_scale_translation_m > 0) ||
+      !(prior_scale_rotation_rad > 0)) {
     *why = "prior_weight_m must be ≥ 0 and the prior scales positive";
     return false;
   }
@@ -291,16 +308,19 @@ bool EccentricityOptions::IsValid(std::string* why) const {
   return true;
 }
 
-std::vector<Eigen::Vector3d> EccentricModelPoints(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
+std::vector<Eigen::Vector3d> EccentricModelPoints(const EccentricModel& model,
+                                                  const std::vector<Eigen::VectorXd>& q,
                                                   const EccentricityParameters& p) {
   const Eigen::VectorXd x = p.ToVector();
   std::vector<Eigen::Vector3d> out;
   out.reserve(q.size());
-  for (const Eigen::VectorXd& qk : q) out.push_back(model.Point(qk, x, EccentricModel::Form::kAmplitudePhase, nullptr));
+  for (const Eigen::VectorXd& qk : q)
+    out.push_back(model.Point(qk, x, EccentricModel::Form::kAmplitudePhase, nullptr));
   return out;
 }
 
-EccentricityResult IdentifyEccentricity(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
+EccentricityResult IdentifyEccentricity(const EccentricModel& model,
+                                        const std::vector<Eigen::VectorXd>& q,
                                         const std::vector<Eigen::Vector3d>& p_M,
                                         const std::vector<Eigen::Vector3d>& fixed_M,
                                         const EccentricityOptions& options) {
@@ -308,8 +328,8 @@ EccentricityResult IdentifyEccentricity(const EccentricModel& model, const std::
   if (!options.IsValid(&why)) throw std::invalid_argument("eccentricity options: " + why);
   const int n = model.chain().num_joints();
   if (q.size() != p_M.size()) {
-    throw std::invalid_argument("eccentricity: " + std::to_string(q.size()) + " configurations and " +
-                                std::to_string(p_M.size()) + " readings");
+    throw std::invalid_argument("eccentricity: " + std::to_string(q.size()) +
+                                " configurations and " + std::to_string(p_M.size()) + " readings");
   }
   const long N = static_cast<long>(q.size() + fixed_M.size());
   if (N * (N - 1) / 2 < kPerJoint * n) {
@@ -318,7 +338,8 @@ EccentricityResult IdentifyEccentricity(const EccentricModel& model, const std::
                                 std::to_string(kPerJoint * n) + " parameters");
   }
   for (const Eigen::VectorXd& qk : q) {
-    if (qk.size() != n) throw std::invalid_argument("eccentricity: a configuration has the wrong size");
+    if (qk.size() != n)
+      throw std::invalid_argument("eccentricity: a configuration has the wrong size");
   }
   EccentricityResult result;
   result.before = PairwiseDistanceErrors(p_M, ModelPoints(model.chain(), q, model.reflector_F()));
@@ -356,12 +377,13 @@ EccentricityResult IdentifyEccentricity(const EccentricModel& model, const std::
 
 std::string EccentricityResult::FullReport() const {
   char buf[512];
-  std::snprintf(buf, sizeof(buf),
-                "eccentricity LM: %s after %d iterations (%s); %ld distances; cost %.6g -> %.6g m^2; "
-                "distance error avg %.4f -> %.4f mm, max %.4f -> %.4f mm",
-                converged ? "converged" : "NOT converged", iterations, termination.c_str(), num_residuals,
-                initial_cost, final_cost, before.average_m * 1e3, after.average_m * 1e3, before.max_m * 1e3,
-                after.max_m * 1e3);
+  std::snprintf(
+      buf, sizeof(buf),
+      "eccentricity LM: %s after %d iterations (%s); %ld distances; cost %.6g -> %.6g m^2; "
+      "distance error avg %.4f -> %.4f mm, max %.4f -> %.4f mm",
+      converged ? "converged" : "NOT converged", iterations, termination.c_str(), num_residuals,
+      initial_cost, final_cost, before.average_m * 1e3, after.average_m * 1e3, before.max_m * 1e3,
+      after.max_m * 1e3);
   return buf;
 }
 

@@ -102,13 +102,15 @@ struct EccentricityResult {
 /// with `fixed_M` prepended to both point lists (eq. 18's fixed points).
 /// Throws std::invalid_argument on bad input; non-convergence is reported in
 /// the result.
-EccentricityResult IdentifyEccentricity(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
+EccentricityResult IdentifyEccentricity(const EccentricModel& model,
+                                        const std::vector<Eigen::VectorXd>& q,
                                         const std::vector<Eigen::Vector3d>& p_M,
                                         const std::vector<Eigen::Vector3d>& fixed_M,
                                         const EccentricityOptions& options = {});
 
 /// The model's reflector positions for parameters `p` (seed form).
-std::vector<Eigen::Vector3d> EccentricModelPoints(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
+std::vector<Eigen::Vector3d> EccentricModelPoints(const EccentricModel& model,
+                                                  const std::vector<Eigen::VectorXd>& q,
                                                   const EccentricityParameters& p);
 
 }  // namespace testbed::calib

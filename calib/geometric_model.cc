@@ -16,12 +16,18 @@ constexpr double kAlignedTol = 1e-9;
 
 const char* MotionSuffix(Motion m) {
   switch (m) {
-    case Motion::kTx: return "tx";
-    case Motion::kTy: return "ty";
-    case Motion::kTz: return "tz";
-    case Motion::kRx: return "rx";
-    case Motion::kRy: return "ry";
-    case Motion::kRz: return "rz";
+    case Motion::kTx:
+      return "tx";
+    case Motion::kTy:
+      return "ty";
+    case Motion::kTz:
+      return "tz";
+    case Motion::kRx:
+      return "rx";
+    case Motion::kRy:
+      return "ry";
+    case Motion::kRz:
+      return "rz";
   }
   return "?";
 }
@@ -29,17 +35,24 @@ const char* MotionSuffix(Motion m) {
 Eigen::Vector3d MotionAxis(Motion m) {
   switch (m) {
     case Motion::kTx:
-    case Motion::kRx: return Eigen::Vector3d::UnitX();
+    case Motion::kRx:
+      return Eigen::Vector3d::UnitX();
     case Motion::kTy:
-    case Motion::kRy: return Eigen::Vector3d::UnitY();
+    case Motion::kRy:
+      return Eigen::Vector3d::UnitY();
     case Motion::kTz:
-    case Motion::kRz: return Eigen::Vector3d::UnitZ();
+    case Motion::kRz:
+      return Eigen::Vector3d::UnitZ();
   }
   return Eigen::Vector3d::Zero();
 }
 
-Motion Translation(int axis) { return axis == 0 ? Motion::kTx : axis == 1 ? Motion::kTy : Motion::kTz; }
-Motion Rotation(int axis) { return axis == 0 ? Motion::kRx : axis == 1 ? Motion::kRy : Motion::kRz; }
+Motion Translation(int axis) {
+  return axis == 0 ? Motion::kTx : axis == 1 ? Motion::kTy : Motion::kTz;
+}
+Motion Rotation(int axis) {
+  return axis == 0 ? Motion::kRx : axis == 1 ? Motion::kRy : Motion::kRz;
+}
 
 // C_{j+1} = after_j · before_{j+1}: the constant transform from the frame
 // right after joint j's rotation to joint j+1's axis frame.
@@ -52,7 +65,8 @@ int AlignedAxis(const Eigen::Vector3d& d, const std::string& what) {
   for (int a = 0; a < 3; ++a) {
     if (std::abs(std::abs(d[a]) - 1.0) < kAlignedTol) return a;
   }
-  throw std::invalid_argument(what + " is not aligned with an axis of the link frame; the "
+  throw std::invalid_argument(what +
+                              " is not aligned with an axis of the link frame; the "
                               "elimination rules need axis-aligned nominal geometry");
 }
 
@@ -71,18 +85,26 @@ std::vector<Motion> LinkMotions(const models::KinematicChain& chain, int j) {
   return motions;
 }
 
-std::string LinkName(int j, Motion m) { return "link" + std::to_string(j + 1) + "_" + MotionSuffix(m); }
+std::string LinkName(int j, Motion m) {
+  return "link" + std::to_string(j + 1) + "_" + MotionSuffix(m);
+}
 
 }  // namespace
 
 Eigen::Isometry3d ElementaryTransform(Motion motion, double v) {
   switch (motion) {
-    case Motion::kTx: return models::TransX(v);
-    case Motion::kTy: return models::TransY(v);
-    case Motion::kTz: return models::TransZ(v);
-    case Motion::kRx: return models::RotX(v);
-    case Motion::kRy: return models::RotY(v);
-    case Motion::kRz: return models::RotZ(v);
+    case Motion::kTx:
+      return models::TransX(v);
+    case Motion::kTy:
+      return models::TransY(v);
+    case Motion::kTz:
+      return models::TransZ(v);
+    case Motion::kRx:
+      return models::RotX(v);
+    case Motion::kRy:
+      return models::RotY(v);
+    case Motion::kRz:
+      return models::RotZ(v);
   }
   return Eigen::Isometry3d::Identity();
 }
@@ -99,8 +121,8 @@ std::vector<ModelParameter> CompleteParameters(const models::KinematicChain& nom
   }
   for (int k = 0; k < num_reflectors; ++k) {
     for (Motion m : {Motion::kTx, Motion::kTy, Motion::kTz}) {
-      params.push_back({"reflector" + std::to_string(k + 1) + "_" + MotionSuffix(m),
-                        Group::kReflector, k, m});
+      params.push_back(
+          {"reflector" + std::to_string(k + 1) + "_" + MotionSuffix(m), Group::kReflector, k, m});
     }
   }
   return params;
@@ -115,14 +137,15 @@ std::vector<ModelParameter> IrreducibleParameters(const models::KinematicChain& 
   auto drop = [&](const std::string& name, const std::string& reason) {
     why.emplace(name, reason);  // the first rule that applies names the reason
   };
-  drop("dq1", "joint 1's offset is a rotation of everything about axis 1 at the base: absorbed by B");
+  drop("dq1",
+       "joint 1's offset is a rotation of everything about axis 1 at the base: absorbed by B");
   for (int j = 0; j < n; ++j) {
     const std::string joint = std::to_string(j + 1);
-    drop(LinkName(j, Motion::kRz), "rotation about joint " + joint +
-                                       "'s own axis right after it: merges with dq" + joint);
-    drop(LinkName(j, Motion::kTz),
-         "translation along joint " + joint + "'s own axis commutes with its rotation: merges with " +
-             (j == 0 ? std::string("B") : "link" + std::to_string(j)));
+    drop(LinkName(j, Motion::kRz),
+         "rotation about joint " + joint + "'s own axis right after it: merges with dq" + joint);
+    drop(LinkName(j, Motion::kTz), "translation along joint " + joint +
+                                       "'s own axis commutes with its rotation: merges with " +
+                                       (j == 0 ? std::string("B") : "link" + std::to_string(j)));
     if (j + 1 >= n) continue;
     const Eigen::Isometry3d C = Between(nominal, j);
     const Eigen::Vector3d e_next = C.linear().col(2);
@@ -130,13 +153,15 @@ std::vector<ModelParameter> IrreducibleParameters(const models::KinematicChain& 
     const std::string next = std::to_string(j + 2);
     if (a < 2) {  // e_{j+1} ⊥ e_j
       drop(LinkName(j, Rotation(a)), "rotation about joint " + next + "'s axis (⊥ joint " + joint +
-                                          "'s): merges with dq" + next);
+                                         "'s): merges with dq" + next);
     } else {  // e_{j+1} ∥ e_j: the next axis may slide round this one
       const Eigen::Vector3d link = C.translation();
       const int along = std::abs(link.x()) >= std::abs(link.y()) ? 0 : 1;
       drop(LinkName(j, Translation(1 - along)),
-           "joints " + joint + " and " + next + " are parallel: the translation orthogonal to both "
-           "axes and to the link merges with dq" + joint);
+           "joints " + joint + " and " + next +
+               " are parallel: the translation orthogonal to both "
+               "axes and to the link merges with dq" +
+               joint);
     }
   }
   // The reflector positions are free: they absorb the last link, the last
@@ -145,11 +170,13 @@ std::vector<ModelParameter> IrreducibleParameters(const models::KinematicChain& 
   for (Motion m : LinkMotions(nominal, n - 1)) {
     drop(LinkName(n - 1, m), "the last link is absorbed by the free reflector positions");
   }
-  drop("dq" + last, "a rotation of the reflectors about the last axis is absorbed by their positions");
+  drop("dq" + last,
+       "a rotation of the reflectors about the last axis is absorbed by their positions");
   if (n >= 2) {
     const int a = AlignedAxis(Between(nominal, n - 2).linear().col(2), "the last joint's axis");
-    drop(LinkName(n - 2, Translation(a)), "translation along the last joint's axis commutes with "
-                                          "it: absorbed by the reflector positions");
+    drop(LinkName(n - 2, Translation(a)),
+         "translation along the last joint's axis commutes with "
+         "it: absorbed by the reflector positions");
   }
 
   std::vector<ModelParameter> kept;
@@ -222,7 +249,8 @@ GeometricModel::GeometricModel(const models::KinematicChain& nominal,
     for (Motion m : LinkMotions(chain_, j)) link.push_back({LinkName(j, m), Group::kLink, j, m});
     add_params(link);
   }
-  elements_.push_back({Element::Kind::kConstant, chain_.after_joint(n - 1) * chain_.X_NT(), -1, -1, -1, -1});
+  elements_.push_back(
+      {Element::Kind::kConstant, chain_.after_joint(n - 1) * chain_.X_NT(), -1, -1, -1, -1});
   for (int k = 0; k < num_reflectors(); ++k) {
     elements_.push_back({Element::Kind::kReflector, {}, -1, -1, -1, k});
   }
@@ -244,8 +272,9 @@ void GeometricModel::Evaluate(const Eigen::VectorXd& q, const Eigen::VectorXd& p
   const int P = num_parameters();
   if (q.size() != num_joints() || pi.size() != P) {
     throw std::invalid_argument("GeometricModel: q has " + std::to_string(q.size()) +
-                                " entries (expected " + std::to_string(num_joints()) + "), pi has " +
-                                std::to_string(pi.size()) + " (expected " + std::to_string(P) + ")");
+                                " entries (expected " + std::to_string(num_joints()) +
+                                "), pi has " + std::to_string(pi.size()) + " (expected " +
+                                std::to_string(P) + ")");
   }
   p->resize(3 * K);
   // Frames in front of each parameter's elementary transform (R1·a and o1).
@@ -270,12 +299,14 @@ void GeometricModel::Evaluate(const Eigen::VectorXd& q, const Eigen::VectorXd& p
       case Element::Kind::kJoint: {
         const double dq = e.offset_param >= 0 ? pi[e.offset_param] : 0.0;
         X = X * models::RotZ(q[e.joint] + chain_.theta_offset(e.joint) + dq);
-        if (e.offset_param >= 0) fronts[static_cast<size_t>(e.offset_param)] = {X.linear().col(2), X.translation()};
+        if (e.offset_param >= 0)
+          fronts[static_cast<size_t>(e.offset_param)] = {X.linear().col(2), X.translation()};
         break;
       }
       case Element::Kind::kParameter: {
         const ModelParameter& param = free_[static_cast<size_t>(e.param)];
-        fronts[static_cast<size_t>(e.param)] = {X.linear() * MotionAxis(param.motion), X.translation()};
+        fronts[static_cast<size_t>(e.param)] = {X.linear() * MotionAxis(param.motion),
+                                                X.translation()};
         X = X * ElementaryTransform(param.motion, pi[e.param]);
         break;
       }
@@ -305,12 +336,13 @@ void GeometricModel::Evaluate(const Eigen::VectorXd& q, const Eigen::VectorXd& p
     for (int i = 0; i < P; ++i) {
       const ModelParameter& param = free_[static_cast<size_t>(i)];
       if (param.group == Group::kReflector) {
-        if (param.index == k) J->block<3, 1>(3 * k, i) = X_flange.linear().col(static_cast<int>(param.motion));
+        if (param.index == k)
+          J->block<3, 1>(3 * k, i) = X_flange.linear().col(static_cast<int>(param.motion));
         continue;
       }
       const Front& f = fronts[static_cast<size_t>(i)];
-      J->block<3, 1>(3 * k, i) = param.is_rotation() ? Eigen::Vector3d(f.axis_T.cross(p_k - f.origin_T))
-                                                     : f.axis_T;
+      J->block<3, 1>(3 * k, i) =
+          param.is_rotation() ? Eigen::Vector3d(f.axis_T.cross(p_k - f.origin_T)) : f.axis_T;
     }
   }
 }
@@ -335,7 +367,8 @@ models::KinematicChain GeometricModel::ToChain(const Eigen::VectorXd& pi) const 
         seen_base_constant = true;
         break;
       case Element::Kind::kParameter:
-        pending = pending * ElementaryTransform(free_[static_cast<size_t>(e.param)].motion, pi[e.param]);
+        pending =
+            pending * ElementaryTransform(free_[static_cast<size_t>(e.param)].motion, pi[e.param]);
         break;
       case Element::Kind::kJoint:
         if (current < 0) {

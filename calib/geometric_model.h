@@ -32,9 +32,11 @@ struct ModelParameter {
   enum class Group { kBase, kJointOffset, kLink, kReflector };
   std::string name;  ///< base_tx, dq3, link4_ry, reflector2_tz (1-based indices)
   Group group = Group::kBase;
-  int index = -1;    ///< joint (0-based) for kJointOffset / kLink, reflector for kReflector
+  int index = -1;  ///< joint (0-based) for kJointOffset / kLink, reflector for kReflector
   Motion motion = Motion::kTx;
-  bool is_rotation() const { return motion == Motion::kRx || motion == Motion::kRy || motion == Motion::kRz; }
+  bool is_rotation() const {
+    return motion == Motion::kRx || motion == Motion::kRy || motion == Motion::kRz;
+  }
 };
 
 /// A parameter of the complete model removed by an elimination rule.

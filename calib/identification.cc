@@ -77,9 +77,9 @@ bool IdentificationOptions::IsValid(std::string* why) const {
 
 std::string IdentificationResult::FullReport() const {
   std::ostringstream os;
-  os << "identification: " << (converged ? "converged" : "NOT converged") << " after "
-     << iterations << " iterations (" << termination << "), cost " << final_cost << " over "
-     << num_residuals << " residuals";
+  os << "identification: " << (converged ? "converged" : "NOT converged") << " after " << iterations
+     << " iterations (" << termination << "), cost " << final_cost << " over " << num_residuals
+     << " residuals";
   return os.str();
 }
 
@@ -131,15 +131,16 @@ IdentificationResult Identify(const GeometricModel& model,
   cov_options.algorithm_type = ceres::DENSE_SVD;
   cov_options.num_threads = 1;
   ceres::Covariance covariance(cov_options);
-  const std::vector<std::pair<const double*, const double*>> blocks = {{result.pi.data(), result.pi.data()}};
+  const std::vector<std::pair<const double*, const double*>> blocks = {
+      {result.pi.data(), result.pi.data()}};
   if (!covariance.Compute(blocks, &problem)) {
     result.converged = false;
     result.termination = "covariance could not be computed (rank-deficient Jacobian)";
     return result;
   }
   result.covariance.resize(model.num_parameters(), model.num_parameters());
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> cov(model.num_parameters(),
-                                                                             model.num_parameters());
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> cov(
+      model.num_parameters(), model.num_parameters());
   covariance.GetCovarianceBlock(result.pi.data(), result.pi.data(), cov.data());
   result.covariance = cov;
   return result;

@@ -30,7 +30,8 @@ double TraceWMinv(const Eigen::MatrixXd& M, const Eigen::MatrixXd& W) {
 Eigen::MatrixXd Information(const std::vector<Eigen::MatrixXd>& J, const std::vector<int>& set) {
   const Eigen::Index P = J.front().cols();
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(P, P);
-  for (int i : set) M.noalias() += J[static_cast<size_t>(i)].transpose() * J[static_cast<size_t>(i)];
+  for (int i : set)
+    M.noalias() += J[static_cast<size_t>(i)].transpose() * J[static_cast<size_t>(i)];
   return M;
 }
 
@@ -39,8 +40,8 @@ Eigen::MatrixXd Information(const std::vector<Eigen::MatrixXd>& J, const std::ve
 // updates: for adding U = J_jᵀ to M,
 //   log det(M + UUᵀ) = log det M + log det(I + Uᵀ M⁻¹ U)
 //   tr(W (M + UUᵀ)⁻¹) = tr(W M⁻¹) − tr((I + Uᵀ M⁻¹ U)⁻¹ Uᵀ M⁻¹ W M⁻¹ U)
-PoseSelection Exchange(const std::vector<Eigen::MatrixXd>& J, const Eigen::MatrixXd& W, bool d_optimal,
-                       const PoseSelectionOptions& options) {
+PoseSelection Exchange(const std::vector<Eigen::MatrixXd>& J, const Eigen::MatrixXd& W,
+                       bool d_optimal, const PoseSelectionOptions& options) {
   const int n = static_cast<int>(J.size());
   if (n < options.num_poses) {
     throw std::invalid_argument("only " + std::to_string(n) + " usable candidate poses for " +
@@ -138,7 +139,8 @@ PoseSelection SelectDOptimal(const std::vector<Eigen::MatrixXd>& candidate_jacob
 PoseSelection SelectTestPoseOptimal(const std::vector<Eigen::MatrixXd>& candidate_jacobians,
                                     const std::vector<Eigen::MatrixXd>& test_jacobians,
                                     const PoseSelectionOptions& options) {
-  if (test_jacobians.empty()) throw std::invalid_argument("the test-pose criterion needs test poses");
+  if (test_jacobians.empty())
+    throw std::invalid_argument("the test-pose criterion needs test poses");
   const Eigen::Index P = candidate_jacobians.front().cols();
   Eigen::MatrixXd W = Eigen::MatrixXd::Zero(P, P);
   Eigen::Index rows = 0;

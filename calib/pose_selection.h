@@ -18,7 +18,7 @@ namespace testbed::calib {
 
 struct PoseSelectionOptions {
   int num_poses = 50;
-  int max_sweeps = 10;  ///< exchange sweeps over the selected set
+  int max_sweeps = 10;     ///< exchange sweeps over the selected set
   std::uint64_t seed = 1;  ///< initial random design
 };
 

@@ -7,9 +7,8 @@ namespace testbed::control {
 bool JointPdController::Options::IsValid(std::string* why) const {
   const Eigen::Index n = kp_Nm_per_rad.size();
   if (n == 0 || kd_Nms_per_rad.size() != n || tau_max_Nm.size() != n) {
-    *why = "kp, kd and tau_max must have one entry per joint (got " + std::to_string(n) +
-           ", " + std::to_string(kd_Nms_per_rad.size()) + ", " +
-           std::to_string(tau_max_Nm.size()) + ")";
+    *why = "kp, kd and tau_max must have one entry per joint (got " + std::to_string(n) + ", " +
+           std::to_string(kd_Nms_per_rad.size()) + ", " + std::to_string(tau_max_Nm.size()) + ")";
     return false;
   }
   if ((kp_Nm_per_rad.array() < 0).any() || (kd_Nms_per_rad.array() < 0).any() ||

@@ -13,9 +13,9 @@ namespace testbed::control {
 class JointPdController {
  public:
   struct Options {
-    Eigen::VectorXd kp_Nm_per_rad;    ///< proportional gains, one per joint
-    Eigen::VectorXd kd_Nms_per_rad;   ///< derivative gains, one per joint
-    Eigen::VectorXd tau_max_Nm;       ///< symmetric saturation, one per joint
+    Eigen::VectorXd kp_Nm_per_rad;   ///< proportional gains, one per joint
+    Eigen::VectorXd kd_Nms_per_rad;  ///< derivative gains, one per joint
+    Eigen::VectorXd tau_max_Nm;      ///< symmetric saturation, one per joint
 
     bool IsValid(std::string* why) const;
   };
@@ -27,9 +27,8 @@ class JointPdController {
 
   /// Torque command for the measured (q, dq); `tau_ff` may be zero-sized
   /// (no feedforward). Writes into `tau` (sized num_joints()).
-  void Compute(const JointReference& reference, const Eigen::VectorXd& q,
-               const Eigen::VectorXd& dq, const Eigen::VectorXd& tau_ff,
-               Eigen::VectorXd* tau) const;
+  void Compute(const JointReference& reference, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+               const Eigen::VectorXd& tau_ff, Eigen::VectorXd* tau) const;
 
  private:
   Options options_;

@@ -20,10 +20,9 @@ QuinticWaypointTrajectory::QuinticWaypointTrajectory(std::vector<Eigen::VectorXd
   double t = 0.0;
   for (size_t i = 0; i < durations_.size(); ++i) {
     if (waypoints_[i + 1].size() != waypoints_[0].size()) {
-      throw std::invalid_argument("waypoint " + std::to_string(i + 1) + " has " +
-                                  std::to_string(waypoints_[i + 1].size()) +
-                                  " joints, waypoint 0 has " +
-                                  std::to_string(waypoints_[0].size()));
+      throw std::invalid_argument(
+          "waypoint " + std::to_string(i + 1) + " has " + std::to_string(waypoints_[i + 1].size()) +
+          " joints, waypoint 0 has " + std::to_string(waypoints_[0].size()));
     }
     if (!(durations_[i] > 0.0)) {
       throw std::invalid_argument("segment " + std::to_string(i) + " duration must be > 0");
@@ -40,10 +39,9 @@ JointReference QuinticWaypointTrajectory::MakeReference() const {
 
 void QuinticWaypointTrajectory::Sample(double t_s, JointReference* out) const {
   const double t = std::clamp(t_s, 0.0, duration_s());
-  const size_t seg = static_cast<size_t>(
-      std::min<std::ptrdiff_t>(std::upper_bound(end_times_.begin(), end_times_.end(), t) -
-                                   end_times_.begin(),
-                               static_cast<std::ptrdiff_t>(end_times_.size()) - 1));
+  const size_t seg = static_cast<size_t>(std::min<std::ptrdiff_t>(
+      std::upper_bound(end_times_.begin(), end_times_.end(), t) - end_times_.begin(),
+      static_cast<std::ptrdiff_t>(end_times_.size()) - 1));
   const double T = durations_[seg];
   const double s = (t - (end_times_[seg] - T)) / T;
   // Minimum-jerk blend 10s³ − 15s⁴ + 6s⁵ and its derivatives in s.

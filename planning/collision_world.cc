@@ -25,7 +25,8 @@ constexpr double kTouchingTolerance_m = 1e-3;
 Eigen::Isometry3d PoseFromPosQuat(const mjtNum* pos, const mjtNum* quat) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(pos[0], pos[1], pos[2]);
-  X.linear() = Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]).normalized().toRotationMatrix();
+  X.linear() =
+      Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]).normalized().toRotationMatrix();
   return X;
 }
 
@@ -33,10 +34,14 @@ Eigen::Isometry3d PoseFromPosQuat(const mjtNum* pos, const mjtNum* quat) {
 // bound on distances that skips most narrow-phase calls.
 double BoundingRadius(const Shape& s) {
   switch (s.type) {
-    case ShapeType::kSphere: return s.size_m[0];
-    case ShapeType::kCapsule: return s.size_m[0] + s.size_m[1];
-    case ShapeType::kCylinder: return std::hypot(s.size_m[0], s.size_m[1]);
-    case ShapeType::kBox: return s.size_m.norm();
+    case ShapeType::kSphere:
+      return s.size_m[0];
+    case ShapeType::kCapsule:
+      return s.size_m[0] + s.size_m[1];
+    case ShapeType::kCylinder:
+      return std::hypot(s.size_m[0], s.size_m[1]);
+    case ShapeType::kBox:
+      return s.size_m.norm();
   }
   return 0.0;
 }
@@ -50,8 +55,8 @@ std::shared_ptr<fcl::CollisionGeometry<double>> MakeGeometry(const Shape& s, dou
     case ShapeType::kCylinder:
       return std::make_shared<fcl::Cylinder<double>>(s.size_m[0] + pad, 2.0 * (s.size_m[1] + pad));
     case ShapeType::kBox:
-      return std::make_shared<fcl::Box<double>>(2.0 * (s.size_m[0] + pad), 2.0 * (s.size_m[1] + pad),
-                                                2.0 * (s.size_m[2] + pad));
+      return std::make_shared<fcl::Box<double>>(
+          2.0 * (s.size_m[0] + pad), 2.0 * (s.size_m[1] + pad), 2.0 * (s.size_m[2] + pad));
   }
   throw std::invalid_argument("unknown shape type");
 }
@@ -131,21 +136,24 @@ RobotCollisionModel RobotCollisionModelFromMjcf(const mjModel* model,
     mj_resetData(model, data.get());
     for (int i = 0; i < n; ++i) data->qpos[qpos[i]] = q[i];
     mj_kinematics(model, data.get());
-    const Eigen::Isometry3d X_WBase = PoseFromPosQuat(data->xpos + 3 * bodies[0], data->xquat + 4 * bodies[0]);
+    const Eigen::Isometry3d X_WBase =
+        PoseFromPosQuat(data->xpos + 3 * bodies[0], data->xquat + 4 * bodies[0]);
     chain.set_base(X_WBase);
     out.X_WB_nominal = X_WBase;
     LinkFrames(chain, q, &chain_data, &X_WL);
     for (int l = 0; l <= n; ++l) {
       const int b = bodies[l];
-      X_LB[trial].push_back(X_WL[l].inverse() * PoseFromPosQuat(data->xpos + 3 * b, data->xquat + 4 * b));
+      X_LB[trial].push_back(X_WL[l].inverse() *
+                            PoseFromPosQuat(data->xpos + 3 * b, data->xquat + 4 * b));
     }
   }
   for (int l = 0; l <= n; ++l) {
     const double diff = (X_LB[0][l].matrix() - X_LB[1][l].matrix()).cwiseAbs().maxCoeff();
     if (diff > 1e-7) {
-      throw std::runtime_error("MJCF body '" + out.link_bodies[l] + "' does not move rigidly with link " +
-                               std::to_string(l) + " of the " + robot.name +
-                               "'s chain (offset changes by " + std::to_string(diff) + ")");
+      throw std::runtime_error("MJCF body '" + out.link_bodies[l] +
+                               "' does not move rigidly with link " + std::to_string(l) +
+                               " of the " + robot.name + "'s chain (offset changes by " +
+                               std::to_string(diff) + ")");
     }
   }
 
@@ -158,16 +166,25 @@ RobotCollisionModel RobotCollisionModelFromMjcf(const mjModel* model,
     const int l = static_cast<int>(it - bodies.begin());
     Shape s;
     switch (model->geom_type[g]) {
-      case mjGEOM_SPHERE: s.type = ShapeType::kSphere; break;
-      case mjGEOM_CAPSULE: s.type = ShapeType::kCapsule; break;
-      case mjGEOM_CYLINDER: s.type = ShapeType::kCylinder; break;
-      case mjGEOM_BOX: s.type = ShapeType::kBox; break;
+      case mjGEOM_SPHERE:
+        s.type = ShapeType::kSphere;
+        break;
+      case mjGEOM_CAPSULE:
+        s.type = ShapeType::kCapsule;
+        break;
+      case mjGEOM_CYLINDER:
+        s.type = ShapeType::kCylinder;
+        break;
+      case mjGEOM_BOX:
+        s.type = ShapeType::kBox;
+        break;
       default:
         throw std::runtime_error("geom " + std::to_string(g) + " of body '" + out.link_bodies[l] +
                                  "' has a type the collision world does not support (" +
                                  std::to_string(model->geom_type[g]) + ")");
     }
-    s.size_m = Eigen::Vector3d(model->geom_size[3 * g], model->geom_size[3 * g + 1], model->geom_size[3 * g + 2]);
+    s.size_m = Eigen::Vector3d(model->geom_size[3 * g], model->geom_size[3 * g + 1],
+                               model->geom_size[3 * g + 2]);
     s.X_FS = X_LB[0][l] * PoseFromPosQuat(model->geom_pos + 3 * g, model->geom_quat + 4 * g);
     out.link_shapes[l].push_back(s);
   }
@@ -188,8 +205,11 @@ bool CollisionWorld::Options::IsValid(std::string* why) const {
 
 CollisionWorld::CollisionWorld(RobotCollisionModel model, models::KinematicChain chain,
                                std::vector<Obstacle> obstacles, const Options& options)
-    : model_(std::move(model)), chain_(std::move(chain)), obstacles_(std::move(obstacles)),
-      options_(options), data_(chain_.MakeData()) {
+    : model_(std::move(model)),
+      chain_(std::move(chain)),
+      obstacles_(std::move(obstacles)),
+      options_(options),
+      data_(chain_.MakeData()) {
   std::string why;
   if (!options_.IsValid(&why)) throw std::invalid_argument("CollisionWorld: " + why);
   if (chain_.num_joints() + 1 != model_.num_links()) {
@@ -228,7 +248,8 @@ CollisionWorld::CollisionWorld(RobotCollisionModel model, models::KinematicChain
     for (const auto& [i, j] : self_pairs_) {
       bool touching = false;
       for (const Part& a : parts_[i]) {
-        for (const Part& b : parts_[j]) touching = touching || Distance(*a.exact, *b.exact) < kTouchingTolerance_m;
+        for (const Part& b : parts_[j])
+          touching = touching || Distance(*a.exact, *b.exact) < kTouchingTolerance_m;
       }
       (touching ? disabled_pairs_ : kept).emplace_back(i, j);
     }
@@ -310,8 +331,8 @@ double CollisionWorld::ObstacleDistanceAtCurrent() {
     const double r_o = BoundingRadius(obstacles_[o].shape);
     for (int l = first; l < model_.num_links(); ++l) {
       for (const Part& p : parts_[l]) {
-        const double lower = (p.exact->getTranslation() - obstacle.getTranslation()).norm() -
-                             p.bound_radius - r_o;
+        const double lower =
+            (p.exact->getTranslation() - obstacle.getTranslation()).norm() - p.bound_radius - r_o;
         if (lower >= best) continue;
         best = std::min(best, Distance(*p.exact, obstacle));
       }

@@ -11,7 +11,8 @@ namespace testbed::planning {
 namespace {
 
 // e = [p* − p; ω] with ω the rotation vector of R* Rᵀ (in W).
-Eigen::Matrix<double, 6, 1> PoseError(const Eigen::Isometry3d& X_target, const Eigen::Isometry3d& X) {
+Eigen::Matrix<double, 6, 1> PoseError(const Eigen::Isometry3d& X_target,
+                                      const Eigen::Isometry3d& X) {
   Eigen::Matrix<double, 6, 1> e;
   e.head<3>() = X_target.translation() - X.translation();
   const Eigen::AngleAxisd aa(X_target.linear() * X.linear().transpose());
@@ -42,7 +43,8 @@ IkResult SolveIk(const models::KinematicChain& chain, const Eigen::VectorXd& q_m
   if (!options.IsValid(&why)) throw std::invalid_argument("SolveIk: " + why);
   const int n = chain.num_joints();
   if (q_min.size() != n || q_max.size() != n || q_seed.size() != n) {
-    throw std::invalid_argument("SolveIk: limits and seed must have " + std::to_string(n) + " entries");
+    throw std::invalid_argument("SolveIk: limits and seed must have " + std::to_string(n) +
+                                " entries");
   }
   models::ChainData data = chain.MakeData();
   const int rows = options.position_only ? 3 : 6;
@@ -70,8 +72,8 @@ IkResult SolveIk(const models::KinematicChain& chain, const Eigen::VectorXd& q_m
         break;
       }
       const Eigen::MatrixXd J = data.J_WT.topRows(rows);
-      const Eigen::MatrixXd A = J * J.transpose() +
-                                options.damping * options.damping * Eigen::MatrixXd::Identity(rows, rows);
+      const Eigen::MatrixXd A = J * J.transpose() + options.damping * options.damping *
+                                                        Eigen::MatrixXd::Identity(rows, rows);
       Eigen::VectorXd dq = J.transpose() * A.ldlt().solve(e.head(rows));
       const double step = dq.cwiseAbs().maxCoeff();
       if (step > options.max_step_rad) dq *= options.max_step_rad / step;
@@ -100,12 +102,15 @@ IkResult SolveIk(const models::KinematicChain& chain, const Eigen::VectorXd& q_m
     }
   }
   char buf[256];
-  std::snprintf(buf, sizeof(buf),
-                "no IK solution after %d attempts: best position error %.2f mm, orientation error "
-                "%.3f deg%s",
-                best.attempts, 1e3 * best.position_error_m, best.orientation_error_rad * 180.0 / M_PI,
-                rejected > 0 ? (", " + std::to_string(rejected) + " converged solutions rejected (in collision)").c_str()
-                             : " (target unreachable within the joint limits)");
+  std::snprintf(
+      buf, sizeof(buf),
+      "no IK solution after %d attempts: best position error %.2f mm, orientation error "
+      "%.3f deg%s",
+      best.attempts, 1e3 * best.position_error_m, best.orientation_error_rad * 180.0 / M_PI,
+      rejected > 0
+          ? (", " + std::to_string(rejected) + " converged solutions rejected (in collision)")
+                .c_str()
+          : " (target unreachable within the joint limits)");
   best.message = buf;
   return best;
 }

@@ -39,7 +39,9 @@ class SeededRealVectorSampler : public ob::RealVectorStateSampler {
 template <class P>
 class Seeded : public P {
  public:
-  Seeded(const ob::SpaceInformationPtr& si, std::uint32_t seed) : P(si) { this->rng_.setLocalSeed(seed); }
+  Seeded(const ob::SpaceInformationPtr& si, std::uint32_t seed) : P(si) {
+    this->rng_.setLocalSeed(seed);
+  }
 };
 
 // splitmix-style mixing so that consecutive seeds give unrelated streams.
@@ -54,18 +56,25 @@ std::uint32_t Mix(std::uint32_t seed, std::uint32_t k) {
 }  // namespace
 
 bool ParsePlannerType(const std::string& text, PlannerType* type) {
-  if (text == "rrt") *type = PlannerType::kRrt;
-  else if (text == "rrt_connect") *type = PlannerType::kRrtConnect;
-  else if (text == "rrt_star") *type = PlannerType::kRrtStar;
-  else return false;
+  if (text == "rrt")
+    *type = PlannerType::kRrt;
+  else if (text == "rrt_connect")
+    *type = PlannerType::kRrtConnect;
+  else if (text == "rrt_star")
+    *type = PlannerType::kRrtStar;
+  else
+    return false;
   return true;
 }
 
 const char* PlannerTypeName(PlannerType type) {
   switch (type) {
-    case PlannerType::kRrt: return "rrt";
-    case PlannerType::kRrtConnect: return "rrt_connect";
-    case PlannerType::kRrtStar: return "rrt_star";
+    case PlannerType::kRrt:
+      return "rrt";
+    case PlannerType::kRrtConnect:
+      return "rrt_connect";
+    case PlannerType::kRrtStar:
+      return "rrt_star";
   }
   return "?";
 }
@@ -116,13 +125,16 @@ PlanResult PlanJointPath(const Eigen::VectorXd& q_start, const Eigen::VectorXd& 
 
   char buf[256];
   for (int i = 0; i < n; ++i) {
-    if (q_start[i] < q_min[i] || q_start[i] > q_max[i] || q_goal[i] < q_min[i] || q_goal[i] > q_max[i]) {
-      std::snprintf(buf, sizeof(buf), "joint %d of the %s (%.4f rad) is outside its limits [%.4f, %.4f]",
-                    i + 1, (q_start[i] < q_min[i] || q_start[i] > q_max[i]) ? "start" : "goal",
-                    (q_start[i] < q_min[i] || q_start[i] > q_max[i]) ? q_start[i] : q_goal[i], q_min[i],
-                    q_max[i]);
-      result.status = (q_start[i] < q_min[i] || q_start[i] > q_max[i]) ? PlanResult::Status::kInvalidStart
-                                                                       : PlanResult::Status::kInvalidGoal;
+    if (q_start[i] < q_min[i] || q_start[i] > q_max[i] || q_goal[i] < q_min[i] ||
+        q_goal[i] > q_max[i]) {
+      std::snprintf(buf, sizeof(buf),
+                    "joint %d of the %s (%.4f rad) is outside its limits [%.4f, %.4f]", i + 1,
+                    (q_start[i] < q_min[i] || q_start[i] > q_max[i]) ? "start" : "goal",
+                    (q_start[i] < q_min[i] || q_start[i] > q_max[i]) ? q_start[i] : q_goal[i],
+                    q_min[i], q_max[i]);
+      result.status = (q_start[i] < q_min[i] || q_start[i] > q_max[i])
+                          ? PlanResult::Status::kInvalidStart
+                          : PlanResult::Status::kInvalidGoal;
       result.message = buf;
       return result;
     }
@@ -147,9 +159,10 @@ PlanResult PlanJointPath(const Eigen::VectorXd& q_start, const Eigen::VectorXd& 
   space->setBounds(bounds);
   auto sampler_count = std::make_shared<std::uint32_t>(0);
   const std::uint32_t seed = options.seed;
-  space->setStateSamplerAllocator([sampler_count, seed](const ob::StateSpace* s) -> ob::StateSamplerPtr {
-    return std::make_shared<SeededRealVectorSampler>(s, Mix(seed, 1000 + (*sampler_count)++));
-  });
+  space->setStateSamplerAllocator(
+      [sampler_count, seed](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+        return std::make_shared<SeededRealVectorSampler>(s, Mix(seed, 1000 + (*sampler_count)++));
+      });
 
   auto si = std::make_shared<ob::SpaceInformation>(space);
   long checks = 0;
@@ -204,7 +217,8 @@ PlanResult PlanJointPath(const Eigen::VectorXd& q_start, const Eigen::VectorXd& 
   const long budget = checks + options.max_validity_checks;
   const ob::PlannerTerminationCondition ptc([&] {
     if (checks >= budget) return true;
-    if (rrt_star != nullptr && rrt_star->numIterations() >= static_cast<unsigned>(options.rrt_star_iterations)) {
+    if (rrt_star != nullptr &&
+        rrt_star->numIterations() >= static_cast<unsigned>(options.rrt_star_iterations)) {
       return true;
     }
     if (elapsed() > options.failsafe_time_s) {
@@ -244,9 +258,10 @@ PlanResult PlanJointPath(const Eigen::VectorXd& q_start, const Eigen::VectorXd& 
     result.path.emplace_back(Eigen::Map<const Eigen::VectorXd>(v, n));
   }
   result.status = PlanResult::Status::kSolved;
-  std::snprintf(buf, sizeof(buf), "%s: %zu waypoints, %ld validity checks%s", PlannerTypeName(options.type),
-                result.path.size(), checks,
-                rrt_star ? (", " + std::to_string(rrt_star->numIterations()) + " iterations").c_str() : "");
+  std::snprintf(
+      buf, sizeof(buf), "%s: %zu waypoints, %ld validity checks%s", PlannerTypeName(options.type),
+      result.path.size(), checks,
+      rrt_star ? (", " + std::to_string(rrt_star->numIterations()) + " iterations").c_str() : "");
   result.message = buf;
   return result;
 }

@@ -48,14 +48,15 @@ Eigen::VectorXd PointAtArcLength(const JointPath& path, double s) {
   double acc = 0.0;
   for (size_t k = 1; k < path.size(); ++k) {
     const double len = (path[k] - path[k - 1]).norm();
-    if (acc + len >= s && len > 0.0) return path[k - 1] + ((s - acc) / len) * (path[k] - path[k - 1]);
+    if (acc + len >= s && len > 0.0)
+      return path[k - 1] + ((s - acc) / len) * (path[k] - path[k - 1]);
     acc += len;
   }
   return path.back();
 }
 
-JointPath ShortcutPath(const JointPath& input, const StateValidityFn& is_valid, std::mt19937_64& rng,
-                       const ShortcutOptions& options, ShortcutStats* stats) {
+JointPath ShortcutPath(const JointPath& input, const StateValidityFn& is_valid,
+                       std::mt19937_64& rng, const ShortcutOptions& options, ShortcutStats* stats) {
   JointPath path = input;
   RemoveDuplicates(&path);
   ShortcutStats local;
@@ -90,8 +91,8 @@ JointPath ShortcutPath(const JointPath& input, const StateValidityFn& is_valid, 
   return path;
 }
 
-JointPath BezierSmooth(const JointPath& input, const StateValidityFn& is_valid, const BezierOptions& options,
-                       BezierStats* stats) {
+JointPath BezierSmooth(const JointPath& input, const StateValidityFn& is_valid,
+                       const BezierOptions& options, BezierStats* stats) {
   if (!(options.blend_fraction > 0.0 && options.blend_fraction <= 0.5)) {
     throw std::invalid_argument("BezierSmooth: blend_fraction must be in (0, 0.5]");
   }
@@ -128,11 +129,14 @@ JointPath BezierSmooth(const JointPath& input, const StateValidityFn& is_valid, 
       }
       // Re-check the straight piece into the curve and the curve itself.
       bool ok = SegmentIsValid(out.back(), p0, options.resolution_rad, is_valid);
-      for (int i = 0; ok && i < m; ++i) ok = SegmentIsValid(curve[i], curve[i + 1], options.resolution_rad, is_valid);
+      for (int i = 0; ok && i < m; ++i)
+        ok = SegmentIsValid(curve[i], curve[i + 1], options.resolution_rad, is_valid);
       if (!ok) continue;
       out.insert(out.end(), curve.begin(), curve.end());
-      if (attempt == 0) ++local.smoothed;
-      else ++local.shrunk;
+      if (attempt == 0)
+        ++local.smoothed;
+      else
+        ++local.shrunk;
       done = true;
     }
     if (!done) {

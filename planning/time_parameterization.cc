@@ -32,8 +32,8 @@ class PolylineCursor {
 };
 
 // Feasible interval of s̈ at ṡ² = x for one grid point; empty if lo > hi.
-void AccelerationInterval(const Eigen::VectorXd& d1, const Eigen::VectorXd& d2, const Eigen::VectorXd& a_max,
-                          double x, double* lo, double* hi) {
+void AccelerationInterval(const Eigen::VectorXd& d1, const Eigen::VectorXd& d2,
+                          const Eigen::VectorXd& a_max, double x, double* lo, double* hi) {
   *lo = -std::numeric_limits<double>::infinity();
   *hi = std::numeric_limits<double>::infinity();
   for (Eigen::Index i = 0; i < d1.size(); ++i) {
@@ -77,7 +77,8 @@ void DifferentiateSamples(const std::vector<Eigen::VectorXd>& q, double dt_s,
 }
 
 bool TimeParameterizationOptions::IsValid(std::string* why) const {
-  if (!(dt_s > 0.0) || !(grid_step_rad > 0.0) || !(planning_margin > 0.0 && planning_margin <= 1.0)) {
+  if (!(dt_s > 0.0) || !(grid_step_rad > 0.0) ||
+      !(planning_margin > 0.0 && planning_margin <= 1.0)) {
     *why = "dt_s and grid_step_rad must be positive and planning_margin in (0, 1]";
     return false;
   }
@@ -91,7 +92,8 @@ TimeParameterizationResult TimeParameterize(const JointPath& path, const Eigen::
   if (!options.IsValid(&why)) throw std::invalid_argument("TimeParameterize: " + why);
   if (path.empty()) throw std::invalid_argument("TimeParameterize: empty path");
   const Eigen::Index n = path.front().size();
-  if (dq_max.size() != n || ddq_max.size() != n || (dq_max.array() <= 0).any() || (ddq_max.array() <= 0).any()) {
+  if (dq_max.size() != n || ddq_max.size() != n || (dq_max.array() <= 0).any() ||
+      (ddq_max.array() <= 0).any()) {
     throw std::invalid_argument("TimeParameterize: limits must be positive, one per joint");
   }
   TimeParameterizationResult result;
@@ -131,7 +133,8 @@ TimeParameterizationResult TimeParameterize(const JointPath& path, const Eigen::
   for (size_t k = 0; k < P.size(); ++k) {
     double x_v = std::numeric_limits<double>::infinity();
     for (Eigen::Index i = 0; i < n; ++i) {
-      if (std::abs(d1[k][i]) > 1e-12) x_v = std::min(x_v, std::pow(v_lim[i] / std::abs(d1[k][i]), 2));
+      if (std::abs(d1[k][i]) > 1e-12)
+        x_v = std::min(x_v, std::pow(v_lim[i] / std::abs(d1[k][i]), 2));
     }
     double lo, hi;
     AccelerationInterval(d1[k], d2[k], a_lim, x_v, &lo, &hi);

@@ -55,9 +55,10 @@ int Run(const std::vector<std::string>& files, const std::string& out,
   for (const Scenario& s : scenarios) {
     testbed::runner::RunOptions options;
     // One scenario writes into DIR itself; several get DIR/<name>/ each.
-    options.out_dir = scenarios.size() == 1 && !out.empty()
-                          ? out
-                          : (std::filesystem::path(out.empty() ? "renders" : out) / s.name).string();
+    options.out_dir =
+        scenarios.size() == 1 && !out.empty()
+            ? out
+            : (std::filesystem::path(out.empty() ? "renders" : out) / s.name).string();
     options.seed = seed;
     options.trials = trials;
     options.render = render;
@@ -82,10 +83,11 @@ int main(int argc, char** argv) {
   // raster threads would starve it. One raster thread is faster end to end
   // (bench/render_bench.cc). A value set by the user wins.
   setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
-  CLI::App app{"robotics testbed: runs scenario files headless, scores them against the "
-               "simulated truth and renders off-screen frames.\n"
-               "Exit status: 0 all expectations met, 1 a metric missed its expectation, "
-               "2 bad input or a run that could not complete."};
+  CLI::App app{
+      "robotics testbed: runs scenario files headless, scores them against the "
+      "simulated truth and renders off-screen frames.\n"
+      "Exit status: 0 all expectations met, 1 a metric missed its expectation, "
+      "2 bad input or a run that could not complete."};
   app.require_subcommand(1);
 
   std::vector<std::string> run_files;
@@ -93,8 +95,9 @@ int main(int argc, char** argv) {
   std::optional<std::uint64_t> seed;
   std::optional<int> trials;
   bool no_render = false;
-  CLI::App* run = app.add_subcommand("run", "Run scenarios and write DIR/report.json, "
-                                            "DIR/timings.json and DIR/frames/");
+  CLI::App* run = app.add_subcommand("run",
+                                     "Run scenarios and write DIR/report.json, "
+                                     "DIR/timings.json and DIR/frames/");
   run->add_option("files", run_files, "Scenario YAML files")->required()->check(CLI::ExistingFile);
   run->add_option("--out", out,
                   "Output directory (one scenario: DIR; several: DIR/<scenario>; "

@@ -9,8 +9,8 @@ namespace {
 
 Eigen::Isometry3d BodyPose(const mjModel* m, int body) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(m->body_pos[3 * body], m->body_pos[3 * body + 1],
-                                    m->body_pos[3 * body + 2]);
+  X.translation() =
+      Eigen::Vector3d(m->body_pos[3 * body], m->body_pos[3 * body + 1], m->body_pos[3 * body + 2]);
   const mjtNum* q = m->body_quat + 4 * body;
   X.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
   return X;
@@ -18,8 +18,8 @@ Eigen::Isometry3d BodyPose(const mjModel* m, int body) {
 
 Eigen::Isometry3d SitePose(const mjModel* m, int site) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(m->site_pos[3 * site], m->site_pos[3 * site + 1],
-                                    m->site_pos[3 * site + 2]);
+  X.translation() =
+      Eigen::Vector3d(m->site_pos[3 * site], m->site_pos[3 * site + 1], m->site_pos[3 * site + 2]);
   const mjtNum* q = m->site_quat + 4 * site;
   X.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
   return X;
@@ -67,8 +67,9 @@ void ApplyActualGeometry(World& world, const RobotBinding& robot, const ActualGe
   WritePose(BodyPose(m, robot.base_body) * chain.X_WB(), m->body_pos + 3 * robot.base_body,
             m->body_quat + 4 * robot.base_body);
   for (int i = 0; i < n; ++i) {
-    const Eigen::Isometry3d P = (i == 0 ? Eigen::Isometry3d::Identity() : chain.after_joint(i - 1)) *
-                                chain.before_joint(i) * models::RotZ(chain.theta_offset(i));
+    const Eigen::Isometry3d P =
+        (i == 0 ? Eigen::Isometry3d::Identity() : chain.after_joint(i - 1)) *
+        chain.before_joint(i) * models::RotZ(chain.theta_offset(i));
     WritePose(P, m->body_pos + 3 * link_body[static_cast<size_t>(i)],
               m->body_quat + 4 * link_body[static_cast<size_t>(i)]);
   }

@@ -10,7 +10,8 @@ namespace testbed::sim {
 double PeriodicError::Evaluate(double theta_rad) const {
   double e = offset;
   for (const Term& t : terms) {
-    e += t.amplitude * std::sin(2.0 * 3.14159265358979323846 / t.period_rad * theta_rad + t.phase_rad);
+    e += t.amplitude *
+         std::sin(2.0 * 3.14159265358979323846 / t.period_rad * theta_rad + t.phase_rad);
   }
   return e;
 }
@@ -33,7 +34,8 @@ namespace {
 
 Eigen::Isometry3d BodyPose(const mjModel* m, int body) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(m->body_pos[3 * body], m->body_pos[3 * body + 1], m->body_pos[3 * body + 2]);
+  X.translation() =
+      Eigen::Vector3d(m->body_pos[3 * body], m->body_pos[3 * body + 1], m->body_pos[3 * body + 2]);
   const mjtNum* q = m->body_quat + 4 * body;
   X.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
   return X;
@@ -43,27 +45,32 @@ Eigen::Isometry3d BodyPose(const mjModel* m, int body) {
 
 JointEccentricity::JointEccentricity(const World& world, const RobotBinding& robot,
                                      const models::KinematicChain& actual,
-                                     std::vector<JointMotionErrors> errors, double direction_threshold_rad_s)
+                                     std::vector<JointMotionErrors> errors,
+                                     double direction_threshold_rad_s)
     : robot_(&robot), errors_(std::move(errors)), threshold_(direction_threshold_rad_s) {
   const int n = robot.num_joints();
   if (static_cast<int>(errors_.size()) != n || actual.num_joints() != n) {
-    throw std::invalid_argument("joint eccentricity: " + std::to_string(errors_.size()) + " joints of errors and " +
-                                std::to_string(actual.num_joints()) + " in the chain for the " +
-                                robot.description->name + "'s " + std::to_string(n));
+    throw std::invalid_argument("joint eccentricity: " + std::to_string(errors_.size()) +
+                                " joints of errors and " + std::to_string(actual.num_joints()) +
+                                " in the chain for the " + robot.description->name + "'s " +
+                                std::to_string(n));
   }
   const mjModel* m = world.model();
   for (int i = 0; i < n; ++i) {
-    const int joint = mj_name2id(m, mjOBJ_JOINT, robot.description->joint_names[static_cast<size_t>(i)].c_str());
+    const int joint =
+        mj_name2id(m, mjOBJ_JOINT, robot.description->joint_names[static_cast<size_t>(i)].c_str());
     body_.push_back(m->jnt_bodyid[joint]);
-    X_PJ_.push_back((i == 0 ? Eigen::Isometry3d::Identity() : actual.after_joint(i - 1)) * actual.before_joint(i));
+    X_PJ_.push_back((i == 0 ? Eigen::Isometry3d::Identity() : actual.after_joint(i - 1)) *
+                    actual.before_joint(i));
     theta0_.push_back(actual.theta_offset(i));
     const Eigen::Isometry3d expected = X_PJ_.back() * models::RotZ(theta0_.back());
     const Eigen::Isometry3d have = BodyPose(m, body_.back());
     if ((expected.translation() - have.translation()).norm() > 1e-9 ||
         (expected.linear() - have.linear()).norm() > 1e-9) {
-      throw std::invalid_argument("joint eccentricity: link " + std::to_string(i + 1) + " of the " +
-                                  robot.description->name +
-                                  " is not where the given chain puts it (apply geometry errors first)");
+      throw std::invalid_argument(
+          "joint eccentricity: link " + std::to_string(i + 1) + " of the " +
+          robot.description->name +
+          " is not where the given chain puts it (apply geometry errors first)");
     }
   }
   direction_.assign(static_cast<size_t>(n), 0);
@@ -78,10 +85,9 @@ void JointEccentricity::Apply(World& world) {
     if (dq > threshold_) direction_[i] = 1;
     if (dq < -threshold_) direction_[i] = -1;
     const JointMotionErrors& e = errors_[i];
-    const Eigen::Isometry3d E =
-        MotionErrorTransform(e.errors[kDeltaX].Evaluate(q), e.errors[kDeltaY].Evaluate(q),
-                             e.errors[kDeltaZ].Evaluate(q), e.errors[kEpsilonX].Evaluate(q),
-                             e.errors[kEpsilonY].Evaluate(q));
+    const Eigen::Isometry3d E = MotionErrorTransform(
+        e.errors[kDeltaX].Evaluate(q), e.errors[kDeltaY].Evaluate(q), e.errors[kDeltaZ].Evaluate(q),
+        e.errors[kEpsilonX].Evaluate(q), e.errors[kEpsilonY].Evaluate(q));
     const double lag = -0.5 * e.backlash_rad * direction_[i];
     const Eigen::Isometry3d P = X_PJ_[i] * E * models::RotZ(theta0_[i] + lag);
     const Eigen::Quaterniond quat(P.linear());

@@ -27,9 +27,9 @@ namespace testbed::sim {
 /// δ errors, rad for the ε errors.
 struct PeriodicError {
   struct Term {
-    double amplitude = 0.0;                          ///< A
+    double amplitude = 0.0;                            ///< A
     double period_rad = 2.0 * 3.14159265358979323846;  ///< T
-    double phase_rad = 0.0;                          ///< φ
+    double phase_rad = 0.0;                            ///< φ
   };
   double offset = 0.0;  ///< D
   std::vector<Term> terms;
@@ -68,8 +68,9 @@ class JointEccentricity {
   /// sizes do not match or the model's link poses are not that chain's.
   /// `direction_threshold_rad_s`: joint speed above which the backlash side
   /// switches.
-  JointEccentricity(const World& world, const RobotBinding& robot, const models::KinematicChain& actual,
-                    std::vector<JointMotionErrors> errors, double direction_threshold_rad_s = 1e-3);
+  JointEccentricity(const World& world, const RobotBinding& robot,
+                    const models::KinematicChain& actual, std::vector<JointMotionErrors> errors,
+                    double direction_threshold_rad_s = 1e-3);
 
   /// Rewrites every link body's pose from the current qpos / qvel (the hook).
   void Apply(World& world);

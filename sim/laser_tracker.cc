@@ -39,8 +39,8 @@ Eigen::Matrix3d CartesianCovariance(const LaserTrackerOptions& noise, const Eige
   Eigen::Matrix3d J;
   J.col(0) = SphericalToCartesian(1.0, az, el);
   J.col(1) = r * Eigen::Vector3d(-std::cos(el) * std::sin(az), std::cos(el) * std::cos(az), 0.0);
-  J.col(2) = r * Eigen::Vector3d(-std::sin(el) * std::cos(az), -std::sin(el) * std::sin(az),
-                                 std::cos(el));
+  J.col(2) =
+      r * Eigen::Vector3d(-std::sin(el) * std::cos(az), -std::sin(el) * std::sin(az), std::cos(el));
   const double sr = noise.distance_sigma_m + noise.distance_sigma_ppm * 1e-6 * r;
   const Eigen::Vector3d var(sr * sr, noise.azimuth_sigma_rad * noise.azimuth_sigma_rad,
                             noise.elevation_sigma_rad * noise.elevation_sigma_rad);

@@ -26,8 +26,7 @@ MjModelPtr LoadWithObjects(const World::Options& options) {
   if (!std::filesystem::is_regular_file(scene)) {
     throw MujocoError("model file not found: " + options.mjcf_path);
   }
-  std::string xml = "<mujoco><include file=\"" + scene.filename().string() +
-                    "\"/><worldbody>";
+  std::string xml = "<mujoco><include file=\"" + scene.filename().string() + "\"/><worldbody>";
   for (const WorldObject& object : options.objects) xml += ObjectToMjcf(object);
   xml += "</worldbody></mujoco>";
 
@@ -44,8 +43,8 @@ MjModelPtr LoadWithObjects(const World::Options& options) {
   mjModel* m = mj_loadXML(path.c_str(), &vfs, error, sizeof(error));
   mj_deleteVFS(&vfs);
   if (m == nullptr) {
-    throw MujocoError("cannot load " + options.mjcf_path + " with the scenario's objects: " +
-                      error);
+    throw MujocoError("cannot load " + options.mjcf_path +
+                      " with the scenario's objects: " + error);
   }
   return MjModelPtr(m);
 }
@@ -96,8 +95,7 @@ void World::BindRobots() {
     binding.flange_site = mj_name2id(m, mjOBJ_SITE, description->flange_site.c_str());
     for (int i = 0; i < description->num_joints(); ++i) {
       const int joint = mj_name2id(m, mjOBJ_JOINT, description->joint_names[i].c_str());
-      const int actuator =
-          mj_name2id(m, mjOBJ_ACTUATOR, description->actuator_names[i].c_str());
+      const int actuator = mj_name2id(m, mjOBJ_ACTUATOR, description->actuator_names[i].c_str());
       if (joint < 0 || actuator < 0 || binding.flange_site < 0) {
         throw std::invalid_argument("model has body '" + description->base_body +
                                     "' but lacks joint '" + description->joint_names[i] +

@@ -86,8 +86,7 @@ class World {
   Eigen::VectorXd JointPositions(const RobotBinding& robot) const;
   Eigen::VectorXd JointVelocities(const RobotBinding& robot) const;
   /// Non-allocating form for control loops: q and dq must be sized already.
-  void ReadJointState(const RobotBinding& robot, Eigen::VectorXd* q,
-                      Eigen::VectorXd* dq) const;
+  void ReadJointState(const RobotBinding& robot, Eigen::VectorXd* q, Eigen::VectorXd* dq) const;
   /// Sets joint positions (velocities to zero) and recomputes kinematics.
   void SetJointState(const RobotBinding& robot, const Eigen::VectorXd& q,
                      const Eigen::VectorXd& dq);

@@ -37,20 +37,27 @@ bool ParseObjectShape(const std::string& text, ObjectShape* shape) {
 
 const char* ObjectShapeName(ObjectShape shape) {
   switch (shape) {
-    case ObjectShape::kSphere: return "sphere";
-    case ObjectShape::kBox: return "box";
-    case ObjectShape::kCapsule: return "capsule";
-    case ObjectShape::kCylinder: return "cylinder";
+    case ObjectShape::kSphere:
+      return "sphere";
+    case ObjectShape::kBox:
+      return "box";
+    case ObjectShape::kCapsule:
+      return "capsule";
+    case ObjectShape::kCylinder:
+      return "cylinder";
   }
   return "?";
 }
 
 int ObjectSizeCount(ObjectShape shape) {
   switch (shape) {
-    case ObjectShape::kSphere: return 1;
-    case ObjectShape::kBox: return 3;
+    case ObjectShape::kSphere:
+      return 1;
+    case ObjectShape::kBox:
+      return 3;
     case ObjectShape::kCapsule:
-    case ObjectShape::kCylinder: return 2;
+    case ObjectShape::kCylinder:
+      return 2;
   }
   return 0;
 }
@@ -62,11 +69,10 @@ std::string ObjectToMjcf(const WorldObject& o) {
   const double q[4] = {quat.w(), quat.x(), quat.y(), quat.z()};
   // Contact classes of the whole project: world geoms contype 1, conaffinity 3.
   std::ostringstream os;
-  os << "<geom name=\"" << o.name << "\" type=\"" << ObjectShapeName(o.shape)
-     << "\" size=\"" << Join(o.size_m.data(), ObjectSizeCount(o.shape))
-     << "\" pos=\"" << Join(o.position_m.data(), 3) << "\" quat=\"" << Join(q, 4)
-     << "\" rgba=\"" << Join(o.rgba.data(), 4)
-     << "\" contype=\"1\" conaffinity=\"3\"/>";
+  os << "<geom name=\"" << o.name << "\" type=\"" << ObjectShapeName(o.shape) << "\" size=\""
+     << Join(o.size_m.data(), ObjectSizeCount(o.shape)) << "\" pos=\""
+     << Join(o.position_m.data(), 3) << "\" quat=\"" << Join(q, 4) << "\" rgba=\""
+     << Join(o.rgba.data(), 4) << "\" contype=\"1\" conaffinity=\"3\"/>";
   return os.str();
 }
 

@@ -23,7 +23,6 @@ inline constexpr double kCentralDifferenceTol = 1e-8;
 /// Compares two matrices entry-wise; on failure prints both and the largest
 /// difference with its position.
 ::testing::AssertionResult MatricesNear(const Eigen::MatrixXd& expected,
-                                        const Eigen::MatrixXd& actual,
-                                        double tolerance);
+                                        const Eigen::MatrixXd& actual, double tolerance);
 
 }  // namespace testbed::testing

@@ -19,11 +19,9 @@ Eigen::Isometry3d TransZ(double distance_m);
 /// Pose from a translation (m) and a rotation given as roll-pitch-yaw (rad),
 /// applied as Rx(roll)·Ry(pitch)·Rz(yaw), the order of seed 001's base and
 /// tool terms [Tx Ty Tz Rx Ry Rz].
-Eigen::Isometry3d PoseFromXyzRpy(const Eigen::Vector3d& p_m,
-                                 const Eigen::Vector3d& rpy_rad);
+Eigen::Isometry3d PoseFromXyzRpy(const Eigen::Vector3d& p_m, const Eigen::Vector3d& rpy_rad);
 
 /// Angle (rad) of the rotation that takes R_a onto R_b.
-double RotationAngleBetween(const Eigen::Matrix3d& R_a,
-                            const Eigen::Matrix3d& R_b);
+double RotationAngleBetween(const Eigen::Matrix3d& R_a, const Eigen::Matrix3d& R_b);
 
 }  // namespace testbed::models

@@ -8,8 +8,7 @@ namespace testbed::models {
 namespace {
 
 // Split A_i = before · Rz(θ) · after so that FK costs one z-rotation per joint.
-void SplitJoint(const JointGeometry& j, Eigen::Isometry3d* before,
-                Eigen::Isometry3d* after) {
+void SplitJoint(const JointGeometry& j, Eigen::Isometry3d* before, Eigen::Isometry3d* after) {
   switch (j.convention) {
     case JointConvention::kDenavitHartenberg:
       *before = Eigen::Isometry3d::Identity();
@@ -22,8 +21,7 @@ void SplitJoint(const JointGeometry& j, Eigen::Isometry3d* before,
     case JointConvention::kHayati:
       // Tz(d) commutes with Rz(θ), so it can move behind the rotation.
       *before = Eigen::Isometry3d::Identity();
-      *after = TransZ(j.d_m) * TransX(j.a_m) * RotX(j.alpha_rad) *
-               RotY(j.beta_rad);
+      *after = TransZ(j.d_m) * TransX(j.a_m) * RotX(j.alpha_rad) * RotY(j.beta_rad);
       return;
   }
   throw std::invalid_argument("unknown joint convention");
@@ -48,8 +46,7 @@ Eigen::Isometry3d JointTransform(const JointGeometry& joint, double q_rad) {
   return TimesRotZ(before, q_rad + joint.theta_offset_rad) * after;
 }
 
-KinematicChain::KinematicChain(std::vector<JointGeometry> joints,
-                               const Eigen::Isometry3d& X_WB,
+KinematicChain::KinematicChain(std::vector<JointGeometry> joints, const Eigen::Isometry3d& X_WB,
                                const Eigen::Isometry3d& X_NT)
     : joints_(std::move(joints)), X_WB_(X_WB), X_NT_(X_NT) {
   before_.resize(joints_.size());
@@ -82,12 +79,10 @@ ChainData KinematicChain::MakeData() const {
   return data;
 }
 
-void KinematicChain::ForwardKinematics(const Eigen::VectorXd& q,
-                                       ChainData* data) const {
+void KinematicChain::ForwardKinematics(const Eigen::VectorXd& q, ChainData* data) const {
   if (q.size() != num_joints()) {
-    throw std::invalid_argument("ForwardKinematics: q has " +
-                                std::to_string(q.size()) + " entries, chain has " +
-                                std::to_string(num_joints()) + " joints");
+    throw std::invalid_argument("ForwardKinematics: q has " + std::to_string(q.size()) +
+                                " entries, chain has " + std::to_string(num_joints()) + " joints");
   }
   Eigen::Isometry3d X = X_WB_;
   for (int i = 0; i < num_joints(); ++i) {

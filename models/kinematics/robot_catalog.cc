@@ -39,12 +39,14 @@ JointGeometry Hayati(double theta, double a, double alpha, double beta) {
 RobotDescription MakePanda() {
   // Franka's published MDH table; the seed's nominal lengths are its d1, d3,
   // a4, a5, d5 and a7.
-  KinematicChain chain({Mdh(0, 0, 0.333), Mdh(0, -kPi / 2, 0),
-                        Mdh(0, kPi / 2, 0.316), Mdh(0.0825, kPi / 2, 0),
-                        Mdh(-0.0825, -kPi / 2, 0.384), Mdh(0, kPi / 2, 0),
-                        Mdh(0.088, kPi / 2, 0)},
-                       Eigen::Isometry3d::Identity(), TransZ(0.107));
-  RobotDescription r{"panda", std::move(chain), "panda_link0", "panda_flange",
+  KinematicChain chain(
+      {Mdh(0, 0, 0.333), Mdh(0, -kPi / 2, 0), Mdh(0, kPi / 2, 0.316), Mdh(0.0825, kPi / 2, 0),
+       Mdh(-0.0825, -kPi / 2, 0.384), Mdh(0, kPi / 2, 0), Mdh(0.088, kPi / 2, 0)},
+      Eigen::Isometry3d::Identity(), TransZ(0.107));
+  RobotDescription r{"panda",
+                     std::move(chain),
+                     "panda_link0",
+                     "panda_flange",
                      Names("panda_joint", {"1", "2", "3", "4", "5", "6", "7"}),
                      Names("panda_motor", {"1", "2", "3", "4", "5", "6", "7"}),
                      Vec({-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973}),
@@ -63,21 +65,22 @@ RobotDescription MakeKr5() {
   // θ3 turn the opposite way to KUKA's A2 and A3 (θ2 = −A2, θ3 = −A3): so
   // θ2 = +90° raises the upper arm and the home pose is KUKA's
   // A2 = −90°, A3 = +90° with the flange pointing down.
-  KinematicChain chain({Dh(0.335, 0, 0.075, 90 * kDeg),
-                        Hayati(0, 0.270, 0, 0),
-                        Dh(0, 90 * kDeg, 0.090, 90 * kDeg),
-                        Dh(0.295, 0, 0, 90 * kDeg),
-                        Dh(0, 180 * kDeg, 0, 90 * kDeg),
-                        Dh(0.080, 0, 0, 0)});
-  RobotDescription r{"kr5", std::move(chain), "kr5_base", "kr5_flange",
-                     Names("kr5_joint", {"1", "2", "3", "4", "5", "6"}),
-                     Names("kr5_motor", {"1", "2", "3", "4", "5", "6"}),
-                     Vec({-170 * kDeg, -45 * kDeg, -165 * kDeg, -190 * kDeg, -120 * kDeg, -358 * kDeg}),
-                     Vec({170 * kDeg, 190 * kDeg, 119 * kDeg, 190 * kDeg, 120 * kDeg, 358 * kDeg}),
-                     Vec({375 * kDeg, 300 * kDeg, 375 * kDeg, 410 * kDeg, 410 * kDeg, 660 * kDeg}),
-                     Vec({150, 150, 80, 30, 30, 20}),
-                     Vec({0, kPi / 2, -kPi / 2, 0, kPi / 2, 0}),
-                     {"kr5_target"}};
+  KinematicChain chain({Dh(0.335, 0, 0.075, 90 * kDeg), Hayati(0, 0.270, 0, 0),
+                        Dh(0, 90 * kDeg, 0.090, 90 * kDeg), Dh(0.295, 0, 0, 90 * kDeg),
+                        Dh(0, 180 * kDeg, 0, 90 * kDeg), Dh(0.080, 0, 0, 0)});
+  RobotDescription r{
+      "kr5",
+      std::move(chain),
+      "kr5_base",
+      "kr5_flange",
+      Names("kr5_joint", {"1", "2", "3", "4", "5", "6"}),
+      Names("kr5_motor", {"1", "2", "3", "4", "5", "6"}),
+      Vec({-170 * kDeg, -45 * kDeg, -165 * kDeg, -190 * kDeg, -120 * kDeg, -358 * kDeg}),
+      Vec({170 * kDeg, 190 * kDeg, 119 * kDeg, 190 * kDeg, 120 * kDeg, 358 * kDeg}),
+      Vec({375 * kDeg, 300 * kDeg, 375 * kDeg, 410 * kDeg, 410 * kDeg, 660 * kDeg}),
+      Vec({150, 150, 80, 30, 30, 20}),
+      Vec({0, kPi / 2, -kPi / 2, 0, kPi / 2, 0}),
+      {"kr5_target"}};
   return r;
 }
 
@@ -89,18 +92,20 @@ RobotDescription MakeYumiArm(const std::string& name, const std::string& side) {
                         Dh(0.265, 0, 0.0135, -kPi / 2), Dh(0, 0, -0.027, kPi / 2),
                         Dh(0.032, 0, 0, 0)});
   const std::string p = "yumi_" + side + "_";
-  RobotDescription r{name, std::move(chain), p + "base", "flange_" + side,
-                     Names(p + "joint", {"1", "2", "7", "3", "4", "5", "6"}),
-                     Names(p + "motor", {"1", "2", "7", "3", "4", "5", "6"}),
-                     Vec({-168.5 * kDeg, -143.5 * kDeg, -168.5 * kDeg, -123.5 * kDeg,
-                          -290 * kDeg, -88 * kDeg, -229 * kDeg}),
-                     Vec({168.5 * kDeg, 43.5 * kDeg, 168.5 * kDeg, 80 * kDeg,
-                          290 * kDeg, 138 * kDeg, 229 * kDeg}),
-                     Vec({180 * kDeg, 180 * kDeg, 180 * kDeg, 180 * kDeg,
-                          400 * kDeg, 400 * kDeg, 400 * kDeg}),
-                     Vec({36, 36, 24, 24, 12, 12, 6}),
-                     Vec({0, -kPi / 4, 0, -kPi / 4, 0, kPi / 4, 0}),
-                     {}};
+  RobotDescription r{
+      name,
+      std::move(chain),
+      p + "base",
+      "flange_" + side,
+      Names(p + "joint", {"1", "2", "7", "3", "4", "5", "6"}),
+      Names(p + "motor", {"1", "2", "7", "3", "4", "5", "6"}),
+      Vec({-168.5 * kDeg, -143.5 * kDeg, -168.5 * kDeg, -123.5 * kDeg, -290 * kDeg, -88 * kDeg,
+           -229 * kDeg}),
+      Vec({168.5 * kDeg, 43.5 * kDeg, 168.5 * kDeg, 80 * kDeg, 290 * kDeg, 138 * kDeg, 229 * kDeg}),
+      Vec({180 * kDeg, 180 * kDeg, 180 * kDeg, 180 * kDeg, 400 * kDeg, 400 * kDeg, 400 * kDeg}),
+      Vec({36, 36, 24, 24, 12, 12, 6}),
+      Vec({0, -kPi / 4, 0, -kPi / 4, 0, kPi / 4, 0}),
+      {}};
   return r;
 }
 
@@ -124,8 +129,8 @@ const RobotDescription& YumiLeft() {
 }
 
 const std::vector<const RobotDescription*>& AllRobots() {
-  static const std::vector<const RobotDescription*> all = {&Panda(), &Kr5(),
-                                                           &YumiRight(), &YumiLeft()};
+  static const std::vector<const RobotDescription*> all = {&Panda(), &Kr5(), &YumiRight(),
+                                                           &YumiLeft()};
   return all;
 }
 

@@ -36,7 +36,8 @@ std::string Table::ToText() const {
   std::vector<size_t> width(columns.size(), 0);
   for (size_t c = 0; c < columns.size(); ++c) width[c] = columns[c].size();
   for (const auto& row : rows) {
-    for (size_t c = 0; c < row.size() && c < width.size(); ++c) width[c] = std::max(width[c], row[c].size());
+    for (size_t c = 0; c < row.size() && c < width.size(); ++c)
+      width[c] = std::max(width[c], row[c].size());
   }
   std::ostringstream os;
   os << title << "\n";
@@ -116,8 +117,8 @@ std::map<std::string, std::string> BuildVersions() {
       {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
                     "." + std::to_string(EIGEN_MINOR_VERSION)},
       {"ceres", CERES_VERSION_STRING},
-      {"ompl", std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) +
-                   "." + std::to_string(OMPL_PATCH_VERSION)},
+      {"ompl", std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+                   std::to_string(OMPL_PATCH_VERSION)},
   };
 }
 

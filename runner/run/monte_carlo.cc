@@ -29,8 +29,9 @@ const std::vector<std::string>& SummarySuffixes() {
   return suffixes;
 }
 
-void MonteCarloSummary::AddTrial(const std::map<std::string, double>& metrics,
-                                 const std::map<std::string, RunContext::EstimationRecord>& estimations) {
+void MonteCarloSummary::AddTrial(
+    const std::map<std::string, double>& metrics,
+    const std::map<std::string, RunContext::EstimationRecord>& estimations) {
   ++trials_;
   for (const auto& [name, value] : metrics) values_[name].push_back(value);
   for (const auto& [step, record] : estimations) {

@@ -74,10 +74,13 @@ Report RunScenario(const Scenario& scenario, const RunOptions& options) {
       const StepSpec& step = scenario.steps[i];
       const int index = static_cast<int>(i);
       const int count = static_cast<int>(scenario.steps.size());
-      const std::string label = trials == 1 ? scenario.name
-                                            : scenario.name + " trial " + std::to_string(trial + 1) +
-                                                  "/" + std::to_string(trials);
-      context.report_progress = [&](double f) { progress.Update(label, index, count, step.name, f); };
+      const std::string label = trials == 1
+                                    ? scenario.name
+                                    : scenario.name + " trial " + std::to_string(trial + 1) + "/" +
+                                          std::to_string(trials);
+      context.report_progress = [&](double f) {
+        progress.Update(label, index, count, step.name, f);
+      };
       const auto step_start = std::chrono::steady_clock::now();
       step.step->Run(step.name, context);
       if (trial == 0) {

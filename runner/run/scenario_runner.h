@@ -11,11 +11,11 @@
 namespace testbed::runner {
 
 struct RunOptions {
-  std::string out_dir;                 ///< report.json, timings.json, frames/
-  std::optional<std::uint64_t> seed;   ///< overrides the scenario's seed
-  bool render = true;                  ///< false: skip every render block
-  std::optional<int> trials;           ///< overrides the scenario's monte_carlo.trials
-  bool show_progress = true;           ///< on a terminal only
+  std::string out_dir;                ///< report.json, timings.json, frames/
+  std::optional<std::uint64_t> seed;  ///< overrides the scenario's seed
+  bool render = true;                 ///< false: skip every render block
+  std::optional<int> trials;          ///< overrides the scenario's monte_carlo.trials
+  bool show_progress = true;          ///< on a terminal only
 };
 
 /// Checks what LoadScenario cannot: the model loads and holds every robot the

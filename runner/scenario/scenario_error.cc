@@ -19,8 +19,6 @@ std::string SourceLocation::ToString() const {
 
 ScenarioError::ScenarioError(const SourceLocation& where, const std::string& key_path,
                              const std::string& message)
-    : std::runtime_error(Format(where, key_path, message)),
-      where_(where),
-      key_path_(key_path) {}
+    : std::runtime_error(Format(where, key_path, message)), where_(where), key_path_(key_path) {}
 
 }  // namespace testbed::runner

@@ -20,8 +20,8 @@ std::string ReadIdentifier(const YamlValue& value, const std::string& what) {
   const std::string text = value.AsString();
   static const std::regex kIdentifier("[A-Za-z][A-Za-z0-9_-]*");
   if (!std::regex_match(text, kIdentifier)) {
-    value.Fail("expected " + what + " made of letters, digits, '_' or '-' (starting with a letter), got '" +
-               text + "'");
+    value.Fail("expected " + what +
+               " made of letters, digits, '_' or '-' (starting with a letter), got '" + text + "'");
   }
   return text;
 }
@@ -69,9 +69,11 @@ WorldSpec ParseWorld(std::optional<YamlValue> value, const std::string& file, Sc
   world.timestep_s = r.Number("timestep_s", world.timestep_s, Range::Between(1e-5, 0.01));
   if (auto objects = r.Optional("objects")) {
     std::set<std::string> names;
-    for (const YamlValue& o : objects->AsSequence()) world.objects.push_back(ParseObject(o, &names));
+    for (const YamlValue& o : objects->AsSequence())
+      world.objects.push_back(ParseObject(o, &names));
   }
-  if (auto errors = r.Optional("errors")) world.errors = ParseWorldFeatures(*errors, ErrorTypes(), *scenario);
+  if (auto errors = r.Optional("errors"))
+    world.errors = ParseWorldFeatures(*errors, ErrorTypes(), *scenario);
   if (auto sensors = r.Optional("sensors")) {
     for (const YamlValue& s : sensors->AsSequence()) {
       if (!s.IsMap() || !s.node()["name"]) s.Fail("expected a sensor with a 'name'");
@@ -123,14 +125,16 @@ Expectation ParseBounds(const std::string& metric, const YamlValue& value) {
 
 // A metric name is <step>.<metric>; under Monte Carlo it is
 // <step>.<metric>.<summary> or <step>.efficiency / <step>.trials.
-Expectation ParseExpectation(const YamlValue& key, const YamlValue& value, const Scenario& scenario) {
+Expectation ParseExpectation(const YamlValue& key, const YamlValue& value,
+                             const Scenario& scenario) {
   const std::string metric = key.node().Scalar();
   const size_t dot = metric.find('.');
   const std::string step_name = metric.substr(0, dot);
   const auto step = std::find_if(scenario.steps.begin(), scenario.steps.end(),
                                  [&](const StepSpec& s) { return s.name == step_name; });
   if (dot == std::string::npos || step == scenario.steps.end()) {
-    key.Fail("expected a metric named <step>.<metric> with a step of this scenario, got '" + metric + "'");
+    key.Fail("expected a metric named <step>.<metric> with a step of this scenario, got '" +
+             metric + "'");
   }
   const StepTypeInfo& info = *FindStepType(step->type);
   std::string name = metric.substr(dot + 1);
@@ -148,13 +152,13 @@ Expectation ParseExpectation(const YamlValue& key, const YamlValue& value, const
     }
     name = name.substr(0, last);
   }
-  const bool known = (monte_carlo && (name == "efficiency" || name == "trials")) ||
-                     StepProducesMetric(info, name);
+  const bool known =
+      (monte_carlo && (name == "efficiency" || name == "trials")) || StepProducesMetric(info, name);
   if (!known) {
     std::string list;
     for (const std::string& m : info.metrics) list += (list.empty() ? "" : ", ") + m;
-    key.Fail("step '" + step_name + "' (" + step->type + ") has no metric '" + name + "' (it has: " +
-             list + ")");
+    key.Fail("step '" + step_name + "' (" + step->type + ") has no metric '" + name +
+             "' (it has: " + list + ")");
   }
   return ParseBounds(metric, value);
 }
@@ -164,16 +168,19 @@ Expectation ParseExpectation(const YamlValue& key, const YamlValue& value, const
 Scenario LoadScenario(const std::string& path) {
   const YamlValue document = LoadYamlFile(path);
   MapReader r(document);
-  r.AcceptOnly({"name", "description", "seed", "monte_carlo", "robots", "world", "steps", "expect"});
+  r.AcceptOnly(
+      {"name", "description", "seed", "monte_carlo", "robots", "world", "steps", "expect"});
   Scenario s;
   s.file = path;
   s.name = ReadIdentifier(r.Required("name"), "a scenario name");
   s.description = r.String("description", "");
-  s.seed = static_cast<std::uint64_t>(r.Integer("seed", 0, Range::Between(0, 9.007199254740992e15)));
+  s.seed =
+      static_cast<std::uint64_t>(r.Integer("seed", 0, Range::Between(0, 9.007199254740992e15)));
 
   if (auto mc = r.Optional("monte_carlo")) {
     MapReader m(*mc);
-    s.monte_carlo_trials = static_cast<int>(m.Required("trials").AsInteger(Range::Between(1, 100000)));
+    s.monte_carlo_trials =
+        static_cast<int>(m.Required("trials").AsInteger(Range::Between(1, 100000)));
     m.Finish();
   }
 
@@ -196,7 +203,8 @@ Scenario LoadScenario(const std::string& path) {
 
   const YamlValue steps = r.Required("steps");
   std::set<std::string> step_names;
-  for (const YamlValue& step : steps.AsSequence()) s.steps.push_back(ParseStep(step, s, &step_names));
+  for (const YamlValue& step : steps.AsSequence())
+    s.steps.push_back(ParseStep(step, s, &step_names));
   if (s.steps.empty()) steps.Fail("expected at least one step");
 
   if (auto expect = r.Optional("expect")) {

@@ -61,8 +61,8 @@ std::string YamlValue::Describe() const {
 double YamlValue::AsNumber(const Range& range) const {
   double v = 0.0;
   if (!node_.IsScalar() || !ParseDouble(node_.Scalar(), &v)) {
-    Fail("expected a finite number" +
-         (range.Describe().empty() ? "" : " " + range.Describe()) + ", got " + Describe());
+    Fail("expected a finite number" + (range.Describe().empty() ? "" : " " + range.Describe()) +
+         ", got " + Describe());
   }
   if (!range.Contains(v)) {
     Fail("expected a number " + range.Describe() + ", got " + node_.Scalar());
@@ -105,10 +105,9 @@ std::string YamlValue::AsString() const {
 }
 
 Eigen::VectorXd YamlValue::AsVector(int size, const Range& range) const {
-  const std::string expected =
-      (size < 0 ? std::string("a non-empty sequence of numbers")
-                : "a sequence of " + std::to_string(size) + " numbers") +
-      (range.Describe().empty() ? "" : " " + range.Describe());
+  const std::string expected = (size < 0 ? std::string("a non-empty sequence of numbers")
+                                         : "a sequence of " + std::to_string(size) + " numbers") +
+                               (range.Describe().empty() ? "" : " " + range.Describe());
   if (!node_.IsSequence() || node_.size() == 0 ||
       (size >= 0 && static_cast<int>(node_.size()) != size)) {
     Fail("expected " + expected + ", got " + Describe());
@@ -158,8 +157,7 @@ double MapReader::Number(const std::string& key, double fallback, const Range& r
   return v ? v->AsNumber(range) : fallback;
 }
 
-std::int64_t MapReader::Integer(const std::string& key, std::int64_t fallback,
-                                const Range& range) {
+std::int64_t MapReader::Integer(const std::string& key, std::int64_t fallback, const Range& range) {
   const std::optional<YamlValue> v = Optional(key);
   return v ? v->AsInteger(range) : fallback;
 }

@@ -136,7 +136,8 @@ ErrorStats Errors(const Estimate& e, const std::vector<PoseMeasurement>& referen
 // The true reflector positions in the true tracker frame at the same poses
 // and encoder values as `measured`.
 std::vector<PoseMeasurement> TruePoints(sim::World& world, const sim::RobotBinding& robot,
-                                        const Eigen::Isometry3d& X_WS_true, const std::vector<int>& sites,
+                                        const Eigen::Isometry3d& X_WS_true,
+                                        const std::vector<int>& sites,
                                         const std::vector<PoseMeasurement>& measured) {
   std::vector<PoseMeasurement> out = measured;
   const Eigen::VectorXd rest = Eigen::VectorXd::Zero(robot.num_joints());
@@ -146,7 +147,8 @@ std::vector<PoseMeasurement> TruePoints(sim::World& world, const sim::RobotBindi
     m.p_T.clear();
     m.covariance_T.clear();
     for (size_t k = 0; k < sites.size(); ++k) {
-      const Eigen::Vector3d p_W(Eigen::Map<const Eigen::Vector3d>(world.data()->site_xpos + 3 * sites[k]));
+      const Eigen::Vector3d p_W(
+          Eigen::Map<const Eigen::Vector3d>(world.data()->site_xpos + 3 * sites[k]));
       m.reflectors.push_back(static_cast<int>(k));
       m.p_T.push_back(X_WS_true.inverse() * p_W);
       m.covariance_T.push_back(1e-12 * Eigen::Matrix3d::Identity());
@@ -158,35 +160,45 @@ std::vector<PoseMeasurement> TruePoints(sim::World& world, const sim::RobotBindi
 // The truth expressed in the estimator's own parameters: the noiseless fit of
 // the same model (same X_TB0) to the true points. Zero residual proves the
 // injected errors lie in the model.
-Eigen::VectorXd TruthEquivalent(const GeometricModel& model, const std::vector<PoseMeasurement>& truth,
+Eigen::VectorXd TruthEquivalent(const GeometricModel& model,
+                                const std::vector<PoseMeasurement>& truth,
                                 const Eigen::VectorXd& start) {
   calib::IdentificationOptions options;
   options.max_iterations = 200;
   const calib::IdentificationResult r = calib::Identify(model, truth, start, options);
   const double rms = std::sqrt(2.0 * r.final_cost / r.num_residuals) * 1e-6;  // σ = 1 µm
   if (rms > 1e-9) {
-    throw std::runtime_error("the injected errors are not representable by the model (noiseless fit "
-                             "residual " + Fmt("%.3g", rms) + " m)");
+    throw std::runtime_error(
+        "the injected errors are not representable by the model (noiseless fit "
+        "residual " +
+        Fmt("%.3g", rms) + " m)");
   }
   return r.pi;
 }
 
 // Which irreducible parameter (and sign) a table entry maps onto, found by a
 // noiseless fit of a unit perturbation of the nominal table.
-std::pair<int, double> MapTableEntry(const models::RobotDescription& robot, const GeometricModel& model,
-                                     const std::vector<CandidatePose>& poses, const std::string& entry) {
+std::pair<int, double> MapTableEntry(const models::RobotDescription& robot,
+                                     const GeometricModel& model,
+                                     const std::vector<CandidatePose>& poses,
+                                     const std::string& entry) {
   std::vector<models::JointGeometry> joints = robot.chain.joints();
   const size_t digit = entry.find_first_of("0123456789");
   const std::string field = entry.substr(0, digit);
   const int j = std::stoi(entry.substr(digit)) - 1;
   const double h = 1e-5;
-  if (field == "q") joints[static_cast<size_t>(j)].theta_offset_rad += h;
-  else if (field == "a") joints[static_cast<size_t>(j)].a_m += h;
-  else if (field == "d") joints[static_cast<size_t>(j)].d_m += h;
-  else if (field == "alpha") joints[static_cast<size_t>(j)].alpha_rad += h;
+  if (field == "q")
+    joints[static_cast<size_t>(j)].theta_offset_rad += h;
+  else if (field == "a")
+    joints[static_cast<size_t>(j)].a_m += h;
+  else if (field == "d")
+    joints[static_cast<size_t>(j)].d_m += h;
+  else if (field == "alpha")
+    joints[static_cast<size_t>(j)].alpha_rad += h;
   const models::KinematicChain perturbed(joints, model.X_TB0(), robot.chain.X_NT());
   std::vector<PoseMeasurement> truth;
-  const std::vector<Eigen::Vector3d> refl = model.Reflectors(Eigen::VectorXd::Zero(model.num_parameters()));
+  const std::vector<Eigen::Vector3d> refl =
+      model.Reflectors(Eigen::VectorXd::Zero(model.num_parameters()));
   for (size_t i = 0; i < poses.size() && i < 60; ++i) {
     PoseMeasurement m;
     m.q = poses[i].q;
@@ -198,7 +210,8 @@ std::pair<int, double> MapTableEntry(const models::RobotDescription& robot, cons
     }
     truth.push_back(m);
   }
-  const Eigen::VectorXd pi = TruthEquivalent(model, truth, Eigen::VectorXd::Zero(model.num_parameters()));
+  const Eigen::VectorXd pi =
+      TruthEquivalent(model, truth, Eigen::VectorXd::Zero(model.num_parameters()));
   Eigen::Index best = 0;
   pi.cwiseAbs().maxCoeff(&best);
   return {static_cast<int>(best), pi[best] / h};
@@ -210,17 +223,22 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
   CalibrateGeometryConfig c;
   c.robot = ReadScenarioRobot(r, scenario);
   const models::RobotDescription& d = models::RobotByName(c.robot);
-  if (d.reflector_sites.empty()) r.Required("robot").Fail("the " + c.robot + " carries no tracker reflectors");
+  if (d.reflector_sites.empty())
+    r.Required("robot").Fail("the " + c.robot + " carries no tracker reflectors");
   c.tracker = ReadSensorName(r, scenario, "tracker");
-  c.reflectors = static_cast<int>(
-      r.Integer("reflectors", c.reflectors, Range::Between(1, static_cast<double>(d.reflector_sites.size()))));
+  c.reflectors =
+      static_cast<int>(r.Integer("reflectors", c.reflectors,
+                                 Range::Between(1, static_cast<double>(d.reflector_sites.size()))));
   if (auto params = r.Optional("parameters")) {
-    const std::vector<calib::ModelParameter> irreducible = calib::IrreducibleParameters(d.chain, c.reflectors);
+    const std::vector<calib::ModelParameter> irreducible =
+        calib::IrreducibleParameters(d.chain, c.reflectors);
     for (const YamlValue& p : params->AsSequence()) {
       const std::string name = p.AsString();
       try {
         std::vector<std::string> one = {name};
-        GeometricModel(d.chain, std::vector<Eigen::Vector3d>(static_cast<size_t>(c.reflectors), Eigen::Vector3d::Zero()),
+        GeometricModel(d.chain,
+                       std::vector<Eigen::Vector3d>(static_cast<size_t>(c.reflectors),
+                                                    Eigen::Vector3d::Zero()),
                        one, Eigen::Isometry3d::Identity());
       } catch (const std::invalid_argument& e) {
         p.Fail(e.what());
@@ -228,30 +246,38 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
       c.parameters.push_back(name);
     }
   }
-  c.candidates = static_cast<int>(r.Integer("candidates", c.candidates, Range::Between(10, 100000)));
+  c.candidates =
+      static_cast<int>(r.Integer("candidates", c.candidates, Range::Between(10, 100000)));
   c.max_candidate_draws = static_cast<int>(
       r.Integer("max_candidate_draws", c.max_candidate_draws, Range::Between(10, 10000000)));
   c.poses = static_cast<int>(r.Integer("poses", c.poses, Range::Between(1, 10000)));
   if (c.poses > c.candidates) r.Required("poses").Fail("more poses than candidates");
   if (auto design = r.Optional("design")) {
     const std::string text = design->AsString();
-    if (text == "d_optimal") c.design = PoseDesign::kDOptimal;
-    else if (text == "test_pose") c.design = PoseDesign::kTestPose;
-    else if (text == "random") c.design = PoseDesign::kRandom;
-    else design->Fail("expected one of: d_optimal, test_pose, random; got '" + text + "'");
+    if (text == "d_optimal")
+      c.design = PoseDesign::kDOptimal;
+    else if (text == "test_pose")
+      c.design = PoseDesign::kTestPose;
+    else if (text == "random")
+      c.design = PoseDesign::kRandom;
+    else
+      design->Fail("expected one of: d_optimal, test_pose, random; got '" + text + "'");
   }
   c.compare_designs = r.Bool("compare_designs", c.compare_designs);
   c.test_poses = static_cast<int>(r.Integer("test_poses", c.test_poses, Range::Between(1, 10000)));
-  c.validation_poses = static_cast<int>(r.Integer("validation_poses", c.validation_poses, Range::Between(1, 10000)));
+  c.validation_poses =
+      static_cast<int>(r.Integer("validation_poses", c.validation_poses, Range::Between(1, 10000)));
   c.joint_margin_rad = r.Number("joint_margin_rad", c.joint_margin_rad, Range::Between(0, 0.5));
-  c.huber_threshold_sigma = r.Number("huber_threshold_sigma", c.huber_threshold_sigma, Range::Between(0, 100));
+  c.huber_threshold_sigma =
+      r.Number("huber_threshold_sigma", c.huber_threshold_sigma, Range::Between(0, 100));
   if (auto table = r.Optional("seed_table")) {
     for (const YamlValue& e : table->AsSequence()) {
       const std::string entry = e.AsString();
       const size_t digit = entry.find_first_of("0123456789");
       const std::string field = digit == std::string::npos ? entry : entry.substr(0, digit);
       const int j = digit == std::string::npos ? 0 : std::atoi(entry.c_str() + digit);
-      if ((field != "q" && field != "a" && field != "d" && field != "alpha") || j < 1 || j > d.num_joints()) {
+      if ((field != "q" && field != "a" && field != "d" && field != "alpha") || j < 1 ||
+          j > d.num_joints()) {
         e.Fail("expected a table entry q<j>, a<j>, d<j> or alpha<j> with j in 1.." +
                std::to_string(d.num_joints()) + ", got '" + entry + "'");
       }
@@ -263,9 +289,12 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
 
 const char* DesignName(PoseDesign d) {
   switch (d) {
-    case PoseDesign::kDOptimal: return "d_optimal";
-    case PoseDesign::kTestPose: return "test_pose";
-    case PoseDesign::kRandom: return "random";
+    case PoseDesign::kDOptimal:
+      return "d_optimal";
+    case PoseDesign::kTestPose:
+      return "test_pose";
+    case PoseDesign::kRandom:
+      return "random";
   }
   return "?";
 }
@@ -276,13 +305,28 @@ StepTypeInfo CalibrateGeometryStepType() {
   return {"calibrate_geometry",
           "geometric calibration with the laser tracker: design of experiments, identification, "
           "validation, scoring",
-          {"position_mean_before_mm", "position_rms_before_mm", "position_max_before_mm",
-           "position_mean_after_mm", "position_rms_after_mm", "position_max_after_mm",
-           "position_rms_after_true_mm", "position_max_after_true_mm", "tracker_noise_rms_mm",
-           "parameter_error_max_sigma", "parameter_error_rms_sigma", "sigma_over_crlb_max",
-           "rms_ratio_random_vs_optimal", "rms_ratio_test_pose_vs_optimal", "condition_number",
-           "parameters", "measurements", "missed_readings", "skipped_colliding",
-           "skipped_invisible", "seed_table_sign_errors", "seed_table_error_max_sigma"},
+          {"position_mean_before_mm",
+           "position_rms_before_mm",
+           "position_max_before_mm",
+           "position_mean_after_mm",
+           "position_rms_after_mm",
+           "position_max_after_mm",
+           "position_rms_after_true_mm",
+           "position_max_after_true_mm",
+           "tracker_noise_rms_mm",
+           "parameter_error_max_sigma",
+           "parameter_error_rms_sigma",
+           "sigma_over_crlb_max",
+           "rms_ratio_random_vs_optimal",
+           "rms_ratio_test_pose_vs_optimal",
+           "condition_number",
+           "parameters",
+           "measurements",
+           "missed_readings",
+           "skipped_colliding",
+           "skipped_invisible",
+           "seed_table_sign_errors",
+           "seed_table_error_max_sigma"},
           &Parse};
 }
 
@@ -297,11 +341,12 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   std::mt19937_64 rng(context.rng()());
 
   // ---- estimator: candidates and design on the nominal model ----
-  NominalCell cell(context.scenario().world.model_path, context.scenario().world.objects, description,
-                   c.reflectors, sensor.X_WS_declared, spec);
+  NominalCell cell(context.scenario().world.model_path, context.scenario().world.objects,
+                   description, c.reflectors, sensor.X_WS_declared, spec);
   std::vector<std::string> free = c.parameters;
   if (free.empty()) {
-    for (const calib::ModelParameter& p : calib::IrreducibleParameters(description.chain, c.reflectors)) {
+    for (const calib::ModelParameter& p :
+         calib::IrreducibleParameters(description.chain, c.reflectors)) {
       free.push_back(p.name);
     }
   }
@@ -310,23 +355,28 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
 
   CandidateStats stats;
   context.report_progress(0.0);
-  const std::vector<CandidatePose> candidates = cell.Draw(c.candidates, c.max_candidate_draws, c.joint_margin_rad, rng, &stats);
+  const std::vector<CandidatePose> candidates =
+      cell.Draw(c.candidates, c.max_candidate_draws, c.joint_margin_rad, rng, &stats);
   if (static_cast<int>(candidates.size()) < c.poses) {
-    throw std::runtime_error("only " + std::to_string(candidates.size()) + " usable candidate poses (" +
-                             std::to_string(stats.colliding) + " colliding, " + std::to_string(stats.invisible) +
+    throw std::runtime_error("only " + std::to_string(candidates.size()) +
+                             " usable candidate poses (" + std::to_string(stats.colliding) +
+                             " colliding, " + std::to_string(stats.invisible) +
                              " invisible to the tracker, of " + std::to_string(stats.drawn) +
                              " drawn); need " + std::to_string(c.poses));
   }
   CandidateStats other_stats;
-  const std::vector<CandidatePose> test = cell.Draw(c.test_poses, c.max_candidate_draws, c.joint_margin_rad, rng, &other_stats);
+  const std::vector<CandidatePose> test =
+      cell.Draw(c.test_poses, c.max_candidate_draws, c.joint_margin_rad, rng, &other_stats);
   const std::vector<CandidatePose> validation =
       cell.Draw(c.validation_poses, c.max_candidate_draws, c.joint_margin_rad, rng, &other_stats);
   if (static_cast<int>(validation.size()) < c.validation_poses) {
-    throw std::runtime_error("could not draw " + std::to_string(c.validation_poses) + " visible validation poses");
+    throw std::runtime_error("could not draw " + std::to_string(c.validation_poses) +
+                             " visible validation poses");
   }
 
   std::vector<Eigen::MatrixXd> J_candidates;
-  for (const CandidatePose& p : candidates) J_candidates.push_back(CandidateJacobian(prior, p, spec, true));
+  for (const CandidatePose& p : candidates)
+    J_candidates.push_back(CandidateJacobian(prior, p, spec, true));
   std::vector<Eigen::MatrixXd> J_test;
   for (const CandidatePose& p : test) J_test.push_back(CandidateJacobian(prior, p, spec, false));
   calib::PoseSelectionOptions selection;
@@ -342,9 +392,12 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   }
   auto select = [&](PoseDesign d) {
     switch (d) {
-      case PoseDesign::kDOptimal: return calib::SelectDOptimal(J_candidates, selection);
-      case PoseDesign::kTestPose: return calib::SelectTestPoseOptimal(J_candidates, J_test, selection);
-      case PoseDesign::kRandom: break;
+      case PoseDesign::kDOptimal:
+        return calib::SelectDOptimal(J_candidates, selection);
+      case PoseDesign::kTestPose:
+        return calib::SelectTestPoseOptimal(J_candidates, J_test, selection);
+      case PoseDesign::kRandom:
+        break;
     }
     return calib::SelectRandom(static_cast<int>(candidates.size()), selection);
   };
@@ -352,7 +405,8 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   // ---- measure and identify, per design ----
   std::vector<int> sites;
   for (int k = 0; k < c.reflectors; ++k) {
-    sites.push_back(mj_name2id(world.model(), mjOBJ_SITE, description.reflector_sites[static_cast<size_t>(k)].c_str()));
+    sites.push_back(mj_name2id(world.model(), mjOBJ_SITE,
+                               description.reflector_sites[static_cast<size_t>(k)].c_str()));
   }
   calib::IdentificationOptions options;
   options.huber_threshold_sigma = c.huber_threshold_sigma;
@@ -361,9 +415,11 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   for (size_t i = 0; i < designs.size(); ++i) {
     const calib::PoseSelection chosen = select(designs[i]);
     measured.push_back(Measure(world, robot, tracker, sites, candidates, chosen.selected));
-    estimates.push_back(IdentifyFrom(prior, measured.back().poses, options,
-                                     std::string("identification (") + DesignName(designs[i]) + " poses)"));
-    context.report_progress(0.2 + 0.6 * static_cast<double>(i + 1) / static_cast<double>(designs.size()));
+    estimates.push_back(
+        IdentifyFrom(prior, measured.back().poses, options,
+                     std::string("identification (") + DesignName(designs[i]) + " poses)"));
+    context.report_progress(0.2 +
+                            0.6 * static_cast<double>(i + 1) / static_cast<double>(designs.size()));
   }
   const Estimate& after = estimates.front();
   const std::vector<PoseMeasurement>& data = measured.front().poses;
@@ -371,15 +427,19 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   // "Before": the nominal geometry with the base and reflectors registered.
   std::vector<std::string> registration;
   for (const calib::ModelParameter& p : prior.parameters()) {
-    if (p.group == calib::ModelParameter::Group::kBase || p.group == calib::ModelParameter::Group::kReflector) {
+    if (p.group == calib::ModelParameter::Group::kBase ||
+        p.group == calib::ModelParameter::Group::kReflector) {
       registration.push_back(p.name);
     }
   }
-  const GeometricModel nominal_prior(description.chain, cell.reflectors_F(), registration, X_TB_declared);
-  const Estimate before = IdentifyFrom(nominal_prior, data, options, "registration of the nominal model");
+  const GeometricModel nominal_prior(description.chain, cell.reflectors_F(), registration,
+                                     X_TB_declared);
+  const Estimate before =
+      IdentifyFrom(nominal_prior, data, options, "registration of the nominal model");
 
   // Validation readings on fresh poses.
-  const MeasuredSet validation_set = Measure(world, robot, tracker, sites, validation, All(static_cast<int>(validation.size())));
+  const MeasuredSet validation_set =
+      Measure(world, robot, tracker, sites, validation, All(static_cast<int>(validation.size())));
   const ErrorStats e_before = Errors(before, validation_set.poses);
   const ErrorStats e_after = Errors(after, validation_set.poses);
 
@@ -436,15 +496,18 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
     max_z = std::max(max_z, z);
     sum_z2 += z * z;
     max_ratio = std::max(max_ratio, sigma[i] / crlb_sigma[i]);
-    params.rows.push_back({prior.parameters()[static_cast<size_t>(i)].name, Fmt("%+.4f", 1e3 * pi_true[i]),
-                           Fmt("%+.4f", 1e3 * after.result.pi[i]), Fmt("%.4f", 1e3 * sigma[i]),
-                           Fmt("%.4f", 1e3 * crlb_sigma[i]), Fmt("%.2f", z)});
+    params.rows.push_back({prior.parameters()[static_cast<size_t>(i)].name,
+                           Fmt("%+.4f", 1e3 * pi_true[i]), Fmt("%+.4f", 1e3 * after.result.pi[i]),
+                           Fmt("%.4f", 1e3 * sigma[i]), Fmt("%.4f", 1e3 * crlb_sigma[i]),
+                           Fmt("%.2f", z)});
   }
   context.AddTable(params);
 
   double seed_sign_errors = 0, seed_max_z = 0;
   if (!c.seed_table.empty()) {
-    Table seed{"Seed 001 table: recovered vs actual errors (m, rad)", {"parameter", "recovered", "actual", "sigma", "sign"}, {}};
+    Table seed{"Seed 001 table: recovered vs actual errors (m, rad)",
+               {"parameter", "recovered", "actual", "sigma", "sign"},
+               {}};
     for (const std::string& entry : c.seed_table) {
       const auto [index, sign] = MapTableEntry(description, after.model, candidates, entry);
       const double recovered = after.result.pi[index] * sign;
@@ -455,7 +518,9 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
       seed_max_z = std::max(seed_max_z, std::abs(recovered - actual) / sigma[index]);
       seed.rows.push_back({entry + " (" + prior.parameters()[static_cast<size_t>(index)].name + ")",
                            Fmt("%+.7f", recovered), Fmt("%+.7f", actual), Fmt("%.1e", sigma[index]),
-                           !injected ? "(none)" : sign_ok ? "right" : "WRONG"});
+                           !injected ? "(none)"
+                           : sign_ok ? "right"
+                                     : "WRONG"});
     }
     context.AddTable(seed);
   }
@@ -481,8 +546,10 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   context.SetMetric(name, "skipped_colliding", stats.colliding);
   context.SetMetric(name, "skipped_invisible", stats.invisible);
   for (size_t i = 1; i < designs.size(); ++i) {
-    if (designs[i] == PoseDesign::kRandom) context.SetMetric(name, "rms_ratio_random_vs_optimal", true_rms[i] / true_rms[0]);
-    if (designs[i] == PoseDesign::kTestPose) context.SetMetric(name, "rms_ratio_test_pose_vs_optimal", true_rms[i] / true_rms[0]);
+    if (designs[i] == PoseDesign::kRandom)
+      context.SetMetric(name, "rms_ratio_random_vs_optimal", true_rms[i] / true_rms[0]);
+    if (designs[i] == PoseDesign::kTestPose)
+      context.SetMetric(name, "rms_ratio_test_pose_vs_optimal", true_rms[i] / true_rms[0]);
   }
   if (!c.seed_table.empty()) {
     context.SetMetric(name, "seed_table_sign_errors", seed_sign_errors);

@@ -16,8 +16,8 @@ enum class PoseDesign { kDOptimal, kTestPose, kRandom };
 
 struct CalibrateGeometryConfig {
   std::string robot;
-  std::string tracker;     ///< name of a laser_tracker sensor
-  int reflectors = 1;      ///< how many of the robot's reflector sites are read
+  std::string tracker;  ///< name of a laser_tracker sensor
+  int reflectors = 1;   ///< how many of the robot's reflector sites are read
   /// Free parameters: empty = the whole irreducible set.
   std::vector<std::string> parameters;
   int candidates = 1000;

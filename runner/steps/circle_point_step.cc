@@ -38,7 +38,7 @@ struct CirclePointConfig {
   int nest_readings = 5;
   calib::CircleFitOptions fit;
   int monte_carlo_trials = 0;
-  int runs = 1;  // repetitions of each sweep (Table 2's measured points are 2 runs)
+  int runs = 1;       // repetitions of each sweep (Table 2's measured points are 2 runs)
   int seed_test = 0;  // which of the seed's Table 3/4 columns to print beside ours
 };
 
@@ -71,9 +71,10 @@ const SeedRow kSeedTable3[] = {
     {"beta2", 0.0541, 0.0022, {0.0533, 0.0509, 0.0531, 0.0554, 0.0565, 0.0547}},
 };
 // Seed 002 Table 4: nominal avg, max; circle point avg, max (mm); improvement (%).
-const double kSeedTable4[6][5] = {{1.3444, 4.8369, 1.5587, 4.0045, -13.75}, {0.4619, 1.7168, 0.4031, 1.4906, 14.59},
-                                  {0.4883, 1.7035, 0.4152, 1.4652, 17.61}, {0.4363, 1.5403, 0.2901, 1.3057, 50.40},
-                                  {0.4406, 1.5653, 0.2946, 1.3151, 49.56}, {0.4399, 1.5716, 0.2907, 1.3083, 51.32}};
+const double kSeedTable4[6][5] = {
+    {1.3444, 4.8369, 1.5587, 4.0045, -13.75}, {0.4619, 1.7168, 0.4031, 1.4906, 14.59},
+    {0.4883, 1.7035, 0.4152, 1.4652, 17.61},  {0.4363, 1.5403, 0.2901, 1.3057, 50.40},
+    {0.4406, 1.5653, 0.2946, 1.3151, 49.56},  {0.4399, 1.5716, 0.2907, 1.3083, 51.32}};
 
 const SeedRow* FindSeedRow(const std::string& name) {
   for (const SeedRow& r : kSeedTable3) {
@@ -101,9 +102,19 @@ class CirclePointStep : public Step {
 };
 
 std::vector<std::string> Metrics() {
-  return {"points", "lost_readings", "ill_conditioned_circles", "distance_error_avg_nominal_mm",
-          "distance_error_max_nominal_mm", "distance_error_avg_cp_mm", "distance_error_max_cp_mm", "improvement_pct",
-          "dh_max_abs_error_mm", "dh_max_abs_error_deg", "dh_max_error_over_sigma", "dh_error_*", "dh_sigma_*",
+  return {"points",
+          "lost_readings",
+          "ill_conditioned_circles",
+          "distance_error_avg_nominal_mm",
+          "distance_error_max_nominal_mm",
+          "distance_error_avg_cp_mm",
+          "distance_error_max_cp_mm",
+          "improvement_pct",
+          "dh_max_abs_error_mm",
+          "dh_max_abs_error_deg",
+          "dh_max_error_over_sigma",
+          "dh_error_*",
+          "dh_sigma_*",
           "simulated_time_s"};
 }
 
@@ -115,7 +126,8 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
   const models::RobotDescription& d = models::RobotByName(c.robot);
   const int n = d.num_joints();
   c.tracker = ReadSensorName(r, scenario, "tracker");
-  c.target_site = r.String("target_site", d.reflector_sites.empty() ? "" : d.reflector_sites.front());
+  c.target_site =
+      r.String("target_site", d.reflector_sites.empty() ? "" : d.reflector_sites.front());
   // Angle convention of the sweeps: the table's θ, or KUKA's controller
   // angles A (θ2 = −A2, θ3 = −A3 for the KR5, see robot_catalog.cc).
   Eigen::VectorXd sign = Eigen::VectorXd::Ones(n);
@@ -137,7 +149,8 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
     SweepSpec sw;
     sw.joint = j;
     const YamlValue joint = s.Required("joint");
-    if (joint.AsInteger() != j + 1) joint.Fail("expected joint " + std::to_string(j + 1) + " (sweeps in joint order)");
+    if (joint.AsInteger() != j + 1)
+      joint.Fail("expected joint " + std::to_string(j + 1) + " (sweeps in joint order)");
     sw.start_rad = s.Required("start_deg").AsNumber() * kDeg * sign[j];
     sw.end_rad = s.Required("end_deg").AsNumber() * kDeg * sign[j];
     const YamlValue points = s.Required("points");
@@ -145,8 +158,9 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
     for (const double q : {sw.start_rad, sw.end_rad}) {
       if (q < d.q_min_rad[j] || q > d.q_max_rad[j]) {
         s.self().Fail("joint " + std::to_string(j + 1) + " angle " + F("%.2f", q / kDeg) +
-                      " deg (table convention) is outside the limits [" + F("%.1f", d.q_min_rad[j] / kDeg) + ", " +
-                      F("%.1f", d.q_max_rad[j] / kDeg) + "]");
+                      " deg (table convention) is outside the limits [" +
+                      F("%.1f", d.q_min_rad[j] / kDeg) + ", " + F("%.1f", d.q_max_rad[j] / kDeg) +
+                      "]");
       }
     }
     sw.hold_rad = d.q_home_rad;
@@ -155,7 +169,8 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
       for (int i = 0; i < j; ++i) {
         if (std::abs(sw.hold_rad[i] - d.q_home_rad[i]) > 1e-9) {
           hold->Fail("joint " + std::to_string(i + 1) +
-                     " comes before the swept joint and must be held at home: every axis must be measured in the "
+                     " comes before the swept joint and must be held at home: every axis must be "
+                     "measured in the "
                      "same configuration of the joints before it");
         }
       }
@@ -165,12 +180,15 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
   }
   c.runs = static_cast<int>(r.Integer("runs", 1, Range::Between(1, 100)));
   c.speed_fraction = r.Number("speed_percent", 3.0, Range::Between(0.01, 100)) / 100.0;
-  c.transfer_speed_fraction = r.Number("transfer_speed_percent", 20.0, Range::Between(0.01, 100)) / 100.0;
+  c.transfer_speed_fraction =
+      r.Number("transfer_speed_percent", 20.0, Range::Between(0.01, 100)) / 100.0;
   c.settle_s = r.Number("settle_s", c.settle_s, Range::Between(0, 10));
   if (auto nests = r.Optional("base_nests")) {
     MapReader b(*nests);
-    for (const YamlValue& s : b.Required("sites").AsSequence()) c.nest_sites.push_back(s.AsString());
-    for (const YamlValue& p : b.Required("nominal_m").AsSequence()) c.nest_nominal_B.push_back(p.AsVector(3));
+    for (const YamlValue& s : b.Required("sites").AsSequence())
+      c.nest_sites.push_back(s.AsString());
+    for (const YamlValue& p : b.Required("nominal_m").AsSequence())
+      c.nest_nominal_B.push_back(p.AsVector(3));
     if (c.nest_sites.size() != c.nest_nominal_B.size() || c.nest_sites.size() < 3) {
       nests->Fail("expected at least 3 sites with one nominal position each");
     }
@@ -179,10 +197,13 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
   } else {
     r.Required("base_nests");
   }
-  c.fit.min_points = static_cast<int>(r.Integer("min_points", c.fit.min_points, Range::Between(3, 1000)));
+  c.fit.min_points =
+      static_cast<int>(r.Integer("min_points", c.fit.min_points, Range::Between(3, 1000)));
   c.fit.min_arc_deg = r.Number("min_arc_deg", c.fit.min_arc_deg, Range::Between(0, 359));
-  c.fit.max_center_sigma_m = r.Number("max_center_sigma_mm", c.fit.max_center_sigma_m * 1e3, Range::Positive()) * 1e-3;
-  c.monte_carlo_trials = static_cast<int>(r.Integer("monte_carlo_trials", 0, Range::Between(0, 10000)));
+  c.fit.max_center_sigma_m =
+      r.Number("max_center_sigma_mm", c.fit.max_center_sigma_m * 1e3, Range::Positive()) * 1e-3;
+  c.monte_carlo_trials =
+      static_cast<int>(r.Integer("monte_carlo_trials", 0, Range::Between(0, 10000)));
   c.seed_test = static_cast<int>(r.Integer("seed_test", 0, Range::Between(0, 6)));
   return std::make_unique<CirclePointStep>(std::move(c));
 }
@@ -213,7 +234,8 @@ void CirclePointStep::MoveTo(RunContext& context, const Eigen::VectorXd& q, doub
 namespace {
 
 // Draws a tracker reading's Cartesian noise for a point in the station frame.
-Eigen::Vector3d Noisy(const sim::LaserTrackerOptions& noise, const Eigen::Vector3d& p_S, std::mt19937_64& rng) {
+Eigen::Vector3d Noisy(const sim::LaserTrackerOptions& noise, const Eigen::Vector3d& p_S,
+                      std::mt19937_64& rng) {
   const Eigen::Matrix3d L = sim::CartesianCovariance(noise, p_S).llt().matrixL();
   std::normal_distribution<double> unit(0.0, 1.0);
   const double a = unit(rng), b = unit(rng), c = unit(rng);
@@ -254,8 +276,9 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
       ++ok;
     }
     if (ok == 0) {
-      throw std::runtime_error("base nest '" + site_name +
-                               "' gave no tracker reading (line of sight blocked or out of range): move the tracker");
+      throw std::runtime_error(
+          "base nest '" + site_name +
+          "' gave no tracker reading (line of sight blocked or out of range): move the tracker");
     }
     nests_M.push_back(sum / ok);
   }
@@ -274,22 +297,22 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
     sweep.joint = sw.joint;
     Eigen::VectorXd target_q = sw.hold_rad;
     for (int run = 0; run < c_.runs; ++run) {
-    for (int k = 0; k < sw.points; ++k) {
-      // Seed Table 2: angle step = range / points, starting at the start angle.
-      target_q[sw.joint] = sw.start_rad + (sw.end_rad - sw.start_rad) * k / sw.points;
-      MoveTo(context, target_q, k == 0 ? c_.transfer_speed_fraction : c_.speed_fraction);
-      world.Forward();
-      ++total;
-      const sim::TrackerReading reading = tracker.Measure(world, target);
-      if (!reading.ok()) {
-        ++lost;
-        ++lost_per_joint[static_cast<size_t>(sw.joint)];
-        continue;
+      for (int k = 0; k < sw.points; ++k) {
+        // Seed Table 2: angle step = range / points, starting at the start angle.
+        target_q[sw.joint] = sw.start_rad + (sw.end_rad - sw.start_rad) * k / sw.points;
+        MoveTo(context, target_q, k == 0 ? c_.transfer_speed_fraction : c_.speed_fraction);
+        world.Forward();
+        ++total;
+        const sim::TrackerReading reading = tracker.Measure(world, target);
+        if (!reading.ok()) {
+          ++lost;
+          ++lost_per_joint[static_cast<size_t>(sw.joint)];
+          continue;
+        }
+        world.ReadJointState(robot, &q, &dq);
+        sweep.p_M.push_back(reading.Cartesian());
+        sweep.q.push_back(q);
       }
-      world.ReadJointState(robot, &q, &dq);
-      sweep.p_M.push_back(reading.Cartesian());
-      sweep.q.push_back(q);
-    }
     }
     art.sweeps.push_back(std::move(sweep));
     MoveTo(context, d.q_home_rad, c_.transfer_speed_fraction);
@@ -304,8 +327,8 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   } catch (const std::invalid_argument& e) {
     std::string gaps;
     for (int j = 0; j < n; ++j) {
-      gaps += (j ? ", " : "") + std::to_string(art.sweeps[static_cast<size_t>(j)].p_M.size()) + "/" +
-              std::to_string(c_.runs * c_.sweeps[static_cast<size_t>(j)].points);
+      gaps += (j ? ", " : "") + std::to_string(art.sweeps[static_cast<size_t>(j)].p_M.size()) +
+              "/" + std::to_string(c_.runs * c_.sweeps[static_cast<size_t>(j)].points);
     }
     throw std::runtime_error(std::string("circle point analysis impossible: ") + e.what() +
                              " (readings per joint: " + gaps + ")");
@@ -324,8 +347,8 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   const Eigen::Vector3d target_nominal_F = Eigen::Vector3d(0.1, 0.0, 0.03);
   const calib::DistanceErrors nom =
       calib::PairwiseDistanceErrors(all_p, calib::ModelPoints(nominal, all_q, target_nominal_F));
-  const calib::DistanceErrors cp =
-      calib::PairwiseDistanceErrors(all_p, calib::ModelPoints(art.result.model.chain, all_q, art.result.reflector_F));
+  const calib::DistanceErrors cp = calib::PairwiseDistanceErrors(
+      all_p, calib::ModelPoints(art.result.model.chain, all_q, art.result.reflector_F));
   art.cp_average_m = cp.average_m;
   art.cp_max_m = cp.max_m;
 
@@ -351,8 +374,8 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
         const Eigen::Vector3d exact = X_MB * p;
         nests.push_back(exact + (Noisy(noise, exact, rng) - exact) / std::sqrt(c_.nest_readings));
       }
-      const calib::CirclePointResult trial =
-          calib::AnalyseCirclePoint(synthetic, calib::FitFrameFromPoints(c_.nest_nominal_B, nests), d.chain, c_.fit);
+      const calib::CirclePointResult trial = calib::AnalyseCirclePoint(
+          synthetic, calib::FitFrameFromPoints(c_.nest_nominal_B, nests), d.chain, c_.fit);
       const std::vector<calib::TableRow> tr = calib::Table3Rows(trial.model.chain);
       for (size_t k = 0; k < rows.size(); ++k) {
         sum[k] += tr[k].value;
@@ -361,7 +384,8 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
     }
     const double m = c_.monte_carlo_trials;
     for (size_t k = 0; k < rows.size(); ++k) {
-      sigma[k] = std::sqrt(std::max(0.0, sum2[k] / m - (sum[k] / m) * (sum[k] / m)) * m / std::max(1.0, m - 1));
+      sigma[k] = std::sqrt(std::max(0.0, sum2[k] / m - (sum[k] / m) * (sum[k] / m)) * m /
+                           std::max(1.0, m - 1));
     }
   }
 
@@ -375,19 +399,22 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   const std::vector<calib::TableRow> nominal_rows = calib::Table3Rows(d.chain);
 
   // Tables on stdout.
-  std::printf("\n[%s] circle point method, %d/%d readings (%d lost: blocked %d, outside acceptance %d, out of range %d),"
-              " %.1f s simulated, analysis %.1f ms\n",
-              name.c_str(), total - lost, total, lost, tracker.blocked_count() - blocked0,
-              tracker.outside_acceptance_count() - outside0, tracker.out_of_range_count() - range0, simulated,
-              analysis_ms);
+  std::printf(
+      "\n[%s] circle point method, %d/%d readings (%d lost: blocked %d, outside acceptance %d, out "
+      "of range %d),"
+      " %.1f s simulated, analysis %.1f ms\n",
+      name.c_str(), total - lost, total, lost, tracker.blocked_count() - blocked0,
+      tracker.outside_acceptance_count() - outside0, tracker.out_of_range_count() - range0,
+      simulated, analysis_ms);
   std::printf("lost readings per joint sweep:");
   for (int j = 0; j < n; ++j) std::printf(" %d", lost_per_joint[static_cast<size_t>(j)]);
   std::printf("\n%s", art.result.FullReport().c_str());
   std::printf("reflector in flange frame: (%.4f, %.4f, %.4f) mm (nominal 100, 0, 30)\n",
-              art.result.reflector_F.x() * 1e3, art.result.reflector_F.y() * 1e3, art.result.reflector_F.z() * 1e3);
+              art.result.reflector_F.x() * 1e3, art.result.reflector_F.y() * 1e3,
+              art.result.reflector_F.z() * 1e3);
   std::printf("\nTable 3 layout. Circle Point kinematic parameters (mm, deg)\n");
-  std::printf("%-8s %10s %10s %10s %10s %10s %10s", "", "Nom.", "Seed avg", "Injected", "This test", "Error",
-              "Seed s2-6");
+  std::printf("%-8s %10s %10s %10s %10s %10s %10s", "", "Nom.", "Seed avg", "Injected", "This test",
+              "Error", "Seed s2-6");
   if (c_.monte_carlo_trials > 0) std::printf(" %10s %8s", "MC sigma", "|e|/sig");
   if (c_.seed_test > 0) std::printf(" %10s", ("Seed t" + std::to_string(c_.seed_test)).c_str());
   std::printf("\n");
@@ -395,8 +422,9 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   for (size_t k = 0; k < rows.size(); ++k) {
     const double err = rows[k].value - truth_rows[k].value;
     const SeedRow* seed = FindSeedRow(rows[k].name);
-    std::printf("%-8s %10.4f %10.4f %10.4f %10.4f %10.4f %10.4f", (rows[k].name + " ").c_str(), nominal_rows[k].value,
-                seed ? seed->avg : 0.0, truth_rows[k].value, rows[k].value, err, seed ? seed->sigma : 0.0);
+    std::printf("%-8s %10.4f %10.4f %10.4f %10.4f %10.4f %10.4f", (rows[k].name + " ").c_str(),
+                nominal_rows[k].value, seed ? seed->avg : 0.0, truth_rows[k].value, rows[k].value,
+                err, seed ? seed->sigma : 0.0);
     if (c_.monte_carlo_trials > 0) {
       const double z = sigma[k] > 0 ? std::abs(err) / sigma[k] : 0.0;
       max_z = std::max(max_z, z);
@@ -406,25 +434,31 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
     if (c_.seed_test > 0 && seed) std::printf(" %10.4f", seed->tests[c_.seed_test - 1]);
     std::printf("\n");
     context.SetMetric(name, "dh_error_" + rows[k].name + "_" + rows[k].unit, err);
-    if (rows[k].unit == "mm") max_mm = std::max(max_mm, std::abs(err));
-    else max_deg = std::max(max_deg, std::abs(err));
+    if (rows[k].unit == "mm")
+      max_mm = std::max(max_mm, std::abs(err));
+    else
+      max_deg = std::max(max_deg, std::abs(err));
   }
   const double improvement = 100.0 * (nom.average_m - cp.average_m) / cp.average_m;
-  std::printf("\nTable 4 layout. Error comparison between nominal and Circle Point parameters (%ld pairs)\n",
-              cp.pairs);
-  std::printf("%-12s %12s %12s %12s %12s %12s\n", "", "Nom avg mm", "Nom max mm", "CP avg mm", "CP max mm",
-              "Improvement");
-  std::printf("%-12s %12.4f %12.4f %12.4f %12.4f %11.2f%%\n", "this run", nom.average_m * 1e3, nom.max_m * 1e3,
-              cp.average_m * 1e3, cp.max_m * 1e3, improvement);
+  std::printf(
+      "\nTable 4 layout. Error comparison between nominal and Circle Point parameters (%ld "
+      "pairs)\n",
+      cp.pairs);
+  std::printf("%-12s %12s %12s %12s %12s %12s\n", "", "Nom avg mm", "Nom max mm", "CP avg mm",
+              "CP max mm", "Improvement");
+  std::printf("%-12s %12.4f %12.4f %12.4f %12.4f %11.2f%%\n", "this run", nom.average_m * 1e3,
+              nom.max_m * 1e3, cp.average_m * 1e3, cp.max_m * 1e3, improvement);
   if (c_.seed_test > 0) {
     const double* s = kSeedTable4[c_.seed_test - 1];
-    std::printf("%-12s %12.4f %12.4f %12.4f %12.4f %11.2f%%\n", ("seed test " + std::to_string(c_.seed_test)).c_str(),
-                s[0], s[1], s[2], s[3], s[4]);
+    std::printf("%-12s %12.4f %12.4f %12.4f %12.4f %11.2f%%\n",
+                ("seed test " + std::to_string(c_.seed_test)).c_str(), s[0], s[1], s[2], s[3],
+                s[4]);
   }
   std::fflush(stdout);
 
   int ill = 0;
-  for (const calib::CircleFit& f : art.result.circles) ill += f.status != calib::CircleFit::Status::kOk;
+  for (const calib::CircleFit& f : art.result.circles)
+    ill += f.status != calib::CircleFit::Status::kOk;
   context.SetMetric(name, "points", total - lost);
   context.SetMetric(name, "lost_readings", lost);
   context.SetMetric(name, "ill_conditioned_circles", ill);
@@ -442,8 +476,9 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
 
 StepTypeInfo CirclePointCalibrationStepType() {
   return {"circle_point_calibration",
-          "seed 002: joint-by-joint tracker sweeps, circle point DH/Hayati table, pair-distance criterion", Metrics(),
-          &Parse};
+          "seed 002: joint-by-joint tracker sweeps, circle point DH/Hayati table, pair-distance "
+          "criterion",
+          Metrics(), &Parse};
 }
 
 }  // namespace testbed::runner

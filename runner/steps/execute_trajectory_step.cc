@@ -35,14 +35,18 @@ std::unique_ptr<Step> ParseExecuteTrajectory(MapReader& r, const Scenario& scena
   ExecuteTrajectoryConfig step;
   step.trajectory_step = r.Required("trajectory").AsString();
   step.model_step = r.String("model", "");
-  if (auto kp = r.Optional("kp_Nm_per_rad")) step.kp_Nm_per_rad = kp->AsVector(-1, Range::AtLeast(0));
-  if (auto kd = r.Optional("kd_Nms_per_rad")) step.kd_Nms_per_rad = kd->AsVector(-1, Range::AtLeast(0));
+  if (auto kp = r.Optional("kp_Nm_per_rad"))
+    step.kp_Nm_per_rad = kp->AsVector(-1, Range::AtLeast(0));
+  if (auto kd = r.Optional("kd_Nms_per_rad"))
+    step.kd_Nms_per_rad = kd->AsVector(-1, Range::AtLeast(0));
   step.settle_s = r.Number("settle_s", step.settle_s, Range::Between(0, 60));
-  step.control_rate_hz = r.Number("control_rate_hz", step.control_rate_hz, Range::Between(1, 10000));
+  step.control_rate_hz =
+      r.Number("control_rate_hz", step.control_rate_hz, Range::Between(1, 10000));
   const double ratio = 1.0 / (scenario.world.timestep_s * step.control_rate_hz);
   if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1.0 - 1e-9) {
     const std::optional<YamlValue> rate = r.Optional("control_rate_hz");
-    (rate ? *rate : r.self()).Fail("the physics rate must be an integer multiple of control_rate_hz");
+    (rate ? *rate : r.self())
+        .Fail("the physics rate must be an integer multiple of control_rate_hz");
   }
   if (auto render = r.Optional("render")) step.render = ParseRenderSettings(*render);
   return std::make_unique<ExecuteTrajectoryStep>(std::move(step));
@@ -71,8 +75,8 @@ class SampledReference {
     const size_t k = std::min(q_.size() - 2, static_cast<size_t>(t / dt_));
     const double u = t / dt_ - static_cast<double>(k);
     const double u2 = u * u, u3 = u2 * u;
-    out->q = (2 * u3 - 3 * u2 + 1) * q_[k] + (u3 - 2 * u2 + u) * dt_ * dq_[k] + (-2 * u3 + 3 * u2) * q_[k + 1] +
-             (u3 - u2) * dt_ * dq_[k + 1];
+    out->q = (2 * u3 - 3 * u2 + 1) * q_[k] + (u3 - 2 * u2 + u) * dt_ * dq_[k] +
+             (-2 * u3 + 3 * u2) * q_[k + 1] + (u3 - u2) * dt_ * dq_[k + 1];
     out->dq = ((6 * u2 - 6 * u) / dt_) * q_[k] + (3 * u2 - 4 * u + 1) * dq_[k] +
               ((-6 * u2 + 6 * u) / dt_) * q_[k + 1] + (3 * u2 - 2 * u) * dq_[k + 1];
     out->ddq = (1 - u) * ddq_[k] + u * ddq_[k + 1];
@@ -104,20 +108,24 @@ StepTypeInfo ExecuteTrajectoryStepType() {
 
 void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& context) const {
   const ExecuteTrajectoryConfig& step = config_;
-  const PlannedMotion& motion = context.Artifact<PlannedMotion>(step.trajectory_step, "a planned motion");
+  const PlannedMotion& motion =
+      context.Artifact<PlannedMotion>(step.trajectory_step, "a planned motion");
   sim::World& world = context.world();
   const sim::RobotBinding& robot = world.Robot(motion.robot);
   const models::RobotDescription& description = *robot.description;
   const int n = robot.num_joints();
   if (step.kp_Nm_per_rad.size() > 0 && step.kp_Nm_per_rad.size() != n) {
-    throw std::runtime_error("step '" + step_name + "': kp_Nm_per_rad needs " + std::to_string(n) + " values");
+    throw std::runtime_error("step '" + step_name + "': kp_Nm_per_rad needs " + std::to_string(n) +
+                             " values");
   }
   if (step.kd_Nms_per_rad.size() > 0 && step.kd_Nms_per_rad.size() != n) {
-    throw std::runtime_error("step '" + step_name + "': kd_Nms_per_rad needs " + std::to_string(n) + " values");
+    throw std::runtime_error("step '" + step_name + "': kd_Nms_per_rad needs " + std::to_string(n) +
+                             " values");
   }
   models::KinematicChain chain = motion.chain;
   if (!step.model_step.empty()) {
-    chain = context.Artifact<models::KinematicChain>(step.model_step, "a kinematic model (models::KinematicChain)");
+    chain = context.Artifact<models::KinematicChain>(step.model_step,
+                                                     "a kinematic model (models::KinematicChain)");
   }
   models::ChainData chain_data = chain.MakeData();
   const SampledReference reference(motion.trajectory);
@@ -125,7 +133,8 @@ void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& contex
   // Scoring world: the planner's shapes placed on the TRUE simulated bodies.
   planning::CollisionWorld::Options scoring_options;
   scoring_options.reference_q = motion.reference_q;
-  planning::CollisionWorld scoring(motion.collision_model, chain, motion.obstacles, scoring_options);
+  planning::CollisionWorld scoring(motion.collision_model, chain, motion.obstacles,
+                                   scoring_options);
   std::vector<int> body_ids;
   for (const std::string& body : motion.collision_model.link_bodies) {
     const int id = mj_name2id(world.model(), mjOBJ_BODY, body.c_str());
@@ -138,10 +147,11 @@ void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& contex
     for (size_t l = 0; l < body_ids.size(); ++l) {
       const int b = body_ids[l];
       Eigen::Isometry3d X_WBody = Eigen::Isometry3d::Identity();
-      X_WBody.translation() = Eigen::Vector3d(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
-      X_WBody.linear() =
-          Eigen::Quaterniond(d->xquat[4 * b], d->xquat[4 * b + 1], d->xquat[4 * b + 2], d->xquat[4 * b + 3])
-              .toRotationMatrix();
+      X_WBody.translation() =
+          Eigen::Vector3d(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+      X_WBody.linear() = Eigen::Quaterniond(d->xquat[4 * b], d->xquat[4 * b + 1],
+                                            d->xquat[4 * b + 2], d->xquat[4 * b + 3])
+                             .toRotationMatrix();
       X_WL[l] = X_WBody * motion.collision_model.X_LBody[l].inverse();
     }
     scoring.SetLinkPoses(X_WL);
@@ -149,7 +159,8 @@ void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& contex
   };
 
   RobotServo& servo = context.Servo(motion.robot);
-  const int period = static_cast<int>(std::lround(1.0 / (step.control_rate_hz * world.timestep_s())));
+  const int period =
+      static_cast<int>(std::lround(1.0 / (step.control_rate_hz * world.timestep_s())));
   const double duration = reference.duration_s() + step.settle_s;
   const long total_steps = std::lround(duration / world.timestep_s());
 
@@ -168,17 +179,22 @@ void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& contex
     line.width = 0.006;
     line.width_unit = sim::LineWidthUnit::kMeters;
     overlay.polylines.push_back(line);
-    overlay.markers.push_back({{motion.start_target_m.x(), motion.start_target_m.y(), motion.start_target_m.z()},
-                               0.012, {0.2f, 0.4f, 1.0f, 1.0f}});
-    overlay.markers.push_back({{motion.goal_target_m.x(), motion.goal_target_m.y(), motion.goal_target_m.z()},
-                               0.012, {1.0f, 0.6f, 0.1f, 1.0f}});
+    overlay.markers.push_back(
+        {{motion.start_target_m.x(), motion.start_target_m.y(), motion.start_target_m.z()},
+         0.012,
+         {0.2f, 0.4f, 1.0f, 1.0f}});
+    overlay.markers.push_back(
+        {{motion.goal_target_m.x(), motion.goal_target_m.y(), motion.goal_target_m.z()},
+         0.012,
+         {1.0f, 0.6f, 0.1f, 1.0f}});
   }
 
   auto execute = [&](Feedforward feedforward, bool render, int run_index) {
     RunScore score;
     servo.Configure(step.kp_Nm_per_rad, step.kd_Nms_per_rad, feedforward);
     world.SetJointState(robot, motion.trajectory.q.front(), Eigen::VectorXd::Zero(n));
-    servo.reference() = {Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
+    servo.reference() = {Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n),
+                         Eigen::VectorXd::Zero(n)};
     reference.Sample(0.0, &servo.reference());
     if (render && context.recorder() && step.render) {
       context.overlay() = overlay;
@@ -194,7 +210,8 @@ void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& contex
         score.joint_sq_sum += (q_ref - q).squaredNorm();
         score.joint_max = std::max(score.joint_max, (q_ref - q).cwiseAbs().maxCoeff());
         chain.ForwardKinematics(q_ref, &chain_data);
-        const double ee = (world.FlangePose(robot).translation() - chain_data.X_WT.translation()).norm();
+        const double ee =
+            (world.FlangePose(robot).translation() - chain_data.X_WT.translation()).norm();
         score.ee_sq_sum += ee * ee;
         score.ee_max = std::max(score.ee_max, ee);
         score.clearance_min = std::min(score.clearance_min, true_clearance());
@@ -204,11 +221,13 @@ void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& contex
       if (control_tick) {
         for (int i = 0; i < n; ++i) {
           const double tau = world.data()->ctrl[robot.actuator_id[i]];
-          score.torque_ratio_max = std::max(score.torque_ratio_max, std::abs(tau) / description.tau_max_Nm[i]);
+          score.torque_ratio_max =
+              std::max(score.torque_ratio_max, std::abs(tau) / description.tau_max_Nm[i]);
         }
       }
       if ((k & 255) == 0) {
-        context.report_progress((run_index + static_cast<double>(k) / static_cast<double>(total_steps)) / 3.0);
+        context.report_progress(
+            (run_index + static_cast<double>(k) / static_cast<double>(total_steps)) / 3.0);
       }
     }
     if (render && context.recorder() && step.render) {
@@ -228,14 +247,17 @@ void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& contex
   servo.Configure(step.kp_Nm_per_rad, step.kd_Nms_per_rad, Feedforward::kGravity);
   servo.HoldCurrent(world);
 
-  auto rms = [n](const RunScore& s) { return std::sqrt(s.joint_sq_sum / static_cast<double>(s.samples * n)); };
+  auto rms = [n](const RunScore& s) {
+    return std::sqrt(s.joint_sq_sum / static_cast<double>(s.samples * n));
+  };
   auto finite_mm = [](double d) { return std::isfinite(d) ? 1e3 * d : 0.0; };
   context.SetMetric(step_name, "joint_rms_rad", rms(full));
   context.SetMetric(step_name, "joint_max_error_rad", full.joint_max);
   context.SetMetric(step_name, "joint_rms_no_feedforward_rad", rms(none));
   context.SetMetric(step_name, "joint_rms_gravity_only_rad", rms(gravity));
   context.SetMetric(step_name, "joint_rms_ratio", rms(none) / std::max(rms(full), 1e-12));
-  context.SetMetric(step_name, "ee_rms_error_mm", 1e3 * std::sqrt(full.ee_sq_sum / static_cast<double>(full.samples)));
+  context.SetMetric(step_name, "ee_rms_error_mm",
+                    1e3 * std::sqrt(full.ee_sq_sum / static_cast<double>(full.samples)));
   context.SetMetric(step_name, "ee_max_error_mm", 1e3 * full.ee_max);
   context.SetMetric(step_name, "ee_max_error_no_feedforward_mm", 1e3 * none.ee_max);
   context.SetMetric(step_name, "goal_error_mm", 1e3 * full.goal_error);

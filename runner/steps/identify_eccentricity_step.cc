@@ -37,16 +37,19 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
   const YamlValue from = r.Required("from");
   c.from = from.AsString();
   bool found = false;
-  for (const StepSpec& s : scenario.steps) found = found || (s.name == c.from && s.type == "circle_point_calibration");
+  for (const StepSpec& s : scenario.steps)
+    found = found || (s.name == c.from && s.type == "circle_point_calibration");
   if (!found) from.Fail("no earlier circle_point_calibration step named '" + c.from + "'");
   if (auto fixed = r.Optional("fixed_circles")) {
     c.fixed_circles.clear();
     const Eigen::VectorXd v = fixed->AsVector(-1, Range::Between(1, 64));
     for (int i = 0; i < v.size(); ++i) c.fixed_circles.push_back(static_cast<int>(v[i]) - 1);
   }
-  c.options.max_iterations = static_cast<int>(r.Integer("max_iterations", c.options.max_iterations, Range::Between(1, 1000)));
+  c.options.max_iterations = static_cast<int>(
+      r.Integer("max_iterations", c.options.max_iterations, Range::Between(1, 1000)));
   c.options.sine_cosine_start = r.Bool("sine_cosine_start", c.options.sine_cosine_start);
-  c.options.prior_weight_m = r.Number("prior_weight_um", c.options.prior_weight_m * 1e6, Range::Between(0, 1e6)) * 1e-6;
+  c.options.prior_weight_m =
+      r.Number("prior_weight_um", c.options.prior_weight_m * 1e6, Range::Between(0, 1e6)) * 1e-6;
   return std::make_unique<IdentifyEccentricityStep>(std::move(c));
 }
 
@@ -74,14 +77,16 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(std::string("eccentricity identification impossible: ") + e.what());
   }
-  const double solve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double solve_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
   // Scoring: the injected eccentricities (truth), if any.
   const int n = model.chain().num_joints();
   std::vector<sim::JointMotionErrors> truth(static_cast<size_t>(n));
   bool injected = false;
   try {
-    truth = context.Artifact<std::vector<sim::JointMotionErrors>>("truth:eccentricity:" + art.robot, "");
+    truth = context.Artifact<std::vector<sim::JointMotionErrors>>("truth:eccentricity:" + art.robot,
+                                                                  "");
     injected = true;
   } catch (const std::runtime_error&) {
   }
@@ -99,12 +104,15 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
     std::printf("\n%s — injected%s / identified\n%-8s", titles[t], injected ? "" : " (none)", "");
     for (int k = 0; k < 5; ++k) std::printf(" %25s", t == 2 ? cols[k] + 0 : cols[k]);
     std::printf("\n");
-    const Eigen::MatrixXd& id = t == 0 ? result.parameters.D : t == 1 ? result.parameters.A : result.parameters.phi;
+    const Eigen::MatrixXd& id = t == 0   ? result.parameters.D
+                                : t == 1 ? result.parameters.A
+                                         : result.parameters.phi;
     for (int j = 0; j < n; ++j) {
       std::printf("Joint %d ", j + 1);
       for (int k = 0; k < 5; ++k) {
         const double unit = t == 2 ? 1.0 : (k < 3 ? 1e3 : 1.0 / kDeg);
-        std::printf(" %12.6f/%12.6f", first(truth[static_cast<size_t>(j)].errors[static_cast<size_t>(k)], t) * unit,
+        std::printf(" %12.6f/%12.6f",
+                    first(truth[static_cast<size_t>(j)].errors[static_cast<size_t>(k)], t) * unit,
                     id(j, k) * unit);
       }
       std::printf("\n");
@@ -118,17 +126,21 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
       double s2 = 0.0;
       const calib::JointSweep& s = art.sweeps[static_cast<size_t>(j)];
       for (const Eigen::VectorXd& qk : s.q) {
-        const double e = result.parameters.Evaluate(j, k, qk[j]) -
-                         truth[static_cast<size_t>(j)].errors[static_cast<size_t>(k)].Evaluate(qk[j]);
+        const double e =
+            result.parameters.Evaluate(j, k, qk[j]) -
+            truth[static_cast<size_t>(j)].errors[static_cast<size_t>(k)].Evaluate(qk[j]);
         s2 += e * e;
       }
       std::printf(" %10.2f", 1e6 * std::sqrt(s2 / std::max<size_t>(1, s.q.size())));
     }
     std::printf("\n");
   }
-  std::printf("\nDistance error after: average %.4f mm, max %.4f mm (circle point: %.4f / %.4f; seed 002 test 2: "
-              "0.4031 / 1.4906 -> 0.1096 / 0.8673)\n",
-              result.after.average_m * 1e3, result.after.max_m * 1e3, art.cp_average_m * 1e3, art.cp_max_m * 1e3);
+  std::printf(
+      "\nDistance error after: average %.4f mm, max %.4f mm (circle point: %.4f / %.4f; seed 002 "
+      "test 2: "
+      "0.4031 / 1.4906 -> 0.1096 / 0.8673)\n",
+      result.after.average_m * 1e3, result.after.max_m * 1e3, art.cp_average_m * 1e3,
+      art.cp_max_m * 1e3);
   std::fflush(stdout);
 
   context.SetMetric(name, "distance_error_avg_mm", result.after.average_m * 1e3);
@@ -144,9 +156,10 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
 
 StepTypeInfo IdentifyEccentricityStepType() {
   return {"identify_eccentricity",
-          "seed 002: 90 joint-eccentricity parameters by Levenberg–Marquardt on the pair-distance criterion (eq. 18)",
-          {"distance_error_avg_mm", "distance_error_max_mm", "improvement_over_cp_pct", "converged", "iterations",
-           "parameters"},
+          "seed 002: 90 joint-eccentricity parameters by Levenberg–Marquardt on the pair-distance "
+          "criterion (eq. 18)",
+          {"distance_error_avg_mm", "distance_error_max_mm", "improvement_over_cp_pct", "converged",
+           "iterations", "parameters"},
           &Parse};
 }
 

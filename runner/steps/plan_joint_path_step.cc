@@ -19,44 +19,57 @@ namespace testbed::runner {
 namespace {
 
 std::vector<std::string> Metrics() {
-  return {"path_length_raw_rad",      "path_length_shortcut_rad", "path_length_final_rad",
-          "final_to_raw_length_ratio", "min_clearance_mm",        "min_self_distance_mm",
-          "duration_s",               "raw_waypoints",            "validity_checks",
-          "smoothing_fallbacks",      "max_velocity_ratio",       "max_acceleration_ratio"};
+  return {"path_length_raw_rad",
+          "path_length_shortcut_rad",
+          "path_length_final_rad",
+          "final_to_raw_length_ratio",
+          "min_clearance_mm",
+          "min_self_distance_mm",
+          "duration_s",
+          "raw_waypoints",
+          "validity_checks",
+          "smoothing_fallbacks",
+          "max_velocity_ratio",
+          "max_acceleration_ratio"};
 }
 
 std::unique_ptr<Step> ParsePlanJointPath(MapReader& r, const Scenario& scenario) {
   PlanJointPathConfig step;
   step.robot = ReadScenarioRobot(r, scenario);
   if (step.robot != "panda") {
-    r.Required("robot").Fail("plan_joint_path knows acceleration limits for the panda only, got '" + step.robot + "'");
+    r.Required("robot").Fail("plan_joint_path knows acceleration limits for the panda only, got '" +
+                             step.robot + "'");
   }
   step.start_m = r.Required("start_m").AsVector(3, Range::Between(-5, 5));
   step.goal_m = r.Required("goal_m").AsVector(3, Range::Between(-5, 5));
-  if (auto rpy = r.Optional("ee_rpy_rad")) step.ee_rpy_rad = rpy->AsVector(3, Range::Between(-7, 7));
+  if (auto rpy = r.Optional("ee_rpy_rad"))
+    step.ee_rpy_rad = rpy->AsVector(3, Range::Between(-7, 7));
   step.model_step = r.String("model", "");
 
   if (auto planner = r.Optional("planner")) {
     if (!planning::ParsePlannerType(planner->AsString(), &step.planner.type)) {
-      planner->Fail("expected one of: rrt, rrt_connect, rrt_star; got '" + planner->AsString() + "'");
+      planner->Fail("expected one of: rrt, rrt_connect, rrt_star; got '" + planner->AsString() +
+                    "'");
     }
   }
   step.planner.range_rad = r.Number("range_rad", step.planner.range_rad, Range::AtLeast(0));
   step.planner.goal_bias = r.Number("goal_bias", step.planner.goal_bias, Range::Between(0, 1));
-  step.planner.motion_resolution_rad =
-      r.Number("motion_resolution_rad", step.planner.motion_resolution_rad, Range::Between(1e-4, 0.5));
+  step.planner.motion_resolution_rad = r.Number(
+      "motion_resolution_rad", step.planner.motion_resolution_rad, Range::Between(1e-4, 0.5));
   step.planner.rrt_star_iterations = static_cast<int>(
       r.Integer("rrt_star_iterations", step.planner.rrt_star_iterations, Range::Between(1, 1e7)));
   step.planner.max_validity_checks =
       r.Integer("max_validity_checks", step.planner.max_validity_checks, Range::Between(1, 1e10));
-  step.planner.failsafe_time_s = r.Number("failsafe_time_s", step.planner.failsafe_time_s, Range::Between(0.1, 3600));
+  step.planner.failsafe_time_s =
+      r.Number("failsafe_time_s", step.planner.failsafe_time_s, Range::Between(0.1, 3600));
   step.padding_m = r.Number("padding_m", step.padding_m, Range::Between(0, 0.2));
-  step.shortcut_iterations =
-      static_cast<int>(r.Integer("shortcut_iterations", step.shortcut_iterations, Range::Between(0, 1e6)));
+  step.shortcut_iterations = static_cast<int>(
+      r.Integer("shortcut_iterations", step.shortcut_iterations, Range::Between(0, 1e6)));
   step.bezier_blend_fraction =
       r.Number("bezier_blend_fraction", step.bezier_blend_fraction, {0.0, 0.5, true});
   step.velocity_scale = r.Number("velocity_scale", step.velocity_scale, {0.0, 1.0, true});
-  step.acceleration_scale = r.Number("acceleration_scale", step.acceleration_scale, {0.0, 1.0, true});
+  step.acceleration_scale =
+      r.Number("acceleration_scale", step.acceleration_scale, {0.0, 1.0, true});
   step.dt_s = r.Number("dt_s", step.dt_s, Range::Between(0.001, 0.1));
   return std::make_unique<PlanJointPathStep>(std::move(step));
 }
@@ -75,10 +88,18 @@ std::vector<planning::Obstacle> ObstaclesFromWorld(const std::vector<sim::WorldO
     planning::Obstacle obstacle;
     obstacle.name = o.name;
     switch (o.shape) {
-      case sim::ObjectShape::kSphere: obstacle.shape.type = planning::ShapeType::kSphere; break;
-      case sim::ObjectShape::kBox: obstacle.shape.type = planning::ShapeType::kBox; break;
-      case sim::ObjectShape::kCapsule: obstacle.shape.type = planning::ShapeType::kCapsule; break;
-      case sim::ObjectShape::kCylinder: obstacle.shape.type = planning::ShapeType::kCylinder; break;
+      case sim::ObjectShape::kSphere:
+        obstacle.shape.type = planning::ShapeType::kSphere;
+        break;
+      case sim::ObjectShape::kBox:
+        obstacle.shape.type = planning::ShapeType::kBox;
+        break;
+      case sim::ObjectShape::kCapsule:
+        obstacle.shape.type = planning::ShapeType::kCapsule;
+        break;
+      case sim::ObjectShape::kCylinder:
+        obstacle.shape.type = planning::ShapeType::kCylinder;
+        break;
     }
     obstacle.shape.size_m = o.size_m;
     obstacle.shape.X_FS = Eigen::Isometry3d::Identity();
@@ -108,18 +129,21 @@ void PlanJointPathStep::Run(const std::string& step_name, RunContext& context) c
   // The planner's world: the nominal MJCF's collision geometry (never the
   // simulated one) and the scenario's objects, which a real cell would know.
   const sim::MjModelPtr nominal = sim::LoadModel(context.scenario().world.model_path);
-  planning::RobotCollisionModel collision_model = planning::RobotCollisionModelFromMjcf(nominal.get(), robot);
+  planning::RobotCollisionModel collision_model =
+      planning::RobotCollisionModelFromMjcf(nominal.get(), robot);
   models::KinematicChain chain = robot.chain;
   chain.set_base(collision_model.X_WB_nominal);
   if (!step.model_step.empty()) {
-    chain = context.Artifact<models::KinematicChain>(step.model_step, "a kinematic model (models::KinematicChain)");
+    chain = context.Artifact<models::KinematicChain>(step.model_step,
+                                                     "a kinematic model (models::KinematicChain)");
     if (chain.num_joints() != n) {
-      throw std::runtime_error("step '" + step_name + "': the model from '" + step.model_step + "' has " +
-                               std::to_string(chain.num_joints()) + " joints, the " + step.robot + " " +
-                               std::to_string(n));
+      throw std::runtime_error("step '" + step_name + "': the model from '" + step.model_step +
+                               "' has " + std::to_string(chain.num_joints()) + " joints, the " +
+                               step.robot + " " + std::to_string(n));
     }
   }
-  const std::vector<planning::Obstacle> obstacles = ObstaclesFromWorld(context.scenario().world.objects);
+  const std::vector<planning::Obstacle> obstacles =
+      ObstaclesFromWorld(context.scenario().world.objects);
   planning::CollisionWorld::Options world_options;
   world_options.padding_m = step.padding_m;
   world_options.reference_q = robot.q_home_rad;
@@ -141,32 +165,38 @@ void PlanJointPathStep::Run(const std::string& step_name, RunContext& context) c
   Eigen::Isometry3d X_start = X_target, X_goal = X_target;
   X_start.translation() = step.start_m;
   X_goal.translation() = step.goal_m;
-  const planning::IkResult ik_start =
-      planning::SolveIk(chain, robot.q_min_rad, robot.q_max_rad, X_start, robot.q_home_rad, ik_rng, {}, is_valid);
+  const planning::IkResult ik_start = planning::SolveIk(
+      chain, robot.q_min_rad, robot.q_max_rad, X_start, robot.q_home_rad, ik_rng, {}, is_valid);
   if (!ik_start.success) {
-    throw std::runtime_error("step '" + step_name + "': start " + Vec3(step.start_m) + ": " + ik_start.message);
+    throw std::runtime_error("step '" + step_name + "': start " + Vec3(step.start_m) + ": " +
+                             ik_start.message);
   }
-  const planning::IkResult ik_goal =
-      planning::SolveIk(chain, robot.q_min_rad, robot.q_max_rad, X_goal, ik_start.q, ik_rng, {}, is_valid);
+  const planning::IkResult ik_goal = planning::SolveIk(chain, robot.q_min_rad, robot.q_max_rad,
+                                                       X_goal, ik_start.q, ik_rng, {}, is_valid);
   if (!ik_goal.success) {
-    throw std::runtime_error("step '" + step_name + "': goal " + Vec3(step.goal_m) + ": " + ik_goal.message);
+    throw std::runtime_error("step '" + step_name + "': goal " + Vec3(step.goal_m) + ": " +
+                             ik_goal.message);
   }
 
-  const planning::PlanResult plan = planning::PlanJointPath(ik_start.q, ik_goal.q, robot.q_min_rad,
-                                                            robot.q_max_rad, is_valid, planner_options);
-  if (!plan.solved()) throw std::runtime_error("step '" + step_name + "': no path found: " + plan.message);
-  std::printf("%s: %s in %.1f ms\n", step_name.c_str(), plan.message.c_str(), 1e3 * plan.planning_time_s);
+  const planning::PlanResult plan = planning::PlanJointPath(
+      ik_start.q, ik_goal.q, robot.q_min_rad, robot.q_max_rad, is_valid, planner_options);
+  if (!plan.solved())
+    throw std::runtime_error("step '" + step_name + "': no path found: " + plan.message);
+  std::printf("%s: %s in %.1f ms\n", step_name.c_str(), plan.message.c_str(),
+              1e3 * plan.planning_time_s);
   context.report_progress(0.5);
 
   planning::ShortcutOptions shortcut_options;
   shortcut_options.iterations = step.shortcut_iterations;
   shortcut_options.resolution_rad = step.planner.motion_resolution_rad;
-  const planning::JointPath shortcut = planning::ShortcutPath(plan.path, is_valid, shortcut_rng, shortcut_options);
+  const planning::JointPath shortcut =
+      planning::ShortcutPath(plan.path, is_valid, shortcut_rng, shortcut_options);
   planning::BezierOptions bezier_options;
   bezier_options.blend_fraction = step.bezier_blend_fraction;
   bezier_options.resolution_rad = step.planner.motion_resolution_rad;
   planning::BezierStats bezier_stats;
-  const planning::JointPath smooth = planning::BezierSmooth(shortcut, is_valid, bezier_options, &bezier_stats);
+  const planning::JointPath smooth =
+      planning::BezierSmooth(shortcut, is_valid, bezier_options, &bezier_stats);
 
   planning::TimeParameterizationOptions timing_options;
   timing_options.dt_s = step.dt_s;
@@ -174,7 +204,7 @@ void PlanJointPathStep::Run(const std::string& step_name, RunContext& context) c
       smooth, step.velocity_scale * robot.dq_max_rad_s,
       step.acceleration_scale * planning::PandaAccelerationLimits(), timing_options);
 
-  PlannedMotion motion{step.robot, chain, timed.trajectory, {}, step.start_m, step.goal_m,
+  PlannedMotion motion{step.robot,      chain,     timed.trajectory, {}, step.start_m, step.goal_m,
                        collision_model, obstacles, robot.q_home_rad};
   double clearance = std::numeric_limits<double>::infinity();
   double self_distance = std::numeric_limits<double>::infinity();
@@ -194,7 +224,8 @@ void PlanJointPathStep::Run(const std::string& step_name, RunContext& context) c
   context.SetMetric(step_name, "path_length_final_rad", final_length);
   context.SetMetric(step_name, "final_to_raw_length_ratio", raw > 0 ? final_length / raw : 1.0);
   context.SetMetric(step_name, "min_clearance_mm", 1e3 * clearance);
-  context.SetMetric(step_name, "min_self_distance_mm", std::isfinite(self_distance) ? 1e3 * self_distance : 0.0);
+  context.SetMetric(step_name, "min_self_distance_mm",
+                    std::isfinite(self_distance) ? 1e3 * self_distance : 0.0);
   context.SetMetric(step_name, "duration_s", timed.trajectory.duration_s());
   context.SetMetric(step_name, "raw_waypoints", static_cast<double>(plan.path.size()));
   context.SetMetric(step_name, "validity_checks", static_cast<double>(plan.validity_checks));

@@ -27,8 +27,8 @@ struct PlannedMotion {
   std::string robot;
   /// The kinematic model the plan was made with (nominal or calibrated).
   models::KinematicChain chain;
-  planning::SampledTrajectory trajectory;        ///< q every dt_s, rest to rest
-  std::vector<Eigen::Vector3d> ee_path_m;        ///< model flange position per sample
+  planning::SampledTrajectory trajectory;  ///< q every dt_s, rest to rest
+  std::vector<Eigen::Vector3d> ee_path_m;  ///< model flange position per sample
   Eigen::Vector3d start_target_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d goal_target_m = Eigen::Vector3d::Zero();
   planning::RobotCollisionModel collision_model;  ///< from the nominal MJCF

@@ -13,14 +13,10 @@ namespace testbed::runner {
 const std::vector<StepTypeInfo>& StepTypes() {
   // One line per step type.
   static const std::vector<StepTypeInfo> types = {
-      TrackJointTrajectoryStepType(),
-      CirclePointCalibrationStepType(),
-      IdentifyEccentricityStepType(),
-      CalibrateGeometryStepType(),
-      SummarizeMetricsStepType(),
-      PlanJointPathStepType(),
-      ExecuteTrajectoryStepType(),
-      FollowHeadStepType(),
+      TrackJointTrajectoryStepType(), CirclePointCalibrationStepType(),
+      IdentifyEccentricityStepType(), CalibrateGeometryStepType(),
+      SummarizeMetricsStepType(),     PlanJointPathStepType(),
+      ExecuteTrajectoryStepType(),    FollowHeadStepType(),
   };
   return types;
 }
@@ -35,7 +31,8 @@ const StepTypeInfo* FindStepType(const std::string& type) {
 bool StepProducesMetric(const StepTypeInfo& info, const std::string& metric) {
   for (const std::string& m : info.metrics) {
     if (m == metric) return true;
-    if (!m.empty() && m.back() == '*' && metric.rfind(m.substr(0, m.size() - 1), 0) == 0) return true;
+    if (!m.empty() && m.back() == '*' && metric.rfind(m.substr(0, m.size() - 1), 0) == 0)
+      return true;
   }
   return false;
 }

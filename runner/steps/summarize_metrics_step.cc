@@ -18,7 +18,8 @@ struct Ratio {
 
 class SummarizeMetricsStep : public Step {
  public:
-  SummarizeMetricsStep(std::map<std::string, std::string> copies, std::map<std::string, Ratio> ratios)
+  SummarizeMetricsStep(std::map<std::string, std::string> copies,
+                       std::map<std::string, Ratio> ratios)
       : copies_(std::move(copies)), ratios_(std::move(ratios)) {}
 
   void Run(const std::string& name, RunContext& context) const override {
@@ -32,7 +33,8 @@ class SummarizeMetricsStep : public Step {
     for (const auto& [target, source] : copies_) context.SetMetric(name, target, value(source));
     for (const auto& [target, r] : ratios_) {
       const double den = value(r.denominator);
-      if (den == 0.0) throw std::runtime_error("step '" + name + "': " + r.denominator + " is zero");
+      if (den == 0.0)
+        throw std::runtime_error("step '" + name + "': " + r.denominator + " is zero");
       context.SetMetric(name, target, value(r.numerator) / den);
     }
   }

@@ -35,10 +35,9 @@ std::unique_ptr<Step> ParseTrackJointTrajectory(MapReader& r, const Scenario& sc
     Eigen::VectorXd q = w.AsVector(n);
     for (int i = 0; i < n; ++i) {
       if (q[i] < description.q_min_rad[i] || q[i] > description.q_max_rad[i]) {
-        w.Fail("joint " + std::to_string(i + 1) + " = " + FormatRad(q[i]) +
-               " rad is outside the " + step.robot + "'s limits [" +
-               FormatRad(description.q_min_rad[i]) + ", " + FormatRad(description.q_max_rad[i]) +
-               "]");
+        w.Fail("joint " + std::to_string(i + 1) + " = " + FormatRad(q[i]) + " rad is outside the " +
+               step.robot + "'s limits [" + FormatRad(description.q_min_rad[i]) + ", " +
+               FormatRad(description.q_max_rad[i]) + "]");
       }
     }
     step.waypoints_rad.push_back(q);
@@ -50,17 +49,24 @@ std::unique_ptr<Step> ParseTrackJointTrajectory(MapReader& r, const Scenario& sc
                                                Range::Between(0.01, 3600));
   step.segment_durations_s.assign(d.data(), d.data() + d.size());
 
-  if (auto kp = r.Optional("kp_Nm_per_rad")) step.kp_Nm_per_rad = kp->AsVector(n, Range::AtLeast(0));
-  if (auto kd = r.Optional("kd_Nms_per_rad")) step.kd_Nms_per_rad = kd->AsVector(n, Range::AtLeast(0));
+  if (auto kp = r.Optional("kp_Nm_per_rad"))
+    step.kp_Nm_per_rad = kp->AsVector(n, Range::AtLeast(0));
+  if (auto kd = r.Optional("kd_Nms_per_rad"))
+    step.kd_Nms_per_rad = kd->AsVector(n, Range::AtLeast(0));
 
   if (auto ff = r.Optional("feedforward")) {
     const std::string text = ff->AsString();
-    if (text == "none") step.feedforward = Feedforward::kNone;
-    else if (text == "gravity") step.feedforward = Feedforward::kGravity;
-    else if (text == "inverse_dynamics") step.feedforward = Feedforward::kInverseDynamics;
-    else ff->Fail("expected one of: none, gravity, inverse_dynamics; got '" + text + "'");
+    if (text == "none")
+      step.feedforward = Feedforward::kNone;
+    else if (text == "gravity")
+      step.feedforward = Feedforward::kGravity;
+    else if (text == "inverse_dynamics")
+      step.feedforward = Feedforward::kInverseDynamics;
+    else
+      ff->Fail("expected one of: none, gravity, inverse_dynamics; got '" + text + "'");
   }
-  step.control_rate_hz = r.Number("control_rate_hz", step.control_rate_hz, Range::Between(1, 10000));
+  step.control_rate_hz =
+      r.Number("control_rate_hz", step.control_rate_hz, Range::Between(1, 10000));
   const double physics_hz = 1.0 / scenario.world.timestep_s;
   const double ratio = physics_hz / step.control_rate_hz;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1.0 - 1e-9) {
@@ -91,8 +97,7 @@ void TrackJointTrajectoryStep::Run(const std::string& step_name, RunContext& con
 
   // The step starts at rest on its first waypoint, as a real cell would after
   // a homing move.
-  const control::QuinticWaypointTrajectory trajectory(step.waypoints_rad,
-                                                      step.segment_durations_s);
+  const control::QuinticWaypointTrajectory trajectory(step.waypoints_rad, step.segment_durations_s);
   const int n = robot.num_joints();
   world.SetJointState(robot, step.waypoints_rad.front(), Eigen::VectorXd::Zero(n));
   servo.reference() = trajectory.MakeReference();
@@ -104,7 +109,8 @@ void TrackJointTrajectoryStep::Run(const std::string& step_name, RunContext& con
   nominal.set_base(world.BasePose(robot));
   models::ChainData chain_data = nominal.MakeData();
 
-  const int period = static_cast<int>(std::lround(1.0 / (step.control_rate_hz * world.timestep_s())));
+  const int period =
+      static_cast<int>(std::lround(1.0 / (step.control_rate_hz * world.timestep_s())));
   const double duration = trajectory.duration_s() + step.settle_s;
   const long total_steps = std::lround(duration / world.timestep_s());
   if (context.recorder() && step.render) context.recorder()->Begin(world, *step.render);
@@ -126,20 +132,24 @@ void TrackJointTrajectoryStep::Run(const std::string& step_name, RunContext& con
       joint_sq_sum += (q_ref - q).squaredNorm();
       joint_max = std::max(joint_max, (q_ref - q).cwiseAbs().maxCoeff());
       nominal.ForwardKinematics(q_ref, &chain_data);
-      const double ee = (world.FlangePose(robot).translation() - chain_data.X_WT.translation()).norm();
+      const double ee =
+          (world.FlangePose(robot).translation() - chain_data.X_WT.translation()).norm();
       ee_sq_sum += ee * ee;
       ee_max = std::max(ee_max, ee);
       ++samples;
     }
     context.StepPhysics(control_tick);
-    if ((k & 255) == 0) context.report_progress(static_cast<double>(k) / static_cast<double>(total_steps));
+    if ((k & 255) == 0)
+      context.report_progress(static_cast<double>(k) / static_cast<double>(total_steps));
   }
   if (context.recorder()) context.recorder()->End();
   servo.HoldCurrent(world);
 
-  context.SetMetric(step_name, "joint_rms_rad", std::sqrt(joint_sq_sum / static_cast<double>(samples * n)));
+  context.SetMetric(step_name, "joint_rms_rad",
+                    std::sqrt(joint_sq_sum / static_cast<double>(samples * n)));
   context.SetMetric(step_name, "joint_max_error_rad", joint_max);
-  context.SetMetric(step_name, "ee_rms_error_mm", 1e3 * std::sqrt(ee_sq_sum / static_cast<double>(samples)));
+  context.SetMetric(step_name, "ee_rms_error_mm",
+                    1e3 * std::sqrt(ee_sq_sum / static_cast<double>(samples)));
   context.SetMetric(step_name, "ee_max_error_mm", 1e3 * ee_max);
   context.SetMetric(step_name, "duration_s", duration);
 }

@@ -28,7 +28,8 @@ struct TrackJointTrajectoryConfig {
 
 class TrackJointTrajectoryStep : public Step {
  public:
-  explicit TrackJointTrajectoryStep(TrackJointTrajectoryConfig config) : config_(std::move(config)) {}
+  explicit TrackJointTrajectoryStep(TrackJointTrajectoryConfig config)
+      : config_(std::move(config)) {}
   const TrackJointTrajectoryConfig& config() const { return config_; }
 
   /// Drives the robot along its waypoints and records joint and end-effector

@@ -14,27 +14,24 @@ namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 // Seed 002 Table 5 (D), Table 6 (A), Table 7 (φ); columns δx, δy, δz, εx, εy.
-constexpr double kTableD[6][5] = {
-    {-0.00894432, -0.00044766, -0.09097568, -2.8886e-05, 9.9299e-05},
-    {0.00225915, -0.05434195, -0.00171799, -0.00027847, 0.00043006},
-    {0.16801637, 0.00185002, -0.03888246, -0.00021782, -0.0004381},
-    {0.00982289, 0.03792663, 0.00545861, 9.5836e-05, -0.00014458},
-    {-0.00465192, 0.00250222, 0.31343338, 0.00324521, -0.00115391},
-    {-0.03546433, -0.02386418, -0.13111638, 0.00084781, 0.00031983}};
-constexpr double kTableA[6][5] = {
-    {-0.09438893, -0.010266, -0.1214897, -0.0056238, 0.0062345},
-    {-0.01861644, -0.11436569, -0.00977474, 0.02706514, -0.02377566},
-    {0.14699369, -0.02192545, -0.00973498, 0.00430838, 0.02144104},
-    {0.24364125, -0.00971577, -0.02075261, -0.01180938, 0.00267801},
-    {-0.1641385, -0.02075231, 0.0408056, -0.00131996, -0.14413296},
-    {0.00374365, 0.04081512, 0.02455266, 0.01901011, 0.04791811}};
-constexpr double kTablePhi[6][5] = {
-    {3.4892e-05, 5.8111e-06, 0, 0, 2.3934e-05},
-    {0.00017001, 2.8559e-05, 2.3993e-05, 1.7867e-05, 1.827e-07},
-    {0, 0.00026735, 0, 1.535e-07, 2.1815e-05},
-    {0, 0, 0, 1.729e-07, 1.6947e-05},
-    {3.3104e-05, 0, 5.7802e-05, 0, 0.00031557},
-    {0.00015193, 3.6924e-05, 1.49e-07, 2.7434e-05, 0}};
+constexpr double kTableD[6][5] = {{-0.00894432, -0.00044766, -0.09097568, -2.8886e-05, 9.9299e-05},
+                                  {0.00225915, -0.05434195, -0.00171799, -0.00027847, 0.00043006},
+                                  {0.16801637, 0.00185002, -0.03888246, -0.00021782, -0.0004381},
+                                  {0.00982289, 0.03792663, 0.00545861, 9.5836e-05, -0.00014458},
+                                  {-0.00465192, 0.00250222, 0.31343338, 0.00324521, -0.00115391},
+                                  {-0.03546433, -0.02386418, -0.13111638, 0.00084781, 0.00031983}};
+constexpr double kTableA[6][5] = {{-0.09438893, -0.010266, -0.1214897, -0.0056238, 0.0062345},
+                                  {-0.01861644, -0.11436569, -0.00977474, 0.02706514, -0.02377566},
+                                  {0.14699369, -0.02192545, -0.00973498, 0.00430838, 0.02144104},
+                                  {0.24364125, -0.00971577, -0.02075261, -0.01180938, 0.00267801},
+                                  {-0.1641385, -0.02075231, 0.0408056, -0.00131996, -0.14413296},
+                                  {0.00374365, 0.04081512, 0.02455266, 0.01901011, 0.04791811}};
+constexpr double kTablePhi[6][5] = {{3.4892e-05, 5.8111e-06, 0, 0, 2.3934e-05},
+                                    {0.00017001, 2.8559e-05, 2.3993e-05, 1.7867e-05, 1.827e-07},
+                                    {0, 0.00026735, 0, 1.535e-07, 2.1815e-05},
+                                    {0, 0, 0, 1.729e-07, 1.6947e-05},
+                                    {3.3104e-05, 0, 5.7802e-05, 0, 0.00031557},
+                                    {0.00015193, 3.6924e-05, 1.49e-07, 2.7434e-05, 0}};
 
 struct Config {
   std::string robot;
@@ -72,7 +69,9 @@ std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario& scenario) {
   c.errors.assign(static_cast<size_t>(n), sim::JointMotionErrors{});
   const std::string preset = r.String("preset", "none");
   if (preset == "seed_002") {
-    if (n != 6) r.self().Fail("preset seed_002 is the KR5's (6 joints); " + c.robot + " has " + std::to_string(n));
+    if (n != 6)
+      r.self().Fail("preset seed_002 is the KR5's (6 joints); " + c.robot + " has " +
+                    std::to_string(n));
     c.errors = Seed002Eccentricities();
   } else if (preset != "none") {
     r.Required("preset").Fail("expected 'seed_002' or 'none', got '" + preset + "'");
@@ -84,7 +83,8 @@ std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario& scenario) {
       for (auto& t : e.terms) t.amplitude *= scale;
     }
   }
-  // Extra harmonics: [joint (1-based), error index 0..4 (dx dy dz ex ey), amplitude (mm or deg), period_deg, phase_rad]
+  // Extra harmonics: [joint (1-based), error index 0..4 (dx dy dz ex ey), amplitude (mm or deg),
+  // period_deg, phase_rad]
   if (auto extra = r.Optional("harmonics")) {
     for (const YamlValue& h : extra->AsSequence()) {
       const Eigen::VectorXd v = h.AsVector(5);
@@ -122,7 +122,8 @@ std::vector<sim::JointMotionErrors> Seed002Eccentricities() {
 
 WorldFeatureType JointEccentricityErrorsType() {
   return {"joint_eccentricity",
-          "joint eccentricity (δx δy δz εx εy = D + A·sin(θ + φ) per joint) and backlash; preset seed_002",
+          "joint eccentricity (δx δy δz εx εy = D + A·sin(θ + φ) per joint) and backlash; preset "
+          "seed_002",
           &Parse};
 }
 

@@ -56,19 +56,24 @@ std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario&) {
       r.Number("placement_sigma_deg", c.placement_sigma_rad / kDeg, Range::Between(0, 45)) * kDeg;
   sim::LaserTrackerOptions& n = c.noise;
   n.distance_sigma_m = r.Number("distance_sigma_m", n.distance_sigma_m, Range::Between(0, 0.01));
-  n.distance_sigma_ppm = r.Number("distance_sigma_ppm", n.distance_sigma_ppm, Range::Between(0, 1000));
+  n.distance_sigma_ppm =
+      r.Number("distance_sigma_ppm", n.distance_sigma_ppm, Range::Between(0, 1000));
   n.azimuth_sigma_rad =
       r.Number("azimuth_sigma_urad", n.azimuth_sigma_rad * 1e6, Range::Between(0, 1e4)) * 1e-6;
   n.elevation_sigma_rad =
       r.Number("elevation_sigma_urad", n.elevation_sigma_rad * 1e6, Range::Between(0, 1e4)) * 1e-6;
   if (auto reflector = r.Optional("reflector")) {
     const std::string text = reflector->AsString();
-    if (text == "static") n.reflector = sim::ReflectorType::kStaticReflector;
-    else if (text == "active") n.reflector = sim::ReflectorType::kActiveTarget;
-    else reflector->Fail("expected 'static' or 'active', got '" + text + "'");
+    if (text == "static")
+      n.reflector = sim::ReflectorType::kStaticReflector;
+    else if (text == "active")
+      n.reflector = sim::ReflectorType::kActiveTarget;
+    else
+      reflector->Fail("expected 'static' or 'active', got '" + text + "'");
   }
   n.acceptance_half_angle_rad =
-      r.Number("acceptance_half_angle_deg", n.acceptance_half_angle_rad / kDeg, Range::Between(1, 90)) *
+      r.Number("acceptance_half_angle_deg", n.acceptance_half_angle_rad / kDeg,
+               Range::Between(1, 90)) *
       kDeg;
   n.max_range_m = r.Number("max_range_m", n.max_range_m, Range::Between(0.1, 100));
   return std::make_unique<LaserTrackerFeature>(std::move(c));

@@ -36,13 +36,15 @@ struct GeometryErrorsConfig {
 };
 
 // Nominal reflector positions in the flange frame, from the loaded model.
-std::vector<Eigen::Vector3d> ReflectorsInFlange(const sim::World& world, const sim::RobotBinding& robot) {
+std::vector<Eigen::Vector3d> ReflectorsInFlange(const sim::World& world,
+                                                const sim::RobotBinding& robot) {
   std::vector<Eigen::Vector3d> out;
   const Eigen::Isometry3d X_WF = world.FlangePose(robot);
   for (const std::string& name : robot.description->reflector_sites) {
     const int site = mj_name2id(world.model(), mjOBJ_SITE, name.c_str());
     if (site < 0) throw std::runtime_error("model has no reflector site '" + name + "'");
-    const Eigen::Vector3d p_W(world.data()->site_xpos[3 * site], world.data()->site_xpos[3 * site + 1],
+    const Eigen::Vector3d p_W(world.data()->site_xpos[3 * site],
+                              world.data()->site_xpos[3 * site + 1],
                               world.data()->site_xpos[3 * site + 2]);
     out.push_back(X_WF.inverse() * p_W);
   }
@@ -63,17 +65,23 @@ class GeometryErrors : public WorldFeature {
       const size_t digit = key.find_first_of("0123456789");
       const std::string field = key.substr(0, digit);
       models::JointGeometry& j = joints[static_cast<size_t>(std::stoi(key.substr(digit)) - 1)];
-      if (field == "a") j.a_m += value;
-      else if (field == "d") j.d_m += value;
-      else if (field == "alpha") j.alpha_rad += value;
-      else if (field == "theta") j.theta_offset_rad += value;
-      else if (field == "beta") j.beta_rad += value;
+      if (field == "a")
+        j.a_m += value;
+      else if (field == "d")
+        j.d_m += value;
+      else if (field == "alpha")
+        j.alpha_rad += value;
+      else if (field == "theta")
+        j.theta_offset_rad += value;
+      else if (field == "beta")
+        j.beta_rad += value;
     }
     for (int i = 0; i < config_.joint_offsets_rad.size(); ++i) {
       joints[static_cast<size_t>(i)].theta_offset_rad += config_.joint_offsets_rad[i];
     }
-    models::KinematicChain chain(joints, models::PoseFromXyzRpy(config_.base_position_m, config_.base_rpy_rad),
-                                 d.chain.X_NT());
+    models::KinematicChain chain(
+        joints, models::PoseFromXyzRpy(config_.base_position_m, config_.base_rpy_rad),
+        d.chain.X_NT());
     sim::ActualGeometry actual{chain, {}};
     const std::vector<Eigen::Vector3d> reflectors = ReflectorsInFlange(world, robot);
     std::vector<Eigen::Vector3d> offsets(reflectors.size(), Eigen::Vector3d::Zero());
@@ -98,10 +106,18 @@ class GeometryErrors : public WorldFeature {
         const calib::ModelParameter& p = params[static_cast<size_t>(i)];
         double sigma = 0.0;
         switch (p.group) {
-          case Group::kBase: sigma = p.is_rotation() ? s.base_rotation_rad : s.base_translation_m; break;
-          case Group::kJointOffset: sigma = s.joint_offset_rad; break;
-          case Group::kLink: sigma = p.is_rotation() ? s.rotation_rad : s.translation_m; break;
-          case Group::kReflector: sigma = s.reflector_m; break;
+          case Group::kBase:
+            sigma = p.is_rotation() ? s.base_rotation_rad : s.base_translation_m;
+            break;
+          case Group::kJointOffset:
+            sigma = s.joint_offset_rad;
+            break;
+          case Group::kLink:
+            sigma = p.is_rotation() ? s.rotation_rad : s.translation_m;
+            break;
+          case Group::kReflector:
+            sigma = s.reflector_m;
+            break;
         }
         pi[i] = sigma * unit(context.rng());
       }
@@ -135,8 +151,8 @@ std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario& scenario) {
       int joint = 0;
       if (digit != std::string::npos) joint = std::atoi(key.c_str() + digit);
       const YamlValue value = *t.Optional(key);
-      const bool known_field = field == "a" || field == "d" || field == "alpha" || field == "theta" ||
-                               field == "beta";
+      const bool known_field =
+          field == "a" || field == "d" || field == "alpha" || field == "theta" || field == "beta";
       if (!known_field || joint < 1 || joint > n) {
         YamlValue(entry.first, value.key_path(), value.where().file)
             .Fail("expected a table entry a<j>, d<j>, alpha<j>, theta<j> or beta<j> with j in 1.." +
@@ -145,19 +161,24 @@ std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario& scenario) {
       c.table[key] = value.AsNumber(Range::Between(-0.1, 0.1));
     }
   }
-  if (auto offsets = r.Optional("joint_offsets_rad")) c.joint_offsets_rad = offsets->AsVector(n, Range::Between(-0.1, 0.1));
+  if (auto offsets = r.Optional("joint_offsets_rad"))
+    c.joint_offsets_rad = offsets->AsVector(n, Range::Between(-0.1, 0.1));
   if (auto base = r.Optional("base")) {
     MapReader b(*base);
-    if (auto p = b.Optional("position_m")) c.base_position_m = p->AsVector(3, Range::Between(-0.1, 0.1));
-    if (auto p = b.Optional("rpy_deg")) c.base_rpy_rad = p->AsVector(3, Range::Between(-5, 5)) * kDeg;
+    if (auto p = b.Optional("position_m"))
+      c.base_position_m = p->AsVector(3, Range::Between(-0.1, 0.1));
+    if (auto p = b.Optional("rpy_deg"))
+      c.base_rpy_rad = p->AsVector(3, Range::Between(-5, 5)) * kDeg;
     b.Finish();
   }
   if (auto reflectors = r.Optional("reflectors_m")) {
     const std::vector<YamlValue> items = reflectors->AsSequence();
     if (items.size() > d.reflector_sites.size()) {
-      reflectors->Fail("the " + c.robot + " has " + std::to_string(d.reflector_sites.size()) + " reflectors");
+      reflectors->Fail("the " + c.robot + " has " + std::to_string(d.reflector_sites.size()) +
+                       " reflectors");
     }
-    for (const YamlValue& item : items) c.reflector_offsets_m.push_back(item.AsVector(3, Range::Between(-0.01, 0.01)));
+    for (const YamlValue& item : items)
+      c.reflector_offsets_m.push_back(item.AsVector(3, Range::Between(-0.01, 0.01)));
   }
   if (auto random = r.Optional("random")) {
     MapReader s(*random);
@@ -177,9 +198,10 @@ std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario& scenario) {
 }  // namespace
 
 WorldFeatureType RobotGeometryErrorsType() {
-  return {"robot_geometry",
-          "static geometric errors: table entries, joint offsets, base, reflectors, random irreducible",
-          &Parse};
+  return {
+      "robot_geometry",
+      "static geometric errors: table entries, joint offsets, base, reflectors, random irreducible",
+      &Parse};
 }
 
 }  // namespace testbed::runner

@@ -7,7 +7,6 @@
 #include <system_error>
 #include <utility>
 
-
 namespace testbed::sim {
 namespace {
 
@@ -48,14 +47,12 @@ FrameSequenceWriter::FrameSequenceWriter(const std::string& directory)
     : FrameSequenceWriter(directory, Options()) {}
 
 FrameSequenceWriter::FrameSequenceWriter(const std::string& directory, const Options& options)
-    : directory_(directory),
-      options_(Validated(options)),
-      next_index_(options.first_index) {
+    : directory_(directory), options_(Validated(options)), next_index_(options.first_index) {
   std::error_code ec;
   std::filesystem::create_directories(directory_, ec);
   if (ec || !std::filesystem::is_directory(directory_)) {
-    throw std::runtime_error("FrameSequenceWriter: cannot create directory " + directory_ +
-                             ": " + (ec ? ec.message() : "a non-directory is in the way"));
+    throw std::runtime_error("FrameSequenceWriter: cannot create directory " + directory_ + ": " +
+                             (ec ? ec.message() : "a non-directory is in the way"));
   }
   try {
     for (int i = 0; i < options_.worker_threads; ++i) {

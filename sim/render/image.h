@@ -10,8 +10,8 @@ namespace testbed::sim {
 /// An 8-bit RGB image stored row-major with rows top-down (row 0 is the top of
 /// the picture, as in PNG), 3 bytes per pixel, no padding between rows.
 struct Image {
-  int width = 0;   ///< pixels
-  int height = 0;  ///< pixels
+  int width = 0;                  ///< pixels
+  int height = 0;                 ///< pixels
   std::vector<std::uint8_t> rgb;  ///< size 3 * width * height once filled
 
   /// Byte offset of pixel (x, y) in `rgb`; x counts from the left, y from the top.

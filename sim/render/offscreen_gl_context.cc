@@ -7,8 +7,7 @@
 
 namespace testbed::sim {
 
-OffscreenGlContext::OffscreenGlContext(int width, int height)
-    : width_(width), height_(height) {
+OffscreenGlContext::OffscreenGlContext(int width, int height) : width_(width), height_(height) {
   if (width <= 0 || height <= 0) {
     throw std::invalid_argument("OffscreenGlContext: size must be positive, got " +
                                 std::to_string(width) + "x" + std::to_string(height));
@@ -43,8 +42,8 @@ bool OffscreenGlContext::IsCurrent() const { return OSMesaGetCurrentContext() ==
 void OffscreenGlContext::MakeCurrent() {
   if (IsCurrent()) return;
   if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
-    throw std::runtime_error("OSMesaMakeCurrent failed for a " + std::to_string(width_) +
-                             "x" + std::to_string(height_) + " RGBA buffer");
+    throw std::runtime_error("OSMesaMakeCurrent failed for a " + std::to_string(width_) + "x" +
+                             std::to_string(height_) + " RGBA buffer");
   }
 }
 

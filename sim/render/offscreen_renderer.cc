@@ -115,8 +115,8 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const Options& option
     }
     if (context_.offWidth < options_.width || context_.offHeight < options_.height) {
       throw std::runtime_error(
-          "OffscreenRenderer: off-screen buffer is " + std::to_string(context_.offWidth) +
-          "x" + std::to_string(context_.offHeight) + ", smaller than the requested " +
+          "OffscreenRenderer: off-screen buffer is " + std::to_string(context_.offWidth) + "x" +
+          std::to_string(context_.offHeight) + ", smaller than the requested " +
           std::to_string(options_.width) + "x" + std::to_string(options_.height));
     }
   } catch (...) {
@@ -171,12 +171,11 @@ void OffscreenRenderer::AppendOverlay(const Overlay& overlay) {
       const auto& b = line.points[i];
       mjvGeom* g = NewDecorGeom(&scene_, line.rgba);
       if (line.width_unit == LineWidthUnit::kPixels) {
-        mjv_makeConnector(g, mjGEOM_LINE, line.width * pixel_scale, a[0], a[1], a[2], b[0],
-                          b[1], b[2]);
+        mjv_makeConnector(g, mjGEOM_LINE, line.width * pixel_scale, a[0], a[1], a[2], b[0], b[1],
+                          b[2]);
       } else {
         // A capsule connector's width is its radius.
-        mjv_makeConnector(g, mjGEOM_CAPSULE, 0.5 * line.width, a[0], a[1], a[2], b[0], b[1],
-                          b[2]);
+        mjv_makeConnector(g, mjGEOM_CAPSULE, 0.5 * line.width, a[0], a[1], a[2], b[0], b[1], b[2]);
       }
     }
   }
@@ -187,8 +186,8 @@ void OffscreenRenderer::AppendOverlay(const Overlay& overlay) {
   }
 }
 
-void OffscreenRenderer::Render(const mjData* data, const CameraSpec& camera,
-                               const Overlay& overlay, Image* out) {
+void OffscreenRenderer::Render(const mjData* data, const CameraSpec& camera, const Overlay& overlay,
+                               Image* out) {
   if (data == nullptr) throw std::invalid_argument("OffscreenRenderer::Render: data is null");
   if (out == nullptr) throw std::invalid_argument("OffscreenRenderer::Render: out is null");
   for (const Polyline& line : overlay.polylines) {
@@ -208,8 +207,8 @@ void OffscreenRenderer::Render(const mjData* data, const CameraSpec& camera,
 
   vis_options_.flags[mjVIS_RANGEFINDER] = overlay.show_rangefinder_rays ? 1 : 0;
   // See the header: mjv_updateScene only reads `data` unless the scene is full.
-  mjv_updateScene(model_, const_cast<mjData*>(data), &vis_options_, nullptr, &camera_,
-                  mjCAT_ALL, &scene_);
+  mjv_updateScene(model_, const_cast<mjData*>(data), &vis_options_, nullptr, &camera_, mjCAT_ALL,
+                  &scene_);
   // A full scene means MuJoCo may have dropped model geoms (it only warns).
   if (scene_.ngeom >= scene_.maxgeom) {
     throw std::length_error("OffscreenRenderer::Render: the model's own geoms fill the scene (" +
@@ -218,10 +217,10 @@ void OffscreenRenderer::Render(const mjData* data, const CameraSpec& camera,
   }
   const std::size_t extra = overlay.GeomCount();
   if (extra > static_cast<std::size_t>(scene_.maxgeom - scene_.ngeom)) {
-    throw std::length_error(
-        "OffscreenRenderer::Render: overlay needs " + std::to_string(extra) +
-        " geoms but only " + std::to_string(scene_.maxgeom - scene_.ngeom) + " of " +
-        std::to_string(scene_.maxgeom) + " are free; raise Options::max_scene_geoms");
+    throw std::length_error("OffscreenRenderer::Render: overlay needs " + std::to_string(extra) +
+                            " geoms but only " + std::to_string(scene_.maxgeom - scene_.ngeom) +
+                            " of " + std::to_string(scene_.maxgeom) +
+                            " are free; raise Options::max_scene_geoms");
   }
   AppendOverlay(overlay);
 

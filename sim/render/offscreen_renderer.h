@@ -80,8 +80,7 @@ class OffscreenRenderer {
   /// camera distance or a non-positive overlay width/radius;
   /// std::length_error if the scene capacity is exceeded (nothing is dropped
   /// silently); std::runtime_error on an OpenGL error.
-  void Render(const mjData* data, const CameraSpec& camera, const Overlay& overlay,
-              Image* out);
+  void Render(const mjData* data, const CameraSpec& camera, const Overlay& overlay, Image* out);
 
   /// The options the renderer was built with.
   const Options& options() const { return options_; }

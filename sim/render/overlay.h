@@ -20,9 +20,9 @@ enum class LineWidthUnit {
 /// A connected chain of straight segments through `points` (world frame, m).
 /// Fewer than two points draw nothing. Each segment becomes one scene geom.
 struct Polyline {
-  std::vector<std::array<double, 3>> points;     ///< world frame, m
+  std::vector<std::array<double, 3>> points;          ///< world frame, m
   std::array<float, 4> rgba{1.0f, 0.0f, 0.0f, 1.0f};  ///< colour, each in [0, 1]
-  double width = 2.0;                            ///< see width_unit (> 0)
+  double width = 2.0;                                 ///< see width_unit (> 0)
   LineWidthUnit width_unit = LineWidthUnit::kPixels;
 };
 

@@ -29,7 +29,9 @@ void OnPngError(png_structp png, png_const_charp message) {
 
 void OnPngWarning(png_structp, png_const_charp) {}  // warnings do not affect output
 
-std::string ErrnoText(int error) { return std::error_code(error, std::generic_category()).message(); }
+std::string ErrnoText(int error) {
+  return std::error_code(error, std::generic_category()).message();
+}
 
 struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
@@ -57,8 +59,8 @@ bool EncodeRgb(png_structp png, png_infop info, std::FILE* file, const Image& im
   // choice, and "up" suits rendered images (mostly vertically coherent).
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
-               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   for (int y = 0; y < image.height; ++y) {
     png_write_row(png, image.rgb.data() + image.Offset(0, y));
@@ -72,10 +74,10 @@ bool ReadHeader(png_structp png, png_infop info, std::FILE* file, int* width, in
   png_init_io(png, file);
   png_set_sig_bytes(png, 8);
   png_read_info(png, info);
-  png_set_expand(png);        // palette -> RGB, low-bit grey -> 8 bit, tRNS -> alpha
-  png_set_strip_16(png);      // 16 -> 8 bit
-  png_set_strip_alpha(png);   // RGBA -> RGB
-  png_set_gray_to_rgb(png);   // grey -> RGB
+  png_set_expand(png);       // palette -> RGB, low-bit grey -> 8 bit, tRNS -> alpha
+  png_set_strip_16(png);     // 16 -> 8 bit
+  png_set_strip_alpha(png);  // RGBA -> RGB
+  png_set_gray_to_rgb(png);  // grey -> RGB
   png_set_interlace_handling(png);
   png_read_update_info(png, info);
   *width = static_cast<int>(png_get_image_width(png, info));
@@ -98,23 +100,22 @@ void WritePng(const std::string& path, const Image& image) {
 
 void WritePng(const std::string& path, const Image& image, int compression_level) {
   if (compression_level < 0 || compression_level > 9) {
-    throw std::invalid_argument("WritePng(" + path + "): compression level must be in [0, 9], got " +
+    throw std::invalid_argument("WritePng(" + path +
+                                "): compression level must be in [0, 9], got " +
                                 std::to_string(compression_level));
   }
   if (image.width <= 0 || image.height <= 0 ||
-      image.rgb.size() != 3 * static_cast<std::size_t>(image.width) *
-                              static_cast<std::size_t>(image.height)) {
-    throw std::invalid_argument("WritePng(" + path + "): image is " +
-                                std::to_string(image.width) + "x" +
-                                std::to_string(image.height) + " with " +
+      image.rgb.size() !=
+          3 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height)) {
+    throw std::invalid_argument("WritePng(" + path + "): image is " + std::to_string(image.width) +
+                                "x" + std::to_string(image.height) + " with " +
                                 std::to_string(image.rgb.size()) + " bytes; expected " +
                                 "positive size and 3 bytes per pixel");
   }
   const std::string tmp = path + ".tmp";
   FilePtr file(std::fopen(tmp.c_str(), "wb"));
   if (!file) {
-    throw std::runtime_error("WritePng: cannot open " + tmp + " for writing: " +
-                             ErrnoText(errno));
+    throw std::runtime_error("WritePng: cannot open " + tmp + " for writing: " + ErrnoText(errno));
   }
   auto fail = [&](const std::string& what) {
     file.reset();
@@ -171,14 +172,15 @@ Image ReadPng(const std::string& path) {
 
   Image image;
   if (!ReadHeader(s.png, s.info, file.get(), &image.width, &image.height)) {
-    throw std::runtime_error("ReadPng: cannot read the header of " + path + ": " +
-                             (png_error.message[0] != '\0' ? png_error.message
-                                                           : "unexpected row format"));
+    throw std::runtime_error(
+        "ReadPng: cannot read the header of " + path + ": " +
+        (png_error.message[0] != '\0' ? png_error.message : "unexpected row format"));
   }
   image.rgb.resize(3 * static_cast<std::size_t>(image.width) *
                    static_cast<std::size_t>(image.height));
   std::unique_ptr<png_bytep[]> rows(new png_bytep[static_cast<std::size_t>(image.height)]);
-  for (int y = 0; y < image.height; ++y) rows[static_cast<std::size_t>(y)] = image.rgb.data() + image.Offset(0, y);
+  for (int y = 0; y < image.height; ++y)
+    rows[static_cast<std::size_t>(y)] = image.rgb.data() + image.Offset(0, y);
   if (!ReadRows(s.png, rows.get())) {
     throw std::runtime_error("ReadPng: cannot read " + path + ": " + png_error.message);
   }

@@ -22,8 +22,8 @@ constexpr double kDeg = kPi / 180.0;
 
 // Points on the circle (centre c, unit axis n, radius r) at angles θ_k, turning
 // counter-clockwise about n as θ grows.
-std::vector<Eigen::Vector3d> CirclePoints(const Eigen::Vector3d& c, const Eigen::Vector3d& n, double r,
-                                          const std::vector<double>& theta) {
+std::vector<Eigen::Vector3d> CirclePoints(const Eigen::Vector3d& c, const Eigen::Vector3d& n,
+                                          double r, const std::vector<double>& theta) {
   Eigen::Vector3d u = n.unitOrthogonal();
   const Eigen::Vector3d v = n.cross(u);
   std::vector<Eigen::Vector3d> out;
@@ -65,8 +65,8 @@ std::vector<JointAxis> AxesOf(const models::KinematicChain& chain, const Eigen::
   return axes;
 }
 
-void ExpectTablesNear(const models::KinematicChain& expected, const models::KinematicChain& actual, double tol_m,
-                      double tol_rad) {
+void ExpectTablesNear(const models::KinematicChain& expected, const models::KinematicChain& actual,
+                      double tol_m, double tol_rad) {
   const auto& e = expected.joints();
   const auto& a = actual.joints();
   ASSERT_EQ(e.size(), a.size());
@@ -82,18 +82,22 @@ void ExpectTablesNear(const models::KinematicChain& expected, const models::Kine
 
 TEST(FitPlane, RecoversAKnownPlane) {
   const Eigen::Vector3d n = Eigen::Vector3d(1, 2, 3).normalized();
-  const std::vector<Eigen::Vector3d> p = CirclePoints(Eigen::Vector3d(0.1, -0.2, 0.3), n, 0.2, Angles(0, 2, 7));
+  const std::vector<Eigen::Vector3d> p =
+      CirclePoints(Eigen::Vector3d(0.1, -0.2, 0.3), n, 0.2, Angles(0, 2, 7));
   const PlaneFit fit = FitPlane(p);
   EXPECT_NEAR(std::abs(fit.normal.dot(n)), 1.0, 1e-12);
   EXPECT_LT(fit.rms_m, 1e-12);
 }
 
 TEST(FitPlane, RejectsTooFewCoincidentAndCollinearPoints) {
-  EXPECT_THROW(FitPlane({Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()}), std::invalid_argument);
-  EXPECT_THROW(FitPlane({Eigen::Vector3d::Ones(), Eigen::Vector3d::Ones(), Eigen::Vector3d::Ones()}),
+  EXPECT_THROW(FitPlane({Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()}),
                std::invalid_argument);
+  EXPECT_THROW(
+      FitPlane({Eigen::Vector3d::Ones(), Eigen::Vector3d::Ones(), Eigen::Vector3d::Ones()}),
+      std::invalid_argument);
   try {
-    FitPlane({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(2, 2, 2), Eigen::Vector3d(3, 3, 3)});
+    FitPlane({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(2, 2, 2),
+              Eigen::Vector3d(3, 3, 3)});
     FAIL() << "collinear points accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("collinear"), std::string::npos) << e.what();
@@ -143,7 +147,8 @@ TEST(FitCircle, BadInputIsRejectedOrFlagged) {
   const std::vector<double> three = Angles(0, 1, 3);
   EXPECT_THROW(FitCircle(CirclePoints(c, n, 0.1, three), three), std::invalid_argument);  // too few
   const std::vector<double> ten = Angles(0, 2, 10);
-  EXPECT_THROW(FitCircle(CirclePoints(c, n, 0.1, ten), std::vector<double>(10, 0.3)), std::invalid_argument);
+  EXPECT_THROW(FitCircle(CirclePoints(c, n, 0.1, ten), std::vector<double>(10, 0.3)),
+               std::invalid_argument);
   EXPECT_THROW(FitCircle(CirclePoints(c, n, 0.1, ten), three), std::invalid_argument);  // sizes
   std::vector<Eigen::Vector3d> line;
   for (int k = 0; k < 6; ++k) line.push_back(Eigen::Vector3d(k, 0, 0));
@@ -159,20 +164,23 @@ TEST(FitCircle, BadInputIsRejectedOrFlagged) {
 TEST(ChainFromAxes, NominalKr5AxesGiveTable1WithTheSeedsSigns) {
   const models::KinematicChain& nominal = models::Kr5().chain;
   const Eigen::VectorXd q = models::Kr5().q_home_rad;
-  const CirclePointChain cp = ChainFromAxes(AxesOf(nominal, q), Eigen::Isometry3d::Identity(), nominal, q);
+  const CirclePointChain cp =
+      ChainFromAxes(AxesOf(nominal, q), Eigen::Isometry3d::Identity(), nominal, q);
   ExpectTablesNear(nominal, cp.chain, 1e-12, 1e-12);
   // Table 1's signs: θ3 = +90°, θ5 = +180°, every α = +90° but α2.
   const auto& t = cp.chain.joints();
   EXPECT_NEAR(t[2].theta_offset_rad, 90 * kDeg, 1e-12);
   EXPECT_NEAR(t[4].theta_offset_rad, 180 * kDeg, 1e-12);
-  for (const int i : {0, 2, 3, 4}) EXPECT_NEAR(t[static_cast<size_t>(i)].alpha_rad, 90 * kDeg, 1e-12);
+  for (const int i : {0, 2, 3, 4})
+    EXPECT_NEAR(t[static_cast<size_t>(i)].alpha_rad, 90 * kDeg, 1e-12);
 }
 
 TEST(ChainFromAxes, SeedGeometryWithBeta2IsRecoveredInAnyMeasurementFrame) {
   const models::KinematicChain truth = SeedKr5();
   const Eigen::VectorXd q = (Eigen::VectorXd(6) << 0.3, 1.2, -0.7, 0.4, 1.1, -0.2).finished();
   // The tracker frame M: arbitrary; the base frame B is known in M.
-  const Eigen::Isometry3d X_MB = models::PoseFromXyzRpy(Eigen::Vector3d(-1.9, 0.7, -0.6), Eigen::Vector3d(0.1, -0.2, 2.5));
+  const Eigen::Isometry3d X_MB =
+      models::PoseFromXyzRpy(Eigen::Vector3d(-1.9, 0.7, -0.6), Eigen::Vector3d(0.1, -0.2, 2.5));
   std::vector<JointAxis> axes = AxesOf(truth, q);
   for (JointAxis& a : axes) {
     a.point = X_MB * a.point + 0.37 * (X_MB.linear() * a.direction);  // any point on the axis
@@ -188,10 +196,12 @@ TEST(ChainFromAxes, AlphaFollowsEquations6And7) {
   // Two joints: axis 2 turned by +30° about x1 (α1 = +30°), a1 = 0.2 m;
   // then turned the other way (α1 = −30°), with a nominal of −30°.
   for (const double alpha : {30 * kDeg, -30 * kDeg}) {
-    const models::KinematicChain truth({{models::JointConvention::kDenavitHartenberg, 0.2, alpha, 0.1, 0.0, 0.0},
-                                        {models::JointConvention::kDenavitHartenberg, 0.0, 0.0, 0.0, 0.0, 0.0}});
+    const models::KinematicChain truth(
+        {{models::JointConvention::kDenavitHartenberg, 0.2, alpha, 0.1, 0.0, 0.0},
+         {models::JointConvention::kDenavitHartenberg, 0.0, 0.0, 0.0, 0.0, 0.0}});
     const Eigen::VectorXd q = Eigen::VectorXd::Zero(2);
-    const CirclePointChain cp = ChainFromAxes(AxesOf(truth, q), Eigen::Isometry3d::Identity(), truth, q);
+    const CirclePointChain cp =
+        ChainFromAxes(AxesOf(truth, q), Eigen::Isometry3d::Identity(), truth, q);
     EXPECT_NEAR(cp.chain.joints()[0].alpha_rad, alpha, 1e-12);
     EXPECT_NEAR(cp.chain.joints()[0].a_m, 0.2, 1e-12);
     EXPECT_NEAR(cp.chain.joints()[0].d_m, 0.1, 1e-12);
@@ -199,17 +209,20 @@ TEST(ChainFromAxes, AlphaFollowsEquations6And7) {
 }
 
 TEST(ChainFromAxes, ParallelDhAxesAreRejected) {
-  const models::KinematicChain two({{models::JointConvention::kDenavitHartenberg, 0.2, 0.0, 0.0, 0.0, 0.0},
-                                    {models::JointConvention::kDenavitHartenberg, 0.0, 0.0, 0.0, 0.0, 0.0}});
+  const models::KinematicChain two(
+      {{models::JointConvention::kDenavitHartenberg, 0.2, 0.0, 0.0, 0.0, 0.0},
+       {models::JointConvention::kDenavitHartenberg, 0.0, 0.0, 0.0, 0.0, 0.0}});
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(2);
-  EXPECT_THROW(ChainFromAxes(AxesOf(two, q), Eigen::Isometry3d::Identity(), two, q), std::invalid_argument);
+  EXPECT_THROW(ChainFromAxes(AxesOf(two, q), Eigen::Isometry3d::Identity(), two, q),
+               std::invalid_argument);
 }
 
 // Synthetic protocol: each joint sweeps alone from the home pose.
-std::vector<JointSweep> Sweeps(const models::KinematicChain& chain, const Eigen::Vector3d& r_F, int points,
-                               double noise_m, std::mt19937_64* rng) {
+std::vector<JointSweep> Sweeps(const models::KinematicChain& chain, const Eigen::Vector3d& r_F,
+                               int points, double noise_m, std::mt19937_64* rng) {
   const Eigen::VectorXd home = models::Kr5().q_home_rad;
-  const double range[6][2] = {{167, -167}, {5, 162}, {-145, 114}, {177, -177}, {90, -90}, {178, -178}};
+  const double range[6][2] = {{167, -167}, {5, 162},  {-145, 114},
+                              {177, -177}, {90, -90}, {178, -178}};
   std::normal_distribution<double> noise(0.0, noise_m);
   std::vector<JointSweep> out;
   for (int j = 0; j < 6; ++j) {
@@ -231,7 +244,8 @@ std::vector<JointSweep> Sweeps(const models::KinematicChain& chain, const Eigen:
 
 TEST(AnalyseCirclePoint, NoiselessSweepsRecoverTheTableAndTheReflector) {
   models::KinematicChain truth = SeedKr5();
-  const Eigen::Isometry3d X_MB = models::PoseFromXyzRpy(Eigen::Vector3d(-2.0, -1.2, -1.0), Eigen::Vector3d(0, 0, 0.5));
+  const Eigen::Isometry3d X_MB =
+      models::PoseFromXyzRpy(Eigen::Vector3d(-2.0, -1.2, -1.0), Eigen::Vector3d(0, 0, 0.5));
   truth.set_base(X_MB);
   const Eigen::Vector3d r_F(0.1, 0.0, 0.03);
   const std::vector<JointSweep> sweeps = Sweeps(truth, r_F, 20, 0.0, nullptr);
@@ -249,7 +263,8 @@ TEST(AnalyseCirclePoint, NoiselessSweepsRecoverTheTableAndTheReflector) {
 }
 
 TEST(AnalyseCirclePoint, TooFewPointsOnACircleSaysWhichJoint) {
-  std::vector<JointSweep> sweeps = Sweeps(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03), 10, 0.0, nullptr);
+  std::vector<JointSweep> sweeps =
+      Sweeps(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03), 10, 0.0, nullptr);
   sweeps[3].p_M.resize(2);
   sweeps[3].q.resize(2);
   try {
@@ -272,7 +287,8 @@ TEST(PairwiseDistanceErrors, AverageAndMaxOverAllPairs) {
 }
 
 TEST(FitFrameFromPoints, RecoversAPose) {
-  const Eigen::Isometry3d X = models::PoseFromXyzRpy(Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(0.3, -0.1, 2.0));
+  const Eigen::Isometry3d X =
+      models::PoseFromXyzRpy(Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(0.3, -0.1, 2.0));
   const std::vector<Eigen::Vector3d> b = {{0.2, 0, 0.01}, {-0.1, 0.17, 0.01}, {-0.1, -0.17, 0.01}};
   std::vector<Eigen::Vector3d> m;
   for (const auto& p : b) m.push_back(X * p);

@@ -40,7 +40,8 @@ EccentricityParameters RandomParameters(std::mt19937_64& rng) {
 // Each joint alone over most of its range, from the home pose.
 std::vector<Eigen::VectorXd> Protocol(int points) {
   const Eigen::VectorXd home = models::Kr5().q_home_rad;
-  const double range[6][2] = {{167, -167}, {5, 162}, {-145, 114}, {177, -177}, {90, -90}, {178, -178}};
+  const double range[6][2] = {{167, -167}, {5, 162},  {-145, 114},
+                              {177, -177}, {90, -90}, {178, -178}};
   std::vector<Eigen::VectorXd> out;
   for (int j = 0; j < 6; ++j) {
     for (int k = 0; k < points; ++k) {
@@ -57,7 +58,8 @@ TEST(EccentricModel, JacobianMatchesCentralDifferences) {
   std::mt19937_64 rng(1);
   const EccentricModel model(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03));
   const Eigen::VectorXd q = (Eigen::VectorXd(6) << 0.3, 1.2, -0.7, 0.4, 1.1, -0.2).finished();
-  for (const auto form : {EccentricModel::Form::kAmplitudePhase, EccentricModel::Form::kSineCosine}) {
+  for (const auto form :
+       {EccentricModel::Form::kAmplitudePhase, EccentricModel::Form::kSineCosine}) {
     // Parameters large enough (δ ~ 1 mm, ε ~ 1°) that the nonlinear terms count.
     Eigen::VectorXd x = RandomParameters(rng).ToVector() * 10.0;
     Eigen::Matrix<double, 3, Eigen::Dynamic> J;
@@ -70,7 +72,8 @@ TEST(EccentricModel, JacobianMatchesCentralDifferences) {
       Eigen::VectorXd xp = x, xm = x;
       xp[k] += h;
       xm[k] -= h;
-      numeric.col(k) = (model.Point(q, xp, form, nullptr) - model.Point(q, xm, form, nullptr)) / (2 * h);
+      numeric.col(k) =
+          (model.Point(q, xp, form, nullptr) - model.Point(q, xm, form, nullptr)) / (2 * h);
     }
     EXPECT_TRUE(testing::MatricesNear(numeric, J, testing::kCentralDifferenceTol));
   }
@@ -91,16 +94,19 @@ TEST(EccentricModel, AgreesWithTheSimulatedInjection) {
       e.terms = {{p.A(j, k), 2 * kPi, p.phi(j, k)}};
     }
   }
-  auto injection = std::make_shared<sim::JointEccentricity>(world, robot, models::Kr5().chain, errors);
+  auto injection =
+      std::make_shared<sim::JointEccentricity>(world, robot, models::Kr5().chain, errors);
   sim::JointEccentricity::Install(world, injection);
   const int site = mj_name2id(world.model(), mjOBJ_SITE, "kr5_target");
   ASSERT_GE(site, 0);
   const EccentricModel model(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03));
   for (const Eigen::VectorXd& q : Protocol(3)) {
     world.SetJointState(robot, q, Eigen::VectorXd::Zero(6));
-    const Eigen::Vector3d p_sim(world.data()->site_xpos[3 * site], world.data()->site_xpos[3 * site + 1],
+    const Eigen::Vector3d p_sim(world.data()->site_xpos[3 * site],
+                                world.data()->site_xpos[3 * site + 1],
                                 world.data()->site_xpos[3 * site + 2]);
-    const Eigen::Vector3d p_model = model.Point(q, p.ToVector(), EccentricModel::Form::kAmplitudePhase, nullptr);
+    const Eigen::Vector3d p_model =
+        model.Point(q, p.ToVector(), EccentricModel::Form::kAmplitudePhase, nullptr);
     EXPECT_LT((p_sim - p_model).norm(), 1e-12);
   }
 }
@@ -113,7 +119,8 @@ TEST(JointEccentricity, BacklashLagsBehindTheLastMotion) {
   std::vector<sim::JointMotionErrors> errors(6);
   const double b = 2e-3;
   errors[3].backlash_rad = b;
-  auto injection = std::make_shared<sim::JointEccentricity>(world, robot, models::Kr5().chain, errors);
+  auto injection =
+      std::make_shared<sim::JointEccentricity>(world, robot, models::Kr5().chain, errors);
   sim::JointEccentricity::Install(world, injection);
   const int site = mj_name2id(world.model(), mjOBJ_SITE, "kr5_target");
   const EccentricModel model(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03));
@@ -126,12 +133,15 @@ TEST(JointEccentricity, BacklashLagsBehindTheLastMotion) {
   for (const double direction : {1.0, -1.0}) {
     Eigen::VectorXd dq = Eigen::VectorXd::Zero(6);
     dq[3] = 0.1 * direction;
-    world.SetJointState(robot, q, dq);                     // moving: the side is set
+    world.SetJointState(robot, q, dq);                        // moving: the side is set
     world.SetJointState(robot, q, Eigen::VectorXd::Zero(6));  // at rest: it stays
     EXPECT_EQ(injection->backlash_direction(3), static_cast<int>(direction));
     Eigen::VectorXd lagging = q;
     lagging[3] -= 0.5 * b * direction;
-    EXPECT_LT((target() - model.Point(lagging, zero, EccentricModel::Form::kAmplitudePhase, nullptr)).norm(), 1e-12);
+    EXPECT_LT(
+        (target() - model.Point(lagging, zero, EccentricModel::Form::kAmplitudePhase, nullptr))
+            .norm(),
+        1e-12);
   }
 }
 
@@ -140,15 +150,17 @@ struct Synthetic {
   std::vector<Eigen::Vector3d> truth, measured, fixed;
 };
 
-Synthetic MakeData(const EccentricModel& model, const EccentricityParameters& p, int points, double noise,
-                   std::mt19937_64& rng) {
+Synthetic MakeData(const EccentricModel& model, const EccentricityParameters& p, int points,
+                   double noise, std::mt19937_64& rng) {
   Synthetic s;
   s.q = Protocol(points);
   s.truth = EccentricModelPoints(model, s.q, p);
   std::normal_distribution<double> n(0.0, noise);
-  for (const Eigen::Vector3d& x : s.truth) s.measured.push_back(x + Eigen::Vector3d(n(rng), n(rng), n(rng)) * (noise > 0));
+  for (const Eigen::Vector3d& x : s.truth)
+    s.measured.push_back(x + Eigen::Vector3d(n(rng), n(rng), n(rng)) * (noise > 0));
   // Three points the error matrices do not move (the seed uses circle centres).
-  s.fixed = {Eigen::Vector3d(0, 0, 0.2), Eigen::Vector3d(0.075, 0, 0.335), Eigen::Vector3d(0.2, 0.1, 0.6)};
+  s.fixed = {Eigen::Vector3d(0, 0, 0.2), Eigen::Vector3d(0.075, 0, 0.335),
+             Eigen::Vector3d(0.2, 0.1, 0.6)};
   return s;
 }
 
@@ -168,7 +180,8 @@ TEST(IdentifyEccentricity, NoiselessDataRecoverTheInjectedMotion) {
   // whatever unobservable combination of the 90 numbers produced it.
   const std::vector<Eigen::Vector3d> fitted = EccentricModelPoints(model, s.q, r.parameters);
   double worst = 0.0;
-  for (size_t k = 0; k < fitted.size(); ++k) worst = std::max(worst, (fitted[k] - s.truth[k]).norm());
+  for (size_t k = 0; k < fitted.size(); ++k)
+    worst = std::max(worst, (fitted[k] - s.truth[k]).norm());
   EXPECT_LT(worst, 1e-7);
 }
 
@@ -195,7 +208,8 @@ TEST(IdentifyEccentricity, TooFewPointsAreRejected) {
   const std::vector<Eigen::VectorXd> q(5, models::Kr5().q_home_rad);
   const std::vector<Eigen::Vector3d> p(5, Eigen::Vector3d::Zero());
   EXPECT_THROW(IdentifyEccentricity(model, q, p, {}, {}), std::invalid_argument);
-  EXPECT_THROW(IdentifyEccentricity(model, q, std::vector<Eigen::Vector3d>(4), {}, {}), std::invalid_argument);
+  EXPECT_THROW(IdentifyEccentricity(model, q, std::vector<Eigen::Vector3d>(4), {}, {}),
+               std::invalid_argument);
 }
 
 TEST(EccentricityParameters, NormaliseKeepsTheFunction) {
@@ -208,7 +222,8 @@ TEST(EccentricityParameters, NormaliseKeepsTheFunction) {
     for (int k = 0; k < 5; ++k) {
       EXPECT_GT(n.phi(j, k), -kPi / 2);
       EXPECT_LE(n.phi(j, k), kPi / 2);
-      for (const double q : {-2.0, 0.1, 1.7}) EXPECT_NEAR(n.Evaluate(j, k, q), p.Evaluate(j, k, q), 1e-15);
+      for (const double q : {-2.0, 0.1, 1.7})
+        EXPECT_NEAR(n.Evaluate(j, k, q), p.Evaluate(j, k, q), 1e-15);
     }
   }
   EXPECT_EQ(EccentricityParameters::FromVector(p.ToVector(), 6).ToVector(), p.ToVector());

@@ -66,11 +66,13 @@ TEST(IrreducibleParametersTest, PandaCountsMatchTheoryAndSeed) {
   EXPECT_EQ(IrreducibleParameters(panda, 2).size(), 34u);
   EXPECT_EQ(IrreducibleParameters(panda, 3).size(), 37u);
   const std::vector<std::string> kept = Names(IrreducibleParameters(panda, 1));
-  for (const char* gone : {"dq1", "dq7", "link1_ry", "link6_tz", "link6_ty", "link7_tx", "link1_rz"}) {
+  for (const char* gone :
+       {"dq1", "dq7", "link1_ry", "link6_tz", "link6_ty", "link7_tx", "link1_rz"}) {
     EXPECT_EQ(std::count(kept.begin(), kept.end(), gone), 0) << gone;
   }
   // The seed's irreducible model keeps link 6 as [Tx Rx] and dq2..dq6.
-  for (const char* stays : {"dq2", "dq6", "link6_tx", "link6_rx", "link1_tx", "link1_ty", "link1_rx"}) {
+  for (const char* stays :
+       {"dq2", "dq6", "link6_tx", "link6_rx", "link1_tx", "link1_ty", "link1_rx"}) {
     EXPECT_EQ(std::count(kept.begin(), kept.end(), stays), 1) << stays;
   }
 }
@@ -80,7 +82,8 @@ class RankTest : public ::testing::TestWithParam<int> {};
 TEST_P(RankTest, IrreducibleHasFullColumnRankCompleteDoesNot) {
   const int K = GetParam();
   const models::RobotDescription& robot = models::Panda();
-  const GeometricModel irreducible(robot.chain, Reflectors(K), Names(IrreducibleParameters(robot.chain, K)),
+  const GeometricModel irreducible(robot.chain, Reflectors(K),
+                                   Names(IrreducibleParameters(robot.chain, K)),
                                    Eigen::Isometry3d::Identity());
   const Eigen::MatrixXd J = StackedJacobian(irreducible, robot, 60, 11);
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
@@ -96,7 +99,8 @@ TEST_P(RankTest, IrreducibleHasFullColumnRankCompleteDoesNot) {
   // nothing identifiable was lost.
   std::vector<std::string> complete;
   for (const ModelParameter& p : CompleteParameters(robot.chain, K)) complete.push_back(p.name);
-  const GeometricModel full(robot.chain, Reflectors(K), complete, Eigen::Isometry3d::Identity(), true);
+  const GeometricModel full(robot.chain, Reflectors(K), complete, Eigen::Isometry3d::Identity(),
+                            true);
   const Eigen::MatrixXd Jc = StackedJacobian(full, robot, 60, 11);
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd_complete(Jc);
   const Eigen::VectorXd sc = svd_complete.singularValues();
@@ -108,7 +112,8 @@ INSTANTIATE_TEST_SUITE_P(Reflectors, RankTest, ::testing::Values(1, 2, 3));
 
 TEST(GeometricModelTest, JacobianEqualsCentralDifferences) {
   const models::RobotDescription& robot = models::Panda();
-  const GeometricModel model(robot.chain, Reflectors(3), Names(IrreducibleParameters(robot.chain, 3)),
+  const GeometricModel model(robot.chain, Reflectors(3),
+                             Names(IrreducibleParameters(robot.chain, 3)),
                              models::PoseFromXyzRpy({2.0, 0.5, -0.3}, {0.1, -0.2, 2.5}));
   std::mt19937_64 rng(5);
   std::normal_distribution<double> small(0.0, 0.01);
@@ -136,7 +141,8 @@ TEST(GeometricModelTest, JacobianEqualsCentralDifferences) {
 
 TEST(GeometricModelTest, ToChainReproducesThePoints) {
   const models::RobotDescription& robot = models::Panda();
-  const GeometricModel model(robot.chain, Reflectors(1), Names(IrreducibleParameters(robot.chain, 1)),
+  const GeometricModel model(robot.chain, Reflectors(1),
+                             Names(IrreducibleParameters(robot.chain, 1)),
                              models::PoseFromXyzRpy({2.0, 0.5, -0.3}, {0.1, -0.2, 2.5}));
   std::mt19937_64 rng(9);
   std::normal_distribution<double> small(0.0, 0.002);

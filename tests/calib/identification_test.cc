@@ -33,7 +33,8 @@ sim::World MakeWorld() {
 
 std::vector<int> ReflectorSites(const sim::World& world) {
   std::vector<int> sites;
-  for (const std::string& name : Panda().reflector_sites) sites.push_back(mj_name2id(world.model(), mjOBJ_SITE, name.c_str()));
+  for (const std::string& name : Panda().reflector_sites)
+    sites.push_back(mj_name2id(world.model(), mjOBJ_SITE, name.c_str()));
   return sites;
 }
 
@@ -42,8 +43,9 @@ std::vector<Eigen::Vector3d> NominalReflectors(const sim::World& world) {
   const sim::RobotBinding& robot = world.Robot("panda");
   std::vector<Eigen::Vector3d> out;
   for (int site : ReflectorSites(world)) {
-    out.push_back(world.FlangePose(robot).inverse() *
-                  Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(world.data()->site_xpos + 3 * site)));
+    out.push_back(
+        world.FlangePose(robot).inverse() *
+        Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(world.data()->site_xpos + 3 * site)));
   }
   return out;
 }
@@ -57,7 +59,8 @@ std::vector<std::string> AllNames(int k) {
 Eigen::VectorXd RandomQ(std::mt19937_64& rng) {
   Eigen::VectorXd q(7);
   for (int i = 0; i < 7; ++i) {
-    q[i] = std::uniform_real_distribution<double>(Panda().q_min_rad[i] + 0.1, Panda().q_max_rad[i] - 0.1)(rng);
+    q[i] = std::uniform_real_distribution<double>(Panda().q_min_rad[i] + 0.1,
+                                                  Panda().q_max_rad[i] - 0.1)(rng);
   }
   return q;
 }
@@ -68,20 +71,24 @@ Eigen::VectorXd SimulatedPoints(sim::World& world, const Eigen::VectorXd& q) {
   world.SetJointState(robot, q, Eigen::VectorXd::Zero(7));
   Eigen::VectorXd p(9);
   const std::vector<int> sites = ReflectorSites(world);
-  for (int k = 0; k < 3; ++k) p.segment<3>(3 * k) = Eigen::Map<const Eigen::Vector3d>(world.data()->site_xpos + 3 * sites[k]);
+  for (int k = 0; k < 3; ++k)
+    p.segment<3>(3 * k) = Eigen::Map<const Eigen::Vector3d>(world.data()->site_xpos + 3 * sites[k]);
   return p;
 }
 
 TEST(InjectionTest, NoErrorKeepsMujocoEqualToTheModel) {
   sim::World world = MakeWorld();
-  const GeometricModel model(Panda().chain, NominalReflectors(world), AllNames(3), world.BasePose(world.Robot("panda")));
-  sim::ApplyActualGeometry(world, world.Robot("panda"), {model.ToChain(Eigen::VectorXd::Zero(37)), {}});
+  const GeometricModel model(Panda().chain, NominalReflectors(world), AllNames(3),
+                             world.BasePose(world.Robot("panda")));
+  sim::ApplyActualGeometry(world, world.Robot("panda"),
+                           {model.ToChain(Eigen::VectorXd::Zero(37)), {}});
   std::mt19937_64 rng(1);
   Eigen::VectorXd p;
   for (int i = 0; i < 20; ++i) {
     const Eigen::VectorXd q = RandomQ(rng);
     model.Points(q, Eigen::VectorXd::Zero(37), &p);
-    ASSERT_TRUE(MatricesNear(p, SimulatedPoints(world, q), testbed::testing::kKinematicsAgreementTol));
+    ASSERT_TRUE(
+        MatricesNear(p, SimulatedPoints(world, q), testbed::testing::kKinematicsAgreementTol));
   }
 }
 
@@ -91,7 +98,8 @@ double FirstOrderRemainder(const Eigen::VectorXd& pi, double* displacement) {
   sim::World world = MakeWorld();
   sim::World nominal = MakeWorld();
   const std::vector<Eigen::Vector3d> reflectors = NominalReflectors(world);
-  const GeometricModel model(Panda().chain, reflectors, AllNames(3), world.BasePose(world.Robot("panda")));
+  const GeometricModel model(Panda().chain, reflectors, AllNames(3),
+                             world.BasePose(world.Robot("panda")));
   sim::ActualGeometry actual{model.ToChain(pi), {}};
   actual.chain.set_base(world.BasePose(world.Robot("panda")).inverse() * actual.chain.X_WB());
   const std::vector<int> sites = ReflectorSites(world);
@@ -130,8 +138,8 @@ TEST(InjectionTest, InjectedErrorMovesPointsAsTheJacobianPredicts) {
 }
 
 // Synthetic measurements of a known truth with the tracker's noise.
-std::vector<PoseMeasurement> Measurements(const GeometricModel& model, const Eigen::VectorXd& truth, int poses,
-                                          std::mt19937_64& rng) {
+std::vector<PoseMeasurement> Measurements(const GeometricModel& model, const Eigen::VectorXd& truth,
+                                          int poses, std::mt19937_64& rng) {
   sim::LaserTrackerOptions noise;
   std::vector<PoseMeasurement> out;
   std::normal_distribution<double> unit(0.0, 1.0);
@@ -154,14 +162,16 @@ std::vector<PoseMeasurement> Measurements(const GeometricModel& model, const Eig
 
 TEST(IdentificationTest, RecoversInjectedParametersWithinThreeSigma) {
   const Eigen::Isometry3d X_TB = models::PoseFromXyzRpy({-2.0, 0.8, -0.5}, {0.0, 0.0, -2.7});
-  const std::vector<Eigen::Vector3d> reflectors = {{0.07, 0, 0.137}, {-0.035, 0.06, 0.137}, {-0.035, -0.06, 0.137}};
+  const std::vector<Eigen::Vector3d> reflectors = {
+      {0.07, 0, 0.137}, {-0.035, 0.06, 0.137}, {-0.035, -0.06, 0.137}};
   const GeometricModel model(Panda().chain, reflectors, AllNames(3), X_TB);
   std::mt19937_64 rng(3);
   std::normal_distribution<double> unit(0.0, 1.0);
   Eigen::VectorXd truth(model.num_parameters());
   for (int i = 0; i < truth.size(); ++i) truth[i] = 5e-4 * unit(rng);
   const std::vector<PoseMeasurement> data = Measurements(model, truth, 60, rng);
-  const IdentificationResult r = Identify(model, data, Eigen::VectorXd::Zero(model.num_parameters()), {});
+  const IdentificationResult r =
+      Identify(model, data, Eigen::VectorXd::Zero(model.num_parameters()), {});
   ASSERT_TRUE(r.converged) << r.FullReport();
   const Eigen::VectorXd sigma = r.covariance.diagonal().cwiseSqrt();
   const Eigen::VectorXd z = (r.pi - truth).cwiseQuotient(sigma);
@@ -177,14 +187,16 @@ TEST(IdentificationTest, RecoversInjectedParametersWithinThreeSigma) {
 }
 
 TEST(IdentificationTest, TooFewMeasurementsIsAClearError) {
-  const GeometricModel model(Panda().chain, {{0.07, 0, 0.137}}, AllNames(1), Eigen::Isometry3d::Identity());
+  const GeometricModel model(Panda().chain, {{0.07, 0, 0.137}}, AllNames(1),
+                             Eigen::Isometry3d::Identity());
   std::mt19937_64 rng(4);
   const std::vector<PoseMeasurement> data = Measurements(model, Eigen::VectorXd::Zero(31), 5, rng);
   try {
     Identify(model, data, Eigen::VectorXd::Zero(31), {});
     FAIL() << "expected an exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("too few measurements: 5 readings (15 equations) for 31 parameters"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "too few measurements: 5 readings (15 equations) for 31 parameters"),
               std::string::npos)
         << e.what();
   }
@@ -209,12 +221,14 @@ TEST(PoseSelectionTest, DOptimalBeatsRandomAndTestPoseCriterionBeatsRandomOnItsC
   options.num_poses = 20;
   auto logdet = [&](const std::vector<int>& set) {
     Eigen::MatrixXd M = Eigen::MatrixXd::Zero(31, 31);
-    for (int i : set) M += candidates[static_cast<size_t>(i)].transpose() * candidates[static_cast<size_t>(i)];
+    for (int i : set)
+      M += candidates[static_cast<size_t>(i)].transpose() * candidates[static_cast<size_t>(i)];
     return 2.0 * Eigen::MatrixXd(M.llt().matrixL()).diagonal().array().log().sum();
   };
   auto test_error = [&](const std::vector<int>& set) {
     Eigen::MatrixXd M = Eigen::MatrixXd::Zero(31, 31);
-    for (int i : set) M += candidates[static_cast<size_t>(i)].transpose() * candidates[static_cast<size_t>(i)];
+    for (int i : set)
+      M += candidates[static_cast<size_t>(i)].transpose() * candidates[static_cast<size_t>(i)];
     const Eigen::MatrixXd C = M.inverse();
     double e = 0.0;
     for (const Eigen::MatrixXd& Jt : test) e += (Jt * C * Jt.transpose()).trace();

@@ -35,7 +35,7 @@ Eigen::Matrix4d MdhMatrix(double alpha, double a, double theta, double d) {
   const double ct = std::cos(theta), st = std::sin(theta);
   const double ca = std::cos(alpha), sa = std::sin(alpha);
   Eigen::Matrix4d A;
-  A << ct, -st, 0, a,                //
+  A << ct, -st, 0, a,                  //
       st * ca, ct * ca, -sa, -sa * d,  //
       st * sa, ct * sa, ca, ca * d,    //
       0, 0, 0, 1;
@@ -44,14 +44,14 @@ Eigen::Matrix4d MdhMatrix(double alpha, double a, double theta, double d) {
 
 TEST(JointTransformTest, DenavitHartenbergMatchesSeedEquation1) {
   const JointGeometry j{JointConvention::kDenavitHartenberg, 0.27, 0.4, 0.335, 0.3, 0.0};
-  EXPECT_TRUE(MatricesNear(DhMatrix(0.7 + 0.3, 0.335, 0.27, 0.4), JointTransform(j, 0.7).matrix(),
-                           1e-15));
+  EXPECT_TRUE(
+      MatricesNear(DhMatrix(0.7 + 0.3, 0.335, 0.27, 0.4), JointTransform(j, 0.7).matrix(), 1e-15));
 }
 
 TEST(JointTransformTest, ModifiedDenavitHartenbergMatchesCraig) {
   const JointGeometry j{JointConvention::kModifiedDenavitHartenberg, 0.0825, -1.2, 0.316, 0.0, 0.0};
-  EXPECT_TRUE(MatricesNear(MdhMatrix(-1.2, 0.0825, -0.4, 0.316), JointTransform(j, -0.4).matrix(),
-                           1e-15));
+  EXPECT_TRUE(
+      MatricesNear(MdhMatrix(-1.2, 0.0825, -0.4, 0.316), JointTransform(j, -0.4).matrix(), 1e-15));
 }
 
 TEST(JointTransformTest, HayatiIsDhTimesRotYBeta) {

@@ -49,8 +49,7 @@ std::string OwnFile(const RobotDescription& robot) {
 }
 
 const std::vector<std::string>& AllModelFiles() {
-  static const std::vector<std::string> files = {"panda.xml", "kr5.xml",
-                                                 "yumi.xml", "scene.xml"};
+  static const std::vector<std::string> files = {"panda.xml", "kr5.xml", "yumi.xml", "scene.xml"};
   return files;
 }
 
@@ -106,8 +105,7 @@ class MujocoModelTest : public ::testing::Test {
     sim::ResetMujocoWarnings();
   }
   void TearDown() override {
-    EXPECT_EQ(sim::MujocoWarningCount(), 0)
-        << "last MuJoCo warning: " << sim::LastMujocoWarning();
+    EXPECT_EQ(sim::MujocoWarningCount(), 0) << "last MuJoCo warning: " << sim::LastMujocoWarning();
   }
 
   // Loads a model file and makes its data; fails the test on a load error.
@@ -129,9 +127,7 @@ struct RobotInFile {
   std::string file;
 };
 
-void PrintTo(const RobotInFile& c, std::ostream* os) {
-  *os << c.robot->name << " in " << c.file;
-}
+void PrintTo(const RobotInFile& c, std::ostream* os) { *os << c.robot->name << " in " << c.file; }
 
 std::vector<RobotInFile> AllRobotsInFiles() {
   std::vector<RobotInFile> cases;
@@ -148,8 +144,7 @@ std::string CaseName(const ::testing::TestParamInfo<RobotInFile>& info) {
   return info.param.robot->name + "_in_" + file;
 }
 
-class RobotModelTest : public MujocoModelTest,
-                       public ::testing::WithParamInterface<RobotInFile> {
+class RobotModelTest : public MujocoModelTest, public ::testing::WithParamInterface<RobotInFile> {
  protected:
   void SetUp() override {
     MujocoModelTest::SetUp();
@@ -191,25 +186,21 @@ TEST_P(RobotModelTest, FlangePoseJointAxesAndJacobianAgreeWithChain) {
     const Eigen::Isometry3d X_mj = SitePose(d, site);
     const Eigen::Isometry3d& X_chain = chain_data.X_WT;
     const double position_error = (X_mj.translation() - X_chain.translation()).norm();
-    const double angle_error =
-        models::RotationAngleBetween(X_mj.linear(), X_chain.linear());
+    const double angle_error = models::RotationAngleBetween(X_mj.linear(), X_chain.linear());
     max_position_error = std::max(max_position_error, position_error);
     max_angle_error = std::max(max_angle_error, angle_error);
-    ASSERT_LE(position_error, kKinematicsAgreementTol) << "sample " << sample
-                                                       << ", q = " << q.transpose();
-    ASSERT_LE(angle_error, kKinematicsAgreementTol) << "sample " << sample
-                                                    << ", q = " << q.transpose();
+    ASSERT_LE(position_error, kKinematicsAgreementTol)
+        << "sample " << sample << ", q = " << q.transpose();
+    ASSERT_LE(angle_error, kKinematicsAgreementTol)
+        << "sample " << sample << ", q = " << q.transpose();
 
     // Each hinge sits at the chain's joint frame origin, about its z axis.
     for (int i = 0; i < robot().num_joints(); ++i) {
       const int j = joints[static_cast<size_t>(i)];
-      const Eigen::Vector3d anchor(d->xanchor[3 * j], d->xanchor[3 * j + 1],
-                                   d->xanchor[3 * j + 2]);
-      const Eigen::Vector3d axis(d->xaxis[3 * j], d->xaxis[3 * j + 1],
-                                 d->xaxis[3 * j + 2]);
-      max_axis_error = std::max(
-          {max_axis_error, (anchor - chain_data.X_WJ[i].translation()).norm(),
-           (axis - chain_data.X_WJ[i].linear().col(2)).norm()});
+      const Eigen::Vector3d anchor(d->xanchor[3 * j], d->xanchor[3 * j + 1], d->xanchor[3 * j + 2]);
+      const Eigen::Vector3d axis(d->xaxis[3 * j], d->xaxis[3 * j + 1], d->xaxis[3 * j + 2]);
+      max_axis_error = std::max({max_axis_error, (anchor - chain_data.X_WJ[i].translation()).norm(),
+                                 (axis - chain_data.X_WJ[i].linear().col(2)).norm()});
     }
 
     mj_jacSite(m, d, jacp.data(), jacr.data(), site);
@@ -229,10 +220,9 @@ TEST_P(RobotModelTest, FlangePoseJointAxesAndJacobianAgreeWithChain) {
 
   std::ostringstream os;
   os.precision(3);
-  os << robot().name << " in " << GetParam().file << ": max flange error "
-     << max_position_error << " m, " << max_angle_error << " rad; joint anchor/axis "
-     << max_axis_error << "; Jacobian " << max_jacobian_error << " over "
-     << kRandomConfigurations << " configurations";
+  os << robot().name << " in " << GetParam().file << ": max flange error " << max_position_error
+     << " m, " << max_angle_error << " rad; joint anchor/axis " << max_axis_error << "; Jacobian "
+     << max_jacobian_error << " over " << kRandomConfigurations << " configurations";
   RecordProperty("agreement", os.str());
   std::printf("[ agreement] %s\n", os.str().c_str());
 }
@@ -284,14 +274,13 @@ TEST_P(RobotModelTest, EachJointHasATorqueMotorWithTheCatalogLimit) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllRobots, RobotModelTest,
-                         ::testing::ValuesIn(AllRobotsInFiles()), CaseName);
+INSTANTIATE_TEST_SUITE_P(AllRobots, RobotModelTest, ::testing::ValuesIn(AllRobotsInFiles()),
+                         CaseName);
 
 // ---------------------------------------------------------------------------
 // Per model file tests.
 
-class ModelFileTest : public MujocoModelTest,
-                      public ::testing::WithParamInterface<std::string> {
+class ModelFileTest : public MujocoModelTest, public ::testing::WithParamInterface<std::string> {
  protected:
   void SetUp() override {
     MujocoModelTest::SetUp();
@@ -328,8 +317,7 @@ TEST_P(ModelFileTest, OnlyTorqueMotorsOneForEachHinge) {
     ++motors_per_joint[static_cast<size_t>(m->actuator_trnid[2 * a])];
   }
   for (int j = 0; j < m->njnt; ++j) {
-    EXPECT_EQ(motors_per_joint[static_cast<size_t>(j)], 1)
-        << mj_id2name(m, mjOBJ_JOINT, j);
+    EXPECT_EQ(motors_per_joint[static_cast<size_t>(j)], 1) << mj_id2name(m, mjOBJ_JOINT, j);
   }
   int catalog_joints = 0;
   for (const RobotDescription* robot : models::AllRobots()) {
@@ -344,8 +332,8 @@ TEST_P(ModelFileTest, FollowsTheContactFilteringConvention) {
   const mjModel* m = model_.get();
   for (int g = 0; g < m->ngeom; ++g) {
     const bool world = m->geom_bodyid[g] == 0;
-    SCOPED_TRACE(::testing::Message() << "geom " << g << " in body "
-                                      << mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g]));
+    SCOPED_TRACE(::testing::Message()
+                 << "geom " << g << " in body " << mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g]));
     EXPECT_EQ(m->geom_contype[g], world ? 1 : 2);
     EXPECT_EQ(m->geom_conaffinity[g], world ? 3 : 1);
     if (!world) {
@@ -437,8 +425,8 @@ TEST_F(BasePoseTest, SceneBasesSitWhereTheScenarioConventionsExpect) {
     ASSERT_GE(b, 0) << e.body;
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
     X.translation() = e.position;
-    EXPECT_TRUE(MatricesNear(X.matrix(), BodyPose(data_.get(), b).matrix(),
-                             kKinematicsAgreementTol))
+    EXPECT_TRUE(
+        MatricesNear(X.matrix(), BodyPose(data_.get(), b).matrix(), kKinematicsAgreementTol))
         << e.body;
   }
 }
@@ -447,16 +435,15 @@ TEST_F(BasePoseTest, StandaloneBasesSitAtTheWorldOrigin) {
   const struct {
     const char* file;
     const char* body;
-  } bases[] = {{"panda.xml", "panda_link0"}, {"kr5.xml", "kr5_base"},
-               {"yumi.xml", "yumi_body"}};
+  } bases[] = {{"panda.xml", "panda_link0"}, {"kr5.xml", "kr5_base"}, {"yumi.xml", "yumi_body"}};
   for (const auto& base : bases) {
     SCOPED_TRACE(base.file);
     Load(base.file);
     mj_kinematics(model_.get(), data_.get());
     const int b = mj_name2id(model_.get(), mjOBJ_BODY, base.body);
     ASSERT_GE(b, 0) << base.body;
-    EXPECT_TRUE(MatricesNear(Eigen::Matrix4d::Identity(),
-                             BodyPose(data_.get(), b).matrix(), kKinematicsAgreementTol));
+    EXPECT_TRUE(MatricesNear(Eigen::Matrix4d::Identity(), BodyPose(data_.get(), b).matrix(),
+                             kKinematicsAgreementTol));
   }
 }
 

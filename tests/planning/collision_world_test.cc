@@ -20,7 +20,8 @@ namespace {
 // its closed forms or GJK with 1e-6 tolerance): 1e-5 m leaves margin.
 constexpr double kDistanceTol = 1e-5;
 
-double SegmentPointDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& p) {
+double SegmentPointDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                            const Eigen::Vector3d& p) {
   const Eigen::Vector3d ab = b - a;
   const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
   return (a + t * ab - p).norm();
@@ -35,7 +36,8 @@ struct OneLink {
     model.robot = "one_link";
     model.link_bodies = {"base", "link1"};
     model.X_LBody = {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
-    Shape capsule{ShapeType::kCapsule, Eigen::Vector3d(0.05, 0.2, 0), Eigen::Isometry3d::Identity()};
+    Shape capsule{ShapeType::kCapsule, Eigen::Vector3d(0.05, 0.2, 0),
+                  Eigen::Isometry3d::Identity()};
     capsule.X_FS.translation() = Eigen::Vector3d(0.3, 0, 0);
     capsule.X_FS.linear() = models::RotY(M_PI / 2).linear();  // capsule z along link x
     model.link_shapes = {{}, {capsule}};
@@ -48,7 +50,8 @@ TEST(CollisionWorldTest, SphereCapsuleDistanceMatchesClosedForm) {
   std::uniform_real_distribution<double> u(-0.8, 0.8);
   for (int trial = 0; trial < 100; ++trial) {
     const Eigen::Vector3d c(u(rng), u(rng), u(rng));
-    Obstacle ball{"ball", {ShapeType::kSphere, Eigen::Vector3d(0.04, 0, 0), Eigen::Isometry3d::Identity()}};
+    Obstacle ball{"ball",
+                  {ShapeType::kSphere, Eigen::Vector3d(0.04, 0, 0), Eigen::Isometry3d::Identity()}};
     ball.shape.X_FS.translation() = c;
     CollisionWorld world(robot.model, robot.chain, {ball}, {});
     const double q = u(rng) * 3.0;
@@ -69,7 +72,8 @@ TEST(CollisionWorldTest, BoxDistanceAndPaddingMatchClosedForm) {
   OneLink robot;
   // Box below the arm: top face at z = −0.2; the capsule's lowest point is
   // at z = −0.05, so the gap is 0.15 m whatever the joint angle.
-  Obstacle table{"table", {ShapeType::kBox, Eigen::Vector3d(1.0, 1.0, 0.1), Eigen::Isometry3d::Identity()}};
+  Obstacle table{"table",
+                 {ShapeType::kBox, Eigen::Vector3d(1.0, 1.0, 0.1), Eigen::Isometry3d::Identity()}};
   table.shape.X_FS.translation() = Eigen::Vector3d(0, 0, -0.3);
   for (double q : {0.0, 0.7, -2.0}) {
     Eigen::VectorXd qv(1);
@@ -106,9 +110,11 @@ TEST(CollisionWorldTest, PandaCapsulesSitWhereMujocoPutsThem) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int trial = 0; trial < 10; ++trial) {
     Eigen::VectorXd q(7);
-    for (int i = 0; i < 7; ++i) q[i] = panda.q_min_rad[i] + u(rng) * (panda.q_max_rad[i] - panda.q_min_rad[i]);
+    for (int i = 0; i < 7; ++i)
+      q[i] = panda.q_min_rad[i] + u(rng) * (panda.q_max_rad[i] - panda.q_min_rad[i]);
     for (int i = 0; i < 7; ++i) {
-      data->qpos[model->jnt_qposadr[mj_name2id(model.get(), mjOBJ_JOINT, panda.joint_names[i].c_str())]] = q[i];
+      data->qpos[model->jnt_qposadr[mj_name2id(model.get(), mjOBJ_JOINT,
+                                               panda.joint_names[i].c_str())]] = q[i];
     }
     mj_kinematics(model.get(), data.get());
     LinkFrames(chain, q, &chain_data, &X_WL);
@@ -121,7 +127,8 @@ TEST(CollisionWorldTest, PandaCapsulesSitWhereMujocoPutsThem) {
       const size_t l = static_cast<size_t>(it - robot.link_bodies.begin());
       const Shape& s = robot.link_shapes[l][next[l]++];
       const Eigen::Isometry3d X_WS = X_WL[l] * s.X_FS;
-      const Eigen::Vector3d p_mj(data->geom_xpos[3 * g], data->geom_xpos[3 * g + 1], data->geom_xpos[3 * g + 2]);
+      const Eigen::Vector3d p_mj(data->geom_xpos[3 * g], data->geom_xpos[3 * g + 1],
+                                 data->geom_xpos[3 * g + 2]);
       EXPECT_LT((X_WS.translation() - p_mj).norm(), 1e-9) << body << " geom " << g;
       Eigen::Matrix3d R_mj;
       for (int r = 0; r < 3; ++r)
@@ -151,7 +158,8 @@ TEST(CollisionWorldTest, SelfCollisionOfNonAdjacentLinks) {
     const double self = world.SelfDistance(q);
     const double obstacles = world.ObstacleDistanceAtCurrent();
     if (std::abs(self) < 1e-4 || std::abs(obstacles) < 1e-4) continue;  // tangent: either answer
-    EXPECT_EQ(world.IsCollisionFree(q), self > 0 && obstacles > 0) << "self " << self << " obst " << obstacles;
+    EXPECT_EQ(world.IsCollisionFree(q), self > 0 && obstacles > 0)
+        << "self " << self << " obst " << obstacles;
     self_hits += self <= 0;
   }
   // Self-collision does fire (links folding onto each other), and only for

@@ -56,7 +56,8 @@ TEST(InverseKinematicsTest, PositionOnlyIgnoresOrientation) {
   X.linear() = models::RotX(0.7).linear();  // not required to match
   IkOptions options;
   options.position_only = true;
-  const IkResult r = SolveIk(P().chain, P().q_min_rad, P().q_max_rad, X, P().q_home_rad, rng, options);
+  const IkResult r =
+      SolveIk(P().chain, P().q_min_rad, P().q_max_rad, X, P().q_home_rad, rng, options);
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_LT((P().chain.ToolPose(r.q).translation() - X.translation()).norm(), 1e-6);
 }
@@ -67,7 +68,8 @@ TEST(InverseKinematicsTest, UnreachableTargetIsAClearFailure) {
   X.translation() = Eigen::Vector3d(1.5, 0.0, 0.5);  // the Panda reaches ~0.85 m
   IkOptions options;
   options.max_restarts = 5;
-  const IkResult r = SolveIk(P().chain, P().q_min_rad, P().q_max_rad, X, P().q_home_rad, rng, options);
+  const IkResult r =
+      SolveIk(P().chain, P().q_min_rad, P().q_max_rad, X, P().q_home_rad, rng, options);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.attempts, 6);
   EXPECT_NE(r.message.find("unreachable"), std::string::npos) << r.message;
@@ -81,8 +83,8 @@ TEST(InverseKinematicsTest, RejectedSolutionsAreReported) {
   const Eigen::Isometry3d X = P().chain.ToolPose(P().q_home_rad);
   IkOptions options;
   options.max_restarts = 3;
-  const IkResult r = SolveIk(P().chain, P().q_min_rad, P().q_max_rad, X, P().q_home_rad, rng, options,
-                             [](const Eigen::VectorXd&) { return false; });
+  const IkResult r = SolveIk(P().chain, P().q_min_rad, P().q_max_rad, X, P().q_home_rad, rng,
+                             options, [](const Eigen::VectorXd&) { return false; });
   EXPECT_FALSE(r.success);
   EXPECT_NE(r.message.find("rejected"), std::string::npos) << r.message;
 }

@@ -41,7 +41,8 @@ TEST_F(SeedTaskTest, RrtConnectSolvesAllOfFiftySeededRuns) {
     PlannerOptions options;
     options.type = PlannerType::kRrtConnect;
     options.seed = seed;
-    const PlanResult r = PlanJointPath(task_->q_start, task_->q_goal, task_->q_min, task_->q_max, Valid(), options);
+    const PlanResult r =
+        PlanJointPath(task_->q_start, task_->q_goal, task_->q_min, task_->q_max, Valid(), options);
     if (!r.solved()) {
       ADD_FAILURE() << "seed " << seed << ": " << r.message;
       continue;
@@ -60,10 +61,13 @@ TEST_F(SeedTaskTest, RrtConnectSolvesAllOfFiftySeededRuns) {
 TEST_F(SeedTaskTest, SameSeedSamePathDifferentSeedDifferentPath) {
   PlannerOptions options;
   options.seed = 17;
-  const PlanResult a = PlanJointPath(task_->q_start, task_->q_goal, task_->q_min, task_->q_max, Valid(), options);
-  const PlanResult b = PlanJointPath(task_->q_start, task_->q_goal, task_->q_min, task_->q_max, Valid(), options);
+  const PlanResult a =
+      PlanJointPath(task_->q_start, task_->q_goal, task_->q_min, task_->q_max, Valid(), options);
+  const PlanResult b =
+      PlanJointPath(task_->q_start, task_->q_goal, task_->q_min, task_->q_max, Valid(), options);
   options.seed = 18;
-  const PlanResult c = PlanJointPath(task_->q_start, task_->q_goal, task_->q_min, task_->q_max, Valid(), options);
+  const PlanResult c =
+      PlanJointPath(task_->q_start, task_->q_goal, task_->q_min, task_->q_max, Valid(), options);
   ASSERT_TRUE(a.solved() && b.solved() && c.solved());
   ASSERT_EQ(a.path.size(), b.path.size());
   for (size_t k = 0; k < a.path.size(); ++k) EXPECT_EQ(a.path[k], b.path[k]);
@@ -76,7 +80,8 @@ TEST_F(SeedTaskTest, RrtStarStopsOnItsIterationCount) {
   options.type = PlannerType::kRrtStar;
   options.rrt_star_iterations = 300;
   options.seed = 3;
-  const PlanResult r = PlanJointPath(task_->q_start, task_->q_goal, task_->q_min, task_->q_max, Valid(), options);
+  const PlanResult r =
+      PlanJointPath(task_->q_start, task_->q_goal, task_->q_min, task_->q_max, Valid(), options);
   // 300 iterations are usually too few for an exact solution here; either
   // way the planner must stop by count, never by time.
   if (r.solved()) {
@@ -102,11 +107,14 @@ TEST(JointSpacePlannerTest, InvalidStartGoalAndNoPathAreStatuses) {
   EXPECT_NE(r.message.find("no path"), std::string::npos) << r.message;
   Eigen::VectorXd inside(2);
   inside << 0.5, 0.5;
-  EXPECT_EQ(PlanJointPath(inside, b, lo, hi, wall, options).status, PlanResult::Status::kInvalidStart);
-  EXPECT_EQ(PlanJointPath(a, inside, lo, hi, wall, options).status, PlanResult::Status::kInvalidGoal);
+  EXPECT_EQ(PlanJointPath(inside, b, lo, hi, wall, options).status,
+            PlanResult::Status::kInvalidStart);
+  EXPECT_EQ(PlanJointPath(a, inside, lo, hi, wall, options).status,
+            PlanResult::Status::kInvalidGoal);
   Eigen::VectorXd outside(2);
   outside << 1.5, 0.5;
-  EXPECT_EQ(PlanJointPath(a, outside, lo, hi, wall, options).status, PlanResult::Status::kInvalidGoal);
+  EXPECT_EQ(PlanJointPath(a, outside, lo, hi, wall, options).status,
+            PlanResult::Status::kInvalidGoal);
   // Without the wall the same query is solved by every planner type.
   const StateValidityFn free = [](const Eigen::VectorXd&) { return true; };
   for (PlannerType type : {PlannerType::kRrt, PlannerType::kRrtConnect, PlannerType::kRrtStar}) {

@@ -47,7 +47,8 @@ JointPath RandomDetour(std::mt19937_64& rng, const StateValidityFn& valid) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (;;) {
     JointPath path = {P2(0, 0)};
-    for (int k = 1; k <= 8; ++k) path.push_back(P2(k / 9.0 + 0.05 * (u(rng) - 0.5), 0.3 + 0.4 * u(rng)));
+    for (int k = 1; k <= 8; ++k)
+      path.push_back(P2(k / 9.0 + 0.05 * (u(rng) - 0.5), 0.3 + 0.4 * u(rng)));
     path.push_back(P2(1, 0));
     if (PathIsValid(path, valid)) return path;
   }
@@ -82,7 +83,8 @@ TEST(ShortcutTest, NeverLengthensAndStaysValid) {
 TEST(ShortcutTest, FreeSpaceCollapsesToNearlyStraight) {
   const StateValidityFn valid = Free({});
   std::mt19937_64 rng(3);
-  const JointPath raw = {P2(0, 0), P2(0.2, 0.5), P2(0.4, -0.5), P2(0.6, 0.5), P2(0.8, -0.5), P2(1, 0)};
+  const JointPath raw = {P2(0, 0),     P2(0.2, 0.5),  P2(0.4, -0.5),
+                         P2(0.6, 0.5), P2(0.8, -0.5), P2(1, 0)};
   const JointPath shortcut = ShortcutPath(raw, valid, rng);
   EXPECT_LT(PathLength(shortcut), 1.02);
 }
@@ -121,7 +123,8 @@ TEST(BezierTest, ShrinksOrFallsBackWhereACurveWouldCollide) {
   EXPECT_LE(PathLength(smooth), PathLength(corner) + 1e-12);
   // Two discs inside the corner, clear of both legs, that every blend
   // distance tried (0.45, 0.225, 0.1125, 0.05625) runs into: the corner stays.
-  const StateValidityFn tight = Free({{Eigen::Vector2d(0.93, 0.07), 0.065}, {Eigen::Vector2d(0.985, 0.015), 0.012}});
+  const StateValidityFn tight =
+      Free({{Eigen::Vector2d(0.93, 0.07), 0.065}, {Eigen::Vector2d(0.985, 0.015), 0.012}});
   ASSERT_TRUE(PathIsValid(corner, tight));
   smooth = BezierSmooth(corner, tight, {}, &stats);
   EXPECT_EQ(stats.fallbacks, 1);
@@ -130,7 +133,8 @@ TEST(BezierTest, ShrinksOrFallsBackWhereACurveWouldCollide) {
 }
 
 TEST(BezierTest, ShortcutThenSmoothStaysValidOnRandomDetours) {
-  const StateValidityFn valid = Free({{Eigen::Vector2d(0.5, 0.0), 0.2}, {Eigen::Vector2d(0.5, 0.6), 0.1}});
+  const StateValidityFn valid =
+      Free({{Eigen::Vector2d(0.5, 0.0), 0.2}, {Eigen::Vector2d(0.5, 0.6), 0.1}});
   std::mt19937_64 rng(8);
   for (int trial = 0; trial < 30; ++trial) {
     JointPath raw;

@@ -53,7 +53,8 @@ TEST(TimeParameterizationTest, RandomPathsRespectTheLimitsRestToRest) {
     JointPath path;
     for (int k = 0; k < 5; ++k) {
       Eigen::VectorXd q(7);
-      for (int i = 0; i < 7; ++i) q[i] = panda.q_min_rad[i] + u(rng) * (panda.q_max_rad[i] - panda.q_min_rad[i]);
+      for (int i = 0; i < 7; ++i)
+        q[i] = panda.q_min_rad[i] + u(rng) * (panda.q_max_rad[i] - panda.q_min_rad[i]);
       path.push_back(q);
     }
     const TimeParameterizationResult r = TimeParameterize(path, panda.dq_max_rad_s, a);

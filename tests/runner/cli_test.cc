@@ -29,13 +29,16 @@ CommandResult RunCli(const std::string& args) {
   if (pipe == nullptr) return result;
   std::array<char, 4096> buffer;
   size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.output.append(buffer.data(), n);
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
 }
 
-std::string Data(const std::string& name) { return std::string(TESTBED_TEST_DATA_DIR) + "/" + name; }
+std::string Data(const std::string& name) {
+  return std::string(TESTBED_TEST_DATA_DIR) + "/" + name;
+}
 
 std::string ReadFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -57,7 +60,8 @@ TEST_P(BadInputTest, ExitsTwoWithPreciseMessage) {
     const CommandResult r = RunCli(std::string(command) + " " + Data(c.file));
     EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
     EXPECT_NE(r.output.find(c.expected_message), std::string::npos)
-        << command << ": expected \"" << c.expected_message << "\" in:\n" << r.output;
+        << command << ": expected \"" << c.expected_message << "\" in:\n"
+        << r.output;
     // One message, not a cascade.
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
   }
@@ -69,10 +73,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadInputCase{"unknown_key.yaml",
                      "unknown_key.yaml:3:1: colour: unknown key 'colour' (expected one of:"},
         BadInputCase{"wrong_type.yaml", "wrong_type.yaml:2:7: seed: expected an integer"},
-        BadInputCase{"out_of_range.yaml",
-                     "out_of_range.yaml:4:15: world.timestep_s: expected a number in [1e-05, 0.01], "
-                     "got 0.5"},
-        BadInputCase{"missing_model.yaml", "missing_model.yaml:4:10: world.model: model file not found"},
+        BadInputCase{
+            "out_of_range.yaml",
+            "out_of_range.yaml:4:15: world.timestep_s: expected a number in [1e-05, 0.01], "
+            "got 0.5"},
+        BadInputCase{"missing_model.yaml",
+                     "missing_model.yaml:4:10: world.model: model file not found"},
         BadInputCase{"missing_steps.yaml", "missing_steps.yaml:1:1: missing required key 'steps'"},
         BadInputCase{"unknown_step_type.yaml",
                      "unknown_step_type.yaml:5:11: steps[0].type: unknown step type 'teleport' "
@@ -84,9 +90,10 @@ INSTANTIATE_TEST_SUITE_P(
                      "unknown_metric.yaml:12:3: expect.track.speed_of_light: step 'track' "
                      "(track_joint_trajectory) has no metric 'speed_of_light'"},
         BadInputCase{"syntax_error.yaml", "syntax_error.yaml:3:"},
-        BadInputCase{"wrong_vector_size.yaml",
-                     "wrong_vector_size.yaml:8:9: steps[0].waypoints_rad[0]: expected a sequence of "
-                     "7 numbers, got a sequence of 3"},
+        BadInputCase{
+            "wrong_vector_size.yaml",
+            "wrong_vector_size.yaml:8:9: steps[0].waypoints_rad[0]: expected a sequence of "
+            "7 numbers, got a sequence of 3"},
         BadInputCase{"robot_not_in_model.yaml", "robots: robot 'kr5' is not in model"},
         BadInputCase{"calibration_unknown_sensor.yaml",
                      "calibration_unknown_sensor.yaml:9:14: steps[0].tracker: no sensor named "
@@ -105,13 +112,17 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(CliTest, ImpossibleCalibrationStopsWithAClearMessage) {
   // Valid on paper (validate passes), but no pose is visible to the tracker.
   EXPECT_EQ(RunCli("validate " + Data("too_few_candidates.yaml")).exit_code, 0);
-  const CommandResult r = RunCli("run --no-render " + Data("too_few_candidates.yaml") + " --out " +
-                                 (std::filesystem::temp_directory_path() / "testbed_too_few").string());
+  const CommandResult r =
+      RunCli("run --no-render " + Data("too_few_candidates.yaml") + " --out " +
+             (std::filesystem::temp_directory_path() / "testbed_too_few").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("run did not complete: only 0 usable candidate poses ("), std::string::npos)
+  EXPECT_NE(r.output.find("run did not complete: only 0 usable candidate poses ("),
+            std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("invisible to the tracker, of 300 drawn); need 20"), std::string::npos) << r.output;
-  EXPECT_FALSE(std::filesystem::exists(std::filesystem::temp_directory_path() / "testbed_too_few" / "report.json"));
+  EXPECT_NE(r.output.find("invisible to the tracker, of 300 drawn); need 20"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::temp_directory_path() / "testbed_too_few" /
+                                       "report.json"));
 }
 
 TEST(CliTest, MissingScenarioFileExitsTwo) {
@@ -132,23 +143,27 @@ TEST(CliTest, HelpExitsZero) {
 }
 
 TEST(CliTest, RunsAreByteIdenticalAndReportIsComplete) {
-  const fs::path root = fs::temp_directory_path() / ("testbed_cli_test_" + std::to_string(getpid()));
+  const fs::path root =
+      fs::temp_directory_path() / ("testbed_cli_test_" + std::to_string(getpid()));
   fs::remove_all(root);
   for (const char* run : {"a", "b"}) {
-    const CommandResult r = RunCli("run " + Data("valid_panda.yaml") + " --out " + (root / run).string());
+    const CommandResult r =
+        RunCli("run " + Data("valid_panda.yaml") + " --out " + (root / run).string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   const std::string report = ReadFile(root / "a" / "report.json");
   EXPECT_EQ(report, ReadFile(root / "b" / "report.json"));
-  for (const char* key : {"\"scenario\": \"tiny_panda\"", "\"seed\": 42", "\"versions\"", "\"metrics\"",
-                          "\"track.joint_rms_rad\"", "\"expectations\"", "\"passed\": true"}) {
+  for (const char* key :
+       {"\"scenario\": \"tiny_panda\"", "\"seed\": 42", "\"versions\"", "\"metrics\"",
+        "\"track.joint_rms_rad\"", "\"expectations\"", "\"passed\": true"}) {
     EXPECT_NE(report.find(key), std::string::npos) << key << " missing from\n" << report;
   }
   for (int i = 0; i < 3; ++i) {
     char name[32];
     std::snprintf(name, sizeof(name), "frame_%05d.png", i);
     ASSERT_TRUE(fs::exists(root / "a" / "frames" / name)) << name;
-    EXPECT_EQ(ReadFile(root / "a" / "frames" / name), ReadFile(root / "b" / "frames" / name)) << name;
+    EXPECT_EQ(ReadFile(root / "a" / "frames" / name), ReadFile(root / "b" / "frames" / name))
+        << name;
   }
   EXPECT_FALSE(fs::exists(root / "a" / "frames" / "frame_00003.png"));
   EXPECT_FALSE(fs::exists(root / "a" / "report.json.tmp"));
@@ -156,12 +171,14 @@ TEST(CliTest, RunsAreByteIdenticalAndReportIsComplete) {
 }
 
 TEST(CliTest, MissedExpectationExitsOne) {
-  const fs::path root = fs::temp_directory_path() / ("testbed_cli_missed_" + std::to_string(getpid()));
+  const fs::path root =
+      fs::temp_directory_path() / ("testbed_cli_missed_" + std::to_string(getpid()));
   fs::create_directories(root);
   // Same scenario, impossible bound.
   std::string text = ReadFile(Data("valid_panda.yaml"));
   text.replace(text.find("{max: 0.05}"), 11, "{max: 0.0}");
-  text.replace(text.find("../../../models/panda.xml"), 25, fs::path(Data("../../../models/panda.xml")).lexically_normal().string());
+  text.replace(text.find("../../../models/panda.xml"), 25,
+               fs::path(Data("../../../models/panda.xml")).lexically_normal().string());
   std::ofstream(root / "missed.yaml") << text;
   const CommandResult r = RunCli("run " + (root / "missed.yaml").string() + " --no-render --out " +
                                  (root / "out").string());

@@ -18,7 +18,9 @@ World MakeWorld(std::vector<WorldObject> objects = {}) {
   return World(options);
 }
 
-int Site(const World& world, const char* name) { return mj_name2id(world.model(), mjOBJ_SITE, name); }
+int Site(const World& world, const char* name) {
+  return mj_name2id(world.model(), mjOBJ_SITE, name);
+}
 
 LaserTrackerOptions FacingPanda() {
   LaserTrackerOptions o;
@@ -49,7 +51,8 @@ TEST(LaserTrackerTest, ScatterMatchesTheSpecifiedCovariance) {
   // The 3-D RMS noise at ~2.5 m is ~6.5 µm (1.5 ppm, 1.5 µrad).
   EXPECT_NEAR(std::sqrt(expected.trace()), 6.5e-6, 1.0e-6);
   // Unbiased: the mean of n readings lies within 4 standard errors.
-  for (int a = 0; a < 3; ++a) EXPECT_LT(std::abs(mean[a]), 4.0 * std::sqrt(expected(a, a) / n)) << a;
+  for (int a = 0; a < 3; ++a)
+    EXPECT_LT(std::abs(mean[a]), 4.0 * std::sqrt(expected(a, a) / n)) << a;
   // The sample covariance of n Gaussian readings is within ~4·√(2/n) ≈ 9 %.
   EXPECT_NEAR(scatter.trace() / expected.trace(), 1.0, 0.09);
 }
@@ -76,7 +79,8 @@ TEST(LaserTrackerTest, StaticReflectorHasAnAcceptanceCone) {
   // Station straight along reflector 1's normal: accepted; then 60° off it.
   const int site = Site(world, "panda_reflector1");
   const Eigen::Vector3d p(Eigen::Map<const Eigen::Vector3d>(world.data()->site_xpos + 3 * site));
-  const Eigen::Vector3d normal(world.data()->site_xmat[9 * site + 2], world.data()->site_xmat[9 * site + 5],
+  const Eigen::Vector3d normal(world.data()->site_xmat[9 * site + 2],
+                               world.data()->site_xmat[9 * site + 5],
                                world.data()->site_xmat[9 * site + 8]);
   options.X_WS = Eigen::Isometry3d::Identity();
   options.X_WS.translation() = p + 2.0 * normal;

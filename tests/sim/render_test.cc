@@ -62,8 +62,8 @@ double LumaVariance(const Image& image) {
   double sum_sq = 0.0;
   const std::size_t n = static_cast<std::size_t>(image.width) * image.height;
   for (std::size_t i = 0; i < n; ++i) {
-    const double y = 0.299 * image.rgb[3 * i] + 0.587 * image.rgb[3 * i + 1] +
-                     0.114 * image.rgb[3 * i + 2];
+    const double y =
+        0.299 * image.rgb[3 * i] + 0.587 * image.rgb[3 * i + 1] + 0.114 * image.rgb[3 * i + 2];
     sum += y;
     sum_sq += y * y;
   }
@@ -124,8 +124,7 @@ class ScratchDir {
   ScratchDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     path_ = fs::temp_directory_path() /
-            ("testbed_render_test_" + std::string(info->name()) + "_" +
-             std::to_string(::getpid()));
+            ("testbed_render_test_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -155,7 +154,8 @@ std::string FileBytes(const fs::path& path) {
 
 // Deterministic synthetic picture, different for each `seed`.
 Image Gradient(int width, int height, int seed) {
-  Image image{width, height, std::vector<std::uint8_t>(3 * static_cast<std::size_t>(width) * height)};
+  Image image{width, height,
+              std::vector<std::uint8_t>(3 * static_cast<std::size_t>(width) * height)};
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       const std::size_t o = image.Offset(x, y);
@@ -224,7 +224,8 @@ TEST_F(RenderTest, FrameHasRequestedSize) {
   ASSERT_EQ(image.height, 700);
   ASSERT_EQ(image.rgb.size(), 1000u * 700u * 3u);
   const std::size_t corner = image.Offset(999, 699);
-  for (int c = 0; c < 3; ++c) EXPECT_GT(static_cast<int>(image.rgb[corner + c]), 60) << "channel " << c;
+  for (int c = 0; c < 3; ++c)
+    EXPECT_GT(static_cast<int>(image.rgb[corner + c]), 60) << "channel " << c;
   EXPECT_GT(LumaVariance(image), kMinNonBlankLumaVariance);
 }
 
@@ -295,12 +296,12 @@ TEST_F(RenderTest, RowsAreTopDown) {
   const Image image = RenderFront(renderer);
   // Magenta ball at z = 1.6 is above the camera (z = 0.5): upper rows.
   int magenta = 0;
-  const double magenta_row =
-      MeanRowOf(image, [](int r, int g, int b) { return r > 120 && b > 120 && g < 60; }, &magenta);
+  const double magenta_row = MeanRowOf(
+      image, [](int r, int g, int b) { return r > 120 && b > 120 && g < 60; }, &magenta);
   // Cyan box on the floor is below the camera: lower rows.
   int cyan = 0;
-  const double cyan_row =
-      MeanRowOf(image, [](int r, int g, int b) { return g > 150 && b > 150 && r < 80; }, &cyan);
+  const double cyan_row = MeanRowOf(
+      image, [](int r, int g, int b) { return g > 150 && b > 150 && r < 80; }, &cyan);
   ASSERT_GT(magenta, 200);
   ASSERT_GT(cyan, 200);
   const double expected_magenta_row = ProjectFront({0, 0.5, 1.6}, 640, 480)[1];
@@ -489,9 +490,9 @@ TEST_F(RenderTest, FrameSequenceWriterWritesNumberedFrames) {
     EXPECT_EQ(writer.frames_written(), 6);
     EXPECT_THROW(writer.Push(Gradient(4, 4, 0)), std::logic_error);
   }
-  ASSERT_EQ(FileNames(out), (std::vector<std::string>{"frame_00003.png", "frame_00004.png",
-                                                      "frame_00005.png", "frame_00006.png",
-                                                      "frame_00007.png", "frame_00008.png"}));
+  ASSERT_EQ(FileNames(out),
+            (std::vector<std::string>{"frame_00003.png", "frame_00004.png", "frame_00005.png",
+                                      "frame_00006.png", "frame_00007.png", "frame_00008.png"}));
   for (int i = 0; i < 6; ++i) {
     const fs::path file = out / FrameSequenceWriter::FrameFileName(3 + i);
     EXPECT_TRUE(ReadPng(file.string()) == expected[static_cast<std::size_t>(i)]) << file;

@@ -31,7 +31,8 @@ NominalCell::NominalCell(const std::string& mjcf_path, const std::vector<sim::Wo
                                 std::to_string(num_reflectors) + " requested");
   }
   for (int k = 0; k < num_reflectors; ++k) {
-    reflector_sites_.push_back(mj_name2id(m, mjOBJ_SITE, robot.reflector_sites[static_cast<size_t>(k)].c_str()));
+    reflector_sites_.push_back(
+        mj_name2id(m, mjOBJ_SITE, robot.reflector_sites[static_cast<size_t>(k)].c_str()));
   }
   // Chain link of each body, to tell adjacent links apart; robot–robot
   // contacts are switched on in our copy (the simulation leaves them off).
@@ -48,13 +49,16 @@ NominalCell::NominalCell(const std::string& mjcf_path, const std::vector<sim::Wo
   SetQ(robot.q_home_rad);
   X_WB_ = Eigen::Isometry3d::Identity();
   X_WB_.translation() = Eigen::Map<const Eigen::Vector3d>(data_->xpos + 3 * base);
-  X_WB_.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data_->xmat + 9 * base);
+  X_WB_.linear() =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data_->xmat + 9 * base);
   const int flange = mj_name2id(m, mjOBJ_SITE, robot.flange_site.c_str());
   Eigen::Isometry3d X_WF = Eigen::Isometry3d::Identity();
   X_WF.translation() = Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * flange);
-  X_WF.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data_->site_xmat + 9 * flange);
+  X_WF.linear() =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data_->site_xmat + 9 * flange);
   for (int site : reflector_sites_) {
-    reflectors_F_.push_back(X_WF.inverse() * Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * site)));
+    reflectors_F_.push_back(X_WF.inverse() * Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(
+                                                 data_->site_xpos + 3 * site)));
   }
 }
 
@@ -106,7 +110,8 @@ std::vector<int> NominalCell::PredictVisible(const Eigen::VectorXd& q) {
       const Eigen::Vector3d normal(data_->site_xmat[9 * site + 2], data_->site_xmat[9 * site + 5],
                                    data_->site_xmat[9 * site + 8]);
       // 2° inside the cone, for the same reason.
-      const double limit = tracker_spec_.acceptance_half_angle_rad - 2.0 * 3.14159265358979323846 / 180.0;
+      const double limit =
+          tracker_spec_.acceptance_half_angle_rad - 2.0 * 3.14159265358979323846 / 180.0;
       if (normal.dot(-u) < std::cos(limit)) continue;
     }
     visible.push_back(static_cast<int>(k));
