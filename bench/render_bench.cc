@@ -10,7 +10,9 @@
 // llvmpipe's raster thread count (environment variable LP_NUM_THREADS,
 // default: one per core) matters on small machines: on 2 cores the PNG worker
 // competes with two raster threads, and LP_NUM_THREADS=1 makes (b) faster in
-// absolute terms even though (a) gets slightly slower.
+// absolute terms even though (a) gets slightly slower. As the CLI does, this
+// program sets LP_NUM_THREADS=1 unless it is already set; run it with
+// LP_NUM_THREADS=2 to see the default.
 //
 // Scene: tests/sim/data/render_scene.xml, found next to this source file;
 // override with the environment variable TESTBED_RENDER_BENCH_SCENE.
@@ -37,6 +39,13 @@
 
 namespace testbed::sim {
 namespace {
+
+// Measure the configuration the CLI runs with (runner/main.cc): one llvmpipe
+// raster thread unless the user chose otherwise. Set before any GL context.
+const bool kOneRasterThread = [] {
+  setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
+  return true;
+}();
 
 constexpr int kWidth = 640;   // px
 constexpr int kHeight = 480;  // px
