@@ -1,4 +1,5 @@
 #include "planning/collision_world.h"
+#include "sim/mujoco_pose.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,20 +16,13 @@ namespace testbed::planning {
 namespace {
 
 using FclObject = fcl::CollisionObject<double>;
+using sim::PoseFromPosQuat;
 
 // Pairs closer than this at the reference configuration count as touching:
 // shapes that meet tangentially by construction (the Panda's link 1 and 3
 // capsules end 0.12 m apart around the shoulder, exactly r1 + r3) would
 // otherwise flip between colliding and free on rounding.
 constexpr double kTouchingTolerance_m = 1e-3;
-
-Eigen::Isometry3d PoseFromPosQuat(const mjtNum* pos, const mjtNum* quat) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(pos[0], pos[1], pos[2]);
-  X.linear() =
-      Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]).normalized().toRotationMatrix();
-  return X;
-}
 
 // Radius of a sphere about the shape's origin that contains it: a cheap lower
 // bound on distances that skips most narrow-phase calls.

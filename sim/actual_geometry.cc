@@ -1,4 +1,5 @@
 #include "sim/actual_geometry.h"
+#include "sim/mujoco_pose.h"
 
 #include <stdexcept>
 
@@ -6,24 +7,6 @@
 
 namespace testbed::sim {
 namespace {
-
-Eigen::Isometry3d BodyPose(const mjModel* m, int body) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() =
-      Eigen::Vector3d(m->body_pos[3 * body], m->body_pos[3 * body + 1], m->body_pos[3 * body + 2]);
-  const mjtNum* q = m->body_quat + 4 * body;
-  X.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
-  return X;
-}
-
-Eigen::Isometry3d SitePose(const mjModel* m, int site) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() =
-      Eigen::Vector3d(m->site_pos[3 * site], m->site_pos[3 * site + 1], m->site_pos[3 * site + 2]);
-  const mjtNum* q = m->site_quat + 4 * site;
-  X.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
-  return X;
-}
 
 void WritePose(const Eigen::Isometry3d& X, mjtNum* pos, mjtNum* quat) {
   const Eigen::Quaterniond q(X.linear());
@@ -58,14 +41,16 @@ void ApplyActualGeometry(World& world, const RobotBinding& robot, const ActualGe
   const Eigen::Isometry3d X_L_flange_actual = chain.after_joint(n - 1) * chain.X_NT();
   for (int s = 0; s < m->nsite; ++s) {
     if (m->site_bodyid[s] != last) continue;
-    Eigen::Isometry3d X_F_site = X_L_flange_nominal.inverse() * SitePose(m, s);
+    Eigen::Isometry3d X_F_site =
+        X_L_flange_nominal.inverse() * PoseFromPosQuat(m->site_pos + 3 * s, m->site_quat + 4 * s);
     for (const auto& [site, offset] : actual.site_offsets_F) {
       if (site == s) X_F_site.translation() += offset;
     }
     WritePose(X_L_flange_actual * X_F_site, m->site_pos + 3 * s, m->site_quat + 4 * s);
   }
-  WritePose(BodyPose(m, robot.base_body) * chain.X_WB(), m->body_pos + 3 * robot.base_body,
-            m->body_quat + 4 * robot.base_body);
+  WritePose(PoseFromPosQuat(m->body_pos + 3 * robot.base_body, m->body_quat + 4 * robot.base_body) *
+                chain.X_WB(),
+            m->body_pos + 3 * robot.base_body, m->body_quat + 4 * robot.base_body);
   for (int i = 0; i < n; ++i) {
     const Eigen::Isometry3d P =
         (i == 0 ? Eigen::Isometry3d::Identity() : chain.after_joint(i - 1)) *

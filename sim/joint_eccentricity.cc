@@ -1,4 +1,5 @@
 #include "sim/joint_eccentricity.h"
+#include "sim/mujoco_pose.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -30,19 +31,6 @@ Eigen::Isometry3d MotionErrorTransform(double dx, double dy, double dz, double e
   return E;
 }
 
-namespace {
-
-Eigen::Isometry3d BodyPose(const mjModel* m, int body) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() =
-      Eigen::Vector3d(m->body_pos[3 * body], m->body_pos[3 * body + 1], m->body_pos[3 * body + 2]);
-  const mjtNum* q = m->body_quat + 4 * body;
-  X.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
-  return X;
-}
-
-}  // namespace
-
 JointEccentricity::JointEccentricity(const World& world, const RobotBinding& robot,
                                      const models::KinematicChain& actual,
                                      std::vector<JointMotionErrors> errors,
@@ -64,7 +52,8 @@ JointEccentricity::JointEccentricity(const World& world, const RobotBinding& rob
                     actual.before_joint(i));
     theta0_.push_back(actual.theta_offset(i));
     const Eigen::Isometry3d expected = X_PJ_.back() * models::RotZ(theta0_.back());
-    const Eigen::Isometry3d have = BodyPose(m, body_.back());
+    const Eigen::Isometry3d have =
+        PoseFromPosQuat(m->body_pos + 3 * body_.back(), m->body_quat + 4 * body_.back());
     if ((expected.translation() - have.translation()).norm() > 1e-9 ||
         (expected.linear() - have.linear()).norm() > 1e-9) {
       throw std::invalid_argument(

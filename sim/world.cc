@@ -1,20 +1,13 @@
 #include "sim/world.h"
 
+#include "sim/mujoco_pose.h"
+
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
 namespace testbed::sim {
 namespace {
-
-Eigen::Isometry3d PoseFrom(const mjtNum* pos, const mjtNum* mat) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(pos[0], pos[1], pos[2]);
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) X.linear()(r, c) = mat[3 * r + c];
-  }
-  return X;
-}
 
 // MuJoCo 2.2 has no model-editing API: objects are added by composing a small
 // MJCF that includes the scene, served from a virtual file "in" the scene's
@@ -161,12 +154,12 @@ void World::SetTorques(const RobotBinding& robot, const Eigen::VectorXd& tau) {
 }
 
 Eigen::Isometry3d World::BasePose(const RobotBinding& robot) const {
-  return PoseFrom(data_->xpos + 3 * robot.base_body, data_->xmat + 9 * robot.base_body);
+  return PoseFromPosMat(data_->xpos + 3 * robot.base_body, data_->xmat + 9 * robot.base_body);
 }
 
 Eigen::Isometry3d World::FlangePose(const RobotBinding& robot) const {
-  return PoseFrom(data_->site_xpos + 3 * robot.flange_site,
-                  data_->site_xmat + 9 * robot.flange_site);
+  return PoseFromPosMat(data_->site_xpos + 3 * robot.flange_site,
+                        data_->site_xmat + 9 * robot.flange_site);
 }
 
 }  // namespace testbed::sim
