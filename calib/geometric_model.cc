@@ -224,6 +224,14 @@ GeometricModel::GeometricModel(const models::KinematicChain& nominal,
       free_.push_back(p);
     }
   }
+  // Which free parameter, if any, moves reflector k along axis a.
+  reflector_param_.assign(static_cast<size_t>(3 * num_reflectors()), -1);
+  for (size_t i = 0; i < free_.size(); ++i) {
+    if (free_[i].group == ModelParameter::Group::kReflector) {
+      reflector_param_[static_cast<size_t>(
+          3 * free_[i].index + static_cast<int>(free_[i].motion))] = static_cast<int>(i);
+    }
+  }
   auto param_index = [&](const std::string& name) {
     const auto it = position.find(name);
     return it == position.end() ? -1 : it->second;
@@ -316,18 +324,11 @@ void GeometricModel::Evaluate(const Eigen::VectorXd& q, const Eigen::VectorXd& p
     }
   }
   // Reflector translations are the last factors; each acts on its own point.
-  std::vector<int> reflector_param(static_cast<size_t>(3 * K), -1);
-  for (int i = 0; i < P; ++i) {
-    const ModelParameter& param = free_[static_cast<size_t>(i)];
-    if (param.group == Group::kReflector) {
-      reflector_param[static_cast<size_t>(3 * param.index + static_cast<int>(param.motion))] = i;
-    }
-  }
   if (J != nullptr) J->setZero(3 * K, P);
   for (int k = 0; k < K; ++k) {
     Eigen::Vector3d t = reflectors_[static_cast<size_t>(k)];
     for (int a = 0; a < 3; ++a) {
-      const int i = reflector_param[static_cast<size_t>(3 * k + a)];
+      const int i = reflector_param_[static_cast<size_t>(3 * k + a)];
       if (i >= 0) t[a] += pi[i];
     }
     const Eigen::Vector3d p_k = X_flange * t;

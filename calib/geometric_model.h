@@ -122,6 +122,7 @@ class GeometricModel {
   std::vector<ModelParameter> free_;
   Eigen::Isometry3d X_TB0_;
   std::vector<Element> elements_;
+  std::vector<int> reflector_param_;  ///< 3K entries: free-parameter index or −1
 };
 
 /// The parameter's elementary transform at value v.

@@ -470,14 +470,17 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   }
 
   // Condition number of the column-scaled stacked Jacobian of the design.
-  Eigen::MatrixXd stacked(0, prior.num_parameters());
+  Eigen::Index readings = 0;
+  for (const PoseMeasurement& m : data) readings += static_cast<Eigen::Index>(m.reflectors.size());
+  Eigen::MatrixXd stacked(3 * readings, prior.num_parameters());
+  Eigen::Index row = 0;
+  Eigen::VectorXd p;
+  Eigen::MatrixXd J;
   for (const PoseMeasurement& m : data) {
-    Eigen::VectorXd p;
-    Eigen::MatrixXd J;
     after.model.PointsAndJacobian(m.q, after.result.pi, &p, &J);
-    for (size_t r = 0; r < m.reflectors.size(); ++r) {
-      stacked.conservativeResize(stacked.rows() + 3, Eigen::NoChange);
-      stacked.bottomRows(3) = J.middleRows(3 * m.reflectors[r], 3);
+    for (int k : m.reflectors) {
+      stacked.middleRows(row, 3) = J.middleRows(3 * k, 3);
+      row += 3;
     }
   }
   const Eigen::VectorXd norms = stacked.colwise().norm().transpose();
