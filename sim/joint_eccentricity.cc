@@ -34,8 +34,11 @@ Eigen::Isometry3d MotionErrorTransform(double dx, double dy, double dz, double e
 JointEccentricity::JointEccentricity(const World& world, const RobotBinding& robot,
                                      const models::KinematicChain& actual,
                                      std::vector<JointMotionErrors> errors,
-                                     double direction_threshold_rad_s)
-    : robot_(&robot), errors_(std::move(errors)), threshold_(direction_threshold_rad_s) {
+                                     double direction_threshold_rad_s, std::uint64_t scatter_seed)
+    : robot_(&robot),
+      errors_(std::move(errors)),
+      threshold_(direction_threshold_rad_s),
+      rng_(scatter_seed) {
   const int n = robot.num_joints();
   if (static_cast<int>(errors_.size()) != n || actual.num_joints() != n) {
     throw std::invalid_argument("joint eccentricity: " + std::to_string(errors_.size()) +
@@ -63,6 +66,8 @@ JointEccentricity::JointEccentricity(const World& world, const RobotBinding& rob
     }
   }
   direction_.assign(static_cast<size_t>(n), 0);
+  moving_.assign(static_cast<size_t>(n), false);
+  scatter_rad_.assign(static_cast<size_t>(n), 0.0);
 }
 
 void JointEccentricity::Apply(World& world) {
@@ -74,10 +79,15 @@ void JointEccentricity::Apply(World& world) {
     if (dq > threshold_) direction_[i] = 1;
     if (dq < -threshold_) direction_[i] = -1;
     const JointMotionErrors& e = errors_[i];
+    const bool moving = std::abs(dq) > threshold_;
+    if (moving && !moving_[i] && e.rest_scatter_rad > 0.0) {
+      scatter_rad_[i] = std::normal_distribution<double>(0.0, e.rest_scatter_rad)(rng_);
+    }
+    moving_[i] = moving;
     const Eigen::Isometry3d E = MotionErrorTransform(
         e.errors[kDeltaX].Evaluate(q), e.errors[kDeltaY].Evaluate(q), e.errors[kDeltaZ].Evaluate(q),
         e.errors[kEpsilonX].Evaluate(q), e.errors[kEpsilonY].Evaluate(q));
-    const double lag = -0.5 * e.backlash_rad * direction_[i];
+    const double lag = -0.5 * e.backlash_rad * direction_[i] + scatter_rad_[i];
     const Eigen::Isometry3d P = X_PJ_[i] * E * models::RotZ(theta0_[i] + lag);
     const Eigen::Quaterniond quat(P.linear());
     const int b = body_[i];

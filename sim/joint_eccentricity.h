@@ -9,7 +9,9 @@
 // really moves. Only sim/ and scoring know these values.
 
 #include <array>
+#include <cstdint>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -49,6 +51,11 @@ struct JointMotionErrors {
   /// Total play (rad): the link sits −b/2 behind the encoder after a
   /// positive motion and +b/2 after a negative one (0 before any motion).
   double backlash_rad = 0.0;
+  /// σ (rad) of where the link comes to rest against its encoder, drawn
+  /// anew each time the joint starts a motion: friction and play leave the
+  /// link at a slightly different angle after every move, which is what a
+  /// robot's pose repeatability (ISO 9283) measures. 0: perfectly repeatable.
+  double rest_scatter_rad = 0.0;
 };
 
 /// The error transform of seed 002 eq. 10 without the joint rotation itself,
@@ -66,11 +73,12 @@ class JointEccentricity {
   /// `actual`: the chain the world's model currently realises (nominal, or
   /// the one ApplyActualGeometry wrote); throws std::invalid_argument if the
   /// sizes do not match or the model's link poses are not that chain's.
-  /// `direction_threshold_rad_s`: joint speed above which the backlash side
-  /// switches.
+  /// `direction_threshold_rad_s`: joint speed above which a joint counts as
+  /// moving (the backlash side switches, a new rest scatter is drawn).
+  /// `scatter_seed` seeds the rest-scatter draws.
   JointEccentricity(const World& world, const RobotBinding& robot,
                     const models::KinematicChain& actual, std::vector<JointMotionErrors> errors,
-                    double direction_threshold_rad_s = 1e-3);
+                    double direction_threshold_rad_s = 1e-3, std::uint64_t scatter_seed = 0);
 
   /// Rewrites every link body's pose from the current qpos / qvel (the hook).
   void Apply(World& world);
@@ -89,6 +97,9 @@ class JointEccentricity {
   std::vector<Eigen::Isometry3d> X_PJ_;  ///< joint frame in the parent body
   std::vector<double> theta0_;
   std::vector<int> direction_;
+  std::vector<bool> moving_;
+  std::vector<double> scatter_rad_;  ///< current rest offset per joint
+  std::mt19937_64 rng_;
 };
 
 }  // namespace testbed::sim

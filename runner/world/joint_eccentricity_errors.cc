@@ -52,7 +52,13 @@ class EccentricityErrors : public WorldFeature {
       actual = context.Artifact<sim::ActualGeometry>("truth:geometry:" + config_.robot, "").chain;
     } catch (const std::runtime_error&) {
     }
-    auto injector = std::make_shared<sim::JointEccentricity>(world, robot, actual, config_.errors);
+    // Draw from the scenario's stream only when scatter is asked for, so that
+    // adding the feature without it leaves every later draw unchanged.
+    const bool scatter =
+        std::any_of(config_.errors.begin(), config_.errors.end(),
+                    [](const sim::JointMotionErrors& e) { return e.rest_scatter_rad > 0.0; });
+    auto injector = std::make_shared<sim::JointEccentricity>(world, robot, actual, config_.errors,
+                                                             1e-3, scatter ? context.rng()() : 0);
     sim::JointEccentricity::Install(world, injector);
     world.Forward();
     context.Publish("truth:eccentricity:" + config_.robot, config_.errors);
@@ -101,6 +107,10 @@ std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario& scenario) {
   if (auto backlash = r.Optional("backlash_urad")) {
     const Eigen::VectorXd b = backlash->AsVector(n, Range::Between(0, 1e5));
     for (int i = 0; i < n; ++i) c.errors[static_cast<size_t>(i)].backlash_rad = b[i] * 1e-6;
+  }
+  if (auto scatter = r.Optional("rest_scatter_urad")) {
+    const Eigen::VectorXd s = scatter->AsVector(n, Range::Between(0, 1e5));
+    for (int i = 0; i < n; ++i) c.errors[static_cast<size_t>(i)].rest_scatter_rad = s[i] * 1e-6;
   }
   return std::make_unique<EccentricityErrors>(std::move(c));
 }

@@ -145,6 +145,78 @@ TEST(JointEccentricity, BacklashLagsBehindTheLastMotion) {
   }
 }
 
+// The rest scatter (repeatability): a fresh offset after every motion, none
+// while the joint stays at rest, the same draws for the same seed, a target
+// scatter whose covariance is J·σ²·Jᵀ of the simulated robot, and the
+// seed's ISO 9283 repeatability (RP = ±0.02 mm) at the home pose.
+TEST(JointEccentricity, RestScatterIsRedrawnAfterEachMotion) {
+  sim::World::Options o;
+  o.mjcf_path = std::string(TESTBED_MODELS_DIR) + "/kr5.xml";
+  sim::World world(o);
+  const sim::RobotBinding& robot = world.Robot("kr5");
+  const int site = mj_name2id(world.model(), mjOBJ_SITE, "kr5_target");
+  const Eigen::VectorXd q = models::Kr5().q_home_rad;
+  const Eigen::VectorXd still = Eigen::VectorXd::Zero(6);
+  const Eigen::VectorXd moving = Eigen::VectorXd::Constant(6, 0.1);
+  auto target = [&]() {
+    return Eigen::Vector3d(world.data()->site_xpos[3 * site], world.data()->site_xpos[3 * site + 1],
+                           world.data()->site_xpos[3 * site + 2]);
+  };
+  // Displacement of the target per joint for a σ offset: the columns of J·σ.
+  // 18 µrad on every joint: the scatter the KR5 scenarios inject for the
+  // seed's ISO 9283 repeatability of ±0.02 mm.
+  const double sigma = 18e-6;
+  world.SetJointState(robot, q, still);
+  const Eigen::Vector3d p0 = target();
+  double expected_trace = 0.0;
+  for (int i = 0; i < 6; ++i) {
+    Eigen::VectorXd qi = q;
+    qi[i] += sigma;
+    world.SetJointState(robot, qi, still);
+    expected_trace += (target() - p0).squaredNorm();
+  }
+
+  std::vector<sim::JointMotionErrors> errors(6);
+  for (sim::JointMotionErrors& e : errors) e.rest_scatter_rad = sigma;
+  auto visits = [&](std::uint64_t seed, int count) {
+    sim::World w(o);
+    auto injection = std::make_shared<sim::JointEccentricity>(
+        w, w.Robot("kr5"), models::Kr5().chain, errors, 1e-3, seed);
+    sim::JointEccentricity::Install(w, injection);
+    std::vector<Eigen::Vector3d> out;
+    for (int k = 0; k < count; ++k) {
+      w.SetJointState(w.Robot("kr5"), q, moving);
+      w.SetJointState(w.Robot("kr5"), q, still);
+      const Eigen::Vector3d p(w.data()->site_xpos[3 * site], w.data()->site_xpos[3 * site + 1],
+                              w.data()->site_xpos[3 * site + 2]);
+      w.SetJointState(w.Robot("kr5"), q, still);  // still at rest: no new draw
+      EXPECT_EQ(p, Eigen::Vector3d(w.data()->site_xpos[3 * site], w.data()->site_xpos[3 * site + 1],
+                                   w.data()->site_xpos[3 * site + 2]));
+      out.push_back(p);
+    }
+    return out;
+  };
+  const int n = 400;
+  const std::vector<Eigen::Vector3d> a = visits(11, n), b = visits(11, n), c = visits(12, n);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : a) mean += p / n;
+  double trace = 0.0;
+  for (const Eigen::Vector3d& p : a) trace += (p - mean).squaredNorm() / (n - 1);
+  // The sample trace of 400 visits scatters by about ±10 % (1σ) around J·σ²·Jᵀ's.
+  EXPECT_NEAR(trace / expected_trace, 1.0, 0.25);
+  // ISO 9283 pose repeatability RP = mean(l) + 3·std(l), l the distance to the barycentre.
+  double l_sum = 0.0, l2_sum = 0.0;
+  for (const Eigen::Vector3d& p : a) {
+    l_sum += (p - mean).norm();
+    l2_sum += (p - mean).squaredNorm();
+  }
+  const double l_mean = l_sum / n;
+  const double rp = l_mean + 3.0 * std::sqrt((l2_sum / n - l_mean * l_mean) * n / (n - 1));
+  EXPECT_NEAR(rp, 0.02e-3, 0.003e-3);
+}
+
 struct Synthetic {
   std::vector<Eigen::VectorXd> q;
   std::vector<Eigen::Vector3d> truth, measured, fixed;
