@@ -44,6 +44,10 @@ world:
     - type: joint_eccentricity
       robot: kr5
       preset: seed_002
+      # The seed's repeatability, +-0.02 mm (ISO 9283): each joint comes to rest
+      # 18 urad (1 sigma) off its encoder angle, redrawn at every motion
+      # (tests/calib/eccentricity_test.cc checks RP = 0.02 mm at home).
+      rest_scatter_urad: [18, 18, 18, 18, 18, 18]
   sensors:
     # API laser tracker 3 about 2.4 m from the robot (the seed worked at 2.5 m),
     # with the API active target (always faces the beam).
@@ -76,6 +80,16 @@ steps:
       - {joint: 4, start_deg: 177, end_deg: -177, points: 10}
       - {joint: 5, start_deg: 90, end_deg: -90, points: 10}
       - {joint: 6, start_deg: 178, end_deg: -178, points: 10}
+    # Hold-out readings, never fitted: the same criterion on poses none of the
+    # tests measure (full ranges, angles between theirs), so that tests with
+    # different samples are compared on one set.
+    validation_sweeps:
+      - {joint: 1, start_deg: 163, end_deg: -163, points: 12}
+      - {joint: 2, start_deg: -8, end_deg: -158, points: 12, hold_deg: [0, -90, 0, 0, 90, 0]}
+      - {joint: 3, start_deg: 141, end_deg: -110, points: 12}
+      - {joint: 4, start_deg: 173, end_deg: -173, points: 12}
+      - {joint: 5, start_deg: 86, end_deg: -86, points: 12}
+      - {joint: 6, start_deg: 174, end_deg: -174, points: 12}
   - name: eccentricity
     type: identify_eccentricity
     from: circle_point
@@ -88,3 +102,6 @@ expect:
   # within a few times the tracker noise (the seed reached 0.11 mm).
   eccentricity.distance_error_avg_mm: {max: 0.01}
   eccentricity.converged: {min: 1}
+  # Hold-out (poses no test measures): the models generalise over the full ranges.
+  circle_point.validation_distance_error_avg_cp_mm: {max: 0.08}
+  eccentricity.validation_distance_error_avg_mm: {max: 0.02}

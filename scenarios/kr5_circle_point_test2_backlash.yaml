@@ -47,6 +47,10 @@ world:
     - type: joint_eccentricity
       robot: kr5
       preset: seed_002
+      # The seed's repeatability, +-0.02 mm (ISO 9283): each joint comes to rest
+      # 18 urad (1 sigma) off its encoder angle, redrawn at every motion
+      # (tests/calib/eccentricity_test.cc checks RP = 0.02 mm at home).
+      rest_scatter_urad: [18, 18, 18, 18, 18, 18]
       # Backlash (total play, urad): joint 4's 2300 urad moves the target by about
       # 0.25 mm, the largest the seed saw.
       backlash_urad: [300, 300, 500, 2300, 800, 500]
@@ -82,10 +86,23 @@ steps:
       - {joint: 4, start_deg: 177, end_deg: -177, points: 60}
       - {joint: 5, start_deg: 90, end_deg: -90, points: 30}
       - {joint: 6, start_deg: 178, end_deg: -178, points: 60}
+    # Hold-out readings, never fitted: the same criterion on poses none of the
+    # tests measure (full ranges, angles between theirs), so that tests with
+    # different samples are compared on one set.
+    validation_sweeps:
+      - {joint: 1, start_deg: 163, end_deg: -163, points: 12}
+      - {joint: 2, start_deg: -8, end_deg: -158, points: 12, hold_deg: [0, -90, 0, 0, 90, 0]}
+      - {joint: 3, start_deg: 141, end_deg: -110, points: 12}
+      - {joint: 4, start_deg: 173, end_deg: -173, points: 12}
+      - {joint: 5, start_deg: 86, end_deg: -86, points: 12}
+      - {joint: 6, start_deg: 174, end_deg: -174, points: 12}
   - name: eccentricity
     type: identify_eccentricity
     from: circle_point
     fixed_circles: [1, 3, 5]
+    # Backlash is outside the model: LM creeps along a flat valley and needs more
+    # iterations (about 150 in all) to meet the 1e-12 cost tolerance.
+    max_iterations: 120
 expect:
   # Seed Table 4's ordering: nominal > circle point > circle point + eccentricity.
   circle_point.improvement_pct: {min: 0}

@@ -73,6 +73,16 @@ steps:
       - {joint: 4, start_deg: 177, end_deg: -177, points: 60}
       - {joint: 5, start_deg: 90, end_deg: -90, points: 30}
       - {joint: 6, start_deg: 178, end_deg: -178, points: 60}
+    # Hold-out readings, never fitted: the same criterion on poses none of the
+    # tests measure (full ranges, angles between theirs), so that tests with
+    # different samples are compared on one set.
+    validation_sweeps:
+      - {joint: 1, start_deg: 163, end_deg: -163, points: 12}
+      - {joint: 2, start_deg: -8, end_deg: -158, points: 12, hold_deg: [0, -90, 0, 0, 90, 0]}
+      - {joint: 3, start_deg: 141, end_deg: -110, points: 12}
+      - {joint: 4, start_deg: 173, end_deg: -173, points: 12}
+      - {joint: 5, start_deg: 86, end_deg: -86, points: 12}
+      - {joint: 6, start_deg: 174, end_deg: -174, points: 12}
   - name: eccentricity
     type: identify_eccentricity
     from: circle_point

@@ -30,6 +30,7 @@ struct SweepSpec {
 struct CirclePointConfig {
   std::string robot, tracker, target_site;
   std::vector<SweepSpec> sweeps;
+  std::vector<SweepSpec> validation_sweeps;  // hold-out readings, one run
   double speed_fraction = 0.03;
   double transfer_speed_fraction = 0.2;
   double settle_s = 0.3;
@@ -98,6 +99,12 @@ class CirclePointStep : public Step {
   // Moves the servo's reference to `q` in a quintic at `fraction` of the
   // robot's speed limits, then holds it for settle_s.
   void MoveTo(RunContext& context, const Eigen::VectorXd& q, double fraction) const;
+  // Runs `sweeps` (`runs` times each) and returns the readings per joint;
+  // lost readings are counted per joint, not stored.
+  std::vector<calib::JointSweep> Measure(RunContext& context, const std::vector<SweepSpec>& sweeps,
+                                         int runs, int target_site,
+                                         std::vector<int>* lost_per_joint, int* total,
+                                         bool report_progress) const;
   CirclePointConfig c_;
 };
 
@@ -110,6 +117,10 @@ std::vector<std::string> Metrics() {
           "distance_error_avg_cp_mm",
           "distance_error_max_cp_mm",
           "improvement_pct",
+          "validation_points",
+          "validation_distance_error_avg_nominal_mm",
+          "validation_distance_error_avg_cp_mm",
+          "validation_distance_error_max_cp_mm",
           "dh_max_abs_error_mm",
           "dh_max_abs_error_deg",
           "dh_max_error_over_sigma",
@@ -120,26 +131,12 @@ std::vector<std::string> Metrics() {
 
 Eigen::VectorXd ReadVectorDeg(const YamlValue& v, int n) { return v.AsVector(n) * kDeg; }
 
-std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
-  CirclePointConfig c;
-  c.robot = ReadScenarioRobot(r, scenario);
-  const models::RobotDescription& d = models::RobotByName(c.robot);
+// One sweep per joint, in joint order; angles in the given convention
+// (`sign`), checked against the joint limits.
+std::vector<SweepSpec> ParseSweeps(const YamlValue& sweeps, const models::RobotDescription& d,
+                                   const Eigen::VectorXd& sign) {
   const int n = d.num_joints();
-  c.tracker = ReadSensorName(r, scenario, "tracker");
-  c.target_site =
-      r.String("target_site", d.reflector_sites.empty() ? "" : d.reflector_sites.front());
-  // Angle convention of the sweeps: the table's θ, or KUKA's controller
-  // angles A (θ2 = −A2, θ3 = −A3 for the KR5, see robot_catalog.cc).
-  Eigen::VectorXd sign = Eigen::VectorXd::Ones(n);
-  const std::string convention = r.String("angles", "table");
-  if (convention == "kuka_controller") {
-    if (c.robot != "kr5") r.Required("angles").Fail("kuka_controller angles are the KR5's");
-    sign[1] = -1.0;
-    sign[2] = -1.0;
-  } else if (convention != "table") {
-    r.Required("angles").Fail("expected 'table' or 'kuka_controller', got '" + convention + "'");
-  }
-  const YamlValue sweeps = r.Required("sweeps");
+  std::vector<SweepSpec> out;
   const std::vector<YamlValue> items = sweeps.AsSequence();
   if (static_cast<int>(items.size()) != n) {
     sweeps.Fail("expected one sweep per joint (" + std::to_string(n) + "), in joint order");
@@ -176,7 +173,33 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
       }
     }
     s.Finish();
-    c.sweeps.push_back(sw);
+    out.push_back(sw);
+  }
+  return out;
+}
+
+std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
+  CirclePointConfig c;
+  c.robot = ReadScenarioRobot(r, scenario);
+  const models::RobotDescription& d = models::RobotByName(c.robot);
+  const int n = d.num_joints();
+  c.tracker = ReadSensorName(r, scenario, "tracker");
+  c.target_site =
+      r.String("target_site", d.reflector_sites.empty() ? "" : d.reflector_sites.front());
+  // Angle convention of the sweeps: the table's θ, or KUKA's controller
+  // angles A (θ2 = −A2, θ3 = −A3 for the KR5, see robot_catalog.cc).
+  Eigen::VectorXd sign = Eigen::VectorXd::Ones(n);
+  const std::string convention = r.String("angles", "table");
+  if (convention == "kuka_controller") {
+    if (c.robot != "kr5") r.Required("angles").Fail("kuka_controller angles are the KR5's");
+    sign[1] = -1.0;
+    sign[2] = -1.0;
+  } else if (convention != "table") {
+    r.Required("angles").Fail("expected 'table' or 'kuka_controller', got '" + convention + "'");
+  }
+  c.sweeps = ParseSweeps(r.Required("sweeps"), d, sign);
+  if (auto validation = r.Optional("validation_sweeps")) {
+    c.validation_sweeps = ParseSweeps(*validation, d, sign);
   }
   c.runs = static_cast<int>(r.Integer("runs", 1, Range::Between(1, 100)));
   c.speed_fraction = r.Number("speed_percent", 3.0, Range::Between(0.01, 100)) / 100.0;
@@ -233,6 +256,12 @@ void CirclePointStep::MoveTo(RunContext& context, const Eigen::VectorXd& q, doub
 
 namespace {
 
+int Sum(const std::vector<int>& v) {
+  int s = 0;
+  for (const int x : v) s += x;
+  return s;
+}
+
 // Draws a tracker reading's Cartesian noise for a point in the station frame.
 Eigen::Vector3d Noisy(const sim::LaserTrackerOptions& noise, const Eigen::Vector3d& p_S,
                       std::mt19937_64& rng) {
@@ -243,6 +272,46 @@ Eigen::Vector3d Noisy(const sim::LaserTrackerOptions& noise, const Eigen::Vector
 }
 
 }  // namespace
+
+std::vector<calib::JointSweep> CirclePointStep::Measure(RunContext& context,
+                                                        const std::vector<SweepSpec>& sweeps,
+                                                        int runs, int target_site,
+                                                        std::vector<int>* lost_per_joint,
+                                                        int* total, bool report_progress) const {
+  sim::World& world = context.world();
+  const sim::RobotBinding& robot = world.Robot(c_.robot);
+  const models::RobotDescription& d = *robot.description;
+  sim::LaserTracker& tracker = *FindTrackerSensor(context, c_.tracker).tracker;
+  const int n = robot.num_joints();
+  Eigen::VectorXd q(n), dq(n);
+  std::vector<calib::JointSweep> out;
+  for (const SweepSpec& sw : sweeps) {
+    calib::JointSweep sweep;
+    sweep.joint = sw.joint;
+    Eigen::VectorXd target_q = sw.hold_rad;
+    for (int run = 0; run < runs; ++run) {
+      for (int k = 0; k < sw.points; ++k) {
+        // Seed Table 2: angle step = range / points, starting at the start angle.
+        target_q[sw.joint] = sw.start_rad + (sw.end_rad - sw.start_rad) * k / sw.points;
+        MoveTo(context, target_q, k == 0 ? c_.transfer_speed_fraction : c_.speed_fraction);
+        world.Forward();
+        ++*total;
+        const sim::TrackerReading reading = tracker.Measure(world, target_site);
+        if (!reading.ok()) {
+          ++(*lost_per_joint)[static_cast<size_t>(sw.joint)];
+          continue;
+        }
+        world.ReadJointState(robot, &q, &dq);
+        sweep.p_M.push_back(reading.Cartesian());
+        sweep.q.push_back(q);
+      }
+    }
+    out.push_back(std::move(sweep));
+    MoveTo(context, d.q_home_rad, c_.transfer_speed_fraction);
+    if (report_progress) context.report_progress(static_cast<double>(sw.joint + 1) / n);
+  }
+  return out;
+}
 
 void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   sim::World& world = context.world();
@@ -291,33 +360,15 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   int lost = 0;
   int total = 0;
   std::vector<int> lost_per_joint(static_cast<size_t>(n), 0);
-  Eigen::VectorXd q(n), dq(n);
-  for (const SweepSpec& sw : c_.sweeps) {
-    calib::JointSweep sweep;
-    sweep.joint = sw.joint;
-    Eigen::VectorXd target_q = sw.hold_rad;
-    for (int run = 0; run < c_.runs; ++run) {
-      for (int k = 0; k < sw.points; ++k) {
-        // Seed Table 2: angle step = range / points, starting at the start angle.
-        target_q[sw.joint] = sw.start_rad + (sw.end_rad - sw.start_rad) * k / sw.points;
-        MoveTo(context, target_q, k == 0 ? c_.transfer_speed_fraction : c_.speed_fraction);
-        world.Forward();
-        ++total;
-        const sim::TrackerReading reading = tracker.Measure(world, target);
-        if (!reading.ok()) {
-          ++lost;
-          ++lost_per_joint[static_cast<size_t>(sw.joint)];
-          continue;
-        }
-        world.ReadJointState(robot, &q, &dq);
-        sweep.p_M.push_back(reading.Cartesian());
-        sweep.q.push_back(q);
-      }
-    }
-    art.sweeps.push_back(std::move(sweep));
-    MoveTo(context, d.q_home_rad, c_.transfer_speed_fraction);
-    context.report_progress(static_cast<double>(sw.joint + 1) / n);
+  art.sweeps = Measure(context, c_.sweeps, c_.runs, target, &lost_per_joint, &total, true);
+  std::vector<int> validation_lost(static_cast<size_t>(n), 0);
+  int validation_total = 0;
+  for (const calib::JointSweep& s : Measure(context, c_.validation_sweeps, 1, target,
+                                            &validation_lost, &validation_total, false)) {
+    art.validation_q.insert(art.validation_q.end(), s.q.begin(), s.q.end());
+    art.validation_p_M.insert(art.validation_p_M.end(), s.p_M.begin(), s.p_M.end());
   }
+  lost = Sum(lost_per_joint);
   const double simulated = world.time_s() - t_start;
 
   // 3. Circle point analysis (estimator side: readings, encoders, nominal model).
@@ -351,6 +402,16 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
       all_p, calib::ModelPoints(art.result.model.chain, all_q, art.result.reflector_F));
   art.cp_average_m = cp.average_m;
   art.cp_max_m = cp.max_m;
+  // The same criterion on the hold-out readings.
+  calib::DistanceErrors nom_validation, cp_validation;
+  const bool validated = art.validation_p_M.size() >= 2;
+  if (validated) {
+    nom_validation = calib::PairwiseDistanceErrors(
+        art.validation_p_M, calib::ModelPoints(nominal, art.validation_q, target_nominal_F));
+    cp_validation = calib::PairwiseDistanceErrors(
+        art.validation_p_M,
+        calib::ModelPoints(art.result.model.chain, art.validation_q, art.result.reflector_F));
+  }
 
   // 4. Optional parametric Monte Carlo of the table's σ: synthetic readings
   // of the circle-point model at the recorded angles with the tracker's
@@ -448,6 +509,14 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
               "CP max mm", "Improvement");
   std::printf("%-12s %12.4f %12.4f %12.4f %12.4f %11.2f%%\n", "this run", nom.average_m * 1e3,
               nom.max_m * 1e3, cp.average_m * 1e3, cp.max_m * 1e3, improvement);
+  if (validated) {
+    std::printf(
+        "%-12s %12.4f %12.4f %12.4f %12.4f %11.2f%%   (%ld pairs of %d readings)\n", "hold-out",
+        nom_validation.average_m * 1e3, nom_validation.max_m * 1e3, cp_validation.average_m * 1e3,
+        cp_validation.max_m * 1e3,
+        100.0 * (nom_validation.average_m - cp_validation.average_m) / cp_validation.average_m,
+        cp_validation.pairs, validation_total - Sum(validation_lost));
+  }
   if (c_.seed_test > 0) {
     const double* s = kSeedTable4[c_.seed_test - 1];
     std::printf("%-12s %12.4f %12.4f %12.4f %12.4f %11.2f%%\n",
@@ -467,6 +536,13 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   context.SetMetric(name, "distance_error_avg_cp_mm", cp.average_m * 1e3);
   context.SetMetric(name, "distance_error_max_cp_mm", cp.max_m * 1e3);
   context.SetMetric(name, "improvement_pct", improvement);
+  if (validated) {
+    context.SetMetric(name, "validation_points", static_cast<double>(art.validation_p_M.size()));
+    context.SetMetric(name, "validation_distance_error_avg_nominal_mm",
+                      nom_validation.average_m * 1e3);
+    context.SetMetric(name, "validation_distance_error_avg_cp_mm", cp_validation.average_m * 1e3);
+    context.SetMetric(name, "validation_distance_error_max_cp_mm", cp_validation.max_m * 1e3);
+  }
   context.SetMetric(name, "dh_max_abs_error_mm", max_mm);
   context.SetMetric(name, "dh_max_abs_error_deg", max_deg);
   if (c_.monte_carlo_trials > 0) context.SetMetric(name, "dh_max_error_over_sigma", max_z);

@@ -5,7 +5,8 @@
 // number of points, the others held, a laser tracker reading the active
 // target on the last link; the base frame from three nests), the circle
 // point analysis (calib/circle_point.h: Table 3) and the accuracy criterion
-// (Table 4); optionally a parametric Monte Carlo of the table's σ.
+// (Table 4), also on hold-out readings (`validation_sweeps`) that are never
+// fitted; optionally a parametric Monte Carlo of the table's σ.
 // `type: identify_eccentricity` identifies the 90 eccentricity parameters by
 // Levenberg–Marquardt on eq. 18 (calib/eccentricity.h: Tables 5–7).
 // Only the scoring blocks read the injected truth.
@@ -28,6 +29,10 @@ struct CirclePointArtifact {
   Eigen::Isometry3d X_MB = Eigen::Isometry3d::Identity();  ///< base frame from the nests
   double cp_average_m = 0.0;  ///< circle-point distance error (Table 4)
   double cp_max_m = 0.0;
+  /// Hold-out readings (`validation_sweeps`), never used for fitting: the
+  /// seed's criterion on them compares tests with different samples fairly.
+  std::vector<Eigen::VectorXd> validation_q;
+  std::vector<Eigen::Vector3d> validation_p_M;
 };
 
 StepTypeInfo CirclePointCalibrationStepType();

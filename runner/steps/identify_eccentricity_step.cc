@@ -141,6 +141,16 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
       "0.4031 / 1.4906 -> 0.1096 / 0.8673)\n",
       result.after.average_m * 1e3, result.after.max_m * 1e3, art.cp_average_m * 1e3,
       art.cp_max_m * 1e3);
+  // The hold-out readings of the circle point step, never fitted.
+  calib::DistanceErrors validation;
+  const bool validated = art.validation_p_M.size() >= 2;
+  if (validated) {
+    validation = calib::PairwiseDistanceErrors(
+        art.validation_p_M,
+        calib::EccentricModelPoints(model, art.validation_q, result.parameters));
+    std::printf("Hold-out distance error: average %.4f mm, max %.4f mm (%ld pairs)\n",
+                validation.average_m * 1e3, validation.max_m * 1e3, validation.pairs);
+  }
   std::fflush(stdout);
 
   context.SetMetric(name, "distance_error_avg_mm", result.after.average_m * 1e3);
@@ -150,6 +160,10 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
   context.SetMetric(name, "converged", result.converged ? 1.0 : 0.0);
   context.SetMetric(name, "iterations", result.iterations);
   context.SetMetric(name, "parameters", 15.0 * n);
+  if (validated) {
+    context.SetMetric(name, "validation_distance_error_avg_mm", validation.average_m * 1e3);
+    context.SetMetric(name, "validation_distance_error_max_mm", validation.max_m * 1e3);
+  }
 }
 
 }  // namespace
@@ -159,7 +173,8 @@ StepTypeInfo IdentifyEccentricityStepType() {
           "seed 002: 90 joint-eccentricity parameters by Levenberg–Marquardt on the pair-distance "
           "criterion (eq. 18)",
           {"distance_error_avg_mm", "distance_error_max_mm", "improvement_over_cp_pct", "converged",
-           "iterations", "parameters"},
+           "iterations", "parameters", "validation_distance_error_avg_mm",
+           "validation_distance_error_max_mm"},
           &Parse};
 }
 

@@ -86,6 +86,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadInputCase{"outside_limits.yaml",
                      "outside_limits.yaml:9:9: steps[0].waypoints_rad[1]: joint 4 = 0.5000 rad is "
                      "outside the panda's limits [-3.0718, -0.0698]"},
+        BadInputCase{"validation_sweep_outside_limits.yaml",
+                     "validation_sweep_outside_limits.yaml:23:9: steps[0].validation_sweeps[0]: "
+                     "joint 1 angle 200.00 deg (table convention) is outside the limits "
+                     "[-170.0, 170.0]"},
         BadInputCase{"unknown_metric.yaml",
                      "unknown_metric.yaml:12:3: expect.track.speed_of_light: step 'track' "
                      "(track_joint_trajectory) has no metric 'speed_of_light'"},
