@@ -68,7 +68,7 @@ steps:
     base_nests:
       # models/tools/write_frames.py: three nests on the base plate
       sites: [kr5_base_nest1, kr5_base_nest2, kr5_base_nest3]
-      nominal_m: [[0.2, 0, 0.01], [-0.1, 0.17320508075688776, 0.01], [-0.1, -0.17320508075688767, 0.01]]
+      nominal_m: [[0.17320508075688776, 0.1, 0.01], [-0.17320508075688776, 0.1, 0.01], [0, -0.2, 0.01]]
       readings: 5
     runs: 2     # Table 2's "measured points" are two runs of each sweep
     monte_carlo_trials: 0

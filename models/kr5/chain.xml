@@ -5,9 +5,9 @@
     <!-- welded to the world; mass is part of the arm's 28 kg (estimate), inertia from its capsule -->
     <inertial pos="0 0 0.105" mass="6.5" fullinertia="0.026013 0.026013 0.022113 0 0 0"/>
     <geom class="kr5_base" fromto="0 0 0.09 0 0 0.12" size="0.09"/>
-    <site name="kr5_base_nest1" class="kr5_reflector" pos="0.2 0 0.01"/>
-    <site name="kr5_base_nest2" class="kr5_reflector" pos="-0.09999999999999996 0.17320508075688776 0.01"/>
-    <site name="kr5_base_nest3" class="kr5_reflector" pos="-0.10000000000000009 -0.17320508075688767 0.01"/>
+    <site name="kr5_base_nest1" class="kr5_reflector" pos="0.17320508075688776 0.09999999999999999 0.01"/>
+    <site name="kr5_base_nest2" class="kr5_reflector" pos="-0.1732050807568877 0.10000000000000007 0.01"/>
+    <site name="kr5_base_nest3" class="kr5_reflector" pos="0 -0.2 0.01"/>
     <!-- joint 1 (DH: a=0.075 alpha=1.5707963267948966 d=0.335 theta0=0); P_0 = before_0·Rz(theta0_0) -->
     <body name="kr5_link1">
       <inertial pos="0.015444 0 0.310003" mass="7" fullinertia="0.0347647 0.0419916 0.030091 0 -0.00270234 0"/>

@@ -422,11 +422,13 @@ def kr5_spec():
         # the tracker, so its orientation does not matter).
         reflectors=[("kr5_target", (0.1, 0.0, 0.03), (1.0, 0.0, 0.0, 0.0))],
         # Three nests on the base plate (base frame, m) where the target is
-        # seated to measure the base frame (runner/steps/circle_point_step.cc
-        # holds the same nominal numbers).
+        # seated to measure the base frame (the KR5 scenarios' base_nests
+        # hold the same nominal numbers). Turned 30 deg off the x axis so
+        # that no nest hides behind the base column from a tracker in the
+        # +x+y quadrant, where the scenarios place it.
         base_nests=[("kr5_base_nest%d" % (k + 1),
-                     (0.2 * math.cos(2 * math.pi * k / 3),
-                      0.2 * math.sin(2 * math.pi * k / 3), 0.01))
+                     (0.2 * math.cos(2 * math.pi * k / 3 + math.pi / 6),
+                      0.2 * math.sin(2 * math.pi * k / 3 + math.pi / 6), 0.01))
                     for k in range(3)],
         caps=[
             # link1 (carousel): column along z1 = axis 1, offset a1 along x

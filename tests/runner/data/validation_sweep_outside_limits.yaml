@@ -11,7 +11,7 @@ steps:
     tracker: tracker
     base_nests:
       sites: [kr5_base_nest1, kr5_base_nest2, kr5_base_nest3]
-      nominal_m: [[0.2, 0, 0.01], [-0.1, 0.17320508075688776, 0.01], [-0.1, -0.17320508075688767, 0.01]]
+      nominal_m: [[0.17320508075688776, 0.1, 0.01], [-0.17320508075688776, 0.1, 0.01], [0, -0.2, 0.01]]
     sweeps:
       - {joint: 1, start_deg: 160, end_deg: -160, points: 10}
       - {joint: 2, start_deg: 5, end_deg: 150, points: 10}
