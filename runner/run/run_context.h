@@ -69,16 +69,25 @@ class RunContext {
   void Publish(const std::string& step, T value) {
     artifacts_[step] = std::move(value);
   }
+  /// The artifact `step` published, or nullptr if none was (optional inputs
+  /// such as an injected truth); throws std::runtime_error if it has another
+  /// type.
+  template <class T>
+  const T* FindArtifact(const std::string& step, const std::string& what) const {
+    const auto it = artifacts_.find(step);
+    if (it == artifacts_.end()) return nullptr;
+    const T* value = std::any_cast<T>(&it->second);
+    if (value == nullptr) throw std::runtime_error("step '" + step + "' does not provide " + what);
+    return value;
+  }
   /// The artifact `step` published; throws std::runtime_error naming what is
   /// missing or mistyped (a scenario that orders its steps wrongly).
   template <class T>
   const T& Artifact(const std::string& step, const std::string& what) const {
-    const auto it = artifacts_.find(step);
-    if (it == artifacts_.end()) {
+    const T* value = FindArtifact<T>(step, what);
+    if (value == nullptr) {
       throw std::runtime_error("no step '" + step + "' has run before this one to provide " + what);
     }
-    const T* value = std::any_cast<T>(&it->second);
-    if (value == nullptr) throw std::runtime_error("step '" + step + "' does not provide " + what);
     return *value;
   }
 

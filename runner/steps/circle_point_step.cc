@@ -451,11 +451,9 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   }
 
   // 5. Scoring against the injected geometry (truth).
-  models::KinematicChain truth = d.chain;
-  try {
-    truth = context.Artifact<sim::ActualGeometry>("truth:geometry:" + c_.robot, "").chain;
-  } catch (const std::runtime_error&) {
-  }
+  const auto* geometry = context.FindArtifact<sim::ActualGeometry>("truth:geometry:" + c_.robot,
+                                                                   "the actual geometry");
+  const models::KinematicChain& truth = geometry ? geometry->chain : d.chain;
   const std::vector<calib::TableRow> truth_rows = calib::Table3Rows(truth);
   const std::vector<calib::TableRow> nominal_rows = calib::Table3Rows(d.chain);
 

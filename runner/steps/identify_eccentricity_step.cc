@@ -82,14 +82,11 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
 
   // Scoring: the injected eccentricities (truth), if any.
   const int n = model.chain().num_joints();
-  std::vector<sim::JointMotionErrors> truth(static_cast<size_t>(n));
-  bool injected = false;
-  try {
-    truth = context.Artifact<std::vector<sim::JointMotionErrors>>("truth:eccentricity:" + art.robot,
-                                                                  "");
-    injected = true;
-  } catch (const std::runtime_error&) {
-  }
+  const auto* injection = context.FindArtifact<std::vector<sim::JointMotionErrors>>(
+      "truth:eccentricity:" + art.robot, "the injected eccentricities");
+  const bool injected = injection != nullptr;
+  const std::vector<sim::JointMotionErrors> none(static_cast<size_t>(n));
+  const std::vector<sim::JointMotionErrors>& truth = injected ? *injection : none;
   auto first = [](const sim::PeriodicError& e, int which) {
     if (which == 0) return e.offset;
     if (e.terms.empty()) return 0.0;

@@ -47,11 +47,9 @@ class EccentricityErrors : public WorldFeature {
     const sim::RobotBinding& robot = world.Robot(config_.robot);
     // The joint frames the simulated robot really has: those of an earlier
     // robot_geometry entry, else the nominal ones.
-    models::KinematicChain actual = robot.description->chain;
-    try {
-      actual = context.Artifact<sim::ActualGeometry>("truth:geometry:" + config_.robot, "").chain;
-    } catch (const std::runtime_error&) {
-    }
+    const auto* geometry = context.FindArtifact<sim::ActualGeometry>(
+        "truth:geometry:" + config_.robot, "the actual geometry");
+    const models::KinematicChain& actual = geometry ? geometry->chain : robot.description->chain;
     // Draw from the scenario's stream only when scatter is asked for, so that
     // adding the feature without it leaves every later draw unchanged.
     const bool scatter =
