@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <numeric>
 #include <random>
 
 #include "control/joint_trajectory.h"
@@ -90,6 +91,15 @@ std::string F(const char* format, double v) {
   return buf;
 }
 
+// A protocol's tracker readings per joint sweep; lost readings are counted,
+// not stored.
+struct Readings {
+  std::vector<calib::JointSweep> sweeps;
+  std::vector<int> lost_per_joint;
+  int total = 0;
+  int lost() const { return std::accumulate(lost_per_joint.begin(), lost_per_joint.end(), 0); }
+};
+
 class CirclePointStep : public Step {
  public:
   explicit CirclePointStep(CirclePointConfig config) : c_(std::move(config)) {}
@@ -99,12 +109,10 @@ class CirclePointStep : public Step {
   // Moves the servo's reference to `q` in a quintic at `fraction` of the
   // robot's speed limits, then holds it for settle_s.
   void MoveTo(RunContext& context, const Eigen::VectorXd& q, double fraction) const;
-  // Runs `sweeps` (`runs` times each) and returns the readings per joint;
-  // lost readings are counted per joint, not stored.
-  std::vector<calib::JointSweep> Measure(RunContext& context, const std::vector<SweepSpec>& sweeps,
-                                         int runs, int target_site,
-                                         std::vector<int>* lost_per_joint, int* total,
-                                         bool report_progress) const;
+  // Runs `sweeps` (`runs` times each), reporting progress from
+  // `progress_from` to `progress_to`.
+  Readings Measure(RunContext& context, const std::vector<SweepSpec>& sweeps, int runs,
+                   int target_site, double progress_from, double progress_to) const;
   CirclePointConfig c_;
 };
 
@@ -256,12 +264,6 @@ void CirclePointStep::MoveTo(RunContext& context, const Eigen::VectorXd& q, doub
 
 namespace {
 
-int Sum(const std::vector<int>& v) {
-  int s = 0;
-  for (const int x : v) s += x;
-  return s;
-}
-
 // Draws a tracker reading's Cartesian noise for a point in the station frame.
 Eigen::Vector3d Noisy(const sim::LaserTrackerOptions& noise, const Eigen::Vector3d& p_S,
                       std::mt19937_64& rng) {
@@ -273,18 +275,17 @@ Eigen::Vector3d Noisy(const sim::LaserTrackerOptions& noise, const Eigen::Vector
 
 }  // namespace
 
-std::vector<calib::JointSweep> CirclePointStep::Measure(RunContext& context,
-                                                        const std::vector<SweepSpec>& sweeps,
-                                                        int runs, int target_site,
-                                                        std::vector<int>* lost_per_joint,
-                                                        int* total, bool report_progress) const {
+Readings CirclePointStep::Measure(RunContext& context, const std::vector<SweepSpec>& sweeps,
+                                  int runs, int target_site, double progress_from,
+                                  double progress_to) const {
   sim::World& world = context.world();
   const sim::RobotBinding& robot = world.Robot(c_.robot);
   const models::RobotDescription& d = *robot.description;
   sim::LaserTracker& tracker = *FindTrackerSensor(context, c_.tracker).tracker;
   const int n = robot.num_joints();
   Eigen::VectorXd q(n), dq(n);
-  std::vector<calib::JointSweep> out;
+  Readings out;
+  out.lost_per_joint.assign(static_cast<size_t>(n), 0);
   for (const SweepSpec& sw : sweeps) {
     calib::JointSweep sweep;
     sweep.joint = sw.joint;
@@ -295,10 +296,10 @@ std::vector<calib::JointSweep> CirclePointStep::Measure(RunContext& context,
         target_q[sw.joint] = sw.start_rad + (sw.end_rad - sw.start_rad) * k / sw.points;
         MoveTo(context, target_q, k == 0 ? c_.transfer_speed_fraction : c_.speed_fraction);
         world.Forward();
-        ++*total;
+        ++out.total;
         const sim::TrackerReading reading = tracker.Measure(world, target_site);
         if (!reading.ok()) {
-          ++(*lost_per_joint)[static_cast<size_t>(sw.joint)];
+          ++out.lost_per_joint[static_cast<size_t>(sw.joint)];
           continue;
         }
         world.ReadJointState(robot, &q, &dq);
@@ -306,9 +307,11 @@ std::vector<calib::JointSweep> CirclePointStep::Measure(RunContext& context,
         sweep.q.push_back(q);
       }
     }
-    out.push_back(std::move(sweep));
+    out.sweeps.push_back(std::move(sweep));
     MoveTo(context, d.q_home_rad, c_.transfer_speed_fraction);
-    if (report_progress) context.report_progress(static_cast<double>(sw.joint + 1) / n);
+    context.report_progress(progress_from + (progress_to - progress_from) *
+                                                static_cast<double>(out.sweeps.size()) /
+                                                static_cast<double>(sweeps.size()));
   }
   return out;
 }
@@ -357,18 +360,27 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   CirclePointArtifact art;
   art.robot = c_.robot;
   art.X_MB = X_MB;
-  int lost = 0;
-  int total = 0;
-  std::vector<int> lost_per_joint(static_cast<size_t>(n), 0);
-  art.sweeps = Measure(context, c_.sweeps, c_.runs, target, &lost_per_joint, &total, true);
-  std::vector<int> validation_lost(static_cast<size_t>(n), 0);
-  int validation_total = 0;
-  for (const calib::JointSweep& s : Measure(context, c_.validation_sweeps, 1, target,
-                                            &validation_lost, &validation_total, false)) {
-    art.validation_q.insert(art.validation_q.end(), s.q.begin(), s.q.end());
-    art.validation_p_M.insert(art.validation_p_M.end(), s.p_M.begin(), s.p_M.end());
+  // Progress: the protocol's sweeps, then the hold-out ones.
+  const double share = static_cast<double>(c_.sweeps.size() * static_cast<size_t>(c_.runs)) /
+                       static_cast<double>(c_.sweeps.size() * static_cast<size_t>(c_.runs) +
+                                           c_.validation_sweeps.size());
+  Readings readings = Measure(context, c_.sweeps, c_.runs, target, 0.0, share);
+  art.sweeps = std::move(readings.sweeps);
+  const int total = readings.total, lost = readings.lost();
+  const std::vector<int>& lost_per_joint = readings.lost_per_joint;
+  if (!c_.validation_sweeps.empty()) {
+    const Readings validation = Measure(context, c_.validation_sweeps, 1, target, share, 1.0);
+    for (const calib::JointSweep& s : validation.sweeps) {
+      art.validation_q.insert(art.validation_q.end(), s.q.begin(), s.q.end());
+      art.validation_p_M.insert(art.validation_p_M.end(), s.p_M.begin(), s.p_M.end());
+    }
+    if (art.validation_p_M.size() < 2) {
+      throw std::runtime_error("validation_sweeps gave " +
+                               std::to_string(art.validation_p_M.size()) + " of " +
+                               std::to_string(validation.total) +
+                               " readings, too few for a pair distance: move the tracker");
+    }
   }
-  lost = Sum(lost_per_joint);
   const double simulated = world.time_s() - t_start;
 
   // 3. Circle point analysis (estimator side: readings, encoders, nominal model).
@@ -404,7 +416,7 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   art.cp_max_m = cp.max_m;
   // The same criterion on the hold-out readings.
   calib::DistanceErrors nom_validation, cp_validation;
-  const bool validated = art.validation_p_M.size() >= 2;
+  const bool validated = !art.validation_p_M.empty();
   if (validated) {
     nom_validation = calib::PairwiseDistanceErrors(
         art.validation_p_M, calib::ModelPoints(nominal, art.validation_q, target_nominal_F));
@@ -513,7 +525,7 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
         nom_validation.average_m * 1e3, nom_validation.max_m * 1e3, cp_validation.average_m * 1e3,
         cp_validation.max_m * 1e3,
         100.0 * (nom_validation.average_m - cp_validation.average_m) / cp_validation.average_m,
-        cp_validation.pairs, validation_total - Sum(validation_lost));
+        cp_validation.pairs, static_cast<int>(art.validation_p_M.size()));
   }
   if (c_.seed_test > 0) {
     const double* s = kSeedTable4[c_.seed_test - 1];

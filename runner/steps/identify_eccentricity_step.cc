@@ -140,7 +140,7 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
       art.cp_max_m * 1e3);
   // The hold-out readings of the circle point step, never fitted.
   calib::DistanceErrors validation;
-  const bool validated = art.validation_p_M.size() >= 2;
+  const bool validated = !art.validation_p_M.empty();
   if (validated) {
     validation = calib::PairwiseDistanceErrors(
         art.validation_p_M,
