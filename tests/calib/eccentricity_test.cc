@@ -158,22 +158,21 @@ TEST(JointEccentricity, RestScatterIsRedrawnAfterEachMotion) {
   const Eigen::VectorXd q = models::Kr5().q_home_rad;
   const Eigen::VectorXd still = Eigen::VectorXd::Zero(6);
   const Eigen::VectorXd moving = Eigen::VectorXd::Constant(6, 0.1);
-  auto target = [&]() {
-    return Eigen::Vector3d(world.data()->site_xpos[3 * site], world.data()->site_xpos[3 * site + 1],
-                           world.data()->site_xpos[3 * site + 2]);
+  auto target = [site](const sim::World& w) -> Eigen::Vector3d {
+    return Eigen::Map<const Eigen::Vector3d>(w.data()->site_xpos + 3 * site);
   };
-  // Displacement of the target per joint for a σ offset: the columns of J·σ.
   // 18 µrad on every joint: the scatter the KR5 scenarios inject for the
   // seed's ISO 9283 repeatability of ±0.02 mm.
   const double sigma = 18e-6;
+  // Displacement of the target per joint for a σ offset: the columns of J·σ.
   world.SetJointState(robot, q, still);
-  const Eigen::Vector3d p0 = target();
+  const Eigen::Vector3d p0 = target(world);
   double expected_trace = 0.0;
   for (int i = 0; i < 6; ++i) {
     Eigen::VectorXd qi = q;
     qi[i] += sigma;
     world.SetJointState(robot, qi, still);
-    expected_trace += (target() - p0).squaredNorm();
+    expected_trace += (target(world) - p0).squaredNorm();
   }
 
   std::vector<sim::JointMotionErrors> errors(6);
@@ -187,11 +186,9 @@ TEST(JointEccentricity, RestScatterIsRedrawnAfterEachMotion) {
     for (int k = 0; k < count; ++k) {
       w.SetJointState(w.Robot("kr5"), q, moving);
       w.SetJointState(w.Robot("kr5"), q, still);
-      const Eigen::Vector3d p(w.data()->site_xpos[3 * site], w.data()->site_xpos[3 * site + 1],
-                              w.data()->site_xpos[3 * site + 2]);
+      const Eigen::Vector3d p = target(w);
       w.SetJointState(w.Robot("kr5"), q, still);  // still at rest: no new draw
-      EXPECT_EQ(p, Eigen::Vector3d(w.data()->site_xpos[3 * site], w.data()->site_xpos[3 * site + 1],
-                                   w.data()->site_xpos[3 * site + 2]));
+      EXPECT_EQ(p, target(w));
       out.push_back(p);
     }
     return out;
