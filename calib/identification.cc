@@ -163,6 +163,25 @@ Eigen::MatrixXd FisherInformation(const GeometricModel& model,
   return F;
 }
 
+double PredictedPositionRms(const GeometricModel& model, const Eigen::VectorXd& pi,
+                            const Eigen::MatrixXd& covariance,
+                            const std::vector<PoseMeasurement>& poses) {
+  double sum = 0.0;
+  int n = 0;
+  Eigen::VectorXd p;
+  Eigen::MatrixXd J;
+  for (const PoseMeasurement& m : poses) {
+    model.PointsAndJacobian(m.q, pi, &p, &J);
+    for (const int k : m.reflectors) {
+      const Eigen::MatrixXd Jk = J.middleRows(3 * k, 3);
+      sum += (Jk * covariance * Jk.transpose()).trace();
+      ++n;
+    }
+  }
+  if (n == 0) throw std::invalid_argument("PredictedPositionRms: no reflector readings");
+  return std::sqrt(sum / n);
+}
+
 Eigen::Isometry3d RegisterBase(const GeometricModel& model,
                                const std::vector<PoseMeasurement>& measurements) {
   // Nominal points in the base frame (X_TB0 = I, pi = 0) against readings.

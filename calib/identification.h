@@ -50,6 +50,17 @@ Eigen::MatrixXd FisherInformation(const GeometricModel& model,
                                   const std::vector<PoseMeasurement>& measurements,
                                   const Eigen::VectorXd& pi);
 
+/// Predicted accuracy of an identified model at other poses: the RMS, over
+/// every reflector of every configuration in `poses`, of the position error
+/// that the parameter covariance propagates to (first order,
+/// sqrt(mean_k trace(J_k Σ J_kᵀ))). Depends on the estimate's covariance and
+/// the poses only, never on the truth, so designs can be compared on it
+/// without the spread of one random draw (only `q` and `reflectors` of
+/// `poses` are used).
+double PredictedPositionRms(const GeometricModel& model, const Eigen::VectorXd& pi,
+                            const Eigen::MatrixXd& covariance,
+                            const std::vector<PoseMeasurement>& poses);
+
 /// Registration: the base transform (tracker → base) that best maps the
 /// nominal model's reflector positions onto the readings (Horn/Kabsch on all
 /// readings), used as the starting guess X_TB0.

@@ -4,6 +4,8 @@ add_library(testbed_runner
   scenario/scenario_error.cc
   scenario/yaml_reader.cc
   scenario/scenario_loader.cc
+  scenario/scenario_document.cc
+  scenario/source_map.cc
   scenario/scenario_fields.cc
   steps/step_types.cc
   steps/render_settings_parse.cc
@@ -19,6 +21,7 @@ add_library(testbed_runner
   run/robot_servo.cc
   run/frame_recorder.cc
   run/run_context.cc
+  run/random_streams.cc
   run/progress.cc
   run/scenario_runner.cc
   run/monte_carlo.cc

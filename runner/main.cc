@@ -25,11 +25,12 @@ constexpr int kExitBadInput = 2;
 
 // Loads and checks every file first, so that a typo in the last file does not
 // surface after an hour of running the first.
-bool LoadAll(const std::vector<std::string>& files, std::vector<Scenario>* scenarios) {
+bool LoadAll(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
+             std::vector<Scenario>* scenarios) {
   bool ok = true;
   for (const std::string& file : files) {
     try {
-      Scenario s = testbed::runner::LoadScenario(file);
+      Scenario s = testbed::runner::LoadScenario(file, overrides);
       testbed::runner::CheckScenarioAgainstModel(s);
       scenarios->push_back(std::move(s));
     } catch (const std::exception& e) {
@@ -40,17 +41,30 @@ bool LoadAll(const std::vector<std::string>& files, std::vector<Scenario>* scena
   return ok;
 }
 
-int Validate(const std::vector<std::string>& files) {
+int Validate(const std::vector<std::string>& files, const std::vector<std::string>& overrides) {
   std::vector<Scenario> scenarios;
-  if (!LoadAll(files, &scenarios)) return kExitBadInput;
+  if (!LoadAll(files, overrides, &scenarios)) return kExitBadInput;
   for (const Scenario& s : scenarios) std::printf("%s: ok (%s)\n", s.file.c_str(), s.name.c_str());
   return kExitPassed;
 }
 
-int Run(const std::vector<std::string>& files, const std::string& out,
-        std::optional<std::uint64_t> seed, std::optional<int> trials, bool render) {
+// Prints each resolved scenario; several files are separated as YAML
+// documents ("---").
+int Dump(const std::vector<std::string>& files, const std::vector<std::string>& overrides) {
   std::vector<Scenario> scenarios;
-  if (!LoadAll(files, &scenarios)) return kExitBadInput;
+  if (!LoadAll(files, overrides, &scenarios)) return kExitBadInput;
+  for (size_t i = 0; i < scenarios.size(); ++i) {
+    if (scenarios.size() > 1) std::printf("---\n");
+    std::fputs(scenarios[i].resolved_document.c_str(), stdout);
+  }
+  return kExitPassed;
+}
+
+int Run(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
+        const std::string& out, std::optional<std::uint64_t> seed, std::optional<int> trials,
+        bool render) {
+  std::vector<Scenario> scenarios;
+  if (!LoadAll(files, overrides, &scenarios)) return kExitBadInput;
   int status = kExitPassed;
   for (const Scenario& s : scenarios) {
     testbed::runner::RunOptions options;
@@ -115,12 +129,31 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
 
+  std::vector<std::string> dump_files;
+  CLI::App* dump = app.add_subcommand(
+      "dump",
+      "Print the fully resolved scenario (extends merged, --set applied, defaults filled in) as "
+      "YAML that validates and dumps to the same bytes again");
+  dump->add_option("files", dump_files, "Scenario YAML files")
+      ->required()
+      ->check(CLI::ExistingFile);
+
+  // Overrides, the same on every subcommand.
+  std::vector<std::string> overrides;
+  for (CLI::App* sub : {run, validate, dump}) {
+    sub->add_option("--set", overrides,
+                    "Override one value: key.path=value (YAML value; list items by index or, "
+                    "for steps/objects/sensors, by name: steps.calibration.poses=80); repeatable")
+        ->take_all();
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? kExitPassed : kExitBadInput;
   }
-  if (*run) return Run(run_files, out, seed, trials, !no_render);
-  return Validate(validate_files);
+  if (*run) return Run(run_files, overrides, out, seed, trials, !no_render);
+  if (*dump) return Dump(dump_files, overrides);
+  return Validate(validate_files, overrides);
 }

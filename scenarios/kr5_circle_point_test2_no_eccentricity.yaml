@@ -1,100 +1,23 @@
 # Seed 002 (circle point method + joint eccentricities), test 2 of Table 2 on the
-# simulated KUKA KR5 sixx R650.
-# Variant: no eccentricities; the circle-point table must match the injected
-# one within 3 sigma, sigma from a 50-trial parametric Monte Carlo.
-# The robot *is* the seed's robot: its geometry is Table 3's "Avg. 2-6" column
-# (incl. beta2), injected as deviations from Table 1; its joint eccentricities
-# are the seed's identified Tables 5-7.
-# Angles below are Table 2's, i.e. KUKA controller angles A1..A6
-# (angles: kuka_controller maps them to Table 1's convention: theta2 = -A2,
-# theta3 = -A3, the others equal). Each joint moves alone from its start angle
-# in `points` steps of range/points (Table 2's "angle step"), the others held
-# at home (A = [0, -90, 90, 0, 90, 0]); while A2 sweeps, A3 is held at 0.
+# simulated KUKA KR5 sixx R650: base/kr5_circle_point.yaml without
+# eccentricities (and so without the rest scatter that entry carries); the
+# circle-point table must match the injected one within 4 sigma (max over its
+# rows), sigma from a 50-trial parametric Monte Carlo.
+extends: base/kr5_circle_point.yaml
 name: kr5_circle_point_test2_no_eccentricity
 description: "seed 002 test 2 without eccentricities: circle-point table vs injected within 3 sigma (Monte Carlo)"
-seed: 2
-robots: [kr5]
 world:
-  model: ../models/kr5.xml
-  timestep_s: 0.001
   errors:
-    - type: robot_geometry
-      robot: kr5
-      table:   # m / rad; comments: the Table 3 "Avg. 2-6" deviation from Table 1
-        d1:     0.0002389   # +0.2389 mm
-        d3:     -0.0003457   # -0.3457 mm
-        d4:     0.0002779   # +0.2779 mm
-        d5:     6.3e-06   # +0.0063 mm
-        theta1: 0.001401499389   # +0.0803 deg
-        theta2: -0.0005026548246   # -0.0288 deg
-        theta3: -0.000893608577   # -0.0512 deg
-        theta4: 0.003705334002   # +0.2123 deg
-        theta5: 0.001066396173   # +0.0611 deg
-        a1:     -0.0001633   # -0.1633 mm
-        a2:     0.0003405   # +0.3405 mm
-        a3:     0.0002756   # +0.2756 mm
-        a4:     -3.18e-05   # -0.0318 mm
-        a5:     -3e-07   # -0.0003 mm
-        alpha1: 0.0002984513021   # +0.0171 deg
-        alpha2: 0.0001343903524   # +0.0077 deg
-        alpha3: -0.0005201081171   # -0.0298 deg
-        alpha4: 0.0005061454831   # +0.0290 deg
-        alpha5: 0.0003176499239   # +0.0182 deg
-        beta2:  0.0009442231253   # +0.0541 deg
-  sensors:
-    # API laser tracker 3 about 2.4 m from the robot (the seed worked at 2.5 m),
-    # with the API active target (always faces the beam).
-    - type: laser_tracker
-      name: tracker
-      position_m: [2.0, 1.2, 1.0]
-      rpy_deg: [0, 0, 210]
-      reflector: active
+    - {name: eccentricity, remove: true}
 steps:
   - name: circle_point
-    type: circle_point_calibration
-    robot: kr5
-    tracker: tracker
-    target_site: kr5_target
-    angles: kuka_controller
-    speed_percent: 3
-    settle_s: 0.2
-    base_nests:
-      # models/tools/write_frames.py: three nests on the base plate
-      sites: [kr5_base_nest1, kr5_base_nest2, kr5_base_nest3]
-      nominal_m: [[0.17320508075688776, 0.1, 0.01], [-0.17320508075688776, 0.1, 0.01], [0, -0.2, 0.01]]
-      readings: 5
-    runs: 2     # Table 2's "measured points" are two runs of each sweep
     monte_carlo_trials: 50
-    seed_test: 2
-    sweeps:
-      - {joint: 1, start_deg: 167, end_deg: -167, points: 60}
-      - {joint: 2, start_deg: -5, end_deg: -162, points: 30, hold_deg: [0, -90, 0, 0, 90, 0]}
-      - {joint: 3, start_deg: 145, end_deg: -114, points: 50}
-      - {joint: 4, start_deg: 177, end_deg: -177, points: 60}
-      - {joint: 5, start_deg: 90, end_deg: -90, points: 30}
-      - {joint: 6, start_deg: 178, end_deg: -178, points: 60}
-    # Hold-out readings, never fitted: the same criterion on poses none of the
-    # tests measure (full ranges, angles between theirs), so that tests with
-    # different samples are compared on one set.
-    validation_sweeps:
-      - {joint: 1, start_deg: 163, end_deg: -163, points: 12}
-      - {joint: 2, start_deg: -8, end_deg: -158, points: 12, hold_deg: [0, -90, 0, 0, 90, 0]}
-      - {joint: 3, start_deg: 141, end_deg: -110, points: 12}
-      - {joint: 4, start_deg: 173, end_deg: -173, points: 12}
-      - {joint: 5, start_deg: 86, end_deg: -86, points: 12}
-      - {joint: 6, start_deg: 174, end_deg: -174, points: 12}
-  - name: eccentricity
-    type: identify_eccentricity
-    from: circle_point
-    fixed_circles: [1, 3, 5]
 expect:
-  # Every row of the circle-point table within 3 sigma of the injected value
-  # (sigma: 50-trial parametric Monte Carlo of the tracker noise).
-  circle_point.dh_max_error_over_sigma: {max: 3}
-  # Seed Table 4's ordering: nominal > circle point > circle point + eccentricity.
-  circle_point.improvement_pct: {min: 0}
-  eccentricity.improvement_over_cp_pct: {min: 0}
-  # Backlash off: the eccentricity model brings the average distance error to
-  # within a few times the tracker noise (the seed reached 0.11 mm).
-  eccentricity.distance_error_avg_mm: {max: 0.01}
-  eccentricity.converged: {min: 1}
+  # Every row of the circle-point table close to the injected value in units
+  # of its sigma (50-trial parametric Monte Carlo of the tracker noise). The
+  # max of |error|/sigma over the table's rows exceeds 3 in several % of seeds
+  # by chance alone (more with sigma itself known to ~10 % from 50 trials);
+  # 4 keeps that below ~1 %, while a wrong axis or sign gives tens.
+  circle_point.dh_max_error_over_sigma: {max: 4}
+  circle_point.validation_distance_error_avg_cp_mm: null
+  eccentricity.validation_distance_error_avg_mm: null

@@ -47,5 +47,11 @@ expect:
   calibration.position_rms_before_mm: {min: 1.0}
   calibration.position_rms_after_mm: {max: 0.013}
   calibration.position_max_after_mm: {max: 0.05}
-  calibration.parameter_error_max_sigma: {max: 3.0}
-  calibration.rms_ratio_random_vs_optimal: {min: 1.0}
+  # 37 estimates with their σ: max |error|/σ of 37 standard normals exceeds
+  # 3 in ~10 % of runs but 4 in only ~0.2 %; a biased estimator or a wrong σ
+  # shows up as tens.
+  calibration.parameter_error_max_sigma: {max: 4.0}
+  # D-optimal beats random on the accuracy the covariances predict at the 100
+  # validation poses (one draw's true-RMS ratio, rms_ratio_random_vs_optimal,
+  # scatters around it and falls below 1 for about one seed in five).
+  calibration.rms_ratio_random_vs_optimal_predicted: {min: 1.0}

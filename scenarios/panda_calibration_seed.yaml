@@ -45,6 +45,8 @@ steps:
     seed_table: [q2, d3, q3, a4, q4, a5, d5, q5, q6, a7]
 expect:
   calibration.seed_table_sign_errors: {max: 0}
-  calibration.seed_table_error_max_sigma: {max: 3.0}
-  calibration.parameter_error_max_sigma: {max: 3.0}
+  # Max |error|/σ over 10 (19) estimates: above 3 in ~3 % (~5 %) of runs,
+  # above 4 in < 0.1 %; a wrong sign or σ shows up as tens.
+  calibration.seed_table_error_max_sigma: {max: 4.0}
+  calibration.parameter_error_max_sigma: {max: 4.0}
   calibration.position_rms_after_mm: {max: 0.013}

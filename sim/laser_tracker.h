@@ -64,6 +64,9 @@ class LaserTracker {
   LaserTracker(const LaserTrackerOptions& options, std::uint64_t seed);
 
   const LaserTrackerOptions& options() const { return options_; }
+  /// Restarts the noise sequence, so that each user of a shared tracker gets
+  /// readings independent of how many readings others took before.
+  void Reseed(std::uint64_t seed) { rng_.seed(seed); }
 
   /// Measures the centre of `site` (a reflector) in the world's current state
   /// (kinematics must be current). Counts every reading that fails.

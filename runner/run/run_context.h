@@ -1,7 +1,7 @@
 #pragma once
 // What a step sees while it runs: the simulated world, the servos that keep
 // every robot under control, the frame recorder, the metrics it reports and
-// the scenario's seeded random stream.
+// the run's named random streams.
 
 #include <any>
 
@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "runner/run/frame_recorder.h"
+#include "runner/run/random_streams.h"
 #include "runner/report/report.h"
 #include "runner/run/robot_servo.h"
 #include "runner/scenario/scenario.h"
@@ -28,7 +29,9 @@ class RunContext {
 
   const Scenario& scenario() const { return scenario_; }
   sim::World& world() { return *world_; }
-  std::mt19937_64& rng() { return rng_; }
+  /// The random stream `name` of this run (see random_streams.h). Steps use
+  /// "steps.<step name>" and sub-streams "steps.<step name>.<what>".
+  std::mt19937_64& Rng(const std::string& name) { return streams_.Stream(name); }
   /// nullptr when rendering is off (--no-render).
   FrameRecorder* recorder() { return recorder_; }
   /// Decorations drawn on every captured frame (e.g. a planned path); a step
@@ -95,7 +98,7 @@ class RunContext {
   const Scenario& scenario_;
   std::unique_ptr<sim::World> world_;
   std::vector<std::unique_ptr<RobotServo>> servos_;
-  std::mt19937_64 rng_;
+  RandomStreams streams_;
   FrameRecorder* recorder_;
   sim::Overlay overlay_;
   std::map<std::string, double> metrics_;

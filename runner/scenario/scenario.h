@@ -54,8 +54,8 @@ struct WorldSpec {
   double timestep_s = 0.001;
   std::vector<sim::WorldObject> objects;
   /// `errors:` and `sensors:` entries, applied in this order before the steps.
-  std::vector<std::shared_ptr<const WorldFeature>> errors;
-  std::vector<std::shared_ptr<const WorldFeature>> sensors;
+  std::vector<WorldFeatureEntry> errors;
+  std::vector<WorldFeatureEntry> sensors;
   std::vector<std::string> sensor_names;
 };
 
@@ -69,6 +69,9 @@ struct Scenario {
   WorldSpec world;
   std::vector<StepSpec> steps;
   std::vector<Expectation> expectations;
+  /// The whole scenario as read, defaults filled in (`testbed dump`): it
+  /// validates, and dumps to the same bytes again.
+  std::string resolved_document;
 };
 
 }  // namespace testbed::runner

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "models/kinematics/robot_catalog.h"
+#include "runner/scenario/scenario_document.h"
 #include "runner/scenario/yaml_reader.h"
 #include "runner/run/monte_carlo.h"
 #include "runner/steps/step_types.h"
@@ -26,10 +27,12 @@ std::string ReadIdentifier(const YamlValue& value, const std::string& what) {
   return text;
 }
 
-std::string ResolvePath(const std::string& scenario_file, const std::string& path) {
-  const std::filesystem::path p(path);
+// A relative path is relative to the file that wrote it (a base scenario's
+// own folder for a path it sets), or to the working directory for --set.
+std::string ResolvePath(const YamlValue& value) {
+  const std::filesystem::path p(value.AsString());
   if (p.is_absolute()) return p.lexically_normal().string();
-  return (std::filesystem::absolute(scenario_file).parent_path() / p).lexically_normal().string();
+  return (std::filesystem::path(value.source().base_directory) / p).lexically_normal().string();
 }
 
 sim::WorldObject ParseObject(const YamlValue& value, std::set<std::string>* names) {
@@ -45,7 +48,7 @@ sim::WorldObject ParseObject(const YamlValue& value, std::set<std::string>* name
   const int n = sim::ObjectSizeCount(o.shape);
   o.size_m.head(n) = r.Required("size_m").AsVector(n, Range::Positive());
   o.position_m = r.Required("position_m").AsVector(3);
-  if (auto rpy = r.Optional("rpy_deg")) o.rpy_rad = rpy->AsVector(3) * kDegToRad;
+  o.rpy_rad = r.Vector("rpy_deg", Eigen::Vector3d::Zero()) * kDegToRad;
   if (auto rgba = r.Optional("rgba")) {
     const Eigen::VectorXd c = rgba->AsVector(4, Range::Between(0, 1));
     for (int i = 0; i < 4; ++i) o.rgba[static_cast<size_t>(i)] = c[i];
@@ -54,18 +57,20 @@ sim::WorldObject ParseObject(const YamlValue& value, std::set<std::string>* name
   return o;
 }
 
-WorldSpec ParseWorld(std::optional<YamlValue> value, const std::string& file, Scenario* scenario) {
+void ParseWorld(YamlValue value, Scenario* scenario) {
   WorldSpec& world = scenario->world;
   world.model_path = std::string(TESTBED_MODELS_DIR) + "/scene.xml";
-  if (!value) return world;
-  MapReader r(*value);
+  MapReader r(value);
   r.AcceptOnly({"model", "timestep_s", "objects", "errors", "sensors"});
   if (auto model = r.Optional("model")) {
-    world.model_path = ResolvePath(file, model->AsString());
+    world.model_path = ResolvePath(*model);
     if (!std::filesystem::is_regular_file(world.model_path)) {
       model->Fail("model file not found: " + world.model_path);
     }
   }
+  // The resolved document names the model absolutely, so that a dump
+  // validates wherever it is saved.
+  YAML::Node(value.node())["model"] = world.model_path;
   world.timestep_s = r.Number("timestep_s", world.timestep_s, Range::Between(1e-5, 0.01));
   if (auto objects = r.Optional("objects")) {
     std::set<std::string> names;
@@ -73,21 +78,20 @@ WorldSpec ParseWorld(std::optional<YamlValue> value, const std::string& file, Sc
       world.objects.push_back(ParseObject(o, &names));
   }
   if (auto errors = r.Optional("errors"))
-    world.errors = ParseWorldFeatures(*errors, ErrorTypes(), *scenario);
+    world.errors = ParseWorldFeatures(*errors, "errors", ErrorTypes(), *scenario);
   if (auto sensors = r.Optional("sensors")) {
     for (const YamlValue& s : sensors->AsSequence()) {
       if (!s.IsMap() || !s.node()["name"]) s.Fail("expected a sensor with a 'name'");
-      const YamlValue name(s.node()["name"], s.key_path() + ".name", s.where().file);
+      const YamlValue name = s.Child(s.node()["name"], ChildPath(s.key_path(), "name"));
       const std::string text = ReadIdentifier(name, "a sensor name");
       if (std::count(world.sensor_names.begin(), world.sensor_names.end(), text)) {
         name.Fail("duplicate sensor name '" + text + "'");
       }
       world.sensor_names.push_back(text);
     }
-    world.sensors = ParseWorldFeatures(*sensors, SensorTypes(), *scenario);
+    world.sensors = ParseWorldFeatures(*sensors, "sensors", SensorTypes(), *scenario);
   }
   r.Finish();
-  return world;
 }
 
 StepSpec ParseStep(const YamlValue& value, const Scenario& scenario, std::set<std::string>* names) {
@@ -165,8 +169,9 @@ Expectation ParseExpectation(const YamlValue& key, const YamlValue& value,
 
 }  // namespace
 
-Scenario LoadScenario(const std::string& path) {
-  const YamlValue document = LoadYamlFile(path);
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  const ScenarioDocument doc = LoadScenarioDocument(path, overrides);
+  const YamlValue document = doc.Root();
   MapReader r(document);
   r.AcceptOnly(
       {"name", "description", "seed", "monte_carlo", "robots", "world", "steps", "expect"});
@@ -199,7 +204,8 @@ Scenario LoadScenario(const std::string& path) {
   }
   if (s.robots.empty()) robots.Fail("expected at least one robot");
 
-  ParseWorld(r.Optional("world"), path, &s);
+  if (!r.Has("world")) YAML::Node(document.node())["world"] = YAML::Node(YAML::NodeType::Map);
+  ParseWorld(r.Required("world"), &s);
 
   const YamlValue steps = r.Required("steps");
   std::set<std::string> step_names;
@@ -211,11 +217,12 @@ Scenario LoadScenario(const std::string& path) {
     MapReader e(*expect);
     for (const auto& entry : expect->node()) {
       const std::string metric = entry.first.Scalar();
-      const YamlValue key(entry.first, "expect." + metric, path);
+      const YamlValue key = expect->Child(entry.first, "expect." + metric);
       s.expectations.push_back(ParseExpectation(key, *e.Optional(metric), s));
     }
   }
   r.Finish();
+  s.resolved_document = DumpDocument(doc.root);
   return s;
 }
 

@@ -2,13 +2,16 @@
 // Scenario files → Scenario: strict validation with one precise message.
 
 #include <string>
+#include <vector>
 
 #include "runner/scenario/scenario.h"
 
 namespace testbed::runner {
 
-/// Loads and validates a scenario file. Throws ScenarioError (file:line:column,
-/// key path, what was expected) on the first problem found.
-Scenario LoadScenario(const std::string& path);
+/// Loads and validates a scenario file, with the files it extends and the
+/// `overrides` ("key.path=value", see scenario_document.h). Throws
+/// ScenarioError (file:line:column, key path, what was expected) on the
+/// first problem found.
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
 }  // namespace testbed::runner

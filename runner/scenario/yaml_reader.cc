@@ -25,6 +25,12 @@ bool ParseDouble(const std::string& text, double* out) {
 
 }  // namespace
 
+std::string ShortestDecimal(double v) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), v);
+  return ec == std::errc() ? std::string(buf, end) : FormatNumber(v);
+}
+
 std::string Range::Describe() const {
   if (min && max) return "in [" + FormatNumber(*min) + ", " + FormatNumber(*max) + "]";
   if (min) return (min_exclusive ? "> " : ">= ") + FormatNumber(*min);
@@ -38,13 +44,20 @@ bool Range::Contains(double v) const {
   return true;
 }
 
-YamlValue::YamlValue(YAML::Node node, std::string key_path, std::string file)
-    : node_(std::move(node)), key_path_(std::move(key_path)), file_(std::move(file)) {}
+YamlValue::YamlValue(YAML::Node node, std::string key_path,
+                     std::shared_ptr<const SourceMap> sources)
+    : node_(std::move(node)), key_path_(std::move(key_path)), sources_(std::move(sources)) {}
+
+YamlValue::YamlValue(YAML::Node node, std::string key_path, const std::string& file)
+    : YamlValue(std::move(node), std::move(key_path),
+                std::make_shared<const SourceMap>(
+                    Source{file, std::filesystem::absolute(file).parent_path().string(), true})) {}
 
 SourceLocation YamlValue::where() const {
+  const Source& source = this->source();
   const YAML::Mark mark = node_.Mark();
-  if (mark.is_null()) return {file_, 0, 0};
-  return {file_, mark.line + 1, mark.column + 1};
+  if (mark.is_null() || !source.has_lines) return {source.label, 0, 0};
+  return {source.label, mark.line + 1, mark.column + 1};
 }
 
 void YamlValue::Fail(const std::string& message) const {
@@ -114,7 +127,7 @@ Eigen::VectorXd YamlValue::AsVector(int size, const Range& range) const {
   }
   Eigen::VectorXd v(static_cast<Eigen::Index>(node_.size()));
   for (size_t i = 0; i < node_.size(); ++i) {
-    YamlValue item(node_[i], key_path_ + "[" + std::to_string(i) + "]", file_);
+    const YamlValue item = Child(node_[i], ItemPath(key_path_, i));
     v[static_cast<Eigen::Index>(i)] = item.AsNumber(range);
   }
   return v;
@@ -124,7 +137,7 @@ std::vector<YamlValue> YamlValue::AsSequence() const {
   if (!node_.IsSequence()) Fail("expected a sequence, got " + Describe());
   std::vector<YamlValue> items;
   for (size_t i = 0; i < node_.size(); ++i) {
-    items.emplace_back(node_[i], key_path_ + "[" + std::to_string(i) + "]", file_);
+    items.push_back(Child(node_[i], ItemPath(key_path_, i)));
   }
   return items;
 }
@@ -148,28 +161,53 @@ std::optional<YamlValue> MapReader::Optional(const std::string& key) {
   known_keys_.insert(key);
   const YAML::Node child = self_.node()[key];
   if (!child) return std::nullopt;
-  const std::string path = self_.key_path().empty() ? key : self_.key_path() + "." + key;
-  return YamlValue(child, path, self_.where().file);
+  return self_.Child(child, ChildPath(self_.key_path(), key));
+}
+
+void MapReader::Resolve(const std::string& key, const std::string& text) {
+  YAML::Node node = self_.node();  // a handle: writes go into the document
+  node[key] = text;
 }
 
 double MapReader::Number(const std::string& key, double fallback, const Range& range) {
   const std::optional<YamlValue> v = Optional(key);
-  return v ? v->AsNumber(range) : fallback;
+  if (v) return v->AsNumber(range);
+  // A sentinel default outside the accepted range ("unset") stays implicit.
+  if (std::isfinite(fallback) && range.Contains(fallback)) Resolve(key, ShortestDecimal(fallback));
+  return fallback;
 }
 
 std::int64_t MapReader::Integer(const std::string& key, std::int64_t fallback, const Range& range) {
   const std::optional<YamlValue> v = Optional(key);
-  return v ? v->AsInteger(range) : fallback;
+  if (v) return v->AsInteger(range);
+  if (range.Contains(static_cast<double>(fallback))) Resolve(key, std::to_string(fallback));
+  return fallback;
 }
 
 bool MapReader::Bool(const std::string& key, bool fallback) {
   const std::optional<YamlValue> v = Optional(key);
-  return v ? v->AsBool() : fallback;
+  if (v) return v->AsBool();
+  Resolve(key, fallback ? "true" : "false");
+  return fallback;
 }
 
 std::string MapReader::String(const std::string& key, const std::string& fallback) {
   const std::optional<YamlValue> v = Optional(key);
-  return v ? v->AsString() : fallback;
+  if (v) return v->AsString();
+  if (!fallback.empty()) Resolve(key, fallback);
+  return fallback;
+}
+
+Eigen::VectorXd MapReader::Vector(const std::string& key, const Eigen::VectorXd& fallback,
+                                  const Range& range) {
+  const std::optional<YamlValue> v = Optional(key);
+  if (v) return v->AsVector(static_cast<int>(fallback.size()), range);
+  YAML::Node list(YAML::NodeType::Sequence);
+  list.SetStyle(YAML::EmitterStyle::Flow);
+  for (const double x : fallback) list.push_back(ShortestDecimal(x));
+  YAML::Node node = self_.node();
+  node[key] = list;
+  return fallback;
 }
 
 void MapReader::AcceptOnly(std::initializer_list<const char*> keys) {
@@ -183,21 +221,8 @@ void MapReader::Finish() const {
     if (known_keys_.count(key)) continue;
     std::string allowed;
     for (const std::string& k : known_keys_) allowed += (allowed.empty() ? "" : ", ") + k;
-    const std::string path = self_.key_path().empty() ? key : self_.key_path() + "." + key;
-    YamlValue(entry.first, path, self_.where().file)
+    self_.Child(entry.first, ChildPath(self_.key_path(), key))
         .Fail("unknown key '" + key + "' (expected one of: " + allowed + ")");
-  }
-}
-
-YamlValue LoadYamlFile(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) {
-    throw ScenarioError({path, 0, 0}, "", "cannot open scenario file: no such file");
-  }
-  try {
-    return YamlValue(YAML::LoadFile(path), "", path);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError({path, e.mark.line + 1, e.mark.column + 1}, "",
-                        "YAML syntax error: " + e.msg);
   }
 }
 

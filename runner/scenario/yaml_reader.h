@@ -4,6 +4,7 @@
 // key path and what was expected.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -13,6 +14,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "runner/scenario/scenario_error.h"
+#include "runner/scenario/source_map.h"
 
 namespace testbed::runner {
 
@@ -33,10 +35,19 @@ struct Range {
 /// A YAML node with where it came from.
 class YamlValue {
  public:
-  YamlValue(YAML::Node node, std::string key_path, std::string file);
+  /// A node of a document whose parts may come from several sources.
+  YamlValue(YAML::Node node, std::string key_path, std::shared_ptr<const SourceMap> sources);
+  /// A node of a document read from one file.
+  YamlValue(YAML::Node node, std::string key_path, const std::string& file);
 
   const YAML::Node& node() const { return node_; }
   const std::string& key_path() const { return key_path_; }
+  /// Another node of the same document.
+  YamlValue Child(YAML::Node node, std::string key_path) const {
+    return YamlValue(std::move(node), std::move(key_path), sources_);
+  }
+  /// The file (or command-line option) this value came from.
+  const Source& source() const { return sources_->SourceOf(key_path_); }
   SourceLocation where() const;
   [[noreturn]] void Fail(const std::string& message) const;
 
@@ -54,7 +65,7 @@ class YamlValue {
   std::string Describe() const;  // "a number 3", "a sequence", ...
   YAML::Node node_;
   std::string key_path_;
-  std::string file_;
+  std::shared_ptr<const SourceMap> sources_;
 };
 
 /// Reads the keys of one map; Finish() rejects any key that was not read.
@@ -70,11 +81,17 @@ class MapReader {
   /// The value at `key`, or nullopt if absent.
   std::optional<YamlValue> Optional(const std::string& key);
 
+  /// Number, Integer, Bool and String read an optional key; when it is
+  /// absent they return `fallback` and write it into the document, so that
+  /// the document ends up fully resolved (what `testbed dump` prints).
   double Number(const std::string& key, double fallback, const Range& range = Range::Any());
   std::int64_t Integer(const std::string& key, std::int64_t fallback,
                        const Range& range = Range::Any());
   bool Bool(const std::string& key, bool fallback);
   std::string String(const std::string& key, const std::string& fallback);
+  /// A vector of `fallback.size()` numbers.
+  Eigen::VectorXd Vector(const std::string& key, const Eigen::VectorXd& fallback,
+                         const Range& range = Range::Any());
 
   /// Declares the accepted keys up front and fails at once on any other, so
   /// that a misspelt key is reported before the errors it causes.
@@ -85,12 +102,15 @@ class MapReader {
   void Finish() const;
 
  private:
+  // Writes a default into the document (see Number).
+  void Resolve(const std::string& key, const std::string& text);
+
   YamlValue self_;
   std::set<std::string> known_keys_;  // every key asked for, present or not
 };
 
-/// Parses `path` into a YAML document; a missing file or a syntax error
-/// becomes a ScenarioError with the position yaml-cpp reports.
-YamlValue LoadYamlFile(const std::string& path);
+/// The shortest decimal text that reads back to exactly `v`.
+std::string ShortestDecimal(double v);
+
 
 }  // namespace testbed::runner

@@ -317,8 +317,11 @@ StepTypeInfo CalibrateGeometryStepType() {
            "parameter_error_max_sigma",
            "parameter_error_rms_sigma",
            "sigma_over_crlb_max",
+           "position_rms_after_predicted_mm",
            "rms_ratio_random_vs_optimal",
            "rms_ratio_test_pose_vs_optimal",
+           "rms_ratio_random_vs_optimal_predicted",
+           "rms_ratio_test_pose_vs_optimal_predicted",
            "condition_number",
            "parameters",
            "measurements",
@@ -337,8 +340,9 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   const models::RobotDescription& description = *robot.description;
   const TrackerSensor& sensor = FindTrackerSensor(context, c.tracker);
   sim::LaserTracker& tracker = *sensor.tracker;
+  tracker.Reseed(context.Rng("steps." + name + ".tracker." + c.tracker)());
   const sim::LaserTrackerOptions& spec = tracker.options();  // noise and reflector type only
-  std::mt19937_64 rng(context.rng()());
+  std::mt19937_64& rng = context.Rng("steps." + name);
 
   // ---- estimator: candidates and design on the nominal model ----
   NominalCell cell(context.scenario().world.model_path, context.scenario().world.objects,
@@ -442,6 +446,13 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
       Measure(world, robot, tracker, sites, validation, All(static_cast<int>(validation.size())));
   const ErrorStats e_before = Errors(before, validation_set.poses);
   const ErrorStats e_after = Errors(after, validation_set.poses);
+  // What each design's covariance predicts at the validation poses: the
+  // comparison of designs without the spread of one noise draw.
+  std::vector<double> predicted_rms;
+  for (const Estimate& e : estimates) {
+    predicted_rms.push_back(calib::PredictedPositionRms(e.model, e.result.pi, e.result.covariance,
+                                                        validation_set.poses));
+  }
 
   // ---- scoring against the truth ----
   const Eigen::Isometry3d X_WS_true = spec.X_WS;
@@ -548,11 +559,15 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   context.SetMetric(name, "missed_readings", measured.front().missed + validation_set.missed);
   context.SetMetric(name, "skipped_colliding", stats.colliding);
   context.SetMetric(name, "skipped_invisible", stats.invisible);
+  context.SetMetric(name, "position_rms_after_predicted_mm", mm(predicted_rms[0]));
   for (size_t i = 1; i < designs.size(); ++i) {
-    if (designs[i] == PoseDesign::kRandom)
-      context.SetMetric(name, "rms_ratio_random_vs_optimal", true_rms[i] / true_rms[0]);
-    if (designs[i] == PoseDesign::kTestPose)
-      context.SetMetric(name, "rms_ratio_test_pose_vs_optimal", true_rms[i] / true_rms[0]);
+    // One draw's ratio (against the truth) and the ratio the covariances
+    // predict; only the second is fit for an expectation.
+    if (designs[i] == PoseDesign::kDOptimal) continue;
+    const std::string which = designs[i] == PoseDesign::kRandom ? "random" : "test_pose";
+    context.SetMetric(name, "rms_ratio_" + which + "_vs_optimal", true_rms[i] / true_rms[0]);
+    context.SetMetric(name, "rms_ratio_" + which + "_vs_optimal_predicted",
+                      predicted_rms[i] / predicted_rms[0]);
   }
   if (!c.seed_table.empty()) {
     context.SetMetric(name, "seed_table_sign_errors", seed_sign_errors);

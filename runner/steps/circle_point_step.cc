@@ -323,6 +323,7 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   const int n = robot.num_joints();
   const TrackerSensor& sensor = FindTrackerSensor(context, c_.tracker);
   sim::LaserTracker& tracker = *sensor.tracker;
+  tracker.Reseed(context.Rng("steps." + name + ".tracker." + c_.tracker)());
   const int target = mj_name2id(world.model(), mjOBJ_SITE, c_.target_site.c_str());
   if (target < 0) throw std::runtime_error("the model has no target site '" + c_.target_site + "'");
   RobotServo& servo = context.Servo(c_.robot);
@@ -433,7 +434,7 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   if (c_.monte_carlo_trials > 0) {
     sim::LaserTrackerOptions noise = tracker.options();
     noise.X_WS = Eigen::Isometry3d::Identity();  // only the noise figures are used
-    std::mt19937_64 rng(context.rng()());
+    std::mt19937_64& rng = context.Rng("steps." + name + ".monte_carlo");
     std::vector<double> sum(rows.size(), 0.0), sum2(rows.size(), 0.0);
     for (int t = 0; t < c_.monte_carlo_trials; ++t) {
       std::vector<calib::JointSweep> synthetic = art.sweeps;

@@ -306,7 +306,7 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
         t0 + cfg.disconnect_time_s;
   }
   for (auto& s : sensor_options) s.phase_s += t0;
-  sim::Vl6180xArray sensors(m, names, sensor_options, context.rng()());
+  sim::Vl6180xArray sensors(m, names, sensor_options, context.Rng("steps." + step_name + ".tof")());
 
   // Start: the arm at rest at start_q, the head framed by the platform.
   const int n = robot.num_joints();

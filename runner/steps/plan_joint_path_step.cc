@@ -152,12 +152,13 @@ void PlanJointPathStep::Run(const std::string& step_name, RunContext& context) c
     return world.IsCollisionFree(q);
   };
 
-  // Every random stream of the step derives from the run's rng().
-  std::mt19937_64& rng = context.rng();
-  std::mt19937_64 ik_rng(rng());
-  std::mt19937_64 shortcut_rng(rng());
+  // One named stream per random task, so that each stays put when another
+  // changes how much it draws.
+  std::mt19937_64& ik_rng = context.Rng("steps." + step_name + ".ik");
+  std::mt19937_64& shortcut_rng = context.Rng("steps." + step_name + ".shortcut");
   planning::PlannerOptions planner_options = step.planner;
-  planner_options.seed = static_cast<std::uint32_t>(rng() >> 32);
+  planner_options.seed =
+      static_cast<std::uint32_t>(context.Rng("steps." + step_name + ".planner")() >> 32);
 
   // IK: start from home, goal from the start solution (same arm posture).
   Eigen::Isometry3d X_target = chain.ToolPose(robot.q_home_rad);

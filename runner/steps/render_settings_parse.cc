@@ -10,7 +10,7 @@ RenderSettings ParseRenderSettings(const YamlValue& value) {
       s.camera = camera->AsString();
     } else {
       MapReader c(*camera);
-      if (auto lookat = c.Optional("lookat_m")) s.lookat_m = lookat->AsVector(3);
+      s.lookat_m = c.Vector("lookat_m", s.lookat_m);
       s.distance_m = c.Number("distance_m", s.distance_m, Range::Positive());
       s.azimuth_deg = c.Number("azimuth_deg", s.azimuth_deg, Range::Between(-360, 360));
       s.elevation_deg = c.Number("elevation_deg", s.elevation_deg, Range::Between(-90, 90));

@@ -42,7 +42,7 @@ class EccentricityErrors : public WorldFeature {
  public:
   explicit EccentricityErrors(Config config) : config_(std::move(config)) {}
 
-  void Apply(RunContext& context) const override {
+  void Apply(RunContext& context, std::mt19937_64& rng) const override {
     sim::World& world = context.world();
     const sim::RobotBinding& robot = world.Robot(config_.robot);
     // The joint frames the simulated robot really has: those of an earlier
@@ -50,13 +50,8 @@ class EccentricityErrors : public WorldFeature {
     const auto* geometry = context.FindArtifact<sim::ActualGeometry>(
         "truth:geometry:" + config_.robot, "the actual geometry");
     const models::KinematicChain& actual = geometry ? geometry->chain : robot.description->chain;
-    // Draw from the scenario's stream only when scatter is asked for, so that
-    // adding the feature without it leaves every later draw unchanged.
-    const bool scatter =
-        std::any_of(config_.errors.begin(), config_.errors.end(),
-                    [](const sim::JointMotionErrors& e) { return e.rest_scatter_rad > 0.0; });
-    auto injector = std::make_shared<sim::JointEccentricity>(world, robot, actual, config_.errors,
-                                                             1e-3, scatter ? context.rng()() : 0);
+    auto injector =
+        std::make_shared<sim::JointEccentricity>(world, robot, actual, config_.errors, 1e-3, rng());
     sim::JointEccentricity::Install(world, injector);
     world.Forward();
     context.Publish("truth:eccentricity:" + config_.robot, config_.errors);

@@ -24,8 +24,7 @@ class LaserTrackerFeature : public WorldFeature {
  public:
   explicit LaserTrackerFeature(LaserTrackerConfig config) : config_(std::move(config)) {}
 
-  void Apply(RunContext& context) const override {
-    std::mt19937_64& rng = context.rng();
+  void Apply(RunContext& context, std::mt19937_64& rng) const override {
     std::normal_distribution<double> unit(0.0, 1.0);
     auto draw3 = [&](double sigma) -> Eigen::Vector3d {
       const double x = unit(rng), y = unit(rng), z = unit(rng);
@@ -50,7 +49,7 @@ std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario&) {
   LaserTrackerConfig c;
   c.name = r.Required("name").AsString();
   c.position_m = r.Required("position_m").AsVector(3);
-  if (auto rpy = r.Optional("rpy_deg")) c.rpy_rad = rpy->AsVector(3) * kDeg;
+  c.rpy_rad = r.Vector("rpy_deg", Eigen::Vector3d::Zero()) * kDeg;
   c.placement_sigma_m = r.Number("placement_sigma_m", c.placement_sigma_m, Range::Between(0, 1));
   c.placement_sigma_rad =
       r.Number("placement_sigma_deg", c.placement_sigma_rad / kDeg, Range::Between(0, 45)) * kDeg;

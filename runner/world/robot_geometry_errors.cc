@@ -55,7 +55,7 @@ class GeometryErrors : public WorldFeature {
  public:
   explicit GeometryErrors(GeometryErrorsConfig config) : config_(std::move(config)) {}
 
-  void Apply(RunContext& context) const override {
+  void Apply(RunContext& context, std::mt19937_64& rng) const override {
     sim::World& world = context.world();
     const sim::RobotBinding& robot = world.Robot(config_.robot);
     const models::RobotDescription& d = *robot.description;
@@ -119,7 +119,7 @@ class GeometryErrors : public WorldFeature {
             sigma = s.reflector_m;
             break;
         }
-        pi[i] = sigma * unit(context.rng());
+        pi[i] = sigma * unit(rng);
       }
       actual.chain = model.ToChain(pi);
       const std::vector<Eigen::Vector3d> moved = model.Reflectors(pi);
@@ -154,15 +154,15 @@ std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario& scenario) {
       const bool known_field =
           field == "a" || field == "d" || field == "alpha" || field == "theta" || field == "beta";
       if (!known_field || joint < 1 || joint > n) {
-        YamlValue(entry.first, value.key_path(), value.where().file)
+        value.Child(entry.first, value.key_path())
             .Fail("expected a table entry a<j>, d<j>, alpha<j>, theta<j> or beta<j> with j in 1.." +
                   std::to_string(n) + " (metres or radians), got '" + key + "'");
       }
       c.table[key] = value.AsNumber(Range::Between(-0.1, 0.1));
     }
   }
-  if (auto offsets = r.Optional("joint_offsets_rad"))
-    c.joint_offsets_rad = offsets->AsVector(n, Range::Between(-0.1, 0.1));
+  c.joint_offsets_rad =
+      r.Vector("joint_offsets_rad", Eigen::VectorXd::Zero(n), Range::Between(-0.1, 0.1));
   if (auto base = r.Optional("base")) {
     MapReader b(*base);
     if (auto p = b.Optional("position_m"))

@@ -9,6 +9,7 @@
 // ("sensor:<name>") for the steps that read it.
 
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -23,9 +24,17 @@ class WorldFeature {
  public:
   virtual ~WorldFeature() = default;
   /// Applied once, in file order (errors first, then sensors), after the
-  /// world is loaded and before any step runs; draws randomness from
-  /// context.rng().
-  virtual void Apply(RunContext& context) const = 0;
+  /// world is loaded and before any step runs; draws its randomness from
+  /// `rng`, the entry's own named stream.
+  virtual void Apply(RunContext& context, std::mt19937_64& rng) const = 0;
+};
+
+/// A parsed `world.errors` / `world.sensors` entry and the name of its random
+/// stream: "world.<list>.<type>.<robot or name>", so that adding or moving
+/// another entry leaves its draws unchanged.
+struct WorldFeatureEntry {
+  std::string stream;
+  std::shared_ptr<const WorldFeature> feature;
 };
 
 struct WorldFeatureType {
@@ -38,9 +47,11 @@ struct WorldFeatureType {
 const std::vector<WorldFeatureType>& ErrorTypes();
 const std::vector<WorldFeatureType>& SensorTypes();
 
-/// Parses a `world.errors` or `world.sensors` list; unknown types fail with
-/// the list of known ones.
-std::vector<std::shared_ptr<const WorldFeature>> ParseWorldFeatures(
-    const YamlValue& list, const std::vector<WorldFeatureType>& types, const Scenario& scenario);
+/// Parses the `world.<list_name>` list (errors or sensors); unknown types
+/// fail with the list of known ones.
+std::vector<WorldFeatureEntry> ParseWorldFeatures(const YamlValue& list,
+                                                  const std::string& list_name,
+                                                  const std::vector<WorldFeatureType>& types,
+                                                  const Scenario& scenario);
 
 }  // namespace testbed::runner

@@ -1,5 +1,8 @@
 #include "runner/world/world_feature.h"
 
+#include <map>
+#include <set>
+
 #include "runner/world/joint_eccentricity_errors.h"
 #include "runner/world/laser_tracker_sensor.h"
 #include "runner/world/robot_geometry_errors.h"
@@ -23,11 +26,22 @@ const std::vector<WorldFeatureType>& SensorTypes() {
   return types;
 }
 
-std::vector<std::shared_ptr<const WorldFeature>> ParseWorldFeatures(
-    const YamlValue& list, const std::vector<WorldFeatureType>& types, const Scenario& scenario) {
-  std::vector<std::shared_ptr<const WorldFeature>> features;
+std::vector<WorldFeatureEntry> ParseWorldFeatures(const YamlValue& list,
+                                                  const std::string& list_name,
+                                                  const std::vector<WorldFeatureType>& types,
+                                                  const Scenario& scenario) {
+  std::vector<WorldFeatureEntry> features;
+  std::map<std::string, int> uses;  // a stream name taken twice gets "#2", "#3", ...
+  std::set<std::string> names;
   for (const YamlValue& entry : list.AsSequence()) {
     MapReader r(entry);
+    // Every entry may carry a `name` (sensors need one): it lets a scenario
+    // that extends this one change or remove the entry by name.
+    if (auto name = r.Optional("name")) {
+      if (!names.insert(name->AsString()).second) {
+        name->Fail("duplicate name '" + name->AsString() + "' in world." + list_name);
+      }
+    }
     const YamlValue type = r.Required("type");
     const std::string name = type.AsString();
     const WorldFeatureType* info = nullptr;
@@ -37,7 +51,18 @@ std::vector<std::shared_ptr<const WorldFeature>> ParseWorldFeatures(
       known += (known.empty() ? "" : ", ") + t.type;
     }
     if (info == nullptr) type.Fail("unknown type '" + name + "' (expected one of: " + known + ")");
-    features.push_back(info->parse(r, scenario));
+    // What the entry is about (its robot or its name) keeps the stream
+    // independent of the entry's position in the list.
+    std::string stream = "world.";
+    stream.append(list_name).append(".").append(name);
+    for (const char* key : {"robot", "name"}) {
+      if (entry.node()[key] && entry.node()[key].IsScalar()) {
+        stream.append(".").append(entry.node()[key].Scalar());
+        break;
+      }
+    }
+    if (const int n = ++uses[stream]; n > 1) stream.append("#").append(std::to_string(n));
+    features.push_back({stream, info->parse(r, scenario)});
     r.Finish();
   }
   return features;

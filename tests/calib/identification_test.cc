@@ -186,6 +186,52 @@ TEST(IdentificationTest, RecoversInjectedParametersWithinThreeSigma) {
   EXPECT_NEAR(ratio.maxCoeff(), 1.0, 1e-3);
 }
 
+TEST(IdentificationTest, PredictedPositionRmsMatchesMonteCarlo) {
+  // The covariance's prediction of the position error at fresh poses against
+  // the actual error over repeated identifications from new noise: 200
+  // trials estimate an RMS to ±5 % (1σ of a χ² over ~9·40·200 terms is far
+  // smaller; the trial-to-trial spread dominates), so 10 % can only fail if
+  // the propagation is wrong.
+  const Eigen::Isometry3d X_TB = models::PoseFromXyzRpy({-2.0, 0.8, -0.5}, {0.0, 0.0, -2.7});
+  const std::vector<Eigen::Vector3d> reflectors = {
+      {0.07, 0, 0.137}, {-0.035, 0.06, 0.137}, {-0.035, -0.06, 0.137}};
+  const GeometricModel model(Panda().chain, reflectors, AllNames(3), X_TB);
+  std::mt19937_64 rng(5);
+  const Eigen::VectorXd truth = Eigen::VectorXd::Zero(model.num_parameters());
+  const std::vector<PoseMeasurement> fresh = Measurements(model, truth, 40, rng);
+  // One design (50 poses), measured again with new noise in every trial.
+  const std::vector<PoseMeasurement> design = Measurements(model, truth, 50, rng);
+  double predicted = 0.0, sum_sq = 0.0;
+  int n = 0;
+  const int trials = 100;
+  std::normal_distribution<double> unit(0.0, 1.0);
+  Eigen::VectorXd p, p_true;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<PoseMeasurement> data = design;
+    for (PoseMeasurement& m : data) {
+      model.Points(m.q, truth, &p_true);
+      for (size_t r = 0; r < m.reflectors.size(); ++r) {
+        const Eigen::Matrix3d L = m.covariance_T[r].llt().matrixL();
+        m.p_T[r] = p_true.segment<3>(3 * m.reflectors[r]) +
+                   L * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+      }
+    }
+    const IdentificationResult r = Identify(model, data, truth, {});
+    ASSERT_TRUE(r.converged) << r.FullReport();
+    if (t == 0) predicted = PredictedPositionRms(model, r.pi, r.covariance, fresh);
+    for (const PoseMeasurement& m : fresh) {
+      model.Points(m.q, r.pi, &p);
+      model.Points(m.q, truth, &p_true);
+      for (const int k : m.reflectors) {
+        sum_sq += (p - p_true).segment<3>(3 * k).squaredNorm();
+        ++n;
+      }
+    }
+  }
+  const double empirical = std::sqrt(sum_sq / n);
+  EXPECT_NEAR(predicted / empirical, 1.0, 0.10) << predicted << " vs " << empirical;
+}
+
 TEST(IdentificationTest, TooFewMeasurementsIsAClearError) {
   const GeometricModel model(Panda().chain, {{0.07, 0, 0.137}}, AllNames(1),
                              Eigen::Isometry3d::Identity());

@@ -1,0 +1,256 @@
+#include "runner/scenario/scenario_document.h"
+
+#include <algorithm>
+#include <filesystem>
+
+namespace testbed::runner {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kMaxExtendsDepth = 16;
+
+Source FileSource(const std::string& file) {
+  return {file, fs::absolute(file).parent_path().string(), true};
+}
+
+// Whether every item of a list is a map with a scalar `name`.
+bool IsNamedList(const YAML::Node& node) {
+  if (!node.IsSequence() || node.size() == 0) return false;
+  return std::all_of(node.begin(), node.end(), [](const YAML::Node& item) {
+    return item.IsMap() && item["name"] && item["name"].IsScalar();
+  });
+}
+
+// Index of the item named `name` in a named list, or -1.
+int FindNamed(const YAML::Node& list, const std::string& name) {
+  for (size_t i = 0; i < list.size(); ++i) {
+    if (list[i].IsMap() && list[i]["name"] && list[i]["name"].Scalar() == name)
+      return static_cast<int>(i);
+  }
+  return -1;
+}
+
+[[noreturn]] void FailAt(const YAML::Node& node, const Source& source, const std::string& path,
+                         const std::string& message) {
+  const YAML::Mark mark = node.Mark();
+  throw ScenarioError(
+      {source.label, mark.is_null() ? 0 : mark.line + 1, mark.is_null() ? 0 : mark.column + 1},
+      path, message);
+}
+
+// An item `{name: X, remove: true}` of a named list removes X from the base.
+bool IsRemoval(const YAML::Node& item) {
+  return item.size() == 2 && item["remove"] && item["remove"].IsScalar() &&
+         item["remove"].Scalar() == "true";
+}
+
+// Lays `over` (from `source`) onto `target` in place; `path` is target's key
+// path. Nodes are shared, not copied, so that they keep their line marks.
+void Overlay(YAML::Node target, const YAML::Node& over, const std::string& path,
+             const Source& source, SourceMap* sources) {
+  if (target.IsMap() && over.IsMap()) {
+    for (const auto& entry : over) {
+      const std::string key = entry.first.Scalar();
+      const std::string child = ChildPath(path, key);
+      const YAML::Node& existing = static_cast<const YAML::Node&>(target)[key];
+      if (entry.second.IsNull()) {
+        // `key: null` (or `key: ~`) removes the base's key.
+        if (!existing) {
+          FailAt(
+              entry.first, source, child,
+              "a null value removes a key of the base scenario, but the base has no '" + key + "'");
+        }
+        target.remove(key);
+        sources->Assign(child, source);
+      } else if (existing) {
+        Overlay(target[key], entry.second, child, source, sources);
+      } else {
+        target[key] = entry.second;
+        sources->Assign(child, source);
+      }
+    }
+    return;
+  }
+  if (IsNamedList(target) && IsNamedList(over)) {
+    for (const YAML::Node& item : over) {
+      const int i = FindNamed(target, item["name"].Scalar());
+      if (IsRemoval(item)) {
+        if (i < 0) {
+          FailAt(item, source, path,
+                 "no item named '" + item["name"].Scalar() + "' in the base scenario to remove");
+        }
+        target.remove(static_cast<size_t>(i));
+        // Later items moved up by one: their recorded sources would now name
+        // the wrong items, so the whole list is this file's from here on.
+        sources->Assign(path, source);
+      } else if (i >= 0) {
+        Overlay(target[static_cast<size_t>(i)], item, ItemPath(path, static_cast<size_t>(i)),
+                source, sources);
+      } else {
+        sources->Assign(ItemPath(path, target.size()), source);
+        target.push_back(item);
+      }
+    }
+    return;
+  }
+  target = over;
+  sources->Assign(path, source);
+}
+
+YAML::Node ParseFile(const std::string& file) {
+  if (!fs::is_regular_file(file)) {
+    throw ScenarioError({file, 0, 0}, "", "cannot open scenario file: no such file");
+  }
+  try {
+    return YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError({file, e.mark.line + 1, e.mark.column + 1}, "",
+                        "YAML syntax error: " + e.msg);
+  }
+}
+
+ScenarioDocument LoadWithBases(const std::string& file, std::vector<std::string>* chain) {
+  ScenarioDocument doc;
+  doc.file = file;
+  doc.root = ParseFile(file);
+  doc.sources = std::make_shared<SourceMap>(FileSource(file));
+  const YamlValue root = doc.Root();
+  if (!doc.root.IsMap() || !doc.root["extends"]) return doc;
+
+  const YamlValue extends = root.Child(doc.root["extends"], "extends");
+  // Relative to the extending file, and printed the way that file was named.
+  const fs::path relative(extends.AsString());
+  const std::string base_file =
+      (relative.is_absolute() ? relative : fs::path(file).parent_path() / relative)
+          .lexically_normal()
+          .string();
+  const std::string canonical = fs::weakly_canonical(base_file).string();
+  if (std::find(chain->begin(), chain->end(), canonical) != chain->end()) {
+    extends.Fail("extends itself through '" + base_file + "' (a cycle)");
+  }
+  if (static_cast<int>(chain->size()) >= kMaxExtendsDepth) {
+    extends.Fail("more than " + std::to_string(kMaxExtendsDepth) + " levels of 'extends'");
+  }
+  if (!fs::is_regular_file(base_file)) extends.Fail("base scenario not found: " + base_file);
+  chain->push_back(canonical);
+  ScenarioDocument base = LoadWithBases(base_file, chain);
+  chain->pop_back();
+  if (!base.root.IsMap()) {
+    throw ScenarioError({base_file, 1, 1}, "", "expected a map of keys at the top of a scenario");
+  }
+
+  // The base's top-level keys keep its name; everything this file sets, and
+  // whatever is new, is this file's.
+  YAML::Node own = doc.root;
+  own.remove("extends");
+  for (const auto& entry : base.root) {
+    const std::string key = entry.first.Scalar();
+    if (!base.sources->IsAssigned(key)) base.sources->Assign(key, FileSource(base_file));
+  }
+  base.sources->SetRoot(FileSource(file));
+  Overlay(base.root, own, "", FileSource(file), base.sources.get());
+  base.file = file;
+  return base;
+}
+
+// Splits "a.b[2].c" into {"a", "b", "2", "c"}.
+std::vector<std::string> SplitPath(const std::string& path) {
+  std::string text = path;
+  std::replace(text.begin(), text.end(), '[', '.');
+  text.erase(std::remove(text.begin(), text.end(), ']'), text.end());
+  std::vector<std::string> parts;
+  size_t start = 0;
+  while (true) {
+    const size_t dot = text.find('.', start);
+    parts.push_back(text.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return parts;
+}
+
+bool IsIndex(const std::string& s) {
+  return !s.empty() && s.size() < 9 && std::all_of(s.begin(), s.end(), ::isdigit);
+}
+
+void ApplyOverride(ScenarioDocument* doc, const std::string& option) {
+  const std::string label = "--set " + option;
+  const Source source{label, fs::current_path().string(), false};
+  auto fail = [&](const std::string& path, const std::string& message) {
+    throw ScenarioError({label, 0, 0}, path, message);
+  };
+  const size_t eq = option.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    fail("", "expected key.path=value (e.g. --set steps.calibration.poses=80)");
+  }
+  const std::string key_path = option.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(option.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    fail(key_path, "the value is not valid YAML: " + e.msg);
+  }
+  const std::vector<std::string> parts = SplitPath(key_path);
+  YAML::Node node = doc->root;
+  std::string path;
+  for (size_t k = 0; k < parts.size(); ++k) {
+    const std::string& part = parts[k];
+    const bool last = k + 1 == parts.size();
+    if (part.empty()) fail(key_path, "empty key in the path '" + key_path + "'");
+    if (node.IsSequence()) {
+      int index = IsIndex(part) ? std::stoi(part) : FindNamed(node, part);
+      if (index < 0 || index >= static_cast<int>(node.size())) {
+        std::string names;
+        if (IsNamedList(node)) {
+          for (const YAML::Node& item : node)
+            names += (names.empty() ? "" : ", ") + item["name"].Scalar();
+        }
+        fail(path, "no item '" + part + "' in this list (it has " + std::to_string(node.size()) +
+                       " items" + (names.empty() ? "" : ": " + names) + ")");
+      }
+      path = ItemPath(path, static_cast<size_t>(index));
+      if (last) {
+        node[static_cast<size_t>(index)] = value;
+      } else {
+        node.reset(node[static_cast<size_t>(index)]);
+      }
+    } else if (node.IsMap() || node.IsNull()) {
+      path = ChildPath(path, part);
+      if (last) {
+        node[part] = value;
+      } else {
+        if (!static_cast<const YAML::Node&>(node)[part])
+          node[part] = YAML::Node(YAML::NodeType::Map);
+        node.reset(node[part]);
+      }
+    } else {
+      fail(path, "'" + part + "' goes below a single value ('" + node.Scalar() + "')");
+    }
+  }
+  doc->sources->Assign(path, source);
+}
+
+}  // namespace
+
+ScenarioDocument LoadScenarioDocument(const std::string& file,
+                                      const std::vector<std::string>& overrides) {
+  std::vector<std::string> chain = {fs::weakly_canonical(file).string()};
+  ScenarioDocument doc = LoadWithBases(file, &chain);
+  if (!doc.root.IsMap()) {
+    throw ScenarioError({file, 1, 1}, "", "expected a map of keys at the top of a scenario");
+  }
+  for (const std::string& option : overrides) ApplyOverride(&doc, option);
+  return doc;
+}
+
+std::string DumpDocument(const YAML::Node& root) {
+  // Each map keeps its insertion order: the file's keys, then the defaults
+  // in the order the reader asked for them.
+  YAML::Emitter out;
+  out.SetIndent(2);
+  out << root;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace testbed::runner

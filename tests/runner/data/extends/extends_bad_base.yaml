@@ -1,0 +1,2 @@
+extends: bad_base.yaml
+name: extends_bad_base

@@ -1,0 +1,3 @@
+extends: base.yaml
+expect:
+  track.no_such_metric: null

@@ -1,0 +1,4 @@
+extends: base.yaml
+world:
+  objects:
+    - {name: table, remove: true}
