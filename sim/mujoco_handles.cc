@@ -3,19 +3,24 @@
 #include <atomic>
 #include <filesystem>
 #include <mutex>
+#include <vector>
 
 namespace testbed::sim {
 namespace {
 
+constexpr size_t kMaxKeptWarnings = 20;  // enough to diagnose, bounded for a runaway model
+
 std::atomic<int> g_warning_count{0};
 std::mutex g_warning_mutex;
 std::string g_last_warning;
+std::vector<std::string> g_warnings;
 
 void ThrowOnError(const char* msg) { throw MujocoError(std::string("MuJoCo: ") + msg); }
 
 void RecordWarning(const char* msg) {
   std::lock_guard<std::mutex> lock(g_warning_mutex);
   g_last_warning = msg;
+  if (g_warnings.size() < kMaxKeptWarnings) g_warnings.emplace_back(msg);
   ++g_warning_count;
 }
 
@@ -36,9 +41,15 @@ std::string LastMujocoWarning() {
   return g_last_warning;
 }
 
+std::vector<std::string> MujocoWarnings() {
+  std::lock_guard<std::mutex> lock(g_warning_mutex);
+  return g_warnings;
+}
+
 void ResetMujocoWarnings() {
   std::lock_guard<std::mutex> lock(g_warning_mutex);
   g_last_warning.clear();
+  g_warnings.clear();
   g_warning_count = 0;
 }
 

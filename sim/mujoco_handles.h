@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <mujoco/mujoco.h>
 
@@ -32,6 +33,8 @@ void InstallMujocoErrorHandlers();
 int MujocoWarningCount();
 /// Text of the last MuJoCo warning ("" if none).
 std::string LastMujocoWarning();
+/// The first warnings' texts (at most 20) since the last reset.
+std::vector<std::string> MujocoWarnings();
 void ResetMujocoWarnings();
 
 /// Loads an MJCF file; throws MujocoError with MuJoCo's message (which names

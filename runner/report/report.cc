@@ -81,6 +81,7 @@ std::string Report::ToJson() const {
     x["rows"] = t.rows;
     j["tables"].push_back(x);
   }
+  j["mujoco_warnings"] = {{"count", mujoco_warning_count}, {"first", mujoco_warnings}};
   j["passed"] = passed;
   return j.dump(2) + "\n";
 }
@@ -106,6 +107,10 @@ std::string Report::SummaryTable() const {
                   name.c_str(), FormatValue(value).c_str(), e ? Bound(*e).c_str() : "",
                   e ? (e->passed ? "ok" : "MISSED") : "");
     os << line;
+  }
+  if (mujoco_warning_count > 0) {
+    os << "  WARNING: MuJoCo warned " << mujoco_warning_count
+       << " time(s) during this run; the first: " << mujoco_warnings.front() << "\n";
   }
   return os.str();
 }

@@ -38,6 +38,11 @@ struct Report {
   std::map<std::string, double> metrics;  ///< sorted: stable output
   std::vector<ExpectationResult> expectations;
   std::vector<Table> tables;
+  /// MuJoCo's warnings during the run (unstable simulation, full contact
+  /// buffers, bad inertia): how many, and the first ones' texts. A result
+  /// computed through a warning is suspect, so the CLI says so too.
+  int mujoco_warning_count = 0;
+  std::vector<std::string> mujoco_warnings;
   bool passed = false;
 
   /// Pretty JSON text (2-space indent, trailing newline).

@@ -9,6 +9,7 @@
 #include "runner/run/monte_carlo.h"
 #include "runner/run/progress.h"
 #include "runner/run/run_context.h"
+#include "sim/mujoco_handles.h"
 #include "sim/world.h"
 
 namespace testbed::runner {
@@ -65,6 +66,7 @@ Report RunScenario(const Scenario& scenario, const RunOptions& options) {
   nlohmann::ordered_json timings;
   timings["scenario"] = scenario.name;
   const auto start = std::chrono::steady_clock::now();
+  sim::ResetMujocoWarnings();
   for (int trial = 0; trial < trials; ++trial) {
     // A single run uses the seed itself; Monte Carlo trials derive theirs.
     // Only the first trial renders and keeps its tables.
@@ -108,6 +110,8 @@ Report RunScenario(const Scenario& scenario, const RunOptions& options) {
   report.versions = BuildVersions();
   report.metrics = trials == 1 ? metrics : summary.Metrics();
   report.tables = tables;
+  report.mujoco_warning_count = sim::MujocoWarningCount();
+  report.mujoco_warnings = sim::MujocoWarnings();
   report.expectations = Evaluate(scenario, report.metrics);
   report.passed = true;
   for (const ExpectationResult& e : report.expectations) report.passed = report.passed && e.passed;

@@ -15,6 +15,7 @@
 #include "sim/joint_eccentricity.h"
 #include "sim/world.h"
 #include "tests/test_helpers.h"
+#include "tests/mujoco_test_fixture.h"
 
 namespace testbed::calib {
 namespace {
@@ -54,7 +55,10 @@ std::vector<Eigen::VectorXd> Protocol(int points) {
   return out;
 }
 
-TEST(EccentricModel, JacobianMatchesCentralDifferences) {
+// Fails the test on any MuJoCo warning.
+class EccentricModelTest : public testbed::testing::MujocoTest {};
+
+TEST_F(EccentricModelTest, JacobianMatchesCentralDifferences) {
   std::mt19937_64 rng(1);
   const EccentricModel model(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03));
   const Eigen::VectorXd q = (Eigen::VectorXd(6) << 0.3, 1.2, -0.7, 0.4, 1.1, -0.2).finished();
@@ -79,7 +83,7 @@ TEST(EccentricModel, JacobianMatchesCentralDifferences) {
   }
 }
 
-TEST(EccentricModel, AgreesWithTheSimulatedInjection) {
+TEST_F(EccentricModelTest, AgreesWithTheSimulatedInjection) {
   sim::World::Options o;
   o.mjcf_path = std::string(TESTBED_MODELS_DIR) + "/kr5.xml";
   sim::World world(o);
@@ -111,7 +115,10 @@ TEST(EccentricModel, AgreesWithTheSimulatedInjection) {
   }
 }
 
-TEST(JointEccentricity, BacklashLagsBehindTheLastMotion) {
+// Fails the test on any MuJoCo warning.
+class JointEccentricityTest : public testbed::testing::MujocoTest {};
+
+TEST_F(JointEccentricityTest, BacklashLagsBehindTheLastMotion) {
   sim::World::Options o;
   o.mjcf_path = std::string(TESTBED_MODELS_DIR) + "/kr5.xml";
   sim::World world(o);
@@ -149,7 +156,7 @@ TEST(JointEccentricity, BacklashLagsBehindTheLastMotion) {
 // while the joint stays at rest, the same draws for the same seed, a target
 // scatter whose covariance is J·σ²·Jᵀ of the simulated robot, and the
 // seed's ISO 9283 repeatability (RP = ±0.02 mm) at the home pose.
-TEST(JointEccentricity, RestScatterIsRedrawnAfterEachMotion) {
+TEST_F(JointEccentricityTest, RestScatterIsRedrawnAfterEachMotion) {
   sim::World::Options o;
   o.mjcf_path = std::string(TESTBED_MODELS_DIR) + "/kr5.xml";
   sim::World world(o);
@@ -233,7 +240,10 @@ Synthetic MakeData(const EccentricModel& model, const EccentricityParameters& p,
   return s;
 }
 
-TEST(IdentifyEccentricity, NoiselessDataRecoverTheInjectedMotion) {
+// Fails the test on any MuJoCo warning.
+class IdentifyEccentricityTest : public testbed::testing::MujocoTest {};
+
+TEST_F(IdentifyEccentricityTest, NoiselessDataRecoverTheInjectedMotion) {
   std::mt19937_64 rng(3);
   const EccentricModel model(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03));
   const EccentricityParameters p = RandomParameters(rng);
@@ -254,7 +264,7 @@ TEST(IdentifyEccentricity, NoiselessDataRecoverTheInjectedMotion) {
   EXPECT_LT(worst, 1e-7);
 }
 
-TEST(IdentifyEccentricity, NoisyDataReachTheNoiseFloor) {
+TEST_F(IdentifyEccentricityTest, NoisyDataReachTheNoiseFloor) {
   std::mt19937_64 rng(5);
   const EccentricModel model(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03));
   const EccentricityParameters p = RandomParameters(rng);
@@ -272,7 +282,7 @@ TEST(IdentifyEccentricity, NoisyDataReachTheNoiseFloor) {
   EXPECT_LT(std::sqrt(ss / fitted.size()), 3 * sigma);
 }
 
-TEST(IdentifyEccentricity, TooFewPointsAreRejected) {
+TEST_F(IdentifyEccentricityTest, TooFewPointsAreRejected) {
   const EccentricModel model(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03));
   const std::vector<Eigen::VectorXd> q(5, models::Kr5().q_home_rad);
   const std::vector<Eigen::Vector3d> p(5, Eigen::Vector3d::Zero());
@@ -281,7 +291,10 @@ TEST(IdentifyEccentricity, TooFewPointsAreRejected) {
                std::invalid_argument);
 }
 
-TEST(EccentricityParameters, NormaliseKeepsTheFunction) {
+// Fails the test on any MuJoCo warning.
+class EccentricityParametersTest : public testbed::testing::MujocoTest {};
+
+TEST_F(EccentricityParametersTest, NormaliseKeepsTheFunction) {
   std::mt19937_64 rng(6);
   EccentricityParameters p = RandomParameters(rng);
   p.phi *= 6.0;  // far outside (−π/2, π/2]

@@ -17,6 +17,7 @@
 #include "sim/laser_tracker.h"
 #include "sim/world.h"
 #include "tests/test_helpers.h"
+#include "tests/mujoco_test_fixture.h"
 
 namespace testbed::calib {
 namespace {
@@ -76,7 +77,10 @@ Eigen::VectorXd SimulatedPoints(sim::World& world, const Eigen::VectorXd& q) {
   return p;
 }
 
-TEST(InjectionTest, NoErrorKeepsMujocoEqualToTheModel) {
+// Fails the test on any MuJoCo warning.
+class InjectionTest : public testbed::testing::MujocoTest {};
+
+TEST_F(InjectionTest, NoErrorKeepsMujocoEqualToTheModel) {
   sim::World world = MakeWorld();
   const GeometricModel model(Panda().chain, NominalReflectors(world), AllNames(3),
                              world.BasePose(world.Robot("panda")));
@@ -121,7 +125,7 @@ double FirstOrderRemainder(const Eigen::VectorXd& pi, double* displacement) {
   return worst;
 }
 
-TEST(InjectionTest, InjectedErrorMovesPointsAsTheJacobianPredicts) {
+TEST_F(InjectionTest, InjectedErrorMovesPointsAsTheJacobianPredicts) {
   std::mt19937_64 rng(2);
   std::normal_distribution<double> unit(0.0, 1.0);
   Eigen::VectorXd pi(37);
@@ -160,7 +164,10 @@ std::vector<PoseMeasurement> Measurements(const GeometricModel& model, const Eig
   return out;
 }
 
-TEST(IdentificationTest, RecoversInjectedParametersWithinThreeSigma) {
+// Fails the test on any MuJoCo warning.
+class IdentificationTest : public testbed::testing::MujocoTest {};
+
+TEST_F(IdentificationTest, RecoversInjectedParametersWithinThreeSigma) {
   const Eigen::Isometry3d X_TB = models::PoseFromXyzRpy({-2.0, 0.8, -0.5}, {0.0, 0.0, -2.7});
   const std::vector<Eigen::Vector3d> reflectors = {
       {0.07, 0, 0.137}, {-0.035, 0.06, 0.137}, {-0.035, -0.06, 0.137}};
@@ -186,7 +193,7 @@ TEST(IdentificationTest, RecoversInjectedParametersWithinThreeSigma) {
   EXPECT_NEAR(ratio.maxCoeff(), 1.0, 1e-3);
 }
 
-TEST(IdentificationTest, PredictedPositionRmsMatchesMonteCarlo) {
+TEST_F(IdentificationTest, PredictedPositionRmsMatchesMonteCarlo) {
   // The covariance's prediction of the position error at fresh poses against
   // the actual error over repeated identifications from new noise: 200
   // trials estimate an RMS to ±5 % (1σ of a χ² over ~9·40·200 terms is far
@@ -232,7 +239,7 @@ TEST(IdentificationTest, PredictedPositionRmsMatchesMonteCarlo) {
   EXPECT_NEAR(predicted / empirical, 1.0, 0.10) << predicted << " vs " << empirical;
 }
 
-TEST(IdentificationTest, TooFewMeasurementsIsAClearError) {
+TEST_F(IdentificationTest, TooFewMeasurementsIsAClearError) {
   const GeometricModel model(Panda().chain, {{0.07, 0, 0.137}}, AllNames(1),
                              Eigen::Isometry3d::Identity());
   std::mt19937_64 rng(4);
@@ -248,7 +255,10 @@ TEST(IdentificationTest, TooFewMeasurementsIsAClearError) {
   }
 }
 
-TEST(PoseSelectionTest, DOptimalBeatsRandomAndTestPoseCriterionBeatsRandomOnItsCriterion) {
+// Fails the test on any MuJoCo warning.
+class PoseSelectionTest : public testbed::testing::MujocoTest {};
+
+TEST_F(PoseSelectionTest, DOptimalBeatsRandomAndTestPoseCriterionBeatsRandomOnItsCriterion) {
   const GeometricModel model(Panda().chain, {{0.07, 0, 0.137}}, AllNames(1),
                              models::PoseFromXyzRpy({-2.0, 0.8, -0.5}, {0.0, 0.0, -2.7}));
   std::mt19937_64 rng(5);

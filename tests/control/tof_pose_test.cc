@@ -20,6 +20,7 @@
 #include "sim/mocap_body.h"
 #include "sim/world.h"
 #include "tests/test_helpers.h"
+#include "tests/mujoco_test_fixture.h"
 
 namespace testbed::control {
 namespace {
@@ -27,9 +28,10 @@ namespace {
 using testbed::testing::MatricesNear;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-class PlatformModelTest : public ::testing::Test {
+class PlatformModelTest : public testbed::testing::MujocoTest {
  protected:
   void SetUp() override {
+    MujocoTest::SetUp();
     sim::World::Options o;
     o.mjcf_path = std::string(TESTBED_MODELS_DIR) + "/yumi_head.xml";
     world_ = std::make_unique<sim::World>(o);
@@ -158,7 +160,10 @@ TEST_F(PlatformModelTest, SmallCombinedPosesAreLinear) {
   EXPECT_NEAR(d[5], 0.01, 5e-4);
 }
 
-TEST(Table41, SigmaIsTheThesisTable) {
+// Fails the test on any MuJoCo warning.
+class Table41 : public testbed::testing::MujocoTest {};
+
+TEST_F(Table41, SigmaIsTheThesisTable) {
   const Pose6 s = Table41Sigma();
   EXPECT_DOUBLE_EQ(s[0], 7.8675e-4);
   EXPECT_DOUBLE_EQ(s[4], 1.0418e-1);

@@ -25,6 +25,7 @@
 #include "models/kinematics/robot_catalog.h"
 #include "sim/mujoco_handles.h"
 #include "tests/test_helpers.h"
+#include "tests/mujoco_test_fixture.h"
 
 namespace testbed {
 namespace {
@@ -98,16 +99,8 @@ Eigen::VectorXd RandomQ(const RobotDescription& robot, std::mt19937_64* rng) {
 }
 
 // Fails on any MuJoCo warning raised during the test.
-class MujocoModelTest : public ::testing::Test {
+class MujocoModelTest : public testbed::testing::MujocoTest {
  protected:
-  void SetUp() override {
-    sim::InstallMujocoErrorHandlers();
-    sim::ResetMujocoWarnings();
-  }
-  void TearDown() override {
-    EXPECT_EQ(sim::MujocoWarningCount(), 0) << "last MuJoCo warning: " << sim::LastMujocoWarning();
-  }
-
   // Loads a model file and makes its data; fails the test on a load error.
   void Load(const std::string& file) {
     ASSERT_NO_THROW(model_ = sim::LoadModel(ModelPath(file))) << file;

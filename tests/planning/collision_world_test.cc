@@ -12,6 +12,7 @@
 #include "planning/collision_world.h"
 #include "planning/seed_task.h"
 #include "sim/mujoco_handles.h"
+#include "tests/mujoco_test_fixture.h"
 
 namespace testbed::planning {
 namespace {
@@ -44,7 +45,10 @@ struct OneLink {
   }
 };
 
-TEST(CollisionWorldTest, SphereCapsuleDistanceMatchesClosedForm) {
+// Fails the test on any MuJoCo warning.
+class CollisionWorldTest : public testbed::testing::MujocoTest {};
+
+TEST_F(CollisionWorldTest, SphereCapsuleDistanceMatchesClosedForm) {
   OneLink robot;
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-0.8, 0.8);
@@ -68,7 +72,7 @@ TEST(CollisionWorldTest, SphereCapsuleDistanceMatchesClosedForm) {
   }
 }
 
-TEST(CollisionWorldTest, BoxDistanceAndPaddingMatchClosedForm) {
+TEST_F(CollisionWorldTest, BoxDistanceAndPaddingMatchClosedForm) {
   OneLink robot;
   // Box below the arm: top face at z = −0.2; the capsule's lowest point is
   // at z = −0.05, so the gap is 0.15 m whatever the joint angle.
@@ -91,7 +95,7 @@ TEST(CollisionWorldTest, BoxDistanceAndPaddingMatchClosedForm) {
   }
 }
 
-TEST(CollisionWorldTest, PandaCapsulesSitWhereMujocoPutsThem) {
+TEST_F(CollisionWorldTest, PandaCapsulesSitWhereMujocoPutsThem) {
   sim::InstallMujocoErrorHandlers();
   const models::RobotDescription& panda = models::Panda();
   const sim::MjModelPtr model = sim::LoadModel(std::string(TESTBED_MODELS_DIR) + "/panda.xml");
@@ -138,7 +142,7 @@ TEST(CollisionWorldTest, PandaCapsulesSitWhereMujocoPutsThem) {
   }
 }
 
-TEST(CollisionWorldTest, SelfCollisionOfNonAdjacentLinks) {
+TEST_F(CollisionWorldTest, SelfCollisionOfNonAdjacentLinks) {
   SeedTask task = MakeSeedTask(0.0);
   CollisionWorld& world = *task.world;
   // Links 1 and 3 meet tangentially around the shoulder by construction and

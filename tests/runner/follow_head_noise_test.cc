@@ -15,14 +15,18 @@
 #include "sim/mocap_body.h"
 #include "sim/vl6180x.h"
 #include "sim/world.h"
+#include "tests/mujoco_test_fixture.h"
 
 namespace testbed::runner {
 namespace {
 
+// Fails the test on any MuJoCo warning.
+class FollowHeadNoise : public testbed::testing::MujocoTest {};
+
 // 4000 poses (one per 20 ms sensor period): the relative standard error of
 // a standard deviation is 1/√(2N) ≈ 1.1 %; 6 % is > 5 standard errors, and
 // covers Sheppard's approximation of the 1 mm quantisation (< 1 %).
-TEST(FollowHeadNoise, DerivedPoseNoiseMatchesTable41) {
+TEST_F(FollowHeadNoise, DerivedPoseNoiseMatchesTable41) {
   sim::World::Options o;
   o.mjcf_path = std::string(TESTBED_MODELS_DIR) + "/yumi_head.xml";
   sim::World world(o);

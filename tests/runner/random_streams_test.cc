@@ -15,11 +15,15 @@
 #include "runner/world/laser_tracker_sensor.h"
 #include "sim/actual_geometry.h"
 #include "tests/test_helpers.h"
+#include "tests/mujoco_test_fixture.h"
 
 namespace testbed::runner {
 namespace {
 
-TEST(RandomStreamsTest, StreamDependsOnSeedAndNameOnly) {
+// Fails the test on any MuJoCo warning.
+class RandomStreamsTest : public testbed::testing::MujocoTest {};
+
+TEST_F(RandomStreamsTest, StreamDependsOnSeedAndNameOnly) {
   RandomStreams a(7), b(7);
   // b touches other streams first and in another order: no effect on "x".
   b.Stream("y")();
@@ -30,7 +34,7 @@ TEST(RandomStreamsTest, StreamDependsOnSeedAndNameOnly) {
   EXPECT_NE(RandomStreams(7).Stream("x")(), RandomStreams(7).Stream("x2")());
 }
 
-TEST(RandomStreamsTest, StreamSeedIsStable) {
+TEST_F(RandomStreamsTest, StreamSeedIsStable) {
   // Pinned to an independent evaluation of the documented formula
   // (SplitMix64(SplitMix64(seed) ^ FNV-1a-64(name)), computed in Python): a
   // report's numbers depend on these seeds, so a change must be deliberate.
@@ -75,7 +79,7 @@ Draws Apply(const std::string& file) {
   return d;
 }
 
-TEST(RandomStreamsTest, WorldFeaturesKeepTheirDrawsWhenOthersChange) {
+TEST_F(RandomStreamsTest, WorldFeaturesKeepTheirDrawsWhenOthersChange) {
   const Draws both = Apply(
       WriteScenario("both", std::string("  errors:\n") + kGeometry + "  sensors:\n" + kTracker));
   const Draws tracker_only =

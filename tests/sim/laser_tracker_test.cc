@@ -7,6 +7,7 @@
 #include "models/kinematics/elementary_transforms.h"
 #include "sim/laser_tracker.h"
 #include "sim/world.h"
+#include "tests/mujoco_test_fixture.h"
 
 namespace testbed::sim {
 namespace {
@@ -29,7 +30,10 @@ LaserTrackerOptions FacingPanda() {
   return o;
 }
 
-TEST(LaserTrackerTest, ScatterMatchesTheSpecifiedCovariance) {
+// Fails the test on any MuJoCo warning.
+class LaserTrackerTest : public testbed::testing::MujocoTest {};
+
+TEST_F(LaserTrackerTest, ScatterMatchesTheSpecifiedCovariance) {
   World world = MakeWorld();
   LaserTracker tracker(FacingPanda(), 1);
   const int site = Site(world, "panda_reflector1");
@@ -57,7 +61,7 @@ TEST(LaserTrackerTest, ScatterMatchesTheSpecifiedCovariance) {
   EXPECT_NEAR(scatter.trace() / expected.trace(), 1.0, 0.09);
 }
 
-TEST(LaserTrackerTest, BlockedBeamGivesNoReadingAndIsCounted) {
+TEST_F(LaserTrackerTest, BlockedBeamGivesNoReadingAndIsCounted) {
   // A wall between the station and the robot.
   WorldObject wall;
   wall.name = "wall";
@@ -72,7 +76,7 @@ TEST(LaserTrackerTest, BlockedBeamGivesNoReadingAndIsCounted) {
   EXPECT_EQ(tracker.blocked_count(), 1);
 }
 
-TEST(LaserTrackerTest, StaticReflectorHasAnAcceptanceCone) {
+TEST_F(LaserTrackerTest, StaticReflectorHasAnAcceptanceCone) {
   World world = MakeWorld();
   LaserTrackerOptions options = FacingPanda();
   options.reflector = ReflectorType::kStaticReflector;
@@ -94,7 +98,7 @@ TEST(LaserTrackerTest, StaticReflectorHasAnAcceptanceCone) {
   EXPECT_EQ(off.outside_acceptance_count() + off.blocked_count(), 1);
 }
 
-TEST(LaserTrackerTest, SameSeedSameReadings) {
+TEST_F(LaserTrackerTest, SameSeedSameReadings) {
   World world = MakeWorld();
   LaserTracker a(FacingPanda(), 42);
   LaserTracker b(FacingPanda(), 42);

@@ -30,6 +30,7 @@
 #include "sim/render/offscreen_renderer.h"
 #include "sim/render/overlay.h"
 #include "sim/render/png_writer.h"
+#include "tests/mujoco_test_fixture.h"
 
 namespace testbed::sim {
 namespace {
@@ -167,7 +168,7 @@ Image Gradient(int width, int height, int seed) {
   return image;
 }
 
-class RenderTest : public ::testing::Test {
+class RenderTest : public testbed::testing::MujocoTest {
  protected:
   static void SetUpTestSuite() {
     model_ = LoadModel(kScenePath).release();
@@ -420,6 +421,10 @@ TEST_F(RenderTest, OverlayBeyondSceneCapacityThrows) {
   tiny.max_scene_geoms = 3;
   OffscreenRenderer cramped(model_, tiny);
   EXPECT_THROW(cramped.Render(data_, NamedCamera{"front"}, {}, &image), std::length_error);
+  // That warning is this test's subject, not a fault: expected once, then
+  // cleared for the fixture.
+  EXPECT_EQ(MujocoWarningCount(), 1);
+  ResetMujocoWarnings();
 }
 
 TEST_F(RenderTest, PngRoundTripIsExactAndReproducible) {

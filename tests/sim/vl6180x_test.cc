@@ -13,13 +13,15 @@
 
 #include "sim/mocap_body.h"
 #include "sim/mujoco_handles.h"
+#include "tests/mujoco_test_fixture.h"
 
 namespace testbed::sim {
 namespace {
 
-class Vl6180xTest : public ::testing::Test {
+class Vl6180xTest : public testbed::testing::MujocoTest {
  protected:
   void SetUp() override {
+    MujocoTest::SetUp();
     model_ = LoadModel(std::string(TESTBED_TEST_DATA_DIR) + "/tof_box.xml");
     data_.reset(mj_makeData(model_.get()));
     mj_forward(model_.get(), data_.get());
