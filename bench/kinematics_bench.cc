@@ -6,7 +6,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "sim/mujoco_handles.h"
 
 namespace {

@@ -9,7 +9,7 @@
 
 #include "calib/circle_point.h"
 #include "calib/eccentricity.h"
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "runner/world/joint_eccentricity_errors.h"
 
 namespace {

@@ -3,6 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
 #include "sim/mujoco_handles.h"
 

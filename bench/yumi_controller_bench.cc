@@ -13,7 +13,7 @@
 #include "control/pseudo_inverse.h"
 #include "control/tof_pose.h"
 #include "models/kinematics/camera_platform.h"
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 
 namespace {
 

@@ -27,7 +27,7 @@
 #include "control/safety_supervisor.h"
 #include "control/tof_pose.h"
 #include "models/kinematics/camera_platform.h"
-#include "models/kinematics/robot_catalog.h"
+#include "models/kinematics/robot_description.h"
 
 namespace testbed::control {
 

@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "models/kinematics/robot_catalog.h"
+#include "models/kinematics/robot_description.h"
 #include "sim/mujoco_handles.h"
 
 namespace testbed::control {

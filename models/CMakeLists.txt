@@ -3,10 +3,20 @@
 add_library(testbed_models
   kinematics/elementary_transforms.cc
   kinematics/kinematic_chain.cc
-  kinematics/robot_catalog.cc
   kinematics/camera_platform.cc)
 target_include_directories(testbed_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_models PUBLIC Eigen3::Eigen)
 target_compile_definitions(testbed_models PUBLIC
   TESTBED_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 testbed_target_defaults(testbed_models)
+
+# The robot description files (robots/*.yaml) and the catalog that serves
+# them: the only place models touch YAML.
+add_library(testbed_robot_description
+  description/yaml_fields.cc
+  description/robot_file.cc
+  description/robot_catalog.cc)
+target_include_directories(testbed_robot_description PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(testbed_robot_description PUBLIC testbed_models Eigen3::Eigen
+  PRIVATE ${TESTBED_YAML_TARGET})
+testbed_target_defaults(testbed_robot_description)

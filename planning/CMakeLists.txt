@@ -10,5 +10,6 @@ add_library(testbed_planning
   seed_task.cc
   time_parameterization.cc)
 target_include_directories(testbed_planning PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(testbed_planning PUBLIC testbed_models testbed_mujoco testbed::ompl fcl Eigen3::Eigen)
+target_link_libraries(testbed_planning PUBLIC testbed_models testbed_robot_description
+  testbed_mujoco testbed::ompl fcl Eigen3::Eigen)
 testbed_target_defaults(testbed_planning)

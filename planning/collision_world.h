@@ -14,7 +14,7 @@
 #include <mujoco/mujoco.h>
 
 #include "models/kinematics/kinematic_chain.h"
-#include "models/kinematics/robot_catalog.h"
+#include "models/kinematics/robot_description.h"
 
 namespace fcl {
 template <typename S>

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "planning/inverse_kinematics.h"
 #include "sim/mujoco_handles.h"
 

@@ -17,7 +17,8 @@ add_library(testbed_sim
   mocap_body.cc
   joint_eccentricity.cc)
 target_include_directories(testbed_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(testbed_sim PUBLIC testbed_mujoco testbed_models Eigen3::Eigen)
+target_link_libraries(testbed_sim PUBLIC testbed_mujoco testbed_models testbed_robot_description
+  Eigen3::Eigen)
 testbed_target_defaults(testbed_sim)
 
 add_subdirectory(render)

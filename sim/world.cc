@@ -1,5 +1,7 @@
 #include "sim/world.h"
 
+#include "models/description/robot_catalog.h"
+
 #include "sim/mujoco_pose.h"
 
 #include <cstring>

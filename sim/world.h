@@ -11,7 +11,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "models/kinematics/robot_catalog.h"
+#include "models/kinematics/robot_description.h"
 #include "sim/mujoco_handles.h"
 #include "sim/world_object.h"
 

@@ -1,14 +1,17 @@
 #!/usr/bin/env python3
-"""Writes the testbed's MJCF models (python3 standard library only).
+"""Writes the testbed's MJCF models (python3 with python3-yaml).
 
     python3 models/tools/write_frames.py          # rewrites models/*.xml
     python3 models/tools/write_frames.py --check  # also prints q = 0 poses and
                                                   # capsule clearances
 
 Every number that ties MuJoCo's kinematics to the project's nominal chains is
-computed here from the same tables as models/kinematics/robot_catalog.cc, so
-the two cannot drift apart silently (tests/models/mujoco_agreement_test.cc
-proves agreement to 1e-9 m / 1e-9 rad). Edit this script, not the XML.
+computed here from the robot description files models/robots/<name>.yaml,
+which the C++ catalog (models/description/) reads too, so the two cannot
+drift apart (tests/models/mujoco_agreement_test.cc proves agreement to
+1e-9 m / 1e-9 rad). Tables, limits and names: edit the description files;
+collision capsules, masses, reflector placements and scenes: edit this
+script. Never edit the XML.
 
 Frame rule. KinematicChain splits joint i (0-based) as
     A_i(q) = before_i · Rz(q_i + theta_offset_i) · after_i
@@ -33,6 +36,8 @@ fewer digits where they suffice); |x| < 1e-15 is written as 0.
 import math
 import os
 import sys
+
+import yaml  # Debian: python3-yaml
 
 DEG = math.pi / 180.0
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -142,19 +147,8 @@ def vec(v):
 
 
 # ---------------------------------------------------------------------------
-# Kinematic tables: a transcription of models/kinematics/robot_catalog.cc.
-
-
-def mdh(a, alpha, d):
-    return dict(conv="mdh", a=a, alpha=alpha, d=d, theta=0.0, beta=0.0)
-
-
-def dh(d, theta, a, alpha):
-    return dict(conv="dh", a=a, alpha=alpha, d=d, theta=theta, beta=0.0)
-
-
-def hayati(theta, a, alpha, beta):
-    return dict(conv="hayati", a=a, alpha=alpha, d=0.0, theta=theta, beta=beta)
+# Robot descriptions: models/robots/<name>.yaml, the files the C++ catalog
+# reads too (models/description/robot_file.cc, which checks them strictly).
 
 
 def split(j):
@@ -169,36 +163,45 @@ def split(j):
 
 PI = math.pi
 
-PANDA_JOINTS = [mdh(0, 0, 0.333), mdh(0, -PI / 2, 0), mdh(0, PI / 2, 0.316),
-                mdh(0.0825, PI / 2, 0), mdh(-0.0825, -PI / 2, 0.384),
-                mdh(0, PI / 2, 0), mdh(0.088, PI / 2, 0)]
-PANDA_TOOL = tz(0.107)
-PANDA_QMIN = [-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973]
-PANDA_QMAX = [2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973]
-PANDA_TAU = [87, 87, 87, 87, 12, 12, 12]
 
-KR5_JOINTS = [dh(0.335, 0, 0.075, 90 * DEG), hayati(0, 0.270, 0, 0),
-              dh(0, 90 * DEG, 0.090, 90 * DEG), dh(0.295, 0, 0, 90 * DEG),
-              dh(0, 180 * DEG, 0, 90 * DEG), dh(0.080, 0, 0, 0)]
-KR5_TOOL = ident()
-# KUKA's A2/A3 ranges mirrored, since the table's theta2, theta3 turn the
-# opposite way to KUKA's A2, A3 (see robot_catalog.cc).
-KR5_QMIN = [-170 * DEG, -45 * DEG, -165 * DEG, -190 * DEG, -120 * DEG,
-            -358 * DEG]
-KR5_QMAX = [170 * DEG, 190 * DEG, 119 * DEG, 190 * DEG, 120 * DEG, 358 * DEG]
-KR5_TAU = [150, 150, 80, 30, 30, 20]
+def unit_value(fields, key, per=""):
+    """fields[key_deg<per>] in radians, or fields[key_rad<per>] as it is
+    (x * DEG, the same double as the C++ reader's)."""
+    if key + "_deg" + per in fields:
+        v = fields[key + "_deg" + per]
+        return [x * DEG for x in v] if isinstance(v, list) else v * DEG
+    return fields[key + "_rad" + per]
 
-YUMI_JOINTS = [dh(0.110, 0, -0.030, -PI / 2), dh(0, 0, 0.030, PI / 2),
-               dh(0.2465, 0, 0.0405, -PI / 2), dh(0, 0, -0.0405, PI / 2),
-               dh(0.265, 0, 0.0135, -PI / 2), dh(0, 0, -0.027, PI / 2),
-               dh(0.032, 0, 0, 0)]
-YUMI_TOOL = ident()
+
+def pose(fields):
+    """position_m and rpy as Rx(r)·Ry(p)·Rz(y) (PoseFromXyzRpy); zero angles
+    give exactly the translation."""
+    rpy = unit_value(fields, "rpy")
+    t = trans(*fields["position_m"])
+    return t if not any(rpy) else mul(t, rotx(rpy[0]), roty(rpy[1]), rotz(rpy[2]))
+
+
+def load_robot(name):
+    """The description file's table, limits and MJCF names."""
+    with open(os.path.join(MODELS, "robots", name + ".yaml")) as f:
+        doc = yaml.safe_load(f)
+    joints = []
+    for row in doc["kinematics"]["joints"]:
+        j = dict(conv=row["convention"], a=row["a_m"], d=row["d_m"],
+                 alpha=unit_value(row, "alpha"), theta=unit_value(row, "theta"),
+                 beta=unit_value(row, "beta") if row["convention"] == "hayati" else 0.0)
+        joints.append(j)
+    kin, lim, mj = doc["kinematics"], doc["limits"], doc["mjcf"]
+    return dict(
+        name=doc["name"], joints=joints,
+        tool=pose(kin["tool"]) if "tool" in kin else ident(),
+        qmin=unit_value(lim, "q_min"), qmax=unit_value(lim, "q_max"),
+        tau=lim["tau_max_Nm"], base=mj["base_body"], site=mj["flange_site"],
+        bodies=mj["link_bodies"], hinges=mj["joints"], motors=mj["actuators"],
+        reflector_sites=mj.get("reflector_sites", []))
+
+
 YUMI_LABELS = ["1", "2", "7", "3", "4", "5", "6"]  # ABB labels, chain order
-YUMI_QMIN = [-168.5 * DEG, -143.5 * DEG, -168.5 * DEG, -123.5 * DEG,
-             -290 * DEG, -88 * DEG, -229 * DEG]
-YUMI_QMAX = [168.5 * DEG, 43.5 * DEG, 168.5 * DEG, 80 * DEG, 290 * DEG,
-             138 * DEG, 229 * DEG]
-YUMI_TAU = [36, 36, 24, 24, 12, 12, 6]
 
 # Arm mounting in the torso (ABB's published description, yumi_joint_1_{r,l}
 # origins; URDF fixed-axis rpy, R = Rz(yaw)·Ry(pitch)·Rx(roll)).
@@ -319,7 +322,7 @@ def gaz_inertial(i):
     the inertia tensor is unchanged and the COM's z grows by d_i.
     """
     mass, gaz_com, full = GAZ_2019[i]
-    d = PANDA_JOINTS[i]["d"]
+    d = load_robot("panda")["joints"][i]["d"]
     com = (gaz_com[0], gaz_com[1], gaz_com[2] + d)
     shift = "" if d == 0 else (f"; COM z = Gaz's {num(gaz_com[2])} + d{i + 1} "
                                f"({num(d)}) since this frame is Tz(-d{i + 1}) "
@@ -336,26 +339,22 @@ def gaz_inertial(i):
 
 
 def panda_spec():
-    d1, d3, d5 = 0.333, 0.316, 0.384
-    a4, a7 = 0.0825, 0.088
+    robot = load_robot("panda")
+    j = robot["joints"]
+    d1, d3, d5 = j[0]["d"], j[2]["d"], j[4]["d"]
+    a4, a7 = j[3]["a"], j[6]["a"]
     return dict(
-        name="panda", cls="panda", base="panda_link0",
+        robot, cls="panda",
         base_caps=[((0, 0, 0.08), (0, 0, 0.14), 0.075),   # joint 1 pedestal
                    ((-0.11, 0, 0.06), (-0.02, 0, 0.06), 0.055)],  # connector
         base_mass=2.5,
         base_comment=("link0 is welded to the world; Gaz et al. do not "
                       "identify it. 2.5 kg spread over its capsules is an "
                       "estimate (Franka quotes ~18 kg for the whole arm)"),
-        joints=PANDA_JOINTS, tool=PANDA_TOOL,
-        bodies=["panda_link%d" % k for k in range(1, 8)],
-        hinges=["panda_joint%d" % k for k in range(1, 8)],
-        motors=["panda_motor%d" % k for k in range(1, 8)],
-        qmin=PANDA_QMIN, qmax=PANDA_QMAX, tau=PANDA_TAU,
         joint_class=["panda"] * 4 + ["panda_wrist"] * 3,
-        site="panda_flange",
         # Laser-tracker reflectors (SMR nests) on a plate at the flange:
         # (name, position in the flange frame, outward normal = site +z).
-        reflectors=panda_reflectors(),
+        reflectors=flange_reflectors(robot["reflector_sites"]),
         caps=[
             # link1: the column from link0 up to the shoulder (z1 = axis 1)
             [((0, 0, 0.20), (0, 0, d1), 0.06)],
@@ -384,10 +383,11 @@ def panda_spec():
     )
 
 
-def panda_reflectors():
+def flange_reflectors(names):
     """Three nests 120 degrees apart, 0.07 m off the flange axis and 0.03 m
     beyond the flange face, each tilted 45 degrees outwards so that a tracker
     to the side sees it within a static reflector's acceptance cone."""
+    assert len(names) == 3, names
     out = []
     for k in range(3):
         a = 2.0 * math.pi * k / 3.0
@@ -397,30 +397,28 @@ def panda_reflectors():
         tangent = [-math.sin(a), math.cos(a), 0.0]
         half = math.pi / 8.0  # half of 45 degrees
         quat = [math.cos(half)] + [math.sin(half) * t for t in tangent]
-        out.append(("panda_reflector%d" % (k + 1), pos, quat))
+        out.append((names[k], pos, quat))
     return out
 
 
 def kr5_spec():
-    d1, a1, a2, a3, d4, d6 = 0.335, 0.075, 0.270, 0.090, 0.295, 0.080
+    robot = load_robot("kr5")
+    j = robot["joints"]
+    d1, a1, a2, a3 = j[0]["d"], j[0]["a"], j[1]["a"], j[2]["a"]
+    d4, d6 = j[3]["d"], j[5]["d"]
     return dict(
-        name="kr5", cls="kr5", base="kr5_base",
+        robot, cls="kr5",
         base_caps=[((0, 0, 0.09), (0, 0, 0.12), 0.09)],  # base frame / A1 gear
         base_mass=6.5,
         base_comment=("welded to the world; mass is part of the arm's 28 kg "
                       "(estimate), inertia from its capsule"),
-        joints=KR5_JOINTS, tool=KR5_TOOL,
-        bodies=["kr5_link%d" % k for k in range(1, 7)],
-        hinges=["kr5_joint%d" % k for k in range(1, 7)],
-        motors=["kr5_motor%d" % k for k in range(1, 7)],
-        qmin=KR5_QMIN, qmax=KR5_QMAX, tau=KR5_TAU,
         joint_class=["kr5"] * 3 + ["kr5_wrist"] * 3,
-        site="kr5_flange",
         # Seed 002's API active target on the last link: 0.1 m off the joint-6
         # axis and 0.03 m beyond the flange face, so every circle of the
         # circle point method has a useful radius (the motorised target faces
         # the tracker, so its orientation does not matter).
-        reflectors=[("kr5_target", (0.1, 0.0, 0.03), (1.0, 0.0, 0.0, 0.0))],
+        reflectors=[(robot["reflector_sites"][0], (0.1, 0.0, 0.03),
+                     (1.0, 0.0, 0.0, 0.0))],
         # Three nests on the base plate (base frame, m) where the target is
         # seated to measure the base frame (the KR5 scenarios' base_nests
         # hold the same nominal numbers). Turned 30 deg off the x axis so
@@ -455,26 +453,19 @@ def kr5_spec():
 
 
 def yumi_arm_spec(side):
-    d1, a1, a2, d3, a3, a4, d5, a5, a6, d7 = (
-        0.110, -0.030, 0.030, 0.2465, 0.0405, -0.0405, 0.265, 0.0135, -0.027,
-        0.032)
-    p = "yumi_" + side + "_"
+    robot = load_robot("yumi_" + {"r": "right", "l": "left"}[side])
+    j = robot["joints"]
+    d1, a1, a2, d3, a3 = j[0]["d"], j[0]["a"], j[1]["a"], j[2]["d"], j[2]["a"]
+    a4, d5, a5, a6, d7 = j[3]["a"], j[4]["d"], j[4]["a"], j[5]["a"], j[6]["d"]
     return dict(
-        name="yumi_" + {"r": "right", "l": "left"}[side], cls="yumi",
-        base=p + "base",
+        robot, cls="yumi",
         base_caps=[((0, 0, -0.03), (0, 0, 0), 0.05)],  # shoulder mount flange
         base_mass=0.5,
         base_comment="shoulder mount, part of the torso (estimate)",
-        joints=YUMI_JOINTS, tool=YUMI_TOOL,
         # Body yumi_<s>_linkK is the one moved by yumi_<s>_jointK (ABB's
         # label), so the chain order is link1, link2, link7, link3, ...
         labels=YUMI_LABELS,
-        bodies=[p + "link" + k for k in YUMI_LABELS],
-        hinges=[p + "joint" + k for k in YUMI_LABELS],
-        motors=[p + "motor" + k for k in YUMI_LABELS],
-        qmin=YUMI_QMIN, qmax=YUMI_QMAX, tau=YUMI_TAU,
         joint_class=["yumi"] * 4 + ["yumi_wrist"] * 3,
-        site="flange_" + side,
         # Seed 004's camera platform on the right flange (camera_platform.cc).
         platform=("yumi_r_" if side == "r" else None),
         caps=[

@@ -5,7 +5,7 @@
 #include <regex>
 #include <set>
 
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "runner/scenario/yaml_reader.h"
 #include "runner/run/monte_carlo.h"
 #include "runner/steps/step_types.h"

@@ -12,7 +12,7 @@
 #include "calib/geometric_model.h"
 #include "calib/identification.h"
 #include "calib/pose_selection.h"
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
 #include "runner/steps/calibration/candidate_poses.h"
 #include "runner/world/laser_tracker_sensor.h"

@@ -10,7 +10,7 @@
 #include <random>
 
 #include "control/joint_trajectory.h"
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
 #include "runner/world/laser_tracker_sensor.h"
 #include "sim/actual_geometry.h"
@@ -195,7 +195,7 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
   c.target_site =
       r.String("target_site", d.reflector_sites.empty() ? "" : d.reflector_sites.front());
   // Angle convention of the sweeps: the table's θ, or KUKA's controller
-  // angles A (θ2 = −A2, θ3 = −A3 for the KR5, see robot_catalog.cc).
+  // angles A (θ2 = −A2, θ3 = −A3 for the KR5, see models/robots/kr5.yaml).
   Eigen::VectorXd sign = Eigen::VectorXd::Ones(n);
   const std::string convention = r.String("angles", "table");
   if (convention == "kuka_controller") {

@@ -5,7 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "planning/collision_world.h"
 #include "planning/time_parameterization.h"
 #include "runner/run/run_context.h"

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "models/kinematics/camera_platform.h"
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
 #include "runner/steps/render_settings_parse.h"
 #include "sim/mocap_body.h"

@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "models/kinematics/elementary_transforms.h"
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "planning/inverse_kinematics.h"
 #include "planning/path_postprocessing.h"
 #include "runner/run/run_context.h"

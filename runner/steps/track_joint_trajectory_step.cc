@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "control/joint_trajectory.h"
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
 #include "runner/steps/render_settings_parse.h"
 

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <memory>
 
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
 #include "sim/actual_geometry.h"
 

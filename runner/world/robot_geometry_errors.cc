@@ -7,7 +7,7 @@
 
 #include "calib/geometric_model.h"
 #include "models/kinematics/elementary_transforms.h"
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
 #include "sim/actual_geometry.h"
 

@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "models/kinematics/elementary_transforms.h"
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "tests/test_helpers.h"
 
 namespace testbed::calib {

@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "sim/joint_eccentricity.h"
 #include "sim/world.h"
 #include "tests/test_helpers.h"

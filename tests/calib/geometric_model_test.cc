@@ -10,7 +10,7 @@
 
 #include "calib/geometric_model.h"
 #include "models/kinematics/elementary_transforms.h"
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "tests/test_helpers.h"
 
 namespace testbed::calib {

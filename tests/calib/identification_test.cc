@@ -12,7 +12,7 @@
 #include "calib/identification.h"
 #include "calib/pose_selection.h"
 #include "models/kinematics/elementary_transforms.h"
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "sim/actual_geometry.h"
 #include "sim/laser_tracker.h"
 #include "sim/world.h"

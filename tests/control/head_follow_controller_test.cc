@@ -15,7 +15,7 @@
 
 #include "control/safety_supervisor.h"
 #include "models/kinematics/camera_platform.h"
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 
 namespace testbed::control {
 namespace {

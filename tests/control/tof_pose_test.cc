@@ -16,7 +16,7 @@
 #include <string>
 
 #include "models/kinematics/camera_platform.h"
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "sim/mocap_body.h"
 #include "sim/world.h"
 #include "tests/test_helpers.h"

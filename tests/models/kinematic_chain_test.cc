@@ -8,7 +8,7 @@
 
 #include "models/kinematics/elementary_transforms.h"
 #include "models/kinematics/kinematic_chain.h"
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "tests/test_helpers.h"
 
 namespace testbed::models {
@@ -168,7 +168,8 @@ TEST(RobotCatalogTest, UnknownRobotNamesTheChoices) {
     RobotByName("ur5");
     FAIL() << "expected an exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("panda, kr5, yumi_right, yumi_left"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("kr5, panda, yumi_left, yumi_right"),
+              std::string::npos);
   }
 }
 

@@ -1,9 +1,10 @@
 // The MJCF models (models/*.xml, written by models/tools/write_frames.py) and
-// the project's nominal chains (models/kinematics/robot_catalog.cc) describe
-// the same robots: MuJoCo's flange poses, joint axes and Jacobians must equal
-// KinematicChain's to kKinematicsAgreementTol, in each robot's own file and in
-// the combined scene. Also checks names, limits, actuators, masses, contact
-// filtering, base poses and a few poses computed by hand from the tables.
+// the project's nominal chains (the description files models/robots/*.yaml)
+// describe the same robots: MuJoCo's flange poses, joint axes and Jacobians
+// must equal KinematicChain's to kKinematicsAgreementTol, in every model file
+// the description lists (its own file and, for most, the combined scene). Also checks names,
+// limits, actuators, masses, contact filtering, base poses and a few poses computed by hand from
+// the tables.
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +23,7 @@
 
 #include "models/kinematics/elementary_transforms.h"
 #include "models/kinematics/kinematic_chain.h"
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "sim/mujoco_handles.h"
 #include "tests/test_helpers.h"
 
@@ -43,13 +44,17 @@ std::string ModelPath(const std::string& file) {
   return std::string(TESTBED_MODELS_DIR) + "/" + file;
 }
 
-// The robot's standalone model file (both YuMi arms live in yumi.xml).
-std::string OwnFile(const RobotDescription& robot) {
-  return robot.name.rfind("yumi", 0) == 0 ? "yumi.xml" : robot.name + ".xml";
-}
-
+// Every model file some description lists, each once, in catalog order.
 const std::vector<std::string>& AllModelFiles() {
-  static const std::vector<std::string> files = {"panda.xml", "kr5.xml", "yumi.xml", "scene.xml"};
+  static const std::vector<std::string> files = [] {
+    std::vector<std::string> out;
+    for (const RobotDescription* robot : models::AllRobots()) {
+      for (const std::string& file : robot->model_files) {
+        if (std::find(out.begin(), out.end(), file) == out.end()) out.push_back(file);
+      }
+    }
+    return out;
+  }();
   return files;
 }
 
@@ -132,8 +137,7 @@ void PrintTo(const RobotInFile& c, std::ostream* os) { *os << c.robot->name << "
 std::vector<RobotInFile> AllRobotsInFiles() {
   std::vector<RobotInFile> cases;
   for (const RobotDescription* robot : models::AllRobots()) {
-    cases.push_back({robot, OwnFile(*robot)});
-    cases.push_back({robot, "scene.xml"});
+    for (const std::string& file : robot->model_files) cases.push_back({robot, file});
   }
   return cases;
 }
@@ -321,7 +325,8 @@ TEST_P(ModelFileTest, OnlyTorqueMotorsOneForEachHinge) {
   }
   int catalog_joints = 0;
   for (const RobotDescription* robot : models::AllRobots()) {
-    if (GetParam() == "scene.xml" || OwnFile(*robot) == GetParam()) {
+    const auto& files = robot->model_files;
+    if (std::find(files.begin(), files.end(), GetParam()) != files.end()) {
       catalog_joints += robot->num_joints();
     }
   }
@@ -435,7 +440,9 @@ TEST_F(BasePoseTest, StandaloneBasesSitAtTheWorldOrigin) {
   const struct {
     const char* file;
     const char* body;
-  } bases[] = {{"panda.xml", "panda_link0"}, {"kr5.xml", "kr5_base"}, {"yumi.xml", "yumi_body"}};
+  } bases[] = {{"panda.xml", "panda_link0"},
+               {"kr5.xml", "kr5_base"},
+               {"yumi.xml", "yumi_body"}};
   for (const auto& base : bases) {
     SCOPED_TRACE(base.file);
     Load(base.file);
@@ -521,7 +528,7 @@ std::vector<HandPose> HandComputedPoses() {
 TEST_F(BasePoseTest, FlangeAtZeroMatchesHandComputedPoses) {
   for (const HandPose& pose : HandComputedPoses()) {
     const RobotDescription& robot = models::RobotByName(pose.robot);
-    for (const std::string& file : {OwnFile(robot), std::string("scene.xml")}) {
+    for (const std::string& file : robot.model_files) {
       SCOPED_TRACE(std::string(pose.robot) + " in " + file);
       Load(file);
       mj_resetData(model_.get(), data_.get());  // qpos = qpos0 = 0

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "models/kinematics/elementary_transforms.h"
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "planning/collision_world.h"
 #include "planning/seed_task.h"
 #include "sim/mujoco_handles.h"

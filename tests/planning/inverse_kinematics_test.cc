@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "models/kinematics/elementary_transforms.h"
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "planning/inverse_kinematics.h"
 
 namespace testbed::planning {

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "models/kinematics/robot_catalog.h"
+#include "models/description/robot_catalog.h"
 #include "planning/time_parameterization.h"
 
 namespace testbed::planning {

@@ -13,7 +13,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "models/kinematics/robot_catalog.h"
+#include "models/kinematics/robot_description.h"
 #include "sim/laser_tracker.h"
 #include "sim/mujoco_handles.h"
 #include "sim/world_object.h"

@@ -1,0 +1,177 @@
+#include "models/description/robot_file.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "models/description/yaml_fields.h"
+#include "models/kinematics/elementary_transforms.h"
+
+namespace testbed::models {
+namespace {
+
+// The catalog's degrees: x · (π / 180), the same double as the former C++
+// tables' `x * kDeg` (and, for 90, 45 and 135, as π/2, π/4 and 3π/4).
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+double Scale(const std::string& suffix) { return suffix.starts_with("_deg") ? kDeg : 1.0; }
+
+// An angle given as `key_deg` or `key_rad`.
+double Angle(Fields& f, const std::string& key) {
+  std::string suffix;
+  const Field v = f.OneOf(key, "_deg", "_rad", &suffix);
+  return v.Number() * Scale(suffix);
+}
+
+// A per-joint angle vector given as `key_deg` or `key_rad` (`per` is "" or
+// "_s", "_s2" for rates).
+Eigen::VectorXd Angles(Fields& f, const std::string& key, const std::string& per, int n) {
+  std::string suffix;
+  const Field v = f.OneOf(key, "_deg" + per, "_rad" + per, &suffix);
+  return v.Vector(n) * Scale(suffix);
+}
+
+JointGeometry ReadJoint(const Field& row) {
+  Fields f(row);
+  JointGeometry j;
+  const Field convention = f.Required("convention");
+  const std::string c = convention.String();
+  if (c == "dh") {
+    j.convention = JointConvention::kDenavitHartenberg;
+  } else if (c == "mdh") {
+    j.convention = JointConvention::kModifiedDenavitHartenberg;
+  } else if (c == "hayati") {
+    j.convention = JointConvention::kHayati;
+  } else {
+    convention.Fail("expected dh, mdh or hayati, got '" + c + "'");
+  }
+  j.a_m = f.Required("a_m").Number();
+  j.alpha_rad = Angle(f, "alpha");
+  j.d_m = f.Required("d_m").Number();
+  j.theta_offset_rad = Angle(f, "theta");
+  if (j.convention == JointConvention::kHayati) j.beta_rad = Angle(f, "beta");
+  f.Finish();
+  return j;
+}
+
+// X from {position_m: [x, y, z], rpy_deg | rpy_rad: [r, p, y]}, applied as
+// Rx(r)·Ry(p)·Rz(y) (PoseFromXyzRpy). Zero angles give exactly the
+// translation, so that a tool offset is the same matrix as TransZ(d).
+Eigen::Isometry3d ReadPose(const Field& value) {
+  Fields f(value);
+  const Eigen::Vector3d p = f.Required("position_m").Vector(3);
+  std::string suffix;
+  const Field angles = f.OneOf("rpy", "_deg", "_rad", &suffix);
+  const Eigen::Vector3d rpy = angles.Vector(3) * Scale(suffix);
+  f.Finish();
+  if (rpy.isZero(0.0)) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = p;
+    return X;
+  }
+  return PoseFromXyzRpy(p, rpy);
+}
+
+void RequirePositive(const Field& where, const Eigen::VectorXd& v) {
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (!(v[i] > 0.0))
+      where.Fail("expected positive values, entry " + std::to_string(i) + " is not");
+  }
+}
+
+ControllerAngles ReadControllerAngles(const Field& value, int n) {
+  Fields f(value);
+  ControllerAngles c;
+  const Field sign = f.Required("sign");
+  c.sign = sign.Vector(n);
+  for (int i = 0; i < n; ++i) {
+    if (c.sign[i] != 1.0 && c.sign[i] != -1.0) sign.Fail("expected +1 or -1 per joint");
+  }
+  c.offset_rad = Angles(f, "offset", "", n);
+  f.Finish();
+  return c;
+}
+
+}  // namespace
+
+RobotDescription LoadRobotDescription(const std::string& path) {
+  Fields top(LoadYaml(path));
+  RobotDescription r;
+  r.source_file = path;
+  r.name = top.Required("name").String();
+
+  Fields kinematics(top.Required("kinematics"));
+  std::vector<JointGeometry> joints;
+  for (const Field& row : kinematics.Required("joints").Sequence())
+    joints.push_back(ReadJoint(row));
+  const int n = static_cast<int>(joints.size());
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_NT = Eigen::Isometry3d::Identity();
+  if (auto base = kinematics.Optional("base")) X_WB = ReadPose(*base);
+  if (auto tool = kinematics.Optional("tool")) X_NT = ReadPose(*tool);
+  kinematics.Finish();
+  r.chain = KinematicChain(std::move(joints), X_WB, X_NT);
+
+  const Field limits_field = top.Required("limits");
+  Fields limits(limits_field);
+  r.q_min_rad = Angles(limits, "q_min", "", n);
+  r.q_max_rad = Angles(limits, "q_max", "", n);
+  r.dq_max_rad_s = Angles(limits, "dq_max", "_s", n);
+  r.ddq_max_rad_s2 = Angles(limits, "ddq_max", "_s2", n);
+  const Field tau = limits.Required("tau_max_Nm");
+  r.tau_max_Nm = tau.Vector(n);
+  limits.Finish();
+  for (int i = 0; i < n; ++i) {
+    if (!(r.q_min_rad[i] < r.q_max_rad[i])) {
+      limits_field.Fail("joint " + std::to_string(i + 1) + ": q_min must be below q_max");
+    }
+  }
+  RequirePositive(limits_field, r.dq_max_rad_s);
+  RequirePositive(limits_field, r.ddq_max_rad_s2);
+  RequirePositive(tau, r.tau_max_Nm);
+
+  std::string suffix;
+  const Field home = top.OneOf("home", "_deg", "_rad", &suffix);
+  r.q_home_rad = home.Vector(n) * Scale(suffix);
+  for (int i = 0; i < n; ++i) {
+    if (r.q_home_rad[i] < r.q_min_rad[i] || r.q_home_rad[i] > r.q_max_rad[i]) {
+      home.Fail("joint " + std::to_string(i + 1) + " is outside the limits");
+    }
+  }
+
+  Fields servo(top.Required("servo"));
+  const Field kp = servo.Required("kp_Nm_per_rad");
+  const Field kd = servo.Required("kd_Nms_per_rad");
+  r.kp_Nm_per_rad = kp.Vector(n);
+  r.kd_Nms_per_rad = kd.Vector(n);
+  servo.Finish();
+  RequirePositive(kp, r.kp_Nm_per_rad);
+  RequirePositive(kd, r.kd_Nms_per_rad);
+
+  Fields mjcf(top.Required("mjcf"));
+  r.model_files = [&] {
+    std::vector<std::string> files;
+    for (const Field& f : mjcf.Required("model_files").Sequence()) files.push_back(f.String());
+    return files;
+  }();
+  r.base_body = mjcf.Required("base_body").String();
+  r.flange_site = mjcf.Required("flange_site").String();
+  r.link_bodies = mjcf.Required("link_bodies").Strings(n);
+  r.joint_names = mjcf.Required("joints").Strings(n);
+  r.actuator_names = mjcf.Required("actuators").Strings(n);
+  if (auto sites = mjcf.Optional("reflector_sites")) {
+    for (const Field& s : sites->Sequence()) r.reflector_sites.push_back(s.String());
+  }
+  mjcf.Finish();
+
+  if (auto conventions = top.Optional("controller_angles")) {
+    Fields named(*conventions);
+    for (const std::string& key : conventions->Keys()) {
+      r.controller_angles[key] = ReadControllerAngles(named.Required(key), n);
+    }
+    named.Finish();
+  }
+  top.Finish();
+  return r;
+}
+
+}  // namespace testbed::models
