@@ -1,35 +1,6 @@
 #include "runner/run/robot_servo.h"
 
-#include <stdexcept>
-
 namespace testbed::runner {
-namespace {
-
-Eigen::VectorXd Vec(std::initializer_list<double> v) {
-  Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index i = 0;
-  for (double x : v) out[i++] = x;
-  return out;
-}
-
-}  // namespace
-
-void DefaultJointGains(const std::string& robot, Eigen::VectorXd* kp, Eigen::VectorXd* kd) {
-  // Stiff enough for sub-milliradian tracking with gravity feedforward, and
-  // well inside the 1 kHz stability limit of each joint's inertia.
-  if (robot == "panda") {
-    *kp = Vec({600, 600, 600, 600, 250, 150, 50});
-    *kd = Vec({50, 50, 50, 50, 30, 25, 15});
-  } else if (robot == "kr5") {
-    *kp = Vec({2000, 2000, 1500, 300, 300, 100});
-    *kd = Vec({120, 120, 90, 20, 20, 8});
-  } else if (robot == "yumi_right" || robot == "yumi_left") {
-    *kp = Vec({400, 400, 300, 300, 100, 100, 50});
-    *kd = Vec({30, 30, 20, 20, 8, 8, 4});
-  } else {
-    throw std::invalid_argument("no default gains for robot '" + robot + "'");
-  }
-}
 
 RobotServo::RobotServo(const sim::RobotBinding& robot, const std::string& nominal_mjcf)
     : robot_(&robot), dynamics_(nominal_mjcf, *robot.description) {
@@ -46,7 +17,9 @@ RobotServo::RobotServo(const sim::RobotBinding& robot, const std::string& nomina
 void RobotServo::Configure(const Eigen::VectorXd& kp, const Eigen::VectorXd& kd,
                            Feedforward feedforward) {
   control::JointPdController::Options options;
-  DefaultJointGains(robot_->description->name, &options.kp_Nm_per_rad, &options.kd_Nms_per_rad);
+  // The description's gains (models/robots/<name>.yaml, servo:).
+  options.kp_Nm_per_rad = robot_->description->kp_Nm_per_rad;
+  options.kd_Nms_per_rad = robot_->description->kd_Nms_per_rad;
   if (kp.size() > 0) options.kp_Nm_per_rad = kp;
   if (kd.size() > 0) options.kd_Nms_per_rad = kd;
   options.tau_max_Nm = robot_->description->tau_max_Nm;

@@ -16,9 +16,6 @@
 
 namespace testbed::runner {
 
-/// Default joint gains per robot (N·m/rad, N·m·s/rad), tuned for 1 kHz.
-void DefaultJointGains(const std::string& robot, Eigen::VectorXd* kp, Eigen::VectorXd* kd);
-
 class RobotServo {
  public:
   /// `nominal_mjcf`: the model file the controller believes in (no injected
@@ -27,7 +24,7 @@ class RobotServo {
 
   const sim::RobotBinding& robot() const { return *robot_; }
 
-  /// Replaces gains (empty vectors restore the defaults) and feedforward.
+  /// Replaces gains (empty vectors restore the description's) and feedforward.
   void Configure(const Eigen::VectorXd& kp, const Eigen::VectorXd& kd, Feedforward feedforward);
   /// Holds the robot where it is now, at rest.
   void HoldCurrent(const sim::World& world);
