@@ -56,12 +56,6 @@ void AccelerationInterval(const Eigen::VectorXd& d1, const Eigen::VectorXd& d2,
 
 }  // namespace
 
-Eigen::VectorXd PandaAccelerationLimits() {
-  Eigen::VectorXd a(7);
-  a << 15.0, 7.5, 10.0, 12.5, 15.0, 20.0, 20.0;
-  return a;
-}
-
 void DifferentiateSamples(const std::vector<Eigen::VectorXd>& q, double dt_s,
                           std::vector<Eigen::VectorXd>* dq, std::vector<Eigen::VectorXd>* ddq) {
   auto gradient = [dt_s](const std::vector<Eigen::VectorXd>& f, std::vector<Eigen::VectorXd>* out) {

@@ -12,9 +12,6 @@
 
 namespace testbed::planning {
 
-/// Franka Emika's published joint acceleration limits (rad/s²).
-Eigen::VectorXd PandaAccelerationLimits();
-
 /// Joint positions sampled every dt_s from rest to rest.
 struct SampledTrajectory {
   double dt_s = 0.01;

@@ -36,10 +36,6 @@ std::vector<std::string> Metrics() {
 std::unique_ptr<Step> ParsePlanJointPath(MapReader& r, const Scenario& scenario) {
   PlanJointPathConfig step;
   step.robot = ReadScenarioRobot(r, scenario);
-  if (step.robot != "panda") {
-    r.Required("robot").Fail("plan_joint_path knows acceleration limits for the panda only, got '" +
-                             step.robot + "'");
-  }
   step.start_m = r.Required("start_m").AsVector(3, Range::Between(-5, 5));
   step.goal_m = r.Required("goal_m").AsVector(3, Range::Between(-5, 5));
   if (auto rpy = r.Optional("ee_rpy_rad"))
@@ -200,9 +196,9 @@ void PlanJointPathStep::Run(const std::string& step_name, RunContext& context) c
 
   planning::TimeParameterizationOptions timing_options;
   timing_options.dt_s = step.dt_s;
-  const planning::TimeParameterizationResult timed = planning::TimeParameterize(
-      smooth, step.velocity_scale * robot.dq_max_rad_s,
-      step.acceleration_scale * planning::PandaAccelerationLimits(), timing_options);
+  const planning::TimeParameterizationResult timed =
+      planning::TimeParameterize(smooth, step.velocity_scale * robot.dq_max_rad_s,
+                                 step.acceleration_scale * robot.ddq_max_rad_s2, timing_options);
 
   PlannedMotion motion{step.robot,      chain,     timed.trajectory, {}, step.start_m, step.goal_m,
                        collision_model, obstacles, robot.q_home_rad};

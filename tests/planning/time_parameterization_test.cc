@@ -30,7 +30,7 @@ TEST(DifferentiateSamplesTest, CentralDifferencesOfAQuadraticAreExact) {
 
 TEST(TimeParameterizationTest, StraightMoveTakesTheTrapezoidalTime) {
   const Eigen::VectorXd v = models::Panda().dq_max_rad_s;
-  const Eigen::VectorXd a = PandaAccelerationLimits();
+  const Eigen::VectorXd a = models::Panda().ddq_max_rad_s2;
   // Joint 2 alone moves 1.5 rad: v = 2.175 rad/s, a = 7.5 rad/s² → cruise,
   // T = L/v + v/a = 0.9797 s at the planning margin's 95 % of the limits:
   // T = L/(0.95 v) + v/a (the 0.95 cancels in v/a).
@@ -45,7 +45,7 @@ TEST(TimeParameterizationTest, StraightMoveTakesTheTrapezoidalTime) {
 
 TEST(TimeParameterizationTest, RandomPathsRespectTheLimitsRestToRest) {
   const models::RobotDescription& panda = models::Panda();
-  const Eigen::VectorXd a = PandaAccelerationLimits();
+  const Eigen::VectorXd a = models::Panda().ddq_max_rad_s2;
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int trial = 0; trial < 20; ++trial) {
