@@ -140,9 +140,9 @@ std::vector<std::string> Metrics() {
 Eigen::VectorXd ReadVectorDeg(const YamlValue& v, int n) { return v.AsVector(n) * kDeg; }
 
 // One sweep per joint, in joint order; angles in the given convention
-// (`sign`), checked against the joint limits.
+// (`angles`, mapped to the table's), checked against the joint limits.
 std::vector<SweepSpec> ParseSweeps(const YamlValue& sweeps, const models::RobotDescription& d,
-                                   const Eigen::VectorXd& sign) {
+                                   const models::ControllerAngles& angles) {
   const int n = d.num_joints();
   std::vector<SweepSpec> out;
   const std::vector<YamlValue> items = sweeps.AsSequence();
@@ -156,8 +156,9 @@ std::vector<SweepSpec> ParseSweeps(const YamlValue& sweeps, const models::RobotD
     const YamlValue joint = s.Required("joint");
     if (joint.AsInteger() != j + 1)
       joint.Fail("expected joint " + std::to_string(j + 1) + " (sweeps in joint order)");
-    sw.start_rad = s.Required("start_deg").AsNumber() * kDeg * sign[j];
-    sw.end_rad = s.Required("end_deg").AsNumber() * kDeg * sign[j];
+    sw.start_rad =
+        angles.sign[j] * (s.Required("start_deg").AsNumber() * kDeg) + angles.offset_rad[j];
+    sw.end_rad = angles.sign[j] * (s.Required("end_deg").AsNumber() * kDeg) + angles.offset_rad[j];
     const YamlValue points = s.Required("points");
     sw.points = static_cast<int>(points.AsInteger(Range::Between(1, 10000)));
     for (const double q : {sw.start_rad, sw.end_rad}) {
@@ -170,7 +171,7 @@ std::vector<SweepSpec> ParseSweeps(const YamlValue& sweeps, const models::RobotD
     }
     sw.hold_rad = d.q_home_rad;
     if (auto hold = s.Optional("hold_deg")) {
-      sw.hold_rad = ReadVectorDeg(*hold, n).cwiseProduct(sign);
+      sw.hold_rad = angles.ToTable(ReadVectorDeg(*hold, n));
       for (int i = 0; i < j; ++i) {
         if (std::abs(sw.hold_rad[i] - d.q_home_rad[i]) > 1e-9) {
           hold->Fail("joint " + std::to_string(i + 1) +
@@ -194,20 +195,24 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
   c.tracker = ReadSensorName(r, scenario, "tracker");
   c.target_site =
       r.String("target_site", d.reflector_sites.empty() ? "" : d.reflector_sites.front());
-  // Angle convention of the sweeps: the table's θ, or KUKA's controller
-  // angles A (θ2 = −A2, θ3 = −A3 for the KR5, see models/robots/kr5.yaml).
-  Eigen::VectorXd sign = Eigen::VectorXd::Ones(n);
+  // Angle convention of the sweeps: the table's θ, or one of the robot's
+  // controller conventions (its description's controller_angles, e.g. the
+  // KR5's kuka_controller: θ2 = −A2, θ3 = −A3).
+  models::ControllerAngles angles{Eigen::VectorXd::Ones(n), Eigen::VectorXd::Zero(n)};
   const std::string convention = r.String("angles", "table");
-  if (convention == "kuka_controller") {
-    if (c.robot != "kr5") r.Required("angles").Fail("kuka_controller angles are the KR5's");
-    sign[1] = -1.0;
-    sign[2] = -1.0;
-  } else if (convention != "table") {
-    r.Required("angles").Fail("expected 'table' or 'kuka_controller', got '" + convention + "'");
+  if (convention != "table") {
+    const auto it = d.controller_angles.find(convention);
+    if (it == d.controller_angles.end()) {
+      std::string choices = "'table'";
+      for (const auto& [name, unused] : d.controller_angles) choices += ", '" + name + "'";
+      r.Required("angles").Fail("expected one of the " + c.robot + "'s conventions (" + choices +
+                                "), got '" + convention + "'");
+    }
+    angles = it->second;
   }
-  c.sweeps = ParseSweeps(r.Required("sweeps"), d, sign);
+  c.sweeps = ParseSweeps(r.Required("sweeps"), d, angles);
   if (auto validation = r.Optional("validation_sweeps")) {
-    c.validation_sweeps = ParseSweeps(*validation, d, sign);
+    c.validation_sweeps = ParseSweeps(*validation, d, angles);
   }
   c.runs = static_cast<int>(r.Integer("runs", 1, Range::Between(1, 100)));
   c.speed_fraction = r.Number("speed_percent", 3.0, Range::Between(0.01, 100)) / 100.0;
