@@ -489,6 +489,48 @@ def yumi_arm_spec(side):
     )
 
 
+def ur5e_spec():
+    robot = load_robot("ur5e")
+    j = robot["joints"]
+    d1, a2, a3, d4, d5, d6 = (j[0]["d"], j[1]["a"], j[2]["a"], j[3]["d"],
+                              j[4]["d"], j[5]["d"])
+    # Standard DH collapses the arm's sideways offsets along the parallel
+    # axes 2, 3, 4 into d4: the upper arm runs `side` along axis 2 (beside
+    # the base column, as on the robot), the forearm back in the arm plane.
+    side = 0.12
+    return dict(
+        robot, cls="ur5e",
+        base_caps=[((0, 0, 0.08), (0, 0, 0.09), 0.075)],  # base flange, 149 mm
+        # 20.6 kg robot (UR5e specification) minus the six links below.
+        base_mass=2.9,
+        base_comment=("welded to the world; the UR5e's 20.6 kg less Universal "
+                      "Robots' six link masses, inertia from its capsule"),
+        joint_class=["ur5e"] * 3 + ["ur5e_wrist"] * 3,
+        reflectors=flange_reflectors(robot["reflector_sites"]),
+        caps=[
+            # shoulder: column along z1 = axis 1 up to the shoulder joint,
+            # then the joint 2 housing along axis 2 (-y of this frame)
+            [((0, 0, 0.13), (0, 0, d1), 0.06),
+             ((0, 0, d1), (0, -side, d1), 0.06)],
+            # upper arm along -x2 (a2 < 0), `side` along axis 2
+            [((0, 0, side), (a2, 0, side), 0.055)],
+            # forearm: elbow housing along axis 3, the tube along -x3 (a3 < 0)
+            [((0, 0, 0), (0, 0, side), 0.05),
+             ((-0.06, 0, 0), (a3, 0, 0), 0.04)],
+            # wrist 1 housing along axis 4 out to the wrist 2 axis (d4)
+            [((0, 0, 0), (0, 0, d4 - 0.045), 0.045)],
+            # wrist 2 housing along z5 out to the wrist 3 axis (d5)
+            [((0, 0, 0.02), (0, 0, d5 - 0.045), 0.045)],
+            # wrist 3: flange stub along z6 (flange at d6)
+            [((0, 0, 0.03), (0, 0, d6 - 0.015), 0.04)],
+        ],
+        # Universal Robots' published link masses (same article, kg); their
+        # inertia is spread over the capsules (an estimate).
+        masses=[3.761, 8.058, 2.846, 1.37, 1.3, 0.365],
+        rgba="0.78 0.82 0.86 1", base_rgba="0.22 0.42 0.62 1",
+    )
+
+
 YUMI_TORSO_CAPS = [((-0.03, -0.15, 0.08), (-0.03, 0.15, 0.08), 0.08),  # foot
                    ((-0.03, 0, 0.12), (-0.03, 0, 0.36), 0.12)]          # body
 YUMI_TORSO_MASS = 20.8  # 38 kg robot - 2 x (8.1 kg arm + 0.5 kg mount)
@@ -849,6 +891,7 @@ def main():
     panda = panda_spec()
     kr5 = kr5_spec()
     yumi_r, yumi_l = yumi_arm_spec("r"), yumi_arm_spec("l")
+    ur5e = ur5e_spec()
 
     # --- chains
     write("panda/chain.xml", chain_file(
@@ -859,6 +902,10 @@ def main():
         "KUKA KR5 sixx R650 kinematic tree, rooted at kr5_base (the chain "
         "base; its origin is on the floor, joint 1 axis = z)",
         base_body(kr5)))
+    write("ur5e/chain.xml", chain_file(
+        "Universal Robots UR5e kinematic tree, rooted at ur5e_base (the chain "
+        "base; its origin is on the floor, joint 1 axis = z)",
+        base_body(ur5e)))
     # The bare arms (yumi/chain.xml, in yumi.xml and scene.xml) and the right
     # arm carrying seed 004's camera platform (yumi/chain_platform.xml and
     # yumi/common_platform.xml with its rangefinders, in yumi_head.xml): the
@@ -894,6 +941,9 @@ def main():
     write("kr5/common.xml", common_file(
         "kr5", "KUKA KR5 sixx R650", [kr5], (1.0, 0.3), (0.1, 0.05),
         kr5["rgba"], kr5["base_rgba"]))
+    write("ur5e/common.xml", common_file(
+        "ur5e", "Universal Robots UR5e", [ur5e], (0.5, 0.2), (0.1, 0.05),
+        ur5e["rgba"], ur5e["base_rgba"]))
     write("yumi/common.xml", common_file(
         "yumi", "ABB YuMi IRB 14000 (both arms)", [yumi_r_bare, yumi_l],
         (0.3, 0.1), (0.05, 0.02), yumi_r["rgba"], yumi_r["base_rgba"]))
@@ -907,13 +957,18 @@ def main():
         "panda": ((2.0, 1.2, 1.4), (0.2, 0, 0.5)),
         "kr5": ((1.8, 1.1, 1.2), (0.2, 0, 0.4)),
         "yumi": ((1.6, 0.9, 1.1), (0.2, 0, 0.45)),
+        "ur5e": ((2.0, 1.2, 1.3), (0.2, 0, 0.45)),
     }
+    # Robots without a place in scene.xml get their own view camera here.
+    own_view = {"ur5e": ((1.6, -1.3, 1.1), (0.25, -0.1, 0.4))}
     for robot, (eye, target) in standalone.items():
         lines = world_preamble(robot)
         lines.append(f'  <include file="{robot}/common.xml"/>')
         lines.append("  <worldbody>")
         lines += indent(world_lights_floor(3), 4)
         lines.append("    " + camera("overview", eye, target))
+        if robot in own_view:
+            lines.append("    " + camera(robot + "_view", *own_view[robot]))
         lines.append("    <!-- Chain base at the world origin. -->")
         lines.append(f'    <include file="{robot}/chain.xml"/>')
         lines += ["  </worldbody>", "</mujoco>"]
@@ -964,7 +1019,7 @@ def main():
     write("yumi_head.xml", lines)
 
     if "--check" in sys.argv:
-        check([panda, kr5, yumi_r, yumi_l])
+        check([panda, kr5, yumi_r, yumi_l, ur5e])
 
 
 # ---------------------------------------------------------------------------

@@ -168,7 +168,7 @@ TEST(RobotCatalogTest, UnknownRobotNamesTheChoices) {
     RobotByName("ur5");
     FAIL() << "expected an exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("kr5, panda, yumi_left, yumi_right"),
+    EXPECT_NE(std::string(e.what()).find("kr5, panda, ur5e, yumi_left, yumi_right"),
               std::string::npos);
   }
 }

@@ -442,7 +442,8 @@ TEST_F(BasePoseTest, StandaloneBasesSitAtTheWorldOrigin) {
     const char* body;
   } bases[] = {{"panda.xml", "panda_link0"},
                {"kr5.xml", "kr5_base"},
-               {"yumi.xml", "yumi_body"}};
+               {"yumi.xml", "yumi_body"},
+               {"ur5e.xml", "ur5e_base"}};
   for (const auto& base : bases) {
     SCOPED_TRACE(base.file);
     Load(base.file);
@@ -522,6 +523,15 @@ std::vector<HandPose> HandComputedPoses() {
   R.setIdentity();
   poses.push_back({"yumi_right", {-0.0135, 0.0, 0.6535}, R});
   poses.push_back({"yumi_left", {-0.0135, 0.0, 0.6535}, R});
+  // UR5e (DH, Universal Robots' table): the arm lies stretched along -x,
+  // x = a2 + a3 = -0.425 - 0.3922 = -0.8172; the wrist offsets go sideways
+  // and down, y = -(d4 + d6) = -0.2329, z = d1 - d5 = 0.1625 - 0.0997 =
+  // 0.0628; alpha1 = alpha4 = pi/2 and alpha5 = -pi/2 leave the flange x
+  // along +x, y along +z and z along -y.
+  R << 1, 0, 0,  //
+      0, 0, -1,  //
+      0, 1, 0;
+  poses.push_back({"ur5e", {-0.8172, -0.2329, 0.0628}, R});
   return poses;
 }
 

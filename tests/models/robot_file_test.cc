@@ -1,6 +1,7 @@
 // The robot description files: the strict reader (models/description/)
 // rejects malformed files with file:line:column and the key, reads a valid
-// one exactly, and the catalog serves every bundled file.
+// one exactly, and the bundled files give the seed tables and a UR5e whose
+// forward kinematics matches a hand computation from Universal Robots' table.
 
 #include <cmath>
 #include <filesystem>
@@ -128,6 +129,51 @@ TEST(RobotCatalogTest, OnlyTheKr5DeclaresKukaControllerAngles) {
   EXPECT_NEAR(theta[2], -90, 1e-12);  // θ3 = −A3
   EXPECT_NEAR(theta[5], 40, 1e-12);
   EXPECT_TRUE(Panda().controller_angles.empty());
+}
+
+// Universal Robots' published UR5e table, limits and masses' companions.
+TEST(RobotCatalogTest, Ur5eFollowsUniversalRobotsTable) {
+  const RobotDescription& ur = RobotByName("ur5e");
+  ASSERT_EQ(ur.num_joints(), 6);
+  const auto& j = ur.chain.joints();
+  EXPECT_EQ(j[0].d_m, 0.1625);
+  EXPECT_EQ(j[1].a_m, -0.425);
+  EXPECT_EQ(j[2].a_m, -0.3922);
+  EXPECT_EQ(j[3].d_m, 0.1333);
+  EXPECT_EQ(j[4].d_m, 0.0997);
+  EXPECT_EQ(j[5].d_m, 0.0996);
+  const double alpha[6] = {std::numbers::pi / 2,  0, 0, std::numbers::pi / 2,
+                           -std::numbers::pi / 2, 0};
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(j[i].convention, JointConvention::kDenavitHartenberg);
+    EXPECT_EQ(j[i].alpha_rad, alpha[i]) << i;
+    EXPECT_EQ(j[i].theta_offset_rad, 0.0);
+    EXPECT_NEAR(ur.q_max_rad[i], 2 * std::numbers::pi, 1e-15);
+    EXPECT_NEAR(ur.dq_max_rad_s[i], std::numbers::pi, 1e-15);
+    EXPECT_EQ(ur.tau_max_Nm[i], i < 3 ? 150.0 : 28.0);
+  }
+}
+
+// Flange poses worked out by hand from the DH table (not with
+// KinematicChain): at q = 0 the arm lies stretched along −x, so
+// p = (a2 + a3, −(d4 + d6), d1 − d5) = (−0.8172, −0.2329, 0.0628) m with the
+// flange z along −y (UR's well-known zero pose); at home (0, −90°, −90°,
+// −90°, 90°, 0) the upper arm stands up (elbow at z = d1 − a2 = 0.5875), the
+// forearm points along +x (wrist 1 at x = −a3 = 0.3922), d4 goes to −y, d5
+// along +x and d6 down: p = (0.4919, −0.1333, 0.4879) m, flange z = −z.
+TEST(RobotCatalogTest, Ur5eForwardKinematicsMatchesHandComputation) {
+  const RobotDescription& ur = RobotByName("ur5e");
+  const Eigen::Isometry3d X0 = ur.chain.ToolPose(Eigen::VectorXd::Zero(6));
+  EXPECT_TRUE(MatricesNear(Eigen::Vector3d(-0.8172, -0.2329, 0.0628), X0.translation(), 1e-12));
+  Eigen::Matrix3d R0;
+  R0 << 1, 0, 0,  //
+      0, 0, -1,   //
+      0, 1, 0;
+  EXPECT_TRUE(MatricesNear(R0, X0.linear(), 1e-12));
+
+  const Eigen::Isometry3d Xh = ur.chain.ToolPose(ur.q_home_rad);
+  EXPECT_TRUE(MatricesNear(Eigen::Vector3d(0.4919, -0.1333, 0.4879), Xh.translation(), 1e-12));
+  EXPECT_TRUE(MatricesNear(Eigen::Vector3d(0, 0, -1), Xh.linear().col(2), 1e-12));
 }
 
 }  // namespace
