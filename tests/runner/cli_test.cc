@@ -90,6 +90,9 @@ INSTANTIATE_TEST_SUITE_P(
                      "validation_sweep_outside_limits.yaml:23:9: steps[0].validation_sweeps[0]: "
                      "joint 1 angle 200.00 deg (table convention) is outside the limits "
                      "[-170.0, 170.0]"},
+        BadInputCase{"unknown_controller_angles.yaml",
+                     "unknown_controller_angles.yaml:12:13: steps[0].angles: expected one of the "
+                     "kr5's conventions ('table', 'kuka_controller'), got 'fanuc_controller'"},
         BadInputCase{"unknown_metric.yaml",
                      "unknown_metric.yaml:12:3: expect.track.speed_of_light: step 'track' "
                      "(track_joint_trajectory) has no metric 'speed_of_light'"},
