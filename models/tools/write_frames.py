@@ -313,7 +313,7 @@ GAZ_2019 = [
 ]
 
 
-def gaz_inertial(i):
+def gaz_inertial(i, d):
     """Gaz et al.'s link i+1 in body i+1's frame.
 
     Body i+1's frame (frame rule above) is Franka's link frame i+1 moved by
@@ -322,7 +322,6 @@ def gaz_inertial(i):
     the inertia tensor is unchanged and the COM's z grows by d_i.
     """
     mass, gaz_com, full = GAZ_2019[i]
-    d = load_robot("panda")["joints"][i]["d"]
     com = (gaz_com[0], gaz_com[1], gaz_com[2] + d)
     shift = "" if d == 0 else (f"; COM z = Gaz's {num(gaz_com[2])} + d{i + 1} "
                                f"({num(d)}) since this frame is Tz(-d{i + 1}) "
@@ -582,7 +581,7 @@ def arm_bodies(spec):
         body.append(f"<body {attrs}>")
         inner = []
         if spec["masses"] is None:
-            inner += gaz_inertial(i)
+            inner += gaz_inertial(i, j["d"])
         else:
             com, inertia = lump(spec["caps"][i], spec["masses"][i])
             inner += inertial_xml(spec["masses"][i], com, inertia)
