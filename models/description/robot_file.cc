@@ -15,6 +15,13 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 double Scale(const std::string& suffix) { return suffix.starts_with("_deg") ? kDeg : 1.0; }
 
+void RequirePositive(const Field& where, const Eigen::VectorXd& v) {
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (!(v[i] > 0.0))
+      where.Fail("expected positive values, entry " + std::to_string(i) + " is not");
+  }
+}
+
 // An angle given as `key_deg` or `key_rad`.
 double Angle(Fields& f, const std::string& key) {
   std::string suffix;
@@ -23,11 +30,14 @@ double Angle(Fields& f, const std::string& key) {
 }
 
 // A per-joint angle vector given as `key_deg` or `key_rad` (`per` is "" or
-// "_s", "_s2" for rates).
-Eigen::VectorXd Angles(Fields& f, const std::string& key, const std::string& per, int n) {
+// "_s", "_s2" for rates), optionally required to be positive.
+Eigen::VectorXd Angles(Fields& f, const std::string& key, const std::string& per, int n,
+                       bool positive = false) {
   std::string suffix;
   const Field v = f.OneOf(key, "_deg" + per, "_rad" + per, &suffix);
-  return v.Vector(n) * Scale(suffix);
+  const Eigen::VectorXd out = v.Vector(n) * Scale(suffix);
+  if (positive) RequirePositive(v, out);
+  return out;
 }
 
 JointGeometry ReadJoint(const Field& row) {
@@ -71,13 +81,6 @@ Eigen::Isometry3d ReadPose(const Field& value) {
   return PoseFromXyzRpy(p, rpy);
 }
 
-void RequirePositive(const Field& where, const Eigen::VectorXd& v) {
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    if (!(v[i] > 0.0))
-      where.Fail("expected positive values, entry " + std::to_string(i) + " is not");
-  }
-}
-
 ControllerAngles ReadControllerAngles(const Field& value, int n) {
   Fields f(value);
   ControllerAngles c;
@@ -91,6 +94,65 @@ ControllerAngles ReadControllerAngles(const Field& value, int n) {
   return c;
 }
 
+// kinematics: the joint table and the base and tool transforms.
+KinematicChain ReadKinematics(const Field& value) {
+  Fields f(value);
+  std::vector<JointGeometry> joints;
+  for (const Field& row : f.Required("joints").Sequence()) joints.push_back(ReadJoint(row));
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_NT = Eigen::Isometry3d::Identity();
+  if (auto base = f.Optional("base")) X_WB = ReadPose(*base);
+  if (auto tool = f.Optional("tool")) X_NT = ReadPose(*tool);
+  f.Finish();
+  return KinematicChain(std::move(joints), X_WB, X_NT);
+}
+
+void ReadLimits(const Field& value, RobotDescription* r) {
+  const int n = r->num_joints();
+  Fields f(value);
+  r->q_min_rad = Angles(f, "q_min", "", n);
+  r->q_max_rad = Angles(f, "q_max", "", n);
+  r->dq_max_rad_s = Angles(f, "dq_max", "_s", n, true);
+  r->ddq_max_rad_s2 = Angles(f, "ddq_max", "_s2", n, true);
+  const Field tau = f.Required("tau_max_Nm");
+  r->tau_max_Nm = tau.Vector(n);
+  RequirePositive(tau, r->tau_max_Nm);
+  f.Finish();
+  for (int i = 0; i < n; ++i) {
+    if (!(r->q_min_rad[i] < r->q_max_rad[i])) {
+      value.Fail("joint " + std::to_string(i + 1) + ": q_min must be below q_max");
+    }
+  }
+}
+
+void ReadServo(const Field& value, RobotDescription* r) {
+  Fields f(value);
+  const Field kp = f.Required("kp_Nm_per_rad");
+  const Field kd = f.Required("kd_Nms_per_rad");
+  r->kp_Nm_per_rad = kp.Vector(r->num_joints());
+  r->kd_Nms_per_rad = kd.Vector(r->num_joints());
+  RequirePositive(kp, r->kp_Nm_per_rad);
+  RequirePositive(kd, r->kd_Nms_per_rad);
+  f.Finish();
+}
+
+void ReadMjcfNames(const Field& value, RobotDescription* r) {
+  const int n = r->num_joints();
+  Fields f(value);
+  for (const Field& file : f.Required("model_files").Sequence()) {
+    r->model_files.push_back(file.String());
+  }
+  r->base_body = f.Required("base_body").String();
+  r->flange_site = f.Required("flange_site").String();
+  r->link_bodies = f.Required("link_bodies").Strings(n);
+  r->joint_names = f.Required("joints").Strings(n);
+  r->actuator_names = f.Required("actuators").Strings(n);
+  if (auto sites = f.Optional("reflector_sites")) {
+    for (const Field& s : sites->Sequence()) r->reflector_sites.push_back(s.String());
+  }
+  f.Finish();
+}
+
 }  // namespace
 
 RobotDescription LoadRobotDescription(const std::string& path) {
@@ -98,36 +160,9 @@ RobotDescription LoadRobotDescription(const std::string& path) {
   RobotDescription r;
   r.source_file = path;
   r.name = top.Required("name").String();
-
-  Fields kinematics(top.Required("kinematics"));
-  std::vector<JointGeometry> joints;
-  for (const Field& row : kinematics.Required("joints").Sequence())
-    joints.push_back(ReadJoint(row));
-  const int n = static_cast<int>(joints.size());
-  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-  Eigen::Isometry3d X_NT = Eigen::Isometry3d::Identity();
-  if (auto base = kinematics.Optional("base")) X_WB = ReadPose(*base);
-  if (auto tool = kinematics.Optional("tool")) X_NT = ReadPose(*tool);
-  kinematics.Finish();
-  r.chain = KinematicChain(std::move(joints), X_WB, X_NT);
-
-  const Field limits_field = top.Required("limits");
-  Fields limits(limits_field);
-  r.q_min_rad = Angles(limits, "q_min", "", n);
-  r.q_max_rad = Angles(limits, "q_max", "", n);
-  r.dq_max_rad_s = Angles(limits, "dq_max", "_s", n);
-  r.ddq_max_rad_s2 = Angles(limits, "ddq_max", "_s2", n);
-  const Field tau = limits.Required("tau_max_Nm");
-  r.tau_max_Nm = tau.Vector(n);
-  limits.Finish();
-  for (int i = 0; i < n; ++i) {
-    if (!(r.q_min_rad[i] < r.q_max_rad[i])) {
-      limits_field.Fail("joint " + std::to_string(i + 1) + ": q_min must be below q_max");
-    }
-  }
-  RequirePositive(limits_field, r.dq_max_rad_s);
-  RequirePositive(limits_field, r.ddq_max_rad_s2);
-  RequirePositive(tau, r.tau_max_Nm);
+  r.chain = ReadKinematics(top.Required("kinematics"));
+  const int n = r.num_joints();
+  ReadLimits(top.Required("limits"), &r);
 
   std::string suffix;
   const Field home = top.OneOf("home", "_deg", "_rad", &suffix);
@@ -138,31 +173,8 @@ RobotDescription LoadRobotDescription(const std::string& path) {
     }
   }
 
-  Fields servo(top.Required("servo"));
-  const Field kp = servo.Required("kp_Nm_per_rad");
-  const Field kd = servo.Required("kd_Nms_per_rad");
-  r.kp_Nm_per_rad = kp.Vector(n);
-  r.kd_Nms_per_rad = kd.Vector(n);
-  servo.Finish();
-  RequirePositive(kp, r.kp_Nm_per_rad);
-  RequirePositive(kd, r.kd_Nms_per_rad);
-
-  Fields mjcf(top.Required("mjcf"));
-  r.model_files = [&] {
-    std::vector<std::string> files;
-    for (const Field& f : mjcf.Required("model_files").Sequence()) files.push_back(f.String());
-    return files;
-  }();
-  r.base_body = mjcf.Required("base_body").String();
-  r.flange_site = mjcf.Required("flange_site").String();
-  r.link_bodies = mjcf.Required("link_bodies").Strings(n);
-  r.joint_names = mjcf.Required("joints").Strings(n);
-  r.actuator_names = mjcf.Required("actuators").Strings(n);
-  if (auto sites = mjcf.Optional("reflector_sites")) {
-    for (const Field& s : sites->Sequence()) r.reflector_sites.push_back(s.String());
-  }
-  mjcf.Finish();
-
+  ReadServo(top.Required("servo"), &r);
+  ReadMjcfNames(top.Required("mjcf"), &r);
   if (auto conventions = top.Optional("controller_angles")) {
     Fields named(*conventions);
     for (const std::string& key : conventions->Keys()) {
