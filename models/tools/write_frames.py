@@ -1,14 +1,17 @@
 #!/usr/bin/env python3
-"""Writes the testbed's MJCF models (python3 standard library only).
+"""Writes the testbed's MJCF models (python3 with python3-yaml).
 
     python3 models/tools/write_frames.py          # rewrites models/*.xml
     python3 models/tools/write_frames.py --check  # also prints q = 0 poses and
                                                   # capsule clearances
 
 Every number that ties MuJoCo's kinematics to the project's nominal chains is
-computed here from the same tables as models/kinematics/robot_catalog.cc, so
-the two cannot drift apart silently (tests/models/mujoco_agreement_test.cc
-proves agreement to 1e-9 m / 1e-9 rad). Edit this script, not the XML.
+computed here from the robot description files models/robots/<name>.yaml,
+which the C++ catalog (models/description/) reads too, so the two cannot
+drift apart (tests/models/mujoco_agreement_test.cc proves agreement to
+1e-9 m / 1e-9 rad). Tables, limits and names: edit the description files;
+collision capsules, masses, reflector placements and scenes: edit this
+script. Never edit the XML.
 
 Frame rule. KinematicChain splits joint i (0-based) as
     A_i(q) = before_i · Rz(q_i + theta_offset_i) · after_i
@@ -33,6 +36,8 @@ fewer digits where they suffice); |x| < 1e-15 is written as 0.
 import math
 import os
 import sys
+
+import yaml  # Debian: python3-yaml
 
 DEG = math.pi / 180.0
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -142,19 +147,8 @@ def vec(v):
 
 
 # ---------------------------------------------------------------------------
-# Kinematic tables: a transcription of models/kinematics/robot_catalog.cc.
-
-
-def mdh(a, alpha, d):
-    return dict(conv="mdh", a=a, alpha=alpha, d=d, theta=0.0, beta=0.0)
-
-
-def dh(d, theta, a, alpha):
-    return dict(conv="dh", a=a, alpha=alpha, d=d, theta=theta, beta=0.0)
-
-
-def hayati(theta, a, alpha, beta):
-    return dict(conv="hayati", a=a, alpha=alpha, d=0.0, theta=theta, beta=beta)
+# Robot descriptions: models/robots/<name>.yaml, the files the C++ catalog
+# reads too (models/description/robot_file.cc, which checks them strictly).
 
 
 def split(j):
@@ -169,36 +163,45 @@ def split(j):
 
 PI = math.pi
 
-PANDA_JOINTS = [mdh(0, 0, 0.333), mdh(0, -PI / 2, 0), mdh(0, PI / 2, 0.316),
-                mdh(0.0825, PI / 2, 0), mdh(-0.0825, -PI / 2, 0.384),
-                mdh(0, PI / 2, 0), mdh(0.088, PI / 2, 0)]
-PANDA_TOOL = tz(0.107)
-PANDA_QMIN = [-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973]
-PANDA_QMAX = [2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973]
-PANDA_TAU = [87, 87, 87, 87, 12, 12, 12]
 
-KR5_JOINTS = [dh(0.335, 0, 0.075, 90 * DEG), hayati(0, 0.270, 0, 0),
-              dh(0, 90 * DEG, 0.090, 90 * DEG), dh(0.295, 0, 0, 90 * DEG),
-              dh(0, 180 * DEG, 0, 90 * DEG), dh(0.080, 0, 0, 0)]
-KR5_TOOL = ident()
-# KUKA's A2/A3 ranges mirrored, since the table's theta2, theta3 turn the
-# opposite way to KUKA's A2, A3 (see robot_catalog.cc).
-KR5_QMIN = [-170 * DEG, -45 * DEG, -165 * DEG, -190 * DEG, -120 * DEG,
-            -358 * DEG]
-KR5_QMAX = [170 * DEG, 190 * DEG, 119 * DEG, 190 * DEG, 120 * DEG, 358 * DEG]
-KR5_TAU = [150, 150, 80, 30, 30, 20]
+def unit_value(fields, key, per=""):
+    """fields[key_deg<per>] in radians, or fields[key_rad<per>] as it is
+    (x * DEG, the same double as the C++ reader's)."""
+    if key + "_deg" + per in fields:
+        v = fields[key + "_deg" + per]
+        return [x * DEG for x in v] if isinstance(v, list) else v * DEG
+    return fields[key + "_rad" + per]
 
-YUMI_JOINTS = [dh(0.110, 0, -0.030, -PI / 2), dh(0, 0, 0.030, PI / 2),
-               dh(0.2465, 0, 0.0405, -PI / 2), dh(0, 0, -0.0405, PI / 2),
-               dh(0.265, 0, 0.0135, -PI / 2), dh(0, 0, -0.027, PI / 2),
-               dh(0.032, 0, 0, 0)]
-YUMI_TOOL = ident()
+
+def pose(fields):
+    """position_m and rpy as Rx(r)·Ry(p)·Rz(y) (PoseFromXyzRpy); zero angles
+    give exactly the translation."""
+    rpy = unit_value(fields, "rpy")
+    t = trans(*fields["position_m"])
+    return t if not any(rpy) else mul(t, rotx(rpy[0]), roty(rpy[1]), rotz(rpy[2]))
+
+
+def load_robot(name):
+    """The description file's table, limits and MJCF names."""
+    with open(os.path.join(MODELS, "robots", name + ".yaml")) as f:
+        doc = yaml.safe_load(f)
+    joints = []
+    for row in doc["kinematics"]["joints"]:
+        j = dict(conv=row["convention"], a=row["a_m"], d=row["d_m"],
+                 alpha=unit_value(row, "alpha"), theta=unit_value(row, "theta"),
+                 beta=unit_value(row, "beta") if row["convention"] == "hayati" else 0.0)
+        joints.append(j)
+    kin, lim, mj = doc["kinematics"], doc["limits"], doc["mjcf"]
+    return dict(
+        name=doc["name"], joints=joints,
+        tool=pose(kin["tool"]) if "tool" in kin else ident(),
+        qmin=unit_value(lim, "q_min"), qmax=unit_value(lim, "q_max"),
+        tau=lim["tau_max_Nm"], base=mj["base_body"], site=mj["flange_site"],
+        bodies=mj["link_bodies"], hinges=mj["joints"], motors=mj["actuators"],
+        reflector_sites=mj.get("reflector_sites", []))
+
+
 YUMI_LABELS = ["1", "2", "7", "3", "4", "5", "6"]  # ABB labels, chain order
-YUMI_QMIN = [-168.5 * DEG, -143.5 * DEG, -168.5 * DEG, -123.5 * DEG,
-             -290 * DEG, -88 * DEG, -229 * DEG]
-YUMI_QMAX = [168.5 * DEG, 43.5 * DEG, 168.5 * DEG, 80 * DEG, 290 * DEG,
-             138 * DEG, 229 * DEG]
-YUMI_TAU = [36, 36, 24, 24, 12, 12, 6]
 
 # Arm mounting in the torso (ABB's published description, yumi_joint_1_{r,l}
 # origins; URDF fixed-axis rpy, R = Rz(yaw)·Ry(pitch)·Rx(roll)).
@@ -310,7 +313,7 @@ GAZ_2019 = [
 ]
 
 
-def gaz_inertial(i):
+def gaz_inertial(i, d):
     """Gaz et al.'s link i+1 in body i+1's frame.
 
     Body i+1's frame (frame rule above) is Franka's link frame i+1 moved by
@@ -319,7 +322,6 @@ def gaz_inertial(i):
     the inertia tensor is unchanged and the COM's z grows by d_i.
     """
     mass, gaz_com, full = GAZ_2019[i]
-    d = PANDA_JOINTS[i]["d"]
     com = (gaz_com[0], gaz_com[1], gaz_com[2] + d)
     shift = "" if d == 0 else (f"; COM z = Gaz's {num(gaz_com[2])} + d{i + 1} "
                                f"({num(d)}) since this frame is Tz(-d{i + 1}) "
@@ -336,26 +338,22 @@ def gaz_inertial(i):
 
 
 def panda_spec():
-    d1, d3, d5 = 0.333, 0.316, 0.384
-    a4, a7 = 0.0825, 0.088
+    robot = load_robot("panda")
+    j = robot["joints"]
+    d1, d3, d5 = j[0]["d"], j[2]["d"], j[4]["d"]
+    a4, a7 = j[3]["a"], j[6]["a"]
     return dict(
-        name="panda", cls="panda", base="panda_link0",
+        robot, cls="panda",
         base_caps=[((0, 0, 0.08), (0, 0, 0.14), 0.075),   # joint 1 pedestal
                    ((-0.11, 0, 0.06), (-0.02, 0, 0.06), 0.055)],  # connector
         base_mass=2.5,
         base_comment=("link0 is welded to the world; Gaz et al. do not "
                       "identify it. 2.5 kg spread over its capsules is an "
                       "estimate (Franka quotes ~18 kg for the whole arm)"),
-        joints=PANDA_JOINTS, tool=PANDA_TOOL,
-        bodies=["panda_link%d" % k for k in range(1, 8)],
-        hinges=["panda_joint%d" % k for k in range(1, 8)],
-        motors=["panda_motor%d" % k for k in range(1, 8)],
-        qmin=PANDA_QMIN, qmax=PANDA_QMAX, tau=PANDA_TAU,
         joint_class=["panda"] * 4 + ["panda_wrist"] * 3,
-        site="panda_flange",
         # Laser-tracker reflectors (SMR nests) on a plate at the flange:
         # (name, position in the flange frame, outward normal = site +z).
-        reflectors=panda_reflectors(),
+        reflectors=flange_reflectors(robot["reflector_sites"]),
         caps=[
             # link1: the column from link0 up to the shoulder (z1 = axis 1)
             [((0, 0, 0.20), (0, 0, d1), 0.06)],
@@ -384,10 +382,11 @@ def panda_spec():
     )
 
 
-def panda_reflectors():
+def flange_reflectors(names):
     """Three nests 120 degrees apart, 0.07 m off the flange axis and 0.03 m
     beyond the flange face, each tilted 45 degrees outwards so that a tracker
     to the side sees it within a static reflector's acceptance cone."""
+    assert len(names) == 3, names
     out = []
     for k in range(3):
         a = 2.0 * math.pi * k / 3.0
@@ -397,30 +396,28 @@ def panda_reflectors():
         tangent = [-math.sin(a), math.cos(a), 0.0]
         half = math.pi / 8.0  # half of 45 degrees
         quat = [math.cos(half)] + [math.sin(half) * t for t in tangent]
-        out.append(("panda_reflector%d" % (k + 1), pos, quat))
+        out.append((names[k], pos, quat))
     return out
 
 
 def kr5_spec():
-    d1, a1, a2, a3, d4, d6 = 0.335, 0.075, 0.270, 0.090, 0.295, 0.080
+    robot = load_robot("kr5")
+    j = robot["joints"]
+    d1, a1, a2, a3 = j[0]["d"], j[0]["a"], j[1]["a"], j[2]["a"]
+    d4, d6 = j[3]["d"], j[5]["d"]
     return dict(
-        name="kr5", cls="kr5", base="kr5_base",
+        robot, cls="kr5",
         base_caps=[((0, 0, 0.09), (0, 0, 0.12), 0.09)],  # base frame / A1 gear
         base_mass=6.5,
         base_comment=("welded to the world; mass is part of the arm's 28 kg "
                       "(estimate), inertia from its capsule"),
-        joints=KR5_JOINTS, tool=KR5_TOOL,
-        bodies=["kr5_link%d" % k for k in range(1, 7)],
-        hinges=["kr5_joint%d" % k for k in range(1, 7)],
-        motors=["kr5_motor%d" % k for k in range(1, 7)],
-        qmin=KR5_QMIN, qmax=KR5_QMAX, tau=KR5_TAU,
         joint_class=["kr5"] * 3 + ["kr5_wrist"] * 3,
-        site="kr5_flange",
         # Seed 002's API active target on the last link: 0.1 m off the joint-6
         # axis and 0.03 m beyond the flange face, so every circle of the
         # circle point method has a useful radius (the motorised target faces
         # the tracker, so its orientation does not matter).
-        reflectors=[("kr5_target", (0.1, 0.0, 0.03), (1.0, 0.0, 0.0, 0.0))],
+        reflectors=[(robot["reflector_sites"][0], (0.1, 0.0, 0.03),
+                     (1.0, 0.0, 0.0, 0.0))],
         # Three nests on the base plate (base frame, m) where the target is
         # seated to measure the base frame (the KR5 scenarios' base_nests
         # hold the same nominal numbers). Turned 30 deg off the x axis so
@@ -455,26 +452,19 @@ def kr5_spec():
 
 
 def yumi_arm_spec(side):
-    d1, a1, a2, d3, a3, a4, d5, a5, a6, d7 = (
-        0.110, -0.030, 0.030, 0.2465, 0.0405, -0.0405, 0.265, 0.0135, -0.027,
-        0.032)
-    p = "yumi_" + side + "_"
+    robot = load_robot("yumi_" + {"r": "right", "l": "left"}[side])
+    j = robot["joints"]
+    d1, a1, a2, d3, a3 = j[0]["d"], j[0]["a"], j[1]["a"], j[2]["d"], j[2]["a"]
+    a4, d5, a5, a6, d7 = j[3]["a"], j[4]["d"], j[4]["a"], j[5]["a"], j[6]["d"]
     return dict(
-        name="yumi_" + {"r": "right", "l": "left"}[side], cls="yumi",
-        base=p + "base",
+        robot, cls="yumi",
         base_caps=[((0, 0, -0.03), (0, 0, 0), 0.05)],  # shoulder mount flange
         base_mass=0.5,
         base_comment="shoulder mount, part of the torso (estimate)",
-        joints=YUMI_JOINTS, tool=YUMI_TOOL,
         # Body yumi_<s>_linkK is the one moved by yumi_<s>_jointK (ABB's
         # label), so the chain order is link1, link2, link7, link3, ...
         labels=YUMI_LABELS,
-        bodies=[p + "link" + k for k in YUMI_LABELS],
-        hinges=[p + "joint" + k for k in YUMI_LABELS],
-        motors=[p + "motor" + k for k in YUMI_LABELS],
-        qmin=YUMI_QMIN, qmax=YUMI_QMAX, tau=YUMI_TAU,
         joint_class=["yumi"] * 4 + ["yumi_wrist"] * 3,
-        site="flange_" + side,
         # Seed 004's camera platform on the right flange (camera_platform.cc).
         platform=("yumi_r_" if side == "r" else None),
         caps=[
@@ -498,6 +488,48 @@ def yumi_arm_spec(side):
     )
 
 
+def ur5e_spec():
+    robot = load_robot("ur5e")
+    j = robot["joints"]
+    d1, a2, a3, d4, d5, d6 = (j[0]["d"], j[1]["a"], j[2]["a"], j[3]["d"],
+                              j[4]["d"], j[5]["d"])
+    # Standard DH collapses the arm's sideways offsets along the parallel
+    # axes 2, 3, 4 into d4: the upper arm runs `side` along axis 2 (beside
+    # the base column, as on the robot), the forearm back in the arm plane.
+    side = 0.12
+    return dict(
+        robot, cls="ur5e",
+        base_caps=[((0, 0, 0.08), (0, 0, 0.09), 0.075)],  # base flange, 149 mm
+        # 20.6 kg robot (UR5e specification) minus the six links below.
+        base_mass=2.9,
+        base_comment=("welded to the world; the UR5e's 20.6 kg less Universal "
+                      "Robots' six link masses, inertia from its capsule"),
+        joint_class=["ur5e"] * 3 + ["ur5e_wrist"] * 3,
+        reflectors=flange_reflectors(robot["reflector_sites"]),
+        caps=[
+            # shoulder: column along z1 = axis 1 up to the shoulder joint,
+            # then the joint 2 housing along axis 2 (-y of this frame)
+            [((0, 0, 0.13), (0, 0, d1), 0.06),
+             ((0, 0, d1), (0, -side, d1), 0.06)],
+            # upper arm along -x2 (a2 < 0), `side` along axis 2
+            [((0, 0, side), (a2, 0, side), 0.055)],
+            # forearm: elbow housing along axis 3, the tube along -x3 (a3 < 0)
+            [((0, 0, 0), (0, 0, side), 0.05),
+             ((-0.06, 0, 0), (a3, 0, 0), 0.04)],
+            # wrist 1 housing along axis 4 out to the wrist 2 axis (d4)
+            [((0, 0, 0), (0, 0, d4 - 0.045), 0.045)],
+            # wrist 2 housing along z5 out to the wrist 3 axis (d5)
+            [((0, 0, 0.02), (0, 0, d5 - 0.045), 0.045)],
+            # wrist 3: flange stub along z6 (flange at d6)
+            [((0, 0, 0.03), (0, 0, d6 - 0.015), 0.04)],
+        ],
+        # Universal Robots' published link masses (same article, kg); their
+        # inertia is spread over the capsules (an estimate).
+        masses=[3.761, 8.058, 2.846, 1.37, 1.3, 0.365],
+        rgba="0.78 0.82 0.86 1", base_rgba="0.22 0.42 0.62 1",
+    )
+
+
 YUMI_TORSO_CAPS = [((-0.03, -0.15, 0.08), (-0.03, 0.15, 0.08), 0.08),  # foot
                    ((-0.03, 0, 0.12), (-0.03, 0, 0.36), 0.12)]          # body
 YUMI_TORSO_MASS = 20.8  # 38 kg robot - 2 x (8.1 kg arm + 0.5 kg mount)
@@ -506,9 +538,9 @@ YUMI_TORSO_MASS = 20.8  # 38 kg robot - 2 x (8.1 kg arm + 0.5 kg mount)
 # ---------------------------------------------------------------------------
 # XML writers.
 
-HEADER = ("<!-- Generated by models/tools/write_frames.py from the tables of "
-          "models/kinematics/robot_catalog.cc; edit the script, not this "
-          "file. -->")
+HEADER = ("<!-- Generated by models/tools/write_frames.py from the robot "
+          "description files models/robots/*.yaml; edit those or the script, "
+          "not this file. -->")
 
 
 def capsule_xml(caps, cls=None):
@@ -549,7 +581,7 @@ def arm_bodies(spec):
         body.append(f"<body {attrs}>")
         inner = []
         if spec["masses"] is None:
-            inner += gaz_inertial(i)
+            inner += gaz_inertial(i, j["d"])
         else:
             com, inertia = lump(spec["caps"][i], spec["masses"][i])
             inner += inertial_xml(spec["masses"][i], com, inertia)
@@ -858,6 +890,7 @@ def main():
     panda = panda_spec()
     kr5 = kr5_spec()
     yumi_r, yumi_l = yumi_arm_spec("r"), yumi_arm_spec("l")
+    ur5e = ur5e_spec()
 
     # --- chains
     write("panda/chain.xml", chain_file(
@@ -868,6 +901,10 @@ def main():
         "KUKA KR5 sixx R650 kinematic tree, rooted at kr5_base (the chain "
         "base; its origin is on the floor, joint 1 axis = z)",
         base_body(kr5)))
+    write("ur5e/chain.xml", chain_file(
+        "Universal Robots UR5e kinematic tree, rooted at ur5e_base (the chain "
+        "base; its origin is on the floor, joint 1 axis = z)",
+        base_body(ur5e)))
     # The bare arms (yumi/chain.xml, in yumi.xml and scene.xml) and the right
     # arm carrying seed 004's camera platform (yumi/chain_platform.xml and
     # yumi/common_platform.xml with its rangefinders, in yumi_head.xml): the
@@ -903,6 +940,9 @@ def main():
     write("kr5/common.xml", common_file(
         "kr5", "KUKA KR5 sixx R650", [kr5], (1.0, 0.3), (0.1, 0.05),
         kr5["rgba"], kr5["base_rgba"]))
+    write("ur5e/common.xml", common_file(
+        "ur5e", "Universal Robots UR5e", [ur5e], (0.5, 0.2), (0.1, 0.05),
+        ur5e["rgba"], ur5e["base_rgba"]))
     write("yumi/common.xml", common_file(
         "yumi", "ABB YuMi IRB 14000 (both arms)", [yumi_r_bare, yumi_l],
         (0.3, 0.1), (0.05, 0.02), yumi_r["rgba"], yumi_r["base_rgba"]))
@@ -916,13 +956,18 @@ def main():
         "panda": ((2.0, 1.2, 1.4), (0.2, 0, 0.5)),
         "kr5": ((1.8, 1.1, 1.2), (0.2, 0, 0.4)),
         "yumi": ((1.6, 0.9, 1.1), (0.2, 0, 0.45)),
+        "ur5e": ((2.0, 1.2, 1.3), (0.2, 0, 0.45)),
     }
+    # Robots without a place in scene.xml get their own view camera here.
+    own_view = {"ur5e": ((1.6, -1.3, 1.1), (0.25, -0.1, 0.4))}
     for robot, (eye, target) in standalone.items():
         lines = world_preamble(robot)
         lines.append(f'  <include file="{robot}/common.xml"/>')
         lines.append("  <worldbody>")
         lines += indent(world_lights_floor(3), 4)
         lines.append("    " + camera("overview", eye, target))
+        if robot in own_view:
+            lines.append("    " + camera(robot + "_view", *own_view[robot]))
         lines.append("    <!-- Chain base at the world origin. -->")
         lines.append(f'    <include file="{robot}/chain.xml"/>')
         lines += ["  </worldbody>", "</mujoco>"]
@@ -973,7 +1018,7 @@ def main():
     write("yumi_head.xml", lines)
 
     if "--check" in sys.argv:
-        check([panda, kr5, yumi_r, yumi_l])
+        check([panda, kr5, yumi_r, yumi_l, ur5e])
 
 
 # ---------------------------------------------------------------------------
