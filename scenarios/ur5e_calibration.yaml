@@ -49,12 +49,14 @@ expect:
   calibration.position_rms_before_mm: {min: 1.0}
   calibration.position_rms_after_mm: {max: 0.013}
   calibration.position_max_after_mm: {max: 0.05}
-  calibration.parameter_error_max_sigma: {max: 3.0}
+  # Max |error|/σ of 33 standard normals: above 3 in ~8 % of runs, above 4
+  # in ~0.2 %; a biased estimator or a wrong σ shows up as tens.
+  calibration.parameter_error_max_sigma: {max: 4.0}
   # Everett's 4R + 3 per point: 4 x 6 joints + 3 x 3 reflector coordinates.
   calibration.parameters: {min: 33, max: 33}
   # The identification is efficient: its sigma equals the Cramér-Rao bound.
   calibration.sigma_over_crlb_max: {max: 1.05}
-  # No bound on rms_ratio_random_vs_optimal here (the Panda's file has one):
-  # with 50 poses for 33 parameters every design reaches the tracker's noise
-  # floor on this arm, and one trial's ratio scatters around 1 (0.91 with
-  # seed 7); it is a Monte Carlo quantity.
+  # The design comparison on what each design's covariance predicts at the
+  # validation poses (one trial's true-RMS ratio, rms_ratio_random_vs_optimal,
+  # scatters around 1: 0.91 with seed 7).
+  calibration.rms_ratio_random_vs_optimal_predicted: {min: 1.0}
