@@ -27,6 +27,7 @@ add_library(testbed_runner
   run/monte_carlo.cc
   report/report.cc
   world/world_feature_types.cc
+  world/truth.cc
   world/laser_tracker_sensor.cc
   world/robot_geometry_errors.cc
   world/joint_eccentricity_errors.cc)

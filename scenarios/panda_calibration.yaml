@@ -42,9 +42,11 @@ steps:
     compare_designs: true
     validation_poses: 100
 expect:
-  # Several mm before, tracker noise level after: at ~2.5 m the tracker's
-  # 3-D noise is ~6.5 µm RMS (1.5 ppm, 1.5 µrad), so 2× that is 0.013 mm.
-  calibration.position_rms_before_mm: {min: 1.0}
+  # About a millimetre or more before (the random draws give 0.9-2.8 mm RMS
+  # over seeds 1-30, so the bound is half a millimetre, still 40× the bound
+  # after), tracker noise level after: at ~2.5 m the tracker's 3-D noise is
+  # ~6.5 µm RMS (1.5 ppm, 1.5 µrad), so 2× that is 0.013 mm.
+  calibration.position_rms_before_mm: {min: 0.5}
   calibration.position_rms_after_mm: {max: 0.013}
   calibration.position_max_after_mm: {max: 0.05}
   # 37 estimates with their σ: max |error|/σ of 37 standard normals exceeds

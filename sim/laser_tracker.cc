@@ -47,8 +47,9 @@ Eigen::Matrix3d CartesianCovariance(const LaserTrackerOptions& noise, const Eige
   return J * var.asDiagonal() * J.transpose();
 }
 
-LaserTracker::LaserTracker(const LaserTrackerOptions& options, std::uint64_t seed)
-    : options_(options), rng_(seed) {
+LaserTracker::LaserTracker(const Eigen::Isometry3d& X_WS, const LaserTrackerOptions& options,
+                           std::uint64_t seed)
+    : X_WS_(X_WS), options_(options), rng_(seed) {
   std::string why;
   if (!options_.IsValid(&why)) throw std::invalid_argument("laser tracker: " + why);
 }
@@ -59,7 +60,7 @@ TrackerReading LaserTracker::Measure(const World& world, int site) {
   TrackerReading reading;
   const Eigen::Vector3d p_W(d->site_xpos[3 * site], d->site_xpos[3 * site + 1],
                             d->site_xpos[3 * site + 2]);
-  const Eigen::Vector3d o_W = options_.X_WS.translation();
+  const Eigen::Vector3d o_W = X_WS_.translation();
   const Eigen::Vector3d beam = p_W - o_W;
   const double range = beam.norm();
   if (range > options_.max_range_m) {
@@ -88,7 +89,7 @@ TrackerReading LaserTracker::Measure(const World& world, int site) {
       return reading;
     }
   }
-  const Eigen::Vector3d p_S = options_.X_WS.inverse() * p_W;
+  const Eigen::Vector3d p_S = X_WS_.inverse() * p_W;
   std::normal_distribution<double> unit(0.0, 1.0);
   const double r = p_S.norm();
   const double sr = options_.distance_sigma_m + options_.distance_sigma_ppm * 1e-6 * r;

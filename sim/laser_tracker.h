@@ -21,10 +21,9 @@ enum class ReflectorType {
   kActiveTarget,     ///< motorised target that turns to face the tracker
 };
 
+/// The tracker's datasheet: noise, reflector, range. What an estimator may
+/// know; the station pose is not part of it.
 struct LaserTrackerOptions {
-  /// Pose of the station frame in the world (truth; the estimator does not
-  /// know it).
-  Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();
   /// Distance noise σ = distance_sigma_m + distance_sigma_ppm·1e-6·r. The
   /// defaults follow the seed-002 tracker: 1.5 ppm, i.e. 3.75 µm at 2.5 m.
   double distance_sigma_m = 0.0;
@@ -60,8 +59,11 @@ Eigen::Matrix3d CartesianCovariance(const LaserTrackerOptions& noise, const Eige
 
 class LaserTracker {
  public:
-  /// Throws std::invalid_argument on invalid options.
-  LaserTracker(const LaserTrackerOptions& options, std::uint64_t seed);
+  /// A station at X_WS (the truth: it has no getter, so code holding the
+  /// tracker cannot read where it really stands). Throws
+  /// std::invalid_argument on invalid options.
+  LaserTracker(const Eigen::Isometry3d& X_WS, const LaserTrackerOptions& options,
+               std::uint64_t seed);
 
   const LaserTrackerOptions& options() const { return options_; }
   /// Restarts the noise sequence, so that each user of a shared tracker gets
@@ -77,6 +79,7 @@ class LaserTracker {
   int out_of_range_count() const { return out_of_range_; }
 
  private:
+  Eigen::Isometry3d X_WS_;
   LaserTrackerOptions options_;
   std::mt19937_64 rng_;
   int blocked_ = 0;

@@ -15,8 +15,9 @@ RunContext::RunContext(const Scenario& scenario, std::uint64_t seed, FrameRecord
   for (const std::string& name : scenario.robots) world_->Robot(name);  // throws if absent
   // Injected errors, then sensors, then every robot back at home on the
   // (possibly changed) geometry.
-  for (const auto& entry : scenario.world.errors) entry.feature->Apply(*this, Rng(entry.stream));
-  for (const auto& entry : scenario.world.sensors) entry.feature->Apply(*this, Rng(entry.stream));
+  for (const auto& entry : scenario.world.errors) entry.feature->Apply(*this, Rng(entry.stream), truth_);
+  for (const auto& entry : scenario.world.sensors)
+    entry.feature->Apply(*this, Rng(entry.stream), truth_);
   world_->ResetToHome();
   // Every robot in the scene is servoed, listed or not: an unpowered arm
   // would fall onto its neighbours.

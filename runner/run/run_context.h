@@ -19,6 +19,7 @@
 #include "runner/report/report.h"
 #include "runner/run/robot_servo.h"
 #include "runner/scenario/scenario.h"
+#include "runner/world/truth.h"
 #include "sim/world.h"
 
 namespace testbed::runner {
@@ -38,6 +39,10 @@ class RunContext {
   /// that sets it resets it when it is done.
   sim::Overlay& overlay() { return overlay_; }
   RobotServo& Servo(const std::string& robot);
+  /// The injected truth. For scoring only: an estimator works from sensor
+  /// readings and the nominal model, and every use of this is a place where
+  /// a result is compared with what really is.
+  const Truth& TruthForScoring() const { return truth_; }
 
   /// One physics step: on a control tick every servo updates (torques are
   /// held between ticks), then the world steps and a frame is captured if one
@@ -99,6 +104,7 @@ class RunContext {
   std::unique_ptr<sim::World> world_;
   std::vector<std::unique_ptr<RobotServo>> servos_;
   RandomStreams streams_;
+  Truth truth_;
   FrameRecorder* recorder_;
   sim::Overlay overlay_;
   std::map<std::string, double> metrics_;

@@ -455,7 +455,7 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   }
 
   // ---- scoring against the truth ----
-  const Eigen::Isometry3d X_WS_true = spec.X_WS;
+  const Eigen::Isometry3d& X_WS_true = context.TruthForScoring().TrackerStation(c.tracker);
   const std::vector<PoseMeasurement> truth_validation =
       TruePoints(world, robot, X_WS_true, sites, validation_set.poses);
   std::vector<double> true_rms;

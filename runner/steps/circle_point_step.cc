@@ -437,8 +437,7 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   const std::vector<calib::TableRow> rows = calib::Table3Rows(art.result.model.chain);
   std::vector<double> sigma(rows.size(), 0.0);
   if (c_.monte_carlo_trials > 0) {
-    sim::LaserTrackerOptions noise = tracker.options();
-    noise.X_WS = Eigen::Isometry3d::Identity();  // only the noise figures are used
+    const sim::LaserTrackerOptions& noise = tracker.options();
     std::mt19937_64& rng = context.Rng("steps." + name + ".monte_carlo");
     std::vector<double> sum(rows.size(), 0.0), sum2(rows.size(), 0.0);
     for (int t = 0; t < c_.monte_carlo_trials; ++t) {
@@ -469,8 +468,7 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   }
 
   // 5. Scoring against the injected geometry (truth).
-  const auto* geometry = context.FindArtifact<sim::ActualGeometry>("truth:geometry:" + c_.robot,
-                                                                   "the actual geometry");
+  const sim::ActualGeometry* geometry = context.TruthForScoring().Geometry(c_.robot);
   const models::KinematicChain& truth = geometry ? geometry->chain : d.chain;
   const std::vector<calib::TableRow> truth_rows = calib::Table3Rows(truth);
   const std::vector<calib::TableRow> nominal_rows = calib::Table3Rows(d.chain);

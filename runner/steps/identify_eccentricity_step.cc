@@ -82,8 +82,8 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
 
   // Scoring: the injected eccentricities (truth), if any.
   const int n = model.chain().num_joints();
-  const auto* injection = context.FindArtifact<std::vector<sim::JointMotionErrors>>(
-      "truth:eccentricity:" + art.robot, "the injected eccentricities");
+  const std::vector<sim::JointMotionErrors>* injection =
+      context.TruthForScoring().Eccentricity(art.robot);
   const bool injected = injection != nullptr;
   const std::vector<sim::JointMotionErrors> none(static_cast<size_t>(n));
   const std::vector<sim::JointMotionErrors>& truth = injected ? *injection : none;

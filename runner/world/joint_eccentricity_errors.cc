@@ -42,19 +42,18 @@ class EccentricityErrors : public WorldFeature {
  public:
   explicit EccentricityErrors(Config config) : config_(std::move(config)) {}
 
-  void Apply(RunContext& context, std::mt19937_64& rng) const override {
+  void Apply(RunContext& context, std::mt19937_64& rng, Truth& truth) const override {
     sim::World& world = context.world();
     const sim::RobotBinding& robot = world.Robot(config_.robot);
     // The joint frames the simulated robot really has: those of an earlier
     // robot_geometry entry, else the nominal ones.
-    const auto* geometry = context.FindArtifact<sim::ActualGeometry>(
-        "truth:geometry:" + config_.robot, "the actual geometry");
+    const sim::ActualGeometry* geometry = truth.Geometry(config_.robot);
     const models::KinematicChain& actual = geometry ? geometry->chain : robot.description->chain;
     auto injector =
         std::make_shared<sim::JointEccentricity>(world, robot, actual, config_.errors, 1e-3, rng());
     sim::JointEccentricity::Install(world, injector);
     world.Forward();
-    context.Publish("truth:eccentricity:" + config_.robot, config_.errors);
+    truth.SetEccentricity(config_.robot, config_.errors);
   }
 
  private:

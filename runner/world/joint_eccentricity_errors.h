@@ -3,8 +3,8 @@
 // §6: δx, δy, δz, εx, εy per joint as D + A·sin(θ + φ), optionally with
 // higher harmonics) and backlash injected into one simulated robot through
 // sim::JointEccentricity. `preset: seed_002` loads the seed's identified
-// Tables 5–7 (KR5). The truth is published as "truth:eccentricity:<robot>"
-// (std::vector<sim::JointMotionErrors>) for scoring only.
+// Tables 5–7 (KR5). The injected errors go into the run's Truth
+// (Truth::Eccentricity), for scoring only.
 
 #include <vector>
 

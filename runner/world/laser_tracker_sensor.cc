@@ -24,7 +24,7 @@ class LaserTrackerFeature : public WorldFeature {
  public:
   explicit LaserTrackerFeature(LaserTrackerConfig config) : config_(std::move(config)) {}
 
-  void Apply(RunContext& context, std::mt19937_64& rng) const override {
+  void Apply(RunContext& context, std::mt19937_64& rng, Truth& truth) const override {
     std::normal_distribution<double> unit(0.0, 1.0);
     auto draw3 = [&](double sigma) -> Eigen::Vector3d {
       const double x = unit(rng), y = unit(rng), z = unit(rng);
@@ -35,9 +35,9 @@ class LaserTrackerFeature : public WorldFeature {
     sensor.X_WS_declared = models::PoseFromXyzRpy(config_.position_m, config_.rpy_rad);
     const Eigen::Vector3d dp = draw3(config_.placement_sigma_m);
     const Eigen::Vector3d dr = draw3(config_.placement_sigma_rad);
-    sim::LaserTrackerOptions options = config_.noise;
-    options.X_WS = sensor.X_WS_declared * models::PoseFromXyzRpy(dp, dr);
-    sensor.tracker = std::make_shared<sim::LaserTracker>(options, rng());
+    const Eigen::Isometry3d X_WS_true = sensor.X_WS_declared * models::PoseFromXyzRpy(dp, dr);
+    sensor.tracker = std::make_shared<sim::LaserTracker>(X_WS_true, config_.noise, rng());
+    truth.SetTrackerStation(config_.name, X_WS_true);
     context.Publish("sensor:" + config_.name, sensor);
   }
 

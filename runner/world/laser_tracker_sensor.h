@@ -17,8 +17,8 @@ namespace testbed::runner {
 /// What steps get from "sensor:<name>".
 struct TrackerSensor {
   std::string name;
-  /// The pose the operator wrote down (world frame); the truth is in
-  /// tracker->options().X_WS, for scoring only.
+  /// The pose the operator wrote down (world frame); the true one is in the
+  /// run's Truth, for scoring only.
   Eigen::Isometry3d X_WS_declared = Eigen::Isometry3d::Identity();
   std::shared_ptr<sim::LaserTracker> tracker;
 };

@@ -55,7 +55,7 @@ class GeometryErrors : public WorldFeature {
  public:
   explicit GeometryErrors(GeometryErrorsConfig config) : config_(std::move(config)) {}
 
-  void Apply(RunContext& context, std::mt19937_64& rng) const override {
+  void Apply(RunContext& context, std::mt19937_64& rng, Truth& truth) const override {
     sim::World& world = context.world();
     const sim::RobotBinding& robot = world.Robot(config_.robot);
     const models::RobotDescription& d = *robot.description;
@@ -130,7 +130,7 @@ class GeometryErrors : public WorldFeature {
       actual.site_offsets_F.push_back({site, offsets[k]});
     }
     sim::ApplyActualGeometry(world, robot, actual);
-    context.Publish("truth:geometry:" + config_.robot, actual);
+    truth.SetGeometry(config_.robot, actual);
   }
 
  private:

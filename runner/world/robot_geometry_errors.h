@@ -3,8 +3,8 @@
 // into one simulated robot — errors of its nominal table (lengths, twists,
 // joint zero offsets), a base offset, displaced reflectors, and/or random
 // errors drawn on the whole irreducible parameter set of seed 001's model.
-// The truth is published as "truth:geometry:<robot>" (sim::ActualGeometry)
-// for scoring only.
+// The actual geometry goes into the run's Truth (Truth::Geometry), for
+// scoring only.
 
 #include "runner/world/world_feature.h"
 

@@ -4,9 +4,9 @@
 // has a `type`; each type lives in its own file and is listed once in
 // world_feature_types.cc, like step types.
 //
-// An injection rewrites the simulated robot (sim/) and publishes its truth as
-// an artifact for scoring only; a sensor publishes itself as an artifact
-// ("sensor:<name>") for the steps that read it.
+// An injection rewrites the simulated robot (sim/) and records what it did in
+// the run's Truth, for scoring only; a sensor publishes what an estimator may
+// know of it as an artifact ("sensor:<name>") and its true pose in the Truth.
 
 #include <memory>
 #include <random>
@@ -18,6 +18,7 @@
 namespace testbed::runner {
 
 class RunContext;
+class Truth;
 struct Scenario;
 
 class WorldFeature {
@@ -25,8 +26,9 @@ class WorldFeature {
   virtual ~WorldFeature() = default;
   /// Applied once, in file order (errors first, then sensors), after the
   /// world is loaded and before any step runs; draws its randomness from
-  /// `rng`, the entry's own named stream.
-  virtual void Apply(RunContext& context, std::mt19937_64& rng) const = 0;
+  /// `rng`, the entry's own named stream, and records what it injects in
+  /// `truth`.
+  virtual void Apply(RunContext& context, std::mt19937_64& rng, Truth& truth) const = 0;
 };
 
 /// A parsed `world.errors` / `world.sensors` entry and the name of its random

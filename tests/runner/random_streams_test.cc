@@ -72,8 +72,8 @@ Draws Apply(const std::string& file) {
   const Scenario scenario = LoadScenario(file);
   RunContext context(scenario, scenario.seed, nullptr);
   Draws d;
-  d.X_WS_true = FindTrackerSensor(context, "tracker").tracker->options().X_WS;
-  const auto* geometry = context.FindArtifact<sim::ActualGeometry>("truth:geometry:panda", "");
+  d.X_WS_true = context.TruthForScoring().TrackerStation("tracker");
+  const sim::ActualGeometry* geometry = context.TruthForScoring().Geometry("panda");
   d.X_WT_actual =
       geometry ? geometry->chain.ToolPose(Eigen::VectorXd::Zero(7)) : Eigen::Isometry3d::Identity();
   return d;

@@ -23,22 +23,32 @@ int Site(const World& world, const char* name) {
   return mj_name2id(world.model(), mjOBJ_SITE, name);
 }
 
-LaserTrackerOptions FacingPanda() {
+const Eigen::Isometry3d kFacingPanda = models::PoseFromXyzRpy({2.2, 1.0, 0.7}, {0.0, 0.0, 3.5});
+
+LaserTrackerOptions ActiveTarget() {
   LaserTrackerOptions o;
-  o.X_WS = models::PoseFromXyzRpy({2.2, 1.0, 0.7}, {0.0, 0.0, 3.5});
   o.reflector = ReflectorType::kActiveTarget;
   return o;
 }
+
+// Code holding a tracker (every estimator that measures) cannot learn where
+// the station really stands: the true pose has no getter, and the options an
+// estimator reads for the noise carry no pose. Checked at compile time.
+template <class T>
+concept ExposesStation = requires(const T& t) { t.X_WS(); } ||
+                         requires(const T& t) { t.options().X_WS; } ||
+                         requires(const T& t) { t.station(); };
+static_assert(!ExposesStation<LaserTracker>);
 
 // Fails the test on any MuJoCo warning.
 class LaserTrackerTest : public testbed::testing::MujocoTest {};
 
 TEST_F(LaserTrackerTest, ScatterMatchesTheSpecifiedCovariance) {
   World world = MakeWorld();
-  LaserTracker tracker(FacingPanda(), 1);
+  LaserTracker tracker(kFacingPanda, ActiveTarget(), 1);
   const int site = Site(world, "panda_reflector1");
   const Eigen::Vector3d p_W(Eigen::Map<const Eigen::Vector3d>(world.data()->site_xpos + 3 * site));
-  const Eigen::Vector3d p_S = tracker.options().X_WS.inverse() * p_W;
+  const Eigen::Vector3d p_S = kFacingPanda.inverse() * p_W;
   const int n = 4000;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
@@ -70,7 +80,7 @@ TEST_F(LaserTrackerTest, BlockedBeamGivesNoReadingAndIsCounted) {
   wall.position_m = {1.2, 0.5, 0.7};
   wall.rpy_rad = {0.0, 0.0, 3.5 - 3.14159265};
   World world = MakeWorld({wall});
-  LaserTracker tracker(FacingPanda(), 1);
+  LaserTracker tracker(kFacingPanda, ActiveTarget(), 1);
   const TrackerReading r = tracker.Measure(world, Site(world, "panda_reflector1"));
   EXPECT_EQ(r.status, TrackerReading::Status::kBlocked);
   EXPECT_EQ(tracker.blocked_count(), 1);
@@ -78,7 +88,7 @@ TEST_F(LaserTrackerTest, BlockedBeamGivesNoReadingAndIsCounted) {
 
 TEST_F(LaserTrackerTest, StaticReflectorHasAnAcceptanceCone) {
   World world = MakeWorld();
-  LaserTrackerOptions options = FacingPanda();
+  LaserTrackerOptions options = ActiveTarget();
   options.reflector = ReflectorType::kStaticReflector;
   // Station straight along reflector 1's normal: accepted; then 60° off it.
   const int site = Site(world, "panda_reflector1");
@@ -86,13 +96,13 @@ TEST_F(LaserTrackerTest, StaticReflectorHasAnAcceptanceCone) {
   const Eigen::Vector3d normal(world.data()->site_xmat[9 * site + 2],
                                world.data()->site_xmat[9 * site + 5],
                                world.data()->site_xmat[9 * site + 8]);
-  options.X_WS = Eigen::Isometry3d::Identity();
-  options.X_WS.translation() = p + 2.0 * normal;
-  LaserTracker along(options, 1);
+  Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();
+  X_WS.translation() = p + 2.0 * normal;
+  LaserTracker along(X_WS, options, 1);
   EXPECT_EQ(along.Measure(world, site).status, TrackerReading::Status::kOk);
   const Eigen::Vector3d side = normal.unitOrthogonal();
-  options.X_WS.translation() = p + 2.0 * (0.5 * normal + 0.866 * side);
-  LaserTracker off(options, 1);
+  X_WS.translation() = p + 2.0 * (0.5 * normal + 0.866 * side);
+  LaserTracker off(X_WS, options, 1);
   const TrackerReading r = off.Measure(world, site);
   EXPECT_NE(r.status, TrackerReading::Status::kOk);
   EXPECT_EQ(off.outside_acceptance_count() + off.blocked_count(), 1);
@@ -100,8 +110,8 @@ TEST_F(LaserTrackerTest, StaticReflectorHasAnAcceptanceCone) {
 
 TEST_F(LaserTrackerTest, SameSeedSameReadings) {
   World world = MakeWorld();
-  LaserTracker a(FacingPanda(), 42);
-  LaserTracker b(FacingPanda(), 42);
+  LaserTracker a(kFacingPanda, ActiveTarget(), 42);
+  LaserTracker b(kFacingPanda, ActiveTarget(), 42);
   const int site = Site(world, "panda_reflector2");
   for (int i = 0; i < 5; ++i) {
     const TrackerReading ra = a.Measure(world, site);

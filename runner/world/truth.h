@@ -1,0 +1,42 @@
+#pragma once
+// What the simulated world really is: the injected geometry and joint errors
+// of each robot and where each laser tracker really stands. World features
+// write it once, while they apply; only scoring reads it. It is its own type,
+// not an artifact keyed by a string, so that no step finds it by accident and
+// every read is a visible `TruthForScoring()`.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "sim/actual_geometry.h"
+#include "sim/joint_eccentricity.h"
+
+namespace testbed::runner {
+
+class Truth {
+ public:
+  // ---- written by world features ----
+  void SetGeometry(const std::string& robot, sim::ActualGeometry geometry);
+  void SetEccentricity(const std::string& robot, std::vector<sim::JointMotionErrors> errors);
+  void SetTrackerStation(const std::string& tracker, const Eigen::Isometry3d& X_WS);
+
+  // ---- read by scoring ----
+  /// The robot's actual geometry, or nullptr if none was injected (the
+  /// simulated robot is then the nominal one).
+  const sim::ActualGeometry* Geometry(const std::string& robot) const;
+  /// The injected joint motion errors, or nullptr if none were.
+  const std::vector<sim::JointMotionErrors>* Eccentricity(const std::string& robot) const;
+  /// Where the tracker really stands; throws std::out_of_range for an
+  /// unknown tracker (a sensor always records its station).
+  const Eigen::Isometry3d& TrackerStation(const std::string& tracker) const;
+
+ private:
+  std::map<std::string, sim::ActualGeometry> geometry_;
+  std::map<std::string, std::vector<sim::JointMotionErrors>> eccentricity_;
+  std::map<std::string, Eigen::Isometry3d> tracker_stations_;
+};
+
+}  // namespace testbed::runner
