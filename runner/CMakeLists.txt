@@ -28,6 +28,7 @@ add_library(testbed_runner
   report/report.cc
   world/world_feature_types.cc
   world/truth.cc
+  score/tracking_scores.cc
   world/laser_tracker_sensor.cc
   world/robot_geometry_errors.cc
   world/joint_eccentricity_errors.cc)

@@ -7,6 +7,7 @@
 #include "models/kinematics/camera_platform.h"
 #include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
+#include "runner/score/tracking_scores.h"
 #include "runner/steps/render_settings_parse.h"
 #include "sim/mocap_body.h"
 
@@ -94,18 +95,6 @@ control::TofSample ToControl(const sim::TofReading& r) {
       break;
   }
   return s;
-}
-
-// Sign changes of x with hysteresis ±band (a noise-proof count of swings).
-int Reversals(const std::vector<double>& x, double band) {
-  int state = 0;
-  int count = 0;
-  for (double v : x) {
-    const int s = v > band ? 1 : (v < -band ? -1 : 0);
-    if (s != 0 && state != 0 && s != state) ++count;
-    if (s != 0) state = s;
-  }
-  return count;
 }
 
 std::unique_ptr<Step> ParseFollowHead(MapReader& r, const Scenario& scenario) {
@@ -484,58 +473,29 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
   context.SetMetric(step_name, "reference_error_deg",
                     RotationVector(X_PH_ref.linear() * X_PH0.linear().transpose()).norm() / kDeg);
 
+  // Traces of the following phase only.
+  auto following = [n_follow](const std::vector<Eigen::Vector3d>& trace) {
+    return std::vector<Eigen::Vector3d>(trace.begin(),
+                                        trace.begin() + static_cast<std::ptrdiff_t>(n_follow));
+  };
+  const std::vector<Eigen::Vector3d> e_pos_f = following(e_pos), e_rot_f = following(e_rot);
   // Lag: the shift τ ∈ [0, 1] s that best aligns where the platform is with
-  // where it should be, over the following phase.
-  const int max_shift =
-      std::min<int>(static_cast<int>(std::lround(1.0 / h)), static_cast<int>(n_follow) / 2);
-  double best_cost = std::numeric_limits<double>::infinity();
-  int best_shift = 0;
-  for (int s = 0; s <= max_shift; ++s) {
-    double cost = 0;
-    for (size_t i = 0; i + static_cast<size_t>(s) < n_follow; ++i) {
-      cost += (p_target[i] - p_actual[i + static_cast<size_t>(s)]).squaredNorm();
-    }
-    cost /= static_cast<double>(n_follow - static_cast<size_t>(s));
-    if (cost < best_cost) {
-      best_cost = cost;
-      best_shift = s;
-    }
-  }
-  context.SetMetric(step_name, "lag_s", best_shift * h);
+  // where it should be.
+  context.SetMetric(step_name, "lag_s",
+                    score::EstimateLag(following(p_target), following(p_actual), h, 1.0));
   context.SetMetric(step_name, "joint_limit_hits",
                     static_cast<double>(controller.joint_limit_hits()));
   context.SetMetric(step_name, "min_joint_margin_deg", min_margin / kDeg);
 
-  // Jabs: the fast part of the position error (minus its centred 0.2 s
-  // moving average) and the platform's peak acceleration (0.02 s differences).
-  const int half = static_cast<int>(std::lround(0.1 / h));
-  double jab = 0, fast_p2 = 0, fast_r2 = 0;
-  long fast_n = 0;
-  for (size_t i = static_cast<size_t>(half); i + static_cast<size_t>(half) < n_follow; ++i) {
-    Eigen::Vector3d avg = Eigen::Vector3d::Zero(), avg_r = Eigen::Vector3d::Zero();
-    for (size_t j = i - static_cast<size_t>(half); j <= i + static_cast<size_t>(half); ++j) {
-      avg += e_pos[j];
-      avg_r += e_rot[j];
-    }
-    avg /= static_cast<double>(2 * half + 1);
-    avg_r /= static_cast<double>(2 * half + 1);
-    jab = std::max(jab, (e_pos[i] - avg).norm());
-    fast_p2 += (e_pos[i] - avg).squaredNorm();
-    fast_r2 += (e_rot[i] - avg_r).squaredNorm();
-    ++fast_n;
-  }
-  context.SetMetric(step_name, "jab_mm", 1e3 * jab);
-  // Oscillation: RMS of the same fast part (above ~2.5 Hz) of the errors.
-  const double fn = static_cast<double>(std::max(fast_n, 1L));
-  context.SetMetric(step_name, "oscillation_mm", 1e3 * std::sqrt(fast_p2 / fn));
-  context.SetMetric(step_name, "oscillation_deg", std::sqrt(fast_r2 / fn) / kDeg);
-  const size_t lag_a = static_cast<size_t>(std::max(1L, std::lround(0.02 / h)));
-  double peak_accel = 0;
-  for (size_t i = lag_a; i < n_follow; ++i) {
-    peak_accel = std::max(peak_accel,
-                          (v_lin[i] - v_lin[i - lag_a]).norm() / (static_cast<double>(lag_a) * h));
-  }
-  context.SetMetric(step_name, "peak_accel_m_s2", peak_accel);
+  // Jabs and oscillation: the fast part of the errors (minus their centred
+  // 0.2 s moving average, i.e. above ~2.5 Hz); the platform's peak
+  // acceleration over 0.02 s differences.
+  const score::FastErrorStats fast = score::FastErrors(e_pos_f, e_rot_f, h, 0.1);
+  context.SetMetric(step_name, "jab_mm", 1e3 * fast.max_position);
+  context.SetMetric(step_name, "oscillation_mm", 1e3 * fast.rms_position);
+  context.SetMetric(step_name, "oscillation_deg", fast.rms_orientation / kDeg);
+  context.SetMetric(step_name, "peak_accel_m_s2",
+                    score::PeakAcceleration(following(v_lin), h, 0.02));
 
   // Oscillation: swings of each error component (hysteresis 0.5 mm / 0.25°)
   // and the overshoot after the path has ended (the head at rest).
@@ -546,8 +506,8 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
       xp.push_back(e_pos[i][a]);
       xr.push_back(e_rot[i][a]);
     }
-    pos_rev += Reversals(xp, 0.5e-3);
-    rot_rev += Reversals(xr, 0.25 * kDeg);
+    pos_rev += score::Reversals(xp, 0.5e-3);
+    rot_rev += score::Reversals(xr, 0.25 * kDeg);
   }
   context.SetMetric(step_name, "position_reversals", pos_rev);
   context.SetMetric(step_name, "orientation_reversals", rot_rev);
