@@ -68,7 +68,7 @@ void BM_IdentifyFullModel50Poses(benchmark::State& state) {
   for (auto _ : state) {
     const calib::IdentificationResult r =
         calib::Identify(model, data, Eigen::VectorXd::Zero(model.num_parameters()), {});
-    iterations += r.iterations;
+    iterations += r.solver.iterations;
     benchmark::DoNotOptimize(r.pi.data());
   }
   state.counters["lm_iterations_per_solve"] =

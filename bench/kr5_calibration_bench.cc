@@ -89,7 +89,7 @@ void BM_EccentricitySolve90(benchmark::State& state) {
   int iterations = 0;
   for (auto _ : state) {
     const auto r = testbed::calib::IdentifyEccentricity(model, d.q, d.p, fixed, {});
-    iterations = r.iterations;
+    iterations = r.solver.iterations;
     benchmark::DoNotOptimize(r);
   }
   state.SetLabel(std::to_string(d.p.size()) + " readings, " + std::to_string(iterations) +

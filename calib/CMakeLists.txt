@@ -6,7 +6,8 @@ add_library(testbed_calib
   identification.cc
   pose_selection.cc
   circle_point.cc
-  eccentricity.cc)
+  eccentricity.cc
+  solver_summary.cc)
 target_include_directories(testbed_calib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_calib PUBLIC testbed_models Ceres::ceres Eigen3::Eigen)
 testbed_target_defaults(testbed_calib)

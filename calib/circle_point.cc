@@ -1,5 +1,7 @@
 #include "calib/circle_point.h"
 
+#include "calib/ceres_summary.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -163,7 +165,7 @@ CircleFit FitCircle(const std::vector<Eigen::Vector3d>& points,
   solver.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
-  fit.iterations = static_cast<int>(summary.iterations.size());
+  fit.solver = FromCeres(summary);
   // Residuals, Jacobian and the centre's covariance.
   Eigen::MatrixXd J(n, 3);
   double rss = 0.0;

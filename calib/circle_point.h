@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 
 #include "models/kinematics/kinematic_chain.h"
+#include "calib/solver_summary.h"
 
 namespace testbed::calib {
 
@@ -59,7 +60,7 @@ struct CircleFit {
   double arc_deg = 0.0;         ///< angular span of the points about the centre
   double center_sigma_m = 0.0;  ///< 1σ of the in-plane centre (largest axis)
   int num_points = 0;
-  int iterations = 0;  ///< Ceres iterations of the geometric refinement
+  SolverSummary solver;  ///< Ceres' geometric refinement
 };
 
 /// Fits the circle of one joint's sweep. `joint_angles_rad` (same size) are

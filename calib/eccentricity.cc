@@ -1,5 +1,7 @@
 #include "calib/eccentricity.h"
 
+#include "calib/ceres_summary.h"
+
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -349,7 +351,7 @@ EccentricityResult IdentifyEccentricity(const EccentricModel& model,
   if (options.sine_cosine_start) {
     Solve(model, q, p_M, fixed_M, EccentricModel::Form::kSineCosine, options, &x, &summary);
     result.initial_cost = summary.initial_cost;
-    result.iterations += static_cast<int>(summary.iterations.size());
+    result.solver.iterations += static_cast<int>(summary.iterations.size());
     first = false;
     // (D, a, b) → (D, A, φ): a·sin q + b·cos q = A·sin(q + φ), A = |(a, b)|, φ = atan2(b, a).
     for (int j = 0; j < n; ++j) {
@@ -364,10 +366,10 @@ EccentricityResult IdentifyEccentricity(const EccentricModel& model,
   }
   Solve(model, q, p_M, fixed_M, EccentricModel::Form::kAmplitudePhase, options, &x, &summary);
   if (first) result.initial_cost = summary.initial_cost;
-  result.iterations += static_cast<int>(summary.iterations.size());
+  const int earlier_iterations = result.solver.iterations;
+  result.solver = FromCeres(summary);
+  result.solver.iterations += earlier_iterations;
   result.final_cost = summary.final_cost;
-  result.converged = summary.termination_type == ceres::CONVERGENCE;
-  result.termination = summary.message;
   result.num_residuals = N * (N - 1) / 2;
   result.parameters = EccentricityParameters::FromVector(x, n);
   result.parameters.Normalise();
@@ -381,9 +383,9 @@ std::string EccentricityResult::FullReport() const {
       buf, sizeof(buf),
       "eccentricity LM: %s after %d iterations (%s); %ld distances; cost %.6g -> %.6g m^2; "
       "distance error avg %.4f -> %.4f mm, max %.4f -> %.4f mm",
-      converged ? "converged" : "NOT converged", iterations, termination.c_str(), num_residuals,
-      initial_cost, final_cost, before.average_m * 1e3, after.average_m * 1e3, before.max_m * 1e3,
-      after.max_m * 1e3);
+      solver.converged() ? "converged" : "NOT converged", solver.iterations, solver.message.c_str(),
+      num_residuals, initial_cost, final_cost, before.average_m * 1e3, after.average_m * 1e3,
+      before.max_m * 1e3, after.max_m * 1e3);
   return buf;
 }
 

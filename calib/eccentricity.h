@@ -16,6 +16,7 @@
 
 #include "calib/circle_point.h"
 #include "models/kinematics/kinematic_chain.h"
+#include "calib/solver_summary.h"
 
 namespace testbed::calib {
 
@@ -87,9 +88,8 @@ struct EccentricityOptions {
 
 struct EccentricityResult {
   EccentricityParameters parameters;  ///< normalised
-  bool converged = false;
-  std::string termination;
-  int iterations = 0;
+  /// The final (amplitude–phase) solve's termination; iterations of both.
+  SolverSummary solver;
   long num_residuals = 0;
   double initial_cost = 0.0;  ///< ½ Σ r² (m²)
   double final_cost = 0.0;

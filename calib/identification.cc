@@ -1,5 +1,7 @@
 #include "calib/identification.h"
 
+#include "calib/ceres_summary.h"
+
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -77,8 +79,7 @@ bool IdentificationOptions::IsValid(std::string* why) const {
 
 std::string IdentificationResult::FullReport() const {
   std::ostringstream os;
-  os << "identification: " << (converged ? "converged" : "NOT converged") << " after " << iterations
-     << " iterations (" << termination << "), cost " << final_cost << " over " << num_residuals
+  os << "identification: " << solver.Brief() << ", cost " << final_cost << " over " << num_residuals
      << " residuals";
   return os.str();
 }
@@ -119,13 +120,10 @@ IdentificationResult Identify(const GeometricModel& model,
   solver.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
-  result.converged = summary.IsSolutionUsable() && summary.termination_type == ceres::CONVERGENCE;
-  result.termination = std::string(ceres::TerminationTypeToString(summary.termination_type)) +
-                       ": " + summary.message;
-  result.iterations = static_cast<int>(summary.iterations.size());
+  result.solver = FromCeres(summary);
   result.final_cost = summary.final_cost;
   result.num_residuals = summary.num_residuals;
-  if (!result.converged) return result;
+  if (!result.solver.converged()) return result;
 
   ceres::Covariance::Options cov_options;
   cov_options.algorithm_type = ceres::DENSE_SVD;
@@ -134,8 +132,8 @@ IdentificationResult Identify(const GeometricModel& model,
   const std::vector<std::pair<const double*, const double*>> blocks = {
       {result.pi.data(), result.pi.data()}};
   if (!covariance.Compute(blocks, &problem)) {
-    result.converged = false;
-    result.termination = "covariance could not be computed (rank-deficient Jacobian)";
+    result.solver.termination = Termination::kFailure;
+    result.solver.message = "covariance could not be computed (rank-deficient Jacobian)";
     return result;
   }
   result.covariance.resize(model.num_parameters(), model.num_parameters());

@@ -11,6 +11,7 @@
 
 #include "calib/geometric_model.h"
 #include "calib/measurement.h"
+#include "calib/solver_summary.h"
 
 namespace testbed::calib {
 
@@ -26,9 +27,9 @@ struct IdentificationOptions {
 };
 
 struct IdentificationResult {
-  bool converged = false;
-  std::string termination;  ///< Ceres' termination type and message
-  int iterations = 0;
+  /// Converged only if Ceres met a tolerance and the covariance could be
+  /// computed (a rank-deficient Jacobian is a failure).
+  SolverSummary solver;
   Eigen::VectorXd pi;          ///< estimated parameter deviations
   Eigen::MatrixXd covariance;  ///< from ceres::Covariance (m², rad², m·rad)
   double final_cost = 0.0;     ///< ½ Σ whitened residual²
@@ -37,7 +38,7 @@ struct IdentificationResult {
 };
 
 /// Identifies `model`'s free parameters from `measurements`, starting at
-/// `pi0`. Never throws for non-convergence: `converged` and `termination`
+/// `pi0`. Never throws for non-convergence: `solver` says
 /// say what happened. Throws std::invalid_argument for too few readings
 /// (fewer scalar readings than parameters) or bad options.
 IdentificationResult Identify(const GeometricModel& model,

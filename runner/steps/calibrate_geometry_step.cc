@@ -103,7 +103,7 @@ Estimate IdentifyFrom(const GeometricModel& prior, const std::vector<PoseMeasure
   model.set_X_TB0(calib::RegisterBase(prior, measurements));
   calib::IdentificationResult r =
       calib::Identify(model, measurements, Eigen::VectorXd::Zero(model.num_parameters()), options);
-  if (!r.converged) throw std::runtime_error(what + ": Ceres did not converge: " + r.termination);
+  calib::RequireConverged(r.solver, what);
   return {model, r};
 }
 

@@ -137,6 +137,15 @@ std::vector<std::string> Metrics() {
           "simulated_time_s"};
 }
 
+// The testbed's policy for every estimator (calib/solver_summary.h): no
+// estimate from a solver that did not converge is scored.
+void RequireCirclesConverged(const calib::CirclePointResult& result) {
+  for (size_t j = 0; j < result.circles.size(); ++j) {
+    calib::RequireConverged(result.circles[j].solver,
+                            "the circle fit of joint " + std::to_string(j + 1));
+  }
+}
+
 Eigen::VectorXd ReadVectorDeg(const YamlValue& v, int n) { return v.AsVector(n) * kDeg; }
 
 // One sweep per joint, in joint order; angles in the given convention
@@ -402,6 +411,7 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
     throw std::runtime_error(std::string("circle point analysis impossible: ") + e.what() +
                              " (readings per joint: " + gaps + ")");
   }
+  RequireCirclesConverged(art.result);
   const double analysis_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall0).count();
   std::vector<Eigen::VectorXd> all_q;
@@ -454,6 +464,7 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
       }
       const calib::CirclePointResult trial = calib::AnalyseCirclePoint(
           synthetic, calib::FitFrameFromPoints(c_.nest_nominal_B, nests), d.chain, c_.fit);
+      RequireCirclesConverged(trial);
       const std::vector<calib::TableRow> tr = calib::Table3Rows(trial.model.chain);
       for (size_t k = 0; k < rows.size(); ++k) {
         sum[k] += tr[k].value;

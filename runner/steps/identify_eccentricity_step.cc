@@ -77,6 +77,7 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(std::string("eccentricity identification impossible: ") + e.what());
   }
+  calib::RequireConverged(result.solver, "the eccentricity fit (Levenberg-Marquardt on eq. 18)");
   const double solve_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
@@ -154,8 +155,10 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
   context.SetMetric(name, "distance_error_max_mm", result.after.max_m * 1e3);
   context.SetMetric(name, "improvement_over_cp_pct",
                     100.0 * (art.cp_average_m - result.after.average_m) / result.after.average_m);
-  context.SetMetric(name, "converged", result.converged ? 1.0 : 0.0);
-  context.SetMetric(name, "iterations", result.iterations);
+  // Always 1 when the step completes (RequireConverged above); kept for the
+  // scenario files that bound it.
+  context.SetMetric(name, "converged", result.solver.converged() ? 1.0 : 0.0);
+  context.SetMetric(name, "iterations", result.solver.iterations);
   context.SetMetric(name, "parameters", 15.0 * n);
   if (validated) {
     context.SetMetric(name, "validation_distance_error_avg_mm", validation.average_m * 1e3);

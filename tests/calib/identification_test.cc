@@ -179,7 +179,7 @@ TEST_F(IdentificationTest, RecoversInjectedParametersWithinThreeSigma) {
   const std::vector<PoseMeasurement> data = Measurements(model, truth, 60, rng);
   const IdentificationResult r =
       Identify(model, data, Eigen::VectorXd::Zero(model.num_parameters()), {});
-  ASSERT_TRUE(r.converged) << r.FullReport();
+  ASSERT_TRUE(r.solver.converged()) << r.FullReport();
   const Eigen::VectorXd sigma = r.covariance.diagonal().cwiseSqrt();
   const Eigen::VectorXd z = (r.pi - truth).cwiseQuotient(sigma);
   // 37 standard normals: P(max |z| > 4) < 0.3 %; a wrong Jacobian or a
@@ -224,7 +224,7 @@ TEST_F(IdentificationTest, PredictedPositionRmsMatchesMonteCarlo) {
       }
     }
     const IdentificationResult r = Identify(model, data, truth, {});
-    ASSERT_TRUE(r.converged) << r.FullReport();
+    ASSERT_TRUE(r.solver.converged()) << r.FullReport();
     if (t == 0) predicted = PredictedPositionRms(model, r.pi, r.covariance, fresh);
     for (const PoseMeasurement& m : fresh) {
       model.Points(m.q, r.pi, &p);
