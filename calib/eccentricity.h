@@ -64,7 +64,11 @@ class EccentricModel {
 };
 
 struct EccentricityOptions {
-  int max_iterations = 60;  ///< per stage
+  /// Per stage. LM creeps along the weakly observable directions (held only
+  /// by the prior) to the 1e-12 tolerances: 60 were too few for one seed in
+  /// about six of the Table 2 tests (it stopped at the same cost, unconverged);
+  /// 200 leaves room, and a fit that converges earlier stops earlier.
+  int max_iterations = 200;
   /// Stage 1 solves the same criterion in the linear sine–cosine form from
   /// X = 0 (where ∂/∂φ vanishes), then stage 2 polishes in the seed's (D, A,
   /// φ) form; false runs stage 2 alone from X = 0, as the seed did.

@@ -161,6 +161,27 @@ Eigen::MatrixXd FisherInformation(const GeometricModel& model,
   return F;
 }
 
+double ScaledConditionNumber(const GeometricModel& model,
+                             const std::vector<PoseMeasurement>& measurements,
+                             const Eigen::VectorXd& pi) {
+  const Eigen::Index readings = CountReadings(measurements);
+  Eigen::MatrixXd stacked(3 * readings, model.num_parameters());
+  Eigen::Index row = 0;
+  Eigen::VectorXd p;
+  Eigen::MatrixXd J;
+  for (const PoseMeasurement& m : measurements) {
+    model.PointsAndJacobian(m.q, pi, &p, &J);
+    for (const int k : m.reflectors) {
+      stacked.middleRows(row, 3) = J.middleRows(3 * k, 3);
+      row += 3;
+    }
+  }
+  const Eigen::VectorXd norms = stacked.colwise().norm().transpose();
+  const Eigen::MatrixXd scaled = stacked * norms.cwiseInverse().asDiagonal();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(scaled);
+  return svd.singularValues()(0) / svd.singularValues().tail(1)(0);
+}
+
 double PredictedPositionRms(const GeometricModel& model, const Eigen::VectorXd& pi,
                             const Eigen::MatrixXd& covariance,
                             const std::vector<PoseMeasurement>& poses) {

@@ -51,6 +51,14 @@ Eigen::MatrixXd FisherInformation(const GeometricModel& model,
                                   const std::vector<PoseMeasurement>& measurements,
                                   const Eigen::VectorXd& pi);
 
+/// Condition number of the identification Jacobian stacked over every
+/// reading of `measurements` at `pi`, its columns scaled to unit norm (so
+/// that metres and radians compare): σ_max / σ_min, the design's sensitivity
+/// to noise; infinite (or huge) when a parameter is not identifiable.
+double ScaledConditionNumber(const GeometricModel& model,
+                             const std::vector<PoseMeasurement>& measurements,
+                             const Eigen::VectorXd& pi);
+
 /// Predicted accuracy of an identified model at other poses: the RMS, over
 /// every reflector of every configuration in `poses`, of the position error
 /// that the parameter covariance propagates to (first order,

@@ -480,24 +480,7 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
     }
   }
 
-  // Condition number of the column-scaled stacked Jacobian of the design.
-  Eigen::Index readings = 0;
-  for (const PoseMeasurement& m : data) readings += static_cast<Eigen::Index>(m.reflectors.size());
-  Eigen::MatrixXd stacked(3 * readings, prior.num_parameters());
-  Eigen::Index row = 0;
-  Eigen::VectorXd p;
-  Eigen::MatrixXd J;
-  for (const PoseMeasurement& m : data) {
-    after.model.PointsAndJacobian(m.q, after.result.pi, &p, &J);
-    for (int k : m.reflectors) {
-      stacked.middleRows(row, 3) = J.middleRows(3 * k, 3);
-      row += 3;
-    }
-  }
-  const Eigen::VectorXd norms = stacked.colwise().norm().transpose();
-  const Eigen::MatrixXd scaled = stacked * norms.cwiseInverse().asDiagonal();
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(scaled);
-  const double condition = svd.singularValues()(0) / svd.singularValues().tail(1)(0);
+  const double condition = calib::ScaledConditionNumber(after.model, data, after.result.pi);
 
   // ---- tables ----
   Table params{"Parameters of " + description.name + " (" + std::to_string(prior.num_parameters()) +

@@ -239,6 +239,25 @@ TEST_F(IdentificationTest, PredictedPositionRmsMatchesMonteCarlo) {
   EXPECT_NEAR(predicted / empirical, 1.0, 0.10) << predicted << " vs " << empirical;
 }
 
+TEST_F(IdentificationTest, ConditionNumberSeparatesGoodDesignsFromDegenerateOnes) {
+  const std::vector<Eigen::Vector3d> reflectors = {
+      {0.07, 0, 0.137}, {-0.035, 0.06, 0.137}, {-0.035, -0.06, 0.137}};
+  const GeometricModel model(Panda().chain, reflectors, AllNames(3),
+                             models::PoseFromXyzRpy({-2.0, 0.8, -0.5}, {0.0, 0.0, -2.7}));
+  std::mt19937_64 rng(6);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.num_parameters());
+  std::vector<PoseMeasurement> design = Measurements(model, zero, 50, rng);
+  const double good = ScaledConditionNumber(model, design, zero);
+  // 50 random poses identify all 37 parameters: a moderate condition
+  // number (the calibration scenarios report 11-16).
+  EXPECT_GT(good, 1.0);
+  EXPECT_LT(good, 1e4);
+  // Every reading at one configuration cannot separate the joints: the
+  // stacked Jacobian is rank-deficient and the number explodes.
+  for (PoseMeasurement& m : design) m.q = design.front().q;
+  EXPECT_GT(ScaledConditionNumber(model, design, zero), 1e8);
+}
+
 TEST_F(IdentificationTest, TooFewMeasurementsIsAClearError) {
   const GeometricModel model(Panda().chain, {{0.07, 0, 0.137}}, AllNames(1),
                              Eigen::Isometry3d::Identity());
