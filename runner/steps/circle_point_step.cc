@@ -9,6 +9,7 @@
 #include <numeric>
 #include <random>
 
+#include "calib/circle_point_monte_carlo.h"
 #include "control/joint_trajectory.h"
 #include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
@@ -447,35 +448,15 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   const std::vector<calib::TableRow> rows = calib::Table3Rows(art.result.model.chain);
   std::vector<double> sigma(rows.size(), 0.0);
   if (c_.monte_carlo_trials > 0) {
-    const sim::LaserTrackerOptions& noise = tracker.options();
-    std::mt19937_64& rng = context.Rng("steps." + name + ".monte_carlo");
-    std::vector<double> sum(rows.size(), 0.0), sum2(rows.size(), 0.0);
-    for (int t = 0; t < c_.monte_carlo_trials; ++t) {
-      std::vector<calib::JointSweep> synthetic = art.sweeps;
-      for (calib::JointSweep& s : synthetic) {
-        const std::vector<Eigen::Vector3d> model =
-            calib::ModelPoints(art.result.model.chain, s.q, art.result.reflector_F);
-        for (size_t k = 0; k < model.size(); ++k) s.p_M[k] = Noisy(noise, model[k], rng);
-      }
-      std::vector<Eigen::Vector3d> nests;
-      for (const Eigen::Vector3d& p : c_.nest_nominal_B) {
-        const Eigen::Vector3d exact = X_MB * p;
-        nests.push_back(exact + (Noisy(noise, exact, rng) - exact) / std::sqrt(c_.nest_readings));
-      }
-      const calib::CirclePointResult trial = calib::AnalyseCirclePoint(
-          synthetic, calib::FitFrameFromPoints(c_.nest_nominal_B, nests), d.chain, c_.fit);
-      RequireCirclesConverged(trial);
-      const std::vector<calib::TableRow> tr = calib::Table3Rows(trial.model.chain);
-      for (size_t k = 0; k < rows.size(); ++k) {
-        sum[k] += tr[k].value;
-        sum2[k] += tr[k].value * tr[k].value;
-      }
-    }
-    const double m = c_.monte_carlo_trials;
-    for (size_t k = 0; k < rows.size(); ++k) {
-      sigma[k] = std::sqrt(std::max(0.0, sum2[k] / m - (sum[k] / m) * (sum[k] / m)) * m /
-                           std::max(1.0, m - 1));
-    }
+    const sim::LaserTrackerOptions& spec = tracker.options();
+    calib::TableMonteCarloOptions mc;
+    mc.trials = c_.monte_carlo_trials;
+    mc.nest_readings = c_.nest_readings;
+    mc.fit = c_.fit;
+    sigma = calib::TableRowSigmas(
+        art.result, art.sweeps, c_.nest_nominal_B, X_MB, d.chain,
+        [&spec](const Eigen::Vector3d& p_M, std::mt19937_64& rng) { return Noisy(spec, p_M, rng); },
+        mc, context.Rng("steps." + name + ".monte_carlo"));
   }
 
   // 5. Scoring against the injected geometry (truth).

@@ -5,6 +5,8 @@
 
 #include "calib/circle_point.h"
 
+#include "calib/circle_point_monte_carlo.h"
+
 #include <cmath>
 #include <random>
 
@@ -260,6 +262,44 @@ TEST(AnalyseCirclePoint, NoiselessSweepsRecoverTheTableAndTheReflector) {
   EXPECT_EQ(rows[1].name, "d3");
   EXPECT_EQ(rows.back().name, "beta2");
   EXPECT_NEAR(rows.back().value, 0.0541, 1e-7);
+}
+
+// The table's Monte Carlo σ: none without noise, and (a linear analysis at
+// 10-20 µm) twice as much with twice the noise on the same draws.
+TEST(TableRowSigmas, ScaleWithTheNoiseAndVanishWithout) {
+  models::KinematicChain truth = SeedKr5();
+  const Eigen::Isometry3d X_MB =
+      models::PoseFromXyzRpy(Eigen::Vector3d(-2.0, -1.2, -1.0), Eigen::Vector3d(0, 0, 0.5));
+  truth.set_base(X_MB);
+  const std::vector<JointSweep> sweeps =
+      Sweeps(truth, Eigen::Vector3d(0.1, 0.0, 0.03), 20, 0.0, nullptr);
+  const CirclePointResult result = AnalyseCirclePoint(sweeps, X_MB, models::Kr5().chain);
+  const std::vector<Eigen::Vector3d> nests = {
+      {0.17, 0.1, 0.01}, {-0.17, 0.1, 0.01}, {0, -0.2, 0.01}};
+  auto isotropic = [](double sigma_m) {
+    return [sigma_m](const Eigen::Vector3d& p, std::mt19937_64& rng) {
+      std::normal_distribution<double> unit(0.0, 1.0);
+      const double a = unit(rng), b = unit(rng), c = unit(rng);
+      return Eigen::Vector3d(p + sigma_m * Eigen::Vector3d(a, b, c));
+    };
+  };
+  TableMonteCarloOptions options;
+  options.trials = 20;
+  std::mt19937_64 rng0(9), rng1(9), rng2(9);
+  const std::vector<double> none = TableRowSigmas(result, sweeps, nests, X_MB, models::Kr5().chain,
+                                                  isotropic(0.0), options, rng0);
+  const std::vector<double> small = TableRowSigmas(result, sweeps, nests, X_MB, models::Kr5().chain,
+                                                   isotropic(10e-6), options, rng1);
+  const std::vector<double> large = TableRowSigmas(result, sweeps, nests, X_MB, models::Kr5().chain,
+                                                   isotropic(20e-6), options, rng2);
+  ASSERT_EQ(small.size(), 20u);
+  for (size_t k = 0; k < small.size(); ++k) {
+    EXPECT_LT(none[k], 1e-9) << k;  // mm or deg: rounding only
+    EXPECT_GT(small[k], 1e-5) << k;
+    // Same draws, doubled: linear to first order; the second-order terms of
+    // a 20 µm perturbation on 0.1-0.3 m arms are below 1e-3 relative.
+    EXPECT_NEAR(large[k] / small[k], 2.0, 0.02) << k;
+  }
 }
 
 TEST(AnalyseCirclePoint, TooFewPointsOnACircleSaysWhichJoint) {
