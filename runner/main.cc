@@ -144,6 +144,7 @@ int main(int argc, char** argv) {
     sub->add_option("--set", overrides,
                     "Override one value: key.path=value (YAML value; list items by index or, "
                     "for steps/objects/sensors, by name: steps.calibration.poses=80); repeatable")
+        ->allow_extra_args(false)  // one value per --set, so files may follow it
         ->take_all();
   }
 

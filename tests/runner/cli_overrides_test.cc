@@ -1,0 +1,57 @@
+// The CLI's scenario-document features end to end: `dump` prints a resolved
+// scenario that validates, `--set` overrides reach the run and may come
+// before or after the files, and a bad override is one located message.
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "tests/runner/cli_runner.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using testbed::testing::RunCli;
+using testbed::testing::RunnerData;
+
+TEST(CliOverridesTest, DumpPrintsAResolvedScenarioThatValidates) {
+  const auto r = RunCli("dump " + RunnerData("valid_panda.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("name: tiny_panda"), std::string::npos) << r.output;
+  // A default the file left out, filled in; the model path made absolute.
+  EXPECT_NE(r.output.find("control_rate_hz: 1000"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("model: /"), std::string::npos) << r.output;
+  const fs::path dumped = fs::temp_directory_path() / "testbed_cli_dump.yaml";
+  std::ofstream(dumped) << r.output;
+  const auto again = RunCli("dump " + dumped.string());
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(again.output, r.output);
+}
+
+TEST(CliOverridesTest, SetReachesTheRunBeforeOrAfterTheFiles) {
+  const fs::path out = fs::temp_directory_path() / "testbed_cli_set";
+  const auto r = RunCli("run --no-render --set seed=43 " + RunnerData("valid_panda.yaml") +
+                        " --set steps.track.segment_durations_s=[0.6] --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(out / "report.json");
+  std::stringstream report;
+  report << in.rdbuf();
+  EXPECT_NE(report.str().find("\"seed\": 43"), std::string::npos) << report.str();
+  EXPECT_NE(report.str().find("\"track.duration_s\": 0.6"), std::string::npos) << report.str();
+}
+
+TEST(CliOverridesTest, ABadOverrideIsOneLocatedMessage) {
+  const auto r =
+      RunCli("validate " + RunnerData("valid_panda.yaml") + " --set steps.track.setle_s=1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(r.output.rfind("error: --set steps.track.setle_s=1: steps[0].setle_s: unknown key "
+                           "'setle_s' (expected one of: ",
+                           0),
+            0u)
+      << r.output;
+}
+
+}  // namespace
