@@ -31,6 +31,12 @@ if(TARGET runner_test)
   add_dependencies(runner_test testbed)
 endif()
 
+# The dependency rule: estimators and controllers cannot include the
+# simulated world or the injected truth (so asking for the truth would not
+# compile).
+add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh)
+set_tests_properties(layering PROPERTIES LABELS layering)
+
 # Every scenario file is a regression test of its own expectations: it must
 # run headless and meet every bound (exit 0). Label "scenario".
 file(GLOB scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
