@@ -15,6 +15,7 @@ testbed_target_defaults(testbed_models)
 add_library(testbed_robot_description
   description/yaml_fields.cc
   description/robot_file.cc
+  description/robot_file_writer.cc
   description/robot_catalog.cc)
 target_include_directories(testbed_robot_description PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_robot_description PUBLIC testbed_models Eigen3::Eigen

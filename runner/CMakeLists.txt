@@ -7,6 +7,7 @@ add_library(testbed_runner
   scenario/scenario_document.cc
   scenario/source_map.cc
   scenario/scenario_fields.cc
+  scenario/scenario_robots.cc
   steps/step_types.cc
   steps/render_settings_parse.cc
   steps/track_joint_trajectory_step.cc
@@ -15,6 +16,7 @@ add_library(testbed_runner
   steps/calibrate_geometry_step.cc
   steps/summarize_metrics_step.cc
   steps/calibration/candidate_poses.cc
+  steps/calibration/model_export.cc
   steps/plan_joint_path_step.cc
   steps/execute_trajectory_step.cc
   steps/follow_head_step.cc

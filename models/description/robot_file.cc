@@ -40,29 +40,6 @@ Eigen::VectorXd Angles(Fields& f, const std::string& key, const std::string& per
   return out;
 }
 
-JointGeometry ReadJoint(const Field& row) {
-  Fields f(row);
-  JointGeometry j;
-  const Field convention = f.Required("convention");
-  const std::string c = convention.String();
-  if (c == "dh") {
-    j.convention = JointConvention::kDenavitHartenberg;
-  } else if (c == "mdh") {
-    j.convention = JointConvention::kModifiedDenavitHartenberg;
-  } else if (c == "hayati") {
-    j.convention = JointConvention::kHayati;
-  } else {
-    convention.Fail("expected dh, mdh or hayati, got '" + c + "'");
-  }
-  j.a_m = f.Required("a_m").Number();
-  j.alpha_rad = Angle(f, "alpha");
-  j.d_m = f.Required("d_m").Number();
-  j.theta_offset_rad = Angle(f, "theta");
-  if (j.convention == JointConvention::kHayati) j.beta_rad = Angle(f, "beta");
-  f.Finish();
-  return j;
-}
-
 // X from {position_m: [x, y, z], rpy_deg | rpy_rad: [r, p, y]}, applied as
 // Rx(r)·Ry(p)·Rz(y) (PoseFromXyzRpy). Zero angles give exactly the
 // translation, so that a tool offset is the same matrix as TransZ(d).
@@ -81,6 +58,48 @@ Eigen::Isometry3d ReadPose(const Field& value) {
   return PoseFromXyzRpy(p, rpy);
 }
 
+// One row of the joint table: a convention row (dh, mdh, hayati) or a general
+// `transforms` row, A_i(q) = before · Rz(q + θ) · after, the form of the
+// identified chains (KinematicChain::FromTransforms) a calibration exports.
+struct JointRow {
+  bool transforms = false;
+  JointGeometry table;
+  Eigen::Isometry3d before = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d after = Eigen::Isometry3d::Identity();
+};
+
+JointRow ReadJoint(const Field& row) {
+  Fields f(row);
+  JointRow out;
+  JointGeometry& j = out.table;
+  const Field convention = f.Required("convention");
+  const std::string c = convention.String();
+  if (c == "transforms") {
+    out.transforms = true;
+    out.before = ReadPose(f.Required("before"));
+    out.after = ReadPose(f.Required("after"));
+    j.theta_offset_rad = Angle(f, "theta");
+    f.Finish();
+    return out;
+  }
+  if (c == "dh") {
+    j.convention = JointConvention::kDenavitHartenberg;
+  } else if (c == "mdh") {
+    j.convention = JointConvention::kModifiedDenavitHartenberg;
+  } else if (c == "hayati") {
+    j.convention = JointConvention::kHayati;
+  } else {
+    convention.Fail("expected dh, mdh, hayati or transforms, got '" + c + "'");
+  }
+  j.a_m = f.Required("a_m").Number();
+  j.alpha_rad = Angle(f, "alpha");
+  j.d_m = f.Required("d_m").Number();
+  j.theta_offset_rad = Angle(f, "theta");
+  if (j.convention == JointConvention::kHayati) j.beta_rad = Angle(f, "beta");
+  f.Finish();
+  return out;
+}
+
 ControllerAngles ReadControllerAngles(const Field& value, int n) {
   Fields f(value);
   ControllerAngles c;
@@ -97,14 +116,39 @@ ControllerAngles ReadControllerAngles(const Field& value, int n) {
 // kinematics: the joint table and the base and tool transforms.
 KinematicChain ReadKinematics(const Field& value) {
   Fields f(value);
-  std::vector<JointGeometry> joints;
-  for (const Field& row : f.Required("joints").Sequence()) joints.push_back(ReadJoint(row));
+  const std::vector<Field> rows = f.Required("joints").Sequence();
+  std::vector<JointRow> joints;
+  for (const Field& row : rows) joints.push_back(ReadJoint(row));
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_NT = Eigen::Isometry3d::Identity();
   if (auto base = f.Optional("base")) X_WB = ReadPose(*base);
   if (auto tool = f.Optional("tool")) X_NT = ReadPose(*tool);
   f.Finish();
-  return KinematicChain(std::move(joints), X_WB, X_NT);
+  // A chain is either a convention table or general transforms throughout:
+  // a table chain keeps its joints() (which Table3Rows and the circle point
+  // method need), a transforms chain has none.
+  const bool transforms = joints.front().transforms;
+  for (size_t i = 0; i < joints.size(); ++i) {
+    if (joints[i].transforms != transforms) {
+      Fields(rows[i]).Required("convention").Fail(
+          "expected every row to be 'transforms' or none (row 1 " +
+          std::string(transforms ? "is" : "is not") + ")");
+    }
+  }
+  if (!transforms) {
+    std::vector<JointGeometry> table;
+    for (const JointRow& j : joints) table.push_back(j.table);
+    return KinematicChain(std::move(table), X_WB, X_NT);
+  }
+  std::vector<Eigen::Isometry3d> before, after;
+  std::vector<double> theta;
+  for (const JointRow& j : joints) {
+    before.push_back(j.before);
+    after.push_back(j.after);
+    theta.push_back(j.table.theta_offset_rad);
+  }
+  return KinematicChain::FromTransforms(std::move(before), std::move(after), std::move(theta), X_WB,
+                                        X_NT);
 }
 
 void ReadLimits(const Field& value, RobotDescription* r) {

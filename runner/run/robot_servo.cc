@@ -2,8 +2,10 @@
 
 namespace testbed::runner {
 
-RobotServo::RobotServo(const sim::RobotBinding& robot, const std::string& nominal_mjcf)
-    : robot_(&robot), dynamics_(nominal_mjcf, *robot.description) {
+RobotServo::RobotServo(const sim::RobotBinding& robot,
+                       const models::RobotDescription& description,
+                       const std::string& nominal_mjcf)
+    : robot_(&robot), description_(&description), dynamics_(nominal_mjcf, description) {
   const int n = robot.num_joints();
   q_.setZero(n);
   dq_.setZero(n);
@@ -18,11 +20,11 @@ void RobotServo::Configure(const Eigen::VectorXd& kp, const Eigen::VectorXd& kd,
                            Feedforward feedforward) {
   control::JointPdController::Options options;
   // The description's gains (models/robots/<name>.yaml, servo:).
-  options.kp_Nm_per_rad = robot_->description->kp_Nm_per_rad;
-  options.kd_Nms_per_rad = robot_->description->kd_Nms_per_rad;
+  options.kp_Nm_per_rad = description_->kp_Nm_per_rad;
+  options.kd_Nms_per_rad = description_->kd_Nms_per_rad;
   if (kp.size() > 0) options.kp_Nm_per_rad = kp;
   if (kd.size() > 0) options.kd_Nms_per_rad = kd;
-  options.tau_max_Nm = robot_->description->tau_max_Nm;
+  options.tau_max_Nm = description_->tau_max_Nm;
   pd_ = std::make_unique<control::JointPdController>(options);
   feedforward_ = feedforward;
 }

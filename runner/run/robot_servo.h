@@ -19,8 +19,11 @@ namespace testbed::runner {
 class RobotServo {
  public:
   /// `nominal_mjcf`: the model file the controller believes in (no injected
-  /// errors, no scenario objects).
-  RobotServo(const sim::RobotBinding& robot, const std::string& nominal_mjcf);
+  /// errors, no scenario objects); `description`: what it knows of the robot
+  /// (gains, limits, names; the scenario's, see Scenario::Robot). Both must
+  /// outlive the servo.
+  RobotServo(const sim::RobotBinding& robot, const models::RobotDescription& description,
+             const std::string& nominal_mjcf);
 
   const sim::RobotBinding& robot() const { return *robot_; }
 
@@ -36,6 +39,7 @@ class RobotServo {
 
  private:
   const sim::RobotBinding* robot_;
+  const models::RobotDescription* description_;
   control::NominalDynamics dynamics_;
   std::unique_ptr<control::JointPdController> pd_;
   Feedforward feedforward_ = Feedforward::kGravity;

@@ -6,7 +6,7 @@
 namespace testbed::runner {
 
 RunContext::RunContext(const Scenario& scenario, std::uint64_t seed, FrameRecorder* recorder)
-    : scenario_(scenario), streams_(seed), recorder_(recorder) {
+    : scenario_(scenario), seed_(seed), streams_(seed), recorder_(recorder) {
   sim::World::Options options;
   options.mjcf_path = scenario.world.model_path;
   options.timestep_s = scenario.world.timestep_s;
@@ -21,7 +21,8 @@ RunContext::RunContext(const Scenario& scenario, std::uint64_t seed, FrameRecord
   // Every robot in the scene is servoed, listed or not: an unpowered arm
   // would fall onto its neighbours.
   for (const sim::RobotBinding& robot : world_->robots()) {
-    auto servo = std::make_unique<RobotServo>(robot, scenario.world.model_path);
+    auto servo = std::make_unique<RobotServo>(robot, scenario.Robot(robot.description->name),
+                                              scenario.world.model_path);
     servo->HoldCurrent(*world_);
     servos_.push_back(std::move(servo));
   }

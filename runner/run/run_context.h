@@ -28,6 +28,12 @@ class RunContext {
   RunContext(const Scenario& scenario, std::uint64_t seed, FrameRecorder* recorder);
 
   const Scenario& scenario() const { return scenario_; }
+  std::uint64_t seed() const { return seed_; }
+  /// The folder where steps may write files of the run (e.g. an exported
+  /// model); empty when they should write none (Monte Carlo trials after the
+  /// first).
+  const std::string& output_dir() const { return output_dir_; }
+  void set_output_dir(std::string dir) { output_dir_ = std::move(dir); }
   sim::World& world() { return *world_; }
   /// The random stream `name` of this run (see random_streams.h). Steps use
   /// "steps.<step name>" and sub-streams "steps.<step name>.<what>".
@@ -96,6 +102,8 @@ class RunContext {
 
  private:
   const Scenario& scenario_;
+  std::uint64_t seed_;
+  std::string output_dir_;
   std::unique_ptr<sim::World> world_;
   std::vector<std::unique_ptr<RobotServo>> servos_;
   RandomStreams streams_;

@@ -72,6 +72,8 @@ Report RunScenario(const Scenario& scenario, const RunOptions& options) {
     // Only the first trial renders and keeps its tables.
     const std::uint64_t trial_seed = trials == 1 ? seed : TrialSeed(seed, trial);
     RunContext context(scenario, trial_seed, options.render && trial == 0 ? &recorder : nullptr);
+    // Files steps write (an exported model) come from the first trial only.
+    if (trial == 0) context.set_output_dir(options.out_dir);
     for (size_t i = 0; i < scenario.steps.size(); ++i) {
       const StepSpec& step = scenario.steps[i];
       const int index = static_cast<int>(i);

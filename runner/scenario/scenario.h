@@ -3,13 +3,16 @@
 // One struct per section (cf. DESIGN.md convention 12).
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "models/kinematics/robot_description.h"
 #include "runner/scenario/scenario_error.h"
 #include "runner/steps/step.h"
 #include "runner/world/world_feature.h"
@@ -66,12 +69,21 @@ struct Scenario {
   std::uint64_t seed = 0;
   int monte_carlo_trials = 1;  ///< `monte_carlo: {trials: N}`
   std::vector<std::string> robots;
+  /// Descriptions the scenario loads in place of the bundled ones
+  /// (`robots: [{name, description: file}]`), by robot name.
+  std::map<std::string, std::shared_ptr<const models::RobotDescription>> loaded_descriptions;
   WorldSpec world;
   std::vector<StepSpec> steps;
   std::vector<Expectation> expectations;
   /// The whole scenario as read, defaults filled in (`testbed dump`): it
   /// validates, and dumps to the same bytes again.
   std::string resolved_document;
+
+  /// What the estimators and controllers of this scenario know of robot
+  /// `robot`: its loaded description, else the bundled one. The simulated
+  /// world always uses the bundled one. Throws std::invalid_argument for a
+  /// robot the catalog does not know.
+  const models::RobotDescription& Robot(std::string_view robot) const;
 };
 
 }  // namespace testbed::runner

@@ -7,6 +7,7 @@
 
 #include "models/description/robot_catalog.h"
 #include "runner/scenario/scenario_document.h"
+#include "runner/scenario/scenario_robots.h"
 #include "runner/scenario/yaml_reader.h"
 #include "runner/run/monte_carlo.h"
 #include "runner/steps/step_types.h"
@@ -189,20 +190,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     m.Finish();
   }
 
-  const YamlValue robots = r.Required("robots");
-  for (const YamlValue& robot : robots.AsSequence()) {
-    const std::string name = robot.AsString();
-    try {
-      models::RobotByName(name);
-    } catch (const std::invalid_argument& e) {
-      robot.Fail(e.what());
-    }
-    if (std::find(s.robots.begin(), s.robots.end(), name) != s.robots.end()) {
-      robot.Fail("robot '" + name + "' is listed twice");
-    }
-    s.robots.push_back(name);
-  }
-  if (s.robots.empty()) robots.Fail("expected at least one robot");
+  ParseRobots(r.Required("robots"), &s);
 
   if (!r.Has("world")) YAML::Node(document.node())["world"] = YAML::Node(YAML::NodeType::Map);
   ParseWorld(r.Required("world"), &s);

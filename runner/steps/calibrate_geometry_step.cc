@@ -15,6 +15,7 @@
 #include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
 #include "runner/steps/calibration/candidate_poses.h"
+#include "runner/steps/calibration/model_export.h"
 #include "runner/world/laser_tracker_sensor.h"
 
 namespace testbed::runner {
@@ -222,7 +223,7 @@ std::pair<int, double> MapTableEntry(const models::RobotDescription& robot,
 std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
   CalibrateGeometryConfig c;
   c.robot = ReadScenarioRobot(r, scenario);
-  const models::RobotDescription& d = models::RobotByName(c.robot);
+  const models::RobotDescription& d = scenario.Robot(c.robot);
   if (d.reflector_sites.empty())
     r.Required("robot").Fail("the " + c.robot + " carries no tracker reflectors");
   c.tracker = ReadSensorName(r, scenario, "tracker");
@@ -337,7 +338,7 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   const CalibrateGeometryConfig& c = config_;
   sim::World& world = context.world();
   const sim::RobotBinding& robot = world.Robot(c.robot);
-  const models::RobotDescription& description = *robot.description;
+  const models::RobotDescription& description = context.scenario().Robot(c.robot);
   const TrackerSensor& sensor = FindTrackerSensor(context, c.tracker);
   sim::LaserTracker& tracker = *sensor.tracker;
   tracker.Reseed(context.Rng("steps." + name + ".tracker." + c.tracker)());
@@ -578,6 +579,11 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   models::KinematicChain calibrated = after.model.ToChain(after.result.pi);
   calibrated.set_base(sensor.X_WS_declared * calibrated.X_WB());
   context.Publish(name, calibrated);
+  // ... and as a description file for later scenarios, based in the base
+  // body's frame like every description (cell.X_WB(): its nominal pose).
+  ModelExport exported{name, "calibrate_geometry", c.robot, calibrated, {}};
+  exported.chain.set_base(cell.X_WB().inverse() * calibrated.X_WB());
+  ExportCalibratedModel(context, exported);
   world.ResetToHome();
   context.world().Forward();
   context.Servo(c.robot).HoldCurrent(world);

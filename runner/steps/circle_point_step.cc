@@ -12,6 +12,7 @@
 #include "control/joint_trajectory.h"
 #include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
+#include "runner/steps/calibration/model_export.h"
 #include "runner/world/laser_tracker_sensor.h"
 #include "sim/actual_geometry.h"
 #include "sim/laser_tracker.h"
@@ -190,7 +191,7 @@ std::vector<SweepSpec> ParseSweeps(const YamlValue& sweeps, const models::RobotD
 std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
   CirclePointConfig c;
   c.robot = ReadScenarioRobot(r, scenario);
-  const models::RobotDescription& d = models::RobotByName(c.robot);
+  const models::RobotDescription& d = scenario.Robot(c.robot);
   const int n = d.num_joints();
   c.tracker = ReadSensorName(r, scenario, "tracker");
   c.target_site =
@@ -249,7 +250,7 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
 void CirclePointStep::MoveTo(RunContext& context, const Eigen::VectorXd& q, double fraction) const {
   sim::World& world = context.world();
   RobotServo& servo = context.Servo(c_.robot);
-  const models::RobotDescription& d = *world.Robot(c_.robot).description;
+  const models::RobotDescription& d = context.scenario().Robot(c_.robot);
   const Eigen::VectorXd q0 = servo.reference().q;
   double duration = 0.05;
   for (int i = 0; i < q.size(); ++i) {
@@ -285,7 +286,7 @@ Readings CirclePointStep::Measure(RunContext& context, const std::vector<SweepSp
                                   double progress_to) const {
   sim::World& world = context.world();
   const sim::RobotBinding& robot = world.Robot(c_.robot);
-  const models::RobotDescription& d = *robot.description;
+  const models::RobotDescription& d = context.scenario().Robot(c_.robot);
   sim::LaserTracker& tracker = *FindTrackerSensor(context, c_.tracker).tracker;
   const int n = robot.num_joints();
   Eigen::VectorXd q(n), dq(n);
@@ -324,7 +325,7 @@ Readings CirclePointStep::Measure(RunContext& context, const std::vector<SweepSp
 void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   sim::World& world = context.world();
   const sim::RobotBinding& robot = world.Robot(c_.robot);
-  const models::RobotDescription& d = *robot.description;
+  const models::RobotDescription& d = context.scenario().Robot(c_.robot);
   const int n = robot.num_joints();
   const TrackerSensor& sensor = FindTrackerSensor(context, c_.tracker);
   sim::LaserTracker& tracker = *sensor.tracker;
@@ -563,6 +564,13 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   context.SetMetric(name, "dh_max_abs_error_deg", max_deg);
   if (c_.monte_carlo_trials > 0) context.SetMetric(name, "dh_max_error_over_sigma", max_z);
   context.SetMetric(name, "simulated_time_s", simulated);
+  // The identified table as a description file, based in the base body's
+  // frame (X_MB, measured from the nests). Joint eccentricities
+  // (identify_eccentricity) are not a kinematic table and are left out.
+  ModelExport exported{name, "circle_point_calibration", c_.robot, art.result.model.chain, {}};
+  exported.chain.set_base(X_MB.inverse() * art.result.model.chain.X_WB());
+  exported.notes.push_back("Joint eccentricities, if identified, are not part of this table.");
+  ExportCalibratedModel(context, exported);
   context.Publish(name, std::move(art));
 }
 

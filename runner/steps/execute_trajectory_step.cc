@@ -112,7 +112,7 @@ void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& contex
       context.Artifact<PlannedMotion>(step.trajectory_step, "a planned motion");
   sim::World& world = context.world();
   const sim::RobotBinding& robot = world.Robot(motion.robot);
-  const models::RobotDescription& description = *robot.description;
+  const models::RobotDescription& description = context.scenario().Robot(motion.robot);
   const int n = robot.num_joints();
   if (step.kp_Nm_per_rad.size() > 0 && step.kp_Nm_per_rad.size() != n) {
     throw std::runtime_error("step '" + step_name + "': kp_Nm_per_rad needs " + std::to_string(n) +

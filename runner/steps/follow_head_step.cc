@@ -116,7 +116,7 @@ std::unique_ptr<Step> ParseFollowHead(MapReader& r, const Scenario& scenario) {
   if (std::find(scenario.robots.begin(), scenario.robots.end(), c.robot) == scenario.robots.end()) {
     robot.Fail("robot '" + c.robot + "' is not listed under the scenario's 'robots'");
   }
-  const models::RobotDescription& arm = models::RobotByName(c.robot);
+  const models::RobotDescription& arm = scenario.Robot(c.robot);
   const YamlValue q = r.Required("start_q_rad");
   c.start_q_rad = q.AsVector(arm.num_joints());
   for (int i = 0; i < arm.num_joints(); ++i) {
@@ -348,7 +348,7 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
   const double reference_distance = *std::min_element(start_ranges.begin(), start_ranges.end());
 
   const sim::HeadPath path(cfg.path_offsets, cfg.path_durations_s);
-  control::HeadFollowController controller(*robot.description, design, cfg.controller);
+  control::HeadFollowController controller(context.scenario().Robot(cfg.robot), design, cfg.controller);
   const int period =
       static_cast<int>(std::lround(1.0 / (cfg.control_rate_hz * world.timestep_s())));
   const double path_start = cfg.init_s;

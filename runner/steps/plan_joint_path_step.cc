@@ -119,7 +119,7 @@ StepTypeInfo PlanJointPathStepType() {
 
 void PlanJointPathStep::Run(const std::string& step_name, RunContext& context) const {
   const PlanJointPathConfig& step = config_;
-  const models::RobotDescription& robot = models::RobotByName(step.robot);
+  const models::RobotDescription& robot = context.scenario().Robot(step.robot);
   const int n = robot.num_joints();
 
   // The planner's world: the nominal MJCF's collision geometry (never the
@@ -127,8 +127,14 @@ void PlanJointPathStep::Run(const std::string& step_name, RunContext& context) c
   const sim::MjModelPtr nominal = sim::LoadModel(context.scenario().world.model_path);
   planning::RobotCollisionModel collision_model =
       planning::RobotCollisionModelFromMjcf(nominal.get(), robot);
+  // The description's chain starts in the base body's frame; a loaded
+  // (calibrated) one may carry a base offset there, which stays on top of
+  // the base body's pose. (An identity base is skipped so that the bundled
+  // robots' numbers stay bit for bit.)
   models::KinematicChain chain = robot.chain;
-  chain.set_base(collision_model.X_WB_nominal);
+  const bool has_base = chain.X_WB().matrix() != Eigen::Matrix4d::Identity();
+  chain.set_base(has_base ? collision_model.X_WB_nominal * chain.X_WB()
+                          : collision_model.X_WB_nominal);
   if (!step.model_step.empty()) {
     chain = context.Artifact<models::KinematicChain>(step.model_step,
                                                      "a kinematic model (models::KinematicChain)");

@@ -27,7 +27,7 @@ std::vector<std::string> Metrics() {
 std::unique_ptr<Step> ParseTrackJointTrajectory(MapReader& r, const Scenario& scenario) {
   TrackJointTrajectoryConfig step;
   step.robot = ReadScenarioRobot(r, scenario);
-  const models::RobotDescription& description = models::RobotByName(step.robot);
+  const models::RobotDescription& description = scenario.Robot(step.robot);
   const int n = description.num_joints();
 
   const YamlValue waypoints = r.Required("waypoints_rad");
@@ -105,7 +105,7 @@ void TrackJointTrajectoryStep::Run(const std::string& step_name, RunContext& con
 
   // Scoring uses the truth: the simulated flange vs the nominal chain placed
   // on the true base.
-  models::KinematicChain nominal = robot.description->chain;
+  models::KinematicChain nominal = context.scenario().Robot(step.robot).chain;
   nominal.set_base(world.BasePose(robot));
   models::ChainData chain_data = nominal.MakeData();
 

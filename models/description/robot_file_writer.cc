@@ -1,0 +1,117 @@
+#include "models/description/robot_file_writer.h"
+
+#include <charconv>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+
+namespace testbed::models {
+namespace {
+
+// The shortest decimal that reads back (from_chars) as exactly `x`.
+std::string Number(double x) {
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof(buffer), x);
+  if (ec != std::errc()) throw std::runtime_error("cannot format a number");
+  return std::string(buffer, end);
+}
+
+std::string List(const Eigen::VectorXd& v) {
+  std::string out = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) out += (i ? ", " : "") + Number(v[i]);
+  return out + "]";
+}
+
+std::string Names(const std::vector<std::string>& names) {
+  std::string out = "[";
+  for (size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
+  return out + "]";
+}
+
+// {position_m, rpy_rad} with rpy the angles of R = Rx(r)·Ry(p)·Rz(y), the
+// order ReadPose (PoseFromXyzRpy) applies them in.
+std::string Pose(const Eigen::Isometry3d& X) {
+  const Eigen::Vector3d p = X.translation();
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
+  // An exact pure translation stays one (the reader then builds no rotation).
+  if (X.linear() != Eigen::Matrix3d::Identity()) rpy = X.linear().eulerAngles(0, 1, 2);
+  return "{position_m: " + List(p) + ", rpy_rad: " + List(rpy) + "}";
+}
+
+std::string TableRow(const JointGeometry& j) {
+  std::string c;
+  switch (j.convention) {
+    case JointConvention::kDenavitHartenberg:
+      c = "dh";
+      break;
+    case JointConvention::kModifiedDenavitHartenberg:
+      c = "mdh";
+      break;
+    case JointConvention::kHayati:
+      c = "hayati";
+      break;
+  }
+  std::string row = "{convention: " + c + ", a_m: " + Number(j.a_m) +
+                    ", alpha_rad: " + Number(j.alpha_rad) + ", d_m: " + Number(j.d_m) +
+                    ", theta_rad: " + Number(j.theta_offset_rad);
+  if (j.convention == JointConvention::kHayati) row += ", beta_rad: " + Number(j.beta_rad);
+  return row + "}";
+}
+
+std::string Kinematics(const KinematicChain& chain) {
+  std::string out = "kinematics:\n  joints:\n";
+  const bool table = !chain.joints().empty();
+  for (int i = 0; i < chain.num_joints(); ++i) {
+    out += "    - ";
+    if (table) {
+      out += TableRow(chain.joints()[static_cast<size_t>(i)]);
+    } else {
+      out += "{convention: transforms, before: " + Pose(chain.before_joint(i)) +
+             ", after: " + Pose(chain.after_joint(i)) +
+             ", theta_rad: " + Number(chain.theta_offset(i)) + "}";
+    }
+    out += "\n";
+  }
+  out += "  base: " + Pose(chain.X_WB()) + "\n";
+  out += "  tool: " + Pose(chain.X_NT()) + "\n";
+  return out;
+}
+
+}  // namespace
+
+std::string FormatRobotDescription(const RobotDescription& r,
+                                   const RobotFileWriteOptions& options) {
+  std::string out;
+  for (const std::string& line : options.header_comments) out += "# " + line + "\n";
+  out += "name: " + r.name + "\n\n";
+  out += Kinematics(r.chain) + "\n";
+  out += "limits:\n";
+  out += "  q_min_rad: " + List(r.q_min_rad) + "\n";
+  out += "  q_max_rad: " + List(r.q_max_rad) + "\n";
+  out += "  dq_max_rad_s: " + List(r.dq_max_rad_s) + "\n";
+  out += "  ddq_max_rad_s2: " + List(r.ddq_max_rad_s2) + "\n";
+  out += "  tau_max_Nm: " + List(r.tau_max_Nm) + "\n\n";
+  out += "home_rad: " + List(r.q_home_rad) + "\n\n";
+  out += "servo:\n";
+  out += "  kp_Nm_per_rad: " + List(r.kp_Nm_per_rad) + "\n";
+  out += "  kd_Nms_per_rad: " + List(r.kd_Nms_per_rad) + "\n\n";
+  out += "mjcf:\n";
+  out += "  model_files: " + Names(r.model_files) + "\n";
+  out += "  base_body: " + r.base_body + "\n";
+  out += "  flange_site: " + r.flange_site + "\n";
+  out += "  link_bodies: " + Names(r.link_bodies) + "\n";
+  out += "  joints: " + Names(r.joint_names) + "\n";
+  out += "  actuators: " + Names(r.actuator_names) + "\n";
+  if (!r.reflector_sites.empty()) out += "  reflector_sites: " + Names(r.reflector_sites) + "\n";
+  if (!r.controller_angles.empty()) {
+    out += "\ncontroller_angles:\n";
+    for (const auto& [name, c] : r.controller_angles) {
+      out += "  " + name + ":\n";
+      out += "    sign: " + List(c.sign) + "\n";
+      out += "    offset_rad: " + List(c.offset_rad) + "\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace testbed::models

@@ -1,0 +1,102 @@
+#include "runner/scenario/scenario_robots.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+
+#include "models/description/robot_catalog.h"
+#include "models/description/robot_file.h"
+
+namespace testbed::runner {
+namespace {
+
+std::string Join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+// The loaded description stands in for the bundled one only to the
+// estimators: the world binds the bundled robot's MJCF names, so a file
+// naming other bodies, joints or motors would describe another robot.
+void CheckFitsBundled(const YamlValue& where, const models::RobotDescription& loaded,
+                      const models::RobotDescription& bundled) {
+  const std::string file = " (" + loaded.source_file + ")";
+  if (loaded.name != bundled.name) {
+    where.Fail("the file describes robot '" + loaded.name + "', expected '" + bundled.name + "'" +
+               file);
+  }
+  if (loaded.num_joints() != bundled.num_joints()) {
+    where.Fail("the file's chain has " + std::to_string(loaded.num_joints()) + " joints, the " +
+               bundled.name + " in the model has " + std::to_string(bundled.num_joints()) + file);
+  }
+  auto same = [&](const std::string& key, const auto& a, const auto& b, const std::string& got,
+                  const std::string& want) {
+    if (a != b) {
+      where.Fail("the file's mjcf." + key + " [" + got + "] do not bind to the model's " +
+                 bundled.name + " [" + want + "]" + file);
+    }
+  };
+  same("base_body", loaded.base_body, bundled.base_body, loaded.base_body, bundled.base_body);
+  same("flange_site", loaded.flange_site, bundled.flange_site, loaded.flange_site,
+       bundled.flange_site);
+  same("joints", loaded.joint_names, bundled.joint_names, Join(loaded.joint_names),
+       Join(bundled.joint_names));
+  same("actuators", loaded.actuator_names, bundled.actuator_names, Join(loaded.actuator_names),
+       Join(bundled.actuator_names));
+  same("link_bodies", loaded.link_bodies, bundled.link_bodies, Join(loaded.link_bodies),
+       Join(bundled.link_bodies));
+}
+
+std::shared_ptr<const models::RobotDescription> LoadDescription(
+    const YamlValue& value, const models::RobotDescription& bundled) {
+  // Relative to the file that names it, like world.model; the resolved
+  // document names it absolutely so that a dump validates anywhere.
+  std::filesystem::path path(value.AsString());
+  if (!path.is_absolute()) path = std::filesystem::path(value.source().base_directory) / path;
+  const std::string file = path.lexically_normal().string();
+  if (!std::filesystem::is_regular_file(file)) value.Fail("description file not found: " + file);
+  auto loaded =
+      std::make_shared<const models::RobotDescription>(models::LoadRobotDescription(file));
+  CheckFitsBundled(value, *loaded, bundled);
+  YAML::Node(value.node()) = file;
+  return loaded;
+}
+
+}  // namespace
+
+void ParseRobots(const YamlValue& robots, Scenario* s) {
+  for (const YamlValue& entry : robots.AsSequence()) {
+    std::optional<MapReader> map;
+    std::optional<YamlValue> description;
+    YamlValue name_value = entry;
+    if (entry.IsMap()) {
+      map.emplace(entry);
+      name_value = map->Required("name");
+      description = map->Optional("description");
+      map->Finish();
+    }
+    const std::string name = name_value.AsString();
+    const models::RobotDescription* bundled = nullptr;
+    try {
+      bundled = &models::RobotByName(name);
+    } catch (const std::invalid_argument& e) {
+      name_value.Fail(e.what());
+    }
+    if (std::find(s->robots.begin(), s->robots.end(), name) != s->robots.end()) {
+      name_value.Fail("robot '" + name + "' is listed twice");
+    }
+    s->robots.push_back(name);
+    if (description) s->loaded_descriptions[name] = LoadDescription(*description, *bundled);
+  }
+  if (s->robots.empty()) robots.Fail("expected at least one robot");
+}
+
+const models::RobotDescription& Scenario::Robot(std::string_view robot) const {
+  const auto it = loaded_descriptions.find(std::string(robot));
+  if (it != loaded_descriptions.end()) return *it->second;
+  return models::RobotByName(robot);
+}
+
+}  // namespace testbed::runner

@@ -1,0 +1,43 @@
+#include "runner/steps/calibration/model_export.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "models/description/robot_file_writer.h"
+#include "runner/report/report.h"
+
+namespace testbed::runner {
+
+std::string ExportCalibratedModel(RunContext& context, const ModelExport& model) {
+  if (context.output_dir().empty()) return "";
+  const Scenario& scenario = context.scenario();
+  models::RobotDescription robot = scenario.Robot(model.robot);
+  if (model.chain.num_joints() != robot.num_joints()) {
+    throw std::runtime_error("step '" + model.step + "': the identified chain has " +
+                             std::to_string(model.chain.num_joints()) + " joints, the " +
+                             model.robot + " " + std::to_string(robot.num_joints()));
+  }
+  const std::string copied_from = robot.source_file;
+  robot.chain = model.chain;
+
+  models::RobotFileWriteOptions options;
+  options.header_comments = {
+      "Calibrated " + model.robot + ", written by testbed run: scenario " + scenario.file + " (" +
+          scenario.name + "), step " + model.step + " (" + model.type + "), seed " +
+          std::to_string(context.seed()) + ".",
+      "kinematics: identified (base in the " + robot.base_body +
+          " frame); everything else copied from " + copied_from + ".",
+      "Load it with robots: [{name: " + model.robot + ", description: <this file>}]."};
+  for (const std::string& note : model.notes) options.header_comments.push_back(note);
+
+  const std::filesystem::path dir = std::filesystem::path(context.output_dir()) / "models";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / (model.step + "_" + model.robot + ".yaml")).string();
+  WriteFileAtomically(path, models::FormatRobotDescription(robot, options));
+  std::printf("[%s] calibrated model: %s\n", model.step.c_str(), path.c_str());
+  std::fflush(stdout);
+  return path;
+}
+
+}  // namespace testbed::runner
