@@ -1,6 +1,7 @@
 #include "models/description/robot_file_writer.h"
 
 #include <charconv>
+#include <numbers>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
@@ -28,13 +29,28 @@ std::string Names(const std::vector<std::string>& names) {
   return out + "]";
 }
 
+double Wrap(double angle) {
+  return angle > std::numbers::pi ? angle - 2 * std::numbers::pi
+                                  : angle <= -std::numbers::pi ? angle + 2 * std::numbers::pi : angle;
+}
+
+// Eigen's roll lies in [0, π]; of the two equivalent solutions
+// (r, p, y) and (r − π, π − p, y − π) the smaller one reads better
+// (−90° rather than 90°, 180°, 180°).
+Eigen::Vector3d ReadableRpy(const Eigen::Matrix3d& R) {
+  const Eigen::Vector3d a = R.eulerAngles(0, 1, 2);
+  const Eigen::Vector3d b(Wrap(a.x() - std::numbers::pi), Wrap(std::numbers::pi - a.y()),
+                          Wrap(a.z() - std::numbers::pi));
+  return b.lpNorm<1>() < a.lpNorm<1>() ? b : a;
+}
+
 // {position_m, rpy_rad} with rpy the angles of R = Rx(r)·Ry(p)·Rz(y), the
 // order ReadPose (PoseFromXyzRpy) applies them in.
 std::string Pose(const Eigen::Isometry3d& X) {
   const Eigen::Vector3d p = X.translation();
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
   // An exact pure translation stays one (the reader then builds no rotation).
-  if (X.linear() != Eigen::Matrix3d::Identity()) rpy = X.linear().eulerAngles(0, 1, 2);
+  if (X.linear() != Eigen::Matrix3d::Identity()) rpy = ReadableRpy(X.linear());
   return "{position_m: " + List(p) + ", rpy_rad: " + List(rpy) + "}";
 }
 

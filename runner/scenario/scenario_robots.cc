@@ -68,15 +68,13 @@ std::shared_ptr<const models::RobotDescription> LoadDescription(
 
 void ParseRobots(const YamlValue& robots, Scenario* s) {
   for (const YamlValue& entry : robots.AsSequence()) {
+    // (YamlValue is not reassigned: assigning a YAML::Node writes through.)
     std::optional<MapReader> map;
-    std::optional<YamlValue> description;
-    YamlValue name_value = entry;
-    if (entry.IsMap()) {
-      map.emplace(entry);
-      name_value = map->Required("name");
-      description = map->Optional("description");
-      map->Finish();
-    }
+    if (entry.IsMap()) map.emplace(entry);
+    const YamlValue name_value = map ? map->Required("name") : entry;
+    const std::optional<YamlValue> description =
+        map ? map->Optional("description") : std::nullopt;
+    if (map) map->Finish();
     const std::string name = name_value.AsString();
     const models::RobotDescription* bundled = nullptr;
     try {

@@ -125,8 +125,11 @@ void PlanJointPathStep::Run(const std::string& step_name, RunContext& context) c
   // The planner's world: the nominal MJCF's collision geometry (never the
   // simulated one) and the scenario's objects, which a real cell would know.
   const sim::MjModelPtr nominal = sim::LoadModel(context.scenario().world.model_path);
+  // Its link shapes are placed by the MJCF's own kinematics, i.e. the bundled
+  // description it was generated from, whatever description the scenario
+  // loaded for planning.
   planning::RobotCollisionModel collision_model =
-      planning::RobotCollisionModelFromMjcf(nominal.get(), robot);
+      planning::RobotCollisionModelFromMjcf(nominal.get(), models::RobotByName(step.robot));
   // The description's chain starts in the base body's frame; a loaded
   // (calibrated) one may carry a base offset there, which stays on top of
   // the base body's pose. (An identity base is skipped so that the bundled

@@ -108,6 +108,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadInputCase{"calibration_not_identifiable.yaml",
                      "calibration_not_identifiable.yaml:12:27: steps[0].parameters[1]: parameter "
                      "'dq1' is not identifiable: joint 1's offset"},
+        BadInputCase{"description_missing.yaml",
+                     "description_missing.yaml:3:32: robots[0].description: description file not "
+                     "found: "},
+        BadInputCase{"description_name_mismatch.yaml",
+                     "description_name_mismatch.yaml:3:32: robots[0].description: the file "
+                     "describes robot 'kr5', expected 'panda'"},
+        BadInputCase{"description_wrong_joints.yaml",
+                     "description_wrong_joints.yaml:3:32: robots[0].description: the file's chain "
+                     "has 6 joints, the panda in the model has 7"},
         BadInputCase{"unknown_error_type.yaml",
                      "unknown_error_type.yaml:5:14: world.errors[0].type: unknown type "
                      "'gravity_error' (expected one of: robot_geometry"}),
@@ -130,6 +139,9 @@ TEST(CliTest, ImpossibleCalibrationStopsWithAClearMessage) {
       << r.output;
   EXPECT_FALSE(std::filesystem::exists(std::filesystem::temp_directory_path() / "testbed_too_few" /
                                        "report.json"));
+  // A failed calibration exports no model.
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::temp_directory_path() / "testbed_too_few" /
+                                       "models"));
 }
 
 TEST(CliTest, MissingScenarioFileExitsTwo) {

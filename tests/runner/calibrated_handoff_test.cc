@@ -1,0 +1,64 @@
+// A calibration's exported model used by a later scenario: panda_pipeline's
+// calibrate_geometry step writes DIR/models/calibration_panda.yaml; a second
+// scenario (data/handoff/plan_and_execute.yaml, the same cell and the same
+// injected errors) loads it in place of the bundled Panda and plans and
+// executes seed 001's task far more accurately than with the nominal model.
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int RunCli(const std::string& args) {
+  const std::string command = std::string(TESTBED_CLI_PATH) + " " + args + " > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+nlohmann::json ReadReport(const fs::path& dir) {
+  std::ifstream in(dir / "report.json");
+  return nlohmann::json::parse(in);
+}
+
+TEST(CalibratedHandoffTest, ALaterScenarioPlansOnTheExportedModel) {
+  const fs::path root = fs::temp_directory_path() / "testbed_calibrated_handoff";
+  fs::remove_all(root);
+  ASSERT_EQ(RunCli("run --no-render " + std::string(TESTBED_SCENARIOS_DIR) +
+                "/panda_pipeline.yaml --out " + (root / "calibration").string()),
+            0);
+  const fs::path model = root / "calibration" / "models" / "calibration_panda.yaml";
+  ASSERT_TRUE(fs::is_regular_file(model)) << model;
+  EXPECT_FALSE(fs::exists(model.string() + ".tmp"));
+
+  const std::string scenario = std::string(TESTBED_TEST_DATA_DIR) + "/handoff/plan_and_execute.yaml";
+  ASSERT_EQ(RunCli("run --no-render " + scenario + " --out " + (root / "nominal").string()), 0);
+  ASSERT_EQ(RunCli("run --no-render " + scenario + " --out " + (root / "calibrated").string() +
+                " --set robots.panda.description=" + model.string()),
+            0);
+  const double nominal_mm = ReadReport(root / "nominal")["metrics"]["control.goal_error_mm"];
+  const double calibrated_mm =
+      ReadReport(root / "calibrated")["metrics"]["control.goal_error_mm"];
+  // The injected errors (2 mm / 2 mrad at the base, 0.5 mm / 0.5 mrad per
+  // link, 1 mrad joint offsets) put the nominal model's goal about 2.7 mm
+  // off; the calibrated model leaves the identification error (validation
+  // rms ≤ 0.013 mm) plus the servo's settling error, about 0.05 mm. A ratio
+  // of 10, as panda_pipeline's goal_error_ratio demands of the in-run
+  // handoff, holds with a wide margin (about 55 here) yet fails if any part
+  // of the loaded model (base, joint transforms, tool) were dropped.
+  EXPECT_GT(nominal_mm, 1.0);
+  EXPECT_LT(calibrated_mm, 0.2);
+  EXPECT_GE(nominal_mm / calibrated_mm, 10.0)
+      << "nominal " << nominal_mm << " mm, calibrated " << calibrated_mm << " mm";
+}
+
+}  // namespace
