@@ -186,7 +186,13 @@ def load_robot(name):
     with open(os.path.join(MODELS, "robots", name + ".yaml")) as f:
         doc = yaml.safe_load(f)
     joints = []
-    for row in doc["kinematics"]["joints"]:
+    for i, row in enumerate(doc["kinematics"]["joints"]):
+        if row.get("convention") not in ("dh", "mdh", "hayati"):
+            # 'transforms' rows are identified (calibrated) chains, which
+            # scenarios load for their estimators; the MJCF always comes
+            # from the nominal tables.
+            sys.exit(f"{f.name}: kinematics.joints[{i}].convention: expected dh, mdh or hayati "
+                     f"(the MJCF is written from nominal tables), got {row.get('convention')!r}")
         j = dict(conv=row["convention"], a=row["a_m"], d=row["d_m"],
                  alpha=unit_value(row, "alpha"), theta=unit_value(row, "theta"),
                  beta=unit_value(row, "beta") if row["convention"] == "hayati" else 0.0)

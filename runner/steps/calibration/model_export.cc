@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "models/description/robot_catalog.h"
 #include "models/description/robot_file_writer.h"
 #include "runner/report/report.h"
 
@@ -18,7 +19,13 @@ std::string ExportCalibratedModel(RunContext& context, const ModelExport& model)
                              std::to_string(model.chain.num_joints()) + " joints, the " +
                              model.robot + " " + std::to_string(robot.num_joints()));
   }
-  const std::string copied_from = robot.source_file;
+  // A bundled file is named as in the repository, so that the header does
+  // not depend on where the checkout lives.
+  std::string copied_from = robot.source_file;
+  const std::string bundled_dir = models::RobotsDirectory() + "/";
+  if (copied_from.starts_with(bundled_dir)) {
+    copied_from = "models/robots/" + copied_from.substr(bundled_dir.size());
+  }
   robot.chain = model.chain;
 
   models::RobotFileWriteOptions options;
