@@ -130,9 +130,10 @@ KinematicChain ReadKinematics(const Field& value) {
   const bool transforms = joints.front().transforms;
   for (size_t i = 0; i < joints.size(); ++i) {
     if (joints[i].transforms != transforms) {
-      Fields(rows[i]).Required("convention").Fail(
-          "expected every row to be 'transforms' or none (row 1 " +
-          std::string(transforms ? "is" : "is not") + ")");
+      Fields(rows[i])
+          .Required("convention")
+          .Fail("expected every row to be 'transforms' or none (row 1 " +
+                std::string(transforms ? "is" : "is not") + ")");
     }
   }
   if (!transforms) {

@@ -30,8 +30,9 @@ std::string Names(const std::vector<std::string>& names) {
 }
 
 double Wrap(double angle) {
-  return angle > std::numbers::pi ? angle - 2 * std::numbers::pi
-                                  : angle <= -std::numbers::pi ? angle + 2 * std::numbers::pi : angle;
+  return angle > std::numbers::pi     ? angle - 2 * std::numbers::pi
+         : angle <= -std::numbers::pi ? angle + 2 * std::numbers::pi
+                                      : angle;
 }
 
 // Eigen's roll lies in [0, π]; of the two equivalent solutions

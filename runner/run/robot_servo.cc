@@ -2,8 +2,7 @@
 
 namespace testbed::runner {
 
-RobotServo::RobotServo(const sim::RobotBinding& robot,
-                       const models::RobotDescription& description,
+RobotServo::RobotServo(const sim::RobotBinding& robot, const models::RobotDescription& description,
                        const std::string& nominal_mjcf)
     : robot_(&robot), description_(&description), dynamics_(nominal_mjcf, description) {
   const int n = robot.num_joints();

@@ -72,8 +72,7 @@ void ParseRobots(const YamlValue& robots, Scenario* s) {
     std::optional<MapReader> map;
     if (entry.IsMap()) map.emplace(entry);
     const YamlValue name_value = map ? map->Required("name") : entry;
-    const std::optional<YamlValue> description =
-        map ? map->Optional("description") : std::nullopt;
+    const std::optional<YamlValue> description = map ? map->Optional("description") : std::nullopt;
     if (map) map->Finish();
     const std::string name = name_value.AsString();
     const models::RobotDescription* bundled = nullptr;

@@ -348,7 +348,8 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
   const double reference_distance = *std::min_element(start_ranges.begin(), start_ranges.end());
 
   const sim::HeadPath path(cfg.path_offsets, cfg.path_durations_s);
-  control::HeadFollowController controller(context.scenario().Robot(cfg.robot), design, cfg.controller);
+  control::HeadFollowController controller(context.scenario().Robot(cfg.robot), design,
+                                           cfg.controller);
   const int period =
       static_cast<int>(std::lround(1.0 / (cfg.control_rate_hz * world.timestep_s())));
   const double path_start = cfg.init_s;

@@ -88,7 +88,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"bad_wrong_length.yaml", ":10:14: ",
                 "limits.q_min_deg: expected a sequence of 2 numbers, got a sequence of 1"},
         BadFile{"bad_convention.yaml", ":7:20: ",
-                "kinematics.joints[1].convention: expected dh, mdh, hayati or transforms, got 'hayatti'"},
+                "kinematics.joints[1].convention: expected dh, mdh, hayati or transforms, got "
+                "'hayatti'"},
+        BadFile{"bad_mixed_transforms.yaml", ":7:20: ",
+                "kinematics.joints[1].convention: expected every row to be 'transforms' or none"},
         BadFile{"bad_both_units.yaml", ":16:11: ", "home_rad: give either home_deg or home_rad"},
         BadFile{"bad_missing_key.yaml", ":17:3: ", "servo.kd_Nms_per_rad: missing required key"},
         BadFile{"bad_sign.yaml",

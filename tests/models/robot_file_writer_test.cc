@@ -63,8 +63,8 @@ TEST(RobotFileWriterTest, TransformsRowsReadBackAsTheSameChain) {
   }
   // One exact pure translation, which must stay one.
   after[2] = Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.316));
-  robot.chain = KinematicChain::FromTransforms(before, after, theta, RandomPose(rng),
-                                               RandomPose(rng));
+  robot.chain =
+      KinematicChain::FromTransforms(before, after, theta, RandomPose(rng), RandomPose(rng));
   const RobotDescription read = WriteAndRead(robot, "robot_file_writer_transforms.yaml");
   EXPECT_TRUE(read.chain.joints().empty());
   ExpectSameForwardKinematics(robot.chain, read.chain, robot, rng);
@@ -76,7 +76,8 @@ TEST(RobotFileWriterTest, EveryBundledRobotReadsBackExactly) {
   std::mt19937_64 rng(11);
   for (const RobotDescription* bundled : AllRobots()) {
     SCOPED_TRACE(bundled->name);
-    const RobotDescription read = WriteAndRead(*bundled, "robot_file_writer_" + bundled->name + ".yaml");
+    const RobotDescription read =
+        WriteAndRead(*bundled, "robot_file_writer_" + bundled->name + ".yaml");
     EXPECT_EQ(read.name, bundled->name);
     ASSERT_EQ(read.chain.joints().size(), bundled->chain.joints().size());
     for (size_t i = 0; i < read.chain.joints().size(); ++i) {

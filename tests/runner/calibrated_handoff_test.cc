@@ -34,20 +34,20 @@ TEST(CalibratedHandoffTest, ALaterScenarioPlansOnTheExportedModel) {
   const fs::path root = fs::temp_directory_path() / "testbed_calibrated_handoff";
   fs::remove_all(root);
   ASSERT_EQ(RunCli("run --no-render " + std::string(TESTBED_SCENARIOS_DIR) +
-                "/panda_pipeline.yaml --out " + (root / "calibration").string()),
+                   "/panda_pipeline.yaml --out " + (root / "calibration").string()),
             0);
   const fs::path model = root / "calibration" / "models" / "calibration_panda.yaml";
   ASSERT_TRUE(fs::is_regular_file(model)) << model;
   EXPECT_FALSE(fs::exists(model.string() + ".tmp"));
 
-  const std::string scenario = std::string(TESTBED_TEST_DATA_DIR) + "/handoff/plan_and_execute.yaml";
+  const std::string scenario =
+      std::string(TESTBED_TEST_DATA_DIR) + "/handoff/plan_and_execute.yaml";
   ASSERT_EQ(RunCli("run --no-render " + scenario + " --out " + (root / "nominal").string()), 0);
   ASSERT_EQ(RunCli("run --no-render " + scenario + " --out " + (root / "calibrated").string() +
-                " --set robots.panda.description=" + model.string()),
+                   " --set robots.panda.description=" + model.string()),
             0);
   const double nominal_mm = ReadReport(root / "nominal")["metrics"]["control.goal_error_mm"];
-  const double calibrated_mm =
-      ReadReport(root / "calibrated")["metrics"]["control.goal_error_mm"];
+  const double calibrated_mm = ReadReport(root / "calibrated")["metrics"]["control.goal_error_mm"];
   // The injected errors (2 mm / 2 mrad at the base, 0.5 mm / 0.5 mrad per
   // link, 1 mrad joint offsets) put the nominal model's goal about 2.7 mm
   // off; the calibrated model leaves the identification error (validation
