@@ -117,6 +117,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadInputCase{"description_wrong_joints.yaml",
                      "description_wrong_joints.yaml:3:32: robots[0].description: the file's chain "
                      "has 6 joints, the panda in the model has 7"},
+        // A malformed loaded file is reported at its own line and key.
+        BadInputCase{"description_malformed.yaml",
+                     "descriptions/panda_malformed.yaml:26:28: limits.tau_max_Nm[3]: expected a "
+                     "finite number, got 'strong'"},
         BadInputCase{"unknown_error_type.yaml",
                      "unknown_error_type.yaml:5:14: world.errors[0].type: unknown type "
                      "'gravity_error' (expected one of: robot_geometry"}),
