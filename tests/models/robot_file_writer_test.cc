@@ -2,6 +2,8 @@
 // for a convention table and for the general `transforms` rows that a
 // calibration's identified chain (KinematicChain::FromTransforms) needs.
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -23,7 +25,9 @@ namespace {
 using testbed::testing::MatricesNear;
 
 RobotDescription WriteAndRead(const RobotDescription& robot, const std::string& file_name) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / file_name;
+  // The process id keeps concurrent test runs apart.
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "_" + file_name);
   {
     std::ofstream out(path);
     out << FormatRobotDescription(robot, {{"written by robot_file_writer_test"}});

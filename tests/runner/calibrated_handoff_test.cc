@@ -5,6 +5,7 @@
 // executes seed 001's task far more accurately than with the nominal model.
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -31,7 +32,8 @@ nlohmann::json ReadReport(const fs::path& dir) {
 }
 
 TEST(CalibratedHandoffTest, ALaterScenarioPlansOnTheExportedModel) {
-  const fs::path root = fs::temp_directory_path() / "testbed_calibrated_handoff";
+  const fs::path root =
+      fs::temp_directory_path() / ("testbed_calibrated_handoff_" + std::to_string(getpid()));
   fs::remove_all(root);
   ASSERT_EQ(RunCli("run --no-render " + std::string(TESTBED_SCENARIOS_DIR) +
                    "/panda_pipeline.yaml --out " + (root / "calibration").string()),
@@ -59,6 +61,7 @@ TEST(CalibratedHandoffTest, ALaterScenarioPlansOnTheExportedModel) {
   EXPECT_LT(calibrated_mm, 0.2);
   EXPECT_GE(nominal_mm / calibrated_mm, 10.0)
       << "nominal " << nominal_mm << " mm, calibrated " << calibrated_mm << " mm";
+  fs::remove_all(root);
 }
 
 }  // namespace
