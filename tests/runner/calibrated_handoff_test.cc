@@ -3,6 +3,7 @@
 // scenario (data/handoff/plan_and_execute.yaml, the same cell and the same
 // injected errors) loads it in place of the bundled Panda and plans and
 // executes seed 001's task far more accurately than with the nominal model.
+// The KR5's circle point export likewise loads as a table a scenario runs on.
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,6 +16,9 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "models/description/robot_catalog.h"
+#include "models/description/robot_file.h"
 
 namespace {
 
@@ -61,6 +65,40 @@ TEST(CalibratedHandoffTest, ALaterScenarioPlansOnTheExportedModel) {
   EXPECT_LT(calibrated_mm, 0.2);
   EXPECT_GE(nominal_mm / calibrated_mm, 10.0)
       << "nominal " << nominal_mm << " mm, calibrated " << calibrated_mm << " mm";
+  fs::remove_all(root);
+}
+
+// The circle point method's export is a DH/Hayati table in the bundled
+// KR5's conventions (joint eccentricities left out), and a KR5 scenario runs
+// on it.
+TEST(CalibratedHandoffTest, CirclePointExportIsATableAKr5ScenarioLoads) {
+  const fs::path root =
+      fs::temp_directory_path() / ("testbed_circle_point_export_" + std::to_string(getpid()));
+  fs::remove_all(root);
+  ASSERT_EQ(RunCli("run --no-render " + std::string(TESTBED_SCENARIOS_DIR) +
+                   "/kr5_circle_point_test2.yaml --out " + root.string()),
+            0);
+  const fs::path model = root / "models" / "circle_point_kr5.yaml";
+  const testbed::models::RobotDescription exported =
+      testbed::models::LoadRobotDescription(model.string());
+  const testbed::models::RobotDescription& bundled = testbed::models::Kr5();
+  ASSERT_EQ(exported.chain.joints().size(), bundled.chain.joints().size());
+  for (size_t i = 0; i < bundled.chain.joints().size(); ++i) {
+    EXPECT_EQ(exported.chain.joints()[i].convention, bundled.chain.joints()[i].convention) << i;
+  }
+  EXPECT_EQ(exported.q_max_rad, bundled.q_max_rad);
+  EXPECT_EQ(exported.controller_angles.size(), bundled.controller_angles.size());
+  // Identified, not copied: the flange at home moves by the injected errors'
+  // order (a few mm at most, more than a micrometre).
+  const double moved_m = (exported.chain.ToolPose(bundled.q_home_rad).translation() -
+                          bundled.chain.ToolPose(bundled.q_home_rad).translation())
+                             .norm();
+  EXPECT_GT(moved_m, 1e-6);
+  EXPECT_LT(moved_m, 0.01);
+  EXPECT_EQ(RunCli("run --no-render " + std::string(TESTBED_SCENARIOS_DIR) +
+                   "/smoke_kr5.yaml --out " + (root / "smoke").string() +
+                   " --set 'robots=[{name: kr5, description: " + model.string() + "}]'"),
+            0);
   fs::remove_all(root);
 }
 
