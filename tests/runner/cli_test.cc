@@ -2,9 +2,7 @@
 // message (file:line:column, key path, what was expected); a valid file
 // passes; two runs with the same seed give byte-identical reports and frames.
 
-#include <sys/wait.h>
 
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,28 +11,14 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/runner/cli_runner.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-CommandResult RunCli(const std::string& args) {
-  const std::string command = std::string(TESTBED_CLI_PATH) + " " + args + " 2>&1";
-  CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer;
-  size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    result.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using testbed::testing::CommandResult;
+using testbed::testing::RunCli;
 
 std::string Data(const std::string& name) {
   return std::string(TESTBED_TEST_DATA_DIR) + "/" + name;
