@@ -6,6 +6,7 @@ add_library(testbed_runner
   scenario/scenario_loader.cc
   scenario/scenario_document.cc
   scenario/source_map.cc
+  scenario/identifiers.cc
   scenario/scenario_fields.cc
   scenario/scenario_robots.cc
   steps/step_types.cc

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <regex>
 #include <set>
 
 #include "models/description/robot_catalog.h"
+#include "runner/scenario/identifiers.h"
 #include "runner/scenario/scenario_document.h"
 #include "runner/scenario/scenario_robots.h"
 #include "runner/scenario/yaml_reader.h"
@@ -20,10 +20,14 @@ constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 // Names end up in metric keys, file names and MJCF: keep them plain.
 std::string ReadIdentifier(const YamlValue& value, const std::string& what) {
   const std::string text = value.AsString();
-  static const std::regex kIdentifier("[A-Za-z][A-Za-z0-9_-]*");
-  if (!std::regex_match(text, kIdentifier)) {
-    value.Fail("expected " + what +
-               " made of letters, digits, '_' or '-' (starting with a letter), got '" + text + "'");
+  if (!IsPlainName(text)) {
+    // A runaway name is not echoed whole.
+    const std::string shown =
+        text.size() > 40 ? text.substr(0, 40) + "…' (" + std::to_string(text.size()) + " characters"
+                         : text + "'";
+    value.Fail("expected " + what + " of at most " + std::to_string(kMaxNameLength) +
+               " letters, digits, '_' or '-' (starting with a letter), got '" + shown +
+               (text.size() > 40 ? ")" : ""));
   }
   return text;
 }

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <map>
-#include <regex>
 
 #include "runner/run/run_context.h"
+#include "runner/scenario/identifiers.h"
 #include "runner/scenario/scenario.h"
 #include "runner/steps/step_types.h"
 
@@ -59,7 +59,6 @@ std::string ReadSource(const YamlValue& v, const Scenario& scenario) {
 }
 
 std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
-  static const std::regex kName("[a-z][a-z0-9_]*");
   std::map<std::string, std::string> copies;
   std::map<std::string, Ratio> ratios;
   if (auto copy = r.Optional("copy")) {
@@ -67,7 +66,7 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
     for (const auto& entry : copy->node()) {
       const std::string target = entry.first.Scalar();
       const YamlValue v = *m.Optional(target);
-      if (!std::regex_match(target, kName)) v.Fail("expected a metric name [a-z][a-z0-9_]*");
+      if (!IsMetricName(target)) v.Fail("expected a metric name [a-z][a-z0-9_]* (at most 128)");
       copies[target] = ReadSource(v, scenario);
     }
   }
@@ -77,8 +76,9 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
       const std::string target = entry.first.Scalar();
       const YamlValue v = *m.Optional(target);
       const std::vector<YamlValue> pair = v.AsSequence();
-      if (pair.size() != 2 || !std::regex_match(target, kName)) {
-        v.Fail("expected [numerator, denominator] metrics and a name [a-z][a-z0-9_]*");
+      if (pair.size() != 2 || !IsMetricName(target)) {
+        v.Fail(
+            "expected [numerator, denominator] metrics and a name [a-z][a-z0-9_]* (at most 128)");
       }
       ratios[target] = {ReadSource(pair[0], scenario), ReadSource(pair[1], scenario)};
     }
