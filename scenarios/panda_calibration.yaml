@@ -56,4 +56,4 @@ expect:
   # D-optimal beats random on the accuracy the covariances predict at the 100
   # validation poses (one draw's true-RMS ratio, rms_ratio_random_vs_optimal,
   # scatters around it and falls below 1 for about one seed in five).
-  calibration.rms_ratio_random_vs_optimal_predicted: {min: 1.0}
+  calibration.predicted_rms_ratio_random_vs_optimal: {min: 1.0}

@@ -61,4 +61,4 @@ expect:
   # The design comparison on what each design's covariance predicts at the
   # validation poses (one trial's true-RMS ratio, rms_ratio_random_vs_optimal,
   # scatters around 1: 0.91 with seed 7).
-  calibration.rms_ratio_random_vs_optimal_predicted: {min: 1.0}
+  calibration.predicted_rms_ratio_random_vs_optimal: {min: 1.0}

@@ -321,8 +321,8 @@ StepTypeInfo CalibrateGeometryStepType() {
            "position_rms_after_predicted_mm",
            "rms_ratio_random_vs_optimal",
            "rms_ratio_test_pose_vs_optimal",
-           "rms_ratio_random_vs_optimal_predicted",
-           "rms_ratio_test_pose_vs_optimal_predicted",
+           "predicted_rms_ratio_random_vs_optimal",
+           "predicted_rms_ratio_test_pose_vs_optimal",
            "condition_number",
            "parameters",
            "measurements",
@@ -550,7 +550,7 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
     if (designs[i] == PoseDesign::kDOptimal) continue;
     const std::string which = designs[i] == PoseDesign::kRandom ? "random" : "test_pose";
     context.SetMetric(name, "rms_ratio_" + which + "_vs_optimal", true_rms[i] / true_rms[0]);
-    context.SetMetric(name, "rms_ratio_" + which + "_vs_optimal_predicted",
+    context.SetMetric(name, "predicted_rms_ratio_" + which + "_vs_optimal",
                       predicted_rms[i] / predicted_rms[0]);
   }
   if (!c.seed_table.empty()) {
