@@ -212,12 +212,21 @@ CircleFit FitCircle(const std::vector<Eigen::Vector3d>& points,
                                 std::to_string(n) + " readings, so the rotation sense is unknown");
   }
   fit.axis = sense > 0.0 ? plane.normal : Eigen::Vector3d(-plane.normal);
+  // The arc the encoder says the joint turned: points scattered about one
+  // place by noise can look like a wide arc about a tiny fitted "circle".
+  const auto [q_lo, q_hi] = std::minmax_element(joint_angles_rad.begin(), joint_angles_rad.end());
+  const double turned_deg = std::min(360.0, (*q_hi - *q_lo) / kDeg);
   if (fit.arc_deg < options.min_arc_deg) {
     fit.status = CircleFit::Status::kIllConditioned;
     fit.message = "arc of " + Fmt("%.1f", fit.arc_deg) + " deg with " + std::to_string(n) +
                   " points is shorter than " + Fmt("%.1f", options.min_arc_deg) +
                   " deg: the centre is known to only " + Fmt("%.3g", fit.center_sigma_m * 1e3) +
                   " mm (1 sigma)";
+  } else if (turned_deg < options.min_arc_deg) {
+    fit.status = CircleFit::Status::kIllConditioned;
+    fit.message = "the joint turned only " + Fmt("%.3g", turned_deg) + " deg over the " +
+                  std::to_string(n) + " readings (less than " + Fmt("%.1f", options.min_arc_deg) +
+                  " deg): no circle can be fitted";
   } else if (fit.center_sigma_m > options.max_center_sigma_m) {
     fit.status = CircleFit::Status::kIllConditioned;
     fit.message = "centre sigma " + Fmt("%.3g", fit.center_sigma_m * 1e3) + " mm exceeds " +

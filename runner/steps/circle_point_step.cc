@@ -172,6 +172,11 @@ std::vector<SweepSpec> ParseSweeps(const YamlValue& sweeps, const models::RobotD
     sw.end_rad = angles.sign[j] * (s.Required("end_deg").AsNumber() * kDeg) + angles.offset_rad[j];
     const YamlValue points = s.Required("points");
     sw.points = static_cast<int>(points.AsInteger(Range::Between(1, 10000)));
+    if (sw.points > 1 && std::abs(sw.end_rad - sw.start_rad) < 1e-9) {
+      s.self().Fail("joint " + std::to_string(j + 1) +
+                    " sweeps from its start angle to the same angle: a sweep must turn the joint "
+                    "(start_deg and end_deg differ)");
+    }
     for (const double q : {sw.start_rad, sw.end_rad}) {
       if (q < d.q_min_rad[j] || q > d.q_max_rad[j]) {
         s.self().Fail("joint " + std::to_string(j + 1) + " angle " + F("%.2f", q / kDeg) +

@@ -161,6 +161,20 @@ TEST(FitCircle, BadInputIsRejectedOrFlagged) {
   EXPECT_EQ(fit.status, CircleFit::Status::kIllConditioned);
   EXPECT_NE(fit.message.find("arc of 5.0 deg"), std::string::npos) << fit.message;
   EXPECT_TRUE(std::isfinite(fit.center_sigma_m));
+  // A joint that hardly moved: its readings are noise about one point, and
+  // however wide an "arc" a fit finds in them, the encoder says otherwise.
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> noise(0.0, 5e-6);
+  std::vector<Eigen::Vector3d> scatter;
+  std::vector<double> still;
+  for (int k = 0; k < 20; ++k) {
+    scatter.push_back(Eigen::Vector3d(0.3 + noise(rng), 0.1 + noise(rng), 0.2 + noise(rng)));
+    still.push_back(0.17 + 1e-6 * k);
+  }
+  const CircleFit noise_fit = FitCircle(scatter, still);
+  EXPECT_EQ(noise_fit.status, CircleFit::Status::kIllConditioned);
+  EXPECT_NE(noise_fit.message.find("the joint turned only"), std::string::npos)
+      << noise_fit.message;
 }
 
 TEST(ChainFromAxes, NominalKr5AxesGiveTable1WithTheSeedsSigns) {

@@ -2,7 +2,6 @@
 // message (file:line:column, key path, what was expected); a valid file
 // passes; two runs with the same seed give byte-identical reports and frames.
 
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -74,6 +73,9 @@ INSTANTIATE_TEST_SUITE_P(
                      "validation_sweep_outside_limits.yaml:23:9: steps[0].validation_sweeps[0]: "
                      "joint 1 angle 200.00 deg (table convention) is outside the limits "
                      "[-170.0, 170.0]"},
+        BadInputCase{"zero_range_sweep.yaml",
+                     "zero_range_sweep.yaml:19:9: steps[0].sweeps[2]: joint 3 sweeps from its "
+                     "start angle to the same angle: a sweep must turn the joint"},
         BadInputCase{"unknown_controller_angles.yaml",
                      "unknown_controller_angles.yaml:12:13: steps[0].angles: expected one of the "
                      "kr5's conventions ('table', 'kuka_controller'), got 'fanuc_controller'"},
