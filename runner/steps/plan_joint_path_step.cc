@@ -37,7 +37,13 @@ std::unique_ptr<Step> ParsePlanJointPath(MapReader& r, const Scenario& scenario)
   PlanJointPathConfig step;
   step.robot = ReadScenarioRobot(r, scenario);
   step.start_m = r.Required("start_m").AsVector(3, Range::Between(-5, 5));
-  step.goal_m = r.Required("goal_m").AsVector(3, Range::Between(-5, 5));
+  const YamlValue goal = r.Required("goal_m");
+  step.goal_m = goal.AsVector(3, Range::Between(-5, 5));
+  // A planner asked to go nowhere returns a loop from q back to q, whose
+  // scores (path ratios, feedforward gains) are then meaningless.
+  if ((step.goal_m - step.start_m).norm() < 1e-3) {
+    goal.Fail("the goal is within 1 mm of start_m: there is nothing to plan");
+  }
   if (auto rpy = r.Optional("ee_rpy_rad"))
     step.ee_rpy_rad = rpy->AsVector(3, Range::Between(-7, 7));
   step.model_step = r.String("model", "");

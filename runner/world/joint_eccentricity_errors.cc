@@ -2,6 +2,7 @@
 #include "runner/world/joint_eccentricity_errors.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "models/description/robot_catalog.h"
@@ -87,9 +88,12 @@ std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario& scenario) {
     for (const YamlValue& h : extra->AsSequence()) {
       const Eigen::VectorXd v = h.AsVector(5);
       const int joint = static_cast<int>(v[0]), error = static_cast<int>(v[1]);
-      if (joint < 1 || joint > n || error < 0 || error > 4 || v[3] <= 0) {
+      // Amplitudes beyond 10 mm / 10 deg are no joint eccentricity (the
+      // seed's are microns): they break the simulated kinematics instead.
+      if (joint < 1 || joint > n || error < 0 || error > 4 || v[3] <= 0 || std::abs(v[2]) > 10.0) {
         h.Fail("expected [joint 1.." + std::to_string(n) +
-               ", error 0..4 (dx dy dz ex ey), amplitude (mm or deg), period_deg > 0, phase_rad]");
+               ", error 0..4 (dx dy dz ex ey), amplitude (mm or deg, at most 10), period_deg > 0, "
+               "phase_rad]");
       }
       const double unit = error < 3 ? 1e-3 : kDeg;
       c.errors[static_cast<size_t>(joint - 1)].errors[static_cast<size_t>(error)].terms.push_back(

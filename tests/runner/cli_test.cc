@@ -73,6 +73,12 @@ INSTANTIATE_TEST_SUITE_P(
                      "validation_sweep_outside_limits.yaml:23:9: steps[0].validation_sweeps[0]: "
                      "joint 1 angle 200.00 deg (table convention) is outside the limits "
                      "[-170.0, 170.0]"},
+        BadInputCase{"plan_start_equals_goal.yaml",
+                     "plan_start_equals_goal.yaml:11:13: steps[0].goal_m: the goal is within 1 mm "
+                     "of start_m: there is nothing to plan"},
+        BadInputCase{"harmonic_too_large.yaml",
+                     "harmonic_too_large.yaml:9:19: world.errors[0].harmonics[0]: expected [joint "
+                     "1..6, error 0..4 (dx dy dz ex ey), amplitude (mm or deg, at most 10)"},
         BadInputCase{"zero_range_sweep.yaml",
                      "zero_range_sweep.yaml:19:9: steps[0].sweeps[2]: joint 3 sweeps from its "
                      "start angle to the same angle: a sweep must turn the joint"},
