@@ -6,7 +6,7 @@
 namespace testbed::runner {
 
 RunContext::RunContext(const Scenario& scenario, std::uint64_t seed, FrameRecorder* recorder)
-    : scenario_(scenario), seed_(seed), streams_(seed), recorder_(recorder) {
+    : scenario_(scenario), streams_(seed), recorder_(recorder) {
   sim::World::Options options;
   options.mjcf_path = scenario.world.model_path;
   options.timestep_s = scenario.world.timestep_s;
@@ -15,7 +15,8 @@ RunContext::RunContext(const Scenario& scenario, std::uint64_t seed, FrameRecord
   for (const std::string& name : scenario.robots) world_->Robot(name);  // throws if absent
   // Injected errors, then sensors, then every robot back at home on the
   // (possibly changed) geometry.
-  for (const auto& entry : scenario.world.errors) entry.feature->Apply(*this, Rng(entry.stream), truth_);
+  for (const auto& entry : scenario.world.errors)
+    entry.feature->Apply(*this, Rng(entry.stream), truth_);
   for (const auto& entry : scenario.world.sensors)
     entry.feature->Apply(*this, Rng(entry.stream), truth_);
   world_->ResetToHome();

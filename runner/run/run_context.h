@@ -29,7 +29,7 @@ class RunContext {
   RunContext(const Scenario& scenario, std::uint64_t seed, FrameRecorder* recorder);
 
   const Scenario& scenario() const { return scenario_; }
-  std::uint64_t seed() const { return seed_; }
+  std::uint64_t seed() const { return streams_.run_seed(); }
   /// The folder where steps may write files of the run (e.g. an exported
   /// model); empty when they should write none (Monte Carlo trials after the
   /// first).
@@ -107,7 +107,6 @@ class RunContext {
 
  private:
   const Scenario& scenario_;
-  std::uint64_t seed_;
   std::string output_dir_;
   std::unique_ptr<sim::World> world_;
   std::vector<std::unique_ptr<RobotServo>> servos_;

@@ -171,7 +171,8 @@ std::vector<std::string> SplitPath(const std::string& path) {
 }
 
 bool IsIndex(const std::string& s) {
-  return !s.empty() && s.size() < 9 && std::all_of(s.begin(), s.end(), ::isdigit);
+  return !s.empty() && s.size() < 9 &&
+         std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
 void ApplyOverride(ScenarioDocument* doc, const std::string& option) {

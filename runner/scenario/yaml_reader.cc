@@ -3,7 +3,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 
 namespace testbed::runner {
 namespace {
@@ -47,11 +46,6 @@ bool Range::Contains(double v) const {
 YamlValue::YamlValue(YAML::Node node, std::string key_path,
                      std::shared_ptr<const SourceMap> sources)
     : node_(std::move(node)), key_path_(std::move(key_path)), sources_(std::move(sources)) {}
-
-YamlValue::YamlValue(YAML::Node node, std::string key_path, const std::string& file)
-    : YamlValue(std::move(node), std::move(key_path),
-                std::make_shared<const SourceMap>(
-                    Source{file, std::filesystem::absolute(file).parent_path().string(), true})) {}
 
 SourceLocation YamlValue::where() const {
   const Source& source = this->source();

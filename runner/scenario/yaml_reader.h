@@ -37,8 +37,6 @@ class YamlValue {
  public:
   /// A node of a document whose parts may come from several sources.
   YamlValue(YAML::Node node, std::string key_path, std::shared_ptr<const SourceMap> sources);
-  /// A node of a document read from one file.
-  YamlValue(YAML::Node node, std::string key_path, const std::string& file);
 
   const YAML::Node& node() const { return node_; }
   const std::string& key_path() const { return key_path_; }
@@ -111,6 +109,5 @@ class MapReader {
 
 /// The shortest decimal text that reads back to exactly `v`.
 std::string ShortestDecimal(double v);
-
 
 }  // namespace testbed::runner
