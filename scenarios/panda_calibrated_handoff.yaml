@@ -1,5 +1,5 @@
 # A calibration handed to a later run: the Panda of panda_pipeline (same cell,
-# same seed and injected errors, so the same true robot) plans and executes
+# same injected errors, drawn from panda_pipeline's seed: the same true robot) plans and executes
 # seed 001's task on the description panda_pipeline's calibration step
 # exported, loaded in place of the bundled Panda; the simulated robot is
 # unchanged. With the nominal description the goal is about 2.7 mm off; on
@@ -21,8 +21,11 @@ world:
     - {name: ball, shape: sphere, size_m: [0.05], position_m: [0.5, 0.0, 0.5], rgba: [0.85, 0.2, 0.2, 1]}
     - {name: table, shape: box, size_m: [0.25, 0.6, 0.125], position_m: [0.6, 0.0, 0.125], rgba: [0.55, 0.42, 0.3, 1]}
   errors:
+    # The same physical robot under any --seed: its errors are drawn from
+    # seed 5, the seed panda_pipeline calibrated it with.
     - type: robot_geometry
       robot: panda
+      seed: 5
       random:
         translation_m: 0.0005
         rotation_rad: 0.0005

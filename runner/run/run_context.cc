@@ -15,10 +15,18 @@ RunContext::RunContext(const Scenario& scenario, std::uint64_t seed, FrameRecord
   for (const std::string& name : scenario.robots) world_->Robot(name);  // throws if absent
   // Injected errors, then sensors, then every robot back at home on the
   // (possibly changed) geometry.
-  for (const auto& entry : scenario.world.errors)
-    entry.feature->Apply(*this, Rng(entry.stream), truth_);
-  for (const auto& entry : scenario.world.sensors)
-    entry.feature->Apply(*this, Rng(entry.stream), truth_);
+  for (const auto* list : {&scenario.world.errors, &scenario.world.sensors}) {
+    for (const WorldFeatureEntry& entry : *list) {
+      if (entry.fixed_seed) {
+        // Its own run seed, same stream name: the draws the entry would
+        // make in a run seeded with fixed_seed.
+        std::mt19937_64 fixed(StreamSeed(*entry.fixed_seed, entry.stream));
+        entry.feature->Apply(*this, fixed, truth_);
+      } else {
+        entry.feature->Apply(*this, Rng(entry.stream), truth_);
+      }
+    }
+  }
   world_->ResetToHome();
   // Every robot in the scene is servoed, listed or not: an unpowered arm
   // would fall onto its neighbours.

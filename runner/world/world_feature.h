@@ -8,7 +8,9 @@
 // the run's Truth, for scoring only; a sensor publishes what an estimator may
 // know of it as an artifact ("sensor:<name>") and its true pose in the Truth.
 
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -36,6 +38,10 @@ class WorldFeature {
 /// another entry leaves its draws unchanged.
 struct WorldFeatureEntry {
   std::string stream;
+  /// `seed: N` on the entry: its draws come from seed N instead of the run's
+  /// seed, so the entry is the same (the same physical robot, the same
+  /// tracker placement) whatever --seed or Monte Carlo trial is run.
+  std::optional<std::uint64_t> fixed_seed;
   std::shared_ptr<const WorldFeature> feature;
 };
 

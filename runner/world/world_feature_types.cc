@@ -62,7 +62,12 @@ std::vector<WorldFeatureEntry> ParseWorldFeatures(const YamlValue& list,
       }
     }
     if (const int n = ++uses[stream]; n > 1) stream.append("#").append(std::to_string(n));
-    features.push_back({stream, info->parse(r, scenario)});
+    std::optional<std::uint64_t> fixed_seed;
+    if (auto seed = r.Optional("seed")) {
+      fixed_seed =
+          static_cast<std::uint64_t>(seed->AsInteger(Range::Between(0, 9.007199254740992e15)));
+    }
+    features.push_back({stream, fixed_seed, info->parse(r, scenario)});
     r.Finish();
   }
   return features;

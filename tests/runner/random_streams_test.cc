@@ -43,11 +43,12 @@ TEST_F(RandomStreamsTest, StreamSeedIsStable) {
 }
 
 // A scenario with the given world.errors / world.sensors entries (YAML text).
-std::string WriteScenario(const std::string& name, const std::string& features) {
+std::string WriteScenario(const std::string& name, const std::string& features, int seed = 11) {
   const std::filesystem::path path =
       std::filesystem::temp_directory_path() / ("random_streams_" + name + ".yaml");
   std::ofstream(path) << "name: " << name
-                      << "\nseed: 11\nrobots: [panda]\nworld:\n  model: " << TESTBED_SCENARIOS_DIR
+                      << "\nseed: " << seed << "\nrobots: [panda]\nworld:\n  model: "
+                      << TESTBED_SCENARIOS_DIR
                       << "/../models/panda.xml\n"
                       << features
                       << "steps:\n  - {name: hold, type: track_joint_trajectory, robot: panda,\n"
@@ -94,6 +95,24 @@ TEST_F(RandomStreamsTest, WorldFeaturesKeepTheirDrawsWhenOthersChange) {
       MatricesNear(both.X_WT_actual.matrix(), extra_sensor_first.X_WT_actual.matrix(), 0.0));
   // And the draws are real: the placement error moved the station.
   EXPECT_GT((both.X_WS_true.translation() - Eigen::Vector3d(2, 1, 0.7)).norm(), 1e-4);
+}
+
+TEST_F(RandomStreamsTest, AnEntrysOwnSeedFixesItsDrawsAcrossRunSeeds) {
+  // `seed: 5` on the entry, run seed 11: the draws of a run seeded with 5.
+  const std::string fixed =
+      "    - type: robot_geometry\n      robot: panda\n      seed: 5\n"
+      "      random: {translation_m: 0.001, rotation_rad: 0.001}\n";
+  const Draws pinned = Apply(
+      WriteScenario("pinned", std::string("  errors:\n") + fixed + "  sensors:\n" + kTracker));
+  const Draws run5 = Apply(WriteScenario(
+      "run5", std::string("  errors:\n") + kGeometry + "  sensors:\n" + kTracker, 5));
+  const Draws run11 = Apply(WriteScenario(
+      "run11", std::string("  errors:\n") + kGeometry + "  sensors:\n" + kTracker, 11));
+  using testing::MatricesNear;
+  EXPECT_TRUE(MatricesNear(pinned.X_WT_actual.matrix(), run5.X_WT_actual.matrix(), 0.0));
+  EXPECT_GT((pinned.X_WT_actual.translation() - run11.X_WT_actual.translation()).norm(), 1e-6);
+  // The entry without its own seed still follows the run: the tracker.
+  EXPECT_TRUE(MatricesNear(pinned.X_WS_true.matrix(), run11.X_WS_true.matrix(), 0.0));
 }
 
 }  // namespace
