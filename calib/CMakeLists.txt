@@ -8,7 +8,8 @@ add_library(testbed_calib
   circle_point.cc
   eccentricity.cc
   solver_summary.cc
-  circle_point_monte_carlo.cc)
+  circle_point_monte_carlo.cc
+  observability.cc)
 target_include_directories(testbed_calib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_calib PUBLIC testbed_models Ceres::ceres Eigen3::Eigen)
 testbed_target_defaults(testbed_calib)

@@ -154,6 +154,134 @@ class PriorCost : public ceres::SizedCostFunction<kPerJoint, kPerJoint> {
   double weight_[kPerJoint];
 };
 
+// Scales of the 15n parameters (D, A or a, φ or b per error): the prior's.
+Eigen::VectorXd ParameterScales(int n, const EccentricityOptions& o) {
+  Eigen::VectorXd s(kPerJoint * n);
+  for (int i = 0; i < s.size(); ++i) {
+    s[i] = (i % kPerJoint) % kErrors < 3 ? o.prior_scale_translation_m : o.prior_scale_rotation_rad;
+  }
+  return s;
+}
+
+// Evaluates `cost` (one block of 15 per joint) at x with its full Jacobian
+// (rows = residuals, columns = the 15n parameters).
+Eigen::MatrixXd FullJacobian(const ceres::CostFunction& cost, const Eigen::VectorXd& x, int n) {
+  const int m = cost.num_residuals();
+  std::vector<double> residuals(static_cast<size_t>(m));
+  std::vector<std::vector<double>> blocks(static_cast<size_t>(n),
+                                          std::vector<double>(static_cast<size_t>(m) * kPerJoint));
+  std::vector<double*> jacobians;
+  std::vector<const double*> parameters;
+  for (int j = 0; j < n; ++j) {
+    jacobians.push_back(blocks[static_cast<size_t>(j)].data());
+    parameters.push_back(x.data() + kPerJoint * j);
+  }
+  cost.Evaluate(parameters.data(), residuals.data(), jacobians.data());
+  Eigen::MatrixXd J(m, kPerJoint * n);
+  for (int j = 0; j < n; ++j) {
+    J.middleCols(kPerJoint * j, kPerJoint) =
+        Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, kPerJoint, Eigen::RowMajor>>(
+            blocks[static_cast<size_t>(j)].data(), m, kPerJoint);
+  }
+  return J;
+}
+
+// The inner cost seen through x = B·z: one parameter block z of B's columns.
+class SubspaceCost : public ceres::CostFunction {
+ public:
+  SubspaceCost(std::unique_ptr<ceres::CostFunction> inner, Eigen::MatrixXd basis, int n)
+      : inner_(std::move(inner)), basis_(std::move(basis)), n_(n) {
+    set_num_residuals(inner_->num_residuals());
+    mutable_parameter_block_sizes()->push_back(static_cast<int>(basis_.cols()));
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const Eigen::Index r = basis_.cols();
+    const Eigen::VectorXd x = basis_ * Eigen::Map<const Eigen::VectorXd>(parameters[0], r);
+    std::vector<const double*> blocks;
+    for (int j = 0; j < n_; ++j) blocks.push_back(x.data() + kPerJoint * j);
+    if (jacobians == nullptr || jacobians[0] == nullptr) {
+      return inner_->Evaluate(blocks.data(), residuals, nullptr);
+    }
+    const int m = num_residuals();
+    std::vector<std::vector<double>> inner_J(
+        static_cast<size_t>(n_), std::vector<double>(static_cast<size_t>(m) * kPerJoint));
+    std::vector<double*> inner_jacobians;
+    for (auto& b : inner_J) inner_jacobians.push_back(b.data());
+    if (!inner_->Evaluate(blocks.data(), residuals, inner_jacobians.data())) return false;
+    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> Jz(
+        jacobians[0], m, r);
+    Jz.setZero();
+    for (int j = 0; j < n_; ++j) {
+      Jz.noalias() +=
+          Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, kPerJoint, Eigen::RowMajor>>(
+              inner_J[static_cast<size_t>(j)].data(), m, kPerJoint) *
+          basis_.middleRows(kPerJoint * j, kPerJoint);
+    }
+    return true;
+  }
+
+ private:
+  std::unique_ptr<ceres::CostFunction> inner_;
+  Eigen::MatrixXd basis_;
+  int n_;
+};
+
+ceres::Solver::Options SolverOptions(const EccentricityOptions& options) {
+  return LevenbergMarquardtOptions(ceres::DENSE_NORMAL_CHOLESKY, options.max_iterations,
+                                   options.function_tolerance, options.parameter_tolerance,
+                                   options.gradient_tolerance);
+}
+
+// The minimum-norm prior seen through x = diag(s)·V·z with V orthonormal:
+// w·x/s = w·V·z, whose norm is w·|z|, so the residuals w·z cost the same.
+class SubspacePriorCost : public ceres::CostFunction {
+ public:
+  SubspacePriorCost(int size, double weight) : weight_(weight) {
+    set_num_residuals(size);
+    mutable_parameter_block_sizes()->push_back(size);
+  }
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const int r = num_residuals();
+    for (int k = 0; k < r; ++k) residuals[k] = weight_ * parameters[0][k];
+    if (jacobians != nullptr && jacobians[0] != nullptr) {
+      for (int i = 0; i < r; ++i) {
+        for (int k = 0; k < r; ++k) jacobians[0][i * r + k] = i == k ? weight_ : 0.0;
+      }
+    }
+    return true;
+  }
+
+ private:
+  double weight_;
+};
+
+// Fits z in x = basis·z (sine–cosine form): the observable combinations
+// only, with the prior's weight on them (basis = diag(s)·V).
+void SolveInSubspace(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
+                     const std::vector<Eigen::Vector3d>& p,
+                     const std::vector<Eigen::Vector3d>& fixed, const Eigen::MatrixXd& basis,
+                     const EccentricityOptions& options, Eigen::VectorXd* x,
+                     ceres::Solver::Summary* summary) {
+  const int n = model.chain().num_joints();
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(basis.cols());
+  ceres::Problem problem;
+  problem.AddResidualBlock(
+      new SubspaceCost(
+          std::make_unique<PairDistanceCost>(model, q, p, fixed, EccentricModel::Form::kSineCosine),
+          basis, n),
+      nullptr, z.data());
+  if (options.prior_weight_m > 0.0 && basis.cols() > 0) {
+    problem.AddResidualBlock(
+        new SubspacePriorCost(static_cast<int>(basis.cols()), options.prior_weight_m), nullptr,
+        z.data());
+  }
+  ceres::Solve(SolverOptions(options), &problem, summary);
+  *x = basis * z;
+}
+
 void Solve(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
            const std::vector<Eigen::Vector3d>& p, const std::vector<Eigen::Vector3d>& fixed,
            EccentricModel::Form form, const EccentricityOptions& options, Eigen::VectorXd* x,
@@ -167,17 +295,21 @@ void Solve(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
   if (options.prior_weight_m > 0.0) {
     for (double* b : blocks) problem.AddResidualBlock(new PriorCost(options, form), nullptr, b);
   }
-  ceres::Solver::Options solver;
-  solver.minimizer_type = ceres::TRUST_REGION;
-  solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  solver.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
-  solver.max_num_iterations = options.max_iterations;
-  solver.function_tolerance = options.function_tolerance;
-  solver.parameter_tolerance = options.parameter_tolerance;
-  solver.gradient_tolerance = options.gradient_tolerance;
-  solver.num_threads = 1;
-  solver.logging_type = ceres::SILENT;
-  ceres::Solve(solver, &problem, summary);
+  ceres::Solve(SolverOptions(options), &problem, summary);
+}
+
+// (D, a, b) → (D, A, φ) in place: a·sin q + b·cos q = A·sin(q + φ) with
+// A = |(a, b)|, φ = atan2(b, a).
+void SineCosineToAmplitudePhase(int n, Eigen::VectorXd* x) {
+  for (int j = 0; j < n; ++j) {
+    for (int k = 0; k < kErrors; ++k) {
+      double& a = (*x)[kPerJoint * j + kErrors + k];
+      double& b = (*x)[kPerJoint * j + 2 * kErrors + k];
+      const double A = std::hypot(a, b), phi = std::atan2(b, a);
+      a = A;
+      b = phi;
+    }
+  }
 }
 
 }  // namespace
@@ -345,47 +477,90 @@ EccentricityResult IdentifyEccentricity(const EccentricModel& model,
   }
   EccentricityResult result;
   result.before = PairwiseDistanceErrors(p_M, ModelPoints(model.chain(), q, model.reflector_F()));
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(kPerJoint * n);
-  ceres::Solver::Summary summary;
-  bool first = true;
-  if (options.sine_cosine_start) {
-    Solve(model, q, p_M, fixed_M, EccentricModel::Form::kSineCosine, options, &x, &summary);
-    result.initial_cost = summary.initial_cost;
-    result.solver.iterations += static_cast<int>(summary.iterations.size());
-    first = false;
-    // (D, a, b) → (D, A, φ): a·sin q + b·cos q = A·sin(q + φ), A = |(a, b)|, φ = atan2(b, a).
-    for (int j = 0; j < n; ++j) {
-      for (int k = 0; k < kErrors; ++k) {
-        double& a = x[kPerJoint * j + kErrors + k];
-        double& b = x[kPerJoint * j + 2 * kErrors + k];
-        const double A = std::hypot(a, b), phi = std::atan2(b, a);
-        a = A;
-        b = phi;
-      }
-    }
-  }
-  Solve(model, q, p_M, fixed_M, EccentricModel::Form::kAmplitudePhase, options, &x, &summary);
-  if (first) result.initial_cost = summary.initial_cost;
-  const int earlier_iterations = result.solver.iterations;
-  result.solver = FromCeres(summary);
-  result.solver.iterations += earlier_iterations;
-  result.final_cost = summary.final_cost;
   result.num_residuals = N * (N - 1) / 2;
+  // What the readings can see, at X = 0 in the linear form.
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(kPerJoint * n);
+  {
+    const Eigen::VectorXd scales = ParameterScales(n, options);
+    const PairDistanceCost cost(model, q, p_M, fixed_M, EccentricModel::Form::kSineCosine);
+    Eigen::MatrixXd Js = FullJacobian(cost, x, n);
+    Js *= scales.asDiagonal();
+    Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(Js.cols(), Js.cols());
+    gram.selfadjointView<Eigen::Lower>().rankUpdate(Js.transpose());
+    gram = gram.selfadjointView<Eigen::Lower>();
+    result.observability = AnalyseObservability(gram, scales, options.observability);
+  }
+  ceres::Solver::Summary summary;
+  if (options.observable_only && result.observability.rank == 0) {
+    // Nothing the readings can see: the circle point model stands as it is.
+    result.solver.termination = Termination::kConverged;
+    result.solver.message = "no observable combination to fit";
+  } else if (options.observable_only) {
+    SolveInSubspace(model, q, p_M, fixed_M, result.observability.ObservableBasis(), options, &x,
+                    &summary);
+    result.initial_cost = summary.initial_cost;
+    result.solver = FromCeres(summary);
+    SineCosineToAmplitudePhase(n, &x);
+  } else {
+    bool first = true;
+    if (options.sine_cosine_start) {
+      Solve(model, q, p_M, fixed_M, EccentricModel::Form::kSineCosine, options, &x, &summary);
+      result.initial_cost = summary.initial_cost;
+      result.solver.iterations += static_cast<int>(summary.iterations.size());
+      first = false;
+      SineCosineToAmplitudePhase(n, &x);
+    }
+    Solve(model, q, p_M, fixed_M, EccentricModel::Form::kAmplitudePhase, options, &x, &summary);
+    if (first) result.initial_cost = summary.initial_cost;
+    const int earlier_iterations = result.solver.iterations;
+    result.solver = FromCeres(summary);
+    result.solver.iterations += earlier_iterations;
+  }
+  result.final_cost = summary.final_cost;
   result.parameters = EccentricityParameters::FromVector(x, n);
   result.parameters.Normalise();
   result.after = PairwiseDistanceErrors(p_M, EccentricModelPoints(model, q, result.parameters));
+  if (options.refit_frame) {
+    result.frame_correction =
+        FitFrameFromPoints(EccentricModelPoints(model, q, result.parameters), p_M);
+  }
   return result;
 }
 
+EccentricModel WithFrameCorrection(const EccentricModel& model, const EccentricityResult& result) {
+  models::KinematicChain chain = model.chain();
+  chain.set_base(result.frame_correction * chain.X_WB());
+  return EccentricModel(std::move(chain), model.reflector_F());
+}
+
+std::vector<std::string> EccentricityParameterNames(int num_joints) {
+  static const char* const errors[kErrors] = {"dx", "dy", "dz", "ex", "ey"};
+  static const char* const kinds[3] = {"D", "A", "phi"};
+  std::vector<std::string> out;
+  for (int j = 0; j < num_joints; ++j) {
+    for (int kind = 0; kind < 3; ++kind) {
+      for (int k = 0; k < kErrors; ++k) {
+        char name[32];
+        std::snprintf(name, sizeof(name), "j%d.%s.%s", j + 1, kinds[kind], errors[k]);
+        out.push_back(name);
+      }
+    }
+  }
+  return out;
+}
+
 std::string EccentricityResult::FullReport() const {
-  char buf[512];
+  char buf[768];
   std::snprintf(
       buf, sizeof(buf),
-      "eccentricity LM: %s after %d iterations (%s); %ld distances; cost %.6g -> %.6g m^2; "
+      "eccentricity LM: %s after %d iterations (%s); %ld distances; %d of %d combinations "
+      "observable (scaled condition number %.3g, of the identified %.3g); cost %.6g -> %.6g m^2; "
       "distance error avg %.4f -> %.4f mm, max %.4f -> %.4f mm",
       solver.converged() ? "converged" : "NOT converged", solver.iterations, solver.message.c_str(),
-      num_residuals, initial_cost, final_cost, before.average_m * 1e3, after.average_m * 1e3,
-      before.max_m * 1e3, after.max_m * 1e3);
+      num_residuals, observability.rank, observability.num_parameters(),
+      observability.condition_number(), observability.identified_condition_number(), initial_cost,
+      final_cost, before.average_m * 1e3, after.average_m * 1e3, before.max_m * 1e3,
+      after.max_m * 1e3);
   return buf;
 }
 

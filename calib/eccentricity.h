@@ -13,10 +13,12 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "calib/circle_point.h"
-#include "models/kinematics/kinematic_chain.h"
+#include "calib/observability.h"
 #include "calib/solver_summary.h"
+#include "models/kinematics/kinematic_chain.h"
 
 namespace testbed::calib {
 
@@ -83,6 +85,19 @@ struct EccentricityOptions {
   double prior_weight_m = 1e-5;
   double prior_scale_translation_m = 1e-4;
   double prior_scale_rotation_rad = 1e-3;
+  /// Identify only the combinations the readings can see (truncated SVD of
+  /// eq. 18's Jacobian at X = 0, columns scaled by the prior scales; see
+  /// calib/observability.h): the fit moves X only inside that subspace, in
+  /// the sine–cosine form (the same functions as (D, A, φ)), without the
+  /// prior. false: all 90 numbers by the two-stage LM above, as the seed did.
+  bool observable_only = true;
+  /// Eq. 18 compares distances only, so it is blind to where the model
+  /// stands: a rigid motion of all model points costs nothing but the few
+  /// fixed-point pairs. After the fit, re-fit the model's frame to the
+  /// readings (6 parameters, least squares over the points: Kabsch), so that
+  /// absolute positions in the tracker frame are right too.
+  bool refit_frame = true;
+  ObservabilityOptions observability;
   double function_tolerance = 1e-12;
   double parameter_tolerance = 1e-12;
   double gradient_tolerance = 1e-16;
@@ -92,8 +107,14 @@ struct EccentricityOptions {
 
 struct EccentricityResult {
   EccentricityParameters parameters;  ///< normalised
+  /// X_M'M: the model's points move by it (identity without refit_frame);
+  /// see WithFrameCorrection.
+  Eigen::Isometry3d frame_correction = Eigen::Isometry3d::Identity();
   /// The final (amplitude–phase) solve's termination; iterations of both.
   SolverSummary solver;
+  /// Scaled singular values and kept directions of eq. 18 at X = 0 (also
+  /// computed when every parameter is fitted).
+  Observability observability;
   long num_residuals = 0;
   double initial_cost = 0.0;  ///< ½ Σ r² (m²)
   double final_cost = 0.0;
@@ -111,6 +132,14 @@ EccentricityResult IdentifyEccentricity(const EccentricModel& model,
                                         const std::vector<Eigen::Vector3d>& p_M,
                                         const std::vector<Eigen::Vector3d>& fixed_M,
                                         const EccentricityOptions& options = {});
+
+/// The model with the result's frame correction applied to its base: the
+/// model to predict with.
+EccentricModel WithFrameCorrection(const EccentricModel& model, const EccentricityResult& result);
+
+/// Names of the 15n parameters in ToVector() order, e.g. "j2.A.dz" (the
+/// sine–cosine form's a and b are reported under A and phi's positions).
+std::vector<std::string> EccentricityParameterNames(int num_joints);
 
 /// The model's reflector positions for parameters `p` (seed form).
 std::vector<Eigen::Vector3d> EccentricModelPoints(const EccentricModel& model,

@@ -108,16 +108,9 @@ IdentificationResult Identify(const GeometricModel& model,
                                     : nullptr;
     problem.AddResidualBlock(new PoseCost(model, m), loss, result.pi.data());
   }
-  ceres::Solver::Options solver;
-  solver.minimizer_type = ceres::TRUST_REGION;
-  solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  solver.linear_solver_type = ceres::DENSE_QR;
-  solver.max_num_iterations = options.max_iterations;
-  solver.function_tolerance = options.function_tolerance;
-  solver.parameter_tolerance = options.parameter_tolerance;
-  solver.gradient_tolerance = options.gradient_tolerance;
-  solver.num_threads = 1;  // deterministic
-  solver.logging_type = ceres::SILENT;
+  const ceres::Solver::Options solver = LevenbergMarquardtOptions(
+      ceres::DENSE_QR, options.max_iterations, options.function_tolerance,
+      options.parameter_tolerance, options.gradient_tolerance);
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
   result.solver = FromCeres(summary);

@@ -18,6 +18,7 @@ add_library(testbed_runner
   steps/summarize_metrics_step.cc
   steps/calibration/candidate_poses.cc
   steps/calibration/model_export.cc
+  steps/calibration/pose_tour.cc
   steps/plan_joint_path_step.cc
   steps/execute_trajectory_step.cc
   steps/follow_head_step.cc
@@ -32,6 +33,7 @@ add_library(testbed_runner
   world/world_feature_types.cc
   world/truth.cc
   score/tracking_scores.cc
+  score/workspace_scores.cc
   world/laser_tracker_sensor.cc
   world/robot_geometry_errors.cc
   world/joint_eccentricity_errors.cc)

@@ -49,6 +49,9 @@ class RunContext {
   /// readings and the nominal model, and every use of this is a place where
   /// a result is compared with what really is.
   const Truth& TruthForScoring() const { return truth_; }
+  /// Where a step records the noise-free positions of what it measured
+  /// (Truth::SetMeasuredPoints), for its own and later steps' scoring.
+  Truth& TruthRecorder() { return truth_; }
 
   /// One physics step: on a control tick every servo updates (torques are
   /// held between ticks), then the world steps and a frame is captured if one

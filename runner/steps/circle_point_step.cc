@@ -7,13 +7,16 @@
 #include <cstdio>
 #include <iostream>
 #include <numeric>
+#include <optional>
 #include <random>
 
 #include "calib/circle_point_monte_carlo.h"
 #include "control/joint_trajectory.h"
 #include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
+#include "runner/score/workspace_scores.h"
 #include "runner/steps/calibration/model_export.h"
+#include "runner/steps/calibration/pose_tour.h"
 #include "runner/world/laser_tracker_sensor.h"
 #include "sim/actual_geometry.h"
 #include "sim/laser_tracker.h"
@@ -44,6 +47,8 @@ struct CirclePointConfig {
   int monte_carlo_trials = 0;
   int runs = 1;       // repetitions of each sweep (Table 2's measured points are 2 runs)
   int seed_test = 0;  // which of the seed's Table 3/4 columns to print beside ours
+  std::optional<PoseSetSpec> workspace;       // fresh poses for scoring, never fitted
+  std::optional<PoseSetSpec> identification;  // extra poses for identify_eccentricity
 };
 
 // Seed 002 Table 3: "Avg. 2–6" and "σ 2–6" (mm, deg), rows as Table3Rows gives them for the KR5.
@@ -115,6 +120,13 @@ class CirclePointStep : public Step {
   // `progress_from` to `progress_to`.
   Readings Measure(RunContext& context, const std::vector<SweepSpec>& sweeps, int runs,
                    int target_site, double progress_from, double progress_to) const;
+  // Draws and orders the poses of `spec` (stream steps.<name>.<stream>).
+  PoseTour PlanTour(RunContext& context, const std::string& name, const PoseSetSpec& spec,
+                    const std::string& stream, const std::string& what) const;
+  // Visits the tour's poses and reads the target at each; the target's true
+  // world positions go to `true_W` (scoring only).
+  PoseReadings MeasurePoses(RunContext& context, const PoseTour& tour, double fraction,
+                            int target_site, std::vector<Eigen::Vector3d>* true_W) const;
   CirclePointConfig c_;
 };
 
@@ -131,6 +143,16 @@ std::vector<std::string> Metrics() {
           "validation_distance_error_avg_nominal_mm",
           "validation_distance_error_avg_cp_mm",
           "validation_distance_error_max_cp_mm",
+          "workspace_points",
+          "workspace_pair_error_avg_mm",
+          "workspace_pair_error_max_mm",
+          "workspace_position_rms_mm",
+          "workspace_position_max_mm",
+          "workspace_pair_error_avg_nominal_mm",
+          "workspace_pair_error_max_nominal_mm",
+          "workspace_position_rms_nominal_mm",
+          "workspace_position_max_nominal_mm",
+          "identification_points",
           "dh_max_abs_error_mm",
           "dh_max_abs_error_deg",
           "dh_max_error_over_sigma",
@@ -257,6 +279,8 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
   c.monte_carlo_trials =
       static_cast<int>(r.Integer("monte_carlo_trials", 0, Range::Between(0, 10000)));
   c.seed_test = static_cast<int>(r.Integer("seed_test", 0, Range::Between(0, 6)));
+  c.workspace = ReadPoseSetSpec(r, "workspace_validation");
+  c.identification = ReadPoseSetSpec(r, "identification_poses");
   return std::make_unique<CirclePointStep>(std::move(c));
 }
 
@@ -337,6 +361,55 @@ Readings CirclePointStep::Measure(RunContext& context, const std::vector<SweepSp
   return out;
 }
 
+PoseTour CirclePointStep::PlanTour(RunContext& context, const std::string& name,
+                                   const PoseSetSpec& spec, const std::string& stream,
+                                   const std::string& what) const {
+  const models::RobotDescription& d = context.scenario().Robot(c_.robot);
+  const int n = d.num_joints();
+  Eigen::VectorXd lo(n), hi(n);
+  if (spec.ranges == PoseSetSpec::Ranges::kSwept) {
+    for (const SweepSpec& sw : c_.sweeps) {
+      lo[sw.joint] = std::min(sw.start_rad, sw.end_rad);
+      hi[sw.joint] = std::max(sw.start_rad, sw.end_rad);
+    }
+  } else {
+    lo = d.q_min_rad.array() + 2.0 * kDeg;
+    hi = d.q_max_rad.array() - 2.0 * kDeg;
+  }
+  // The estimator's view of the cell: nominal model, declared tracker pose.
+  const TrackerSensor& sensor = FindTrackerSensor(context, c_.tracker);
+  NominalCell cell(context.scenario().world.model_path, context.scenario().world.objects, d, 1,
+                   sensor.X_WS_declared, sensor.tracker->options());
+  return PlanPoseTour(cell, spec.poses, lo, hi, context.Servo(c_.robot).reference().q, d.q_home_rad,
+                      d.dq_max_rad_s, context.Rng("steps." + name + "." + stream),
+                      "step '" + name + "': " + what);
+}
+
+PoseReadings CirclePointStep::MeasurePoses(RunContext& context, const PoseTour& tour,
+                                           double fraction, int target_site,
+                                           std::vector<Eigen::Vector3d>* true_W) const {
+  sim::World& world = context.world();
+  const sim::RobotBinding& robot = world.Robot(c_.robot);
+  const models::RobotDescription& d = context.scenario().Robot(c_.robot);
+  sim::LaserTracker& tracker = *FindTrackerSensor(context, c_.tracker).tracker;
+  Eigen::VectorXd q(robot.num_joints()), dq(robot.num_joints());
+  PoseReadings out;
+  for (size_t k = 0; k < tour.poses.size(); ++k) {
+    if (tour.via_home[k]) MoveTo(context, d.q_home_rad, fraction);
+    MoveTo(context, tour.poses[k], fraction);
+    world.Forward();
+    ++out.requested;
+    const sim::TrackerReading reading = tracker.Measure(world, target_site);
+    if (!reading.ok()) continue;
+    world.ReadJointState(robot, &q, &dq);
+    out.q.push_back(q);
+    out.p_M.push_back(reading.Cartesian());
+    true_W->push_back(Eigen::Map<const Eigen::Vector3d>(world.data()->site_xpos + 3 * target_site));
+  }
+  MoveTo(context, d.q_home_rad, c_.transfer_speed_fraction);
+  return out;
+}
+
 void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   sim::World& world = context.world();
   const sim::RobotBinding& robot = world.Robot(c_.robot);
@@ -403,6 +476,28 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
                                " readings, too few for a pair distance: move the tracker");
     }
   }
+  // Multi-joint poses: extra identification readings, then fresh workspace
+  // poses for scoring. A set the tracker mostly cannot see is an error, not
+  // a silently thin score.
+  auto measure_set = [&](const std::optional<PoseSetSpec>& spec, const std::string& key,
+                         const std::string& stream, std::vector<Eigen::Vector3d>* true_W) {
+    if (!spec) return PoseReadings{};
+    const PoseTour tour = PlanTour(context, name, *spec, stream, key);
+    PoseReadings set = MeasurePoses(context, tour, spec->speed_fraction, target, true_W);
+    const int needed = std::max(10, set.requested / 2);
+    if (static_cast<int>(set.p_M.size()) < needed) {
+      throw std::runtime_error("step '" + name + "': " + key + ": the tracker '" + c_.tracker +
+                               "' saw " + std::to_string(set.p_M.size()) + " of " +
+                               std::to_string(set.requested) + " poses (at least " +
+                               std::to_string(needed) +
+                               " needed): move the tracker or narrow the ranges");
+    }
+    return set;
+  };
+  std::vector<Eigen::Vector3d> identification_W, workspace_W;
+  art.identification =
+      measure_set(c_.identification, "identification_poses", "identification", &identification_W);
+  art.workspace = measure_set(c_.workspace, "workspace_validation", "workspace", &workspace_W);
   const double simulated = world.time_s() - t_start;
 
   // 3. Circle point analysis (estimator side: readings, encoders, nominal model).
@@ -431,6 +526,7 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   models::KinematicChain nominal = d.chain;
   nominal.set_base(X_MB);
   const Eigen::Vector3d target_nominal_F = Eigen::Vector3d(0.1, 0.0, 0.03);
+  art.nominal_reflector_F = target_nominal_F;
   const calib::DistanceErrors nom =
       calib::PairwiseDistanceErrors(all_p, calib::ModelPoints(nominal, all_q, target_nominal_F));
   const calib::DistanceErrors cp = calib::PairwiseDistanceErrors(
@@ -529,6 +625,28 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
         100.0 * (nom_validation.average_m - cp_validation.average_m) / cp_validation.average_m,
         cp_validation.pairs, static_cast<int>(art.validation_p_M.size()));
   }
+  // Where the model is used: fresh multi-joint poses (truth: the target's
+  // true position in the tracker's true frame).
+  std::optional<score::WorkspaceScore> ws_nominal, ws_cp;
+  if (!art.workspace.q.empty()) {
+    const Eigen::Isometry3d X_SW = context.TruthForScoring().TrackerStation(c_.tracker).inverse();
+    std::vector<Eigen::Vector3d> true_M;
+    for (const Eigen::Vector3d& p_W : workspace_W) true_M.push_back(X_SW * p_W);
+    ws_nominal = score::ScoreWorkspace(
+        art.workspace.p_M, true_M, calib::ModelPoints(nominal, art.workspace.q, target_nominal_F));
+    ws_cp = score::ScoreWorkspace(
+        art.workspace.p_M, true_M,
+        calib::ModelPoints(art.result.model.chain, art.workspace.q, art.result.reflector_F));
+    context.TruthRecorder().SetMeasuredPoints(WorkspaceTruthKey(name), std::move(true_M));
+    std::printf(
+        "%-12s %12.4f %12.4f %12.4f %12.4f %11.2f%%   (%ld pairs of %d multi-joint poses; "
+        "position RMS vs truth: nominal %.4f mm, CP %.4f mm)\n",
+        "workspace", ws_nominal->pairs.average_m * 1e3, ws_nominal->pairs.max_m * 1e3,
+        ws_cp->pairs.average_m * 1e3, ws_cp->pairs.max_m * 1e3,
+        100.0 * (ws_nominal->pairs.average_m - ws_cp->pairs.average_m) / ws_cp->pairs.average_m,
+        ws_cp->pairs.pairs, static_cast<int>(art.workspace.q.size()),
+        ws_nominal->position_rms_m * 1e3, ws_cp->position_rms_m * 1e3);
+  }
   if (c_.seed_test > 0) {
     const double* s = kSeedTable4[c_.seed_test - 1];
     std::printf("%-12s %12.4f %12.4f %12.4f %12.4f %11.2f%%\n",
@@ -554,6 +672,15 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
                       nom_validation.average_m * 1e3);
     context.SetMetric(name, "validation_distance_error_avg_cp_mm", cp_validation.average_m * 1e3);
     context.SetMetric(name, "validation_distance_error_max_cp_mm", cp_validation.max_m * 1e3);
+  }
+  if (ws_cp) {
+    context.SetMetric(name, "workspace_points", static_cast<double>(art.workspace.q.size()));
+    score::RecordWorkspaceScore(context, name, "", *ws_cp);
+    score::RecordWorkspaceScore(context, name, "_nominal", *ws_nominal);
+  }
+  if (c_.identification) {
+    context.SetMetric(name, "identification_points",
+                      static_cast<double>(art.identification.q.size()));
   }
   context.SetMetric(name, "dh_max_abs_error_mm", max_mm);
   context.SetMetric(name, "dh_max_abs_error_deg", max_deg);

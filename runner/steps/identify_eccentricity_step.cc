@@ -9,6 +9,7 @@
 
 #include "calib/eccentricity.h"
 #include "runner/run/run_context.h"
+#include "runner/score/workspace_scores.h"
 #include "runner/steps/circle_point_step.h"
 #include "sim/joint_eccentricity.h"
 
@@ -48,9 +49,36 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
   c.options.max_iterations = static_cast<int>(
       r.Integer("max_iterations", c.options.max_iterations, Range::Between(1, 1000)));
   c.options.sine_cosine_start = r.Bool("sine_cosine_start", c.options.sine_cosine_start);
+  // What to fit: the combinations the readings can see (truncated SVD), or
+  // all 90 numbers held by the minimum-norm prior, as the seed did.
+  const std::string identify = r.String("identify", "observable");
+  if (identify != "observable" && identify != "all") {
+    r.Required("identify").Fail("expected 'observable' or 'all', got '" + identify + "'");
+  }
+  c.options.observable_only = identify == "observable";
+  c.options.observability.min_relative_singular_value =
+      r.Number("min_relative_singular_value", c.options.observability.min_relative_singular_value,
+               Range::Between(1e-12, 0.5));
+  c.options.refit_frame = r.Bool("refit_frame", c.options.refit_frame);
   c.options.prior_weight_m =
       r.Number("prior_weight_um", c.options.prior_weight_m * 1e6, Range::Between(0, 1e6)) * 1e-6;
   return std::make_unique<IdentifyEccentricityStep>(std::move(c));
+}
+
+// The scaled singular values and the combinations left out (or, when all
+// are fitted, held only by the prior).
+void PrintObservability(const calib::Observability& o, bool truncated) {
+  std::printf("scaled singular values of eq. 18 at X = 0 (relative to the largest):");
+  for (int i = 0; i < o.num_parameters(); ++i) {
+    std::printf("%s%.1e", i % 10 ? " " : "\n  ", o.singular_values[i] / o.singular_values[0]);
+  }
+  const int dropped = o.num_parameters() - o.rank;
+  std::printf("\n%d combinations %s below the threshold; the strongest of them:\n", dropped,
+              truncated ? "left out (not identified)" : "weakly observable (held by the prior)");
+  const std::vector<std::string> names = calib::EccentricityParameterNames(o.num_parameters() / 15);
+  for (int k = 0; k < std::min(dropped, 12); ++k)
+    std::printf("  sigma %.1e: %s\n", o.singular_values[o.rank + k] / o.singular_values[0],
+                o.DescribeDropped(k, names).c_str());
 }
 
 void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context) const {
@@ -62,6 +90,9 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
     q.insert(q.end(), s.q.begin(), s.q.end());
     p.insert(p.end(), s.p_M.begin(), s.p_M.end());
   }
+  // Multi-joint identification poses, if the protocol measured any.
+  q.insert(q.end(), art.identification.q.begin(), art.identification.q.end());
+  p.insert(p.end(), art.identification.p_M.begin(), art.identification.p_M.end());
   std::vector<Eigen::Vector3d> fixed;
   for (const int k : c_.fixed_circles) {
     if (k >= static_cast<int>(art.result.circles.size())) {
@@ -80,6 +111,8 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
   calib::RequireConverged(result.solver, "the eccentricity fit (Levenberg-Marquardt on eq. 18)");
   const double solve_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  // The model to predict with: the fitted motion in the re-fitted frame.
+  const calib::EccentricModel fitted = calib::WithFrameCorrection(model, result);
 
   // Scoring: the injected eccentricities (truth), if any.
   const int n = model.chain().num_joints();
@@ -94,6 +127,7 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
     return which == 1 ? e.terms.front().amplitude : e.terms.front().phase_rad;
   };
   std::printf("\n[%s] %s; solve %.2f s wall\n", name.c_str(), result.FullReport().c_str(), solve_s);
+  PrintObservability(result.observability, c_.options.observable_only);
   const char* titles[3] = {"Table 5 layout. Eccentricity displacement parameters D",
                            "Table 6 layout. Eccentricity amplitude parameters A",
                            "Table 7 layout. Eccentricity phase difference parameters phi (rad)"};
@@ -145,9 +179,34 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
   if (validated) {
     validation = calib::PairwiseDistanceErrors(
         art.validation_p_M,
-        calib::EccentricModelPoints(model, art.validation_q, result.parameters));
+        calib::EccentricModelPoints(fitted, art.validation_q, result.parameters));
     std::printf("Hold-out distance error: average %.4f mm, max %.4f mm (%ld pairs)\n",
                 validation.average_m * 1e3, validation.max_m * 1e3, validation.pairs);
+  }
+  // Where the model is used: the circle point step's fresh workspace poses,
+  // scored for the eccentric model beside the circle point one.
+  if (!art.workspace.q.empty()) {
+    const std::vector<Eigen::Vector3d>& true_M =
+        context.TruthForScoring().MeasuredPoints(WorkspaceTruthKey(c_.from));
+    const score::WorkspaceScore cp = score::ScoreWorkspace(
+        art.workspace.p_M, true_M,
+        calib::ModelPoints(art.result.model.chain, art.workspace.q, art.result.reflector_F));
+    const score::WorkspaceScore ecc = score::ScoreWorkspace(
+        art.workspace.p_M, true_M,
+        calib::EccentricModelPoints(fitted, art.workspace.q, result.parameters));
+    std::printf(
+        "Workspace (%d fresh multi-joint poses): pair distance error avg %.4f mm, max %.4f mm "
+        "(circle point %.4f / %.4f); position vs truth RMS %.4f mm, max %.4f mm (circle point "
+        "%.4f / %.4f)\n",
+        static_cast<int>(art.workspace.q.size()), ecc.pairs.average_m * 1e3, ecc.pairs.max_m * 1e3,
+        cp.pairs.average_m * 1e3, cp.pairs.max_m * 1e3, ecc.position_rms_m * 1e3,
+        ecc.position_max_m * 1e3, cp.position_rms_m * 1e3, cp.position_max_m * 1e3);
+    score::RecordWorkspaceScore(context, name, "", ecc);
+    score::RecordWorkspaceScore(context, name, "_cp", cp);
+    context.SetMetric(name, "workspace_pair_error_ratio_vs_cp",
+                      ecc.pairs.average_m / cp.pairs.average_m);
+    context.SetMetric(name, "workspace_position_rms_ratio_vs_cp",
+                      ecc.position_rms_m / cp.position_rms_m);
   }
   std::fflush(stdout);
 
@@ -160,6 +219,10 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
   context.SetMetric(name, "converged", result.solver.converged() ? 1.0 : 0.0);
   context.SetMetric(name, "iterations", result.solver.iterations);
   context.SetMetric(name, "parameters", 15.0 * n);
+  context.SetMetric(name, "observable_parameters", result.observability.rank);
+  context.SetMetric(name, "condition_number", result.observability.condition_number());
+  context.SetMetric(name, "identified_condition_number",
+                    result.observability.identified_condition_number());
   if (validated) {
     context.SetMetric(name, "validation_distance_error_avg_mm", validation.average_m * 1e3);
     context.SetMetric(name, "validation_distance_error_max_mm", validation.max_m * 1e3);
@@ -172,8 +235,26 @@ StepTypeInfo IdentifyEccentricityStepType() {
   return {"identify_eccentricity",
           "seed 002: 90 joint-eccentricity parameters by Levenberg–Marquardt on the pair-distance "
           "criterion (eq. 18)",
-          {"distance_error_avg_mm", "distance_error_max_mm", "improvement_over_cp_pct", "converged",
-           "iterations", "parameters", "validation_distance_error_avg_mm",
+          {"distance_error_avg_mm",
+           "distance_error_max_mm",
+           "improvement_over_cp_pct",
+           "converged",
+           "iterations",
+           "parameters",
+           "observable_parameters",
+           "condition_number",
+           "identified_condition_number",
+           "workspace_pair_error_avg_mm",
+           "workspace_pair_error_max_mm",
+           "workspace_position_rms_mm",
+           "workspace_position_max_mm",
+           "workspace_pair_error_avg_cp_mm",
+           "workspace_pair_error_max_cp_mm",
+           "workspace_position_rms_cp_mm",
+           "workspace_position_max_cp_mm",
+           "workspace_pair_error_ratio_vs_cp",
+           "workspace_position_rms_ratio_vs_cp",
+           "validation_distance_error_avg_mm",
            "validation_distance_error_max_mm"},
           &Parse};
 }

@@ -16,6 +16,18 @@ void Truth::SetTrackerStation(const std::string& tracker, const Eigen::Isometry3
   tracker_stations_.insert_or_assign(tracker, X_WS);
 }
 
+void Truth::SetMeasuredPoints(const std::string& key, std::vector<Eigen::Vector3d> points) {
+  measured_points_.insert_or_assign(key, std::move(points));
+}
+
+const std::vector<Eigen::Vector3d>& Truth::MeasuredPoints(const std::string& key) const {
+  const auto it = measured_points_.find(key);
+  if (it == measured_points_.end()) {
+    throw std::out_of_range("no true positions recorded for '" + key + "'");
+  }
+  return it->second;
+}
+
 const sim::ActualGeometry* Truth::Geometry(const std::string& robot) const {
   const auto it = geometry_.find(robot);
   return it == geometry_.end() ? nullptr : &it->second;

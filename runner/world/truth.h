@@ -1,7 +1,9 @@
 #pragma once
 // What the simulated world really is: the injected geometry and joint errors
-// of each robot and where each laser tracker really stands. World features
-// write it once, while they apply; only scoring reads it. It is its own type,
+// of each robot, where each laser tracker really stands, and where the points
+// a step measured really were. World features write it while they apply, a
+// measuring step records the noise-free positions of what it measured; only
+// scoring reads it. It is its own type,
 // not an artifact keyed by a string, so that no step finds it by accident and
 // every read is a visible `TruthForScoring()`.
 
@@ -22,6 +24,9 @@ class Truth {
   void SetGeometry(const std::string& robot, sim::ActualGeometry geometry);
   void SetEccentricity(const std::string& robot, std::vector<sim::JointMotionErrors> errors);
   void SetTrackerStation(const std::string& tracker, const Eigen::Isometry3d& X_WS);
+  /// The true positions of a set of measured points (e.g. a step's workspace
+  /// readings, in that tracker's frame), under a key the step documents.
+  void SetMeasuredPoints(const std::string& key, std::vector<Eigen::Vector3d> points);
 
   // ---- read by scoring ----
   /// The robot's actual geometry, or nullptr if none was injected (the
@@ -32,11 +37,14 @@ class Truth {
   /// Where the tracker really stands; throws std::out_of_range for an
   /// unknown tracker (a sensor always records its station).
   const Eigen::Isometry3d& TrackerStation(const std::string& tracker) const;
+  /// The points recorded under `key`; throws std::out_of_range if none were.
+  const std::vector<Eigen::Vector3d>& MeasuredPoints(const std::string& key) const;
 
  private:
   std::map<std::string, sim::ActualGeometry> geometry_;
   std::map<std::string, std::vector<sim::JointMotionErrors>> eccentricity_;
   std::map<std::string, Eigen::Isometry3d> tracker_stations_;
+  std::map<std::string, std::vector<Eigen::Vector3d>> measured_points_;
 };
 
 }  // namespace testbed::runner

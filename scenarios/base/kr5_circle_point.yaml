@@ -94,10 +94,19 @@ steps:
       - {joint: 4, start_deg: 173, end_deg: -173, points: 12}
       - {joint: 5, start_deg: 86, end_deg: -86, points: 12}
       - {joint: 6, start_deg: 174, end_deg: -174, points: 12}
+    # Where the model is used: 300 fresh multi-joint poses inside the swept
+    # ranges (collision-free and visible on the nominal cell), measured like
+    # the rest (tracker noise, rest scatter, backlash if injected) and never
+    # fitted. The workspace_* metrics score each model there, against the
+    # readings (pair distances) and against the true target positions.
+    workspace_validation: {poses: 300, ranges: swept}
   - name: eccentricity
     type: identify_eccentricity
     from: circle_point
     fixed_circles: [1, 3, 5]
+    # Only the combinations of the 90 parameters that single-joint sweeps can
+    # see (about 50; the rest are left at the circle point model's value).
+    identify: observable
 expect:
   # Seed Table 4's ordering: nominal > circle point > circle point + eccentricity.
   circle_point.improvement_pct: {min: 0}

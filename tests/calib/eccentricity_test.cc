@@ -282,6 +282,120 @@ TEST_F(IdentifyEccentricityTest, NoisyDataReachTheNoiseFloor) {
   EXPECT_LT(std::sqrt(ss / fitted.size()), 3 * sigma);
 }
 
+TEST_F(IdentifyEccentricityTest, OneJointsSweepLeavesTheOtherJointsFunctionsUnobservable) {
+  // Joint 1 alone turns; joints 2–6 stay at home, where each of their error
+  // functions D + a·sin q + b·cos q is seen at one angle q0 only: the
+  // combinations (sin q0, −1, 0) and (cos q0, 0, −1) of (D, a, b) change
+  // nothing measured, 2 per error, 50 in all.
+  std::mt19937_64 rng(8);
+  const EccentricModel model(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03));
+  const Eigen::VectorXd home = models::Kr5().q_home_rad;
+  std::vector<Eigen::VectorXd> q;
+  for (int k = 0; k < 40; ++k) {
+    Eigen::VectorXd qk = home;
+    qk[0] = (-160.0 + 8.0 * k) * kDeg;
+    q.push_back(qk);
+  }
+  const std::vector<Eigen::Vector3d> p = EccentricModelPoints(model, q, RandomParameters(rng));
+  const std::vector<Eigen::Vector3d> fixed = {Eigen::Vector3d(0, 0, 0.2)};
+  const EccentricityResult r = IdentifyEccentricity(model, q, p, fixed, {});
+  // What it can see, it fits (the weakest kept and dropped directions leave
+  // a few 1e-5 of the initial error).
+  EXPECT_LT(r.after.average_m, 1e-4 * r.before.average_m) << r.FullReport();
+  const Observability& o = r.observability;
+  ASSERT_EQ(o.num_parameters(), 90);
+  EXPECT_LE(o.rank, 90 - 50);
+  EXPECT_GT(o.rank, 3);
+  const Eigen::MatrixXd kept = o.directions.leftCols(o.rank);
+  for (int j = 1; j < 6; ++j) {
+    for (int e = 0; e < 5; ++e) {
+      // Scaled coordinates: D, a and b of one error share one scale.
+      for (const Eigen::Vector3d& dab :
+           {Eigen::Vector3d(std::sin(home[j]), -1, 0), Eigen::Vector3d(std::cos(home[j]), 0, -1)}) {
+        Eigen::VectorXd v = Eigen::VectorXd::Zero(90);
+        for (int t = 0; t < 3; ++t) v[15 * j + 5 * t + e] = dab[t];
+        EXPECT_LT((kept.transpose() * v.normalized()).norm(), 1e-6)
+            << "joint " << j + 1 << " error " << e;
+      }
+    }
+  }
+}
+
+// (D, A, φ) ↔ the sine–cosine vector (D, a, b) the observability basis uses.
+Eigen::VectorXd SineCosine(const EccentricityParameters& p) {
+  Eigen::VectorXd x = p.ToVector();
+  for (int j = 0; j < p.num_joints(); ++j) {
+    for (int e = 0; e < 5; ++e) {
+      x[15 * j + 5 + e] = p.A(j, e) * std::cos(p.phi(j, e));
+      x[15 * j + 10 + e] = p.A(j, e) * std::sin(p.phi(j, e));
+    }
+  }
+  return x;
+}
+EccentricityParameters FromSineCosine(Eigen::VectorXd x, int n) {
+  for (int j = 0; j < n; ++j) {
+    for (int e = 0; e < 5; ++e) {
+      const double a = x[15 * j + 5 + e], b = x[15 * j + 10 + e];
+      x[15 * j + 5 + e] = std::hypot(a, b);
+      x[15 * j + 10 + e] = std::atan2(b, a);
+    }
+  }
+  return EccentricityParameters::FromVector(x, n);
+}
+
+std::vector<Eigen::VectorXd> RandomPoses(int count, std::mt19937_64& rng) {
+  const models::RobotDescription& kr5 = models::Kr5();
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Eigen::VectorXd> q;
+  for (int k = 0; k < count; ++k) {
+    Eigen::VectorXd qk(6);
+    for (int i = 0; i < 6; ++i)
+      qk[i] = kr5.q_min_rad[i] + (kr5.q_max_rad[i] - kr5.q_min_rad[i]) * u(rng);
+    q.push_back(qk);
+  }
+  return q;
+}
+
+TEST_F(IdentifyEccentricityTest, TruncatedFitRecoversWhatIsObservableAndMatchesTheFullFit) {
+  // Random multi-joint poses. Motion whose parameters lie in the observable
+  // subspace is recovered exactly, parameter by parameter; and the full
+  // 90-parameter fit (no prior) predicts the same points at other poses:
+  // where everything that matters is observable, truncation changes nothing.
+  std::mt19937_64 rng(9);
+  const EccentricModel model(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03));
+  const std::vector<Eigen::VectorXd> q = RandomPoses(150, rng);
+  const std::vector<Eigen::Vector3d> fixed = {
+      Eigen::Vector3d(0, 0, 0.2), Eigen::Vector3d(0.075, 0, 0.335), Eigen::Vector3d(0.2, 0.1, 0.6)};
+  EccentricityOptions truncated;
+  truncated.prior_weight_m = 0.0;
+  // The observable subspace of these poses, from a first analysis.
+  const EccentricityResult probe = IdentifyEccentricity(
+      model, q, EccentricModelPoints(model, q, RandomParameters(rng)), fixed, truncated);
+  const Observability& o = probe.observability;
+  ASSERT_GT(o.rank, 45) << probe.FullReport();
+  const Eigen::VectorXd y = SineCosine(RandomParameters(rng)).cwiseQuotient(o.scales);
+  const Eigen::MatrixXd V = o.directions.leftCols(o.rank);
+  const Eigen::VectorXd x_true = o.scales.cwiseProduct(V * (V.transpose() * y));
+  const EccentricityParameters truth = FromSineCosine(x_true, 6);
+  const std::vector<Eigen::Vector3d> p = EccentricModelPoints(model, q, truth);
+
+  const EccentricityResult a = IdentifyEccentricity(model, q, p, fixed, truncated);
+  const Eigen::VectorXd x_fit = SineCosine(a.parameters);
+  for (int i = 0; i < 90; ++i) EXPECT_NEAR(x_fit[i], x_true[i], 1e-6 * o.scales[i]) << i;
+
+  EccentricityOptions full = truncated;
+  full.observable_only = false;
+  const EccentricityResult b = IdentifyEccentricity(model, q, p, fixed, full);
+  const std::vector<Eigen::VectorXd> fresh = RandomPoses(50, rng);
+  const std::vector<Eigen::Vector3d> pa = EccentricModelPoints(model, fresh, a.parameters);
+  const std::vector<Eigen::Vector3d> pb = EccentricModelPoints(model, fresh, b.parameters);
+  const std::vector<Eigen::Vector3d> pt = EccentricModelPoints(model, fresh, truth);
+  for (size_t k = 0; k < fresh.size(); ++k) {
+    EXPECT_LT((pa[k] - pt[k]).norm(), 1e-8) << k;
+    EXPECT_LT((pb[k] - pt[k]).norm(), 1e-8) << k;
+  }
+}
+
 TEST_F(IdentifyEccentricityTest, TooFewPointsAreRejected) {
   const EccentricModel model(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03));
   const std::vector<Eigen::VectorXd> q(5, models::Kr5().q_home_rad);

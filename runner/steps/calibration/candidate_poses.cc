@@ -121,16 +121,19 @@ std::vector<int> NominalCell::PredictVisible(const Eigen::VectorXd& q) {
 
 std::vector<CandidatePose> NominalCell::Draw(int count, int max_draws, double joint_margin_rad,
                                              std::mt19937_64& rng, CandidateStats* stats) {
+  const Eigen::VectorXd margin = Eigen::VectorXd::Constant(robot_.num_joints(), joint_margin_rad);
+  return Draw(count, max_draws, robot_.q_min_rad + margin, robot_.q_max_rad - margin, rng, stats);
+}
+
+std::vector<CandidatePose> NominalCell::Draw(int count, int max_draws, const Eigen::VectorXd& lo,
+                                             const Eigen::VectorXd& hi, std::mt19937_64& rng,
+                                             CandidateStats* stats) {
   std::vector<CandidatePose> out;
   const int n = robot_.num_joints();
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   while (static_cast<int>(out.size()) < count && stats->drawn < max_draws) {
     Eigen::VectorXd q(n);
-    for (int i = 0; i < n; ++i) {
-      const double lo = robot_.q_min_rad[i] + joint_margin_rad;
-      const double hi = robot_.q_max_rad[i] - joint_margin_rad;
-      q[i] = lo + (hi - lo) * unit(rng);
-    }
+    for (int i = 0; i < n; ++i) q[i] = lo[i] + (hi[i] - lo[i]) * unit(rng);
     ++stats->drawn;
     if (Collides(q)) {
       ++stats->colliding;

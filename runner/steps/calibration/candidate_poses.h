@@ -53,6 +53,11 @@ class NominalCell {
   /// were tried); counts the rejected ones.
   std::vector<CandidatePose> Draw(int count, int max_draws, double joint_margin_rad,
                                   std::mt19937_64& rng, CandidateStats* stats);
+  /// As above, uniform in the box [lo, hi] (joint angles, rad) instead of
+  /// the joint limits.
+  std::vector<CandidatePose> Draw(int count, int max_draws, const Eigen::VectorXd& lo,
+                                  const Eigen::VectorXd& hi, std::mt19937_64& rng,
+                                  CandidateStats* stats);
 
  private:
   void SetQ(const Eigen::VectorXd& q);
