@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <Eigen/Eigenvalues>
 #include <ceres/ceres.h>
 
 #include "models/kinematics/elementary_transforms.h"
@@ -263,7 +264,7 @@ class SubspacePriorCost : public ceres::CostFunction {
 void SolveInSubspace(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
                      const std::vector<Eigen::Vector3d>& p,
                      const std::vector<Eigen::Vector3d>& fixed, const Eigen::MatrixXd& basis,
-                     const EccentricityOptions& options, Eigen::VectorXd* x,
+                     const EccentricityOptions& options, Eigen::VectorXd* z_out,
                      ceres::Solver::Summary* summary) {
   const int n = model.chain().num_joints();
   Eigen::VectorXd z = Eigen::VectorXd::Zero(basis.cols());
@@ -279,7 +280,60 @@ void SolveInSubspace(const EccentricModel& model, const std::vector<Eigen::Vecto
         z.data());
   }
   ceres::Solve(SolverOptions(options), &problem, summary);
-  *x = basis * z;
+  *z_out = z;
+}
+
+// The fitted z's statistically uncorrelated components (eigenvectors of its
+// covariance), kept only where they exceed k·σ: the rest are noise fitted
+// as motion, and would make the model worse away from the readings. The
+// covariance is the least-squares sandwich for independent point noise
+// behind correlated pair residuals (r = A·ε, each reading in N−1 pairs):
+// Cov = σ²·H⁻¹·(JᵀA)(AᵀJ)·H⁻¹ with H = JᵀJ, σ² = mean(r²)/2 at the fit.
+Eigen::VectorXd KeepSignificant(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
+                                const std::vector<Eigen::Vector3d>& p,
+                                const std::vector<Eigen::Vector3d>& fixed,
+                                const Eigen::MatrixXd& basis, const Eigen::VectorXd& z, double k,
+                                int* kept) {
+  const int n = model.chain().num_joints();
+  const Eigen::Index r = basis.cols();
+  const Eigen::VectorXd x = basis * z;
+  const PairDistanceCost cost(model, q, p, fixed, EccentricModel::Form::kSineCosine);
+  const Eigen::MatrixXd Jz = FullJacobian(cost, x, n) * basis;
+  std::vector<Eigen::Vector3d> m = fixed;
+  for (const Eigen::VectorXd& qk : q)
+    m.push_back(model.Point(qk, x, EccentricModel::Form::kSineCosine, nullptr));
+  std::vector<Eigen::Vector3d> measured = fixed;
+  measured.insert(measured.end(), p.begin(), p.end());
+  const size_t nf = fixed.size(), N = m.size();
+  Eigen::MatrixXd JtA = Eigen::MatrixXd::Zero(r, 3 * static_cast<Eigen::Index>(q.size()));
+  double r2 = 0.0;
+  Eigen::Index row = 0;
+  for (size_t i = 0; i < N; ++i) {
+    for (size_t j = i + 1; j < N; ++j, ++row) {
+      const Eigen::Vector3d d = measured[i] - measured[j];
+      const double len = d.norm();
+      const double res = len - (m[i] - m[j]).norm();
+      r2 += res * res;
+      if (len < 1e-12) continue;
+      const Eigen::MatrixXd g_u = Jz.row(row).transpose() * (d / len).transpose();  // r × 3
+      if (i >= nf) JtA.middleCols(3 * static_cast<Eigen::Index>(i - nf), 3) += g_u;
+      if (j >= nf) JtA.middleCols(3 * static_cast<Eigen::Index>(j - nf), 3) -= g_u;
+    }
+  }
+  const double sigma2 = r2 / static_cast<double>(std::max<Eigen::Index>(1, row)) / 2.0;
+  const Eigen::MatrixXd H_inv = (Jz.transpose() * Jz).ldlt().solve(Eigen::MatrixXd::Identity(r, r));
+  const Eigen::MatrixXd cov = sigma2 * H_inv * (JtA * JtA.transpose()) * H_inv;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(cov);
+  const Eigen::VectorXd c = eig.eigenvectors().transpose() * z;
+  Eigen::VectorXd c_kept = Eigen::VectorXd::Zero(r);
+  *kept = 0;
+  for (Eigen::Index i = 0; i < r; ++i) {
+    if (std::abs(c[i]) > k * std::sqrt(std::max(0.0, eig.eigenvalues()[i]))) {
+      c_kept[i] = c[i];
+      ++*kept;
+    }
+  }
+  return eig.eigenvectors() * c_kept;
 }
 
 void Solve(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
@@ -496,10 +550,17 @@ EccentricityResult IdentifyEccentricity(const EccentricModel& model,
     result.solver.termination = Termination::kConverged;
     result.solver.message = "no observable combination to fit";
   } else if (options.observable_only) {
-    SolveInSubspace(model, q, p_M, fixed_M, result.observability.ObservableBasis(), options, &x,
-                    &summary);
+    const Eigen::MatrixXd basis = result.observability.ObservableBasis();
+    Eigen::VectorXd z;
+    SolveInSubspace(model, q, p_M, fixed_M, basis, options, &z, &summary);
     result.initial_cost = summary.initial_cost;
     result.solver = FromCeres(summary);
+    result.significant_components = static_cast<int>(z.size());
+    if (options.significance_sigma > 0.0) {
+      z = KeepSignificant(model, q, p_M, fixed_M, basis, z, options.significance_sigma,
+                          &result.significant_components);
+    }
+    x = basis * z;
     SineCosineToAmplitudePhase(n, &x);
   } else {
     bool first = true;
@@ -533,9 +594,12 @@ EccentricModel WithFrameCorrection(const EccentricModel& model, const Eccentrici
   return EccentricModel(std::move(chain), model.reflector_F());
 }
 
-std::vector<std::string> EccentricityParameterNames(int num_joints) {
+std::vector<std::string> EccentricityParameterNames(int num_joints, EccentricModel::Form form) {
   static const char* const errors[kErrors] = {"dx", "dy", "dz", "ex", "ey"};
-  static const char* const kinds[3] = {"D", "A", "phi"};
+  static const char* const amplitude_phase[3] = {"D", "A", "phi"};
+  static const char* const sine_cosine[3] = {"D", "a", "b"};
+  const char* const* kinds =
+      form == EccentricModel::Form::kAmplitudePhase ? amplitude_phase : sine_cosine;
   std::vector<std::string> out;
   for (int j = 0; j < num_joints; ++j) {
     for (int kind = 0; kind < 3; ++kind) {

@@ -97,6 +97,12 @@ struct EccentricityOptions {
   /// readings (6 parameters, least squares over the points: Kabsch), so that
   /// absolute positions in the tracker frame are right too.
   bool refit_frame = true;
+  /// With observable_only: of the fitted combinations, keep only the
+  /// statistically significant ones: each uncorrelated component of the
+  /// estimate (eigenvectors of its covariance, from the fit's residuals) must
+  /// exceed this many standard deviations, else it is noise fitted as motion
+  /// and is set to 0. 0 keeps every observable combination.
+  double significance_sigma = 3.0;
   ObservabilityOptions observability;
   double function_tolerance = 1e-12;
   double parameter_tolerance = 1e-12;
@@ -110,6 +116,8 @@ struct EccentricityResult {
   /// X_M'M: the model's points move by it (identity without refit_frame);
   /// see WithFrameCorrection.
   Eigen::Isometry3d frame_correction = Eigen::Isometry3d::Identity();
+  /// Components kept by the significance test (observable_only), else −1.
+  int significant_components = -1;
   /// The final (amplitude–phase) solve's termination; iterations of both.
   SolverSummary solver;
   /// Scaled singular values and kept directions of eq. 18 at X = 0 (also
@@ -137,9 +145,10 @@ EccentricityResult IdentifyEccentricity(const EccentricModel& model,
 /// model to predict with.
 EccentricModel WithFrameCorrection(const EccentricModel& model, const EccentricityResult& result);
 
-/// Names of the 15n parameters in ToVector() order, e.g. "j2.A.dz" (the
-/// sine–cosine form's a and b are reported under A and phi's positions).
-std::vector<std::string> EccentricityParameterNames(int num_joints);
+/// Names of the 15n parameters in ToVector() order, e.g. "j2.A.dz", or in
+/// the sine–cosine form (the observability directions' coordinates)
+/// "j2.a.dz" / "j2.b.dz" for the sin q / cos q coefficients.
+std::vector<std::string> EccentricityParameterNames(int num_joints, EccentricModel::Form form);
 
 /// The model's reflector positions for parameters `p` (seed form).
 std::vector<Eigen::Vector3d> EccentricModelPoints(const EccentricModel& model,

@@ -19,5 +19,9 @@ expect:
   # by chance alone (more with sigma itself known to ~10 % from 50 trials);
   # 4 keeps that below ~1 %, while a wrong axis or sign gives tens.
   circle_point.dh_max_error_over_sigma: {max: 4}
+  # Nothing to find: the eccentricity step must not make the workspace worse
+  # by more than 10 % (it fits only significant, observable combinations;
+  # all 90 numbers made it 20 times worse: 0.006 -> 0.12 mm).
+  eccentricity.workspace_pair_error_ratio_vs_cp: {max: 1.1}
   circle_point.validation_distance_error_avg_cp_mm: null
   eccentricity.validation_distance_error_avg_mm: null

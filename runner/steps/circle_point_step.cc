@@ -581,50 +581,60 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   std::printf("reflector in flange frame: (%.4f, %.4f, %.4f) mm (nominal 100, 0, 30)\n",
               art.result.reflector_F.x() * 1e3, art.result.reflector_F.y() * 1e3,
               art.result.reflector_F.z() * 1e3);
-  std::printf("\nTable 3 layout. Circle Point kinematic parameters (mm, deg)\n");
-  std::printf("%-8s %10s %10s %10s %10s %10s %10s", "", "Nom.", "Seed avg", "Injected", "This test",
-              "Error", "Seed s2-6");
-  if (c_.monte_carlo_trials > 0) std::printf(" %10s %8s", "MC sigma", "|e|/sig");
-  if (c_.seed_test > 0) std::printf(" %10s", ("Seed t" + std::to_string(c_.seed_test)).c_str());
-  std::printf("\n");
+  // Table 3 layout, as data (report.json) and text (printed once per run).
+  Table table3{
+      "Table 3 layout. Circle point kinematic parameters (mm, deg)",
+      {"parameter", "nominal", "seed avg", "injected", "this test", "error", "seed sigma 2-6"},
+      {}};
+  if (c_.monte_carlo_trials > 0) {
+    table3.columns.push_back("MC sigma");
+    table3.columns.push_back("|error|/sigma");
+  }
+  if (c_.seed_test > 0) table3.columns.push_back("seed test " + std::to_string(c_.seed_test));
   double max_mm = 0.0, max_deg = 0.0, max_z = 0.0;
   for (size_t k = 0; k < rows.size(); ++k) {
     const double err = rows[k].value - truth_rows[k].value;
     const SeedRow* seed = FindSeedRow(rows[k].name);
-    std::printf("%-8s %10.4f %10.4f %10.4f %10.4f %10.4f %10.4f", (rows[k].name + " ").c_str(),
-                nominal_rows[k].value, seed ? seed->avg : 0.0, truth_rows[k].value, rows[k].value,
-                err, seed ? seed->sigma : 0.0);
+    std::vector<std::string> row = {rows[k].name,
+                                    F("%.4f", nominal_rows[k].value),
+                                    seed ? F("%.4f", seed->avg) : "",
+                                    F("%.4f", truth_rows[k].value),
+                                    F("%.4f", rows[k].value),
+                                    F("%.4f", err),
+                                    seed ? F("%.4f", seed->sigma) : ""};
     if (c_.monte_carlo_trials > 0) {
       const double z = sigma[k] > 0 ? std::abs(err) / sigma[k] : 0.0;
       max_z = std::max(max_z, z);
-      std::printf(" %10.4f %8.2f", sigma[k], z);
+      row.push_back(F("%.4f", sigma[k]));
+      row.push_back(F("%.2f", z));
       context.SetMetric(name, "dh_sigma_" + rows[k].name + "_" + rows[k].unit, sigma[k]);
     }
-    if (c_.seed_test > 0 && seed) std::printf(" %10.4f", seed->tests[c_.seed_test - 1]);
-    std::printf("\n");
+    if (c_.seed_test > 0) row.push_back(seed ? F("%.4f", seed->tests[c_.seed_test - 1]) : "");
+    table3.rows.push_back(std::move(row));
     context.SetMetric(name, "dh_error_" + rows[k].name + "_" + rows[k].unit, err);
     if (rows[k].unit == "mm")
       max_mm = std::max(max_mm, std::abs(err));
     else
       max_deg = std::max(max_deg, std::abs(err));
   }
+  context.AddTable(std::move(table3));
   const double improvement = 100.0 * (nom.average_m - cp.average_m) / cp.average_m;
-  std::printf(
-      "\nTable 4 layout. Error comparison between nominal and Circle Point parameters (%ld "
-      "pairs)\n",
-      cp.pairs);
-  std::printf("%-12s %12s %12s %12s %12s %12s\n", "", "Nom avg mm", "Nom max mm", "CP avg mm",
-              "CP max mm", "Improvement");
-  std::printf("%-12s %12.4f %12.4f %12.4f %12.4f %11.2f%%\n", "this run", nom.average_m * 1e3,
-              nom.max_m * 1e3, cp.average_m * 1e3, cp.max_m * 1e3, improvement);
-  if (validated) {
-    std::printf(
-        "%-12s %12.4f %12.4f %12.4f %12.4f %11.2f%%   (%ld pairs of %d readings)\n", "hold-out",
-        nom_validation.average_m * 1e3, nom_validation.max_m * 1e3, cp_validation.average_m * 1e3,
-        cp_validation.max_m * 1e3,
-        100.0 * (nom_validation.average_m - cp_validation.average_m) / cp_validation.average_m,
-        cp_validation.pairs, static_cast<int>(art.validation_p_M.size()));
-  }
+  // Table 4 layout: the criterion in-sample (the fitted readings), on the
+  // hold-out sweeps and at fresh workspace poses.
+  Table table4{
+      "Table 4 layout. Pair distance error, nominal vs circle point parameters (mm)",
+      {"readings", "pairs", "nominal avg", "nominal max", "CP avg", "CP max", "improvement %"},
+      {}};
+  auto table4_row = [&table4](const std::string& label, const calib::DistanceErrors& nominal_e,
+                              const calib::DistanceErrors& cp_e) {
+    table4.rows.push_back(
+        {label, std::to_string(cp_e.pairs), F("%.4f", nominal_e.average_m * 1e3),
+         F("%.4f", nominal_e.max_m * 1e3), F("%.4f", cp_e.average_m * 1e3),
+         F("%.4f", cp_e.max_m * 1e3),
+         F("%.2f", 100.0 * (nominal_e.average_m - cp_e.average_m) / cp_e.average_m)});
+  };
+  table4_row("in-sample (fitted)", nom, cp);
+  if (validated) table4_row("hold-out sweeps", nom_validation, cp_validation);
   // Where the model is used: fresh multi-joint poses (truth: the target's
   // true position in the tracker's true frame).
   std::optional<score::WorkspaceScore> ws_nominal, ws_cp;
@@ -638,21 +648,14 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
         art.workspace.p_M, true_M,
         calib::ModelPoints(art.result.model.chain, art.workspace.q, art.result.reflector_F));
     context.TruthRecorder().SetMeasuredPoints(WorkspaceTruthKey(name), std::move(true_M));
-    std::printf(
-        "%-12s %12.4f %12.4f %12.4f %12.4f %11.2f%%   (%ld pairs of %d multi-joint poses; "
-        "position RMS vs truth: nominal %.4f mm, CP %.4f mm)\n",
-        "workspace", ws_nominal->pairs.average_m * 1e3, ws_nominal->pairs.max_m * 1e3,
-        ws_cp->pairs.average_m * 1e3, ws_cp->pairs.max_m * 1e3,
-        100.0 * (ws_nominal->pairs.average_m - ws_cp->pairs.average_m) / ws_cp->pairs.average_m,
-        ws_cp->pairs.pairs, static_cast<int>(art.workspace.q.size()),
-        ws_nominal->position_rms_m * 1e3, ws_cp->position_rms_m * 1e3);
+    table4_row("workspace poses", ws_nominal->pairs, ws_cp->pairs);
   }
   if (c_.seed_test > 0) {
     const double* s = kSeedTable4[c_.seed_test - 1];
-    std::printf("%-12s %12.4f %12.4f %12.4f %12.4f %11.2f%%\n",
-                ("seed test " + std::to_string(c_.seed_test)).c_str(), s[0], s[1], s[2], s[3],
-                s[4]);
+    table4.rows.push_back({"seed test " + std::to_string(c_.seed_test), "", F("%.4f", s[0]),
+                           F("%.4f", s[1]), F("%.4f", s[2]), F("%.4f", s[3]), F("%.2f", s[4])});
   }
+  context.AddTable(std::move(table4));
   std::fflush(stdout);
 
   int ill = 0;

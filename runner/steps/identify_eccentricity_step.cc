@@ -18,6 +18,12 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
+std::string Fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), format, v);
+  return buf;
+}
+
 struct Config {
   std::string from;
   std::vector<int> fixed_circles = {0, 2, 4};  // centres of circles 1, 3, 5
@@ -60,6 +66,8 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
       r.Number("min_relative_singular_value", c.options.observability.min_relative_singular_value,
                Range::Between(1e-12, 0.5));
   c.options.refit_frame = r.Bool("refit_frame", c.options.refit_frame);
+  c.options.significance_sigma =
+      r.Number("significance_sigma", c.options.significance_sigma, Range::Between(0, 100));
   c.options.prior_weight_m =
       r.Number("prior_weight_um", c.options.prior_weight_m * 1e6, Range::Between(0, 1e6)) * 1e-6;
   return std::make_unique<IdentifyEccentricityStep>(std::move(c));
@@ -75,7 +83,8 @@ void PrintObservability(const calib::Observability& o, bool truncated) {
   const int dropped = o.num_parameters() - o.rank;
   std::printf("\n%d combinations %s below the threshold; the strongest of them:\n", dropped,
               truncated ? "left out (not identified)" : "weakly observable (held by the prior)");
-  const std::vector<std::string> names = calib::EccentricityParameterNames(o.num_parameters() / 15);
+  const std::vector<std::string> names = calib::EccentricityParameterNames(
+      o.num_parameters() / 15, calib::EccentricModel::Form::kSineCosine);
   for (int k = 0; k < std::min(dropped, 12); ++k)
     std::printf("  sigma %.1e: %s\n", o.singular_values[o.rank + k] / o.singular_values[0],
                 o.DescribeDropped(k, names).c_str());
@@ -128,32 +137,42 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
   };
   std::printf("\n[%s] %s; solve %.2f s wall\n", name.c_str(), result.FullReport().c_str(), solve_s);
   PrintObservability(result.observability, c_.options.observable_only);
+  // Tables 5–7 layouts and the recovery of each error function, as data
+  // (report.json) and text (printed once per run).
   const char* titles[3] = {"Table 5 layout. Eccentricity displacement parameters D",
                            "Table 6 layout. Eccentricity amplitude parameters A",
                            "Table 7 layout. Eccentricity phase difference parameters phi (rad)"};
   const char* cols[5] = {"dx (mm)", "dy (mm)", "dz (mm)", "ex (deg)", "ey (deg)"};
   for (int t = 0; t < 3; ++t) {
-    std::printf("\n%s — injected%s / identified\n%-8s", titles[t], injected ? "" : " (none)", "");
-    for (int k = 0; k < 5; ++k) std::printf(" %25s", t == 2 ? cols[k] + 0 : cols[k]);
-    std::printf("\n");
+    Table table{
+        std::string(titles[t]) + ": injected" + (injected ? "" : " (none)") + " / identified",
+        {"joint"},
+        {}};
+    for (const char* c : cols) table.columns.push_back(c);
     const Eigen::MatrixXd& id = t == 0   ? result.parameters.D
                                 : t == 1 ? result.parameters.A
                                          : result.parameters.phi;
     for (int j = 0; j < n; ++j) {
-      std::printf("Joint %d ", j + 1);
+      std::vector<std::string> row = {std::to_string(j + 1)};
       for (int k = 0; k < 5; ++k) {
         const double unit = t == 2 ? 1.0 : (k < 3 ? 1e3 : 1.0 / kDeg);
-        std::printf(" %12.6f/%12.6f",
-                    first(truth[static_cast<size_t>(j)].errors[static_cast<size_t>(k)], t) * unit,
-                    id(j, k) * unit);
+        row.push_back(
+            Fmt("%.6f",
+                first(truth[static_cast<size_t>(j)].errors[static_cast<size_t>(k)], t) * unit) +
+            " / " + Fmt("%.6f", id(j, k) * unit));
       }
-      std::printf("\n");
+      table.rows.push_back(std::move(row));
     }
+    context.AddTable(std::move(table));
   }
-  // Error functions over each joint's swept range: injected vs identified.
-  std::printf("\nRMS over each sweep of identified − injected error function (um, urad):\n");
+  // Recovery: RMS over each joint's swept angles of identified − injected
+  // error function (um for dx dy dz, urad for ex ey).
+  Table recovery{"RMS over each joint's sweep of identified - injected error function (um, urad)",
+                 {"joint", "dx", "dy", "dz", "ex", "ey"},
+                 {}};
+  static const char* const errors[5] = {"dx", "dy", "dz", "ex", "ey"};
   for (int j = 0; j < n; ++j) {
-    std::printf("Joint %d ", j + 1);
+    std::vector<std::string> row = {std::to_string(j + 1)};
     for (int k = 0; k < 5; ++k) {
       double s2 = 0.0;
       const calib::JointSweep& s = art.sweeps[static_cast<size_t>(j)];
@@ -163,10 +182,16 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
             truth[static_cast<size_t>(j)].errors[static_cast<size_t>(k)].Evaluate(qk[j]);
         s2 += e * e;
       }
-      std::printf(" %10.2f", 1e6 * std::sqrt(s2 / std::max<size_t>(1, s.q.size())));
+      const double rms = 1e6 * std::sqrt(s2 / static_cast<double>(std::max<size_t>(1, s.q.size())));
+      row.push_back(Fmt("%.2f", rms));
+      context.SetMetric(name,
+                        "function_error_rms_j" + std::to_string(j + 1) + "_" + errors[k] +
+                            (k < 3 ? "_um" : "_urad"),
+                        rms);
     }
-    std::printf("\n");
+    recovery.rows.push_back(std::move(row));
   }
+  context.AddTable(std::move(recovery));
   std::printf(
       "\nDistance error after: average %.4f mm, max %.4f mm (circle point: %.4f / %.4f; seed 002 "
       "test 2: "
@@ -220,6 +245,8 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
   context.SetMetric(name, "iterations", result.solver.iterations);
   context.SetMetric(name, "parameters", 15.0 * n);
   context.SetMetric(name, "observable_parameters", result.observability.rank);
+  if (result.significant_components >= 0)
+    context.SetMetric(name, "significant_components", result.significant_components);
   context.SetMetric(name, "condition_number", result.observability.condition_number());
   context.SetMetric(name, "identified_condition_number",
                     result.observability.identified_condition_number());
@@ -242,6 +269,8 @@ StepTypeInfo IdentifyEccentricityStepType() {
            "iterations",
            "parameters",
            "observable_parameters",
+           "significant_components",
+           "function_error_rms_*",
            "condition_number",
            "identified_condition_number",
            "workspace_pair_error_avg_mm",

@@ -108,13 +108,24 @@ steps:
     # see (about 50; the rest are left at the circle point model's value).
     identify: observable
 expect:
-  # Seed Table 4's ordering: nominal > circle point > circle point + eccentricity.
+  # Headline: the models where the robot is used, 300 fresh multi-joint poses
+  # (workspace_validation above), never fitted. Seeds 1-7 of test 2: nominal
+  # 0.70 mm, circle point 0.30-0.32 mm, with eccentricities 0.14-0.15 mm
+  # (ratio 0.44-0.49); single-joint sweeps cannot see the rest of the
+  # eccentric motion (kr5_eccentricity_observable.yaml adds multi-joint poses).
+  circle_point.workspace_pair_error_avg_mm: {max: 0.4}
+  eccentricity.workspace_pair_error_ratio_vs_cp: {max: 1}
+  # In-sample (the readings the models were fitted on), seed Table 4's
+  # ordering: nominal > circle point > circle point + eccentricity. Backlash
+  # off, the eccentricity model brings the in-sample error to a few times the
+  # tracker noise (the seed reached 0.11 mm); this flatters it, see above.
   circle_point.improvement_pct: {min: 0}
   eccentricity.improvement_over_cp_pct: {min: 0}
-  # Backlash off: the eccentricity model brings the average distance error to
-  # within a few times the tracker noise (the seed reached 0.11 mm).
   eccentricity.distance_error_avg_mm: {max: 0.01}
   eccentricity.converged: {min: 1}
-  # Hold-out (poses no test measures): the models generalise over the full ranges.
+  # Hold-out sweeps: single-joint sweeps at angles between the fitted ones,
+  # over the full ranges. They test interpolation along each sweep, not the
+  # workspace: the eccentricity model does far better here than at
+  # multi-joint poses.
   circle_point.validation_distance_error_avg_cp_mm: {max: 0.08}
   eccentricity.validation_distance_error_avg_mm: {max: 0.02}
