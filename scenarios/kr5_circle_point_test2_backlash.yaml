@@ -18,6 +18,10 @@ steps:
     # iterations (about 150 in all) to meet the 1e-12 cost tolerance.
     max_iterations: 120
 expect:
+  # Backlash (outside both models) adds about 0.1 mm at the workspace poses,
+  # where each pose is approached from a random direction: circle point 0.41
+  # mm, with eccentricities 0.28 mm (seed 2).
+  circle_point.workspace_pair_error_avg_mm: {max: 0.6}
   eccentricity.distance_error_avg_mm: null
   circle_point.validation_distance_error_avg_cp_mm: null
   eccentricity.validation_distance_error_avg_mm: null
