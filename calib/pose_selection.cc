@@ -102,7 +102,14 @@ PoseSelection Exchange(const std::vector<Eigen::MatrixXd>& J, const Eigen::Matri
   M = Information(J, set);
   result.criterion = d_optimal ? -NegLogDet(M, W) : TraceWMinv(M, W);
   if (!std::isfinite(result.criterion)) {
-    throw std::invalid_argument("the candidate poses cannot make every parameter identifiable");
+    long equations = 0;
+    for (const int c : set) equations += J[static_cast<size_t>(c)].rows();
+    const Eigen::Index rank = Eigen::FullPivLU<Eigen::MatrixXd>(M).rank();
+    throw std::invalid_argument(
+        "the " + std::to_string(set.size()) + " selected poses (" + std::to_string(equations) +
+        " equations) identify " + std::to_string(rank) + " of the " + std::to_string(M.cols()) +
+        " parameters (" + std::to_string(n) +
+        " candidates): more poses, or candidates that move every parameter, are needed");
   }
   return result;
 }

@@ -104,6 +104,9 @@ struct Readings {
   std::vector<calib::JointSweep> sweeps;
   std::vector<int> lost_per_joint;
   int total = 0;
+  /// Scoring only: the target's true world position at each kept reading,
+  /// per sweep (never handed to the estimator).
+  std::vector<std::vector<Eigen::Vector3d>> true_W;
   int lost() const { return std::accumulate(lost_per_joint.begin(), lost_per_joint.end(), 0); }
 };
 
@@ -156,6 +159,8 @@ std::vector<std::string> Metrics() {
           "dh_max_abs_error_mm",
           "dh_max_abs_error_deg",
           "dh_max_error_over_sigma",
+          "dh_max_noise_error_over_sigma",
+          "dh_absorbed_*",
           "dh_error_*",
           "dh_sigma_*",
           "simulated_time_s"};
@@ -334,6 +339,7 @@ Readings CirclePointStep::Measure(RunContext& context, const std::vector<SweepSp
   for (const SweepSpec& sw : sweeps) {
     calib::JointSweep sweep;
     sweep.joint = sw.joint;
+    std::vector<Eigen::Vector3d> true_W;
     Eigen::VectorXd target_q = sw.hold_rad;
     for (int run = 0; run < runs; ++run) {
       for (int k = 0; k < sw.points; ++k) {
@@ -350,9 +356,12 @@ Readings CirclePointStep::Measure(RunContext& context, const std::vector<SweepSp
         world.ReadJointState(robot, &q, &dq);
         sweep.p_M.push_back(reading.Cartesian());
         sweep.q.push_back(q);
+        true_W.push_back(
+            Eigen::Map<const Eigen::Vector3d>(world.data()->site_xpos + 3 * target_site));
       }
     }
     out.sweeps.push_back(std::move(sweep));
+    out.true_W.push_back(std::move(true_W));
     MoveTo(context, d.q_home_rad, c_.transfer_speed_fraction);
     context.report_progress(progress_from + (progress_to - progress_from) *
                                                 static_cast<double>(out.sweeps.size()) /
@@ -429,7 +438,7 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
 
   // 1. Base frame: the target seated in each base nest, averaged readings.
   MoveTo(context, d.q_home_rad, c_.transfer_speed_fraction);
-  std::vector<Eigen::Vector3d> nests_M;
+  std::vector<Eigen::Vector3d> nests_M, nests_true_W;
   for (const std::string& site_name : c_.nest_sites) {
     const int site = mj_name2id(world.model(), mjOBJ_SITE, site_name.c_str());
     if (site < 0) throw std::runtime_error("the model has no base nest site '" + site_name + "'");
@@ -448,6 +457,7 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
           "' gave no tracker reading (line of sight blocked or out of range): move the tracker");
     }
     nests_M.push_back(sum / ok);
+    nests_true_W.push_back(Eigen::Map<const Eigen::Vector3d>(world.data()->site_xpos + 3 * site));
   }
   const Eigen::Isometry3d X_MB = calib::FitFrameFromPoints(c_.nest_nominal_B, nests_M);
 
@@ -460,7 +470,7 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
                        static_cast<double>(c_.sweeps.size() * static_cast<size_t>(c_.runs) +
                                            c_.validation_sweeps.size());
   Readings readings = Measure(context, c_.sweeps, c_.runs, target, 0.0, share);
-  art.sweeps = std::move(readings.sweeps);
+  art.sweeps = readings.sweeps;
   const int total = readings.total, lost = readings.lost();
   const std::vector<int>& lost_per_joint = readings.lost_per_joint;
   if (!c_.validation_sweeps.empty()) {
@@ -566,6 +576,26 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   const models::KinematicChain& truth = geometry ? geometry->chain : d.chain;
   const std::vector<calib::TableRow> truth_rows = calib::Table3Rows(truth);
   const std::vector<calib::TableRow> nominal_rows = calib::Table3Rows(d.chain);
+  // The protocol's limit: the same analysis of the target's true positions
+  // at the kept readings (no tracker noise). It differs from the injected
+  // table by what the table absorbs of motion that is not a fixed geometry
+  // (the eccentricities' constant parts and harmonics, the rest scatter);
+  // the identified table differs from it by tracker noise alone, which is
+  // what the Monte Carlo σ measures.
+  std::vector<calib::TableRow> limit_rows;
+  {
+    const Eigen::Isometry3d X_SW = context.TruthForScoring().TrackerStation(c_.tracker).inverse();
+    std::vector<calib::JointSweep> true_sweeps = readings.sweeps;
+    for (size_t j = 0; j < true_sweeps.size(); ++j) {
+      for (size_t k = 0; k < true_sweeps[j].p_M.size(); ++k)
+        true_sweeps[j].p_M[k] = X_SW * readings.true_W[j][k];
+    }
+    std::vector<Eigen::Vector3d> nests_true_M;
+    for (const Eigen::Vector3d& p : nests_true_W) nests_true_M.push_back(X_SW * p);
+    const Eigen::Isometry3d X_MB_true = calib::FitFrameFromPoints(c_.nest_nominal_B, nests_true_M);
+    limit_rows = calib::Table3Rows(
+        calib::AnalyseCirclePoint(true_sweeps, X_MB_true, d.chain, c_.fit).model.chain);
+  }
 
   // Tables on stdout.
   std::printf(
@@ -582,16 +612,17 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
               art.result.reflector_F.x() * 1e3, art.result.reflector_F.y() * 1e3,
               art.result.reflector_F.z() * 1e3);
   // Table 3 layout, as data (report.json) and text (printed once per run).
-  Table table3{
-      "Table 3 layout. Circle point kinematic parameters (mm, deg)",
-      {"parameter", "nominal", "seed avg", "injected", "this test", "error", "seed sigma 2-6"},
-      {}};
+  Table table3{"Table 3 layout. Circle point kinematic parameters (mm, deg)",
+               {"parameter", "nominal", "seed avg", "injected", "protocol limit", "this test",
+                "error", "seed sigma 2-6"},
+               {}};
   if (c_.monte_carlo_trials > 0) {
     table3.columns.push_back("MC sigma");
     table3.columns.push_back("|error|/sigma");
+    table3.columns.push_back("|this - limit|/sigma");
   }
   if (c_.seed_test > 0) table3.columns.push_back("seed test " + std::to_string(c_.seed_test));
-  double max_mm = 0.0, max_deg = 0.0, max_z = 0.0;
+  double max_mm = 0.0, max_deg = 0.0, max_z = 0.0, max_noise_z = 0.0;
   for (size_t k = 0; k < rows.size(); ++k) {
     const double err = rows[k].value - truth_rows[k].value;
     const SeedRow* seed = FindSeedRow(rows[k].name);
@@ -599,6 +630,7 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
                                     F("%.4f", nominal_rows[k].value),
                                     seed ? F("%.4f", seed->avg) : "",
                                     F("%.4f", truth_rows[k].value),
+                                    F("%.4f", limit_rows[k].value),
                                     F("%.4f", rows[k].value),
                                     F("%.4f", err),
                                     seed ? F("%.4f", seed->sigma) : ""};
@@ -607,11 +639,17 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
       max_z = std::max(max_z, z);
       row.push_back(F("%.4f", sigma[k]));
       row.push_back(F("%.2f", z));
+      const double noise_z =
+          sigma[k] > 0 ? std::abs(rows[k].value - limit_rows[k].value) / sigma[k] : 0.0;
+      max_noise_z = std::max(max_noise_z, noise_z);
+      row.push_back(F("%.2f", noise_z));
       context.SetMetric(name, "dh_sigma_" + rows[k].name + "_" + rows[k].unit, sigma[k]);
     }
     if (c_.seed_test > 0) row.push_back(seed ? F("%.4f", seed->tests[c_.seed_test - 1]) : "");
     table3.rows.push_back(std::move(row));
     context.SetMetric(name, "dh_error_" + rows[k].name + "_" + rows[k].unit, err);
+    context.SetMetric(name, "dh_absorbed_" + rows[k].name + "_" + rows[k].unit,
+                      limit_rows[k].value - truth_rows[k].value);
     if (rows[k].unit == "mm")
       max_mm = std::max(max_mm, std::abs(err));
     else
@@ -687,7 +725,10 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   }
   context.SetMetric(name, "dh_max_abs_error_mm", max_mm);
   context.SetMetric(name, "dh_max_abs_error_deg", max_deg);
-  if (c_.monte_carlo_trials > 0) context.SetMetric(name, "dh_max_error_over_sigma", max_z);
+  if (c_.monte_carlo_trials > 0) {
+    context.SetMetric(name, "dh_max_error_over_sigma", max_z);
+    context.SetMetric(name, "dh_max_noise_error_over_sigma", max_noise_z);
+  }
   context.SetMetric(name, "simulated_time_s", simulated);
   // The identified table as a description file, based in the base body's
   // frame (X_MB, measured from the nests). Joint eccentricities

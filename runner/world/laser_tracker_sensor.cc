@@ -61,6 +61,19 @@ std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario&) {
       r.Number("azimuth_sigma_urad", n.azimuth_sigma_rad * 1e6, Range::Between(0, 1e4)) * 1e-6;
   n.elevation_sigma_rad =
       r.Number("elevation_sigma_urad", n.elevation_sigma_rad * 1e6, Range::Between(0, 1e4)) * 1e-6;
+  // Every estimator weights readings by their covariance (and the Monte
+  // Carlo σ and the CRLB divide by it): a zero in distance or in either
+  // angle makes it singular. A noiseless tracker is no instrument.
+  if (n.distance_sigma_m == 0.0 && n.distance_sigma_ppm == 0.0) {
+    r.self().Fail("tracker '" + c.name +
+                  "' has no distance noise (distance_sigma_m and distance_sigma_ppm both 0): "
+                  "readings are weighted by their covariance, which must not be singular");
+  }
+  if (n.azimuth_sigma_rad == 0.0 || n.elevation_sigma_rad == 0.0) {
+    r.self().Fail("tracker '" + c.name +
+                  "' has no angle noise (azimuth_sigma_urad or elevation_sigma_urad is 0): "
+                  "readings are weighted by their covariance, which must not be singular");
+  }
   if (auto reflector = r.Optional("reflector")) {
     const std::string text = reflector->AsString();
     if (text == "static")

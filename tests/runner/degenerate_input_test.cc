@@ -1,0 +1,45 @@
+// Degenerate input is refused with a message that says what is wrong and by
+// how much: a noiseless tracker (its covariance would be singular) and a
+// design with too few poses to identify every parameter.
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "tests/runner/cli_runner.h"
+
+namespace testbed::runner {
+namespace {
+
+std::string Scenario(const std::string& name) {
+  return std::string(TESTBED_SCENARIOS_DIR) + "/" + name;
+}
+
+TEST(DegenerateInputTest, ANoiselessTrackerIsRefused) {
+  const testing::CommandResult distance =
+      testing::RunCli("validate " + Scenario("kr5_circle_point_test2.yaml") +
+                      " --set world.sensors.tracker.distance_sigma_ppm=0");
+  EXPECT_EQ(distance.exit_code, 2) << distance.output;
+  EXPECT_NE(distance.output.find("tracker 'tracker' has no distance noise"), std::string::npos)
+      << distance.output;
+  const testing::CommandResult angle =
+      testing::RunCli("validate " + Scenario("panda_calibration.yaml") +
+                      " --set world.sensors.tracker.elevation_sigma_urad=0");
+  EXPECT_EQ(angle.exit_code, 2) << angle.output;
+  EXPECT_NE(angle.output.find("has no angle noise"), std::string::npos) << angle.output;
+}
+
+TEST(DegenerateInputTest, TooFewDOptimalPosesAreCounted) {
+  const testing::CommandResult r = testing::RunCli(
+      "run --no-render " + Scenario("panda_calibration.yaml") + " --out " + ::testing::TempDir() +
+      "/too_few_poses --set steps.calibration.poses=4 --set "
+      "steps.calibration.candidates=100 --set steps.calibration.compare_designs=false --set "
+      "steps.calibration.validation_poses=10");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("the 4 selected poses (12 equations) identify 12 of the 37 parameters"),
+            std::string::npos)
+      << r.output;
+}
+
+}  // namespace
+}  // namespace testbed::runner
