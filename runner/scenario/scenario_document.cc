@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 
 namespace testbed::runner {
 namespace {
@@ -98,16 +99,43 @@ void Overlay(YAML::Node target, const YAML::Node& over, const std::string& path,
   sources->Assign(path, source);
 }
 
+// YAML forbids a key twice in one map; yaml-cpp keeps both and finds the
+// first, so a second `name:` would be silently ignored. Refused, naming both.
+void RejectDuplicateKeys(const YAML::Node& node, const std::string& file) {
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node) RejectDuplicateKeys(item, file);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, YAML::Mark> seen;
+  for (const auto& entry : node) {
+    if (entry.first.IsScalar()) {
+      const std::string key = entry.first.Scalar();
+      const YAML::Mark mark = entry.first.Mark();
+      const auto [it, inserted] = seen.emplace(key, mark);
+      if (!inserted) {
+        throw ScenarioError({file, mark.line + 1, mark.column + 1}, "",
+                            "key '" + key + "' appears twice in one map (first at line " +
+                                std::to_string(it->second.line + 1) + ")");
+      }
+    }
+    RejectDuplicateKeys(entry.second, file);
+  }
+}
+
 YAML::Node ParseFile(const std::string& file) {
   if (!fs::is_regular_file(file)) {
     throw ScenarioError({file, 0, 0}, "", "cannot open scenario file: no such file");
   }
+  YAML::Node root;
   try {
-    return YAML::LoadFile(file);
+    root = YAML::LoadFile(file);
   } catch (const YAML::Exception& e) {
     throw ScenarioError({file, e.mark.line + 1, e.mark.column + 1}, "",
                         "YAML syntax error: " + e.msg);
   }
+  RejectDuplicateKeys(root, file);
+  return root;
 }
 
 ScenarioDocument LoadWithBases(const std::string& file, std::vector<std::string>* chain) {

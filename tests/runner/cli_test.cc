@@ -89,6 +89,9 @@ INSTANTIATE_TEST_SUITE_P(
                      "unknown_metric.yaml:12:3: expect.track.speed_of_light: step 'track' "
                      "(track_joint_trajectory) has no metric 'speed_of_light'"},
         BadInputCase{"syntax_error.yaml", "syntax_error.yaml:3:"},
+        BadInputCase{"duplicate_key.yaml",
+                     "duplicate_key.yaml:7:3: key 'timestep_s' appears twice in one map (first at "
+                     "line 6)"},
         BadInputCase{
             "wrong_vector_size.yaml",
             "wrong_vector_size.yaml:8:9: steps[0].waypoints_rad[0]: expected a sequence of "
