@@ -57,15 +57,10 @@ void MovingMedianRejector::Insert(double x) {
 }
 
 bool MovingMedianRejector::Push(double x) {
-  const double band = options_.k_sigma * options_.sigma;
-  if (options_.window_of_accepted) {
-    const bool accepted = count_ == 0 || options_.k_sigma <= 0.0 || std::abs(x - median_) <= band;
-    if (accepted) Insert(x);
-    return accepted;
-  }
+  // Every raw sample enters the window, accepted or not (see the header).
   Insert(x);
   if (options_.k_sigma <= 0.0) return true;
-  return std::abs(x - median_) <= band;
+  return std::abs(x - median_) <= options_.k_sigma * options_.sigma;
 }
 
 }  // namespace testbed::control

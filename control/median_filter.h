@@ -1,8 +1,13 @@
 #pragma once
 // Moving median with k-sigma outlier rejection (seed 004 §4: "a median filter
 // which discards a measurement if it is more than a number of standard
-// deviations away from the median", σ from Table 4.1). Allocation-free after
-// construction.
+// deviations away from the median", σ from Table 4.1). The window holds the
+// raw history — every sample, accepted or not — so the median it judges
+// against follows the signal: a filter whose window keeps only accepted
+// samples locks a coordinate out for good once the signal has moved more than
+// k·σ away from the frozen median (a step, or a ramp faster than the window
+// can follow). Discarding means the sample is not passed on; it still counts
+// for the median. Allocation-free after construction.
 
 #include <string>
 #include <vector>
@@ -15,11 +20,6 @@ class MovingMedianRejector {
     int window = 25;        ///< samples in the moving window (odd is customary), ≥ 1
     double k_sigma = 10.0;  ///< reject when |x − median| > k_sigma · sigma; ≤ 0 disables rejection
     double sigma = 1.0;  ///< standard deviation of the measurement (its unit), > 0
-    /// true: a rejected sample is discarded, so the window holds accepted
-    /// samples only and the median is that of the filter's own output (the
-    /// thesis's "discards a measurement"; a too small k then delays a moving
-    /// signal, §4.3). false: every raw sample enters the window.
-    bool window_of_accepted = true;
 
     bool IsValid(std::string* why) const;
   };
@@ -27,11 +27,8 @@ class MovingMedianRejector {
   /// Throws std::invalid_argument if the options are invalid.
   explicit MovingMedianRejector(Options options);
 
-  /// Tests a raw sample against the median and returns whether it lies within
-  /// k·σ of it. With window_of_accepted the median is that of the window
-  /// before the sample (the first sample is always accepted) and only an
-  /// accepted sample enters the window; otherwise every sample enters and
-  /// the median is that of the window including it.
+  /// Enters a raw sample into the window and returns whether it lies within
+  /// k·σ of the median of the window including it (always true for k ≤ 0).
   bool Push(double x);
   /// Median of the current window (0 before the first sample).
   double median() const { return median_; }

@@ -14,17 +14,16 @@
 namespace testbed::control {
 namespace {
 
-MovingMedianRejector::Options MedianOptions(int window, double k, bool accepted_only) {
+MovingMedianRejector::Options MedianOptions(int window, double k) {
   MovingMedianRejector::Options o;
   o.window = window;
   o.k_sigma = k;
   o.sigma = 1.0;
-  o.window_of_accepted = accepted_only;
   return o;
 }
 
 TEST(MovingMedianRejector, MedianOfKnownWindows) {
-  MovingMedianRejector f(MedianOptions(5, 0.0, false));
+  MovingMedianRejector f(MedianOptions(5, 0.0));
   for (double x : {5.0, 1.0, 4.0}) f.Push(x);
   EXPECT_DOUBLE_EQ(f.median(), 4.0);  // {1, 4, 5}
   f.Push(2.0);
@@ -35,13 +34,13 @@ TEST(MovingMedianRejector, MedianOfKnownWindows) {
 }
 
 TEST(MovingMedianRejector, RejectsAnOutlierAndKeepsTheMedian) {
-  for (const bool accepted_only : {true, false}) {
-    MovingMedianRejector f(MedianOptions(11, 10.0, accepted_only));
-    for (int i = 0; i < 11; ++i) EXPECT_TRUE(f.Push(0.1 * (i % 3)));
-    EXPECT_FALSE(f.Push(25.0));  // 25 σ away
-    EXPECT_TRUE(f.Push(9.0));    // 9 σ: within 10 σ
-    EXPECT_NEAR(f.median(), 0.1, 1e-12);
-  }
+  MovingMedianRejector f(MedianOptions(11, 10.0));
+  for (int i = 0; i < 11; ++i) EXPECT_TRUE(f.Push(0.1 * (i % 3)));
+  EXPECT_FALSE(f.Push(25.0));  // 25 σ away
+  EXPECT_TRUE(f.Push(9.0));    // 9 σ: within 10 σ
+  // Both entered the raw window (dropping two of the oldest samples); the
+  // median of {0.2, 0, 0.1, 0.2, 0, 0.1, 0.2, 0, 0.1, 25, 9} is still 0.1.
+  EXPECT_NEAR(f.median(), 0.1, 1e-12);
 }
 
 // On white Gaussian noise a 2 σ test rejects P(|n − med| > 2σ): the median of
@@ -49,7 +48,7 @@ TEST(MovingMedianRejector, RejectsAnOutlierAndKeepsTheMedian) {
 // rejected fraction is 2·(1 − Φ(2/1.031)) ≈ 5.2 %. 40 000 samples: the
 // binomial standard error is 0.11 %, so [4.5 %, 6.0 %] is > 6 σ wide.
 TEST(MovingMedianRejector, TwoSigmaRejectsTheGaussianTail) {
-  MovingMedianRejector f(MedianOptions(25, 2.0, false));
+  MovingMedianRejector f(MedianOptions(25, 2.0));
   std::mt19937_64 rng(7);
   std::normal_distribution<double> n(0.0, 1.0);
   int rejected = 0;
@@ -60,30 +59,53 @@ TEST(MovingMedianRejector, TwoSigmaRejectsTheGaussianTail) {
   EXPECT_LT(fraction, 0.060);
 }
 
-// A ramp of 0.5 σ per sample on noise σ: with the window of accepted samples
-// a 2 σ filter falls behind (the thesis's delay, §4.3) while 10 σ keeps up.
-TEST(MovingMedianRejector, TightWindowOfAcceptedSamplesDelaysARamp) {
-  std::mt19937_64 rng(11);
-  std::normal_distribution<double> n(0.0, 1.0);
-  MovingMedianRejector tight(MedianOptions(25, 2.0, true));
-  MovingMedianRejector loose(MedianOptions(25, 10.0, true));
-  double lag_tight = 0.0, lag_loose = 0.0;
-  const int count = 400;
-  for (int i = 0; i < count; ++i) {
-    const double truth = 0.5 * i;
-    const double x = truth + n(rng);
-    tight.Push(x);
-    loose.Push(x);
-    if (i >= 100) {
-      lag_tight += truth - tight.median();
-      lag_loose += truth - loose.median();
+// The lock-out (issue 11): the head steps by 20 σ and stays. A window of
+// accepted samples only would keep its old median and reject every later
+// sample for good; the raw window follows: once more than half of it holds
+// the new level, the median is there and the samples pass again.
+TEST(MovingMedianRejector, AStepIsAcceptedOnceTheWindowHasFollowed) {
+  MovingMedianRejector f(MedianOptions(25, 2.0));
+  for (int i = 0; i < 25; ++i) EXPECT_TRUE(f.Push(0.0));
+  int rejected = 0;
+  int last_rejected = -1;
+  for (int i = 0; i < 200; ++i) {
+    if (!f.Push(20.0)) {
+      ++rejected;
+      last_rejected = i;
     }
   }
-  lag_tight /= count - 100;
-  lag_loose /= count - 100;
-  // The median of a window of 25 lags a ramp by 12 samples = 6 σ.
-  EXPECT_NEAR(lag_loose, 6.0, 0.5);
-  EXPECT_GT(lag_tight, lag_loose + 3.0);
+  // 12 old samples outvoted: the median jumps on the 13th new sample.
+  EXPECT_EQ(rejected, 12);
+  EXPECT_EQ(last_rejected, 11);
+  EXPECT_DOUBLE_EQ(f.median(), 20.0);
+}
+
+// A ramp of 3 σ per sample on noise σ: faster than a 2 σ band around a
+// median that lags by half the window. The raw window keeps lagging by the
+// same 12 samples (it never locks out, the rejection is what a 2 σ band
+// around a lagging median gives); and at rest again, after the ramp, every
+// sample passes within a window length.
+TEST(MovingMedianRejector, RecoversAtRestAfterARampFasterThanTheBand) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> n(0.0, 1.0);
+  MovingMedianRejector f(MedianOptions(25, 2.0));
+  double lag = 0.0;
+  for (int i = 0; i < 400; ++i) {
+    const double truth = 3.0 * i;
+    f.Push(truth + n(rng));
+    if (i >= 100) lag += truth - f.median();
+  }
+  lag /= 300;
+  EXPECT_NEAR(lag, 36.0, 1.5);  // 12 samples · 3 σ; the median of noise scatters ≈ 0.25 σ
+  const double rest = 3.0 * 399;
+  int rejected_late = 0;
+  for (int i = 0; i < 400; ++i) {
+    const bool ok = f.Push(rest + n(rng));
+    if (i >= 25 && !ok) ++rejected_late;
+  }
+  // At rest the 2 σ tail alone: ≈ 5.2 % of 375 samples (≈ 20 ± 4.3).
+  EXPECT_LT(rejected_late, 40);
+  EXPECT_NEAR(f.median(), rest, 0.5);
 }
 
 AxisKalman::Options KalmanOptions(double kp, double kv) {
