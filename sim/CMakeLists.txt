@@ -14,8 +14,10 @@ add_library(testbed_sim
   laser_tracker.cc
   vl6180x.cc
   head_path.cc
+  head_motion.cc
   mocap_body.cc
-  joint_eccentricity.cc)
+  joint_eccentricity.cc
+  contact_force.cc)
 target_include_directories(testbed_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_sim PUBLIC testbed_mujoco testbed_models testbed_robot_description
   Eigen3::Eigen)

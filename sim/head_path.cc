@@ -5,6 +5,11 @@
 
 namespace testbed::sim {
 
+double QuinticBlend(double tau) {
+  const double t = std::clamp(tau, 0.0, 1.0);
+  return t * t * t * (10.0 + t * (-15.0 + 6.0 * t));
+}
+
 HeadPath::HeadPath(std::vector<Offset6> waypoints, std::vector<double> durations_s)
     : waypoints_(std::move(waypoints)), durations_s_(std::move(durations_s)) {
   if (waypoints_.size() < 2 || durations_s_.size() != waypoints_.size() - 1) {
@@ -20,8 +25,7 @@ HeadPath::Offset6 HeadPath::OffsetAt(double t_s) const {
   double t = std::clamp(t_s, 0.0, total_s_);
   for (size_t i = 0; i < durations_s_.size(); ++i) {
     if (t <= durations_s_[i] || i + 1 == durations_s_.size()) {
-      const double tau = std::clamp(t / durations_s_[i], 0.0, 1.0);
-      const double s = tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
+      const double s = QuinticBlend(t / durations_s_[i]);
       return waypoints_[i] + s * (waypoints_[i + 1] - waypoints_[i]);
     }
     t -= durations_s_[i];
@@ -29,7 +33,7 @@ HeadPath::Offset6 HeadPath::OffsetAt(double t_s) const {
   return waypoints_.back();
 }
 
-Eigen::Isometry3d HeadPath::PoseAt(double t_s) const {
+Eigen::Isometry3d HeadTrajectory::PoseAt(double t_s) const {
   const Offset6 o = OffsetAt(t_s);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = o.head<3>();

@@ -11,19 +11,30 @@
 
 namespace testbed::sim {
 
-class HeadPath {
+/// A head motion as offsets from the head's start pose, in the start frame.
+class HeadTrajectory {
  public:
   using Offset6 = Eigen::Matrix<double, 6, 1>;  ///< dx, dy, dz (m), rotation vector (rad)
+  virtual ~HeadTrajectory() = default;
 
+  virtual double duration_s() const = 0;
+  /// Offset at time t (clamped to [0, duration]).
+  virtual Offset6 OffsetAt(double t_s) const = 0;
+  /// X_H0_H(t): translation then the rotation vector's rotation.
+  Eigen::Isometry3d PoseAt(double t_s) const;
+};
+
+/// Quintic blend s(τ) = 10τ³ − 15τ⁴ + 6τ⁵ of τ clamped to [0, 1].
+double QuinticBlend(double tau);
+
+class HeadPath : public HeadTrajectory {
+ public:
   /// `waypoints` (≥ 2) and one duration (> 0) per segment; throws
   /// std::invalid_argument otherwise.
   HeadPath(std::vector<Offset6> waypoints, std::vector<double> durations_s);
 
-  double duration_s() const { return total_s_; }
-  /// Offset at time t (clamped to [0, duration]).
-  Offset6 OffsetAt(double t_s) const;
-  /// X_H0_H(t): translation then the rotation vector's rotation.
-  Eigen::Isometry3d PoseAt(double t_s) const;
+  double duration_s() const override { return total_s_; }
+  Offset6 OffsetAt(double t_s) const override;
 
  private:
   std::vector<Offset6> waypoints_;

@@ -28,6 +28,39 @@ bool Vl6180xOptions::IsValid(std::string* why) const {
   return true;
 }
 
+bool Vl6180xTiming::IsValid(std::string* why) const {
+  if (!(pre_calibration_s >= 0.0) || !(convergence_s >= 0.0) || !(readout_averaging_s >= 0.0) ||
+      !(bus_overhead_s >= 0.0) || !(SlotTime() > 0.0) || !std::isfinite(SlotTime())) {
+    *why = "timing phases must be finite and >= 0 with a positive sum";
+    return false;
+  }
+  return true;
+}
+
+void ApplyPollingSchedule(const Vl6180xTiming& timing, const std::vector<int>& poll_order,
+                          std::vector<Vl6180xOptions>* options) {
+  std::string why;
+  if (!timing.IsValid(&why)) throw std::invalid_argument("VL6180X timing: " + why);
+  const size_t n = options->size();
+  std::vector<char> seen(n, 0);
+  if (poll_order.size() != n) throw std::invalid_argument("poll order must list every sensor once");
+  for (int s : poll_order) {
+    if (s < 0 || static_cast<size_t>(s) >= n || seen[static_cast<size_t>(s)]) {
+      throw std::invalid_argument("poll order must list every sensor once");
+    }
+    seen[static_cast<size_t>(s)] = 1;
+  }
+  const double slot = timing.SlotTime();
+  // The range is taken mid-convergence, after the pre-calibration.
+  const double sample_offset = timing.pre_calibration_s + 0.5 * timing.convergence_s;
+  for (size_t k = 0; k < n; ++k) {
+    Vl6180xOptions& o = (*options)[static_cast<size_t>(poll_order[k])];
+    o.update_rate_hz = 1.0 / (static_cast<double>(n) * slot);
+    o.phase_s = static_cast<double>(k) * slot + sample_offset;
+    o.latency_s = slot - sample_offset;
+  }
+}
+
 Vl6180xArray::Vl6180xArray(const mjModel* model, const std::vector<std::string>& sensor_names,
                            std::vector<Vl6180xOptions> options, std::uint64_t seed)
     : rng_(seed) {

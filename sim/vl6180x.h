@@ -36,6 +36,41 @@ struct Vl6180xOptions {
   bool IsValid(std::string* why) const;
 };
 
+/// Timing of VL6180X single-shot ranging, polled one sensor after the other
+/// on one I²C bus through a multiplexer, as seed 004 §3.1 does it (start a
+/// measurement, poll its status register, read the result, clear the
+/// interrupt, then the next sensor). Figures from ST's datasheet DocID026171
+/// (Rev 6) §2.11.2: pre-calibration 3.2 ms before every measurement; the range
+/// convergence time depends on the target (Table 7: 4.35 ms for a 3 %
+/// reflective target at 50 mm, shorter for brighter ones; 1.0 ms is assumed
+/// for skin or styrofoam at 30–60 mm); readout averaging 1.3 ms +
+/// 0.0645 ms × READOUT__AVERAGING_SAMPLE_PERIOD (default 48) = 4.4 ms.
+/// The bus time per sensor is our estimate for a Raspberry Pi's default
+/// 100 kHz I²C clock (9 bits per byte): multiplexer select (2 bytes), start
+/// (4), two status polls on average (5 each), result read (5), interrupt clear
+/// (4): 25 bytes ≈ 2.3 ms; the thesis does not state its clock.
+struct Vl6180xTiming {
+  double pre_calibration_s = 3.2e-3;
+  double convergence_s = 1.0e-3;
+  double readout_averaging_s = 4.4e-3;
+  double bus_overhead_s = 2.3e-3;  ///< I²C traffic per sensor and measurement
+
+  /// Time one sensor occupies the bus: ranging plus bus traffic.
+  double SlotTime() const {
+    return pre_calibration_s + convergence_s + readout_averaging_s + bus_overhead_s;
+  }
+  bool IsValid(std::string* why) const;
+};
+
+/// The sampling schedule of `count` sensors polled in turn (order: slot i
+/// belongs to sensor poll_order[i]): each samples once per count·SlotTime();
+/// its range is that of the target in the middle of its convergence, and it
+/// is published when its slot ends. Sets update_rate_hz, phase_s and
+/// latency_s of `options` (one per sensor); throws std::invalid_argument on
+/// an invalid timing or an order that is not a permutation of 0…count−1.
+void ApplyPollingSchedule(const Vl6180xTiming& timing, const std::vector<int>& poll_order,
+                          std::vector<Vl6180xOptions>* options);
+
 enum class TofStatus { kOk, kNoTarget, kDisconnected };
 
 /// What the driver reports for one sensor: the newest completed sample.
