@@ -44,6 +44,11 @@ std::vector<std::array<TofSample, 7>> NoisySamples(int count) {
 void BM_HeadFollowControllerStep(benchmark::State& state) {
   testbed::control::HeadFollowController::Options o;
   o.init_samples = 5;
+  // Every tick brings new samples (the worst case for the median filters and
+  // the approach check), 1 mm white noise each: differenced over 4 ms that
+  // is a meaningless ±0.35 m/s closing speed, so the approach check runs but
+  // may not trip (min_distance 0).
+  o.safety.min_distance_m = 0.0;
   testbed::control::HeadFollowController c(testbed::models::YumiRight(),
                                            testbed::models::YumiCameraPlatform(), o);
   const Eigen::VectorXd q = StartQ();

@@ -67,7 +67,6 @@ HeadFollowController::HeadFollowController(const models::RobotDescription& arm,
   for (int i = 0; i < 6; ++i) {
     MovingMedianRejector::Options m;
     m.window = options_.median_window;
-    m.window_of_accepted = options_.median_window_of_accepted;
     m.k_sigma = options_.median_k_sigma;
     m.sigma = options_.sigma[i];
     medians_.emplace_back(m);
@@ -79,6 +78,7 @@ HeadFollowController::HeadFollowController(const models::RobotDescription& arm,
   dq_ref_.setZero(n);
   dq_stop_from_.setZero(n);
   b_.setZero(n);
+  dq_retreat_.setZero(n);
   init_buffer_.reserve(static_cast<size_t>(options_.init_samples));
   scratch_.resize(static_cast<size_t>(options_.init_samples));
 }
@@ -96,18 +96,30 @@ void HeadFollowController::Start(const Eigen::VectorXd& q) {
 }
 
 void HeadFollowController::Step(const std::array<TofSample, 7>& tof, double now_s,
-                                const Eigen::VectorXd& q, const Eigen::VectorXd& dq) {
+                                const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                                double external_force_N) {
   if (mode_ == Mode::kIdle) return;
   if (mode_ == Mode::kInitialising || mode_ == Mode::kTracking) {
-    const SafetySupervisor::Fault fault = supervisor_.CheckSensors(tof, now_s);
+    SafetySupervisor::Fault fault = supervisor_.CheckContact(external_force_N);
+    if (fault == SafetySupervisor::Fault::kNone) fault = supervisor_.CheckSensors(tof, now_s);
     if (fault != SafetySupervisor::Fault::kNone) supervisor_.Trip(fault, now_s);
   }
   if (supervisor_.tripped()) {
     Stop(now_s, q, dq);
     return;
   }
-  for (size_t i = 0; i < 7; ++i) ranges_[i] = tof[i].range_m;
+  // A new pose only when some sensor delivered a new sample: the sensors
+  // deliver at ~13-50 Hz, the controller ticks at 250 Hz, and a held sample
+  // must not be judged again by the median filter (an outlier held for more
+  // than half its window would outvote the truth).
+  bool fresh = false;
+  for (size_t i = 0; i < 7; ++i) {
+    ranges_[i] = tof[i].range_m;
+    fresh = fresh || tof[i].stamp_s != last_stamp_s_[i];
+    last_stamp_s_[i] = tof[i].stamp_s;
+  }
   measured_ = PoseFromRanges(design_, ranges_);
+  fresh_ = fresh;
   if (mode_ == Mode::kInitialising) {
     Initialise(tof);
     return;
@@ -147,8 +159,14 @@ void HeadFollowController::Track(double now_s, const Eigen::VectorXd& q,
 
   for (int a = 0; a < 6; ++a) {
     const size_t i = static_cast<size_t>(a);
-    accepted_[i] = options_.median_enabled ? medians_[i].Push(measured_[a]) : true;
-    if (!accepted_[i]) ++rejected_samples_;
+    // A held pose keeps the verdict it got when it was new.
+    if (fresh_ && options_.median_enabled) {
+      accepted_[i] = medians_[i].Push(measured_[a]);
+      ++tested_samples_;
+      if (!accepted_[i]) ++rejected_samples_;
+    } else if (!options_.median_enabled) {
+      accepted_[i] = true;
+    }
     estimate_[a] = kalman_[i].pose();
   }
   const SafetySupervisor::Fault fault = supervisor_.CheckEstimate(estimate_, reference_);
@@ -223,17 +241,50 @@ void HeadFollowController::Stop(double now_s, const Eigen::VectorXd& q, const Ei
     q_ref_ = q;
     dq_stop_from_ = dq;
     mode_ = Mode::kStopping;
+    // Retreat: away from the head, against the ray of the closest sensor.
+    retreat_direction_P_ =
+        -design_.sensors[static_cast<size_t>(supervisor_.closest_sensor())].ray_P;
   }
   const double scale = supervisor_.StopScale(now_s);
   dq_ref_ = scale * dq_stop_from_;
+  bool retreating = false;
+  if (supervisor_.reaction() == SafetySupervisor::Reaction::kRetreat) {
+    RetreatVelocity(now_s, q);
+    dq_ref_ += dq_retreat_;
+    retreating = dq_retreat_.squaredNorm() > 0.0;
+  }
+  // Joint speed limits: scale the whole vector so the direction is kept.
+  double over = 1.0;
+  for (int i = 0; i < arm_.num_joints(); ++i) {
+    over = std::max(over, std::abs(dq_ref_[i]) / arm_.dq_max_rad_s[i]);
+  }
+  dq_ref_ /= over;
   for (int i = 0; i < arm_.num_joints(); ++i) {
     q_ref_[i] =
         std::clamp(q_ref_[i] + options_.h_s * dq_ref_[i], arm_.q_min_rad[i], arm_.q_max_rad[i]);
   }
-  if (scale == 0.0) {
+  if (scale == 0.0 && !retreating) {
     dq_ref_.setZero();
     mode_ = Mode::kStopped;
   }
+}
+
+void HeadFollowController::RetreatVelocity(double now_s, const Eigen::VectorXd& q) {
+  // A smooth bump v(t) = V·(1 − cos(2πt/T))/2 over T = 2·d/V: it starts and
+  // ends at rest with continuous acceleration and covers exactly d.
+  constexpr double kPi = 3.14159265358979323846;
+  const SafetySupervisor::Options& s = options_.safety;
+  const double T = 2.0 * s.retreat_distance_m / s.retreat_speed_m_s;
+  const double t = now_s - supervisor_.trip_time_s();
+  dq_retreat_.setZero();
+  if (t < 0.0 || t >= T) return;
+  const double v = s.retreat_speed_m_s * 0.5 * (1.0 - std::cos(2.0 * kPi * t / T));
+  chain_.Jacobian(q, &chain_data_);
+  if (!resolver_.Compute(chain_data_.J_WT)) return;  // singular: stop only
+  Eigen::Matrix<double, 6, 1> xi = Eigen::Matrix<double, 6, 1>::Zero();
+  xi.head<3>() = v * (chain_data_.X_WT.linear() * retreat_direction_P_);
+  b_.setZero();
+  resolver_.Solve(xi, b_, &dq_retreat_);
 }
 
 const char* ModeName(HeadFollowController::Mode mode) {

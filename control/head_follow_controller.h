@@ -8,7 +8,8 @@
 // integrated to a Cartesian velocity → J⁺ by LU plus a null-space mid-ranging
 // P controller on ABB joint 7 (eq. 2.34–2.35) → integrated to joint
 // references → saturated to Table 3.2's limits. A SafetySupervisor turns a
-// lost sensor or an invalid estimate into a controlled stop.
+// lost sensor or an invalid estimate into a controlled stop, and contact or
+// a head coming too close into a retreat (see safety_supervisor.h).
 //
 // Inputs are only the ToF samples, the joint encoders and the nominal chain
 // (with the platform design as its tool); never the simulated truth.
@@ -36,10 +37,9 @@ class HeadFollowController {
   struct Options {
     double h_s = 0.004;  ///< control period (s): 250 Hz as in §3.1
     bool median_enabled = true;
-    double median_k_sigma = 10.0;           ///< §4.3: 2 delays, 10 rejects outliers only
-    int median_window = 25;                 ///< samples (0.1 s at 250 Hz)
-    bool median_window_of_accepted = true;  ///< see MovingMedianRejector::Options
-    Pose6 sigma = Table41Sigma();           ///< σ per axis for the rejection
+    double median_k_sigma = 10.0;  ///< §4.3: 2 delays, 10 rejects outliers only
+    int median_window = 25;        ///< samples (0.1 s at 250 Hz)
+    Pose6 sigma = Table41Sigma();  ///< σ per axis for the rejection
     /// §4.1–4.2: kp = 16, kv = 2 for position; kp = 1, kv = 1 for orientation.
     AxisKalman::Options kalman_position{16.0, 2.0, 0.004};
     AxisKalman::Options kalman_orientation{1.0, 1.0, 0.004};
@@ -64,10 +64,11 @@ class HeadFollowController {
 
   /// Holds the arm at q (at rest) and starts collecting reference samples.
   void Start(const Eigen::VectorXd& q);
-  /// One control tick at time `now_s` with the latest ToF samples and the
-  /// encoder readings; updates q_ref() and dq_ref(). Allocation-free.
+  /// One control tick at time `now_s` with the latest ToF samples, the
+  /// encoder readings and the external force the arm's collision detection
+  /// reports (N); updates q_ref() and dq_ref(). Allocation-free.
   void Step(const std::array<TofSample, 7>& tof, double now_s, const Eigen::VectorXd& q,
-            const Eigen::VectorXd& dq);
+            const Eigen::VectorXd& dq, double external_force_N = 0.0);
 
   const Eigen::VectorXd& q_ref() const { return q_ref_; }
   const Eigen::VectorXd& dq_ref() const { return dq_ref_; }
@@ -84,12 +85,17 @@ class HeadFollowController {
   /// Ticks on which a joint reference was clipped to its limit, total.
   long joint_limit_hits() const { return joint_limit_hits_; }
   long rejected_samples() const { return rejected_samples_; }
+  /// Pose coordinates tested by the median filter, total: six per new pose
+  /// (a tick on which some sensor delivered a new sample).
+  long tested_samples() const { return tested_samples_; }
   const models::KinematicChain& chain() const { return chain_; }
 
  private:
   void Initialise(const std::array<TofSample, 7>& tof);
   void Track(double now_s, const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
   void Stop(double now_s, const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
+  /// Cartesian back-off velocity (base frame) at `now_s` of a retreat.
+  void RetreatVelocity(double now_s, const Eigen::VectorXd& q);
   void IntegrateAndSaturate();
 
   const models::RobotDescription& arm_;
@@ -116,9 +122,13 @@ class HeadFollowController {
   Eigen::Matrix<double, 6, 1> u_ = Eigen::Matrix<double, 6, 1>::Zero();   // P frame
   Eigen::Matrix<double, 6, 1> xi_ = Eigen::Matrix<double, 6, 1>::Zero();  // base frame
   Eigen::Matrix<double, 6, 1> xi_measured_ = Eigen::Matrix<double, 6, 1>::Zero();
-  Eigen::VectorXd q_ref_, dq_ref_, dq_stop_from_, b_;
+  Eigen::VectorXd q_ref_, dq_ref_, dq_stop_from_, b_, dq_retreat_;
+  Eigen::Vector3d retreat_direction_P_ = Eigen::Vector3d::Zero();
   long joint_limit_hits_ = 0;
   long rejected_samples_ = 0;
+  long tested_samples_ = 0;
+  std::array<double, 7> last_stamp_s_{};
+  bool fresh_ = false;
 };
 
 const char* ModeName(HeadFollowController::Mode mode);

@@ -15,6 +15,15 @@ bool SafetySupervisor::Options::IsValid(std::string* why) const {
     *why = "max_deviation must be positive";
     return false;
   }
+  if (!std::isfinite(contact_force_limit_N) || !std::isfinite(min_distance_m) ||
+      !(approach_horizon_s >= 0.0) || !(approach_baseline_s >= 0.0) ||
+      !(retreat_distance_m > 0.0) || !(retreat_speed_m_s > 0.0)) {
+    *why =
+        "need finite contact_force_limit_N and min_distance_m, approach_horizon_s >= 0, "
+        "approach_baseline_s >= 0, "
+        "retreat_distance_m > 0, retreat_speed_m_s > 0";
+    return false;
+  }
   return true;
 }
 
@@ -37,10 +46,69 @@ SafetySupervisor::Fault SafetySupervisor::CheckSensors(const std::array<TofSampl
       if (++no_target_ticks_[i] > options_.max_no_target_ticks) f = Fault::kNoTarget;
     } else {
       no_target_ticks_[i] = 0;
+      if (UpdateApproach(i, s)) f = Fault::kApproach;
     }
     if (result == Fault::kNone) result = f;
   }
+  // The closest side: the smallest newest range.
+  for (size_t i = 0; i < history_.size(); ++i) {
+    const History& h = history_[i];
+    const History& c = history_[static_cast<size_t>(closest_sensor_)];
+    if (h.count > 0 && (c.count == 0 || h.range_m < c.range_m))
+      closest_sensor_ = static_cast<int>(i);
+  }
   return result;
+}
+
+bool SafetySupervisor::UpdateApproach(size_t i, const TofSample& s) {
+  History& h = history_[i];
+  if (s.stamp_s <= h.last_stamp_s) return false;  // not a new sample
+  h.ranges[static_cast<size_t>(h.next)] = s.range_m;
+  h.stamps[static_cast<size_t>(h.next)] = s.stamp_s;
+  h.next = (h.next + 1) % kHistory;
+  h.count = std::min(h.count + 1, kHistory);
+  h.range_m = s.range_m;
+  h.last_stamp_s = s.stamp_s;
+  // The closing speed (m/s, > 0 approaching) from the newest sample and the
+  // newest one at least approach_baseline_s older (else the oldest kept).
+  double closing = 0.0;
+  for (int back = 1; back < h.count; ++back) {
+    const size_t j = static_cast<size_t>((h.next - 1 - back + 2 * kHistory) % kHistory);
+    const double span = s.stamp_s - h.stamps[j];
+    if (span >= options_.approach_baseline_s || back == h.count - 1) {
+      if (span > 0.0) closing = std::max(0.0, (h.ranges[j] - s.range_m) / span);
+      break;
+    }
+  }
+  const double predicted = s.range_m - closing * options_.approach_horizon_s;
+  const bool enabled = options_.min_distance_m > 0.0;
+  h.close[static_cast<size_t>(h.next_vote)] = enabled && predicted < options_.min_distance_m;
+  h.next_vote = (h.next_vote + 1) % 3;
+  const int votes = static_cast<int>(std::count(h.close.begin(), h.close.end(), true));
+  return votes >= 2;
+}
+
+SafetySupervisor::Fault SafetySupervisor::CheckContact(double external_force_N) const {
+  if (options_.contact_force_limit_N > 0.0 && external_force_N > options_.contact_force_limit_N) {
+    return Fault::kContact;
+  }
+  return Fault::kNone;
+}
+
+SafetySupervisor::Reaction SafetySupervisor::reaction() const {
+  switch (fault_) {
+    case Fault::kNone:
+      return Reaction::kNone;
+    case Fault::kContact:
+    case Fault::kApproach:
+      return Reaction::kRetreat;
+    default:
+      return Reaction::kStop;
+  }
+}
+
+double StaleSampleLimit(double sample_period_s, double latency_s, int missed_samples) {
+  return latency_s + (1.0 + std::max(0, missed_samples)) * sample_period_s;
 }
 
 SafetySupervisor::Fault SafetySupervisor::CheckEstimate(const Pose6& estimate,
@@ -84,6 +152,10 @@ const char* FaultName(SafetySupervisor::Fault fault) {
       return "implausible_estimate";
     case SafetySupervisor::Fault::kSingularJacobian:
       return "singular_jacobian";
+    case SafetySupervisor::Fault::kContact:
+      return "contact";
+    case SafetySupervisor::Fault::kApproach:
+      return "approach";
   }
   return "unknown";
 }

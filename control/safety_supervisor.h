@@ -2,13 +2,21 @@
 // Safety supervisor of the head-following controller (seed 004 §5.1: a lost
 // sensor once made the platform "slam into the table"; the control must shut
 // down if the sensors lose connection). Watches every control tick for a lost
-// or stale sensor, a reading without target, and an invalid or implausible
-// pose estimate; the first fault latches and the controller brings the arm to
-// a controlled stop: from the measured joint state at the fault, the joint-
-// velocity reference falls to zero along a raised cosine within
-// `stop_ramp_s`, keeping its direction, so the platform only decelerates (it
-// never starts a move, towards the head or anywhere else) and travels
-// |v|·stop_ramp_s/2 after the fault.
+// or stale sensor, a reading without target, an invalid or implausible pose
+// estimate, contact (the arm's collision detection: an external force above
+// a limit) and a head predicted to come closer than a configured distance to
+// a sensor. The first fault latches, and the controller reacts by its kind
+// (Reaction()):
+//  - stop, for a fault that leaves the head's position unknown (lost, stale
+//    or empty sensors, a bad estimate): from the measured joint state at the
+//    fault, the joint-velocity reference falls to zero along a raised cosine
+//    within `stop_ramp_s`, keeping its direction, so the platform only
+//    decelerates (it never starts a move, towards the head or anywhere else);
+//  - retreat, for contact or a predicted approach, where the head is known
+//    to be coming at the platform: stopping would let the head run into a
+//    standing platform, so the platform moves away from the head (against the
+//    ray of the sensor that sees it closest) by `retreat_distance_m` and
+//    stops there.
 
 #include <Eigen/Core>
 #include <array>
@@ -36,14 +44,33 @@ class SafetySupervisor {
     kInvalidEstimate,      ///< the estimate is not finite
     kImplausibleEstimate,  ///< the estimate left the plausible region around the reference
     kSingularJacobian,     ///< J·Jᵀ singular: J⁺ unusable
+    kContact,              ///< the external force exceeded contact_force_limit_N
+    kApproach,             ///< a sensor's range is predicted below min_distance_m
   };
+  enum class Reaction { kNone, kStop, kRetreat };
 
   struct Options {
-    double max_sample_age_s = 0.06;  ///< a sample older than this is stale
-    int max_no_target_ticks = 3;     ///< consecutive ticks a sensor may report no target
+    /// A sample older than this is stale; set it from the sensor timing
+    /// (StaleSampleLimit), not by hand.
+    double max_sample_age_s = 0.06;
+    int max_no_target_ticks = 3;  ///< consecutive ticks a sensor may report no target
     /// Largest |estimate − reference| per axis (m, m, m, rad, rad, rad).
     Pose6 max_deviation = (Pose6() << 0.04, 0.04, 0.04, 0.35, 0.35, 0.35).finished();
     double stop_ramp_s = 0.04;  ///< joint velocity reference to zero within this time
+    /// Trip on an external force above this (N); ≤ 0 disables the check.
+    double contact_force_limit_N = 5.0;
+    /// Trip when a sensor's range, extrapolated `approach_horizon_s` ahead at
+    /// its closing speed, falls below this (m); ≤ 0 disables. The closing
+    /// speed is taken over at least `approach_baseline_s` of its samples:
+    /// differenced over one 20 ms sample period, 1.4 mm of range noise is
+    /// ±100 mm/s of speed, i.e. ±15 mm predicted over 0.15 s, and the check
+    /// would trip at rest. Two of a sensor's last three samples must agree,
+    /// so one outlier cannot trip (nor hide an approach for long).
+    double min_distance_m = 0.015;
+    double approach_horizon_s = 0.15;   ///< look-ahead of the approach check (s), ≥ 0
+    double approach_baseline_s = 0.1;   ///< shortest span of the closing speed (s), ≥ 0
+    double retreat_distance_m = 0.045;  ///< how far the platform backs off (m), > 0
+    double retreat_speed_m_s = 0.3;     ///< peak speed of the back-off (m/s), > 0
 
     bool IsValid(std::string* why) const;
   };
@@ -51,8 +78,12 @@ class SafetySupervisor {
   /// Throws std::invalid_argument if the options are invalid.
   explicit SafetySupervisor(Options options);
 
-  /// Checks the sensors (call every tick, also before tracking starts).
+  /// Checks the sensors (call every tick, also before tracking starts):
+  /// loss, staleness, no target, and the approach prediction on every new
+  /// sample.
   Fault CheckSensors(const std::array<TofSample, 7>& samples, double now_s);
+  /// Checks the external force the arm's collision detection measures (N).
+  Fault CheckContact(double external_force_N) const;
   /// Checks a pose estimate against the reference.
   Fault CheckEstimate(const Pose6& estimate, const Pose6& reference) const;
 
@@ -64,14 +95,42 @@ class SafetySupervisor {
   /// Factor (1 → 0, raised cosine over stop_ramp_s) applied to the joint
   /// velocity measured at the trip.
   double StopScale(double now_s) const;
+  /// How the controller must react to the latched fault.
+  Reaction reaction() const;
+  /// The sensor with the smallest predicted range at the last check (the
+  /// side the head is closest to): the retreat goes against its ray.
+  int closest_sensor() const { return closest_sensor_; }
   const Options& options() const { return options_; }
 
  private:
+  // Per sensor: its last kHistory new samples (range, stamp), newest at
+  // `next − 1`, and whether each of the last three predicted an approach.
+  static constexpr int kHistory = 16;
+  struct History {
+    double last_stamp_s = -1.0;
+    double range_m = 0.0;
+    std::array<double, kHistory> ranges{};
+    std::array<double, kHistory> stamps{};
+    int count = 0;
+    int next = 0;
+    std::array<bool, 3> close{};
+    int next_vote = 0;
+  };
+  bool UpdateApproach(size_t i, const TofSample& s);
+
   Options options_;
   std::array<int, 7> no_target_ticks_{};
+  std::array<History, 7> history_{};
+  int closest_sensor_ = 0;
   Fault fault_ = Fault::kNone;
   double trip_time_s_ = 0.0;
 };
+
+/// The stale-sample limit from the sensor timing: a sensor publishes a
+/// sample `latency_s` after taking it and takes one every `sample_period_s`,
+/// so its newest sample is at most latency + period old; the limit allows
+/// `missed_samples` more periods before the data count as stale.
+double StaleSampleLimit(double sample_period_s, double latency_s, int missed_samples);
 
 /// "sensor_lost", "no_target", … for reports.
 const char* FaultName(SafetySupervisor::Fault fault);

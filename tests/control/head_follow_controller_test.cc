@@ -123,12 +123,12 @@ class ControllerLoopTest : public ::testing::Test {
     return o;
   }
   // One 250 Hz tick: the arm is where its reference was (perfect servo).
-  void Tick(double t, Status status = Status::kOk) {
+  void Tick(double t, Status status = Status::kOk, double external_force_N = 0.0) {
     const std::array<double, 7> r = Ranges(chain_.ToolPose(q_), X_BH_);
     std::array<TofSample, 7> s;
     for (size_t i = 0; i < 7; ++i) s[i] = {r[i], Status::kOk, t};
     s[0].status = status;
-    controller_.Step(s, t, q_, dq_);
+    controller_.Step(s, t, q_, dq_, external_force_N);
     dq_ = controller_.dq_ref();
     q_ = controller_.q_ref();
   }
@@ -196,6 +196,33 @@ TEST_F(ControllerLoopTest, LostSensorStopsTheArmAlongItsOwnDirection) {
   const Eigen::VectorXd q_stopped = q_;
   for (int k = 0; k < 10; ++k, t += 0.004) Tick(t);  // stays stopped, even if the sensor returns
   EXPECT_EQ((q_ - q_stopped).norm(), 0.0);
+}
+
+// Contact (the collision detection reports 20 N) with the head at rest: the
+// platform backs off against the ray of the closest sensor — the front pair,
+// rays −x_P, so along +x_P — by retreat_distance_m, then stops; nothing else
+// moves (5 % of the distance for J⁺'s linearisation over the move).
+TEST_F(ControllerLoopTest, ContactBacksThePlatformOffAwayFromTheHead) {
+  controller_.Start(q_);
+  double t = 0.0;
+  for (int k = 0; k < 20; ++k, t += 0.004) Tick(t);
+  ASSERT_EQ(controller_.mode(), HeadFollowController::Mode::kTracking);
+  const Eigen::Isometry3d X_BP0 = chain_.ToolPose(q_);
+  Tick(t, Status::kOk, 20.0);
+  t += 0.004;
+  EXPECT_EQ(controller_.supervisor().fault(), SafetySupervisor::Fault::kContact);
+  EXPECT_EQ(controller_.supervisor().reaction(), SafetySupervisor::Reaction::kRetreat);
+  for (int k = 0; k < 500 && controller_.mode() != HeadFollowController::Mode::kStopped;
+       ++k, t += 0.004) {
+    Tick(t);
+  }
+  EXPECT_EQ(controller_.mode(), HeadFollowController::Mode::kStopped);
+  const double d = controller_.supervisor().options().retreat_distance_m;
+  const Eigen::Vector3d moved_P =
+      X_BP0.linear().transpose() * (chain_.ToolPose(q_).translation() - X_BP0.translation());
+  EXPECT_NEAR(moved_P.x(), d, 0.05 * d);
+  EXPECT_LT(moved_P.tail<2>().norm(), 0.05 * d);
+  EXPECT_EQ(controller_.dq_ref().norm(), 0.0);
 }
 
 }  // namespace
