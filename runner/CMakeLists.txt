@@ -21,6 +21,8 @@ add_library(testbed_runner
   steps/plan_joint_path_step.cc
   steps/execute_trajectory_step.cc
   steps/follow_head_step.cc
+  steps/follow_head_parse.cc
+  steps/follow_head_scores.cc
   run/robot_servo.cc
   run/frame_recorder.cc
   run/run_context.cc

@@ -17,8 +17,9 @@ steps:
     robot: yumi_right
     start_q_rad: [0.903, -1.491, -0.633, -0.468, 2.697, 1.400, 2.913]
     init_s: 1.0
-    # The internal controller (joint PD + gravity at 1 kHz) stiffened like an
-    # industrial position loop and tuned to the arm with its 0.3 kg platform:
+    # The internal controller (joint PD + gravity, updated on every 250 Hz
+    # control tick, its torques held over the 1 kHz physics steps) stiffened
+    # like an industrial position loop and tuned to the arm with its 0.3 kg platform:
     # ζ ≈ 0.9 on the diagonal of the mass matrix at start_q (0.72, 0.61,
     # 0.11, 0.21, 0.035, 0.032, 0.024 kg·m²).
     servo_kp_Nm_per_rad: [3000, 3000, 2000, 2000, 600, 600, 300]
@@ -47,7 +48,13 @@ steps:
 expect:
   safety.stop_time_s: {max: 0.1}
   # The reference distance is the closest ToF range at the start (38 mm, the
-  # front pair; reported as safety.reference_distance_mm).
-  safety.min_head_distance_mm: {min: 38.0}
+  # front pair; reported as safety.reference_distance_mm): after the loss the
+  # platform never comes closer than that. Over the whole run (following
+  # included) the closest true range is ~38 mm too (the head at rest at its
+  # reference); 30 mm leaves room for tracking error, 15 mm short of the
+  # 34.5 mm gap between the front plate and the band.
+  safety.min_head_distance_after_stop_mm: {min: 38.0}
+  safety.min_head_distance_mm: {min: 30.0}
+  safety.max_contact_force_N: {max: 0.0}
   safety.joint_limit_hits: {max: 0}
   safety.tripped: {min: 1}

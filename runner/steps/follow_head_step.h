@@ -1,13 +1,19 @@
 #pragma once
 // `type: follow_head` (seed 004): the YuMi's right arm carries the camera
-// platform and follows a head moved along a scripted path, with the
-// HeadFollowController (control/head_follow_controller.h) at 250 Hz sending
-// (q, q̇) references to the arm's joint servo (PD + gravity at 1 kHz, the
-// "internal controller"). The seven VL6180X models (sim/vl6180x.h) are the
-// controller's only view of the head; scoring compares the true head pose
-// in the true platform frame with the pose the controller's reference
-// stands for. Optionally a sensor disconnects mid-run and the controlled
+// platform and follows a head moved along a scripted path or a seeded
+// realistic motion (sim/head_motion.h), with the HeadFollowController
+// (control/head_follow_controller.h) at 250 Hz sending (q, q̇) references to
+// the arm's joint servo (the "internal controller": PD + gravity, updated on
+// every control tick, i.e. at 250 Hz, its torques held over the 1 kHz
+// physics steps in between). The seven VL6180X models (sim/vl6180x.h), polled
+// in turn on one bus, are the controller's only view of the head, and the
+// arm's collision detection its only view of contact; scoring compares the
+// true head pose in the true platform frame with the pose the controller's
+// reference stands for, and measures head–robot contact from MuJoCo's
+// contact solver. Optionally a sensor disconnects mid-run and the controlled
 // stop is scored.
+//
+// Parsing: follow_head_parse.cc; scoring: follow_head_scores.h.
 
 #include <Eigen/Core>
 #include <array>
@@ -18,6 +24,7 @@
 #include "control/head_follow_controller.h"
 #include "runner/scenario/scenario.h"
 #include "runner/steps/step.h"
+#include "sim/head_motion.h"
 #include "sim/head_path.h"
 #include "sim/vl6180x.h"
 
@@ -27,10 +34,15 @@ struct FollowHeadConfig {
   std::string robot = "yumi_right";
   Eigen::VectorXd start_q_rad;
   double init_s = 1.0;  ///< head at rest while the controller takes its reference
+  /// The head's motion: waypoints (`path:`) or a seeded motion (`motion:`).
   std::vector<sim::HeadPath::Offset6> path_offsets;  ///< m and rad (YAML: mm and deg)
   std::vector<double> path_durations_s;
-  double hold_s = 2.0;  ///< head at rest after the path
-  std::array<sim::Vl6180xOptions, 7> sensors;
+  std::optional<sim::HeadMotionOptions> motion;
+  double hold_s = 2.0;                         ///< head at rest after the path
+  std::array<sim::Vl6180xOptions, 7> sensors;  ///< schedule filled in (rate, phase, latency)
+  /// Noise of the arm's collision detection (N, 1σ): the external force the
+  /// controller sees is the contact force plus this.
+  double collision_noise_N = 0.5;
   std::optional<int> disconnect_sensor;
   double disconnect_time_s = 0.0;  ///< step time of the disconnection
   control::HeadFollowController::Options controller;
@@ -52,6 +64,8 @@ class FollowHeadStep : public Step {
 };
 
 StepTypeInfo FollowHeadStepType();
+/// The step's metric names (follow_head_scores.cc fills them).
+std::vector<std::string> FollowHeadMetrics();
 
 /// Per-sensor Gaussian noise (m) that makes the §2.7 formulas reproduce seed
 /// 004 Table 4.1 on the platform's layout, given 1 mm quantisation

@@ -1,9 +1,10 @@
 # Seed 004 (Tvede-Möller): the YuMi's right arm carries the camera platform
 # and follows a head with the thesis's final tuning — median filter at 10 σ,
 # Kalman kp/kv = 16/2 (position) and 1/1 (orientation), double poles at −2
-# (position) and −0.5 (orientation), mid-ranging on ABB joint 7 — at 250 Hz
-# over MuJoCo at 1 kHz. The head moves out and back along each axis of its
-# start frame, then turns about each axis, as the thesis's test path did.
+# (position) and −0.5 (orientation), mid-ranging on ABB joint 7 — at 250 Hz,
+# the joint servo updated at the same 250 Hz, over MuJoCo physics at 1 kHz.
+# The head moves out and back along each axis of its start frame, then turns
+# about each axis, as the thesis's test path did.
 # Base of scenarios/yumi_head_follow*.yaml: each extends it (`extends:`) and
 # changes one thing of the tuning and the expectations.
 name: yumi_head_follow
@@ -22,8 +23,9 @@ steps:
     # away from the robot (the wrist above the forehead).
     start_q_rad: [0.903, -1.491, -0.633, -0.468, 2.697, 1.400, 2.913]
     init_s: 1.0
-    # The internal controller (joint PD + gravity at 1 kHz) stiffened like an
-    # industrial position loop and tuned to the arm with its 0.3 kg platform:
+    # The internal controller (joint PD + gravity, updated on every 250 Hz
+    # control tick, its torques held over the 1 kHz physics steps) stiffened
+    # like an industrial position loop and tuned to the arm with its 0.3 kg platform:
     # ζ ≈ 0.9 on the diagonal of the mass matrix at start_q (0.72, 0.61,
     # 0.11, 0.21, 0.035, 0.032, 0.024 kg·m²).
     servo_kp_Nm_per_rad: [3000, 3000, 2000, 2000, 600, 600, 300]
