@@ -11,6 +11,12 @@ bool SafetySupervisor::Options::IsValid(std::string* why) const {
     *why = "need max_sample_age_s > 0, stop_ramp_s > 0, max_no_target_ticks >= 0";
     return false;
   }
+  for (size_t i = 0; i < partner.size(); ++i) {
+    if (partner[i] < -1 || partner[i] > 6 || partner[i] == static_cast<int>(i)) {
+      *why = "partner must name another sensor (0-6) or be -1";
+      return false;
+    }
+  }
   if (!(max_deviation.array() > 0.0).all()) {
     *why = "max_deviation must be positive";
     return false;
@@ -46,9 +52,15 @@ SafetySupervisor::Fault SafetySupervisor::CheckSensors(const std::array<TofSampl
       if (++no_target_ticks_[i] > options_.max_no_target_ticks) f = Fault::kNoTarget;
     } else {
       no_target_ticks_[i] = 0;
-      if (UpdateApproach(i, s)) f = Fault::kApproach;
+      UpdateApproach(i, s);
     }
     if (result == Fault::kNone) result = f;
+  }
+  for (size_t i = 0; i < samples.size() && result == Fault::kNone; ++i) {
+    const int p = options_.partner[i];
+    const bool approach =
+        p < 0 ? Votes(i) == 3 : Votes(i) >= 2 && Votes(static_cast<size_t>(p)) >= 2;
+    if (approach) result = Fault::kApproach;
   }
   // The closest side: the smallest newest range.
   for (size_t i = 0; i < history_.size(); ++i) {
@@ -60,9 +72,14 @@ SafetySupervisor::Fault SafetySupervisor::CheckSensors(const std::array<TofSampl
   return result;
 }
 
-bool SafetySupervisor::UpdateApproach(size_t i, const TofSample& s) {
+int SafetySupervisor::Votes(size_t i) const {
+  const History& h = history_[i];
+  return static_cast<int>(std::count(h.close.begin(), h.close.end(), true));
+}
+
+void SafetySupervisor::UpdateApproach(size_t i, const TofSample& s) {
   History& h = history_[i];
-  if (s.stamp_s <= h.last_stamp_s) return false;  // not a new sample
+  if (s.stamp_s <= h.last_stamp_s) return;  // not a new sample
   h.ranges[static_cast<size_t>(h.next)] = s.range_m;
   h.stamps[static_cast<size_t>(h.next)] = s.stamp_s;
   h.next = (h.next + 1) % kHistory;
@@ -84,8 +101,6 @@ bool SafetySupervisor::UpdateApproach(size_t i, const TofSample& s) {
   const bool enabled = options_.min_distance_m > 0.0;
   h.close[static_cast<size_t>(h.next_vote)] = enabled && predicted < options_.min_distance_m;
   h.next_vote = (h.next_vote + 1) % 3;
-  const int votes = static_cast<int>(std::count(h.close.begin(), h.close.end(), true));
-  return votes >= 2;
 }
 
 SafetySupervisor::Fault SafetySupervisor::CheckContact(double external_force_N) const {

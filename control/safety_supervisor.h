@@ -65,12 +65,19 @@ class SafetySupervisor {
     /// differenced over one 20 ms sample period, 1.4 mm of range noise is
     /// ±100 mm/s of speed, i.e. ±15 mm predicted over 0.15 s, and the check
     /// would trip at rest. Two of a sensor's last three samples must agree,
-    /// so one outlier cannot trip (nor hide an approach for long).
-    double min_distance_m = 0.015;
-    double approach_horizon_s = 0.15;   ///< look-ahead of the approach check (s), ≥ 0
-    double approach_baseline_s = 0.1;   ///< shortest span of the closing speed (s), ≥ 0
+    /// and so must its partner's (the other sensor looking at the same
+    /// surface, `partner`; a sensor without one needs three of three), so
+    /// that outliers — which also enter as the older end of a later speed —
+    /// cannot trip.
+    double min_distance_m = 0.020;
+    double approach_horizon_s = 0.15;  ///< look-ahead of the approach check (s), ≥ 0
+    double approach_baseline_s = 0.1;  ///< shortest span of the closing speed (s), ≥ 0
+    /// The sensor looking at the same surface as each sensor (−1: none); the
+    /// default is the platform's pairs 0-1, 2-3, 4-5 and the lone sensor 6
+    /// (models::CameraPlatformDesign).
+    std::array<int, 7> partner = {1, 0, 3, 2, 5, 4, -1};
     double retreat_distance_m = 0.045;  ///< how far the platform backs off (m), > 0
-    double retreat_speed_m_s = 0.3;     ///< peak speed of the back-off (m/s), > 0
+    double retreat_speed_m_s = 0.4;     ///< peak speed of the back-off (m/s), > 0
 
     bool IsValid(std::string* why) const;
   };
@@ -116,7 +123,8 @@ class SafetySupervisor {
     std::array<bool, 3> close{};
     int next_vote = 0;
   };
-  bool UpdateApproach(size_t i, const TofSample& s);
+  void UpdateApproach(size_t i, const TofSample& s);
+  int Votes(size_t i) const;
 
   Options options_;
   std::array<int, 7> no_target_ticks_{};

@@ -65,14 +65,20 @@ bool HeadMotionPreset(const std::string& name, HeadMotionOptions* o) {
   // Common to every preset: the resting subject (see scenarios/yumi_head_rest.yaml
   // for the published figures these are set against).
   o->duration_s = 180.0;
-  // 1 mm/min and 0.3 deg/min: 30 mm and 9 deg over 30 min, inside the
-  // 16-60 mm and 5-16 deg reported.
-  o->drift_rate << Eigen::Vector3d::Constant(1e-3 / 60.0 / std::sqrt(3.0)),
-      Eigen::Vector3d::Constant(0.3 * kDeg / 60.0 / std::sqrt(3.0));
-  o->sway_amplitude << 0.6e-3, 0.25e-3, 0.6e-3, 0.3 * kDeg, 0.4 * kDeg, 0.3 * kDeg;
+  // Anchored to the "rest" (head rest) scenario of Richter, Robotized
+  // Transcranial Magnetic Stimulation (Springer 2013) §2.3.1: mean speed
+  // 1.16 mm/s and 1.9 deg/s, maxima 86 mm/s and 28 deg/s, 16.4 mm and 5.4 deg
+  // mean displacement after 30 min. Breathing sway at 12-18 breaths/min
+  // carries the mean speeds; posture shifts (a random walk: 2/min of 1.5-3 mm
+  // and 0.5-1 deg, expected ≈ 17 mm and 5.8 deg after 30 min with the drift)
+  // carry the peaks and most of the displacement; a slow drift of 0.3 mm/min
+  // and 0.1 deg/min the rest.
+  o->drift_rate << Eigen::Vector3d::Constant(0.3e-3 / 60.0 / std::sqrt(3.0)),
+      Eigen::Vector3d::Constant(0.1 * kDeg / 60.0 / std::sqrt(3.0));
+  o->sway_amplitude << 0.75e-3, 0.3e-3, 0.75e-3, 1.0 * kDeg, 1.3 * kDeg, 1.0 * kDeg;
   o->shift_rate_per_s = 2.0 / 60.0;
   o->shift_m = 3e-3;
-  o->shift_rad = 1.5 * kDeg;
+  o->shift_rad = 1.0 * kDeg;
   o->shift_min_s = 0.15;
   o->shift_max_s = 0.5;
   if (name == "rest") return true;

@@ -19,8 +19,11 @@
 # Safety: contact is measured from MuJoCo's contact solver (the head against
 # any part of the robot); the controller sees it only through the arm's
 # collision detection (the contact force + 0.5 N noise) and trips above 5 N;
-# it also trips when a sensor's range is predicted (0.15 s ahead) below
-# 15 mm, and then backs the platform off by 45 mm away from the head.
+# it also trips when both sensors of a pair (or the lone extrusion sensor,
+# three samples running) predict their range 0.15 s ahead below 20 mm, and
+# then backs the platform off by 45 mm away from the head at up to 0.4 m/s.
+# (15 mm or 0.3 m/s let the 40 mm jerk touch the band in 1-5 of seeds 1-10,
+# up to 23 N; 20 mm and 0.4 m/s: no contact in any.)
 name: yumi_head_motion
 description: camera platform follows a seeded seated-subject head motion (final tuning, realistic sensor timing)
 seed: 4
@@ -73,8 +76,8 @@ steps:
     safety:
       contact_force_limit_N: 5
       collision_noise_N: 0.5
-      min_distance_mm: 15
+      min_distance_mm: 20
       approach_horizon_s: 0.15
       retreat_distance_mm: 45
-      retreat_speed_mm_s: 300
+      retreat_speed_mm_s: 400
       missed_samples: 1

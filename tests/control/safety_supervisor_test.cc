@@ -32,57 +32,66 @@ TEST(SafetySupervisor, TripsOnContactAboveTheLimitOnly) {
   EXPECT_EQ(SafetySupervisor(o).CheckContact(100.0), SafetySupervisor::Fault::kNone);
 }
 
-// A head closing at 100 mm/s from 40 mm, sampled every 76 ms: the predicted
-// range r − v·0.15 s falls below 15 mm once r < 30 mm, first at sample 2
-// (r = 24.8 mm); two votes are needed, so the trip comes at sample 3
-// (r = 17.2 mm), before the range itself reaches the limit.
+// A head closing at 100 mm/s from 40 mm on both front sensors, sampled
+// every 76 ms: the predicted range r − v·0.15 s falls below 15 mm once
+// r < 30 mm, first at sample 2 (r = 24.8 mm); two votes of each sensor of
+// the pair are needed, so the trip comes at sample 3 (r = 17.2 mm), before
+// the range itself reaches the limit.
 TEST(SafetySupervisor, PredictsAnApproachBeforeTheLimit) {
   SafetySupervisor::Options o;
   o.max_sample_age_s = 1.0;
+  o.min_distance_m = 0.015;
   SafetySupervisor s(o);
   const double period = 0.076, speed = 0.1;
   int trip_sample = -1;
   for (int k = 0; k < 10 && trip_sample < 0; ++k) {
     const double t = period * k;
-    if (s.CheckSensors(Samples(t, 0.045, 0, 0.040 - speed * t), t) ==
-        SafetySupervisor::Fault::kApproach) {
-      trip_sample = k;
-    }
+    std::array<TofSample, 7> samples = Samples(t, 0.045, 0, 0.040 - speed * t);
+    samples[1].range_m = samples[0].range_m;
+    if (s.CheckSensors(samples, t) == SafetySupervisor::Fault::kApproach) trip_sample = k;
   }
   EXPECT_EQ(trip_sample, 3);
-  EXPECT_EQ(s.closest_sensor(), 0);
+  EXPECT_LE(s.closest_sensor(), 1);
 }
 
-// At rest at 38 mm, one gross outlier (−30 mm) on one sensor: a single vote.
-// Two in a row on the same sensor are no outlier any more: a trip.
-TEST(SafetySupervisor, OneOutlierCannotTripTheApproachCheck) {
+// At rest at 38 mm, gross outliers (−30 mm) on one sensor: one is a single
+// vote; two in a row on one sensor are two votes, but its partner disagrees;
+// the lone sensor 6 needs three. A real approach moves both of a pair.
+TEST(SafetySupervisor, OutliersCannotTripTheApproachCheck) {
   SafetySupervisor::Options o;
   o.max_sample_age_s = 1.0;
-  SafetySupervisor s(o);
-  double t = 0.0;
-  for (int k = 0; k < 5; ++k, t += 0.076) {
-    EXPECT_EQ(s.CheckSensors(Samples(t, 0.038), t), SafetySupervisor::Fault::kNone);
+  for (const int sensor : {2, 6}) {
+    SafetySupervisor s(o);
+    double t = 0.0;
+    for (int k = 0; k < 5; ++k, t += 0.076) {
+      EXPECT_EQ(s.CheckSensors(Samples(t, 0.038), t), SafetySupervisor::Fault::kNone);
+    }
+    for (int k = 0; k < 2; ++k, t += 0.076) {
+      EXPECT_EQ(s.CheckSensors(Samples(t, 0.038, sensor, 0.008), t), SafetySupervisor::Fault::kNone)
+          << "sensor " << sensor;
+    }
+    // A positive outlier pair and the return from it (the older end of the
+    // closing speed of the next samples).
+    for (const double r : {0.070, 0.061, 0.039, 0.037, 0.038, 0.038}) {
+      EXPECT_EQ(s.CheckSensors(Samples(t, 0.038, sensor, r), t), SafetySupervisor::Fault::kNone)
+          << "sensor " << sensor;
+      t += 0.076;
+    }
   }
-  EXPECT_EQ(s.CheckSensors(Samples(t, 0.038, 2, 0.008), t), SafetySupervisor::Fault::kNone);
-  t += 0.076;
-  for (int k = 0; k < 5; ++k, t += 0.076) {
-    EXPECT_EQ(s.CheckSensors(Samples(t, 0.038), t), SafetySupervisor::Fault::kNone);
-  }
-  EXPECT_EQ(s.CheckSensors(Samples(t, 0.038, 2, 0.008), t), SafetySupervisor::Fault::kNone);
-  t += 0.076;
-  EXPECT_EQ(s.CheckSensors(Samples(t, 0.038, 2, 0.008), t), SafetySupervisor::Fault::kApproach);
   // A held sample (same stamp) is not a new vote.
   SafetySupervisor held(o);
   held.CheckSensors(Samples(0.0, 0.038), 0.0);
   for (int k = 1; k < 5; ++k) {
-    EXPECT_EQ(held.CheckSensors(Samples(0.076, 0.038, 2, 0.008), 0.076 + 0.004 * k),
-              SafetySupervisor::Fault::kNone);
+    std::array<TofSample, 7> samples = Samples(0.076, 0.038, 2, 0.008);
+    samples[3].range_m = 0.008;
+    EXPECT_EQ(held.CheckSensors(samples, 0.076 + 0.004 * k), SafetySupervisor::Fault::kNone);
   }
 }
 
 // At rest at 38 mm with the front sensors' noise (1.1 mm, 1 mm steps) at
 // 50 Hz for 10 min: the closing speed over ≥ 0.1 s has σ ≈ 22 mm/s, the
-// predicted range σ ≈ 3.3 mm, 7σ from the 15 mm limit: no trip. (Differenced
+// predicted range σ ≈ 3.3 mm, 5.5σ from the (default) 20 mm limit, and
+// two votes of both sensors of a pair are needed: no trip. (Differenced
 // over one 20 ms period the prediction would scatter by 11 mm and trip
 // within seconds.)
 TEST(SafetySupervisor, SensorNoiseAtRestDoesNotTripTheApproachCheck) {
