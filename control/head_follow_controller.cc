@@ -249,7 +249,7 @@ void HeadFollowController::Stop(double now_s, const Eigen::VectorXd& q, const Ei
   dq_ref_ = scale * dq_stop_from_;
   bool retreating = false;
   if (supervisor_.reaction() == SafetySupervisor::Reaction::kRetreat) {
-    RetreatVelocity(q);
+    RetreatVelocity(now_s, q);
     dq_ref_ += dq_retreat_;
     retreating = dq_retreat_.squaredNorm() > 0.0;
   }
@@ -259,9 +259,6 @@ void HeadFollowController::Stop(double now_s, const Eigen::VectorXd& q, const Ei
     over = std::max(over, std::abs(dq_ref_[i]) / arm_.dq_max_rad_s[i]);
   }
   dq_ref_ /= over;
-  // The retreat's own clock runs slower while the joint speed limits clip it,
-  // so it still covers its whole distance.
-  retreat_clock_s_ += options_.h_s / over;
   for (int i = 0; i < arm_.num_joints(); ++i) {
     q_ref_[i] =
         std::clamp(q_ref_[i] + options_.h_s * dq_ref_[i], arm_.q_min_rad[i], arm_.q_max_rad[i]);
@@ -272,13 +269,13 @@ void HeadFollowController::Stop(double now_s, const Eigen::VectorXd& q, const Ei
   }
 }
 
-void HeadFollowController::RetreatVelocity(const Eigen::VectorXd& q) {
+void HeadFollowController::RetreatVelocity(double now_s, const Eigen::VectorXd& q) {
   // A smooth bump v(t) = V·(1 − cos(2πt/T))/2 over T = 2·d/V: it starts and
   // ends at rest with continuous acceleration and covers exactly d.
   constexpr double kPi = 3.14159265358979323846;
   const SafetySupervisor::Options& s = options_.safety;
   const double T = 2.0 * s.retreat_distance_m / s.retreat_speed_m_s;
-  const double t = retreat_clock_s_;
+  const double t = now_s - supervisor_.trip_time_s();
   dq_retreat_.setZero();
   if (t < 0.0 || t >= T) return;
   const double v = s.retreat_speed_m_s * 0.5 * (1.0 - std::cos(2.0 * kPi * t / T));

@@ -94,8 +94,9 @@ class HeadFollowController {
   void Initialise(const std::array<TofSample, 7>& tof);
   void Track(double now_s, const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
   void Stop(double now_s, const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
-  /// Joint velocities of the retreat at its clock retreat_clock_s_.
-  void RetreatVelocity(const Eigen::VectorXd& q);
+  /// Joint velocities of the retreat at `now_s` (the joint speed limits may
+  /// clip them afterwards, shortening the distance covered).
+  void RetreatVelocity(double now_s, const Eigen::VectorXd& q);
   void IntegrateAndSaturate();
 
   const models::RobotDescription& arm_;
@@ -124,7 +125,6 @@ class HeadFollowController {
   Eigen::Matrix<double, 6, 1> xi_measured_ = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::VectorXd q_ref_, dq_ref_, dq_stop_from_, b_, dq_retreat_;
   Eigen::Vector3d retreat_direction_P_ = Eigen::Vector3d::Zero();
-  double retreat_clock_s_ = 0.0;
   long joint_limit_hits_ = 0;
   long rejected_samples_ = 0;
   long tested_samples_ = 0;
