@@ -74,6 +74,7 @@ std::vector<std::string> FollowHeadMetrics() {
           "max_contact_force_N",
           "contact_time_s",
           "min_head_distance_mm",
+          "out_of_range_s",
           "trip_time_s",
           "stop_time_s",
           "detect_time_s",
@@ -192,6 +193,7 @@ void ScoreFollowRun(const FollowTraces& tr, const FollowRunFacts& f, const std::
   set("max_contact_force_N", tr.max_contact_force_N);
   set("contact_time_s", tr.contact_time_s);
   set("min_head_distance_mm", 1e3 * tr.min_head_distance_m);
+  set("out_of_range_s", tr.out_of_range_s);
   set("reference_distance_mm", 1e3 * f.reference_distance_m);
   set("tripped", f.tripped ? 1.0 : 0.0);
   set("fault_code", f.fault_code);

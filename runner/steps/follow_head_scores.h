@@ -28,6 +28,9 @@ struct FollowTraces {
   double max_contact_force_N = 0.0;
   double contact_time_s = 0.0;
   double min_head_distance_m = 1e9;  ///< smallest true ToF range while following
+  /// Time a true ToF ray missed the head or saw it beyond the sensor's range
+  /// while the supervisor had not (yet) tripped.
+  double out_of_range_s = 0.0;
   double min_joint_margin_rad = 1e9;
   // The safety event (a disconnection, else the supervisor's trip).
   bool event = false;

@@ -266,6 +266,12 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
       }
     }
     if (tp >= 0.0) {
+      bool out_of_range = false;
+      for (int i = 0; i < 7; ++i) {
+        const double r = sensors.TrueRange(d, i);
+        out_of_range = out_of_range || r < 0.0 || r > sensors.options(i).max_range_m;
+      }
+      if (out_of_range && !controller.supervisor().tripped()) tr.out_of_range_s += dt;
       for (double r : TrueRanges(sensors, d)) {
         if (r < 0.0) continue;
         tr.min_head_distance_m = std::min(tr.min_head_distance_m, r);
