@@ -51,6 +51,9 @@ steps:
     sensors:
       outlier_probability: 0.002
       outlier_mm: [10, 50]
+      # 50 Hz per sensor is an assumption the thesis does not state; seven
+      # VL6180X polled in turn give about 13 Hz (sensors.timing, the default,
+      # used by base/yumi_head_motion.yaml).
       update_rate_hz: 50
       latency_s: 0.008
       range_mm: [0, 150]
