@@ -229,5 +229,39 @@ TEST_F(ControllerLoopTest, ContactBacksThePlatformOffAwayFromTheHead) {
   EXPECT_EQ(controller_.dq_ref().norm(), 0.0);
 }
 
+// Sensors slower than the 250 Hz loop hold each sample for many ticks. A
+// 30 mm outlier of a front sensor held for 14 ticks (18 Hz; 13 Hz holds 19)
+// must stay rejected for all of them: judged again on every tick it would
+// fill more than half of the 25-sample window after 13 ticks and be
+// accepted (a jab of the platform).
+TEST_F(ControllerLoopTest, AHeldOutlierIsJudgedOnceAndStaysRejected) {
+  controller_.Start(q_);
+  double t = 0.0;
+  for (int k = 0; k < 40; ++k, t += 0.004) Tick(t);
+  ASSERT_EQ(controller_.mode(), HeadFollowController::Mode::kTracking);
+  const std::array<double, 7> r = Ranges(chain_.ToolPose(q_), X_BH_);
+  std::array<TofSample, 7> s;
+  // Each sensor delivers every 14 ticks (56 ms, within the 60 ms stale
+  // limit), staggered by 2; sensor 0's sample at tick 0 carries the outlier.
+  std::array<double, 7> stamp{};
+  const long tested_before = controller_.tested_samples();
+  int accepted_x = 0;
+  for (int k = 0; k < 14; ++k, t += 0.004) {
+    for (size_t i = 0; i < 7; ++i) {
+      if (k == 2 * static_cast<int>(i)) stamp[i] = t;
+      if (k == 0 && i > 0) stamp[i] = t - 0.004 * static_cast<double>(14 - 2 * i);
+      s[i] = {r[i] + (i == 0 ? 0.030 : 0.0), Status::kOk, stamp[i]};
+    }
+    controller_.Step(s, t, q_, dq_);
+    dq_ = controller_.dq_ref();
+    q_ = controller_.q_ref();
+    if (controller_.accepted()[0]) ++accepted_x;
+  }
+  EXPECT_EQ(accepted_x, 0);
+  // New poses: tick 0 (sensor 0) and the ticks on which sensors 1-6 came in.
+  EXPECT_EQ(controller_.tested_samples() - tested_before, 6 * 7);
+  EXPECT_EQ(controller_.mode(), HeadFollowController::Mode::kTracking);
+}
+
 }  // namespace
 }  // namespace testbed::control
