@@ -28,6 +28,9 @@ add_library(testbed_runner
   run/progress.cc
   run/scenario_runner.cc
   run/monte_carlo.cc
+  run/study.cc
+  run/study_runner.cc
+  run/partial_result.cc
   report/report.cc
   world/world_feature_types.cc
   world/truth.cc
@@ -38,7 +41,7 @@ add_library(testbed_runner
 target_include_directories(testbed_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_runner PUBLIC
   testbed_sim testbed_render testbed_control testbed_calib testbed_planning
-  ${TESTBED_YAML_TARGET} nlohmann_json::nlohmann_json)
+  ${TESTBED_YAML_TARGET} nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(testbed_runner PRIVATE TESTBED_VERSION="${PROJECT_VERSION}")
 testbed_target_defaults(testbed_runner)
 

@@ -7,8 +7,11 @@
 #include <exception>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
+#include <algorithm>
 
 #include <CLI/CLI.hpp>
 
@@ -60,34 +63,112 @@ int Dump(const std::vector<std::string>& files, const std::vector<std::string>& 
   return kExitPassed;
 }
 
-int Run(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
-        const std::string& out, std::optional<std::uint64_t> seed, std::optional<int> trials,
-        bool render) {
-  std::vector<Scenario> scenarios;
-  if (!LoadAll(files, overrides, &scenarios)) return kExitBadInput;
+struct RunArgs {
+  std::vector<std::string> files;
+  std::vector<std::string> sweeps;
+  std::string out;
+  std::optional<std::uint64_t> seed;
+  std::optional<int> trials;
+  std::optional<int> trial;
+  std::optional<int> point;
+  std::string shard;
+  int jobs = 0;  // 0: every core
+  bool render = true;
+};
+
+// Plans every file's study first (every point loaded and checked), so that a
+// bad sweep value surfaces before anything runs.
+bool PlanAll(const RunArgs& args, const std::vector<std::string>& overrides,
+             std::vector<testbed::runner::Study>* studies) {
+  bool ok = true;
+  for (const std::string& file : args.files) {
+    try {
+      testbed::runner::StudyRequest request{file, overrides, args.sweeps, args.seed, args.trials};
+      testbed::runner::Study study = testbed::runner::PlanStudy(request);
+      testbed::runner::CheckScenarioAgainstModel(study.base);
+      for (const auto& point : study.points) {
+        if (point.scenario.world.model_path != study.base.world.model_path ||
+            point.scenario.robots != study.base.robots) {
+          testbed::runner::CheckScenarioAgainstModel(point.scenario);
+        }
+      }
+      studies->push_back(std::move(study));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+int Run(const RunArgs& args, const std::vector<std::string>& overrides) {
+  testbed::runner::RunOptions base;
+  base.render = args.render;
+  base.threads = args.jobs > 0 ? args.jobs
+                               : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  try {
+    if (!args.shard.empty()) base.shard = testbed::runner::ParseShard(args.shard);
+    if (args.point && !args.trial) throw std::invalid_argument("--point needs --trial K");
+    if (args.trial && base.shard.count > 1)
+      throw std::invalid_argument("--trial reruns one trial alone: it takes no --shard");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  }
+  std::vector<testbed::runner::Study> studies;
+  if (!PlanAll(args, overrides, &studies)) return kExitBadInput;
   int status = kExitPassed;
-  for (const Scenario& s : scenarios) {
-    testbed::runner::RunOptions options;
+  for (const testbed::runner::Study& study : studies) {
+    testbed::runner::RunOptions options = base;
     // One scenario writes into DIR itself; several get DIR/<name>/ each.
     options.out_dir =
-        scenarios.size() == 1 && !out.empty()
-            ? out
-            : (std::filesystem::path(out.empty() ? "renders" : out) / s.name).string();
-    options.seed = seed;
-    options.trials = trials;
-    options.render = render;
+        studies.size() == 1 && !args.out.empty()
+            ? args.out
+            : (std::filesystem::path(args.out.empty() ? "renders" : args.out) / study.base.name)
+                  .string();
+    options.only_trial = args.trial;
+    if (args.trial && !args.point && study.points.size() > 1) {
+      std::fprintf(stderr,
+                   "error: %s: the sweep has %zu points: name the trial's with --point P (the "
+                   "'point' column of trials.csv)\n",
+                   study.request.file.c_str(), study.points.size());
+      return kExitBadInput;
+    }
+    options.only_point = args.point.value_or(0);
     try {
-      const testbed::runner::Report report = testbed::runner::RunScenario(s, options);
-      std::printf("%s  report: %s/report.json\n", report.SummaryTable().c_str(),
-                  options.out_dir.c_str());
+      const testbed::runner::StudyRunResult result = testbed::runner::RunStudy(study, options);
+      std::fputs(result.text.c_str(), stdout);
+      if (result.trials_run > 1) {
+        std::printf("  %d trials on %d threads: %.2f s wall, %.2f s CPU, %.3f trials/s\n",
+                    result.trials_run, options.threads, result.wall_s, result.cpu_s,
+                    result.trials_run / result.wall_s);
+      }
       std::fflush(stdout);
-      if (!report.passed && status == kExitPassed) status = kExitMissed;
+      if (result.kind == testbed::runner::StudyRunResult::Kind::kComplete &&
+          !result.report.passed && status == kExitPassed) {
+        status = kExitMissed;
+      }
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return kExitBadInput;
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "error: %s: run did not complete: %s\n", s.file.c_str(), e.what());
+      std::fprintf(stderr, "error: %s: run did not complete: %s\n", study.request.file.c_str(),
+                   e.what());
       status = kExitBadInput;
     }
   }
   return status;
+}
+
+int Merge(const std::vector<std::string>& dirs, std::string out) {
+  try {
+    const testbed::runner::Report report = testbed::runner::MergeStudy(dirs, &out);
+    std::printf("%s  report: %s/report.json\n", report.SummaryTable().c_str(), out.c_str());
+    return report.passed ? kExitPassed : kExitMissed;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  }
 }
 
 }  // namespace
@@ -104,24 +185,53 @@ int main(int argc, char** argv) {
       "2 bad input or a run that could not complete."};
   app.require_subcommand(1);
 
-  std::vector<std::string> run_files;
-  std::string out;
-  std::optional<std::uint64_t> seed;
-  std::optional<int> trials;
+  RunArgs run_args;
   bool no_render = false;
   CLI::App* run = app.add_subcommand("run",
-                                     "Run scenarios and write DIR/report.json, "
-                                     "DIR/timings.json and DIR/frames/");
-  run->add_option("files", run_files, "Scenario YAML files")->required()->check(CLI::ExistingFile);
-  run->add_option("--out", out,
+                                     "Run scenarios and write DIR/report.json, DIR/trials.csv, "
+                                     "DIR/summary.csv, DIR/timings.json and DIR/frames/");
+  run->add_option("files", run_args.files, "Scenario YAML files")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run->add_option("--out", run_args.out,
                   "Output directory (one scenario: DIR; several: DIR/<scenario>; "
                   "default renders/<scenario>)");
-  run->add_option("--seed", seed, "Override the scenarios' random seed");
-  run->add_option("--trials", trials,
+  run->add_option("--seed", run_args.seed, "Override the scenarios' random seed");
+  run->add_option("--trials", run_args.trials,
                   "Monte Carlo: repeat each scenario N times with new seeded draws and report "
                   "summaries (overrides monte_carlo.trials)")
       ->check(CLI::Range(1, 100000));
+  run->add_option("--sweep", run_args.sweeps,
+                  "Sweep one scalar: key.path=v1,v2,… (as --set addresses it); repeatable, the "
+                  "grid of all sweeps (replaces the scenario's sweep: entry for the same key)")
+      ->allow_extra_args(false)
+      ->take_all();
+  run->add_option("-j,--jobs", run_args.jobs,
+                  "Worker threads for the trials (default: every core); results do not depend "
+                  "on it")
+      ->check(CLI::Range(1, 1024));
+  run->add_option("--shard", run_args.shard,
+                  "Run only shard i of N (i/N, from 0): every N-th trial, into DIR/partial.json "
+                  "for `testbed merge`");
+  run->add_option("--trial", run_args.trial,
+                  "Rerun trial K (the 'trial' column of trials.csv) alone: DIR/trials.csv gets "
+                  "its row, the same bytes")
+      ->check(CLI::Range(0, 100000));
+  run->add_option("--point", run_args.point,
+                  "With --trial: the sweep point (the 'point' column of trials.csv)")
+      ->check(CLI::Range(0, 1000000));
   run->add_flag("--no-render", no_render, "Skip all frame rendering");
+
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  CLI::App* merge = app.add_subcommand(
+      "merge",
+      "Merge the partial results of `run --shard i/N` (one DIR per shard, all N) into the "
+      "report.json, trials.csv and summary.csv one process would have written");
+  merge->add_option("dirs", merge_dirs, "Output directories of the shards")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  merge->add_option("--out", merge_out, "Output directory (default renders/<scenario>)");
 
   std::vector<std::string> validate_files;
   CLI::App* validate = app.add_subcommand("validate", "Only check scenario files");
@@ -154,7 +264,11 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? kExitPassed : kExitBadInput;
   }
-  if (*run) return Run(run_files, overrides, out, seed, trials, !no_render);
+  if (*run) {
+    run_args.render = !no_render;
+    return Run(run_args, overrides);
+  }
+  if (*merge) return Merge(merge_dirs, merge_out);
   if (*dump) return Dump(dump_files, overrides);
   return Validate(validate_files, overrides);
 }

@@ -12,6 +12,7 @@ packages=(
   libosmesa6-dev libpng-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  slurm-wlm munge                       # the Slurm integration test (tests/slurm/) runs a real one
 )
 
 missing=()

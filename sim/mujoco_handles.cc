@@ -6,9 +6,20 @@
 #include <vector>
 
 namespace testbed::sim {
-namespace {
 
-constexpr size_t kMaxKeptWarnings = 20;  // enough to diagnose, bounded for a runaway model
+thread_local MujocoWarningCapture* t_capture = nullptr;
+
+// Hands a warning to the calling thread's innermost capture, if any.
+struct MujocoWarningSink {
+  static void Record(const char* msg) {
+    MujocoWarningCapture* capture = t_capture;
+    if (capture == nullptr) return;
+    if (capture->warnings_.size() < kMaxKeptMujocoWarnings) capture->warnings_.emplace_back(msg);
+    ++capture->count_;
+  }
+};
+
+namespace {
 
 std::atomic<int> g_warning_count{0};
 std::mutex g_warning_mutex;
@@ -20,11 +31,21 @@ void ThrowOnError(const char* msg) { throw MujocoError(std::string("MuJoCo: ") +
 void RecordWarning(const char* msg) {
   std::lock_guard<std::mutex> lock(g_warning_mutex);
   g_last_warning = msg;
-  if (g_warnings.size() < kMaxKeptWarnings) g_warnings.emplace_back(msg);
+  if (g_warnings.size() < kMaxKeptMujocoWarnings) g_warnings.emplace_back(msg);
   ++g_warning_count;
+  MujocoWarningSink::Record(msg);
 }
 
 }  // namespace
+
+MujocoWarningCapture::MujocoWarningCapture() : outer_(t_capture) { t_capture = this; }
+
+MujocoWarningCapture::~MujocoWarningCapture() { t_capture = outer_; }
+
+std::mutex& MujocoLoadMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
 
 void InstallMujocoErrorHandlers() {
   static std::once_flag once;
@@ -59,7 +80,11 @@ MjModelPtr LoadModel(const std::string& mjcf_path) {
     throw MujocoError("model file not found: " + mjcf_path);
   }
   char error[1024] = "";
-  mjModel* m = mj_loadXML(mjcf_path.c_str(), nullptr, error, sizeof(error));
+  mjModel* m = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(MujocoLoadMutex());
+    m = mj_loadXML(mjcf_path.c_str(), nullptr, error, sizeof(error));
+  }
   if (m == nullptr) {
     throw MujocoError("cannot load " + mjcf_path + ": " + error);
   }

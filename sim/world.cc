@@ -6,6 +6,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <mutex>
 #include <stdexcept>
 
 namespace testbed::sim {
@@ -35,7 +36,11 @@ MjModelPtr LoadWithObjects(const World::Options& options) {
   std::memcpy(vfs.filedata[file], xml.data(), xml.size());
   const std::string path = (scene.parent_path() / composed_name).string();
   char error[1024] = "";
-  mjModel* m = mj_loadXML(path.c_str(), &vfs, error, sizeof(error));
+  mjModel* m = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(MujocoLoadMutex());
+    m = mj_loadXML(path.c_str(), &vfs, error, sizeof(error));
+  }
   mj_deleteVFS(&vfs);
   if (m == nullptr) {
     throw MujocoError("cannot load " + options.mjcf_path +

@@ -47,3 +47,10 @@ foreach(scenario ${scenario_files})
                    ${scenario})
   set_tests_properties(scenario_${scenario_name} PROPERTIES LABELS scenario TIMEOUT 900)
 endforeach()
+
+# scripts/slurm/ on a real single-node Slurm started by the test itself
+# (slurm-wlm and munge from scripts/install_deps.sh). Label "slurm".
+add_test(NAME slurm_study
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_study_test.sh $<TARGET_FILE:testbed>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_study PROPERTIES LABELS slurm TIMEOUT 900 SKIP_RETURN_CODE 77)

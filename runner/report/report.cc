@@ -54,6 +54,67 @@ std::string Table::ToText() const {
   return os.str();
 }
 
+namespace {
+
+nlohmann::ordered_json MetricsJson(const std::map<std::string, double>& metrics) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& [name, value] : metrics) j[name] = value;
+  return j;
+}
+
+nlohmann::ordered_json ExpectationsJson(const std::vector<ExpectationResult>& expectations) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::array();
+  for (const ExpectationResult& e : expectations) {
+    nlohmann::ordered_json x;
+    x["metric"] = e.metric;
+    if (!e.judged.empty() && e.judged != e.metric) x["judged_on"] = e.judged;
+    if (e.min) x["min"] = *e.min;
+    if (e.max) x["max"] = *e.max;
+    x["value"] = e.value ? nlohmann::ordered_json(*e.value) : nlohmann::ordered_json(nullptr);
+    x["passed"] = e.passed;
+    j.push_back(x);
+  }
+  return j;
+}
+
+// The metric rows of the table with their verdicts; an expectation whose
+// metric was not produced gets a row of its own, so that a failure always
+// shows where it is.
+void MetricRows(const std::map<std::string, double>& metrics,
+                const std::vector<ExpectationResult>& expectations, std::ostringstream& os) {
+  size_t width = 6;
+  for (const auto& [name, value] : metrics) width = std::max(width, name.size());
+  for (const ExpectationResult& e : expectations) width = std::max(width, e.metric.size());
+  char line[512];
+  std::snprintf(line, sizeof(line), "  %-*s %14s  %-18s %s\n", static_cast<int>(width), "metric",
+                "value", "expected", "verdict");
+  os << line;
+  auto judged_name = [](const ExpectationResult& e) {
+    return e.judged.empty() ? e.metric : e.judged;
+  };
+  for (const auto& [name, value] : metrics) {
+    std::vector<const ExpectationResult*> on_this;
+    for (const ExpectationResult& x : expectations) {
+      if (x.value && judged_name(x) == name) on_this.push_back(&x);
+    }
+    if (on_this.empty()) on_this.push_back(nullptr);
+    for (const ExpectationResult* e : on_this) {
+      std::snprintf(line, sizeof(line), "  %-*s %14s  %-18s %s\n", static_cast<int>(width),
+                    name.c_str(), FormatValue(value).c_str(), e ? Bound(*e).c_str() : "",
+                    e ? (e->passed ? "ok" : "MISSED") : "");
+      os << line;
+    }
+  }
+  for (const ExpectationResult& e : expectations) {
+    if (e.value) continue;
+    std::snprintf(line, sizeof(line), "  %-*s %14s  %-18s %s\n", static_cast<int>(width),
+                  e.metric.c_str(), "-", Bound(e).c_str(), "MISSED (not produced)");
+    os << line;
+  }
+}
+
+}  // namespace
+
 std::string Report::ToJson() const {
   nlohmann::ordered_json j;
   j["scenario"] = scenario;
@@ -61,17 +122,23 @@ std::string Report::ToJson() const {
   j["seed"] = seed;
   j["trials"] = trials;
   j["versions"] = versions;
-  j["metrics"] = nlohmann::ordered_json::object();
-  for (const auto& [name, value] : metrics) j["metrics"][name] = value;
-  j["expectations"] = nlohmann::ordered_json::array();
-  for (const ExpectationResult& e : expectations) {
-    nlohmann::ordered_json x;
-    x["metric"] = e.metric;
-    if (e.min) x["min"] = *e.min;
-    if (e.max) x["max"] = *e.max;
-    x["value"] = e.value ? nlohmann::ordered_json(*e.value) : nlohmann::ordered_json(nullptr);
-    x["passed"] = e.passed;
-    j["expectations"].push_back(x);
+  if (points.empty()) {
+    j["metrics"] = MetricsJson(metrics);
+    j["expectations"] = ExpectationsJson(expectations);
+  } else {
+    j["sweep"] = sweep_keys;
+    j["points"] = nlohmann::ordered_json::array();
+    for (size_t p = 0; p < points.size(); ++p) {
+      nlohmann::ordered_json x;
+      x["point"] = p;
+      x["values"] = nlohmann::ordered_json::object();
+      for (size_t k = 0; k < sweep_keys.size(); ++k)
+        x["values"][sweep_keys[k]] = points[p].values[k];
+      x["metrics"] = MetricsJson(points[p].metrics);
+      x["expectations"] = ExpectationsJson(points[p].expectations);
+      x["passed"] = points[p].passed;
+      j["points"].push_back(x);
+    }
   }
   j["tables"] = nlohmann::ordered_json::array();
   for (const Table& t : tables) {
@@ -89,24 +156,17 @@ std::string Report::ToJson() const {
 std::string Report::SummaryTable() const {
   std::ostringstream os;
   for (const Table& t : tables) os << t.ToText() << "\n";
-  size_t width = 6;
-  for (const auto& [name, value] : metrics) width = std::max(width, name.size());
   os << "scenario " << scenario << " (seed " << seed;
   if (trials > 1) os << ", " << trials << " Monte Carlo trials";
+  if (!points.empty()) os << ", " << points.size() << " sweep points";
   os << "): " << (passed ? "PASSED" : "FAILED") << "\n";
-  char line[512];
-  std::snprintf(line, sizeof(line), "  %-*s %14s  %-18s %s\n", static_cast<int>(width), "metric",
-                "value", "expected", "verdict");
-  os << line;
-  for (const auto& [name, value] : metrics) {
-    const ExpectationResult* e = nullptr;
-    for (const ExpectationResult& x : expectations) {
-      if (x.metric == name) e = &x;
-    }
-    std::snprintf(line, sizeof(line), "  %-*s %14s  %-18s %s\n", static_cast<int>(width),
-                  name.c_str(), FormatValue(value).c_str(), e ? Bound(*e).c_str() : "",
-                  e ? (e->passed ? "ok" : "MISSED") : "");
-    os << line;
+  if (points.empty()) MetricRows(metrics, expectations, os);
+  for (size_t p = 0; p < points.size(); ++p) {
+    os << "point " << p << " (";
+    for (size_t k = 0; k < sweep_keys.size(); ++k)
+      os << (k == 0 ? "" : ", ") << sweep_keys[k] << "=" << points[p].values[k];
+    os << "): " << (points[p].passed ? "PASSED" : "FAILED") << "\n";
+    MetricRows(points[p].metrics, points[p].expectations, os);
   }
   if (mujoco_warning_count > 0) {
     os << "  WARNING: MuJoCo warned " << mujoco_warning_count

@@ -13,6 +13,9 @@ namespace testbed::runner {
 
 struct ExpectationResult {
   std::string metric;
+  /// The metric the verdict was made on: `metric`, or under Monte Carlo
+  /// `metric`.mean for a plain metric name.
+  std::string judged;
   std::optional<double> min;
   std::optional<double> max;
   std::optional<double> value;  ///< nullopt if the metric was not produced
@@ -29,6 +32,14 @@ struct Table {
   std::string ToText() const;
 };
 
+/// One point of a sweep: its values and its verdicts.
+struct PointReport {
+  std::vector<std::string> values;  ///< one per Report::sweep_keys entry
+  std::map<std::string, double> metrics;
+  std::vector<ExpectationResult> expectations;
+  bool passed = false;
+};
+
 struct Report {
   std::string scenario;
   std::string description;
@@ -37,6 +48,10 @@ struct Report {
   std::map<std::string, std::string> versions;
   std::map<std::string, double> metrics;  ///< sorted: stable output
   std::vector<ExpectationResult> expectations;
+  /// A sweep: its key paths and one entry per point (then `metrics` and
+  /// `expectations` above are empty).
+  std::vector<std::string> sweep_keys;
+  std::vector<PointReport> points;
   std::vector<Table> tables;
   /// MuJoCo's warnings during the run (unstable simulation, full contact
   /// buffers, bad inertia): how many, and the first ones' texts. A result

@@ -15,6 +15,20 @@ double Percentile(std::vector<double> v, double p) {
   return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
+double Mean(const std::vector<double>& v) {
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return sum / static_cast<double>(v.size());
+}
+
+// Unbiased (n − 1) sample covariance of two equally long series.
+double SampleCovariance(const std::vector<double>& a, const std::vector<double>& b) {
+  const double ma = Mean(a), mb = Mean(b);
+  double sum = 0.0;
+  for (size_t i = 0; i < a.size(); ++i) sum += (a[i] - ma) * (b[i] - mb);
+  return sum / static_cast<double>(a.size() - 1);
+}
+
 }  // namespace
 
 std::uint64_t TrialSeed(std::uint64_t seed, int trial) {
@@ -31,38 +45,62 @@ const std::vector<std::string>& SummarySuffixes() {
 
 void MonteCarloSummary::AddTrial(
     const std::map<std::string, double>& metrics,
-    const std::map<std::string, RunContext::EstimationRecord>& estimations) {
+    const std::map<std::string, RunContext::EstimationRecord>& estimations,
+    const std::map<std::string, RunContext::RatioSample>& ratios) {
   ++trials_;
   for (const auto& [name, value] : metrics) values_[name].push_back(value);
   for (const auto& [step, record] : estimations) {
-    Moments& m = estimations_[step];
-    if (m.count == 0) {
-      m.sum_squared_error = Eigen::VectorXd::Zero(record.errors.size());
-      m.sum_crlb = Eigen::VectorXd::Zero(record.errors.size());
-    }
-    m.sum_squared_error += record.errors.cwiseAbs2();
-    m.sum_crlb += record.crlb_variances;
-    ++m.count;
+    Whitened& w = estimations_[step];
+    w.parameters = record.errors.size();
+    w.sums.push_back((record.errors.array().square() / record.crlb_variances.array()).sum());
   }
+  for (const auto& [name, sample] : ratios) ratios_[name].push_back(sample);
 }
 
 std::map<std::string, double> MonteCarloSummary::Metrics() const {
+  constexpr double kZ95 = 1.959963984540054;  // two-sided 95 % normal quantile
   std::map<std::string, double> out;
   for (const auto& [name, v] : values_) {
     if (static_cast<int>(v.size()) != trials_) continue;  // not produced by every trial
-    double mean = 0.0;
-    for (double x : v) mean += x;
-    mean /= static_cast<double>(v.size());
-    out[name + ".mean"] = mean;
+    out[name + ".mean"] = Mean(v);
     out[name + ".p05"] = Percentile(v, 0.05);
     out[name + ".p50"] = Percentile(v, 0.50);
     out[name + ".p95"] = Percentile(v, 0.95);
     out[name + ".max"] = *std::max_element(v.begin(), v.end());
   }
-  for (const auto& [step, m] : estimations_) {
-    // An efficient (unbiased, CRLB-attaining) estimator gives 1.
-    out[step + ".efficiency"] = m.sum_crlb.sum() / m.sum_squared_error.sum();
-    out[step + ".trials"] = m.count;
+  for (const auto& [step, w] : estimations_) {
+    const double n = static_cast<double>(w.sums.size());
+    const double p = static_cast<double>(w.parameters);
+    const double mean = Mean(w.sums);
+    // Spread of the mean of the per-trial sums; one trial: that of χ²_p.
+    const double se =
+        w.sums.size() > 1 ? std::sqrt(SampleCovariance(w.sums, w.sums) / n) : std::sqrt(2.0 * p);
+    out[step + ".efficiency"] = p / mean;
+    out[step + ".efficiency_ci95_low"] = p / (mean + kZ95 * se);
+    out[step + ".efficiency_ci95_high"] = p / std::max(mean - kZ95 * se, 1e-3 * mean);
+    out[step + ".trials"] = n;
+  }
+  for (const auto& [name, samples] : ratios_) {
+    if (static_cast<int>(samples.size()) != trials_) continue;
+    std::vector<double> a, b;
+    for (const RunContext::RatioSample& s : samples) {
+      a.push_back(s.numerator_ms);
+      b.push_back(s.denominator_ms);
+    }
+    const double ma = Mean(a), mb = Mean(b);
+    const double ratio = std::sqrt(ma / mb);
+    out[name] = ratio;
+    if (samples.size() < 2) continue;
+    // Delta method: var(log(ā / b̄)) ≈ (s_a²/ā² + s_b²/b̄² − 2 s_ab/(ā b̄)) / n;
+    // the ratio of RMS is the square root, so half the log.
+    const double n = static_cast<double>(samples.size());
+    const double var_log =
+        (SampleCovariance(a, a) / (ma * ma) + SampleCovariance(b, b) / (mb * mb) -
+         2.0 * SampleCovariance(a, b) / (ma * mb)) /
+        n;
+    const double half_width = 0.5 * kZ95 * std::sqrt(std::max(var_log, 0.0));
+    out[name + "_ci95_low"] = ratio * std::exp(-half_width);
+    out[name + "_ci95_high"] = ratio * std::exp(half_width);
   }
   return out;
 }

@@ -77,6 +77,20 @@ class RunContext {
   }
   const std::map<std::string, EstimationRecord>& estimations() const { return estimations_; }
 
+  /// One trial's share of a pooled ratio of RMS values: the numerator's and
+  /// the denominator's mean square. Under Monte Carlo the summary reports
+  /// <step>.pooled_<name> = sqrt(Σ numerator / Σ denominator) with a 95 %
+  /// interval (pooled_<name>_ci95_low / _high).
+  struct RatioSample {
+    double numerator_ms = 0.0;
+    double denominator_ms = 0.0;
+  };
+  void RecordRatio(const std::string& step, const std::string& name, RatioSample sample) {
+    ratios_[step + ".pooled_" + name] = sample;
+  }
+  /// Keyed by the pooled metric's name, <step>.pooled_<name>.
+  const std::map<std::string, RatioSample>& ratios() const { return ratios_; }
+
   /// Results a step hands to later steps (a calibrated model, a planned
   /// path), keyed by the producing step's name.
   template <class T>
@@ -117,6 +131,7 @@ class RunContext {
   std::map<std::string, double> metrics_;
   std::vector<Table> tables_;
   std::map<std::string, EstimationRecord> estimations_;
+  std::map<std::string, RatioSample> ratios_;
   std::map<std::string, std::any> artifacts_;
 };
 

@@ -1,36 +1,22 @@
 #include "runner/run/scenario_runner.h"
 
 #include <chrono>
+#include <ctime>
 #include <filesystem>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
-#include "runner/run/frame_recorder.h"
-#include "runner/run/monte_carlo.h"
-#include "runner/run/progress.h"
-#include "runner/run/run_context.h"
+#include "runner/run/partial_result.h"
 #include "sim/mujoco_handles.h"
 #include "sim/world.h"
 
 namespace testbed::runner {
 namespace {
 
-std::vector<ExpectationResult> Evaluate(const Scenario& scenario,
-                                        const std::map<std::string, double>& metrics) {
-  std::vector<ExpectationResult> results;
-  for (const Expectation& e : scenario.expectations) {
-    ExpectationResult r{e.metric, e.min, e.max, std::nullopt, false};
-    // Under --trials a plain metric name is judged on its Monte Carlo mean.
-    auto it = metrics.find(e.metric);
-    if (it == metrics.end()) it = metrics.find(e.metric + ".mean");
-    if (it != metrics.end()) {
-      r.value = it->second;
-      r.passed = (!e.min || it->second >= *e.min) && (!e.max || it->second <= *e.max);
-    }
-    results.push_back(r);
-  }
-  return results;
-}
+namespace fs = std::filesystem;
+
+double CpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 }  // namespace
 
@@ -48,79 +34,79 @@ void CheckScenarioAgainstModel(const Scenario& scenario) {
   }
 }
 
-Report RunScenario(const Scenario& scenario, const RunOptions& options) {
-  namespace fs = std::filesystem;
+StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
   const fs::path out(options.out_dir);
-  fs::create_directories(out);
-  fs::remove(out / "report.json");
-  if (options.render) fs::remove_all(out / "frames");
+  StudyRunOptions run;
+  run.out_dir = options.out_dir;
+  run.render = options.render;
+  run.threads = options.threads;
+  run.show_progress = options.show_progress;
+  run.shard = options.shard;
+  run.only_trial = options.only_trial;
+  run.only_point = options.only_point;
+  const std::vector<int> jobs = SelectJobs(study, run);
 
-  const std::uint64_t seed = options.seed.value_or(scenario.seed);
-  const int trials = options.trials.value_or(scenario.monte_carlo_trials);
-  FrameRecorder recorder((out / "frames").string());
-  Progress progress(options.show_progress);
-  MonteCarloSummary summary;
-  std::map<std::string, double> metrics;
-  std::vector<Table> tables;
+  fs::create_directories(out);
+  for (const char* stale : {"report.json", "trials.csv", "summary.csv", "partial.json"})
+    fs::remove(out / stale);
+
+  const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = CpuSeconds();
+  const std::vector<TrialResult> results = RunJobs(study, jobs, run);
+  StudyRunResult result;
+  result.trials_run = static_cast<int>(results.size());
+
+  const std::string where = options.out_dir;
+  if (options.only_trial) {
+    result.kind = StudyRunResult::Kind::kSingleTrial;
+    const std::string csv = TrialsCsv(study, results);
+    WriteFileAtomically((out / "trials.csv").string(), csv);
+    result.text = "trial " + std::to_string(*options.only_trial) + " of point " +
+                  std::to_string(options.only_point) + " (seed " +
+                  std::to_string(results.front().seed) + ") rerun alone: " + where +
+                  "/trials.csv\n" + csv;
+  } else if (options.shard.count > 1) {
+    result.kind = StudyRunResult::Kind::kShard;
+    WriteFileAtomically((out / "partial.json").string(),
+                        PartialJson(study, options.shard, results));
+    result.text = "shard " + std::to_string(options.shard.index) + "/" +
+                  std::to_string(options.shard.count) + ": " + std::to_string(results.size()) +
+                  " of " + std::to_string(study.jobs()) + " trials, partial result: " + where +
+                  "/partial.json\n";
+  } else {
+    StudyOutputs outputs = Summarize(study, results);
+    WriteStudyOutputs(options.out_dir, outputs);
+    result.report = std::move(outputs.report);
+    result.text = result.report.SummaryTable() + "  report: " + where + "/report.json\n";
+  }
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.cpu_s = CpuSeconds() - cpu_start;
 
   nlohmann::ordered_json timings;
-  timings["scenario"] = scenario.name;
-  const auto start = std::chrono::steady_clock::now();
-  sim::ResetMujocoWarnings();
-  for (int trial = 0; trial < trials; ++trial) {
-    // A single run uses the seed itself; Monte Carlo trials derive theirs.
-    // Only the first trial renders and keeps its tables.
-    const std::uint64_t trial_seed = trials == 1 ? seed : TrialSeed(seed, trial);
-    RunContext context(scenario, trial_seed, options.render && trial == 0 ? &recorder : nullptr);
-    // Files steps write (an exported model) come from the first trial only.
-    if (trial == 0) context.set_output_dir(options.out_dir);
-    for (size_t i = 0; i < scenario.steps.size(); ++i) {
-      const StepSpec& step = scenario.steps[i];
-      const int index = static_cast<int>(i);
-      const int count = static_cast<int>(scenario.steps.size());
-      const std::string label = trials == 1
-                                    ? scenario.name
-                                    : scenario.name + " trial " + std::to_string(trial + 1) + "/" +
-                                          std::to_string(trials);
-      context.report_progress = [&](double f) {
-        progress.Update(label, index, count, step.name, f);
-      };
-      const auto step_start = std::chrono::steady_clock::now();
-      step.step->Run(step.name, context);
-      if (trial == 0) {
-        timings["steps"][step.name + "_s"] =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
-      }
-    }
-    if (trial == 0) {
-      metrics = context.metrics();
-      tables = context.tables();
-    }
-    summary.AddTrial(context.metrics(), context.estimations());
+  timings["scenario"] = study.base.name;
+  if (!results.empty()) {
+    for (const auto& [step, seconds] : results.front().step_seconds)
+      timings["steps"][step + "_s"] = seconds;
   }
-  recorder.Finish();
-  progress.Done();
-  timings["frames"] = recorder.frames_captured();
-  timings["total_s"] =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  Report report;
-  report.scenario = scenario.name;
-  report.description = scenario.description;
-  report.seed = seed;
-  report.trials = trials;
-  report.versions = BuildVersions();
-  report.metrics = trials == 1 ? metrics : summary.Metrics();
-  report.tables = tables;
-  report.mujoco_warning_count = sim::MujocoWarningCount();
-  report.mujoco_warnings = sim::MujocoWarnings();
-  report.expectations = Evaluate(scenario, report.metrics);
-  report.passed = true;
-  for (const ExpectationResult& e : report.expectations) report.passed = report.passed && e.passed;
-
+  timings["threads"] = options.threads;
+  timings["trials"] = result.trials_run;
+  timings["total_s"] = result.wall_s;
+  timings["cpu_s"] = result.cpu_s;
+  timings["trials_per_s"] = result.trials_run / result.wall_s;
   WriteFileAtomically((out / "timings.json").string(), timings.dump(2) + "\n");
-  WriteFileAtomically((out / "report.json").string(), report.ToJson());
-  return report;
+  return result;
+}
+
+Report MergeStudy(const std::vector<std::string>& dirs, std::string* out_dir) {
+  std::vector<Partial> partials;
+  for (const std::string& dir : dirs) partials.push_back(ReadPartial(dir));
+  Study study;
+  const std::vector<TrialResult> results = MergePartials(partials, &study);
+  if (out_dir->empty()) *out_dir = (fs::path("renders") / study.base.name).string();
+  fs::create_directories(*out_dir);
+  StudyOutputs outputs = Summarize(study, results);
+  WriteStudyOutputs(*out_dir, outputs);
+  return outputs.report;
 }
 
 }  // namespace testbed::runner

@@ -1,30 +1,55 @@
 #pragma once
-// Runs one validated scenario end to end: world, steps, expectations, report.
+// Runs a study end to end — every point of its sweep, every trial — and
+// writes its outputs: the whole study (report.json, trials.csv,
+// summary.csv), one shard of it (partial.json) or one trial (trials.csv).
 
 #include <cstdint>
 #include <optional>
 #include <string>
 
 #include "runner/report/report.h"
+#include "runner/run/study.h"
+#include "runner/run/study_runner.h"
 #include "runner/scenario/scenario.h"
 
 namespace testbed::runner {
 
 struct RunOptions {
-  std::string out_dir;                ///< report.json, timings.json, frames/
-  std::optional<std::uint64_t> seed;  ///< overrides the scenario's seed
-  bool render = true;                 ///< false: skip every render block
-  std::optional<int> trials;          ///< overrides the scenario's monte_carlo.trials
-  bool show_progress = true;          ///< on a terminal only
+  std::string out_dir;            ///< report.json, trials.csv, summary.csv, timings.json, frames/
+  bool render = true;             ///< false: skip every render block
+  bool show_progress = true;      ///< on a terminal only
+  int threads = 1;                ///< -j: worker threads
+  Shard shard;                    ///< --shard i/N (count 1: the whole study)
+  std::optional<int> only_trial;  ///< --trial K
+  int only_point = 0;             ///< --point P
+};
+
+/// What RunStudy did.
+struct StudyRunResult {
+  enum class Kind { kComplete, kShard, kSingleTrial };
+  Kind kind = Kind::kComplete;
+  Report report;     ///< kComplete only
+  std::string text;  ///< what to print: the report's table, or what was written
+  int trials_run = 0;
+  double wall_s = 0.0;
+  double cpu_s = 0.0;  ///< process CPU time, all threads
 };
 
 /// Checks what LoadScenario cannot: the model loads and holds every robot the
 /// scenario names. Throws std::runtime_error (or MujocoError) with the reason.
 void CheckScenarioAgainstModel(const Scenario& scenario);
 
-/// Runs the scenario and writes DIR/report.json (atomically), DIR/timings.json
-/// and DIR/frames/. Throws on a run that cannot complete; no report.json is
-/// left behind then (a stale one from an earlier run is removed first).
-Report RunScenario(const Scenario& scenario, const RunOptions& options);
+/// Runs the study (or the shard or trial the options select) and writes its
+/// outputs into options.out_dir (atomically; stale outputs are removed
+/// first, so that a run that cannot complete leaves no report.json behind).
+/// Throws on a run that cannot complete, std::invalid_argument for a trial,
+/// point or shard that does not exist.
+StudyRunResult RunStudy(const Study& study, const RunOptions& options);
+
+/// Merges the partial results in `dirs` into `*out_dir` (empty: the default
+/// of `run`, renders/<scenario>, set on return): the report.json, trials.csv
+/// and summary.csv one process would have written, byte for byte. Throws
+/// std::invalid_argument for partials that do not make one complete study.
+Report MergeStudy(const std::vector<std::string>& dirs, std::string* out_dir);
 
 }  // namespace testbed::runner

@@ -62,12 +62,22 @@ struct WorldSpec {
   std::vector<std::string> sensor_names;
 };
 
+/// One axis of a study grid: a scalar of the scenario, by key path (as
+/// `--set` addresses it), and the values it takes (YAML texts).
+struct SweepAxis {
+  std::string key;
+  std::vector<std::string> values;
+};
+
 struct Scenario {
   std::string file;  ///< the scenario file as given
   std::string name;
   std::string description;
   std::uint64_t seed = 0;
   int monte_carlo_trials = 1;  ///< `monte_carlo: {trials: N}`
+  /// `sweep: {key.path: [v1, v2, …], …}`: the grid a study runs, first key
+  /// outermost. Empty: one point, the scenario itself.
+  std::vector<SweepAxis> sweep;
   std::vector<std::string> robots;
   /// Descriptions the scenario loads in place of the bundled ones
   /// (`robots: [{name, description: file}]`), by robot name.

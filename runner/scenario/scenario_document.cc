@@ -175,8 +175,8 @@ bool IsIndex(const std::string& s) {
          std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
-void ApplyOverride(ScenarioDocument* doc, const std::string& option) {
-  const std::string label = "--set " + option;
+void ApplyOverride(ScenarioDocument* doc, const std::string& option, const std::string& kind) {
+  const std::string label = kind + " " + option;
   const Source source{label, fs::current_path().string(), false};
   auto fail = [&](const std::string& path, const std::string& message) {
     throw ScenarioError({label, 0, 0}, path, message);
@@ -192,6 +192,13 @@ void ApplyOverride(ScenarioDocument* doc, const std::string& option) {
   } catch (const YAML::Exception& e) {
     fail(key_path, "the value is not valid YAML: " + e.msg);
   }
+  // A sweep point sets single values: it may not replace a map or a list.
+  auto check_scalar = [&](const YAML::Node& existing, const std::string& at) {
+    if (kind == "sweep" && existing && (existing.IsMap() || existing.IsSequence())) {
+      fail(at, std::string("a sweep sets single values, but this is a ") +
+                   (existing.IsMap() ? "map" : "list"));
+    }
+  };
   const std::vector<std::string> parts = SplitPath(key_path);
   YAML::Node node = doc->root;
   std::string path;
@@ -212,6 +219,7 @@ void ApplyOverride(ScenarioDocument* doc, const std::string& option) {
       }
       path = ItemPath(path, static_cast<size_t>(index));
       if (last) {
+        check_scalar(node[static_cast<size_t>(index)], path);
         node[static_cast<size_t>(index)] = value;
       } else {
         node.reset(node[static_cast<size_t>(index)]);
@@ -219,6 +227,7 @@ void ApplyOverride(ScenarioDocument* doc, const std::string& option) {
     } else if (node.IsMap() || node.IsNull()) {
       path = ChildPath(path, part);
       if (last) {
+        check_scalar(static_cast<const YAML::Node&>(node)[part], path);
         node[part] = value;
       } else {
         if (!static_cast<const YAML::Node&>(node)[part])
@@ -235,13 +244,15 @@ void ApplyOverride(ScenarioDocument* doc, const std::string& option) {
 }  // namespace
 
 ScenarioDocument LoadScenarioDocument(const std::string& file,
-                                      const std::vector<std::string>& overrides) {
+                                      const std::vector<std::string>& overrides,
+                                      const std::vector<std::string>& point) {
   std::vector<std::string> chain = {fs::weakly_canonical(file).string()};
   ScenarioDocument doc = LoadWithBases(file, &chain);
   if (!doc.root.IsMap()) {
     throw ScenarioError({file, 1, 1}, "", "expected a map of keys at the top of a scenario");
   }
-  for (const std::string& option : overrides) ApplyOverride(&doc, option);
+  for (const std::string& option : overrides) ApplyOverride(&doc, option, "--set");
+  for (const std::string& option : point) ApplyOverride(&doc, option, "sweep");
   return doc;
 }
 

@@ -36,9 +36,11 @@ struct ScenarioDocument {
 
 /// Reads `file` and what it extends, then applies `overrides`
 /// ("key.path=value"). Throws ScenarioError naming the file (or the option),
-/// line, key and what was expected.
+/// line, key and what was expected. `point` are further overrides, one sweep
+/// point's values, labelled "sweep key.path=value" in messages.
 ScenarioDocument LoadScenarioDocument(const std::string& file,
-                                      const std::vector<std::string>& overrides = {});
+                                      const std::vector<std::string>& overrides = {},
+                                      const std::vector<std::string>& point = {});
 
 /// The document as YAML text (block style where the file had it); the same
 /// document always gives the same bytes.

@@ -132,8 +132,29 @@ Expectation ParseBounds(const std::string& metric, const YamlValue& value) {
   return e;
 }
 
+// Metrics only a Monte Carlo summary has: <step>.efficiency (with its
+// interval), <step>.trials and <step>.pooled_<metric> (with its interval)
+// for a metric the step produces.
+bool IsMonteCarloOnlyMetric(const StepTypeInfo& info, const std::string& name) {
+  if (name == "efficiency" || name == "efficiency_ci95_low" || name == "efficiency_ci95_high" ||
+      name == "trials") {
+    return true;
+  }
+  const std::string pooled = "pooled_";
+  if (name.rfind(pooled, 0) != 0) return false;
+  std::string base = name.substr(pooled.size());
+  for (const std::string suffix : {"_ci95_low", "_ci95_high"}) {
+    if (base.size() > suffix.size() &&
+        base.compare(base.size() - suffix.size(), suffix.size(), suffix) == 0) {
+      base.resize(base.size() - suffix.size());
+      break;
+    }
+  }
+  return StepProducesMetric(info, base);
+}
+
 // A metric name is <step>.<metric>; under Monte Carlo it is
-// <step>.<metric>.<summary> or <step>.efficiency / <step>.trials.
+// <step>.<metric>.<summary> or a Monte-Carlo-only metric (above).
 Expectation ParseExpectation(const YamlValue& key, const YamlValue& value,
                              const Scenario& scenario) {
   const std::string metric = key.node().Scalar();
@@ -148,22 +169,20 @@ Expectation ParseExpectation(const YamlValue& key, const YamlValue& value,
   const StepTypeInfo& info = *FindStepType(step->type);
   std::string name = metric.substr(dot + 1);
   const bool monte_carlo = scenario.monte_carlo_trials > 1;
-  std::string suffix;
-  if (monte_carlo && name != "efficiency" && name != "trials") {
+  const bool mc_only = monte_carlo && IsMonteCarloOnlyMetric(info, name);
+  if (monte_carlo && !mc_only) {
     const size_t last = name.rfind('.');
     const auto& suffixes = SummarySuffixes();
-    suffix = last == std::string::npos ? "" : name.substr(last + 1);
+    const std::string suffix = last == std::string::npos ? "" : name.substr(last + 1);
     if (std::find(suffixes.begin(), suffixes.end(), suffix) == suffixes.end()) {
       std::string known;
       for (const std::string& s : suffixes) known += (known.empty() ? "" : ", ") + s;
       key.Fail("under monte_carlo a metric needs a summary suffix (" + known +
-               ") or is <step>.efficiency, got '" + metric + "'");
+               ") or is <step>.efficiency or <step>.pooled_<metric>, got '" + metric + "'");
     }
     name = name.substr(0, last);
   }
-  const bool known =
-      (monte_carlo && (name == "efficiency" || name == "trials")) || StepProducesMetric(info, name);
-  if (!known) {
+  if (!mc_only && !StepProducesMetric(info, name)) {
     std::string list;
     for (const std::string& m : info.metrics) list += (list.empty() ? "" : ", ") + m;
     key.Fail("step '" + step_name + "' (" + step->type + ") has no metric '" + name +
@@ -172,14 +191,44 @@ Expectation ParseExpectation(const YamlValue& key, const YamlValue& value,
   return ParseBounds(metric, value);
 }
 
+// `sweep:` is a map of key paths to non-empty lists of scalars. Whether a
+// path names a value of the scenario, and each value has its type, is
+// checked when the points are loaded (the values applied as overrides).
+std::vector<SweepAxis> ParseSweep(const YamlValue& value) {
+  if (!value.IsMap() || value.node().size() == 0) {
+    value.Fail(
+        "expected a map of key paths to lists of values, e.g. "
+        "{steps.calibration.poses: [10, 20, 50]}");
+  }
+  std::vector<SweepAxis> axes;
+  for (const auto& entry : value.node()) {
+    SweepAxis axis;
+    axis.key = entry.first.Scalar();
+    const YamlValue values = value.Child(entry.second, ChildPath(value.key_path(), axis.key));
+    if (axis.key == "sweep" || axis.key.rfind("sweep.", 0) == 0) {
+      values.Fail("a sweep cannot sweep itself");
+    }
+    if (!values.IsSequence() || values.node().size() == 0) {
+      values.Fail("expected a non-empty list of values");
+    }
+    for (const YamlValue& v : values.AsSequence()) {
+      if (!v.node().IsScalar()) v.Fail("a sweep value must be a single value (a scalar)");
+      axis.values.push_back(v.node().Scalar());
+    }
+    axes.push_back(std::move(axis));
+  }
+  return axes;
+}
+
 }  // namespace
 
-Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
-  const ScenarioDocument doc = LoadScenarioDocument(path, overrides);
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides,
+                      const std::vector<std::string>& point) {
+  const ScenarioDocument doc = LoadScenarioDocument(path, overrides, point);
   const YamlValue document = doc.Root();
   MapReader r(document);
-  r.AcceptOnly(
-      {"name", "description", "seed", "monte_carlo", "robots", "world", "steps", "expect"});
+  r.AcceptOnly({"name", "description", "seed", "monte_carlo", "sweep", "robots", "world", "steps",
+                "expect"});
   Scenario s;
   s.file = path;
   s.name = ReadIdentifier(r.Required("name"), "a scenario name");
@@ -193,6 +242,8 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
         static_cast<int>(m.Required("trials").AsInteger(Range::Between(1, 100000)));
     m.Finish();
   }
+
+  if (auto sweep = r.Optional("sweep")) s.sweep = ParseSweep(*sweep);
 
   ParseRobots(r.Required("robots"), &s);
 

@@ -550,6 +550,8 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
     if (designs[i] == PoseDesign::kDOptimal) continue;
     const std::string which = designs[i] == PoseDesign::kRandom ? "random" : "test_pose";
     context.SetMetric(name, "rms_ratio_" + which + "_vs_optimal", true_rms[i] / true_rms[0]);
+    context.RecordRatio(name, "rms_ratio_" + which + "_vs_optimal",
+                        {true_rms[i] * true_rms[i], true_rms[0] * true_rms[0]});
     context.SetMetric(name, "predicted_rms_ratio_" + which + "_vs_optimal",
                       predicted_rms[i] / predicted_rms[0]);
   }

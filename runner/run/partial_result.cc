@@ -1,0 +1,201 @@
+#include "runner/run/partial_result.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "runner/run/random_streams.h"
+
+namespace testbed::runner {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr int kPartialFormat = 1;
+
+Json TablesJson(const std::vector<Table>& tables) {
+  Json j = Json::array();
+  for (const Table& t : tables)
+    j.push_back({{"title", t.title}, {"columns", t.columns}, {"rows", t.rows}});
+  return j;
+}
+
+Json ResultJson(const TrialResult& r) {
+  Json j;
+  j["point"] = r.point;
+  j["trial"] = r.trial;
+  j["seed"] = r.seed;
+  j["metrics"] = Json::object();
+  for (const auto& [name, value] : r.metrics) j["metrics"][name] = value;
+  j["estimations"] = Json::object();
+  for (const auto& [step, e] : r.estimations) {
+    j["estimations"][step] = {
+        {"errors", std::vector<double>(e.errors.data(), e.errors.data() + e.errors.size())},
+        {"crlb_variances", std::vector<double>(e.crlb_variances.data(),
+                                               e.crlb_variances.data() + e.crlb_variances.size())}};
+  }
+  j["ratios"] = Json::object();
+  for (const auto& [name, s] : r.ratios) j["ratios"][name] = {s.numerator_ms, s.denominator_ms};
+  j["tables"] = TablesJson(r.tables);
+  j["mujoco_warnings"] = {{"count", r.mujoco_warning_count}, {"first", r.mujoco_warnings}};
+  return j;
+}
+
+Eigen::VectorXd ToVector(const Json& j) {
+  const std::vector<double> v = j.get<std::vector<double>>();
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+TrialResult ResultFromJson(const Json& j) {
+  TrialResult r;
+  r.point = j.at("point").get<int>();
+  r.trial = j.at("trial").get<int>();
+  r.seed = j.at("seed").get<std::uint64_t>();
+  for (const auto& [name, value] : j.at("metrics").items()) r.metrics[name] = value.get<double>();
+  for (const auto& [step, e] : j.at("estimations").items()) {
+    r.estimations[step] = {ToVector(e.at("errors")), ToVector(e.at("crlb_variances"))};
+  }
+  for (const auto& [name, s] : j.at("ratios").items()) {
+    r.ratios[name] = {s.at(0).get<double>(), s.at(1).get<double>()};
+  }
+  for (const Json& t : j.at("tables")) {
+    r.tables.push_back({t.at("title").get<std::string>(),
+                        t.at("columns").get<std::vector<std::string>>(),
+                        t.at("rows").get<std::vector<std::vector<std::string>>>()});
+  }
+  r.mujoco_warning_count = j.at("mujoco_warnings").at("count").get<int>();
+  r.mujoco_warnings = j.at("mujoco_warnings").at("first").get<std::vector<std::string>>();
+  return r;
+}
+
+std::string Describe(const Partial& p) {
+  return p.path + " (scenario " + p.scenario + ", seed " + std::to_string(p.seed) + ", " +
+         std::to_string(p.trials) + " trials, shard " + std::to_string(p.shard.index) + "/" +
+         std::to_string(p.shard.count) + ")";
+}
+
+}  // namespace
+
+std::string StudyFingerprint(const Study& study) {
+  std::string text = std::string(TESTBED_VERSION) + "\n" + std::to_string(study.trials) + "\n";
+  for (const StudyPoint& p : study.points) {
+    text += std::to_string(p.seed) + "\n" + p.scenario.resolved_document;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(StreamSeed(0, text)));
+  return hex;
+}
+
+std::string PartialJson(const Study& study, const Shard& shard,
+                        const std::vector<TrialResult>& results) {
+  Json j;
+  j["testbed_partial"] = kPartialFormat;
+  j["scenario"] = study.base.name;
+  j["seed"] = study.request.seed.value_or(study.base.seed);
+  j["trials"] = study.trials;
+  j["fingerprint"] = StudyFingerprint(study);
+  j["shard"] = {{"index", shard.index}, {"count", shard.count}};
+  Json request;
+  request["file"] = std::filesystem::absolute(study.request.file).lexically_normal().string();
+  request["overrides"] = study.request.overrides;
+  request["sweeps"] = study.request.sweeps;
+  request["seed"] = study.request.seed ? Json(*study.request.seed) : Json(nullptr);
+  request["trials"] = study.request.trials ? Json(*study.request.trials) : Json(nullptr);
+  j["request"] = request;
+  j["results"] = Json::array();
+  for (const TrialResult& r : results) j["results"].push_back(ResultJson(r));
+  return j.dump(1) + "\n";
+}
+
+Partial ReadPartial(const std::string& dir) {
+  Partial p;
+  p.path = (std::filesystem::path(dir) / "partial.json").string();
+  std::ifstream in(p.path);
+  if (!in) throw std::invalid_argument(p.path + ": no partial result here (run --shard i/N first)");
+  try {
+    const Json j = Json::parse(in);
+    if (j.at("testbed_partial").get<int>() != kPartialFormat) {
+      throw std::invalid_argument(p.path + ": not a partial result of this testbed version");
+    }
+    p.scenario = j.at("scenario").get<std::string>();
+    p.seed = j.at("seed").get<std::uint64_t>();
+    p.trials = j.at("trials").get<int>();
+    p.fingerprint = j.at("fingerprint").get<std::string>();
+    p.shard = {j.at("shard").at("index").get<int>(), j.at("shard").at("count").get<int>()};
+    const Json& request = j.at("request");
+    p.request.file = request.at("file").get<std::string>();
+    p.request.overrides = request.at("overrides").get<std::vector<std::string>>();
+    p.request.sweeps = request.at("sweeps").get<std::vector<std::string>>();
+    if (!request.at("seed").is_null()) p.request.seed = request.at("seed").get<std::uint64_t>();
+    if (!request.at("trials").is_null()) p.request.trials = request.at("trials").get<int>();
+    for (const Json& r : j.at("results")) p.results.push_back(ResultFromJson(r));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(p.path + ": not a readable partial result: " + e.what());
+  }
+  return p;
+}
+
+std::vector<TrialResult> MergePartials(const std::vector<Partial>& partials, Study* study) {
+  if (partials.empty()) throw std::invalid_argument("merge: no partial results given");
+  const Partial& first = partials.front();
+  std::vector<const Partial*> by_shard(static_cast<size_t>(first.shard.count), nullptr);
+  for (const Partial& p : partials) {
+    if (p.scenario != first.scenario || p.seed != first.seed || p.trials != first.trials ||
+        p.shard.count != first.shard.count || p.fingerprint != first.fingerprint ||
+        p.shard.index < 0 || p.shard.index >= p.shard.count) {
+      throw std::invalid_argument("merge: " + Describe(p) + " is not a part of the same run as " +
+                                  Describe(first) +
+                                  " (every partial must come from one scenario, seed, trial "
+                                  "count, sweep and shard count)");
+    }
+    const Partial*& slot = by_shard[static_cast<size_t>(p.shard.index)];
+    if (slot != nullptr) {
+      throw std::invalid_argument("merge: shard " + std::to_string(p.shard.index) +
+                                  " is given twice: " + slot->path + " and " + p.path);
+    }
+    slot = &p;
+  }
+  for (size_t i = 0; i < by_shard.size(); ++i) {
+    if (by_shard[i] == nullptr) {
+      throw std::invalid_argument("merge: shard " + std::to_string(i) + "/" +
+                                  std::to_string(first.shard.count) + " is missing");
+    }
+  }
+  *study = PlanStudy(first.request);
+  if (StudyFingerprint(*study) != first.fingerprint) {
+    throw std::invalid_argument("merge: " + first.request.file +
+                                " (or the testbed) changed since the partials were written: it "
+                                "no longer gives the same study");
+  }
+  std::vector<TrialResult> results(static_cast<size_t>(study->jobs()));
+  std::vector<bool> seen(results.size(), false);
+  for (const Partial& p : partials) {
+    for (const TrialResult& r : p.results) {
+      const int job = r.Job(*study);
+      if (r.point < 0 || r.trial < 0 || r.trial >= study->trials || job >= study->jobs() ||
+          job % p.shard.count != p.shard.index || seen[static_cast<size_t>(job)]) {
+        throw std::invalid_argument("merge: " + p.path +
+                                    " holds a trial that does not belong to "
+                                    "its shard (point " +
+                                    std::to_string(r.point) + ", trial " + std::to_string(r.trial) +
+                                    ")");
+      }
+      seen[static_cast<size_t>(job)] = true;
+      results[static_cast<size_t>(job)] = r;
+    }
+  }
+  for (size_t job = 0; job < seen.size(); ++job) {
+    if (!seen[job]) {
+      throw std::invalid_argument("merge: trial " + std::to_string(job % study->trials) +
+                                  " of point " + std::to_string(job / study->trials) +
+                                  " is in no partial (a shard did not finish?)");
+    }
+  }
+  return results;
+}
+
+}  // namespace testbed::runner

@@ -1,0 +1,319 @@
+#include "runner/run/study_runner.h"
+
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "runner/run/frame_recorder.h"
+#include "runner/run/monte_carlo.h"
+#include "runner/run/progress.h"
+#include "runner/scenario/yaml_reader.h"
+#include "sim/mujoco_handles.h"
+
+namespace testbed::runner {
+namespace {
+
+// Shows progress from several threads: one trial's steps when one thread
+// runs the trials one by one (as before), else how many trials are done.
+class SharedProgress {
+ public:
+  SharedProgress(bool enabled, int total, bool per_step)
+      : progress_(enabled), total_(total), per_step_(per_step) {}
+
+  void Step(const std::string& label, int index, int count, const std::string& step, double f) {
+    if (!per_step_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    progress_.Update(label, index, count, step, f);
+  }
+  void TrialDone(const std::string& name) {
+    if (per_step_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++done_;
+    progress_.Update(name + " " + std::to_string(done_) + "/" + std::to_string(total_) + " trials",
+                     0, 1, "", static_cast<double>(done_) / total_);
+  }
+  void Done() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    progress_.Done();
+  }
+
+ private:
+  std::mutex mutex_;
+  Progress progress_;
+  int total_;
+  bool per_step_;
+  int done_ = 0;
+};
+
+TrialResult RunTrial(const Study& study, int job, FrameRecorder* recorder,
+                     const std::string& out_dir, bool keep_tables, SharedProgress* progress) {
+  TrialResult r;
+  r.point = job / study.trials;
+  r.trial = job % study.trials;
+  r.seed = study.TrialSeedOf(r.point, r.trial);
+  const Scenario& scenario = study.points[static_cast<size_t>(r.point)].scenario;
+  // Warnings of this trial only, whatever runs on the other threads.
+  const sim::MujocoWarningCapture warnings;
+  RunContext context(scenario, r.seed, recorder);
+  if (!out_dir.empty()) context.set_output_dir(out_dir);
+  std::string label = scenario.name;
+  if (study.points.size() > 1) label += " point " + std::to_string(r.point);
+  if (study.monte_carlo) {
+    label += " trial " + std::to_string(r.trial + 1) + "/" + std::to_string(study.trials);
+  }
+  const int count = static_cast<int>(scenario.steps.size());
+  for (int i = 0; i < count; ++i) {
+    const StepSpec& step = scenario.steps[static_cast<size_t>(i)];
+    context.report_progress = [&](double f) { progress->Step(label, i, count, step.name, f); };
+    const auto start = std::chrono::steady_clock::now();
+    step.step->Run(step.name, context);
+    r.step_seconds.emplace_back(
+        step.name, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  progress->TrialDone(scenario.name);
+  r.metrics = context.metrics();
+  r.estimations = context.estimations();
+  r.ratios = context.ratios();
+  if (keep_tables) r.tables = context.tables();
+  r.mujoco_warning_count = warnings.count();
+  r.mujoco_warnings = warnings.warnings();
+  return r;
+}
+
+std::vector<ExpectationResult> Evaluate(const Scenario& scenario,
+                                        const std::map<std::string, double>& metrics) {
+  std::vector<ExpectationResult> results;
+  for (const Expectation& e : scenario.expectations) {
+    ExpectationResult r{e.metric, e.metric, e.min, e.max, std::nullopt, false};
+    // Under --trials a plain metric name is judged on its Monte Carlo mean.
+    auto it = metrics.find(e.metric);
+    if (it == metrics.end()) {
+      it = metrics.find(e.metric + ".mean");
+      if (it != metrics.end()) r.judged = it->first;
+    }
+    if (it != metrics.end()) {
+      r.value = it->second;
+      r.passed = (!e.min || it->second >= *e.min) && (!e.max || it->second <= *e.max);
+    }
+    results.push_back(r);
+  }
+  return results;
+}
+
+bool AllPassed(const std::vector<ExpectationResult>& expectations) {
+  bool passed = true;
+  for (const ExpectationResult& e : expectations) passed = passed && e.passed;
+  return passed;
+}
+
+// RFC 4180: a field with a comma, quote or line break is quoted.
+std::string CsvField(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+void CsvLine(const std::vector<std::string>& fields, std::ostringstream& os) {
+  for (size_t i = 0; i < fields.size(); ++i) os << (i == 0 ? "" : ",") << CsvField(fields[i]);
+  os << "\n";
+}
+
+// The leading columns of both files: point, then the sweep's key paths.
+std::vector<std::string> PointColumns(const Study& study) {
+  std::vector<std::string> columns = {"point"};
+  for (const SweepAxis& axis : study.axes) columns.push_back(axis.key);
+  return columns;
+}
+
+std::vector<std::string> PointFields(const Study& study, int point) {
+  std::vector<std::string> fields = {std::to_string(point)};
+  for (const std::string& v : study.points[static_cast<size_t>(point)].values) fields.push_back(v);
+  return fields;
+}
+
+// Rows of named values with the union of the names as columns (sorted);
+// a value a row lacks is an empty field.
+void WideRows(std::vector<std::string> header, const std::vector<std::vector<std::string>>& leads,
+              const std::vector<std::map<std::string, double>>& rows, std::ostringstream& os) {
+  std::set<std::string> names;
+  for (const auto& row : rows)
+    for (const auto& entry : row) names.insert(entry.first);
+  header.insert(header.end(), names.begin(), names.end());
+  CsvLine(header, os);
+  for (size_t r = 0; r < rows.size(); ++r) {
+    std::vector<std::string> fields = leads[r];
+    for (const std::string& name : names) {
+      const auto it = rows[r].find(name);
+      fields.push_back(it == rows[r].end() ? "" : ShortestDecimal(it->second));
+    }
+    CsvLine(fields, os);
+  }
+}
+
+}  // namespace
+
+Shard ParseShard(const std::string& text) {
+  const size_t slash = text.find('/');
+  auto number = [&](const std::string& part) {
+    if (part.empty() || part.size() > 6 ||
+        part.find_first_not_of("0123456789") != std::string::npos) {
+      throw std::invalid_argument("--shard " + text + ": expected i/N with 0 ≤ i < N (e.g. 0/4)");
+    }
+    return std::stoi(part);
+  };
+  if (slash == std::string::npos) number("");
+  Shard shard{number(text.substr(0, slash)), number(text.substr(slash + 1))};
+  if (shard.count < 1 || shard.index >= shard.count) {
+    throw std::invalid_argument("--shard " + text + ": the shard index must be in 0.." +
+                                std::to_string(std::max(shard.count - 1, 0)) +
+                                " (shards are numbered from 0)");
+  }
+  return shard;
+}
+
+std::vector<int> SelectJobs(const Study& study, const StudyRunOptions& options) {
+  if (options.only_trial) {
+    const int points = static_cast<int>(study.points.size());
+    if (*options.only_trial < 0 || *options.only_trial >= study.trials) {
+      throw std::invalid_argument("--trial " + std::to_string(*options.only_trial) +
+                                  ": the study has trials 0.." + std::to_string(study.trials - 1));
+    }
+    if (options.only_point < 0 || options.only_point >= points) {
+      throw std::invalid_argument("--point " + std::to_string(options.only_point) +
+                                  ": the study has points 0.." + std::to_string(points - 1));
+    }
+    return {options.only_point * study.trials + *options.only_trial};
+  }
+  std::vector<int> jobs;
+  for (int j = options.shard.index; j < study.jobs(); j += options.shard.count) jobs.push_back(j);
+  return jobs;
+}
+
+std::vector<TrialResult> RunJobs(const Study& study, const std::vector<int>& jobs,
+                                 const StudyRunOptions& options) {
+  namespace fs = std::filesystem;
+  const fs::path out(options.out_dir);
+  if (options.render) fs::remove_all(out / "frames");
+  FrameRecorder recorder((out / "frames").string());
+  const int threads = std::max(1, std::min<int>(options.threads, static_cast<int>(jobs.size())));
+  SharedProgress progress(options.show_progress, static_cast<int>(jobs.size()), threads == 1);
+
+  std::vector<TrialResult> results(jobs.size());
+  std::vector<std::exception_ptr> errors(jobs.size());
+  std::atomic<bool> failed{false};
+  // The first job renders, keeps its tables and writes the step files; it
+  // runs on this thread (the renderer's GL context is made current here).
+  auto run = [&](size_t i) {
+    try {
+      const bool first = i == 0 && (jobs[0] == 0 || options.only_trial);
+      results[i] = RunTrial(study, jobs[i], first && options.render ? &recorder : nullptr,
+                            first ? options.out_dir : "", first, &progress);
+    } catch (...) {
+      errors[i] = std::current_exception();
+      failed = true;
+    }
+  };
+  std::atomic<size_t> next{1};
+  auto worker = [&] {
+    for (size_t i = next++; i < jobs.size() && !failed; i = next++) run(i);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  if (!jobs.empty()) run(0);
+  worker();
+  for (std::thread& t : pool) t.join();
+  progress.Done();
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  recorder.Finish();
+  return results;
+}
+
+std::string TrialsCsv(const Study& study, const std::vector<TrialResult>& results) {
+  std::vector<std::string> header = PointColumns(study);
+  header.push_back("trial");
+  header.push_back("seed");
+  std::vector<std::vector<std::string>> leads;
+  std::vector<std::map<std::string, double>> rows;
+  for (const TrialResult& r : results) {
+    std::vector<std::string> lead = PointFields(study, r.point);
+    lead.push_back(std::to_string(r.trial));
+    lead.push_back(std::to_string(r.seed));
+    leads.push_back(std::move(lead));
+    rows.push_back(r.metrics);
+  }
+  std::ostringstream os;
+  WideRows(header, leads, rows, os);
+  return os.str();
+}
+
+StudyOutputs Summarize(const Study& study, const std::vector<TrialResult>& results) {
+  StudyOutputs out;
+  Report& report = out.report;
+  report.scenario = study.base.name;
+  report.description = study.base.description;
+  report.seed = study.request.seed.value_or(study.base.seed);
+  report.trials = study.trials;
+  report.versions = BuildVersions();
+  for (const SweepAxis& axis : study.axes) report.sweep_keys.push_back(axis.key);
+  report.passed = true;
+
+  std::vector<std::vector<std::string>> leads;
+  std::vector<std::map<std::string, double>> summaries;
+  for (size_t p = 0; p < study.points.size(); ++p) {
+    MonteCarloSummary summary;
+    for (int t = 0; t < study.trials; ++t) {
+      const TrialResult& r = results[p * study.trials + t];
+      summary.AddTrial(r.metrics, r.estimations, r.ratios);
+    }
+    PointReport point;
+    point.values = study.points[p].values;
+    point.metrics = study.monte_carlo ? summary.Metrics() : results[p * study.trials].metrics;
+    point.expectations = Evaluate(study.points[p].scenario, point.metrics);
+    point.passed = AllPassed(point.expectations);
+    report.passed = report.passed && point.passed;
+    std::vector<std::string> lead = PointFields(study, static_cast<int>(p));
+    lead.push_back(std::to_string(study.trials));
+    leads.push_back(std::move(lead));
+    summaries.push_back(summary.Metrics());
+    if (study.axes.empty()) {
+      report.metrics = point.metrics;
+      report.expectations = point.expectations;
+    } else {
+      report.points.push_back(std::move(point));
+    }
+  }
+  for (const TrialResult& r : results) {
+    if (!r.tables.empty() && report.tables.empty()) report.tables = r.tables;
+    report.mujoco_warning_count += r.mujoco_warning_count;
+    for (const std::string& w : r.mujoco_warnings) {
+      if (report.mujoco_warnings.size() < sim::kMaxKeptMujocoWarnings)
+        report.mujoco_warnings.push_back(w);
+    }
+  }
+
+  out.trials_csv = TrialsCsv(study, results);
+  std::vector<std::string> header = PointColumns(study);
+  header.push_back("trials");
+  std::ostringstream os;
+  WideRows(header, leads, summaries, os);
+  out.summary_csv = os.str();
+  return out;
+}
+
+void WriteStudyOutputs(const std::string& out_dir, const StudyOutputs& outputs) {
+  const std::filesystem::path out(out_dir);
+  WriteFileAtomically((out / "trials.csv").string(), outputs.trials_csv);
+  WriteFileAtomically((out / "summary.csv").string(), outputs.summary_csv);
+  WriteFileAtomically((out / "report.json").string(), outputs.report.ToJson());
+}
+
+}  // namespace testbed::runner

@@ -1,0 +1,83 @@
+#pragma once
+// Runs the trials of a study, on worker threads, and turns their results into
+// report.json, trials.csv and summary.csv. The outputs depend only on the
+// trials' results taken in job order (job = point × trials + trial), never on
+// which thread, process or machine ran a trial: any -j, any --shard split
+// merged again, gives the same bytes.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runner/report/report.h"
+#include "runner/run/run_context.h"
+#include "runner/run/study.h"
+
+namespace testbed::runner {
+
+/// What one trial produced.
+struct TrialResult {
+  int point = 0;
+  int trial = 0;
+  std::uint64_t seed = 0;
+  std::map<std::string, double> metrics;
+  std::map<std::string, RunContext::EstimationRecord> estimations;
+  std::map<std::string, RunContext::RatioSample> ratios;
+  std::vector<Table> tables;  ///< kept for the study's first job only
+  int mujoco_warning_count = 0;
+  std::vector<std::string> mujoco_warnings;  ///< the first ones
+  /// Wall-clock seconds per step (timings.json only; never in a report).
+  std::vector<std::pair<std::string, double>> step_seconds;
+
+  int Job(const Study& study) const { return point * study.trials + trial; }
+};
+
+/// `--shard i/N`: this process runs the jobs j with j mod N == i.
+struct Shard {
+  int index = 0;
+  int count = 1;
+};
+
+/// Parses "i/N" (0 ≤ i < N). Throws std::invalid_argument naming the text.
+Shard ParseShard(const std::string& text);
+
+struct StudyRunOptions {
+  std::string out_dir;  ///< frames/ and files steps write (the first job only)
+  bool render = true;
+  int threads = 1;  ///< worker threads (the calling thread is one of them)
+  bool show_progress = true;
+  Shard shard;
+  /// --trial K (with --point P): run that one trial alone.
+  std::optional<int> only_trial;
+  int only_point = 0;
+};
+
+/// The jobs these options select, in job order. Throws std::invalid_argument
+/// for a trial or point out of range.
+std::vector<int> SelectJobs(const Study& study, const StudyRunOptions& options);
+
+/// Runs `jobs` on options.threads threads; results in the order of `jobs`.
+/// The first job renders (if options.render) on the calling thread. Rethrows
+/// the error of the first job (in job order) that failed.
+std::vector<TrialResult> RunJobs(const Study& study, const std::vector<int>& jobs,
+                                 const StudyRunOptions& options);
+
+struct StudyOutputs {
+  Report report;
+  std::string trials_csv;
+  std::string summary_csv;
+};
+
+/// Summarises a complete study; `results` holds every job once, in job order.
+StudyOutputs Summarize(const Study& study, const std::vector<TrialResult>& results);
+
+/// trials.csv: one row per result (point, sweep values, trial, seed, every
+/// metric with the shortest text that reads back exactly).
+std::string TrialsCsv(const Study& study, const std::vector<TrialResult>& results);
+
+/// Writes DIR/report.json, DIR/trials.csv and DIR/summary.csv (atomically).
+void WriteStudyOutputs(const std::string& out_dir, const StudyOutputs& outputs);
+
+}  // namespace testbed::runner

@@ -1,0 +1,224 @@
+// Studies through the CLI: sweeps × Monte Carlo, -j, --trial, --shard and
+// merge give the same bytes as one serial process; bad study input exits 2
+// with one message; every expectation gets a verdict row.
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/runner/cli_runner.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using testbed::testing::CommandResult;
+using testbed::testing::RunCli;
+using testbed::testing::RunnerData;
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("testbed_study_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+const char* const kOutputs[] = {"report.json", "trials.csv", "summary.csv"};
+
+// One serial run of the small study, shared by the tests that compare with it.
+class StudyCliTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    serial_ = new fs::path(TempDir("serial"));
+    const CommandResult r = RunCli("run --no-render -j 1 --out " + serial_->string() + " " +
+                                   RunnerData("study_small.yaml"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*serial_);
+    delete serial_;
+  }
+  static fs::path* serial_;
+};
+
+fs::path* StudyCliTest::serial_ = nullptr;
+
+TEST_F(StudyCliTest, TrialsAndSummaryHaveOneRowPerTrialAndPoint) {
+  const std::vector<std::string> trials = Lines(ReadFile(*serial_ / "trials.csv"));
+  ASSERT_EQ(trials.size(), 1u + 2 * 3);  // header, 2 points × 3 trials
+  EXPECT_EQ(trials[0].rfind("point,steps.calibration.poses,trial,seed,calibration.", 0), 0u)
+      << trials[0];
+  EXPECT_EQ(trials[1].rfind("0,15,0,", 0), 0u) << trials[1];
+  EXPECT_EQ(trials[6].rfind("1,20,2,", 0), 0u) << trials[6];
+  const std::vector<std::string> summary = Lines(ReadFile(*serial_ / "summary.csv"));
+  ASSERT_EQ(summary.size(), 1u + 2);
+  EXPECT_NE(summary[0].find("calibration.position_rms_after_true_mm.p95"), std::string::npos);
+  EXPECT_NE(summary[0].find("calibration.pooled_rms_ratio_random_vs_optimal_ci95_low"),
+            std::string::npos);
+  EXPECT_EQ(summary[2].rfind("1,20,3,", 0), 0u) << summary[2];
+  // Common random numbers: trial k has the same seed at every point.
+  EXPECT_EQ(trials[1].substr(7, 12), trials[4].substr(7, 12));
+  const std::string report = ReadFile(*serial_ / "report.json");
+  EXPECT_NE(report.find("\"points\": ["), std::string::npos);
+  EXPECT_NE(report.find("\"steps.calibration.poses\": \"20\""), std::string::npos);
+}
+
+TEST_F(StudyCliTest, TwoThreadsGiveTheSameBytesAsOne) {
+  const fs::path out = TempDir("j2");
+  const CommandResult r =
+      RunCli("run --no-render -j 2 --out " + out.string() + " " + RunnerData("study_small.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : kOutputs) EXPECT_EQ(ReadFile(out / f), ReadFile(*serial_ / f)) << f;
+  fs::remove_all(out);
+}
+
+TEST_F(StudyCliTest, ShardsMergeIntoTheSameBytes) {
+  const fs::path root = TempDir("shards");
+  std::string dirs;
+  for (int i = 0; i < 4; ++i) {
+    const fs::path dir = root / ("shard_" + std::to_string(i));
+    const CommandResult r =
+        RunCli("run --no-render -j 1 --shard " + std::to_string(i) + "/4 --out " + dir.string() +
+               " " + RunnerData("study_small.yaml"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(fs::exists(dir / "partial.json"));
+    EXPECT_FALSE(fs::exists(dir / "report.json"));
+    dirs += " " + dir.string();
+  }
+  const CommandResult merged = RunCli("merge --out " + (root / "merged").string() + dirs);
+  ASSERT_EQ(merged.exit_code, 0) << merged.output;
+  for (const char* f : kOutputs) {
+    EXPECT_EQ(ReadFile(root / "merged" / f), ReadFile(*serial_ / f)) << f;
+  }
+
+  // A shard missing, or given twice: refused.
+  const CommandResult missing =
+      RunCli("merge --out " + (root / "m2").string() + " " + (root / "shard_0").string());
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.output.find("shard 1/4 is missing"), std::string::npos) << missing.output;
+  const CommandResult twice =
+      RunCli("merge --out " + (root / "m3").string() + dirs + " " + (root / "shard_2").string());
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_NE(twice.output.find("shard 2 is given twice"), std::string::npos) << twice.output;
+
+  // A shard of another seed: refused.
+  const fs::path other = root / "other_seed";
+  ASSERT_EQ(RunCli("run --no-render --seed 6 --shard 3/4 --out " + other.string() + " " +
+                   RunnerData("study_small.yaml"))
+                .exit_code,
+            0);
+  const std::string mixed = (root / "shard_0").string() + " " + (root / "shard_1").string() + " " +
+                            (root / "shard_2").string() + " " + other.string();
+  const CommandResult wrong = RunCli("merge --out " + (root / "m4").string() + " " + mixed);
+  EXPECT_EQ(wrong.exit_code, 2);
+  EXPECT_NE(wrong.output.find("is not a part of the same run"), std::string::npos) << wrong.output;
+  fs::remove_all(root);
+}
+
+TEST_F(StudyCliTest, OneTrialRerunAloneReproducesItsRow) {
+  const std::vector<std::string> rows = Lines(ReadFile(*serial_ / "trials.csv"));
+  const fs::path out = TempDir("rerun");
+  const CommandResult r = RunCli("run --no-render --trial 2 --point 1 --out " + out.string() + " " +
+                                 RunnerData("study_small.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::vector<std::string> rerun = Lines(ReadFile(out / "trials.csv"));
+  ASSERT_EQ(rerun.size(), 2u);
+  EXPECT_EQ(rerun[0], rows[0]);
+  EXPECT_EQ(rerun[1], rows[6]);  // point 1, trial 2
+
+  // Which point, when there are several, must be said.
+  const CommandResult no_point = RunCli("run --no-render --trial 2 --out " + out.string() + " " +
+                                        RunnerData("study_small.yaml"));
+  EXPECT_EQ(no_point.exit_code, 2);
+  EXPECT_NE(no_point.output.find("--point P"), std::string::npos) << no_point.output;
+  const CommandResult out_of_range = RunCli("run --no-render --trial 3 --point 0 --out " +
+                                            out.string() + " " + RunnerData("study_small.yaml"));
+  EXPECT_EQ(out_of_range.exit_code, 2);
+  EXPECT_NE(out_of_range.output.find("--trial 3: the study has trials 0..2"), std::string::npos)
+      << out_of_range.output;
+  fs::remove_all(out);
+}
+
+struct BadStudyCase {
+  const char* args;
+  const char* expected_message;  // must appear verbatim
+};
+
+class BadStudyInputTest : public ::testing::TestWithParam<BadStudyCase> {};
+
+TEST_P(BadStudyInputTest, ExitsTwoWithOneMessage) {
+  const fs::path out = TempDir("bad");
+  const CommandResult r = RunCli(std::string("run --no-render --out ") + out.string() + " " +
+                                 GetParam().args + " " + RunnerData("study_small.yaml"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(GetParam().expected_message), std::string::npos) << r.output;
+  EXPECT_EQ(Lines(r.output).size(), 1u) << r.output;
+  EXPECT_FALSE(fs::exists(out / "report.json"));
+  fs::remove_all(out);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadStudyInputTest,
+    ::testing::Values(
+        BadStudyCase{"--sweep steps.calibration.posess=10,20",
+                     "error: sweep steps.calibration.posess=10: steps[0].posess: unknown key"},
+        BadStudyCase{"--sweep steps.calibration.poses=10,many",
+                     "error: sweep steps.calibration.poses=many: steps[0].poses: expected an "
+                     "integer"},
+        BadStudyCase{"--sweep steps.calibration=1,2",
+                     "a sweep sets single values, but this is a map"},
+        BadStudyCase{"--sweep steps.calibration.poses", "expected key.path=v1,v2"},
+        BadStudyCase{"--shard 4/4", "--shard 4/4: the shard index must be in 0..3"},
+        BadStudyCase{"--shard 1of4", "--shard 1of4: expected i/N"}));
+
+// A scenario without monte_carlo, run with --trials: its plain metric names
+// are judged on the mean, and each gets its verdict row.
+TEST(StudyVerdictTest, PlainMetricUnderTrialsGetsAVerdictRow) {
+  const fs::path out = TempDir("verdict");
+  const CommandResult r = RunCli("run --no-render --trials 2 --out " + out.string() + " " +
+                                 RunnerData("verdict_under_trials.yaml"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("FAILED"), std::string::npos);
+  EXPECT_NE(r.output.find("track.joint_rms_rad.mean"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("MISSED"), std::string::npos) << r.output;
+  EXPECT_NE(ReadFile(out / "report.json").find("\"judged_on\": \"track.joint_rms_rad.mean\""),
+            std::string::npos);
+  fs::remove_all(out);
+}
+
+// --trials 1 on a Monte Carlo scenario stays a Monte Carlo run: its summary
+// expectations get values.
+TEST(StudyVerdictTest, OneTrialOfAMonteCarloScenarioKeepsItsSummaries) {
+  const fs::path out = TempDir("one_trial");
+  const CommandResult r = RunCli(
+      "run --no-render --trials 1 --sweep steps.calibration.poses=20 "
+      "--out " +
+      out.string() + " " + RunnerData("study_small.yaml"));
+  EXPECT_LE(r.exit_code, 1) << r.output;
+  const std::string report = ReadFile(out / "report.json");
+  EXPECT_EQ(report.find("\"value\": null"), std::string::npos) << report;
+  EXPECT_NE(report.find("\"calibration.efficiency\""), std::string::npos);
+  EXPECT_NE(report.find("\"calibration.position_rms_after_mm.p95\""), std::string::npos);
+  fs::remove_all(out);
+}
+
+}  // namespace

@@ -1,0 +1,155 @@
+#!/usr/bin/env bash
+# Integration test of scripts/slurm/ on a real, single-node Slurm: starts
+# munged, slurmctld and slurmd on this machine (config, keys, state and logs
+# in a temporary folder, ports chosen free), submits a study as a 4-task job
+# array plus the dependent merge job (scripts/slurm/submit.sh), waits for
+# them, and compares the merged report.json, trials.csv and summary.csv with
+# a one-process run byte for byte. Stops its daemons on every exit.
+#
+#   slurm_study_test.sh TESTBED_BINARY REPO_DIR
+#
+# Exit 0 pass, 1 fail, 77 skip (ctest SKIP_RETURN_CODE): only when Slurm or
+# munge is not installed (scripts/install_deps.sh installs both).
+set -euo pipefail
+testbed=$(realpath "$1")
+repo=$(realpath "$2")
+timeout_s=${SLURM_TEST_TIMEOUT_S:-600}
+
+for tool in munged mungekey slurmctld slurmd sbatch squeue scontrol; do
+  if ! command -v "$tool" >/dev/null; then
+    echo "SKIP: '$tool' is not installed (scripts/install_deps.sh installs slurm-wlm and munge)"
+    exit 77
+  fi
+done
+
+tmp=$(mktemp -d /tmp/testbed_slurm.XXXXXX)
+chmod 711 "$tmp"  # munged wants its socket's folder reachable by all
+pids=()
+cleanup() {
+  local status=$?
+  if [ -n "${SLURM_CONF:-}" ] && [ -f "${SLURM_CONF}" ]; then
+    timeout 10 scontrol shutdown >/dev/null 2>&1 || true
+  fi
+  for pid in "${pids[@]}"; do
+    for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    kill "$pid" 2>/dev/null || true
+  done
+  if [ "$status" -ne 0 ]; then
+    for log in "$tmp"/*.log "$tmp"/study/logs/*.log; do
+      [ -f "$log" ] && { echo "--- $log"; tail -n 30 "$log"; }
+    done
+  fi
+  rm -rf "$tmp"
+  exit "$status"
+}
+trap cleanup EXIT
+
+# A TCP port nobody listens on (several of these tests may run at once).
+free_port() {
+  local port
+  while true; do
+    port=$((20000 + RANDOM % 30000))
+    (exec 3<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null || { echo "$port"; return; }
+  done
+}
+
+# --- munge: its own key and socket
+mungekey --create --keyfile="$tmp/munge.key" >/dev/null 2>&1 ||
+  { dd if=/dev/urandom of="$tmp/munge.key" bs=1024 count=1 status=none; }
+chmod 600 "$tmp/munge.key"
+munged --foreground --force --key-file="$tmp/munge.key" --socket="$tmp/munge.socket" \
+  --pid-file="$tmp/munged.pid" --log-file="$tmp/munged.log" --seed-file="$tmp/munge.seed" \
+  2>"$tmp/munged.out" &
+pids+=($!)
+for _ in $(seq 100); do [ -S "$tmp/munge.socket" ] && break; sleep 0.1; done
+[ -S "$tmp/munge.socket" ] || { echo "FAIL: munged did not start"; exit 1; }
+
+# --- slurm.conf for one node, this machine, as it describes itself
+node=$(hostname -s)
+hardware=$(slurmd -C | head -n 1 | sed -e 's/^NodeName=[^ ]* //' -e 's/ *UpTime=.*//')
+user=$(id -un)
+mkdir -p "$tmp/state" "$tmp/spool"
+: >"$tmp/plugstack.conf"
+cat >"$tmp/slurm.conf" <<CONF
+ClusterName=testbed$$
+SlurmctldHost=${node}(127.0.0.1)
+SlurmctldPort=$(free_port)
+SlurmdPort=$(free_port)
+SlurmUser=${user}
+SlurmdUser=${user}
+AuthType=auth/munge
+AuthInfo=socket=$tmp/munge.socket
+CredType=cred/munge
+PlugStackConfig=$tmp/plugstack.conf
+StateSaveLocation=$tmp/state
+SlurmdSpoolDir=$tmp/spool
+SlurmctldPidFile=$tmp/slurmctld.pid
+SlurmdPidFile=$tmp/slurmd.pid
+SlurmctldLogFile=$tmp/slurmctld.log
+SlurmdLogFile=$tmp/slurmd.log
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+SchedulerType=sched/backfill
+SelectType=select/cons_tres
+SelectTypeParameters=CR_CPU
+MpiDefault=none
+ReturnToService=2
+MinJobAge=600
+NodeName=${node} NodeAddr=127.0.0.1 ${hardware} State=UNKNOWN
+PartitionName=testbed Nodes=${node} Default=YES MaxTime=INFINITE State=UP
+CONF
+export SLURM_CONF="$tmp/slurm.conf"
+
+slurmctld -D -i -f "$SLURM_CONF" >"$tmp/slurmctld.out" 2>&1 &
+pids+=($!)
+slurmd -D -f "$SLURM_CONF" -N "$node" >"$tmp/slurmd.out" 2>&1 &
+pids+=($!)
+state=""
+for _ in $(seq 300); do
+  state=$(sinfo -h -n "$node" -o %T 2>/dev/null || true)
+  [ "$state" = "idle" ] && break
+  sleep 0.2
+done
+[ "$state" = "idle" ] || { echo "FAIL: the Slurm node did not come up (state '$state')"; exit 1; }
+echo "slurm: node $node idle ($hardware)"
+
+# --- the study: 2 sweep points x 4 trials, small enough for the suite
+study=("$repo/scenarios/panda_calibration.yaml" --trials 4
+  --sweep steps.calibration.design=d_optimal,random
+  --set steps.calibration.candidates=200 --set steps.calibration.poses=20
+  --set steps.calibration.validation_poses=20 --set steps.calibration.compare_designs=false)
+export TESTBED="$testbed"
+read -r array merge < <("$repo/scripts/slurm/submit.sh" -n 4 "$tmp/study" "${study[@]}")
+echo "slurm: array job $array, merge job $merge"
+
+# Meanwhile, the same study in one process.
+"$testbed" run --no-render -j 2 --out "$tmp/single" "${study[@]}" >"$tmp/single.log" 2>&1 ||
+  [ $? -eq 1 ] || { echo "FAIL: the one-process run failed"; cat "$tmp/single.log"; exit 1; }
+
+start=$SECONDS
+while squeue -h -j "$array,$merge" 2>/dev/null | grep -q .; do
+  if [ $((SECONDS - start)) -gt "$timeout_s" ]; then
+    echo "FAIL: the jobs did not finish within ${timeout_s} s"
+    squeue
+    exit 1
+  fi
+  sleep 1
+done
+merge_state=$(scontrol show job "$merge" | grep -o 'JobState=[A-Z_]*' | head -n 1)
+echo "slurm: merge job $merge_state after $((SECONDS - start)) s"
+[ "$merge_state" = "JobState=COMPLETED" ] || [ -f "$tmp/study/merged/report.json" ] ||
+  { echo "FAIL: the merge job did not complete ($merge_state)"; exit 1; }
+
+status=0
+for f in report.json trials.csv summary.csv; do
+  if cmp "$tmp/single/$f" "$tmp/study/merged/$f"; then
+    echo "same bytes: $f"
+  else
+    echo "FAIL: merged $f differs from the one-process run"
+    diff "$tmp/single/$f" "$tmp/study/merged/$f" | head -n 20
+    status=1
+  fi
+done
+exit $status
