@@ -171,6 +171,21 @@ int Merge(const std::vector<std::string>& dirs, std::string out) {
   }
 }
 
+struct Positional {
+  const char* name;
+  const char* help;
+};
+const Positional kFiles = {"files", "Scenario YAML files"};
+
+// A subcommand with its required list of paths, each passing `check`.
+CLI::App* AddSubcommand(CLI::App& app, const char* name, const std::string& help,
+                        const Positional& paths, std::vector<std::string>* values,
+                        const CLI::Validator& check) {
+  CLI::App* sub = app.add_subcommand(name, help);
+  sub->add_option(paths.name, *values, paths.help)->required()->check(check);
+  return sub;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -187,12 +202,10 @@ int main(int argc, char** argv) {
 
   RunArgs run_args;
   bool no_render = false;
-  CLI::App* run = app.add_subcommand("run",
-                                     "Run scenarios and write DIR/report.json, DIR/trials.csv, "
-                                     "DIR/summary.csv, DIR/timings.json and DIR/frames/");
-  run->add_option("files", run_args.files, "Scenario YAML files")
-      ->required()
-      ->check(CLI::ExistingFile);
+  CLI::App* run = AddSubcommand(app, "run",
+                                "Run scenarios and write DIR/report.json, DIR/trials.csv, "
+                                "DIR/summary.csv, DIR/timings.json and DIR/frames/",
+                                kFiles, &run_args.files, CLI::ExistingFile);
   run->add_option("--out", run_args.out,
                   "Output directory (one scenario: DIR; several: DIR/<scenario>; "
                   "default renders/<scenario>)");
@@ -224,29 +237,23 @@ int main(int argc, char** argv) {
 
   std::vector<std::string> merge_dirs;
   std::string merge_out;
-  CLI::App* merge = app.add_subcommand(
-      "merge",
+  CLI::App* merge = AddSubcommand(
+      app, "merge",
       "Merge the partial results of `run --shard i/N` (one DIR per shard, all N) into the "
-      "report.json, trials.csv and summary.csv one process would have written");
-  merge->add_option("dirs", merge_dirs, "Output directories of the shards")
-      ->required()
-      ->check(CLI::ExistingDirectory);
+      "report.json, trials.csv and summary.csv one process would have written",
+      {"dirs", "Output directories of the shards"}, &merge_dirs, CLI::ExistingDirectory);
   merge->add_option("--out", merge_out, "Output directory (default renders/<scenario>)");
 
   std::vector<std::string> validate_files;
-  CLI::App* validate = app.add_subcommand("validate", "Only check scenario files");
-  validate->add_option("files", validate_files, "Scenario YAML files")
-      ->required()
-      ->check(CLI::ExistingFile);
+  CLI::App* validate = AddSubcommand(app, "validate", "Only check scenario files", kFiles,
+                                     &validate_files, CLI::ExistingFile);
 
   std::vector<std::string> dump_files;
-  CLI::App* dump = app.add_subcommand(
-      "dump",
+  CLI::App* dump = AddSubcommand(
+      app, "dump",
       "Print the fully resolved scenario (extends merged, --set applied, defaults filled in) as "
-      "YAML that validates and dumps to the same bytes again");
-  dump->add_option("files", dump_files, "Scenario YAML files")
-      ->required()
-      ->check(CLI::ExistingFile);
+      "YAML that validates and dumps to the same bytes again",
+      kFiles, &dump_files, CLI::ExistingFile);
 
   // Overrides, the same on every subcommand.
   std::vector<std::string> overrides;
