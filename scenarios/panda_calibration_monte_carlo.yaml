@@ -1,7 +1,9 @@
 # Monte Carlo of the Panda calibration: 100 trials, each with new injected
 # errors, a new tracker placement error, new candidates and new noise. The
-# efficiency is trace(CRLB) / empirical MSE of the identified parameters: an
-# efficient estimator reaches 1.
+# efficiency is p / mean over trials of Σ (error_i / σ_CRLB,i)², the whitened
+# errors of the p identified parameters (so metres and radians do not add):
+# an efficient estimator gives 1, judged two-sided. Over 100 trials × 37
+# parameters its 95 % interval is about ±7 % (0.99 [0.93, 1.07] at seed 11).
 name: panda_calibration_monte_carlo
 description: Monte Carlo (100 trials) of the Panda calibration; efficiency vs the Cramér–Rao bound
 seed: 11
@@ -37,6 +39,6 @@ steps:
     compare_designs: false
     validation_poses: 100
 expect:
-  calibration.efficiency: {min: 0.8}
+  calibration.efficiency: {min: 0.85, max: 1.15}
   calibration.position_rms_after_mm.p95: {max: 0.013}
   calibration.parameter_error_rms_sigma.mean: {max: 1.2}

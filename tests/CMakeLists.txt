@@ -49,8 +49,9 @@ foreach(scenario ${scenario_files})
 endforeach()
 
 # scripts/slurm/ on a real single-node Slurm started by the test itself
-# (slurm-wlm and munge from scripts/install_deps.sh). Label "slurm".
+# (slurm-wlm and munge from scripts/install_deps.sh). Labels "slurm" and
+# "scenario" (a heavy run: `-LE scenario` skips it with the scenario files).
 add_test(NAME slurm_study
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_study_test.sh $<TARGET_FILE:testbed>
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(slurm_study PROPERTIES LABELS slurm TIMEOUT 900 SKIP_RETURN_CODE 77)
+set_tests_properties(slurm_study PROPERTIES LABELS "slurm;scenario" TIMEOUT 900 SKIP_RETURN_CODE 77)

@@ -115,18 +115,18 @@ done
 [ "$state" = "idle" ] || { echo "FAIL: the Slurm node did not come up (state '$state')"; exit 1; }
 echo "slurm: node $node idle ($hardware)"
 
-# --- the study: 2 sweep points x 4 trials, small enough for the suite
-study=("$repo/scenarios/panda_calibration.yaml" --trials 4
-  --sweep steps.calibration.design=d_optimal,random
-  --set steps.calibration.candidates=200 --set steps.calibration.poses=20
-  --set steps.calibration.validation_poses=20 --set steps.calibration.compare_designs=false)
+# --- the study: the bundled study's 2 x 2 grid at 2 trials, made cheap
+study=("$repo/scenarios/panda_calibration_study.yaml" --trials 2
+  --set steps.calibration.candidates=200 --set steps.calibration.validation_poses=20)
 export TESTBED="$testbed"
 read -r array merge < <("$repo/scripts/slurm/submit.sh" -n 4 "$tmp/study" "${study[@]}")
 echo "slurm: array job $array, merge job $merge"
 
 # Meanwhile, the same study in one process.
+single_status=0
 "$testbed" run --no-render -j 2 --out "$tmp/single" "${study[@]}" >"$tmp/single.log" 2>&1 ||
-  [ $? -eq 1 ] || { echo "FAIL: the one-process run failed"; cat "$tmp/single.log"; exit 1; }
+  single_status=$?
+[ "$single_status" -eq 0 ] || { echo "FAIL: the one-process run exited $single_status"; cat "$tmp/single.log"; exit 1; }
 
 start=$SECONDS
 while squeue -h -j "$array,$merge" 2>/dev/null | grep -q .; do
@@ -138,8 +138,11 @@ while squeue -h -j "$array,$merge" 2>/dev/null | grep -q .; do
   sleep 1
 done
 merge_state=$(scontrol show job "$merge" | grep -o 'JobState=[A-Z_]*' | head -n 1)
-echo "slurm: merge job $merge_state after $((SECONDS - start)) s"
-[ "$merge_state" = "JobState=COMPLETED" ] || [ -f "$tmp/study/merged/report.json" ] ||
+echo "slurm: merge job $merge_state, $((SECONDS - start)) s after the one-process run"
+for task in 0 1 2 3; do
+  [ -f "$tmp/study/shard_$task/partial.json" ] || { echo "FAIL: array task $task wrote no partial"; exit 1; }
+done
+[ "$merge_state" = "JobState=COMPLETED" ] ||
   { echo "FAIL: the merge job did not complete ($merge_state)"; exit 1; }
 
 status=0
