@@ -117,30 +117,39 @@ int Run(const RunArgs& args, const std::vector<std::string>& overrides) {
   }
   std::vector<testbed::runner::Study> studies;
   if (!PlanAll(args, overrides, &studies)) return kExitBadInput;
-  int status = kExitPassed;
-  for (const testbed::runner::Study& study : studies) {
-    testbed::runner::RunOptions options = base;
+  // Every study's trial, point and shard are checked before any runs.
+  std::vector<testbed::runner::RunOptions> options(studies.size(), base);
+  for (size_t i = 0; i < studies.size(); ++i) {
+    const testbed::runner::Study& study = studies[i];
     // One scenario writes into DIR itself; several get DIR/<name>/ each.
-    options.out_dir =
+    options[i].out_dir =
         studies.size() == 1 && !args.out.empty()
             ? args.out
             : (std::filesystem::path(args.out.empty() ? "renders" : args.out) / study.base.name)
                   .string();
-    options.only_trial = args.trial;
-    if (args.trial && !args.point && study.points.size() > 1) {
-      std::fprintf(stderr,
-                   "error: %s: the sweep has %zu points: name the trial's with --point P (the "
-                   "'point' column of trials.csv)\n",
-                   study.request.file.c_str(), study.points.size());
+    options[i].only_trial = args.trial;
+    options[i].only_point = args.point.value_or(0);
+    try {
+      if (args.trial && !args.point && study.points.size() > 1) {
+        throw std::invalid_argument("the sweep has " + std::to_string(study.points.size()) +
+                                    " points: name the trial's with --point P (the 'point' "
+                                    "column of trials.csv)");
+      }
+      testbed::runner::SelectJobs(study, options[i]);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "error: %s: %s\n", study.request.file.c_str(), e.what());
       return kExitBadInput;
     }
-    options.only_point = args.point.value_or(0);
+  }
+  int status = kExitPassed;
+  for (size_t i = 0; i < studies.size(); ++i) {
+    const testbed::runner::Study& study = studies[i];
     try {
-      const testbed::runner::StudyRunResult result = testbed::runner::RunStudy(study, options);
+      const testbed::runner::StudyRunResult result = testbed::runner::RunStudy(study, options[i]);
       std::fputs(result.text.c_str(), stdout);
       if (result.trials_run > 1) {
         std::printf("  %d trials on %d threads: %.2f s wall, %.2f s CPU, %.3f trials/s\n",
-                    result.trials_run, options.threads, result.wall_s, result.cpu_s,
+                    result.trials_run, options[i].threads, result.wall_s, result.cpu_s,
                     result.trials_run / result.wall_s);
       }
       std::fflush(stdout);
@@ -148,9 +157,6 @@ int Run(const RunArgs& args, const std::vector<std::string>& overrides) {
           !result.report.passed && status == kExitPassed) {
         status = kExitMissed;
       }
-    } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
-      return kExitBadInput;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "error: %s: run did not complete: %s\n", study.request.file.c_str(),
                    e.what());

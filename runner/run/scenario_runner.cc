@@ -36,15 +36,7 @@ void CheckScenarioAgainstModel(const Scenario& scenario) {
 
 StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
   const fs::path out(options.out_dir);
-  StudyRunOptions run;
-  run.out_dir = options.out_dir;
-  run.render = options.render;
-  run.threads = options.threads;
-  run.show_progress = options.show_progress;
-  run.shard = options.shard;
-  run.only_trial = options.only_trial;
-  run.only_point = options.only_point;
-  const std::vector<int> jobs = SelectJobs(study, run);
+  const std::vector<int> jobs = SelectJobs(study, options);
 
   fs::create_directories(out);
   for (const char* stale : {"report.json", "trials.csv", "summary.csv", "partial.json"})
@@ -52,7 +44,7 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
 
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = CpuSeconds();
-  const std::vector<TrialResult> results = RunJobs(study, jobs, run);
+  const std::vector<TrialResult> results = RunJobs(study, jobs, options);
   StudyRunResult result;
   result.trials_run = static_cast<int>(results.size());
 

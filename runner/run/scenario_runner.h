@@ -14,15 +14,8 @@
 
 namespace testbed::runner {
 
-struct RunOptions {
-  std::string out_dir;            ///< report.json, trials.csv, summary.csv, timings.json, frames/
-  bool render = true;             ///< false: skip every render block
-  bool show_progress = true;      ///< on a terminal only
-  int threads = 1;                ///< -j: worker threads
-  Shard shard;                    ///< --shard i/N (count 1: the whole study)
-  std::optional<int> only_trial;  ///< --trial K
-  int only_point = 0;             ///< --point P
-};
+/// -j, --shard, --trial/--point, --out, --no-render (see study_runner.h).
+using RunOptions = StudyRunOptions;
 
 /// What RunStudy did.
 struct StudyRunResult {
@@ -42,8 +35,9 @@ void CheckScenarioAgainstModel(const Scenario& scenario);
 /// Runs the study (or the shard or trial the options select) and writes its
 /// outputs into options.out_dir (atomically; stale outputs are removed
 /// first, so that a run that cannot complete leaves no report.json behind).
-/// Throws on a run that cannot complete, std::invalid_argument for a trial,
-/// point or shard that does not exist.
+/// Throws on a run that cannot complete (check the options first with
+/// SelectJobs, which throws std::invalid_argument for a trial, point or
+/// shard that does not exist).
 StudyRunResult RunStudy(const Study& study, const RunOptions& options);
 
 /// Merges the partial results in `dirs` into `*out_dir` (empty: the default
