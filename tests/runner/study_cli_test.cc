@@ -131,6 +131,19 @@ TEST_F(StudyCliTest, ShardsMergeIntoTheSameBytes) {
   const CommandResult wrong = RunCli("merge --out " + (root / "m4").string() + " " + mixed);
   EXPECT_EQ(wrong.exit_code, 2);
   EXPECT_NE(wrong.output.find("is not a part of the same run"), std::string::npos) << wrong.output;
+
+  // A shard of another scenario: refused.
+  const fs::path tiny = root / "other_scenario";
+  ASSERT_EQ(RunCli("run --no-render --trials 4 --shard 3/4 --out " + tiny.string() + " " +
+                   RunnerData("valid_panda.yaml"))
+                .exit_code,
+            0);
+  const CommandResult foreign =
+      RunCli("merge --out " + (root / "m5").string() + " " + (root / "shard_0").string() + " " +
+             (root / "shard_1").string() + " " + (root / "shard_2").string() + " " + tiny.string());
+  EXPECT_EQ(foreign.exit_code, 2);
+  EXPECT_NE(foreign.output.find("(scenario tiny_panda, seed 42"), std::string::npos)
+      << foreign.output;
   fs::remove_all(root);
 }
 
