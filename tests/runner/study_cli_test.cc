@@ -203,6 +203,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadStudyCase{"--shard 4/4", "--shard 4/4: the shard index must be in 0..3"},
         BadStudyCase{"--shard 1of4", "--shard 1of4: expected i/N"}));
 
+TEST(StudyBlockTest, ASweepEntryMustListItsValues) {
+  const CommandResult r = RunCli("validate " + RunnerData("sweep_not_a_list.yaml"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("sweep_not_a_list.yaml:4:28: sweep.steps.calibration.poses: expected a "
+                          "non-empty list of values"),
+            std::string::npos)
+      << r.output;
+}
+
 // A scenario without monte_carlo, run with --trials: its plain metric names
 // are judged on the mean, and each gets its verdict row.
 TEST(StudyVerdictTest, PlainMetricUnderTrialsGetsAVerdictRow) {
