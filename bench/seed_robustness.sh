@@ -24,7 +24,9 @@ for f in "${files[@]}"; do
     echo "$name: did not run ($(tail -n 1 "$out/$name.log"))"
     continue
   fi
-  passed=$(grep -c '^point [0-9]* (seed=[0-9]*): PASSED' "$out/$name.log" || true)
-  echo "$name: $passed/20 seeds pass ($(grep -o '[0-9.]* s wall, [0-9.]* s CPU' "$out/$name.log" || echo '1 run'))"
-  grep -E '^point [0-9]+ \(seed=[0-9]+\): FAILED|MISSED' "$out/$name.log" | sed 's/^/    /' || true
+  # A seed passes when no point of it failed (the file may sweep more keys).
+  failed=$(grep -oE '^point [0-9]+ \(.*seed=[0-9]+\): FAILED' "$out/$name.log" |
+    grep -oE 'seed=[0-9]+' | sort -u | wc -l) || true
+  echo "$name: $((20 - failed))/20 seeds pass ($(grep -o '[0-9.]* s wall, [0-9.]* s CPU' "$out/$name.log" || echo '1 run'))"
+  grep -E '^point [0-9]+ \(.*seed=[0-9]+\): FAILED|MISSED' "$out/$name.log" | sed 's/^/    /' || true
 done
