@@ -30,6 +30,8 @@ add_library(testbed_runner
   run/random_streams.cc
   run/progress.cc
   run/scenario_runner.cc
+  run/output_lock.cc
+  run/interrupt.cc
   run/monte_carlo.cc
   run/study.cc
   run/study_runner.cc

@@ -15,6 +15,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "runner/run/interrupt.h"
 #include "runner/run/scenario_runner.h"
 #include "runner/scenario/scenario_loader.h"
 
@@ -117,6 +118,7 @@ int Run(const RunArgs& args, const std::vector<std::string>& overrides) {
   }
   std::vector<testbed::runner::Study> studies;
   if (!PlanAll(args, overrides, &studies)) return kExitBadInput;
+  testbed::runner::InstallInterruptHandlers();
   // Every study's trial, point and shard are checked before any runs.
   std::vector<testbed::runner::RunOptions> options(studies.size(), base);
   for (size_t i = 0; i < studies.size(); ++i) {
@@ -157,6 +159,10 @@ int Run(const RunArgs& args, const std::vector<std::string>& overrides) {
           !result.report.passed && status == kExitPassed) {
         status = kExitMissed;
       }
+    } catch (const testbed::runner::RunInterrupted& e) {
+      std::fprintf(stderr, "error: %s: %s: the run stopped, no report written\n",
+                   study.request.file.c_str(), e.what());
+      return 128 + e.signal();
     } catch (const std::exception& e) {
       std::fprintf(stderr, "error: %s: run did not complete: %s\n", study.request.file.c_str(),
                    e.what());

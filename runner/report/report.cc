@@ -8,6 +8,9 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+
+#include <unistd.h>
 
 #include <Eigen/Core>
 #include <ceres/version.h>
@@ -188,7 +191,8 @@ std::map<std::string, std::string> BuildVersions() {
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& text) {
-  const std::string temp = path + ".tmp";
+  // Per process: two writers never share a temporary file.
+  const std::string temp = path + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     out << text;

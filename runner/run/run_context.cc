@@ -1,5 +1,7 @@
 #include "runner/run/run_context.h"
 
+#include "runner/run/interrupt.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -46,6 +48,7 @@ RobotServo& RunContext::Servo(const std::string& robot) {
 }
 
 void RunContext::StepPhysics(bool control_tick) {
+  ThrowIfInterrupted();
   if (control_tick) {
     for (auto& servo : servos_) servo->Update(*world_);
   }

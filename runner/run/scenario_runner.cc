@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "runner/run/output_lock.h"
 #include "runner/run/partial_result.h"
 #include "sim/mujoco_handles.h"
 #include "sim/world.h"
@@ -38,13 +39,23 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
   const fs::path out(options.out_dir);
   const std::vector<int> jobs = SelectJobs(study, options);
 
-  fs::create_directories(out);
-  for (const char* stale : {"report.json", "trials.csv", "summary.csv", "partial.json"})
+  // The folder is this run's until it returns; nothing of an earlier run
+  // stays beside what this one writes.
+  const OutputLock lock(options.out_dir);
+  for (const char* stale :
+       {"report.json", "trials.csv", "summary.csv", "partial.json", "timings.json"})
     fs::remove(out / stale);
 
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = CpuSeconds();
-  const std::vector<TrialResult> results = RunJobs(study, jobs, options);
+  std::vector<TrialResult> results;
+  try {
+    results = RunJobs(study, jobs, options);
+  } catch (...) {
+    // A run that did not complete leaves nothing half done behind.
+    if (options.render) fs::remove_all(out / "frames");
+    throw;
+  }
   StudyRunResult result;
   result.trials_run = static_cast<int>(results.size());
 
@@ -95,7 +106,7 @@ Report MergeStudy(const std::vector<std::string>& dirs, std::string* out_dir) {
   Study study;
   const std::vector<TrialResult> results = MergePartials(partials, &study);
   if (out_dir->empty()) *out_dir = (fs::path("renders") / study.base.name).string();
-  fs::create_directories(*out_dir);
+  const OutputLock lock(*out_dir);
   StudyOutputs outputs = Summarize(study, results);
   WriteStudyOutputs(*out_dir, outputs);
   return outputs.report;

@@ -6,6 +6,9 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+
+#include <unistd.h>
+#include <string>
 #include <system_error>
 
 #include <png.h>
@@ -112,7 +115,8 @@ void WritePng(const std::string& path, const Image& image, int compression_level
                                 std::to_string(image.rgb.size()) + " bytes; expected " +
                                 "positive size and 3 bytes per pixel");
   }
-  const std::string tmp = path + ".tmp";
+  // Per process: two writers never share a temporary file.
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   FilePtr file(std::fopen(tmp.c_str(), "wb"));
   if (!file) {
     throw std::runtime_error("WritePng: cannot open " + tmp + " for writing: " + ErrnoText(errno));
