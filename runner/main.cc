@@ -221,7 +221,17 @@ int main(int argc, char** argv) {
   run->add_option("--out", run_args.out,
                   "Output directory (one scenario: DIR; several: DIR/<scenario>; "
                   "default renders/<scenario>)");
-  run->add_option("--seed", run_args.seed, "Override the scenarios' random seed");
+  // Checked like a scenario's `seed:` (an integer in [0, 2^53]): CLI11 would
+  // wrap -1 to 2^64 - 1 and clamp 2^64 silently.
+  run->add_option("--seed", run_args.seed, "Override the scenarios' random seed (0 .. 2^53)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            const bool digits = !text.empty() && text.size() <= 16 &&
+                                text.find_first_not_of("0123456789") == std::string::npos;
+            if (digits && std::stoull(text) <= (1ULL << 53)) return "";
+            return "expected an integer in [0, 9007199254740992], got '" + text + "'";
+          },
+          "SEED"));
   run->add_option("--trials", run_args.trials,
                   "Monte Carlo: repeat each scenario N times with new seeded draws and report "
                   "summaries (overrides monte_carlo.trials)")

@@ -43,3 +43,22 @@ TEST(DegenerateInputTest, TooFewDOptimalPosesAreCounted) {
 
 }  // namespace
 }  // namespace testbed::runner
+
+namespace testbed::runner {
+namespace {
+
+TEST(DegenerateInputTest, CommandLineSeedsAreRangeCheckedLikeScenarioSeeds) {
+  for (const std::string bad : {"-1", "18446744073709551616", "9007199254740993", "1e3"}) {
+    const testing::CommandResult r =
+        testing::RunCli("run --no-render " + Scenario("smoke_kr5.yaml") + " --seed " + bad +
+                        " --out " + ::testing::TempDir() + "/seed_range");
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
+    EXPECT_NE(
+        r.output.find("--seed: expected an integer in [0, 9007199254740992], got '" + bad + "'"),
+        std::string::npos)
+        << r.output;
+  }
+}
+
+}  // namespace
+}  // namespace testbed::runner
