@@ -1,13 +1,16 @@
 #include "runner/run/scenario_runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "runner/run/output_lock.h"
+#include "runner/scenario/scenario_error.h"
 #include "runner/run/partial_result.h"
 #include "sim/mujoco_handles.h"
 #include "sim/world.h"
@@ -26,7 +29,17 @@ void CheckScenarioAgainstModel(const Scenario& scenario) {
   options.mjcf_path = scenario.world.model_path;
   options.timestep_s = scenario.world.timestep_s;
   options.objects = scenario.world.objects;
-  const sim::World world(options);
+  std::unique_ptr<sim::World> loaded;
+  try {
+    loaded = std::make_unique<sim::World>(options);
+  } catch (const std::exception& e) {
+    // MuJoCo's message spans lines; one line keeps the error greppable.
+    std::string message = e.what();
+    std::replace(message.begin(), message.end(), '\n', ' ');
+    while (!message.empty() && message.back() == ' ') message.pop_back();
+    throw ScenarioError(scenario.world.model_where, "world.model", message);
+  }
+  const sim::World& world = *loaded;
   for (const std::string& robot : scenario.robots) {
     if (!world.HasRobot(robot)) {
       throw std::runtime_error(scenario.file + ": robots: robot '" + robot + "' is not in model " +

@@ -54,6 +54,9 @@ struct Expectation {
 
 struct WorldSpec {
   std::string model_path;  ///< absolute, resolved against the scenario file
+  /// Where `world.model` was given (the file alone when it was left out), so
+  /// that a model MuJoCo cannot load is reported at the key that named it.
+  SourceLocation model_where;
   double timestep_s = 0.001;
   std::vector<sim::WorldObject> objects;
   /// `errors:` and `sensors:` entries, applied in this order before the steps.

@@ -65,10 +65,12 @@ sim::WorldObject ParseObject(const YamlValue& value, std::set<std::string>* name
 void ParseWorld(YamlValue value, Scenario* scenario) {
   WorldSpec& world = scenario->world;
   world.model_path = std::string(TESTBED_MODELS_DIR) + "/scene.xml";
+  world.model_where = {value.where().file, 0, 0};
   MapReader r(value);
   r.AcceptOnly({"model", "timestep_s", "objects", "errors", "sensors"});
   if (auto model = r.Optional("model")) {
     world.model_path = ResolvePath(*model);
+    world.model_where = model->where();
     if (!std::filesystem::is_regular_file(world.model_path)) {
       model->Fail("model file not found: " + world.model_path);
     }

@@ -89,6 +89,7 @@ INSTANTIATE_TEST_SUITE_P(
                      "unknown_metric.yaml:12:3: expect.track.speed_of_light: step 'track' "
                      "(track_joint_trajectory) has no metric 'speed_of_light'"},
         BadInputCase{"syntax_error.yaml", "syntax_error.yaml:3:"},
+        BadInputCase{"model_not_mjcf.yaml", "model_not_mjcf.yaml:5:10: world.model: cannot load "},
         BadInputCase{"duplicate_key.yaml",
                      "duplicate_key.yaml:7:3: key 'timestep_s' appears twice in one map (first at "
                      "line 6)"},
