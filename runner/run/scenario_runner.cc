@@ -40,6 +40,7 @@ void CheckScenarioAgainstModel(const Scenario& scenario) {
     throw ScenarioError(scenario.world.model_where, "world.model", message);
   }
   const sim::World& world = *loaded;
+  for (const StepSpec& step : scenario.steps) step.step->CheckModel(*world.model());
   for (const std::string& robot : scenario.robots) {
     if (!world.HasRobot(robot)) {
       throw std::runtime_error(scenario.file + ": robots: robot '" + robot + "' is not in model " +

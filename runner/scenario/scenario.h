@@ -24,6 +24,9 @@ namespace testbed::runner {
 struct RenderSettings {
   /// Named MJCF camera; empty selects the free camera below.
   std::string camera;
+  /// Where the camera was named, to report a name the model lacks.
+  SourceLocation camera_where;
+  std::string camera_key_path;
   Eigen::Vector3d lookat_m = Eigen::Vector3d(0.0, 0.0, 0.5);
   double distance_m = 2.5;
   double azimuth_deg = 135.0;

@@ -49,6 +49,8 @@ struct CirclePointConfig {
   int seed_test = 0;  // which of the seed's Table 3/4 columns to print beside ours
   std::optional<PoseSetSpec> workspace;       // fresh poses for scoring, never fitted
   std::optional<PoseSetSpec> identification;  // extra poses for identify_eccentricity
+  // Where the sites were named, for CheckModel.
+  std::optional<YamlValue> target_key, nests_key;
 };
 
 // Seed 002 Table 3: "Avg. 2–6" and "σ 2–6" (mm, deg), rows as Table3Rows gives them for the KR5.
@@ -114,6 +116,7 @@ class CirclePointStep : public Step {
  public:
   explicit CirclePointStep(CirclePointConfig config) : c_(std::move(config)) {}
   void Run(const std::string& name, RunContext& context) const override;
+  void CheckModel(const mjModel& model) const override;
 
  private:
   // Moves the servo's reference to `q` in a quintic at `fraction` of the
@@ -238,6 +241,7 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
   c.tracker = ReadSensorName(r, scenario, "tracker");
   c.target_site =
       r.String("target_site", d.reflector_sites.empty() ? "" : d.reflector_sites.front());
+  c.target_key = r.Optional("target_site");
   // Angle convention of the sweeps: the table's θ, or one of the robot's
   // controller conventions (its description's controller_angles, e.g. the
   // KR5's kuka_controller: θ2 = −A2, θ3 = −A3).
@@ -264,6 +268,7 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
   c.settle_s = r.Number("settle_s", c.settle_s, Range::Between(0, 10));
   if (auto nests = r.Optional("base_nests")) {
     MapReader b(*nests);
+    c.nests_key = b.Required("sites");
     for (const YamlValue& s : b.Required("sites").AsSequence())
       c.nest_sites.push_back(s.AsString());
     for (const YamlValue& p : b.Required("nominal_m").AsSequence())
@@ -368,6 +373,18 @@ Readings CirclePointStep::Measure(RunContext& context, const std::vector<SweepSp
                                                 static_cast<double>(sweeps.size()));
   }
   return out;
+}
+
+void CirclePointStep::CheckModel(const mjModel& model) const {
+  if (mj_name2id(&model, mjOBJ_SITE, c_.target_site.c_str()) < 0) {
+    const std::string message = "the model has no target site '" + c_.target_site + "'";
+    if (c_.target_key) c_.target_key->Fail(message);
+    throw std::runtime_error(message);
+  }
+  for (const std::string& site : c_.nest_sites) {
+    if (mj_name2id(&model, mjOBJ_SITE, site.c_str()) < 0 && c_.nests_key)
+      c_.nests_key->Fail("the model has no base nest site '" + site + "'");
+  }
 }
 
 PoseTour CirclePointStep::PlanTour(RunContext& context, const std::string& name,

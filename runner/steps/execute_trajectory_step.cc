@@ -33,7 +33,15 @@ std::vector<std::string> Metrics() {
 
 std::unique_ptr<Step> ParseExecuteTrajectory(MapReader& r, const Scenario& scenario) {
   ExecuteTrajectoryConfig step;
-  step.trajectory_step = r.Required("trajectory").AsString();
+  const YamlValue trajectory = r.Required("trajectory");
+  step.trajectory_step = trajectory.AsString();
+  // scenario.steps holds the steps parsed so far, i.e. the earlier ones.
+  bool planned = false;
+  for (const StepSpec& s : scenario.steps)
+    planned = planned || (s.name == step.trajectory_step && s.type == "plan_joint_path");
+  if (!planned) {
+    trajectory.Fail("no earlier plan_joint_path step named '" + step.trajectory_step + "'");
+  }
   step.model_step = r.String("model", "");
   if (auto kp = r.Optional("kp_Nm_per_rad"))
     step.kp_Nm_per_rad = kp->AsVector(-1, Range::AtLeast(0));

@@ -13,6 +13,7 @@
 
 #include "runner/scenario/scenario.h"
 #include "runner/steps/step.h"
+#include "runner/steps/render_settings_parse.h"
 
 namespace testbed::runner {
 
@@ -40,6 +41,9 @@ class ExecuteTrajectoryStep : public Step {
   /// goal, and the clearance of the true simulated arm (FCL on MuJoCo's body
   /// poses) from the obstacles.
   void Run(const std::string& name, RunContext& context) const override;
+  void CheckModel(const mjModel& model) const override {
+    if (config_.render) CheckRenderCamera(*config_.render, model);
+  }
 
  private:
   ExecuteTrajectoryConfig config_;

@@ -27,6 +27,7 @@
 #include "sim/head_motion.h"
 #include "sim/head_path.h"
 #include "sim/vl6180x.h"
+#include "runner/steps/render_settings_parse.h"
 
 namespace testbed::runner {
 
@@ -58,6 +59,9 @@ class FollowHeadStep : public Step {
   explicit FollowHeadStep(FollowHeadConfig config) : config_(std::move(config)) {}
   const FollowHeadConfig& config() const { return config_; }
   void Run(const std::string& name, RunContext& context) const override;
+  void CheckModel(const mjModel& model) const override {
+    if (config_.render) CheckRenderCamera(*config_.render, model);
+  }
 
  private:
   FollowHeadConfig config_;

@@ -8,6 +8,8 @@ RenderSettings ParseRenderSettings(const YamlValue& value) {
   if (auto camera = r.Optional("camera")) {
     if (camera->node().IsScalar()) {
       s.camera = camera->AsString();
+      s.camera_where = camera->where();
+      s.camera_key_path = camera->key_path();
     } else {
       MapReader c(*camera);
       s.lookat_m = c.Vector("lookat_m", s.lookat_m);
@@ -25,6 +27,19 @@ RenderSettings ParseRenderSettings(const YamlValue& value) {
   s.show_rangefinders = r.Bool("show_rangefinders", s.show_rangefinders);
   r.Finish();
   return s;
+}
+
+void CheckRenderCamera(const RenderSettings& settings, const mjModel& model) {
+  if (settings.camera.empty() || mj_name2id(&model, mjOBJ_CAMERA, settings.camera.c_str()) >= 0)
+    return;
+  std::string cameras;
+  for (int i = 0; i < model.ncam; ++i) {
+    const char* name = mj_id2name(&model, mjOBJ_CAMERA, i);
+    if (name != nullptr) cameras += std::string(cameras.empty() ? "" : ", ") + name;
+  }
+  throw ScenarioError(settings.camera_where, settings.camera_key_path,
+                      "the model has no camera '" + settings.camera +
+                          "' (its cameras: " + (cameras.empty() ? "none" : cameras) + ")");
 }
 
 }  // namespace testbed::runner

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <mujoco/mujoco.h>
+
 #include "runner/scenario/yaml_reader.h"
 
 namespace testbed::runner {
@@ -20,6 +22,10 @@ class Step {
   /// Runs the step; metrics are recorded as `<name>.<metric>` through
   /// context.SetMetric. Throws on a run that cannot complete.
   virtual void Run(const std::string& name, RunContext& context) const = 0;
+  /// Checks the names the step gives the model (sites, cameras) against the
+  /// compiled model, so that `validate` catches them before anything runs.
+  /// Throws ScenarioError at the key that named what is missing.
+  virtual void CheckModel(const mjModel& /*model*/) const {}
 };
 
 struct StepTypeInfo {

@@ -11,6 +11,7 @@
 
 #include "runner/scenario/scenario.h"
 #include "runner/steps/step.h"
+#include "runner/steps/render_settings_parse.h"
 
 namespace testbed::runner {
 
@@ -37,6 +38,9 @@ class TrackJointTrajectoryStep : public Step {
   /// error compares the true simulated flange with the nominal model's
   /// flange at the reference.
   void Run(const std::string& name, RunContext& context) const override;
+  void CheckModel(const mjModel& model) const override {
+    if (config_.render) CheckRenderCamera(*config_.render, model);
+  }
 
  private:
   TrackJointTrajectoryConfig config_;

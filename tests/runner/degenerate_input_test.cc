@@ -62,3 +62,34 @@ TEST(DegenerateInputTest, CommandLineSeedsAreRangeCheckedLikeScenarioSeeds) {
 
 }  // namespace
 }  // namespace testbed::runner
+
+namespace testbed::runner {
+namespace {
+
+// Names the model must have are checked by `validate`, before anything runs
+// (they used to fail only after minutes of simulation, or never under
+// --no-render).
+TEST(DegenerateInputTest, NamesTheModelLacksFailValidation) {
+  const struct {
+    std::string scenario, set, expected;
+  } cases[] = {
+      {"smoke_panda.yaml", "steps.track.render.camera=nowhere",
+       "steps[0].render.camera: the model has no camera 'nowhere' (its cameras: overview,"},
+      {"panda_pipeline.yaml", "steps.control_nominal.trajectory=plan_calibrated",
+       "steps[2].trajectory: no earlier plan_joint_path step named 'plan_calibrated'"},
+      {"kr5_circle_point_test2.yaml", "steps.circle_point.target_site=kr5_nothing",
+       "steps[0].target_site: the model has no target site 'kr5_nothing'"},
+      {"kr5_circle_point_test2.yaml",
+       "'steps.circle_point.base_nests.sites=[kr5_base_nest1, kr5_base_nest2, nest9]'",
+       "steps[0].base_nests.sites: the model has no base nest site 'nest9'"},
+  };
+  for (const auto& c : cases) {
+    const testing::CommandResult r =
+        testing::RunCli("validate " + Scenario(c.scenario) + " --set " + c.set);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(c.expected), std::string::npos) << r.output;
+  }
+}
+
+}  // namespace
+}  // namespace testbed::runner
