@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "models/description/robot_catalog.h"
 #include "models/kinematics/camera_platform.h"
@@ -339,6 +340,20 @@ std::unique_ptr<Step> ParseFollowHead(MapReader& r, const Scenario& scenario) {
   if (c.disconnect_sensor && c.disconnect_time_s <= c.init_s) {
     r.self().Fail(
         "sensors.disconnect.time_s must come after init_s (the reference is taken first)");
+  }
+  // A disconnection after the step's end would never happen, and the
+  // sensor-loss metrics would silently be missing.
+  double path_s = 0.0;
+  for (const double d : c.path_durations_s) path_s += d;
+  if (c.motion) path_s = c.motion->duration_s;
+  const double end_s = c.init_s + path_s + c.hold_s;
+  if (c.disconnect_sensor && c.disconnect_time_s >= end_s) {
+    char text[160];
+    std::snprintf(text, sizeof(text),
+                  "sensors.disconnect.time_s (%g s) must come before the step's end at %g s "
+                  "(init_s + the head's motion + hold_s)",
+                  c.disconnect_time_s, end_s);
+    r.self().Fail(text);
   }
   if (auto render = r.Optional("render")) c.render = ParseRenderSettings(*render);
   return std::make_unique<FollowHeadStep>(std::move(c));

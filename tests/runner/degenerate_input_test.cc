@@ -77,6 +77,8 @@ TEST(DegenerateInputTest, NamesTheModelLacksFailValidation) {
        "steps[0].render.camera: the model has no camera 'nowhere' (its cameras: overview,"},
       {"panda_pipeline.yaml", "steps.control_nominal.trajectory=plan_calibrated",
        "steps[2].trajectory: no earlier plan_joint_path step named 'plan_calibrated'"},
+      {"yumi_sensor_loss.yaml", "'steps.safety.sensors.disconnect={sensor: 0, time_s: 500}'",
+       "sensors.disconnect.time_s (500 s) must come before the step's end at 4.5 s"},
       {"kr5_circle_point_test2.yaml", "steps.circle_point.target_site=kr5_nothing",
        "steps[0].target_site: the model has no target site 'kr5_nothing'"},
       {"kr5_circle_point_test2.yaml",
