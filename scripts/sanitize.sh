@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Sanitizer run: configures and builds the CMake
+# Sanitizer run (CI, after scripts/test.sh): configures and builds the CMake
 # preset "asan" (ASan + UBSan, recovery off, build-asan/), runs the unit tests
 # (everything but the labels "scenario" and "slurm") and a short scenario
 # subset headless. Any ASan, UBSan or LeakSanitizer report aborts its process
