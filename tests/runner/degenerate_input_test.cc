@@ -41,12 +41,6 @@ TEST(DegenerateInputTest, TooFewDOptimalPosesAreCounted) {
       << r.output;
 }
 
-}  // namespace
-}  // namespace testbed::runner
-
-namespace testbed::runner {
-namespace {
-
 TEST(DegenerateInputTest, CommandLineSeedsAreRangeCheckedLikeScenarioSeeds) {
   for (const std::string bad : {"-1", "18446744073709551616", "9007199254740993", "1e3"}) {
     const testing::CommandResult r =
@@ -59,12 +53,6 @@ TEST(DegenerateInputTest, CommandLineSeedsAreRangeCheckedLikeScenarioSeeds) {
         << r.output;
   }
 }
-
-}  // namespace
-}  // namespace testbed::runner
-
-namespace testbed::runner {
-namespace {
 
 // Names the model must have are checked by `validate`, before anything runs
 // (they used to fail only after minutes of simulation, or never under
