@@ -37,6 +37,9 @@ add_library(testbed_runner
   run/study_runner.cc
   run/partial_result.cc
   report/report.cc
+  report/junit.cc
+  report/run_summary.cc
+  report/baseline_compare.cc
   world/world_feature_types.cc
   world/truth.cc
   score/tracking_scores.cc
@@ -50,6 +53,11 @@ target_link_libraries(testbed_runner PUBLIC
   ${TESTBED_YAML_TARGET} nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(testbed_runner PRIVATE TESTBED_VERSION="${PROJECT_VERSION}")
 testbed_target_defaults(testbed_runner)
+if(TESTBED_BUILD_FUZZERS)
+  # Coverage feedback for the fuzzer from the code it explores (the loader and
+  # validator live here); the rest of the build stays uninstrumented for speed.
+  target_compile_options(testbed_runner PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 
 add_executable(testbed main.cc)
 target_link_libraries(testbed PRIVATE testbed_runner CLI11::CLI11)

@@ -15,6 +15,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "runner/report/baseline_compare.h"
+#include "runner/report/junit.h"
+#include "runner/report/run_summary.h"
 #include "runner/run/interrupt.h"
 #include "runner/run/scenario_runner.h"
 #include "runner/scenario/scenario_loader.h"
@@ -26,6 +29,21 @@ using testbed::runner::Scenario;
 constexpr int kExitPassed = 0;
 constexpr int kExitMissed = 1;
 constexpr int kExitBadInput = 2;
+
+// Several files write into DIR/<name>/ each: two with one name would
+// overwrite each other's outputs.
+std::string DuplicateNameError(const std::vector<std::pair<std::string, std::string>>& files) {
+  for (size_t i = 0; i < files.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      if (files[i].second == files[j].second) {
+        return files[i].first + ": the scenario name '" + files[i].second +
+               "' is also the name of " + files[j].first +
+               "; their outputs would share one folder (rename one)";
+      }
+    }
+  }
+  return "";
+}
 
 // Loads and checks every file first, so that a typo in the last file does not
 // surface after an hour of running the first.
@@ -48,6 +66,12 @@ bool LoadAll(const std::vector<std::string>& files, const std::vector<std::strin
 int Validate(const std::vector<std::string>& files, const std::vector<std::string>& overrides) {
   std::vector<Scenario> scenarios;
   if (!LoadAll(files, overrides, &scenarios)) return kExitBadInput;
+  std::vector<std::pair<std::string, std::string>> names;
+  for (const Scenario& s : scenarios) names.emplace_back(s.file, s.name);
+  if (const std::string duplicate = DuplicateNameError(names); !duplicate.empty()) {
+    std::fprintf(stderr, "error: %s\n", duplicate.c_str());
+    return kExitBadInput;
+  }
   for (const Scenario& s : scenarios) std::printf("%s: ok (%s)\n", s.file.c_str(), s.name.c_str());
   return kExitPassed;
 }
@@ -75,14 +99,23 @@ struct RunArgs {
   std::string shard;
   int jobs = 0;  // 0: every core
   bool render = true;
+  bool keep_going = false;  ///< run the files that load even when others do not
+  std::string junit;        ///< JUnit XML: one case per expectation
 };
 
 // Plans every file's study first (every point loaded and checked), so that a
-// bad sweep value surfaces before anything runs.
-bool PlanAll(const RunArgs& args, const std::vector<std::string>& overrides,
-             std::vector<testbed::runner::Study>* studies) {
-  bool ok = true;
+// bad sweep value surfaces before anything runs. One entry per file, in order:
+// its study, or why it cannot run.
+struct PlannedFile {
+  std::string file;
+  std::optional<testbed::runner::Study> study;
+  std::string error;
+};
+
+std::vector<PlannedFile> PlanAll(const RunArgs& args, const std::vector<std::string>& overrides) {
+  std::vector<PlannedFile> planned;
   for (const std::string& file : args.files) {
+    PlannedFile p{file, std::nullopt, ""};
     try {
       testbed::runner::StudyRequest request{file, overrides, args.sweeps, args.seed, args.trials};
       testbed::runner::Study study = testbed::runner::PlanStudy(request);
@@ -93,16 +126,23 @@ bool PlanAll(const RunArgs& args, const std::vector<std::string>& overrides,
           testbed::runner::CheckScenarioAgainstModel(point.scenario);
         }
       }
-      studies->push_back(std::move(study));
+      p.study = std::move(study);
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
-      ok = false;
+      p.error = e.what();
     }
+    planned.push_back(std::move(p));
   }
-  return ok;
+  return planned;
+}
+
+void WriteJUnit(const std::string& path, const std::vector<testbed::runner::JUnitSuite>& suites) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  testbed::runner::WriteFileAtomically(path, testbed::runner::JUnitXml(suites));
 }
 
 int Run(const RunArgs& args, const std::vector<std::string>& overrides) {
+  using testbed::runner::ScenarioOutcome;
   testbed::runner::RunOptions base;
   base.render = args.render;
   base.threads = args.jobs > 0 ? args.jobs
@@ -116,22 +156,25 @@ int Run(const RunArgs& args, const std::vector<std::string>& overrides) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;
   }
-  std::vector<testbed::runner::Study> studies;
-  if (!PlanAll(args, overrides, &studies)) return kExitBadInput;
-  testbed::runner::InstallInterruptHandlers();
-  // Every study's trial, point and shard are checked before any runs.
-  std::vector<testbed::runner::RunOptions> options(studies.size(), base);
-  for (size_t i = 0; i < studies.size(); ++i) {
-    const testbed::runner::Study& study = studies[i];
+  std::vector<PlannedFile> planned = PlanAll(args, overrides);
+  const std::string out_root = args.out.empty() ? "renders" : args.out;
+  // Every study's folder, trial, point and shard are checked before any runs.
+  std::vector<testbed::runner::RunOptions> options(planned.size(), base);
+  std::vector<std::pair<std::string, std::string>> names;
+  for (size_t i = 0; i < planned.size(); ++i) {
+    PlannedFile& p = planned[i];
+    if (!p.study) continue;
+    const testbed::runner::Study& study = *p.study;
     // One scenario writes into DIR itself; several get DIR/<name>/ each.
-    options[i].out_dir =
-        studies.size() == 1 && !args.out.empty()
-            ? args.out
-            : (std::filesystem::path(args.out.empty() ? "renders" : args.out) / study.base.name)
-                  .string();
+    options[i].out_dir = planned.size() == 1 && !args.out.empty()
+                             ? args.out
+                             : (std::filesystem::path(out_root) / study.base.name).string();
     options[i].only_trial = args.trial;
     options[i].only_point = args.point.value_or(0);
+    names.emplace_back(p.file, study.base.name);
     try {
+      if (const std::string duplicate = DuplicateNameError(names); !duplicate.empty())
+        throw std::invalid_argument(duplicate);
       if (args.trial && !args.point && study.points.size() > 1) {
         throw std::invalid_argument("the sweep has " + std::to_string(study.points.size()) +
                                     " points: name the trial's with --point P (the 'point' "
@@ -139,15 +182,30 @@ int Run(const RunArgs& args, const std::vector<std::string>& overrides) {
       }
       testbed::runner::SelectJobs(study, options[i]);
     } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "error: %s: %s\n", study.request.file.c_str(), e.what());
-      return kExitBadInput;
+      p.error = e.what();
+      p.study.reset();
+      names.pop_back();
     }
   }
+  // One outcome (and, when it ran, one report) per file, in the files' order.
+  // A shard or a single trial judges nothing: no outcome.
+  std::vector<std::optional<ScenarioOutcome>> outcomes(planned.size());
+  std::vector<std::optional<testbed::runner::Report>> reports(planned.size());
   int status = kExitPassed;
-  for (size_t i = 0; i < studies.size(); ++i) {
-    const testbed::runner::Study& study = studies[i];
+  for (size_t i = 0; i < planned.size(); ++i) {
+    if (planned[i].study) continue;
+    std::fprintf(stderr, "error: %s\n", planned[i].error.c_str());
+    outcomes[i] = ScenarioOutcome::FromError(planned[i].file, planned[i].error);
+    status = kExitBadInput;
+  }
+  // Without --keep-going, one bad file stops everything before anything runs.
+  const bool run_any = status == kExitPassed || args.keep_going;
+  if (run_any) testbed::runner::InstallInterruptHandlers();
+  for (size_t i = 0; run_any && i < planned.size(); ++i) {
+    if (!planned[i].study) continue;
+    const testbed::runner::Study& study = *planned[i].study;
     try {
-      const testbed::runner::StudyRunResult result = testbed::runner::RunStudy(study, options[i]);
+      testbed::runner::StudyRunResult result = testbed::runner::RunStudy(study, options[i]);
       std::fputs(result.text.c_str(), stdout);
       if (result.trials_run > 1) {
         std::printf("  %d trials on %d threads: %.2f s wall, %.2f s CPU, %.3f trials/s\n",
@@ -155,19 +213,55 @@ int Run(const RunArgs& args, const std::vector<std::string>& overrides) {
                     result.trials_run / result.wall_s);
       }
       std::fflush(stdout);
-      if (result.kind == testbed::runner::StudyRunResult::Kind::kComplete &&
-          !result.report.passed && status == kExitPassed) {
-        status = kExitMissed;
+      if (result.kind == testbed::runner::StudyRunResult::Kind::kComplete) {
+        outcomes[i] =
+            ScenarioOutcome::FromReport(planned[i].file, options[i].out_dir, result.report);
+        if (!result.report.passed && status == kExitPassed) status = kExitMissed;
+        reports[i] = std::move(result.report);
       }
     } catch (const testbed::runner::RunInterrupted& e) {
       std::fprintf(stderr, "error: %s: %s: the run stopped, no report written\n",
                    study.request.file.c_str(), e.what());
       return 128 + e.signal();
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "error: %s: run did not complete: %s\n", study.request.file.c_str(),
-                   e.what());
+      const std::string message = std::string("run did not complete: ") + e.what();
+      std::fprintf(stderr, "error: %s: %s\n", study.request.file.c_str(), message.c_str());
+      outcomes[i] = ScenarioOutcome::FromError(planned[i].file, message);
+      outcomes[i]->name = study.base.name;
       status = kExitBadInput;
     }
+  }
+  try {
+    if (planned.size() > 1 && run_any) {
+      std::vector<ScenarioOutcome> judged;
+      for (const auto& o : outcomes) {
+        if (o) judged.push_back(*o);
+      }
+      std::fputs(testbed::runner::RunSummaryTable(judged).c_str(), stdout);
+      std::filesystem::create_directories(out_root);
+      const std::string summary = (std::filesystem::path(out_root) / "summary.json").string();
+      testbed::runner::WriteFileAtomically(summary, testbed::runner::RunSummaryJson(judged));
+      std::printf("  summary: %s\n", summary.c_str());
+    }
+    if (!args.junit.empty()) {
+      std::vector<testbed::runner::JUnitSuite> suites;
+      for (size_t i = 0; i < planned.size(); ++i) {
+        if (reports[i]) {
+          suites.push_back(testbed::runner::SuiteFromReport(*reports[i], planned[i].file));
+        } else if (outcomes[i]) {  // could not load, or could not run
+          suites.push_back(testbed::runner::SuiteForError(outcomes[i]->name, planned[i].file,
+                                                          outcomes[i]->error));
+        } else if (!run_any) {
+          suites.push_back(testbed::runner::SuiteForError(
+              planned[i].study->base.name, planned[i].file,
+              "not run: another file could not be loaded (--keep-going runs the others)"));
+        }
+      }
+      WriteJUnit(args.junit, suites);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
   }
   return status;
 }
@@ -177,6 +271,20 @@ int Merge(const std::vector<std::string>& dirs, std::string out) {
     const testbed::runner::Report report = testbed::runner::MergeStudy(dirs, &out);
     std::printf("%s  report: %s/report.json\n", report.SummaryTable().c_str(), out.c_str());
     return report.passed ? kExitPassed : kExitMissed;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  }
+}
+
+int Compare(const std::string& baseline, const std::string& run,
+            const testbed::runner::CompareOptions& options, const std::string& junit) {
+  try {
+    const testbed::runner::Comparison comparison =
+        testbed::runner::CompareRunDirs(baseline, run, options);
+    std::fputs(comparison.ToText().c_str(), stdout);
+    if (!junit.empty()) WriteJUnit(junit, comparison.junit);
+    return comparison.regressed ? kExitMissed : kExitPassed;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;
@@ -256,6 +364,12 @@ int main(int argc, char** argv) {
                   "With --trial: the sweep point (the 'point' column of trials.csv)")
       ->check(CLI::Range(0, 1000000));
   run->add_flag("--no-render", no_render, "Skip all frame rendering");
+  run->add_flag("--keep-going", run_args.keep_going,
+                "Run every file that loads even when others do not (they are reported, and the "
+                "exit status is still 2)");
+  run->add_option("--junit", run_args.junit,
+                  "Write JUnit XML to FILE: one test case per expectation, one per scenario "
+                  "that could not run");
 
   std::vector<std::string> merge_dirs;
   std::string merge_out;
@@ -265,6 +379,28 @@ int main(int argc, char** argv) {
       "report.json, trials.csv and summary.csv one process would have written",
       {"dirs", "Output directories of the shards"}, &merge_dirs, CLI::ExistingDirectory);
   merge->add_option("--out", merge_out, "Output directory (default renders/<scenario>)");
+
+  std::string compare_baseline, compare_run, compare_junit;
+  testbed::runner::CompareOptions compare_options;
+  CLI::App* compare = app.add_subcommand(
+      "compare",
+      "Compare every metric of RUN_DIR with a stored BASELINE_DIR (one scenario's folder, or a "
+      "multi-file run's); exit 1 on a regression");
+  compare->add_option("baseline", compare_baseline, "The stored run's output directory")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  compare->add_option("run", compare_run, "The new run's output directory")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  compare
+      ->add_option("--rtol", compare_options.rtol,
+                   "Relative tolerance: unchanged if |new - old| <= atol + rtol*|old|")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  compare->add_option("--atol", compare_options.atol, "Absolute tolerance")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  compare->add_option("--junit", compare_junit, "Write JUnit XML: one test case per metric");
 
   std::vector<std::string> validate_files;
   CLI::App* validate = AddSubcommand(app, "validate", "Only check scenario files", kFiles,
@@ -298,6 +434,7 @@ int main(int argc, char** argv) {
     return Run(run_args, overrides);
   }
   if (*merge) return Merge(merge_dirs, merge_out);
+  if (*compare) return Compare(compare_baseline, compare_run, compare_options, compare_junit);
   if (*dump) return Dump(dump_files, overrides);
   return Validate(validate_files, overrides);
 }

@@ -19,7 +19,6 @@
 #include <ompl/config.h>
 
 namespace testbed::runner {
-namespace {
 
 std::string FormatValue(double v) {
   char buf[32];
@@ -32,8 +31,6 @@ std::string Bound(const ExpectationResult& e) {
   if (e.min) return ">= " + FormatValue(*e.min);
   return "<= " + FormatValue(*e.max);
 }
-
-}  // namespace
 
 std::string Table::ToText() const {
   std::vector<size_t> width(columns.size(), 0);

@@ -22,6 +22,11 @@ struct ExpectationResult {
   bool passed = false;
 };
 
+/// A metric value as every report prints it (6 significant digits).
+std::string FormatValue(double v);
+/// An expectation's bound as text: "<= 2", ">= 1", "in [1, 2]".
+std::string Bound(const ExpectationResult& e);
+
 /// A table a step prints and stores in the report (values pre-formatted, so
 /// the text is identical on every run).
 struct Table {

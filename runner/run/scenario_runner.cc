@@ -59,6 +59,9 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
   for (const char* stale :
        {"report.json", "trials.csv", "summary.csv", "partial.json", "timings.json"})
     fs::remove(out / stale);
+  // Old frames too, even under --no-render: they would sit beside a report
+  // they do not belong to.
+  fs::remove_all(out / "frames");
 
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = CpuSeconds();

@@ -184,6 +184,20 @@ Expectation ParseExpectation(const YamlValue& key, const YamlValue& value,
     }
     name = name.substr(0, last);
   }
+  if (!monte_carlo && !StepProducesMetric(info, name)) {
+    // A Monte Carlo summary asked of a single run: say what it needs.
+    const size_t last = name.rfind('.');
+    const auto& suffixes = SummarySuffixes();
+    const bool summary =
+        last != std::string::npos &&
+        std::find(suffixes.begin(), suffixes.end(), name.substr(last + 1)) != suffixes.end() &&
+        StepProducesMetric(info, name.substr(0, last));
+    if (summary || IsMonteCarloOnlyMetric(info, name)) {
+      key.Fail("'" + metric +
+               "' is a Monte Carlo summary: it needs monte_carlo: {trials: N} with N > 1 "
+               "(or run --trials N)");
+    }
+  }
   if (!mc_only && !StepProducesMetric(info, name)) {
     std::string list;
     for (const std::string& m : info.metrics) list += (list.empty() ? "" : ", ") + m;

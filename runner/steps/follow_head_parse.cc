@@ -355,7 +355,7 @@ std::unique_ptr<Step> ParseFollowHead(MapReader& r, const Scenario& scenario) {
                   c.disconnect_time_s, end_s);
     r.self().Fail(text);
   }
-  if (auto render = r.Optional("render")) c.render = ParseRenderSettings(*render);
+  if (auto render = r.Optional("render")) c.render = ParseRenderSettings(*render, end_s);
   return std::make_unique<FollowHeadStep>(std::move(c));
 }
 

@@ -1,8 +1,11 @@
 #include "runner/steps/render_settings_parse.h"
 
+#include <cmath>
+#include <cstdio>
+
 namespace testbed::runner {
 
-RenderSettings ParseRenderSettings(const YamlValue& value) {
+RenderSettings ParseRenderSettings(const YamlValue& value, std::optional<double> step_duration_s) {
   MapReader r(value);
   RenderSettings s;
   if (auto camera = r.Optional("camera")) {
@@ -24,6 +27,18 @@ RenderSettings ParseRenderSettings(const YamlValue& value) {
   s.height_px = static_cast<int>(r.Integer("height_px", s.height_px, Range::Between(16, 2160)));
   s.fps = r.Number("fps", s.fps, Range::Between(1, 1000));
   s.max_frames = static_cast<int>(r.Integer("frames", s.max_frames, Range::Between(0, 100000)));
+  if (step_duration_s) {
+    // The half-step slack of FrameRecorder is far below this 1e-9.
+    const int reachable = static_cast<int>(std::floor(*step_duration_s * s.fps + 1e-9)) + 1;
+    if (s.max_frames > reachable) {
+      char text[200];
+      std::snprintf(text, sizeof(text),
+                    "asks for %d frames, but the step lasts %g s: at %g fps it gives at most %d "
+                    "(raise fps or lower frames)",
+                    s.max_frames, *step_duration_s, s.fps, reachable);
+      r.Optional("frames")->Fail(text);
+    }
+  }
   s.show_rangefinders = r.Bool("show_rangefinders", s.show_rangefinders);
   r.Finish();
   return s;

@@ -76,7 +76,11 @@ std::unique_ptr<Step> ParseTrackJointTrajectory(MapReader& r, const Scenario& sc
               " Hz) must be an integer multiple of control_rate_hz");
   }
   step.settle_s = r.Number("settle_s", step.settle_s, Range::Between(0, 3600));
-  if (auto render = r.Optional("render")) step.render = ParseRenderSettings(*render);
+  if (auto render = r.Optional("render")) {
+    double duration_s = step.settle_s;
+    for (const double d_s : step.segment_durations_s) duration_s += d_s;
+    step.render = ParseRenderSettings(*render, duration_s);
+  }
   return std::make_unique<TrackJointTrajectoryStep>(std::move(step));
 }
 

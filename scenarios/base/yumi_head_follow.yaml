@@ -75,5 +75,5 @@ steps:
       width_px: 320
       height_px: 240
       fps: 2
-      frames: 40
+      frames: 37
       show_rangefinders: true

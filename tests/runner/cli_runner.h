@@ -3,8 +3,13 @@
 
 #include <sys/wait.h>
 
+#include <unistd.h>
+
 #include <array>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace testbed::testing {
@@ -31,6 +36,23 @@ inline CommandResult RunCli(const std::string& args) {
 /// A file of the runner tests' data folder.
 inline std::string RunnerData(const std::string& name) {
   return std::string(TESTBED_TEST_DATA_DIR) + "/" + name;
+}
+
+/// A whole file's bytes ("" if it cannot be read).
+inline std::string ReadTextFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+/// An empty-to-be folder under the temp directory, private to this process:
+/// testbed_<name>_<pid> (removed if a previous run left it).
+inline std::filesystem::path FreshTempDir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("testbed_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  return dir;
 }
 
 }  // namespace testbed::testing

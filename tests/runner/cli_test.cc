@@ -17,17 +17,11 @@ namespace {
 namespace fs = std::filesystem;
 
 using testbed::testing::CommandResult;
+using testbed::testing::ReadTextFile;
 using testbed::testing::RunCli;
 
 std::string Data(const std::string& name) {
   return std::string(TESTBED_TEST_DATA_DIR) + "/" + name;
-}
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
 }
 
 struct BadInputCase {
@@ -88,6 +82,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadInputCase{"unknown_metric.yaml",
                      "unknown_metric.yaml:12:3: expect.track.speed_of_light: step 'track' "
                      "(track_joint_trajectory) has no metric 'speed_of_light'"},
+        BadInputCase{"monte_carlo_metric_without_trials.yaml",
+                     "monte_carlo_metric_without_trials.yaml: "
+                     "expect.track.joint_rms_rad.p95: 'track.joint_rms_rad.p95' is a Monte "
+                     "Carlo summary: it needs monte_carlo: {trials: N} with N > 1"},
+        BadInputCase{"frames_beyond_duration.yaml",
+                     "frames_beyond_duration.yaml:5:22: steps[0].render.frames: asks for 10 "
+                     "frames, but the step lasts 0.5 s: at 6 fps it gives at most 4"},
         BadInputCase{"syntax_error.yaml", "syntax_error.yaml:3:"},
         BadInputCase{"model_not_mjcf.yaml", "model_not_mjcf.yaml:5:10: world.model: cannot load "},
         BadInputCase{"duplicate_key.yaml",
@@ -170,8 +171,8 @@ TEST(CliTest, RunsAreByteIdenticalAndReportIsComplete) {
         RunCli("run " + Data("valid_panda.yaml") + " --out " + (root / run).string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
-  const std::string report = ReadFile(root / "a" / "report.json");
-  EXPECT_EQ(report, ReadFile(root / "b" / "report.json"));
+  const std::string report = ReadTextFile(root / "a" / "report.json");
+  EXPECT_EQ(report, ReadTextFile(root / "b" / "report.json"));
   for (const char* key :
        {"\"scenario\": \"tiny_panda\"", "\"seed\": 42", "\"versions\"", "\"metrics\"",
         "\"track.joint_rms_rad\"", "\"expectations\"", "\"passed\": true"}) {
@@ -181,7 +182,8 @@ TEST(CliTest, RunsAreByteIdenticalAndReportIsComplete) {
     char name[32];
     std::snprintf(name, sizeof(name), "frame_%05d.png", i);
     ASSERT_TRUE(fs::exists(root / "a" / "frames" / name)) << name;
-    EXPECT_EQ(ReadFile(root / "a" / "frames" / name), ReadFile(root / "b" / "frames" / name))
+    EXPECT_EQ(ReadTextFile(root / "a" / "frames" / name),
+              ReadTextFile(root / "b" / "frames" / name))
         << name;
   }
   EXPECT_FALSE(fs::exists(root / "a" / "frames" / "frame_00003.png"));
@@ -194,7 +196,7 @@ TEST(CliTest, MissedExpectationExitsOne) {
       fs::temp_directory_path() / ("testbed_cli_missed_" + std::to_string(getpid()));
   fs::create_directories(root);
   // Same scenario, impossible bound.
-  std::string text = ReadFile(Data("valid_panda.yaml"));
+  std::string text = ReadTextFile(Data("valid_panda.yaml"));
   text.replace(text.find("{max: 0.05}"), 11, "{max: 0.0}");
   text.replace(text.find("../../../models/panda.xml"), 25,
                fs::path(Data("../../../models/panda.xml")).lexically_normal().string());
@@ -203,7 +205,8 @@ TEST(CliTest, MissedExpectationExitsOne) {
                                  (root / "out").string());
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("MISSED"), std::string::npos) << r.output;
-  EXPECT_NE(ReadFile(root / "out" / "report.json").find("\"passed\": false"), std::string::npos);
+  EXPECT_NE(ReadTextFile(root / "out" / "report.json").find("\"passed\": false"),
+            std::string::npos);
   fs::remove_all(root);
 }
 

@@ -46,9 +46,8 @@ TEST_F(RandomStreamsTest, StreamSeedIsStable) {
 std::string WriteScenario(const std::string& name, const std::string& features, int seed = 11) {
   const std::filesystem::path path =
       std::filesystem::temp_directory_path() / ("random_streams_" + name + ".yaml");
-  std::ofstream(path) << "name: " << name
-                      << "\nseed: " << seed << "\nrobots: [panda]\nworld:\n  model: "
-                      << TESTBED_SCENARIOS_DIR
+  std::ofstream(path) << "name: " << name << "\nseed: " << seed
+                      << "\nrobots: [panda]\nworld:\n  model: " << TESTBED_SCENARIOS_DIR
                       << "/../models/panda.xml\n"
                       << features
                       << "steps:\n  - {name: hold, type: track_joint_trajectory, robot: panda,\n"
@@ -104,8 +103,8 @@ TEST_F(RandomStreamsTest, AnEntrysOwnSeedFixesItsDrawsAcrossRunSeeds) {
       "      random: {translation_m: 0.001, rotation_rad: 0.001}\n";
   const Draws pinned = Apply(
       WriteScenario("pinned", std::string("  errors:\n") + fixed + "  sensors:\n" + kTracker));
-  const Draws run5 = Apply(WriteScenario(
-      "run5", std::string("  errors:\n") + kGeometry + "  sensors:\n" + kTracker, 5));
+  const Draws run5 = Apply(
+      WriteScenario("run5", std::string("  errors:\n") + kGeometry + "  sensors:\n" + kTracker, 5));
   const Draws run11 = Apply(WriteScenario(
       "run11", std::string("  errors:\n") + kGeometry + "  sensors:\n" + kTracker, 11));
   using testing::MatricesNear;

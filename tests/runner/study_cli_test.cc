@@ -18,15 +18,10 @@ namespace {
 namespace fs = std::filesystem;
 
 using testbed::testing::CommandResult;
+using testbed::testing::FreshTempDir;
+using testbed::testing::ReadTextFile;
 using testbed::testing::RunCli;
 using testbed::testing::RunnerData;
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
 
 std::vector<std::string> Lines(const std::string& text) {
   std::vector<std::string> lines;
@@ -35,20 +30,13 @@ std::vector<std::string> Lines(const std::string& text) {
   return lines;
 }
 
-fs::path TempDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("testbed_study_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
-
 const char* const kOutputs[] = {"report.json", "trials.csv", "summary.csv"};
 
 // One serial run of the small study, shared by the tests that compare with it.
 class StudyCliTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    serial_ = new fs::path(TempDir("serial"));
+    serial_ = new fs::path(FreshTempDir("study_serial"));
     const CommandResult r = RunCli("run --no-render -j 1 --out " + serial_->string() + " " +
                                    RunnerData("study_small.yaml"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -63,13 +51,13 @@ class StudyCliTest : public ::testing::Test {
 fs::path* StudyCliTest::serial_ = nullptr;
 
 TEST_F(StudyCliTest, TrialsAndSummaryHaveOneRowPerTrialAndPoint) {
-  const std::vector<std::string> trials = Lines(ReadFile(*serial_ / "trials.csv"));
+  const std::vector<std::string> trials = Lines(ReadTextFile(*serial_ / "trials.csv"));
   ASSERT_EQ(trials.size(), 1u + 2 * 3);  // header, 2 points × 3 trials
   EXPECT_EQ(trials[0].rfind("point,steps.calibration.poses,trial,seed,calibration.", 0), 0u)
       << trials[0];
   EXPECT_EQ(trials[1].rfind("0,15,0,", 0), 0u) << trials[1];
   EXPECT_EQ(trials[6].rfind("1,20,2,", 0), 0u) << trials[6];
-  const std::vector<std::string> summary = Lines(ReadFile(*serial_ / "summary.csv"));
+  const std::vector<std::string> summary = Lines(ReadTextFile(*serial_ / "summary.csv"));
   ASSERT_EQ(summary.size(), 1u + 2);
   EXPECT_NE(summary[0].find("calibration.position_rms_after_true_mm.p95"), std::string::npos);
   EXPECT_NE(summary[0].find("calibration.pooled_rms_ratio_random_vs_optimal_ci95_low"),
@@ -77,22 +65,22 @@ TEST_F(StudyCliTest, TrialsAndSummaryHaveOneRowPerTrialAndPoint) {
   EXPECT_EQ(summary[2].rfind("1,20,3,", 0), 0u) << summary[2];
   // Common random numbers: trial k has the same seed at every point.
   EXPECT_EQ(trials[1].substr(7, 12), trials[4].substr(7, 12));
-  const std::string report = ReadFile(*serial_ / "report.json");
+  const std::string report = ReadTextFile(*serial_ / "report.json");
   EXPECT_NE(report.find("\"points\": ["), std::string::npos);
   EXPECT_NE(report.find("\"steps.calibration.poses\": \"20\""), std::string::npos);
 }
 
 TEST_F(StudyCliTest, TwoThreadsGiveTheSameBytesAsOne) {
-  const fs::path out = TempDir("j2");
+  const fs::path out = FreshTempDir("study_j2");
   const CommandResult r =
       RunCli("run --no-render -j 2 --out " + out.string() + " " + RunnerData("study_small.yaml"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* f : kOutputs) EXPECT_EQ(ReadFile(out / f), ReadFile(*serial_ / f)) << f;
+  for (const char* f : kOutputs) EXPECT_EQ(ReadTextFile(out / f), ReadTextFile(*serial_ / f)) << f;
   fs::remove_all(out);
 }
 
 TEST_F(StudyCliTest, ShardsMergeIntoTheSameBytes) {
-  const fs::path root = TempDir("shards");
+  const fs::path root = FreshTempDir("study_shards");
   std::string dirs;
   for (int i = 0; i < 4; ++i) {
     const fs::path dir = root / ("shard_" + std::to_string(i));
@@ -107,7 +95,7 @@ TEST_F(StudyCliTest, ShardsMergeIntoTheSameBytes) {
   const CommandResult merged = RunCli("merge --out " + (root / "merged").string() + dirs);
   ASSERT_EQ(merged.exit_code, 0) << merged.output;
   for (const char* f : kOutputs) {
-    EXPECT_EQ(ReadFile(root / "merged" / f), ReadFile(*serial_ / f)) << f;
+    EXPECT_EQ(ReadTextFile(root / "merged" / f), ReadTextFile(*serial_ / f)) << f;
   }
 
   // A shard missing, or given twice: refused.
@@ -148,12 +136,12 @@ TEST_F(StudyCliTest, ShardsMergeIntoTheSameBytes) {
 }
 
 TEST_F(StudyCliTest, OneTrialRerunAloneReproducesItsRow) {
-  const std::vector<std::string> rows = Lines(ReadFile(*serial_ / "trials.csv"));
-  const fs::path out = TempDir("rerun");
+  const std::vector<std::string> rows = Lines(ReadTextFile(*serial_ / "trials.csv"));
+  const fs::path out = FreshTempDir("study_rerun");
   const CommandResult r = RunCli("run --no-render --trial 2 --point 1 --out " + out.string() + " " +
                                  RunnerData("study_small.yaml"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::vector<std::string> rerun = Lines(ReadFile(out / "trials.csv"));
+  const std::vector<std::string> rerun = Lines(ReadTextFile(out / "trials.csv"));
   ASSERT_EQ(rerun.size(), 2u);
   EXPECT_EQ(rerun[0], rows[0]);
   EXPECT_EQ(rerun[1], rows[6]);  // point 1, trial 2
@@ -179,7 +167,7 @@ struct BadStudyCase {
 class BadStudyInputTest : public ::testing::TestWithParam<BadStudyCase> {};
 
 TEST_P(BadStudyInputTest, ExitsTwoWithOneMessage) {
-  const fs::path out = TempDir("bad");
+  const fs::path out = FreshTempDir("study_bad");
   const CommandResult r = RunCli(std::string("run --no-render --out ") + out.string() + " " +
                                  GetParam().args + " " + RunnerData("study_small.yaml"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -215,14 +203,14 @@ TEST(StudyBlockTest, ASweepEntryMustListItsValues) {
 // A scenario without monte_carlo, run with --trials: its plain metric names
 // are judged on the mean, and each gets its verdict row.
 TEST(StudyVerdictTest, PlainMetricUnderTrialsGetsAVerdictRow) {
-  const fs::path out = TempDir("verdict");
+  const fs::path out = FreshTempDir("study_verdict");
   const CommandResult r = RunCli("run --no-render --trials 2 --out " + out.string() + " " +
                                  RunnerData("verdict_under_trials.yaml"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("FAILED"), std::string::npos);
   EXPECT_NE(r.output.find("track.joint_rms_rad.mean"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("MISSED"), std::string::npos) << r.output;
-  EXPECT_NE(ReadFile(out / "report.json").find("\"judged_on\": \"track.joint_rms_rad.mean\""),
+  EXPECT_NE(ReadTextFile(out / "report.json").find("\"judged_on\": \"track.joint_rms_rad.mean\""),
             std::string::npos);
   fs::remove_all(out);
 }
@@ -230,13 +218,13 @@ TEST(StudyVerdictTest, PlainMetricUnderTrialsGetsAVerdictRow) {
 // --trials 1 on a Monte Carlo scenario stays a Monte Carlo run: its summary
 // expectations get values.
 TEST(StudyVerdictTest, OneTrialOfAMonteCarloScenarioKeepsItsSummaries) {
-  const fs::path out = TempDir("one_trial");
+  const fs::path out = FreshTempDir("study_one_trial");
   const CommandResult r = RunCli(
       "run --no-render --trials 1 --sweep steps.calibration.poses=20 "
       "--out " +
       out.string() + " " + RunnerData("study_small.yaml"));
   EXPECT_LE(r.exit_code, 1) << r.output;
-  const std::string report = ReadFile(out / "report.json");
+  const std::string report = ReadTextFile(out / "report.json");
   EXPECT_EQ(report.find("\"value\": null"), std::string::npos) << report;
   EXPECT_NE(report.find("\"calibration.efficiency\""), std::string::npos);
   EXPECT_NE(report.find("\"calibration.position_rms_after_mm.p95\""), std::string::npos);

@@ -1,0 +1,5 @@
+# 10 frames at 6 fps from a 0.5 s step: at most 4 can be taken.
+extends: valid_panda.yaml
+steps:
+  - name: track
+    render: {frames: 10}
