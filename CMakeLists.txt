@@ -4,6 +4,8 @@ project(robotics_testbed VERSION 0.1.0 LANGUAGES C CXX)
 option(TESTBED_WERROR "Treat warnings in the testbed's own code as errors" ON)
 option(TESTBED_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(TESTBED_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# libFuzzer targets (tests/fuzz/): Clang only; the "asan" preset turns it on.
+option(TESTBED_BUILD_FUZZERS "Build the libFuzzer targets (Clang)" OFF)
 
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

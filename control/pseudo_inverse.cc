@@ -6,7 +6,7 @@
 namespace testbed::control {
 
 RedundancyResolver::RedundancyResolver(int num_joints)
-    : n_(num_joints), X_(6, num_joints), J_pinv_(num_joints, 6), N_(num_joints, num_joints) {
+    : X_(6, num_joints), J_pinv_(num_joints, 6), N_(num_joints, num_joints) {
   if (num_joints < 6) {
     throw std::invalid_argument("RedundancyResolver: needs >= 6 joints, got " +
                                 std::to_string(num_joints));

@@ -30,7 +30,6 @@ class RedundancyResolver {
   double rcond() const { return rcond_; }
 
  private:
-  int n_;
   Eigen::Matrix<double, 6, 6> JJt_;
   Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu_;
   Eigen::Matrix<double, 6, Eigen::Dynamic> X_;  // (J Jᵀ)⁻¹ J

@@ -21,3 +21,7 @@ target_include_directories(testbed_robot_description PUBLIC ${PROJECT_SOURCE_DIR
 target_link_libraries(testbed_robot_description PUBLIC testbed_models Eigen3::Eigen
   PRIVATE ${TESTBED_YAML_TARGET})
 testbed_target_defaults(testbed_robot_description)
+if(TESTBED_BUILD_FUZZERS)
+  # Robot description files are read by the scenario loader the fuzzer explores.
+  target_compile_options(testbed_robot_description PRIVATE -fsanitize=fuzzer-no-link)
+endif()

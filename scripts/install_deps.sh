@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the testbed builds and runs with. Skips the
-# network entirely when everything is already there.
+# network entirely when everything is already there. `install_deps.sh
+# sanitize` adds what scripts/sanitize.sh and scripts/fuzz.sh need (Clang and
+# its sanitizer and libFuzzer runtimes).
 set -euo pipefail
 
 packages=(
@@ -14,6 +16,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   slurm-wlm munge                       # the Slurm integration test (tests/slurm/) runs a real one
 )
+if [ "${1:-}" = "sanitize" ]; then
+  packages+=(clang-14 libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Sanitizer run (CI, after scripts/test.sh): configures and builds the CMake
-# preset "asan" (ASan + UBSan, recovery off, build-asan/), runs the unit tests
-# (everything but the labels "scenario" and "slurm") and a short scenario
-# subset headless. Any ASan, UBSan or LeakSanitizer report aborts its process
+# preset "asan" (Clang, ASan + UBSan, recovery off, build-asan/), runs the
+# unit tests and the fuzz regressions (everything but the labels "scenario"
+# and "slurm") and a short scenario subset headless. Needs
+# `scripts/install_deps.sh sanitize` (Clang and its runtimes). Any ASan, UBSan or LeakSanitizer report aborts its process
 # with a non-zero exit, so the script fails. Leaks of third-party libraries
 # only are suppressed in tests/sanitizers/lsan.supp.
 set -euo pipefail

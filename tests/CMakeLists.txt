@@ -31,6 +31,9 @@ if(TARGET runner_test)
   add_dependencies(runner_test testbed)
 endif()
 
+# The scenario loader under fuzzing (tests/fuzz/).
+add_subdirectory(fuzz)
+
 # The dependency rule: estimators and controllers cannot include the
 # simulated world or the injected truth (so asking for the truth would not
 # compile).

@@ -1,0 +1,27 @@
+// Runs the scenario fuzz target once over each file given (the regression
+// files of tests/fuzz/regressions/ and the bundled scenarios), for builds
+// without libFuzzer: a finding aborts, so the test fails.
+
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv);
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size);
+
+int main(int argc, char** argv) {
+  LLVMFuzzerInitialize(&argc, &argv);
+  for (int i = 1; i < argc; ++i) {
+    std::ifstream in(argv[i], std::ios::binary);
+    if (!in) {
+      std::fprintf(stderr, "scenario_fuzz_replay: cannot read %s\n", argv[i]);
+      return 1;
+    }
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
+  }
+  std::printf("scenario_fuzz_replay: %d inputs, no finding\n", argc - 1);
+  return 0;
+}

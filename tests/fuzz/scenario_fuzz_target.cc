@@ -1,0 +1,100 @@
+// libFuzzer target over the scenario loader and validator: YAML text in,
+// a Scenario or one ScenarioError out. Anything else is a finding:
+// a crash, a sanitizer report, an exception of another type, a hang (the
+// fuzzer's -timeout) or a scenario whose `testbed dump` does not load back
+// to the same bytes (the README promises that it does).
+//
+// Each input is written as scenarios/input.yaml of a private folder whose
+// `base`, `data` and `../models` point at the bundled ones, so a seed's
+// `extends: base/…` and relative paths resolve as they do in the repository.
+
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include "runner/scenario/scenario_error.h"
+#include "runner/scenario/scenario_loader.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path g_input;  // the folder's scenarios/input.yaml
+fs::path g_dump;   // a loaded input's dump, loaded again
+
+void WriteFile(const fs::path& path, const char* data, size_t size) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(data, static_cast<std::streamsize>(size));
+  if (!out) {
+    std::fprintf(stderr, "scenario fuzzer: cannot write %s\n", path.c_str());
+    std::abort();
+  }
+}
+
+[[noreturn]] void Finding(const std::string& what) {
+  std::fprintf(stderr, "scenario fuzzer: %s\n", what.c_str());
+  std::abort();
+}
+
+// Loads `path`: true with `*dump` set, or false after a ScenarioError.
+// Every error of bad input must be a ScenarioError (a located message) or
+// the std::runtime_error the loader throws for a missing file: both end in
+// exit 2 with one message in the CLI. A logic_error (out_of_range,
+// invalid_argument, …) or a bad_alloc means the loader trusted its input.
+bool Load(const fs::path& path, std::string* dump) {
+  try {
+    *dump = testbed::runner::LoadScenario(path.string()).resolved_document;
+    return true;
+  } catch (const testbed::runner::ScenarioError&) {
+    return false;
+  } catch (const std::logic_error& e) {
+    Finding(std::string("logic_error escaped the loader: ") + e.what());
+  } catch (const std::bad_alloc&) {
+    Finding("bad_alloc escaped the loader");
+  } catch (const std::runtime_error&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
+  const fs::path source(TESTBED_SOURCE_DIR);
+  const fs::path root = fs::temp_directory_path() / ("testbed_fuzz." + std::to_string(getpid()));
+  fs::create_directories(root / "scenarios");
+  for (const char* dir : {"base", "data"}) {
+    fs::create_directory_symlink(source / "scenarios" / dir, root / "scenarios" / dir);
+  }
+  fs::create_directory_symlink(source / "models", root / "models");
+  g_input = root / "scenarios" / "input.yaml";
+  g_dump = root / "scenarios" / "dump.yaml";
+  // The folder goes when the process ends normally (libFuzzer's -runs or
+  // -max_total_time, or the replay driver).
+  static const struct Cleanup {
+    fs::path root;
+    ~Cleanup() {
+      std::error_code ignored;
+      fs::remove_all(root, ignored);
+    }
+  } cleanup{root};
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
+  WriteFile(g_input, reinterpret_cast<const char*>(data), size);
+  std::string dump;
+  if (!Load(g_input, &dump)) return 0;
+
+  // The dump of a valid scenario is a valid scenario with the same dump.
+  WriteFile(g_dump, dump.data(), dump.size());
+  std::string again;
+  if (!Load(g_dump, &again)) Finding("the dump of a valid scenario does not load:\n" + dump);
+  if (again != dump) Finding("the dump changed when loaded again:\n" + dump + "\n---\n" + again);
+  return 0;
+}
