@@ -99,11 +99,23 @@ void Overlay(YAML::Node target, const YAML::Node& over, const std::string& path,
   sources->Assign(path, source);
 }
 
+// A document expands its aliases wherever it is read: ten aliases of ten
+// aliases of … ("billion laughs") make a 1 KB file of 10^9 values, and every
+// walk over it would never end. The largest bundled scenario has ~3,000.
+constexpr int kMaxDocumentValues = 200000;
+
 // YAML forbids a key twice in one map; yaml-cpp keeps both and finds the
 // first, so a second `name:` would be silently ignored. Refused, naming both.
-void RejectDuplicateKeys(const YAML::Node& node, const std::string& file) {
+// Also counts the values, aliases expanded, against kMaxDocumentValues.
+void CheckDocument(const YAML::Node& node, const std::string& file, int* values) {
+  if (++*values > kMaxDocumentValues) {
+    const YAML::Mark mark = node.Mark();
+    throw ScenarioError({file, mark.line + 1, mark.column + 1}, "",
+                        "the document expands to more than " + std::to_string(kMaxDocumentValues) +
+                            " values (through YAML aliases?); a scenario is far smaller");
+  }
   if (node.IsSequence()) {
-    for (const YAML::Node& item : node) RejectDuplicateKeys(item, file);
+    for (const YAML::Node& item : node) CheckDocument(item, file, values);
     return;
   }
   if (!node.IsMap()) return;
@@ -118,8 +130,10 @@ void RejectDuplicateKeys(const YAML::Node& node, const std::string& file) {
                             "key '" + key + "' appears twice in one map (first at line " +
                                 std::to_string(it->second.line + 1) + ")");
       }
+    } else {
+      CheckDocument(entry.first, file, values);
     }
-    RejectDuplicateKeys(entry.second, file);
+    CheckDocument(entry.second, file, values);
   }
 }
 
@@ -134,7 +148,8 @@ YAML::Node ParseFile(const std::string& file) {
     throw ScenarioError({file, e.mark.line + 1, e.mark.column + 1}, "",
                         "YAML syntax error: " + e.msg);
   }
-  RejectDuplicateKeys(root, file);
+  int values = 0;
+  CheckDocument(root, file, &values);
   return root;
 }
 
@@ -220,6 +235,8 @@ void ApplyOverride(ScenarioDocument* doc, const std::string& option, const std::
   } catch (const YAML::Exception& e) {
     fail(key_path, "the value is not valid YAML: " + e.msg);
   }
+  int values = 0;
+  CheckDocument(value, label, &values);
   // A sweep point sets single values: it may not replace a map or a list.
   auto check_scalar = [&](const YAML::Node& existing, const std::string& at) {
     if (kind == "sweep" && existing && (existing.IsMap() || existing.IsSequence())) {

@@ -15,7 +15,8 @@ testbed_add_fuzz_driver(scenario_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/replay_
 file(GLOB fuzz_regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/*.yaml)
 file(GLOB fuzz_seeds CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
 add_test(NAME fuzz_regressions COMMAND scenario_fuzz_replay ${fuzz_regressions} ${fuzz_seeds})
-set_tests_properties(fuzz_regressions PROPERTIES LABELS fuzz)
+# A hang (say, an input that expands without end) fails instead of stalling CI.
+set_tests_properties(fuzz_regressions PROPERTIES LABELS fuzz TIMEOUT 120)
 
 if(TESTBED_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

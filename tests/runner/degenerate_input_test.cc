@@ -41,6 +41,29 @@ TEST(DegenerateInputTest, TooFewDOptimalPosesAreCounted) {
       << r.output;
 }
 
+// A 400-byte file of 10^9 values through nested YAML aliases: refused at
+// once (it hung the duplicate-key check), also as a --set value.
+TEST(DegenerateInputTest, ADocumentThatExpandsWithoutEndIsRefused) {
+  const std::string file =
+      std::string(TESTBED_SCENARIOS_DIR) + "/../tests/fuzz/regressions/billion_laughs.yaml";
+  const testing::CommandResult r = testing::RunCli("validate " + file);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("billion_laughs.yaml:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the document expands to more than 200000 values"), std::string::npos)
+      << r.output;
+  std::string value = "[&a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]";  // then &ai [*a(i-1) × 10]
+  for (int i = 1; i <= 6; ++i) {
+    value += ", &a" + std::to_string(i) + " [";
+    for (int k = 0; k < 10; ++k) value += (k ? ", *a" : "*a") + std::to_string(i - 1);
+    value += "]";
+  }
+  value += "]";
+  const testing::CommandResult set = testing::RunCli("validate " + Scenario("smoke_panda.yaml") +
+                                                     " --set 'description=" + value + "'");
+  EXPECT_EQ(set.exit_code, 2) << set.output;
+  EXPECT_NE(set.output.find("--set description="), std::string::npos) << set.output;
+}
+
 TEST(DegenerateInputTest, CommandLineSeedsAreRangeCheckedLikeScenarioSeeds) {
   for (const std::string bad : {"-1", "18446744073709551616", "9007199254740993", "1e3"}) {
     const testing::CommandResult r =
