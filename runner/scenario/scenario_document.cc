@@ -147,6 +147,8 @@ YAML::Node ParseFile(const std::string& file) {
   } catch (const YAML::Exception& e) {
     throw ScenarioError({file, e.mark.line + 1, e.mark.column + 1}, "",
                         "YAML syntax error: " + e.msg);
+  } catch (const std::exception& e) {  // a read error (EIO from a special file)
+    throw ScenarioError({file, 0, 0}, "", std::string("cannot read the file: ") + e.what());
   }
   int values = 0;
   CheckDocument(root, file, &values);

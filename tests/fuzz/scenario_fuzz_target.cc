@@ -42,23 +42,19 @@ void WriteFile(const fs::path& path, const char* data, size_t size) {
   std::abort();
 }
 
-// Loads `path`: true with `*dump` set, or false after a ScenarioError.
-// Every error of bad input must be a ScenarioError (a located message) or
-// the std::runtime_error the loader throws for a missing file: both end in
-// exit 2 with one message in the CLI. A logic_error (out_of_range,
-// invalid_argument, …) or a bad_alloc means the loader trusted its input.
+// Loads `path`: true with `*dump` set, or false after a ScenarioError. Bad
+// input must end in a ScenarioError: one located message (file:line:column:
+// key) that the CLI prints before exit 2. Any other exception means the
+// loader trusted its input somewhere (an unlocated message, an out_of_range
+// from a container, a bad_alloc from a size it did not bound).
 bool Load(const fs::path& path, std::string* dump) {
   try {
     *dump = testbed::runner::LoadScenario(path.string()).resolved_document;
     return true;
   } catch (const testbed::runner::ScenarioError&) {
     return false;
-  } catch (const std::logic_error& e) {
-    Finding(std::string("logic_error escaped the loader: ") + e.what());
-  } catch (const std::bad_alloc&) {
-    Finding("bad_alloc escaped the loader");
-  } catch (const std::runtime_error&) {
-    return false;
+  } catch (const std::exception& e) {
+    Finding(std::string("an error without a location escaped the loader: ") + e.what());
   }
 }
 
