@@ -1,8 +1,10 @@
 // Seed 002 on the KR5: time of one full circle point analysis (six circle
 // fits, DH/Hayati table, reflector offset) and of the 90-parameter
-// eccentricity solve (Ceres LM on eq. 18), on synthetic readings of the
+// eccentricity solve (Ceres LM on point residuals, beside the seed's eq. 18
+// as the anchor), on synthetic readings of the
 // Table 2 protocols (2 runs per sweep) generated with the seed's Tables 5–7.
 
+#include <cstdio>
 #include <random>
 
 #include <benchmark/benchmark.h>
@@ -79,6 +81,9 @@ void BM_CirclePointAnalysis(benchmark::State& state) {
 }
 BENCHMARK(BM_CirclePointAnalysis)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 
+// Arg 0: Table 2 test (2: 580 readings, 3: 290); arg 1: 0 = the fit's
+// point residuals with the frame alongside, 1 = seed 002's eq. 18 over all
+// pairs (the seed's formulation, the anchor).
 void BM_EccentricitySolve90(benchmark::State& state) {
   const Data d = MakeData(state.range(0) == 2 ? kTest2 : kTest3);
   const auto cp = testbed::calib::AnalyseCirclePoint(d.sweeps, Eigen::Isometry3d::Identity(),
@@ -86,15 +91,29 @@ void BM_EccentricitySolve90(benchmark::State& state) {
   const EccentricModel model(cp.model.chain, cp.reflector_F);
   const std::vector<Eigen::Vector3d> fixed = {cp.circles[0].center, cp.circles[2].center,
                                               cp.circles[4].center};
-  int iterations = 0;
+  testbed::calib::EccentricityOptions options;
+  options.criterion = state.range(1) == 0 ? testbed::calib::EccentricityOptions::Criterion::kPoints
+                                          : testbed::calib::EccentricityOptions::Criterion::kPairs;
+  testbed::calib::EccentricityResult r;
   for (auto _ : state) {
-    const auto r = testbed::calib::IdentifyEccentricity(model, d.q, d.p, fixed, {});
-    iterations = r.solver.iterations;
+    r = testbed::calib::IdentifyEccentricity(model, d.q, d.p, fixed, options);
     benchmark::DoNotOptimize(r);
   }
-  state.SetLabel(std::to_string(d.p.size()) + " readings, " + std::to_string(iterations) +
-                 " LM iterations");
+  // The seed's criterion on every pair, whatever was minimised: the score.
+  char label[160];
+  std::snprintf(label, sizeof(label),
+                "%s: %zu readings, %ld residuals, %d LM iterations, eq. 18 avg %.4f mm",
+                state.range(1) == 0 ? "points+frame" : "eq.18 pairs (anchor)", d.p.size(),
+                r.num_residuals, r.solver.iterations, r.after.average_m * 1e3);
+  state.SetLabel(label);
 }
-BENCHMARK(BM_EccentricitySolve90)->Arg(2)->Arg(3)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_EccentricitySolve90)
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Args({3, 0})
+    ->Args({3, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->Iterations(1);
 
 }  // namespace

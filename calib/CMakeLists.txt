@@ -7,6 +7,9 @@ add_library(testbed_calib
   pose_selection.cc
   circle_point.cc
   eccentricity.cc
+  eccentricity_criterion.cc
+  eccentricity_pair_criterion.cc
+  eccentricity_point_criterion.cc
   solver_summary.cc
   circle_point_monte_carlo.cc
   observability.cc)

@@ -1,6 +1,7 @@
 #include "calib/eccentricity.h"
 
 #include "calib/ceres_summary.h"
+#include "calib/eccentricity_criterion.h"
 
 #include <cmath>
 #include <cstdio>
@@ -45,89 +46,6 @@ void ErrorTerm(const double* x15, int k, double q, EccentricModel::Form form, do
   }
 }
 
-// Eq. 18 as one Ceres residual block: r_ij = |u_ij^LT| − |u_ij^model| over
-// every pair i < j of [fixed points, readings]; one 15-parameter block per
-// joint. Point Jacobians are computed once per evaluation.
-class PairDistanceCost : public ceres::CostFunction {
- public:
-  PairDistanceCost(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
-                   const std::vector<Eigen::Vector3d>& p_M,
-                   const std::vector<Eigen::Vector3d>& fixed_M, EccentricModel::Form form)
-      : model_(model), q_(q), form_(form), nfixed_(static_cast<int>(fixed_M.size())) {
-    measured_ = fixed_M;
-    measured_.insert(measured_.end(), p_M.begin(), p_M.end());
-    const long N = static_cast<long>(measured_.size());
-    set_num_residuals(static_cast<int>(N * (N - 1) / 2));
-    for (int j = 0; j < model.chain().num_joints(); ++j)
-      mutable_parameter_block_sizes()->push_back(kPerJoint);
-    target_.reserve(static_cast<size_t>(num_residuals()));
-    for (long i = 0; i < N; ++i) {
-      for (long j = i + 1; j < N; ++j) {
-        target_.push_back(
-            (measured_[static_cast<size_t>(i)] - measured_[static_cast<size_t>(j)]).norm());
-      }
-    }
-    fixed_ = fixed_M;
-  }
-
-  bool Evaluate(double const* const* parameters, double* residuals,
-                double** jacobians) const override {
-    const int n = model_.chain().num_joints();
-    Eigen::VectorXd x(kPerJoint * n);
-    for (int j = 0; j < n; ++j) {
-      for (int k = 0; k < kPerJoint; ++k) x[kPerJoint * j + k] = parameters[j][k];
-    }
-    const size_t N = measured_.size();
-    std::vector<Eigen::Vector3d> m(N);
-    std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> J(N);
-    const bool want_J = jacobians != nullptr;
-    for (size_t i = 0; i < N; ++i) {
-      if (static_cast<int>(i) < nfixed_) {
-        m[i] = fixed_[i];
-        if (want_J) J[i] = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, kPerJoint * n);
-      } else {
-        m[i] =
-            model_.Point(q_[i - static_cast<size_t>(nfixed_)], x, form_, want_J ? &J[i] : nullptr);
-      }
-    }
-    size_t r = 0;
-    Eigen::RowVectorXd g(kPerJoint * n);
-    for (size_t i = 0; i < N; ++i) {
-      for (size_t j = i + 1; j < N; ++j, ++r) {
-        const Eigen::Vector3d u = m[i] - m[j];
-        const double len = u.norm();
-        residuals[r] = target_[r] - len;
-        if (!want_J) continue;
-        if (len < 1e-12) {  // coincident model points (repeated poses): no gradient
-          for (int b = 0; b < n; ++b) {
-            if (jacobians[b] == nullptr) continue;
-            for (int k = 0; k < kPerJoint; ++k)
-              jacobians[b][r * kPerJoint + static_cast<size_t>(k)] = 0.0;
-          }
-          continue;
-        }
-        const Eigen::RowVector3d uh = (u / len).transpose();
-        g.noalias() = -uh * (J[i] - J[j]);
-        for (int b = 0; b < n; ++b) {
-          if (jacobians[b] == nullptr) continue;
-          for (int k = 0; k < kPerJoint; ++k)
-            jacobians[b][r * kPerJoint + static_cast<size_t>(k)] = g[kPerJoint * b + k];
-        }
-      }
-    }
-    return true;
-  }
-
- private:
-  const EccentricModel& model_;
-  const std::vector<Eigen::VectorXd>& q_;
-  EccentricModel::Form form_;
-  int nfixed_;
-  std::vector<Eigen::Vector3d> measured_;
-  std::vector<Eigen::Vector3d> fixed_;
-  std::vector<double> target_;
-};
-
 // The minimum-norm prior: w·x_k/s_k on the D and A (or a, b) entries.
 class PriorCost : public ceres::SizedCostFunction<kPerJoint, kPerJoint> {
  public:
@@ -164,36 +82,16 @@ Eigen::VectorXd ParameterScales(int n, const EccentricityOptions& o) {
   return s;
 }
 
-// Evaluates `cost` (one block of 15 per joint) at x with its full Jacobian
-// (rows = residuals, columns = the 15n parameters).
-Eigen::MatrixXd FullJacobian(const ceres::CostFunction& cost, const Eigen::VectorXd& x, int n) {
-  const int m = cost.num_residuals();
-  std::vector<double> residuals(static_cast<size_t>(m));
-  std::vector<std::vector<double>> blocks(static_cast<size_t>(n),
-                                          std::vector<double>(static_cast<size_t>(m) * kPerJoint));
-  std::vector<double*> jacobians;
-  std::vector<const double*> parameters;
-  for (int j = 0; j < n; ++j) {
-    jacobians.push_back(blocks[static_cast<size_t>(j)].data());
-    parameters.push_back(x.data() + kPerJoint * j);
-  }
-  cost.Evaluate(parameters.data(), residuals.data(), jacobians.data());
-  Eigen::MatrixXd J(m, kPerJoint * n);
-  for (int j = 0; j < n; ++j) {
-    J.middleCols(kPerJoint * j, kPerJoint) =
-        Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, kPerJoint, Eigen::RowMajor>>(
-            blocks[static_cast<size_t>(j)].data(), m, kPerJoint);
-  }
-  return J;
-}
-
-// The inner cost seen through x = B·z: one parameter block z of B's columns.
+// The criterion's cost seen through x = B·z: one parameter block z of B's
+// columns, then the criterion's nuisance block (if any) passed through.
 class SubspaceCost : public ceres::CostFunction {
  public:
-  SubspaceCost(std::unique_ptr<ceres::CostFunction> inner, Eigen::MatrixXd basis, int n)
-      : inner_(std::move(inner)), basis_(std::move(basis)), n_(n) {
+  SubspaceCost(std::unique_ptr<ceres::CostFunction> inner, Eigen::MatrixXd basis, int n,
+               int num_nuisance)
+      : inner_(std::move(inner)), basis_(std::move(basis)), n_(n), num_nuisance_(num_nuisance) {
     set_num_residuals(inner_->num_residuals());
     mutable_parameter_block_sizes()->push_back(static_cast<int>(basis_.cols()));
+    if (num_nuisance_ > 0) mutable_parameter_block_sizes()->push_back(num_nuisance_);
   }
 
   bool Evaluate(double const* const* parameters, double* residuals,
@@ -202,15 +100,16 @@ class SubspaceCost : public ceres::CostFunction {
     const Eigen::VectorXd x = basis_ * Eigen::Map<const Eigen::VectorXd>(parameters[0], r);
     std::vector<const double*> blocks;
     for (int j = 0; j < n_; ++j) blocks.push_back(x.data() + kPerJoint * j);
-    if (jacobians == nullptr || jacobians[0] == nullptr) {
-      return inner_->Evaluate(blocks.data(), residuals, nullptr);
-    }
+    if (num_nuisance_ > 0) blocks.push_back(parameters[1]);
+    if (jacobians == nullptr) return inner_->Evaluate(blocks.data(), residuals, nullptr);
     const int m = num_residuals();
     std::vector<std::vector<double>> inner_J(
         static_cast<size_t>(n_), std::vector<double>(static_cast<size_t>(m) * kPerJoint));
     std::vector<double*> inner_jacobians;
-    for (auto& b : inner_J) inner_jacobians.push_back(b.data());
+    for (auto& b : inner_J) inner_jacobians.push_back(jacobians[0] != nullptr ? b.data() : nullptr);
+    if (num_nuisance_ > 0) inner_jacobians.push_back(jacobians[1]);
     if (!inner_->Evaluate(blocks.data(), residuals, inner_jacobians.data())) return false;
+    if (jacobians[0] == nullptr) return true;
     Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> Jz(
         jacobians[0], m, r);
     Jz.setZero();
@@ -227,6 +126,7 @@ class SubspaceCost : public ceres::CostFunction {
   std::unique_ptr<ceres::CostFunction> inner_;
   Eigen::MatrixXd basis_;
   int n_;
+  int num_nuisance_;
 };
 
 ceres::Solver::Options SolverOptions(const EccentricityOptions& options) {
@@ -260,20 +160,18 @@ class SubspacePriorCost : public ceres::CostFunction {
 };
 
 // Fits z in x = basis·z (sine–cosine form): the observable combinations
-// only, with the prior's weight on them (basis = diag(s)·V).
-void SolveInSubspace(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
-                     const std::vector<Eigen::Vector3d>& p,
-                     const std::vector<Eigen::Vector3d>& fixed, const Eigen::MatrixXd& basis,
+// only, with the prior's weight on them (basis = diag(s)·V), and the
+// criterion's nuisance parameters alongside.
+void SolveInSubspace(const EccentricityCriterion& criterion, int n, const Eigen::MatrixXd& basis,
                      const EccentricityOptions& options, Eigen::VectorXd* z_out,
-                     ceres::Solver::Summary* summary) {
-  const int n = model.chain().num_joints();
+                     Eigen::VectorXd* nuisance, ceres::Solver::Summary* summary) {
   Eigen::VectorXd z = Eigen::VectorXd::Zero(basis.cols());
   ceres::Problem problem;
-  problem.AddResidualBlock(
-      new SubspaceCost(
-          std::make_unique<PairDistanceCost>(model, q, p, fixed, EccentricModel::Form::kSineCosine),
-          basis, n),
-      nullptr, z.data());
+  std::vector<double*> blocks = {z.data()};
+  if (nuisance->size() > 0) blocks.push_back(nuisance->data());
+  problem.AddResidualBlock(new SubspaceCost(criterion.Cost(EccentricModel::Form::kSineCosine),
+                                            basis, n, criterion.num_nuisance()),
+                           nullptr, blocks);
   if (options.prior_weight_m > 0.0 && basis.cols() > 0) {
     problem.AddResidualBlock(
         new SubspacePriorCost(static_cast<int>(basis.cols()), options.prior_weight_m), nullptr,
@@ -284,46 +182,15 @@ void SolveInSubspace(const EccentricModel& model, const std::vector<Eigen::Vecto
 }
 
 // The fitted z's statistically uncorrelated components (eigenvectors of its
-// covariance), kept only where they exceed k·σ: the rest are noise fitted
-// as motion, and would make the model worse away from the readings. The
-// covariance is the least-squares sandwich for independent point noise
-// behind correlated pair residuals (r = A·ε, each reading in N−1 pairs):
-// Cov = σ²·H⁻¹·(JᵀA)(AᵀJ)·H⁻¹ with H = JᵀJ, σ² = mean(r²)/2 at the fit.
-Eigen::VectorXd KeepSignificant(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
-                                const std::vector<Eigen::Vector3d>& p,
-                                const std::vector<Eigen::Vector3d>& fixed,
-                                const Eigen::MatrixXd& basis, const Eigen::VectorXd& z, double k,
-                                int* kept) {
-  const int n = model.chain().num_joints();
+// covariance under the criterion), kept only where they exceed k·σ: the
+// rest are noise fitted as motion, and would make the model worse away from
+// the readings.
+Eigen::VectorXd KeepSignificant(const EccentricityCriterion& criterion,
+                                const Eigen::MatrixXd& basis, const Eigen::VectorXd& z,
+                                const Eigen::VectorXd& nuisance, double k, int* kept) {
   const Eigen::Index r = basis.cols();
-  const Eigen::VectorXd x = basis * z;
-  const PairDistanceCost cost(model, q, p, fixed, EccentricModel::Form::kSineCosine);
-  const Eigen::MatrixXd Jz = FullJacobian(cost, x, n) * basis;
-  std::vector<Eigen::Vector3d> m = fixed;
-  for (const Eigen::VectorXd& qk : q)
-    m.push_back(model.Point(qk, x, EccentricModel::Form::kSineCosine, nullptr));
-  std::vector<Eigen::Vector3d> measured = fixed;
-  measured.insert(measured.end(), p.begin(), p.end());
-  const size_t nf = fixed.size(), N = m.size();
-  Eigen::MatrixXd JtA = Eigen::MatrixXd::Zero(r, 3 * static_cast<Eigen::Index>(q.size()));
-  double r2 = 0.0;
-  Eigen::Index row = 0;
-  for (size_t i = 0; i < N; ++i) {
-    for (size_t j = i + 1; j < N; ++j, ++row) {
-      const Eigen::Vector3d d = measured[i] - measured[j];
-      const double len = d.norm();
-      const double res = len - (m[i] - m[j]).norm();
-      r2 += res * res;
-      if (len < 1e-12) continue;
-      const Eigen::MatrixXd g_u = Jz.row(row).transpose() * (d / len).transpose();  // r × 3
-      if (i >= nf) JtA.middleCols(3 * static_cast<Eigen::Index>(i - nf), 3) += g_u;
-      if (j >= nf) JtA.middleCols(3 * static_cast<Eigen::Index>(j - nf), 3) -= g_u;
-    }
-  }
-  const double sigma2 = r2 / static_cast<double>(std::max<Eigen::Index>(1, row)) / 2.0;
-  const Eigen::MatrixXd H_inv = (Jz.transpose() * Jz).ldlt().solve(Eigen::MatrixXd::Identity(r, r));
-  const Eigen::MatrixXd cov = sigma2 * H_inv * (JtA * JtA.transpose()) * H_inv;
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(cov);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(
+      criterion.Covariance(basis, z, nuisance));
   const Eigen::VectorXd c = eig.eigenvectors().transpose() * z;
   Eigen::VectorXd c_kept = Eigen::VectorXd::Zero(r);
   *kept = 0;
@@ -336,16 +203,15 @@ Eigen::VectorXd KeepSignificant(const EccentricModel& model, const std::vector<E
   return eig.eigenvectors() * c_kept;
 }
 
-void Solve(const EccentricModel& model, const std::vector<Eigen::VectorXd>& q,
-           const std::vector<Eigen::Vector3d>& p, const std::vector<Eigen::Vector3d>& fixed,
-           EccentricModel::Form form, const EccentricityOptions& options, Eigen::VectorXd* x,
+void Solve(const EccentricityCriterion& criterion, int n, EccentricModel::Form form,
+           const EccentricityOptions& options, Eigen::VectorXd* x, Eigen::VectorXd* nuisance,
            ceres::Solver::Summary* summary) {
-  const int n = model.chain().num_joints();
-  ceres::Problem::Options problem_options;
-  ceres::Problem problem(problem_options);
+  ceres::Problem problem;
   std::vector<double*> blocks;
   for (int j = 0; j < n; ++j) blocks.push_back(x->data() + kPerJoint * j);
-  problem.AddResidualBlock(new PairDistanceCost(model, q, p, fixed, form), nullptr, blocks);
+  std::vector<double*> all = blocks;
+  if (nuisance->size() > 0) all.push_back(nuisance->data());
+  problem.AddResidualBlock(criterion.Cost(form).release(), nullptr, all);
   if (options.prior_weight_m > 0.0) {
     for (double* b : blocks) problem.AddResidualBlock(new PriorCost(options, form), nullptr, b);
   }
@@ -531,19 +397,20 @@ EccentricityResult IdentifyEccentricity(const EccentricModel& model,
   }
   EccentricityResult result;
   result.before = PairwiseDistanceErrors(p_M, ModelPoints(model.chain(), q, model.reflector_F()));
-  result.num_residuals = N * (N - 1) / 2;
+  const std::unique_ptr<EccentricityCriterion> criterion =
+      options.criterion == EccentricityOptions::Criterion::kPoints
+          ? MakePointCriterion(model, q, p_M, fixed_M)
+          : MakePairCriterion(model, q, p_M, fixed_M);
+  result.criterion = options.criterion == EccentricityOptions::Criterion::kPoints
+                         ? "point residuals, frame estimated alongside"
+                         : "eq. 18 pair distances";
+  result.num_residuals = criterion->Cost(EccentricModel::Form::kSineCosine)->num_residuals();
   // What the readings can see, at X = 0 in the linear form.
   Eigen::VectorXd x = Eigen::VectorXd::Zero(kPerJoint * n);
-  {
-    const Eigen::VectorXd scales = ParameterScales(n, options);
-    const PairDistanceCost cost(model, q, p_M, fixed_M, EccentricModel::Form::kSineCosine);
-    Eigen::MatrixXd Js = FullJacobian(cost, x, n);
-    Js *= scales.asDiagonal();
-    Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(Js.cols(), Js.cols());
-    gram.selfadjointView<Eigen::Lower>().rankUpdate(Js.transpose());
-    gram = gram.selfadjointView<Eigen::Lower>();
-    result.observability = AnalyseObservability(gram, scales, options.observability);
-  }
+  Eigen::VectorXd nuisance = Eigen::VectorXd::Zero(criterion->num_nuisance());
+  const Eigen::VectorXd scales = ParameterScales(n, options);
+  result.observability =
+      AnalyseObservability(criterion->ScaledGram(scales), scales, options.observability);
   ceres::Solver::Summary summary;
   if (options.observable_only && result.observability.rank == 0) {
     // Nothing the readings can see: the circle point model stands as it is.
@@ -552,12 +419,12 @@ EccentricityResult IdentifyEccentricity(const EccentricModel& model,
   } else if (options.observable_only) {
     const Eigen::MatrixXd basis = result.observability.ObservableBasis();
     Eigen::VectorXd z;
-    SolveInSubspace(model, q, p_M, fixed_M, basis, options, &z, &summary);
+    SolveInSubspace(*criterion, n, basis, options, &z, &nuisance, &summary);
     result.initial_cost = summary.initial_cost;
     result.solver = FromCeres(summary);
     result.significant_components = static_cast<int>(z.size());
     if (options.significance_sigma > 0.0) {
-      z = KeepSignificant(model, q, p_M, fixed_M, basis, z, options.significance_sigma,
+      z = KeepSignificant(*criterion, basis, z, nuisance, options.significance_sigma,
                           &result.significant_components);
     }
     x = basis * z;
@@ -565,13 +432,13 @@ EccentricityResult IdentifyEccentricity(const EccentricModel& model,
   } else {
     bool first = true;
     if (options.sine_cosine_start) {
-      Solve(model, q, p_M, fixed_M, EccentricModel::Form::kSineCosine, options, &x, &summary);
+      Solve(*criterion, n, EccentricModel::Form::kSineCosine, options, &x, &nuisance, &summary);
       result.initial_cost = summary.initial_cost;
       result.solver.iterations += static_cast<int>(summary.iterations.size());
       first = false;
       SineCosineToAmplitudePhase(n, &x);
     }
-    Solve(model, q, p_M, fixed_M, EccentricModel::Form::kAmplitudePhase, options, &x, &summary);
+    Solve(*criterion, n, EccentricModel::Form::kAmplitudePhase, options, &x, &nuisance, &summary);
     if (first) result.initial_cost = summary.initial_cost;
     const int earlier_iterations = result.solver.iterations;
     result.solver = FromCeres(summary);
@@ -617,11 +484,11 @@ std::string EccentricityResult::FullReport() const {
   char buf[768];
   std::snprintf(
       buf, sizeof(buf),
-      "eccentricity LM: %s after %d iterations (%s); %ld distances; %d of %d combinations "
+      "eccentricity LM: %s after %d iterations (%s); %ld residuals (%s); %d of %d combinations "
       "observable (scaled condition number %.3g, of the identified %.3g); cost %.6g -> %.6g m^2; "
       "distance error avg %.4f -> %.4f mm, max %.4f -> %.4f mm",
       solver.converged() ? "converged" : "NOT converged", solver.iterations, solver.message.c_str(),
-      num_residuals, observability.rank, observability.num_parameters(),
+      num_residuals, criterion.c_str(), observability.rank, observability.num_parameters(),
       observability.condition_number(), observability.identified_condition_number(), initial_cost,
       final_cost, before.average_m * 1e3, after.average_m * 1e3, before.max_m * 1e3,
       after.max_m * 1e3);

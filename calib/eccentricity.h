@@ -3,11 +3,13 @@
 // kinematics, each joint's five motion errors δx, δy, δz, εx, εy are modelled
 // as D + A·sin(θ + φ) (eqs. 12–17, T = 2π) and acting as the error matrix of
 // eq. 10–11 in the joint's frame; the 90-parameter vector X (D, A, φ for five
-// errors on six joints) is found by Ceres Levenberg–Marquardt on the
-// criterion of eq. 18 (all point pairs, tracker distance − model distance),
-// with the centres of circles 1, 3 and 5 as fixed points that the error
-// matrices do not move. Only tracker readings, encoder angles and the
-// circle-point model go in.
+// errors on six joints) is found by Ceres Levenberg–Marquardt, with the
+// centres of circles 1, 3 and 5 as fixed points that the error matrices do
+// not move. The objective is one residual per reading with the tracker frame
+// estimated alongside (linear in the readings), or the seed's eq. 18 (all
+// point pairs, tracker distance − model distance; quadratic); eq. 18 over
+// all pairs is always the reported score. Only tracker readings, encoder
+// angles and the circle-point model go in.
 
 #include <string>
 #include <vector>
@@ -66,6 +68,13 @@ class EccentricModel {
 };
 
 struct EccentricityOptions {
+  /// What the fit minimises (calib/eccentricity_criterion.h). kPoints: one
+  /// residual per reading (and fixed point), p − X_M'M·m(q, X), with the
+  /// 6-parameter frame correction X_M'M estimated alongside: the
+  /// maximum-likelihood form for independent point noise, linear in the
+  /// readings. kPairs: the seed's eq. 18 over every pair (N² residuals).
+  enum class Criterion { kPoints, kPairs };
+  Criterion criterion = Criterion::kPoints;
   /// Per stage. LM creeps along the weakly observable directions (held only
   /// by the prior) to the 1e-12 tolerances: 60 were too few for one seed in
   /// about six of the Table 2 tests (it stopped at the same cost, unconverged);
@@ -93,9 +102,10 @@ struct EccentricityOptions {
   bool observable_only = true;
   /// Eq. 18 compares distances only, so it is blind to where the model
   /// stands: a rigid motion of all model points costs nothing but the few
-  /// fixed-point pairs. After the fit, re-fit the model's frame to the
-  /// readings (6 parameters, least squares over the points: Kabsch), so that
-  /// absolute positions in the tracker frame are right too.
+  /// fixed-point pairs (the point criterion estimates the frame, but before
+  /// the significance test changes X). After the fit, re-fit the model's
+  /// frame to the readings (6 parameters, least squares over the points:
+  /// Kabsch), so that absolute positions in the tracker frame are right too.
   bool refit_frame = true;
   /// With observable_only: of the fitted combinations, keep only the
   /// statistically significant ones: each uncorrelated component of the
@@ -123,7 +133,8 @@ struct EccentricityResult {
   /// Scaled singular values and kept directions of eq. 18 at X = 0 (also
   /// computed when every parameter is fitted).
   Observability observability;
-  long num_residuals = 0;
+  std::string criterion;      ///< what was minimised, in words
+  long num_residuals = 0;     ///< of the minimised criterion
   double initial_cost = 0.0;  ///< ½ Σ r² (m²)
   double final_cost = 0.0;
   DistanceErrors before;  ///< circle-point model, measured points only

@@ -1,6 +1,7 @@
 // `type: identify_eccentricity` (seed 002 §6–7): the 90 eccentricity
-// parameters by Levenberg–Marquardt on eq. 18, from the readings and the
-// model a circle_point_calibration step published.
+// parameters by Levenberg–Marquardt (on per-reading point residuals with the
+// tracker frame alongside, or on eq. 18's pairs), scored by eq. 18, from the
+// readings and the model a circle_point_calibration step published.
 
 #include <algorithm>
 #include <chrono>
@@ -62,6 +63,14 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
     r.Required("identify").Fail("expected 'observable' or 'all', got '" + identify + "'");
   }
   c.options.observable_only = identify == "observable";
+  // What the fit minimises: one residual per reading with the tracker frame
+  // alongside (linear in the readings), or the seed's eq. 18 over all pairs.
+  const std::string criterion = r.String("criterion", "points");
+  if (criterion != "points" && criterion != "pairs") {
+    r.Required("criterion").Fail("expected 'points' or 'pairs', got '" + criterion + "'");
+  }
+  c.options.criterion = criterion == "points" ? calib::EccentricityOptions::Criterion::kPoints
+                                              : calib::EccentricityOptions::Criterion::kPairs;
   c.options.observability.min_relative_singular_value =
       r.Number("min_relative_singular_value", c.options.observability.min_relative_singular_value,
                Range::Between(1e-12, 0.5));
@@ -76,7 +85,7 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
 // The scaled singular values and the combinations left out (or, when all
 // are fitted, held only by the prior).
 void PrintObservability(const calib::Observability& o, bool truncated) {
-  std::printf("scaled singular values of eq. 18 at X = 0 (relative to the largest):");
+  std::printf("scaled singular values of the fit's Jacobian at X = 0 (relative to the largest):");
   for (int i = 0; i < o.num_parameters(); ++i) {
     std::printf("%s%.1e", i % 10 ? " " : "\n  ", o.singular_values[i] / o.singular_values[0]);
   }
@@ -117,7 +126,7 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(std::string("eccentricity identification impossible: ") + e.what());
   }
-  calib::RequireConverged(result.solver, "the eccentricity fit (Levenberg-Marquardt on eq. 18)");
+  calib::RequireConverged(result.solver, "the eccentricity fit (Levenberg-Marquardt)");
   const double solve_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   // The model to predict with: the fitted motion in the re-fitted frame.
@@ -260,8 +269,8 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
 
 StepTypeInfo IdentifyEccentricityStepType() {
   return {"identify_eccentricity",
-          "seed 002: 90 joint-eccentricity parameters by Levenberg–Marquardt on the pair-distance "
-          "criterion (eq. 18)",
+          "seed 002: 90 joint-eccentricity parameters by Levenberg–Marquardt on per-reading point "
+          "residuals with the tracker frame (or eq. 18's pair distances), scored by eq. 18",
           {"distance_error_avg_mm",
            "distance_error_max_mm",
            "improvement_over_cp_pct",

@@ -1,8 +1,8 @@
 // Eccentricity identification (seed 002 §6): the eccentric model's Jacobian
 // against central differences, its agreement with the simulated injection
-// (sim::JointEccentricity in MuJoCo), and Levenberg–Marquardt on eq. 18
-// recovering injected eccentricities from noiseless and noisy synthetic
-// readings, plus bad input.
+// (sim::JointEccentricity in MuJoCo), and Levenberg–Marquardt on either
+// criterion (point residuals, eq. 18's pairs) recovering injected eccentricities from noiseless and
+// noisy synthetic readings, plus bad input.
 
 #include "calib/eccentricity.h"
 
@@ -14,6 +14,7 @@
 #include "models/description/robot_catalog.h"
 #include "sim/joint_eccentricity.h"
 #include "sim/world.h"
+#include "tests/calib/random_kr5_poses.h"
 #include "tests/test_helpers.h"
 #include "tests/mujoco_test_fixture.h"
 
@@ -240,6 +241,9 @@ Synthetic MakeData(const EccentricModel& model, const EccentricityParameters& p,
   return s;
 }
 
+constexpr EccentricityOptions::Criterion kCriteria[] = {EccentricityOptions::Criterion::kPoints,
+                                                        EccentricityOptions::Criterion::kPairs};
+
 // Fails the test on any MuJoCo warning.
 class IdentifyEccentricityTest : public testbed::testing::MujocoTest {};
 
@@ -248,20 +252,24 @@ TEST_F(IdentifyEccentricityTest, NoiselessDataRecoverTheInjectedMotion) {
   const EccentricModel model(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03));
   const EccentricityParameters p = RandomParameters(rng);
   const Synthetic s = MakeData(model, p, 12, 0.0, rng);
-  EccentricityOptions o;
-  o.prior_weight_m = 1e-9;  // barely there: noiseless data, exact fit wanted
-  const EccentricityResult r = IdentifyEccentricity(model, s.q, s.measured, s.fixed, o);
-  EXPECT_GT(r.before.average_m, 2e-5) << r.FullReport();
-  EXPECT_LT(r.after.average_m, 1e-8) << r.FullReport();
-  // Eq. 18 with three fixed points determines the points themselves (equal
-  // pair distances to three fixed points and each other fix a congruent
-  // cloud), so the injected motion is recovered wherever it was sampled,
-  // whatever unobservable combination of the 90 numbers produced it.
-  const std::vector<Eigen::Vector3d> fitted = EccentricModelPoints(model, s.q, r.parameters);
-  double worst = 0.0;
-  for (size_t k = 0; k < fitted.size(); ++k)
-    worst = std::max(worst, (fitted[k] - s.truth[k]).norm());
-  EXPECT_LT(worst, 1e-7);
+  for (const auto criterion : kCriteria) {
+    EccentricityOptions o;
+    o.criterion = criterion;
+    o.prior_weight_m = 1e-9;  // barely there: noiseless data, exact fit wanted
+    const EccentricityResult r = IdentifyEccentricity(model, s.q, s.measured, s.fixed, o);
+    EXPECT_GT(r.before.average_m, 2e-5) << r.FullReport();
+    EXPECT_LT(r.after.average_m, 1e-8) << r.FullReport();
+    // Three fixed points pin the model's frame (eq. 18: equal pair distances
+    // to three fixed points and each other fix a congruent cloud; points:
+    // the fixed points' residuals fix the frame correction), so the injected
+    // motion is recovered wherever it was sampled, whatever unobservable
+    // combination of the 90 numbers produced it.
+    const std::vector<Eigen::Vector3d> fitted = EccentricModelPoints(model, s.q, r.parameters);
+    double worst = 0.0;
+    for (size_t k = 0; k < fitted.size(); ++k)
+      worst = std::max(worst, (fitted[k] - s.truth[k]).norm());
+    EXPECT_LT(worst, 1e-7) << r.FullReport();
+  }
 }
 
 TEST_F(IdentifyEccentricityTest, NoisyDataReachTheNoiseFloor) {
@@ -270,16 +278,22 @@ TEST_F(IdentifyEccentricityTest, NoisyDataReachTheNoiseFloor) {
   const EccentricityParameters p = RandomParameters(rng);
   const double sigma = 3.75e-6;  // the seed's tracker at 2.5 m
   const Synthetic s = MakeData(model, p, 15, sigma, rng);
-  const EccentricityResult r = IdentifyEccentricity(model, s.q, s.measured, s.fixed, {});
-  // A pair distance error of two points with σ per axis has σ√2; its mean
-  // absolute value is √(2/π)·σ√2 ≈ 1.13σ = 4.2 µm; the fit absorbs a little.
-  EXPECT_LT(r.after.average_m, 1.2 * 1.13 * sigma) << r.FullReport();
-  EXPECT_GT(r.after.average_m, 0.6 * 1.13 * sigma) << r.FullReport();
-  // The motion itself: fitted points within a few σ of the true ones (RMS).
-  const std::vector<Eigen::Vector3d> fitted = EccentricModelPoints(model, s.q, r.parameters);
-  double ss = 0.0;
-  for (size_t k = 0; k < fitted.size(); ++k) ss += (fitted[k] - s.truth[k]).squaredNorm();
-  EXPECT_LT(std::sqrt(ss / fitted.size()), 3 * sigma);
+  for (const auto criterion : kCriteria) {
+    EccentricityOptions o;
+    o.criterion = criterion;
+    const EccentricityResult r = IdentifyEccentricity(model, s.q, s.measured, s.fixed, o);
+    // A pair distance error of two points with σ per axis has σ√2; its mean
+    // absolute value is √(2/π)·σ√2 ≈ 1.13σ = 4.2 µm; the fit absorbs a little.
+    EXPECT_LT(r.after.average_m, 1.2 * 1.13 * sigma) << r.FullReport();
+    EXPECT_GT(r.after.average_m, 0.6 * 1.13 * sigma) << r.FullReport();
+    // The motion itself: fitted points within a few σ of the true ones (RMS),
+    // in the re-fitted frame (the fitted shape is what eq. 18 scores).
+    const std::vector<Eigen::Vector3d> fitted =
+        EccentricModelPoints(WithFrameCorrection(model, r), s.q, r.parameters);
+    double ss = 0.0;
+    for (size_t k = 0; k < fitted.size(); ++k) ss += (fitted[k] - s.truth[k]).squaredNorm();
+    EXPECT_LT(std::sqrt(ss / fitted.size()), 3 * sigma) << r.FullReport();
+  }
 }
 
 TEST_F(IdentifyEccentricityTest, OneJointsSweepLeavesTheOtherJointsFunctionsUnobservable) {
@@ -343,19 +357,6 @@ EccentricityParameters FromSineCosine(Eigen::VectorXd x, int n) {
   return EccentricityParameters::FromVector(x, n);
 }
 
-std::vector<Eigen::VectorXd> RandomPoses(int count, std::mt19937_64& rng) {
-  const models::RobotDescription& kr5 = models::Kr5();
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Eigen::VectorXd> q;
-  for (int k = 0; k < count; ++k) {
-    Eigen::VectorXd qk(6);
-    for (int i = 0; i < 6; ++i)
-      qk[i] = kr5.q_min_rad[i] + (kr5.q_max_rad[i] - kr5.q_min_rad[i]) * u(rng);
-    q.push_back(qk);
-  }
-  return q;
-}
-
 TEST_F(IdentifyEccentricityTest, TruncatedFitRecoversWhatIsObservableAndMatchesTheFullFit) {
   // Random multi-joint poses. Motion whose parameters lie in the observable
   // subspace is recovered exactly, parameter by parameter; and the full
@@ -363,7 +364,7 @@ TEST_F(IdentifyEccentricityTest, TruncatedFitRecoversWhatIsObservableAndMatchesT
   // where everything that matters is observable, truncation changes nothing.
   std::mt19937_64 rng(9);
   const EccentricModel model(models::Kr5().chain, Eigen::Vector3d(0.1, 0, 0.03));
-  const std::vector<Eigen::VectorXd> q = RandomPoses(150, rng);
+  const std::vector<Eigen::VectorXd> q = RandomKr5Poses(150, rng);
   const std::vector<Eigen::Vector3d> fixed = {
       Eigen::Vector3d(0, 0, 0.2), Eigen::Vector3d(0.075, 0, 0.335), Eigen::Vector3d(0.2, 0.1, 0.6)};
   EccentricityOptions truncated;
@@ -386,7 +387,7 @@ TEST_F(IdentifyEccentricityTest, TruncatedFitRecoversWhatIsObservableAndMatchesT
   EccentricityOptions full = truncated;
   full.observable_only = false;
   const EccentricityResult b = IdentifyEccentricity(model, q, p, fixed, full);
-  const std::vector<Eigen::VectorXd> fresh = RandomPoses(50, rng);
+  const std::vector<Eigen::VectorXd> fresh = RandomKr5Poses(50, rng);
   const std::vector<Eigen::Vector3d> pa = EccentricModelPoints(model, fresh, a.parameters);
   const std::vector<Eigen::Vector3d> pb = EccentricModelPoints(model, fresh, b.parameters);
   const std::vector<Eigen::Vector3d> pt = EccentricModelPoints(model, fresh, truth);
