@@ -4,44 +4,64 @@
 
 namespace testbed::control {
 
-NominalDynamics::NominalDynamics(const std::string& mjcf_path,
-                                 const models::RobotDescription& robot)
-    : model_(sim::LoadModel(mjcf_path)) {
+NominalDynamics::NominalDynamics(const std::string& mjcf_path)
+    : mjcf_path_(mjcf_path), model_(sim::LoadModel(mjcf_path)) {
   // Free-space inverse dynamics: contacts of the nominal model must not leak
-  // into the feedforward torque.
+  // into the feedforward torque (nor couple one arm's rows to another's).
   model_->opt.disableflags |= mjDSBL_CONTACT;
   data_.reset(mj_makeData(model_.get()));
+}
+
+int NominalDynamics::AddArm(const models::RobotDescription& robot) {
+  Arm a;
   for (const std::string& name : robot.joint_names) {
     const int joint = mj_name2id(model_.get(), mjOBJ_JOINT, name.c_str());
     if (joint < 0) {
-      throw std::invalid_argument(mjcf_path + " has no joint '" + name + "' of robot " +
+      throw std::invalid_argument(mjcf_path_ + " has no joint '" + name + "' of robot " +
                                   robot.name);
     }
-    qpos_address_.push_back(model_->jnt_qposadr[joint]);
-    dof_address_.push_back(model_->jnt_dofadr[joint]);
+    a.qpos_address.push_back(model_->jnt_qposadr[joint]);
+    a.dof_address.push_back(model_->jnt_dofadr[joint]);
+  }
+  arms_.push_back(std::move(a));
+  return num_arms() - 1;
+}
+
+const NominalDynamics::Arm& NominalDynamics::arm(int index) const {
+  if (index < 0 || index >= num_arms())
+    throw std::out_of_range("NominalDynamics: no arm " + std::to_string(index));
+  return arms_[static_cast<size_t>(index)];
+}
+
+int NominalDynamics::num_joints(int index) const {
+  return static_cast<int>(arm(index).dof_address.size());
+}
+
+void NominalDynamics::SetMotion(int index, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                                const Eigen::VectorXd& ddq) {
+  const Arm& a = arm(index);
+  for (size_t i = 0; i < a.dof_address.size(); ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    data_->qpos[a.qpos_address[i]] = q[k];
+    data_->qvel[a.dof_address[i]] = dq[k];
+    data_->qacc[a.dof_address[i]] = ddq[k];
   }
 }
 
-void NominalDynamics::InverseDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
-                                      const Eigen::VectorXd& ddq, Eigen::VectorXd* tau) {
-  for (int i = 0; i < num_joints(); ++i) {
-    data_->qpos[qpos_address_[i]] = q[i];
-    data_->qvel[dof_address_[i]] = dq[i];
-    data_->qacc[dof_address_[i]] = ddq[i];
-  }
-  mj_inverse(model_.get(), data_.get());
-  for (int i = 0; i < num_joints(); ++i) (*tau)[i] = data_->qfrc_inverse[dof_address_[i]];
+void NominalDynamics::Solve() { mj_inverse(model_.get(), data_.get()); }
+
+void NominalDynamics::Torques(int index, Eigen::VectorXd* tau) const {
+  const Arm& a = arm(index);
+  for (size_t i = 0; i < a.dof_address.size(); ++i)
+    (*tau)[static_cast<Eigen::Index>(i)] = data_->qfrc_inverse[a.dof_address[i]];
 }
 
-void NominalDynamics::BiasTorques(const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
-                                  Eigen::VectorXd* tau) {
-  for (int i = 0; i < num_joints(); ++i) data_->qacc[dof_address_[i]] = 0.0;
-  for (int i = 0; i < num_joints(); ++i) {
-    data_->qpos[qpos_address_[i]] = q[i];
-    data_->qvel[dof_address_[i]] = dq[i];
-  }
-  mj_inverse(model_.get(), data_.get());
-  for (int i = 0; i < num_joints(); ++i) (*tau)[i] = data_->qfrc_inverse[dof_address_[i]];
+void NominalDynamics::InverseDynamics(int index, const Eigen::VectorXd& q,
+                                      const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq,
+                                      Eigen::VectorXd* tau) {
+  SetMotion(index, q, dq, ddq);
+  Solve();
+  Torques(index, tau);
 }
 
 }  // namespace testbed::control

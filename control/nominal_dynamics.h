@@ -1,9 +1,13 @@
 #pragma once
-// The controller's own dynamic model: a MuJoCo model loaded from the nominal
-// MJCF (no injected errors), used only for inverse dynamics. It never reads
-// the simulated world.
+// The controller's own dynamic model of the whole scene: one MuJoCo model
+// loaded from the nominal MJCF (no injected errors), used only for inverse
+// dynamics. It never reads the simulated world. Every arm writes the motion
+// whose torques it wants into the one mjData, then a single mj_inverse
+// serves them all: the arms are separate kinematic trees (contacts are
+// disabled), so each arm's rows depend on its own joints only.
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -14,23 +18,39 @@ namespace testbed::control {
 
 class NominalDynamics {
  public:
-  /// Loads `mjcf_path` and binds `robot`'s joints; throws on failure.
-  NominalDynamics(const std::string& mjcf_path, const models::RobotDescription& robot);
+  /// Loads `mjcf_path`; throws on failure.
+  explicit NominalDynamics(const std::string& mjcf_path);
 
-  int num_joints() const { return static_cast<int>(dof_address_.size()); }
+  /// Binds `robot`'s joints and returns the arm's index; throws if the model
+  /// lacks one of them.
+  int AddArm(const models::RobotDescription& robot);
+  int num_arms() const { return static_cast<int>(arms_.size()); }
+  int num_joints(int arm) const;
 
-  /// Joint torques τ = M(q)·ddq + c(q, dq) + g(q) (mj_inverse), with all other
-  /// bodies of the model at rest. Writes into `tau` (sized num_joints()).
-  void InverseDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+  /// The motion whose torques arm `arm` wants from the next Solve(); the
+  /// other arms' entries are left as they are.
+  void SetMotion(int arm, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                 const Eigen::VectorXd& ddq);
+  /// One mj_inverse for every arm: τ = M(q)·ddq + c(q, dq) + g(q).
+  void Solve();
+  /// Arm `arm`'s rows of the last Solve() (into `tau`, sized num_joints).
+  void Torques(int arm, Eigen::VectorXd* tau) const;
+
+  /// SetMotion, Solve and Torques for one arm.
+  void InverseDynamics(int arm, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
                        const Eigen::VectorXd& ddq, Eigen::VectorXd* tau);
-  /// Gravity and velocity-product torques only (ddq = 0).
-  void BiasTorques(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, Eigen::VectorXd* tau);
 
  private:
+  struct Arm {
+    std::vector<int> qpos_address;
+    std::vector<int> dof_address;
+  };
+  const Arm& arm(int index) const;
+
+  std::string mjcf_path_;
   sim::MjModelPtr model_;
   sim::MjDataPtr data_;
-  std::vector<int> qpos_address_;
-  std::vector<int> dof_address_;
+  std::vector<Arm> arms_;
 };
 
 }  // namespace testbed::control

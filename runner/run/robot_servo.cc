@@ -3,8 +3,11 @@
 namespace testbed::runner {
 
 RobotServo::RobotServo(const sim::RobotBinding& robot, const models::RobotDescription& description,
-                       const std::string& nominal_mjcf)
-    : robot_(&robot), description_(&description), dynamics_(nominal_mjcf, description) {
+                       control::NominalDynamics& dynamics)
+    : robot_(&robot),
+      description_(&description),
+      dynamics_(&dynamics),
+      arm_(dynamics.AddArm(description)) {
   const int n = robot.num_joints();
   q_.setZero(n);
   dq_.setZero(n);
@@ -35,24 +38,37 @@ void RobotServo::HoldCurrent(const sim::World& world) {
   reference_.ddq.setZero();
 }
 
-void RobotServo::Update(sim::World& world) {
+bool RobotServo::PrepareFeedforward(const sim::World& world) {
   world.ReadJointState(*robot_, &q_, &dq_);
   switch (feedforward_) {
     case Feedforward::kNone:
-      tau_ff_.setZero();
-      break;
+      return false;
     case Feedforward::kGravity:
       // Gravity only: evaluated at the measured pose, at rest.
-      dynamics_.BiasTorques(q_, zero_, &tau_ff_);
-      break;
+      dynamics_->SetMotion(arm_, q_, zero_, zero_);
+      return true;
     case Feedforward::kInverseDynamics:
       // Computed torque on the reference (the controller's belief of the
       // motion), as in seed 001's feedforward controller.
-      dynamics_.InverseDynamics(reference_.q, reference_.dq, reference_.ddq, &tau_ff_);
-      break;
+      dynamics_->SetMotion(arm_, reference_.q, reference_.dq, reference_.ddq);
+      return true;
+  }
+  return false;
+}
+
+void RobotServo::Apply(sim::World& world) {
+  if (feedforward_ == Feedforward::kNone) {
+    tau_ff_.setZero();
+  } else {
+    dynamics_->Torques(arm_, &tau_ff_);
   }
   pd_->Compute(reference_, q_, dq_, tau_ff_, &tau_);
   world.SetTorques(*robot_, tau_);
+}
+
+void RobotServo::Update(sim::World& world) {
+  if (PrepareFeedforward(world)) dynamics_->Solve();
+  Apply(world);
 }
 
 }  // namespace testbed::runner

@@ -1,7 +1,9 @@
 #pragma once
 // Keeps one simulated robot under joint control for the whole run: PD towards
 // its current reference plus feedforward from the controller's own nominal
-// model. Robots no step is driving simply hold their pose.
+// model of the scene (shared by every servo: one inverse-dynamics pass per
+// control tick serves all arms). Robots no step is driving simply hold their
+// pose.
 
 #include <memory>
 #include <string>
@@ -18,12 +20,12 @@ namespace testbed::runner {
 
 class RobotServo {
  public:
-  /// `nominal_mjcf`: the model file the controller believes in (no injected
-  /// errors, no scenario objects); `description`: what it knows of the robot
-  /// (gains, limits, names; the scenario's, see Scenario::Robot). Both must
-  /// outlive the servo.
+  /// `dynamics`: the controller's model of the scene (the nominal MJCF: no
+  /// injected errors, no scenario objects), to which the servo binds its
+  /// arm; `description`: what it knows of the robot (gains, limits, names;
+  /// the scenario's, see Scenario::Robot). All must outlive the servo.
   RobotServo(const sim::RobotBinding& robot, const models::RobotDescription& description,
-             const std::string& nominal_mjcf);
+             control::NominalDynamics& dynamics);
 
   const sim::RobotBinding& robot() const { return *robot_; }
 
@@ -34,13 +36,21 @@ class RobotServo {
   /// Reference to track from the next control tick on.
   control::JointReference& reference() { return reference_; }
 
-  /// Reads the encoders, computes the torque and writes it to the actuators.
+  /// A control tick in two halves around one NominalDynamics::Solve() for
+  /// every servo: reads the encoders and writes the motion whose torques the
+  /// feedforward needs (returns false if it needs none) ...
+  bool PrepareFeedforward(const sim::World& world);
+  /// ... then reads its arm's torques (if it asked), adds the PD term and
+  /// writes the torque to the actuators.
+  void Apply(sim::World& world);
+  /// Both halves for this servo alone (its own Solve()).
   void Update(sim::World& world);
 
  private:
   const sim::RobotBinding* robot_;
   const models::RobotDescription* description_;
-  control::NominalDynamics dynamics_;
+  control::NominalDynamics* dynamics_;
+  int arm_;
   std::unique_ptr<control::JointPdController> pd_;
   Feedforward feedforward_ = Feedforward::kGravity;
   control::JointReference reference_;

@@ -32,9 +32,10 @@ RunContext::RunContext(const Scenario& scenario, std::uint64_t seed, FrameRecord
   world_->ResetToHome();
   // Every robot in the scene is servoed, listed or not: an unpowered arm
   // would fall onto its neighbours.
+  dynamics_ = std::make_unique<control::NominalDynamics>(scenario.world.model_path);
   for (const sim::RobotBinding& robot : world_->robots()) {
-    auto servo = std::make_unique<RobotServo>(robot, scenario.Robot(robot.description->name),
-                                              scenario.world.model_path);
+    auto servo =
+        std::make_unique<RobotServo>(robot, scenario.Robot(robot.description->name), *dynamics_);
     servo->HoldCurrent(*world_);
     servos_.push_back(std::move(servo));
   }
@@ -50,7 +51,11 @@ RobotServo& RunContext::Servo(const std::string& robot) {
 void RunContext::StepPhysics(bool control_tick) {
   ThrowIfInterrupted();
   if (control_tick) {
-    for (auto& servo : servos_) servo->Update(*world_);
+    // One inverse-dynamics pass for every arm's feedforward.
+    bool any = false;
+    for (auto& servo : servos_) any = servo->PrepareFeedforward(*world_) || any;
+    if (any) dynamics_->Solve();
+    for (auto& servo : servos_) servo->Apply(*world_);
   }
   world_->Step();
   if (recorder_ != nullptr) recorder_->MaybeCapture(*world_, overlay_);

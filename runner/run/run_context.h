@@ -126,6 +126,7 @@ class RunContext {
   const Scenario& scenario_;
   std::string output_dir_;
   std::unique_ptr<sim::World> world_;
+  std::unique_ptr<control::NominalDynamics> dynamics_;  // the servos' shared model
   std::vector<std::unique_ptr<RobotServo>> servos_;
   RandomStreams streams_;
   Truth truth_;
