@@ -1,6 +1,7 @@
 // Panda calibration: identification of the full irreducible model (37
 // parameters, three reflectors) from 50 poses, the identification Jacobian's
-// evaluation rate, and the D-optimal exchange over 1000 candidates.
+// evaluation rate, and the D-optimal exchange over candidates × poses
+// (rank updates beside the refactorising exchange they replace).
 
 #include <random>
 
@@ -91,26 +92,42 @@ void BM_IdentificationJacobian(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());  // Jacobian evaluations (9 × 37) per second
 }
 
-void BM_DOptimalExchange1000Candidates(benchmark::State& state) {
+// Args: candidates, poses, 0 = rank-update exchange (the project) or 1 =
+// the refactorising exchange (the former implementation, the anchor); the
+// label says whether both chose the same poses.
+void BM_DOptimalExchange(benchmark::State& state) {
   const calib::GeometricModel model = Model();
   std::mt19937_64 rng(4);
   std::vector<Eigen::MatrixXd> candidates;
   Eigen::VectorXd p;
   Eigen::MatrixXd J;
-  for (int i = 0; i < 1000; ++i) {
+  for (int i = 0; i < state.range(0); ++i) {
     model.PointsAndJacobian(RandomQ(rng), Eigen::VectorXd::Zero(model.num_parameters()), &p, &J);
     candidates.push_back(J / 4e-6);
   }
   calib::PoseSelectionOptions options;
-  options.num_poses = 50;
+  options.num_poses = static_cast<int>(state.range(1));
+  const bool reference = state.range(2) != 0;
+  calib::PoseSelection s;
   for (auto _ : state) {
-    const calib::PoseSelection s = calib::SelectDOptimal(candidates, options);
+    s = reference ? calib::SelectDOptimalByRefactorisation(candidates, options)
+                  : calib::SelectDOptimal(candidates, options);
     benchmark::DoNotOptimize(s.criterion);
   }
+  state.SetLabel(std::string(reference ? "refactorisation (anchor)" : "rank updates") +
+                 ", log det " + std::to_string(s.criterion) + ", " + std::to_string(s.sweeps) +
+                 " sweeps, " + std::to_string(s.exchanges) + " exchanges");
 }
 
 BENCHMARK(BM_IdentifyFullModel50Poses)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_IdentificationJacobian);
-BENCHMARK(BM_DOptimalExchange1000Candidates)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DOptimalExchange)
+    ->Args({1000, 50, 0})
+    ->Args({1000, 50, 1})
+    ->Args({4000, 200, 0})
+    ->Args({4000, 200, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->Iterations(1);
 
 }  // namespace

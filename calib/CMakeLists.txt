@@ -5,6 +5,7 @@ add_library(testbed_calib
   geometric_model.cc
   identification.cc
   pose_selection.cc
+  d_optimal_design.cc
   circle_point.cc
   eccentricity.cc
   eccentricity_criterion.cc

@@ -9,6 +9,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
+#include "calib/d_optimal_design.h"
+
 namespace testbed::calib {
 namespace {
 
@@ -35,6 +37,44 @@ Eigen::MatrixXd Information(const std::vector<Eigen::MatrixXd>& J, const std::ve
   return M;
 }
 
+// in[c] = 1 iff candidate c is in `set`.
+std::vector<char> Membership(int n, const std::vector<int>& set) {
+  std::vector<char> in(static_cast<size_t>(n), 0);
+  for (const int i : set) in[static_cast<size_t>(i)] = 1;
+  return in;
+}
+
+// The start design's information; a random start may be singular for small
+// N: regularise the start only.
+Eigen::MatrixXd StartInformation(const std::vector<Eigen::MatrixXd>& J, const Eigen::MatrixXd& W,
+                                 bool d_optimal, const std::vector<int>& set) {
+  Eigen::MatrixXd M = Information(J, set);
+  const Score score = d_optimal ? &NegLogDet : &TraceWMinv;
+  if (!std::isfinite(score(M, W)))
+    M += 1e-12 * M.diagonal().maxCoeff() * Eigen::MatrixXd::Identity(M.rows(), M.cols());
+  return M;
+}
+
+// Sorts the selection and scores it on a fresh factorisation; throws if the
+// design cannot identify every parameter.
+void Finish(const std::vector<Eigen::MatrixXd>& J, const Eigen::MatrixXd& W, bool d_optimal,
+            PoseSelection* result) {
+  std::vector<int>& set = result->selected;
+  std::sort(set.begin(), set.end());
+  const Eigen::MatrixXd M = Information(J, set);
+  result->criterion = d_optimal ? -NegLogDet(M, W) : TraceWMinv(M, W);
+  if (!std::isfinite(result->criterion)) {
+    long equations = 0;
+    for (const int c : set) equations += J[static_cast<size_t>(c)].rows();
+    const Eigen::Index rank = Eigen::FullPivLU<Eigen::MatrixXd>(M).rank();
+    throw std::invalid_argument(
+        "the " + std::to_string(set.size()) + " selected poses (" + std::to_string(equations) +
+        " equations) identify " + std::to_string(rank) + " of the " + std::to_string(M.cols()) +
+        " parameters (" + std::to_string(J.size()) +
+        " candidates): more poses, or candidates that move every parameter, are needed");
+  }
+}
+
 // Generic exchange: for each selected pose, remove it and put back the
 // candidate that minimises the criterion (possibly itself). Uses rank-k
 // updates: for adding U = J_jᵀ to M,
@@ -43,20 +83,10 @@ Eigen::MatrixXd Information(const std::vector<Eigen::MatrixXd>& J, const std::ve
 PoseSelection Exchange(const std::vector<Eigen::MatrixXd>& J, const Eigen::MatrixXd& W,
                        bool d_optimal, const PoseSelectionOptions& options) {
   const int n = static_cast<int>(J.size());
-  if (n < options.num_poses) {
-    throw std::invalid_argument("only " + std::to_string(n) + " usable candidate poses for " +
-                                std::to_string(options.num_poses) + " measurement poses");
-  }
-  PoseSelection result = SelectRandom(n, options);
+  PoseSelection result = SelectRandom(n, options);  // the start; throws if n < poses
   std::vector<int>& set = result.selected;
-  std::vector<char> in(static_cast<size_t>(n), 0);
-  for (int i : set) in[static_cast<size_t>(i)] = 1;
-  Eigen::MatrixXd M = Information(J, set);
-  const Score score = d_optimal ? &NegLogDet : &TraceWMinv;
-  if (!std::isfinite(score(M, W))) {
-    // A random start may be singular for small N: regularise the start only.
-    M += 1e-12 * M.diagonal().maxCoeff() * Eigen::MatrixXd::Identity(M.rows(), M.cols());
-  }
+  std::vector<char> in = Membership(n, set);
+  Eigen::MatrixXd M = StartInformation(J, W, d_optimal, set);
   for (result.sweeps = 0; result.sweeps < options.max_sweeps; ++result.sweeps) {
     bool changed = false;
     for (size_t s = 0; s < set.size(); ++s) {
@@ -98,19 +128,49 @@ PoseSelection Exchange(const std::vector<Eigen::MatrixXd>& J, const Eigen::Matri
     }
     if (!changed) break;
   }
-  std::sort(set.begin(), set.end());
-  M = Information(J, set);
-  result.criterion = d_optimal ? -NegLogDet(M, W) : TraceWMinv(M, W);
-  if (!std::isfinite(result.criterion)) {
-    long equations = 0;
-    for (const int c : set) equations += J[static_cast<size_t>(c)].rows();
-    const Eigen::Index rank = Eigen::FullPivLU<Eigen::MatrixXd>(M).rank();
-    throw std::invalid_argument(
-        "the " + std::to_string(set.size()) + " selected poses (" + std::to_string(equations) +
-        " equations) identify " + std::to_string(rank) + " of the " + std::to_string(M.cols()) +
-        " parameters (" + std::to_string(n) +
-        " candidates): more poses, or candidates that move every parameter, are needed");
+  Finish(J, W, d_optimal, &result);
+  return result;
+}
+
+// D-optimal exchange with the low-rank updates of DOptimalDesign: the same
+// decisions as Exchange(…, d_optimal = true), O(k²·p) per trial swap.
+PoseSelection RankUpdateExchange(const std::vector<Eigen::MatrixXd>& J,
+                                 const PoseSelectionOptions& options) {
+  const int n = static_cast<int>(J.size());
+  PoseSelection result = SelectRandom(n, options);  // the start; throws if n < poses
+  std::vector<int>& set = result.selected;
+  std::vector<char> in = Membership(n, set);
+  DOptimalDesign design(J, StartInformation(J, Eigen::MatrixXd(), true, set));
+  Eigen::VectorXd gains;
+  for (result.sweeps = 0; result.sweeps < options.max_sweeps && design.IsValid(); ++result.sweeps) {
+    if (result.sweeps > 0) design.Refresh();  // no drift across sweeps
+    bool changed = false;
+    for (size_t s = 0; s < set.size(); ++s) {
+      const int out = set[s];
+      if (!design.RemovalGains(out, &gains)) continue;  // this pose is essential
+      // As in Exchange: an exchange must improve by more than rounding.
+      int best = out;
+      double best_gain = gains[out];
+      const double threshold = 1e-9 * std::abs(best_gain);
+      for (int c = 0; c < n; ++c) {
+        if (in[static_cast<size_t>(c)]) continue;
+        if (gains[c] > best_gain + threshold) {
+          best_gain = gains[c];
+          best = c;
+        }
+      }
+      if (best != out) {
+        in[static_cast<size_t>(out)] = 0;
+        in[static_cast<size_t>(best)] = 1;
+        set[s] = best;
+        design.Swap(out, best);
+        ++result.exchanges;
+        changed = true;
+      }
+    }
+    if (!changed) break;
   }
+  Finish(J, Eigen::MatrixXd(), true, &result);
   return result;
 }
 
@@ -140,6 +200,15 @@ PoseSelection SelectRandom(int num_candidates, const PoseSelectionOptions& optio
 
 PoseSelection SelectDOptimal(const std::vector<Eigen::MatrixXd>& candidate_jacobians,
                              const PoseSelectionOptions& options) {
+  for (const Eigen::MatrixXd& Jc : candidate_jacobians) {
+    if (Jc.rows() > DOptimalDesign::kMaxRowsPerCandidate)
+      return Exchange(candidate_jacobians, Eigen::MatrixXd(), true, options);
+  }
+  return RankUpdateExchange(candidate_jacobians, options);
+}
+
+PoseSelection SelectDOptimalByRefactorisation(
+    const std::vector<Eigen::MatrixXd>& candidate_jacobians, const PoseSelectionOptions& options) {
   return Exchange(candidate_jacobians, Eigen::MatrixXd(), true, options);
 }
 

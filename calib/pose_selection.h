@@ -32,12 +32,20 @@ struct PoseSelection {
 /// Random N distinct candidates (the baseline).
 PoseSelection SelectRandom(int num_candidates, const PoseSelectionOptions& options);
 
-/// D-optimal exchange: from a random start, repeatedly replace a selected
-/// pose by the candidate that most increases det(M), until a sweep changes
-/// nothing. Throws std::invalid_argument if fewer candidates than poses or if
-/// the design cannot reach full rank.
+/// D-optimal exchange (Fedorov): from a random start, repeatedly replace a
+/// selected pose by the candidate that most increases det(M), until a sweep
+/// changes nothing. Trial swaps by the matrix determinant lemma on low-rank
+/// updates (calib/d_optimal_design.h): O(k²·p) each for k rows per candidate
+/// and p parameters. Throws std::invalid_argument if fewer candidates than
+/// poses or if the design cannot reach full rank.
 PoseSelection SelectDOptimal(const std::vector<Eigen::MatrixXd>& candidate_jacobians,
                              const PoseSelectionOptions& options);
+
+/// The same exchange with M⁻¹ refactorised for every removed pose and every
+/// trial swap evaluated from it (O(k·p²) each): the reference the rank-update
+/// version is checked and timed against.
+PoseSelection SelectDOptimalByRefactorisation(
+    const std::vector<Eigen::MatrixXd>& candidate_jacobians, const PoseSelectionOptions& options);
 
 /// Test-pose criterion exchange: minimises tr(W M⁻¹) with W = Σ_t J_tᵀ J_t
 /// over the test poses' (unwhitened, position) Jacobians, divided by the
