@@ -16,6 +16,10 @@
 //
 // Scene: tests/sim/data/render_scene.xml, found next to this source file;
 // override with the environment variable TESTBED_RENDER_BENCH_SCENE.
+//
+// (c) The real scene, models/scene.xml (three robots, shadows, the floor's
+// reflection, 4x anti-aliasing), as `render: {quality: report}` and
+// `{quality: fast}` draw it, beside MuJoCo's bare loop on the same model.
 
 #include <cstdint>
 #include <cstdlib>
@@ -85,24 +89,20 @@ void ReportFrames(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
 }
 
-// (a) What MuJoCo alone costs: update scene, render, read pixels back.
-void BM_BareMujocoRender(benchmark::State& state) {
-  const Scene& scene = TestScene();
+// MuJoCo alone: update scene, render, read pixels back, with the model's
+// own settings, seen from `cam`.
+void BareLoop(benchmark::State& state, const Scene& scene, mjvCamera cam) {
   const mjModel* m = scene.model.get();
   OffscreenGlContext gl(16, 16);  // MuJoCo renders into its own FBO
   mjvScene scn;
   mjrContext con;
   mjvOption opt;
-  mjvCamera cam;
   mjv_defaultScene(&scn);
   mjr_defaultContext(&con);
   mjv_defaultOption(&opt);
-  mjv_defaultCamera(&cam);
   mjv_makeScene(m, &scn, 2000);
-  mjr_makeContext(m, &con, mjFONTSCALE_100);  // the model's buffer is 640x480
+  mjr_makeContext(m, &con, mjFONTSCALE_100);  // the models' buffers hold 640x480
   mjr_setBuffer(mjFB_OFFSCREEN, &con);
-  cam.type = mjCAMERA_FIXED;
-  cam.fixedcamid = mj_name2id(m, mjOBJ_CAMERA, kCamera);
   const mjrRect viewport{0, 0, kWidth, kHeight};
   std::vector<unsigned char> rgb(3 * kWidth * kHeight);
 
@@ -118,6 +118,16 @@ void BM_BareMujocoRender(benchmark::State& state) {
   ReportFrames(state);
   mjr_freeContext(&con);
   mjv_freeScene(&scn);
+}
+
+// (a) What MuJoCo alone costs on the test scene.
+void BM_BareMujocoRender(benchmark::State& state) {
+  const Scene& scene = TestScene();
+  mjvCamera cam;
+  mjv_defaultCamera(&cam);
+  cam.type = mjCAMERA_FIXED;
+  cam.fixedcamid = mj_name2id(scene.model.get(), mjOBJ_CAMERA, kCamera);
+  BareLoop(state, scene, cam);
 }
 BENCHMARK(BM_BareMujocoRender)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
@@ -158,6 +168,76 @@ BENCHMARK(BM_RendererWithFrameWriter)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(3.0);
+
+const Scene& RealScene() {
+  static const Scene scene = [] {
+    Scene s;
+    s.model = LoadModel(std::string(TESTBED_MODELS_DIR) + "/scene.xml");
+    s.data.reset(mj_makeData(s.model.get()));
+    mj_forward(s.model.get(), s.data.get());
+    return s;
+  }();
+  return scene;
+}
+
+// The free camera the scenarios' default render block uses.
+FreeCamera SceneCamera() {
+  FreeCamera camera;
+  camera.lookat = {0.0, 0.0, 0.5};
+  camera.distance = 2.5;
+  camera.azimuth_deg = 135.0;
+  camera.elevation_deg = -20.0;
+  return camera;
+}
+
+// (c) Argument: 0 MuJoCo's bare loop with the model's defaults (the anchor),
+// 1 our renderer at `quality: report`, 2 at `quality: fast`.
+void BM_RealSceneFrame(benchmark::State& state) {
+  const Scene& scene = RealScene();
+  const int mode = static_cast<int>(state.range(0));
+  OffscreenRenderer::Options options;
+  options.width = kWidth;
+  options.height = kHeight;
+  if (mode == 2) {
+    options.shadows = false;
+    options.reflections = false;
+    options.multisamples = 0;
+  }
+  OffscreenRenderer renderer(scene.model.get(), options);
+  const CameraSpec camera = SceneCamera();
+  const Overlay overlay;
+  Image image;
+  for (auto _ : state) {
+    for (int i = 0; i < kFramesPerIteration; ++i) {
+      renderer.Render(scene.data.get(), camera, overlay, &image);
+      benchmark::DoNotOptimize(image.rgb.data());
+    }
+  }
+  ReportFrames(state);
+  const char* what[3] = {"", "scene.xml, quality: report", "scene.xml, quality: fast"};
+  state.SetLabel(what[mode]);
+}
+BENCHMARK(BM_RealSceneFrame)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
+
+// The anchor of (c): MuJoCo alone on scene.xml with the model's settings.
+void BM_BareMujocoRealScene(benchmark::State& state) {
+  const FreeCamera free = SceneCamera();
+  mjvCamera cam;
+  mjv_defaultCamera(&cam);
+  cam.type = mjCAMERA_FREE;
+  for (int k = 0; k < 3; ++k) cam.lookat[k] = free.lookat[static_cast<size_t>(k)];
+  cam.distance = free.distance;
+  cam.azimuth = free.azimuth_deg;
+  cam.elevation = free.elevation_deg;
+  BareLoop(state, RealScene(), cam);
+  state.SetLabel("scene.xml (anchor)");
+}
+BENCHMARK(BM_BareMujocoRealScene)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
 }  // namespace
 }  // namespace testbed::sim

@@ -22,14 +22,20 @@ FrameRecorder::FrameRecorder(std::string frames_dir) : frames_dir_(std::move(fra
 FrameRecorder::~FrameRecorder() = default;
 
 void FrameRecorder::Begin(const sim::World& world, const RenderSettings& settings) {
-  const bool size_changed = !renderer_ || renderer_->options().width != settings.width_px ||
-                            renderer_->options().height != settings.height_px;
-  if (size_changed) {
-    sim::OffscreenRenderer::Options options;
-    options.width = settings.width_px;
-    options.height = settings.height_px;
-    renderer_ = std::make_unique<sim::OffscreenRenderer>(world.model(), options);
+  sim::OffscreenRenderer::Options render;
+  render.width = settings.width_px;
+  render.height = settings.height_px;
+  if (settings.quality == RenderSettings::Quality::kFast) {
+    render.shadows = false;
+    render.reflections = false;
+    render.multisamples = 0;
   }
+  const bool changed = !renderer_ || renderer_->options().width != render.width ||
+                       renderer_->options().height != render.height ||
+                       renderer_->options().shadows != render.shadows ||
+                       renderer_->options().reflections != render.reflections ||
+                       renderer_->options().multisamples != render.multisamples;
+  if (changed) renderer_ = std::make_unique<sim::OffscreenRenderer>(world.model(), render);
   if (!writer_) {
     sim::FrameSequenceWriter::Options options;
     options.first_index = frames_captured_;

@@ -36,6 +36,10 @@ struct RenderSettings {
   double fps = 30.0;   ///< frames per second of simulated time
   int max_frames = 0;  ///< 0: as many as the step lasts
   bool show_rangefinders = false;
+  /// `report`: the model's own look (shadows, floor reflection, its
+  /// anti-aliasing samples); `fast`: none of them, for previews and CI.
+  enum class Quality { kReport, kFast };
+  Quality quality = Quality::kReport;
 };
 
 enum class Feedforward { kNone, kGravity, kInverseDynamics };

@@ -25,6 +25,10 @@ RenderSettings ParseRenderSettings(const YamlValue& value) {
   s.fps = r.Number("fps", s.fps, Range::Between(1, 1000));
   s.max_frames = static_cast<int>(r.Integer("frames", s.max_frames, Range::Between(0, 100000)));
   s.show_rangefinders = r.Bool("show_rangefinders", s.show_rangefinders);
+  const std::string quality = r.String("quality", "report");
+  if (quality != "report" && quality != "fast")
+    r.Required("quality").Fail("expected 'report' or 'fast', got '" + quality + "'");
+  s.quality = quality == "fast" ? RenderSettings::Quality::kFast : RenderSettings::Quality::kReport;
   r.Finish();
   return s;
 }

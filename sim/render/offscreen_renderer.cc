@@ -90,6 +90,8 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const Options& option
   mjv_defaultCamera(&camera_);
   try {
     mjv_makeScene(model_, &scene_, options_.max_scene_geoms);
+    scene_.flags[mjRND_SHADOW] = options_.shadows ? 1 : 0;
+    scene_.flags[mjRND_REFLECTION] = options_.reflections ? 1 : 0;
 
     // MuJoCo 2.2 sizes the off-screen buffer from the model at mjr_makeContext
     // time and has no way to resize it afterwards: build the context from a

@@ -40,6 +40,11 @@ class OffscreenRenderer {
     /// Multisample anti-aliasing samples of the off-screen buffer, in
     /// [0, 16]; -1 keeps the model's <visual><quality offsamples> (default 4).
     int multisamples = -1;
+    /// Shadow maps of the model's shadow-casting lights (mjvScene flag
+    /// mjRND_SHADOW): about a third of a frame of the bundled scene.
+    bool shadows = true;
+    /// Mirror passes of reflective materials (mjRND_REFLECTION): the floor.
+    bool reflections = true;
 
     /// Largest accepted width or height, pixels: a sanity bound (llvmpipe
     /// allows 16384, but 8192 x 8192 with 4x multisampling already needs ~2 GB).

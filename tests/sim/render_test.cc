@@ -292,6 +292,32 @@ TEST_F(RenderTest, MultisamplesOptionIsApplied) {
   EXPECT_TRUE(jagged == RenderFront(no_samples));
 }
 
+TEST_F(RenderTest, ShadowAndReflectionOptionsAreApplied) {
+  // The bundled scene has a shadow-casting light and a reflective floor.
+  MjModelPtr scene = LoadModel(std::string(TESTBED_MODELS_DIR) + "/scene.xml");
+  MjDataPtr data(mj_makeData(scene.get()));
+  mj_forward(scene.get(), data.get());
+  const CameraSpec camera = FreeCamera{.lookat = {0, 0, 0.5}, .distance = 2.5};
+  auto render = [&](bool shadows, bool reflections) {
+    OffscreenRenderer::Options o;
+    o.shadows = shadows;
+    o.reflections = reflections;
+    OffscreenRenderer renderer(scene.get(), o);
+    Image image;
+    renderer.Render(data.get(), camera, {}, &image);
+    return image;
+  };
+  const Image full = render(true, true);
+  const Image no_shadows = render(false, true);
+  const Image no_reflection = render(true, false);
+  const Image neither = render(false, false);
+  EXPECT_GT(Diff(full, no_shadows).count, 0);
+  EXPECT_GT(Diff(full, no_reflection).count, 0);
+  EXPECT_GT(Diff(no_shadows, neither).count, 0);
+  EXPECT_GT(LumaVariance(neither), kMinNonBlankLumaVariance);
+  EXPECT_TRUE(neither == render(false, false));
+}
+
 TEST_F(RenderTest, RowsAreTopDown) {
   OffscreenRenderer renderer(model_, {});
   const Image image = RenderFront(renderer);
