@@ -5,8 +5,12 @@ add_library(testbed_calib
   geometric_model.cc
   identification.cc
   pose_selection.cc
+  d_optimal_design.cc
   circle_point.cc
   eccentricity.cc
+  eccentricity_criterion.cc
+  eccentricity_pair_criterion.cc
+  eccentricity_point_criterion.cc
   solver_summary.cc
   circle_point_monte_carlo.cc
   observability.cc)

@@ -40,6 +40,10 @@ RenderSettings ParseRenderSettings(const YamlValue& value, std::optional<double>
     }
   }
   s.show_rangefinders = r.Bool("show_rangefinders", s.show_rangefinders);
+  const std::string quality = r.String("quality", "report");
+  if (quality != "report" && quality != "fast")
+    r.Required("quality").Fail("expected 'report' or 'fast', got '" + quality + "'");
+  s.quality = quality == "fast" ? RenderSettings::Quality::kFast : RenderSettings::Quality::kReport;
   r.Finish();
   return s;
 }
