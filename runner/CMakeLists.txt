@@ -43,7 +43,8 @@ add_library(testbed_runner
   score/workspace_scores.cc
   world/laser_tracker_sensor.cc
   world/robot_geometry_errors.cc
-  world/joint_eccentricity_errors.cc)
+  world/joint_eccentricity_errors.cc
+  world/robot_dynamics_errors.cc)
 target_include_directories(testbed_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_runner PUBLIC
   testbed_sim testbed_render testbed_control testbed_calib testbed_planning

@@ -1,8 +1,8 @@
 # MuJoCo adapter (owning handles, error handlers, model loading): shared by the
 # simulated world and by controllers that keep a nominal model of their own.
-add_library(testbed_mujoco mujoco_handles.cc)
+add_library(testbed_mujoco mujoco_handles.cc mujoco_inertia.cc)
 target_include_directories(testbed_mujoco PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(testbed_mujoco PUBLIC mujoco::mujoco)
+target_link_libraries(testbed_mujoco PUBLIC mujoco::mujoco Eigen3::Eigen)
 testbed_target_defaults(testbed_mujoco)
 
 # The simulated world: MuJoCo model of the actual robots, stepping, error
@@ -17,7 +17,8 @@ add_library(testbed_sim
   head_motion.cc
   mocap_body.cc
   joint_eccentricity.cc
-  contact_force.cc)
+  contact_force.cc
+  robot_dynamics.cc)
 target_include_directories(testbed_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_sim PUBLIC testbed_mujoco testbed_models testbed_robot_description
   Eigen3::Eigen)

@@ -4,6 +4,8 @@
 
 #include "sim/mujoco_pose.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
@@ -82,6 +84,34 @@ void World::ResetToHome() {
     }
   }
   Forward();
+  for (const RobotBinding& robot : robots_) {
+    if (robot.elastic()) SettleElasticJoints(robot);
+  }
+}
+
+void World::SettleElasticJoints(const RobotBinding& robot) {
+  // At rest each link-side hinge balances its spring against gravity:
+  // k·δ = −bias(q_motor + δ). The load changes by ∂g/∂q·δ, tiny against k,
+  // so the fixed-point iteration contracts by ~1e-3 per pass.
+  const int n = robot.num_joints();
+  for (int i = 0; i < n; ++i) {
+    data_->qpos[robot.elastic_qpos_address[i]] = 0.0;
+    data_->qvel[robot.elastic_dof_address[i]] = 0.0;
+  }
+  Forward();
+  for (int pass = 0; pass < 20; ++pass) {
+    double change = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const int dof = robot.elastic_dof_address[i];
+      const double k = model_->jnt_stiffness[model_->dof_jntid[dof]];
+      const double delta = -data_->qfrc_bias[dof] / k;
+      double& qs = data_->qpos[robot.elastic_qpos_address[i]];
+      change = std::max(change, std::abs(delta - qs));
+      qs = delta;
+    }
+    Forward();
+    if (change < 1e-14) break;
+  }
 }
 
 void World::BindRobots() {
@@ -105,6 +135,22 @@ void World::BindRobots() {
       binding.qpos_address.push_back(m->jnt_qposadr[joint]);
       binding.dof_address.push_back(m->jnt_dofadr[joint]);
       binding.actuator_id.push_back(actuator);
+      const std::string elastic = description->joint_names[i] + "_elastic";
+      const int spring = mj_name2id(m, mjOBJ_JOINT, elastic.c_str());
+      if (spring >= 0) {
+        if (i != static_cast<int>(binding.elastic_qpos_address.size()) ||
+            !(m->jnt_stiffness[spring] > 0.0)) {
+          throw std::invalid_argument("model has elastic hinge '" + elastic +
+                                      "' but not one with positive stiffness on every joint "
+                                      "before it");
+        }
+        binding.elastic_qpos_address.push_back(m->jnt_qposadr[spring]);
+        binding.elastic_dof_address.push_back(m->jnt_dofadr[spring]);
+      }
+    }
+    if (binding.elastic() && binding.elastic_qpos_address.size() != binding.qpos_address.size()) {
+      throw std::invalid_argument("model has elastic hinges on some joints of " +
+                                  description->name + " but not on all");
     }
     robots_.push_back(std::move(binding));
   }
@@ -154,6 +200,7 @@ void World::SetJointState(const RobotBinding& robot, const Eigen::VectorXd& q,
     data_->qvel[robot.dof_address[i]] = dq[i];
   }
   Forward();
+  if (robot.elastic()) SettleElasticJoints(robot);
 }
 
 void World::SetTorques(const RobotBinding& robot, const Eigen::VectorXd& tau) {

@@ -25,8 +25,15 @@ struct RobotBinding {
   std::vector<int> actuator_id;   ///< per chain joint, into mjData::ctrl
   int base_body = -1;
   int flange_site = -1;
+  /// Elastic joints (a model built with a link-side hinge "<joint>_elastic"
+  /// after each motor hinge, the spring between them): per chain joint, the
+  /// link-side hinge's qpos / dof address; empty for a rigid robot. The
+  /// encoders (qpos_address) read the motor side.
+  std::vector<int> elastic_qpos_address;
+  std::vector<int> elastic_dof_address;
 
   int num_joints() const { return static_cast<int>(qpos_address.size()); }
+  bool elastic() const { return !elastic_qpos_address.empty(); }
 };
 
 class World {
@@ -88,6 +95,8 @@ class World {
   /// Non-allocating form for control loops: q and dq must be sized already.
   void ReadJointState(const RobotBinding& robot, Eigen::VectorXd* q, Eigen::VectorXd* dq) const;
   /// Sets joint positions (velocities to zero) and recomputes kinematics.
+  /// Elastic joints are put at their static deflection under gravity (and
+  /// the payload), the springs holding the links at rest.
   void SetJointState(const RobotBinding& robot, const Eigen::VectorXd& q,
                      const Eigen::VectorXd& dq);
   /// Puts every robot at its catalog home pose, at rest.
@@ -101,6 +110,7 @@ class World {
 
  private:
   void BindRobots();
+  void SettleElasticJoints(const RobotBinding& robot);
   void RunKinematicsHooks() {
     for (const auto& hook : hooks_) hook(*this);
   }

@@ -388,6 +388,17 @@ def panda_spec():
     )
 
 
+# Elastic joints of the Panda (panda_elastic.xml): stiffness (N m/rad) and
+# damping (N m s/rad) of the spring between motor and link, per joint. An
+# estimate, not an identification: harmonic-drive joints of 7-axis
+# lightweight arms are quoted at 10^3.5-10^4.5 N m/rad; we take 10^4 for
+# the four large joints and 3000 for the wrist, which deflects a 2 kg
+# payload at 0.5 m by ~1 mrad (~0.7 mm at the flange), the size of the
+# Panda's published absolute accuracy under load. The wrist value also keeps
+# the lightest spring (link 7, ~0.005 kg m^2) at omega*dt < 1 at 1 kHz.
+PANDA_ELASTIC = [(10000, 10)] * 4 + [(3000, 2)] * 3
+
+
 def flange_reflectors(names):
     """Three nests 120 degrees apart, 0.07 m off the flange axis and 0.03 m
     beyond the flange face, each tilted 45 degrees outwards so that a tracker
@@ -595,6 +606,15 @@ def arm_bodies(spec):
         inner.append(
             f'<joint name="{spec["hinges"][i]}" class="{jc}" '
             f'range="{num(spec["qmin"][i])} {num(spec["qmax"][i])}"/>')
+        if spec.get("elastic"):
+            # The link-side hinge: the spring between motor (the hinge
+            # above, actuated, read by the encoder) and link. Every
+            # attribute explicit: the class defaults are the motor's.
+            k, damping = spec["elastic"][i]
+            inner.append(
+                f'<joint name="{spec["hinges"][i]}_elastic" type="hinge" '
+                f'axis="0 0 1" limited="false" stiffness="{num(k)}" '
+                f'damping="{num(damping)}" armature="0" frictionloss="0"/>')
         inner += capsule_xml(spec["caps"][i])
         if i == n - 1:
             qf = quat_of(flange)
@@ -903,6 +923,11 @@ def main():
         "Franka Emika Panda kinematic tree, rooted at panda_link0 (the chain "
         "base; its origin is on the floor, joint 1 axis = z)",
         base_body(panda)))
+    write("panda/chain_elastic.xml", chain_file(
+        "Franka Emika Panda kinematic tree with elastic joints (a link-side "
+        "hinge <joint>_elastic with a spring after each motor hinge), rooted "
+        "at panda_link0",
+        base_body(dict(panda, elastic=PANDA_ELASTIC))))
     write("kr5/chain.xml", chain_file(
         "KUKA KR5 sixx R650 kinematic tree, rooted at kr5_base (the chain "
         "base; its origin is on the floor, joint 1 axis = z)",
@@ -978,6 +1003,11 @@ def main():
         lines.append(f'    <include file="{robot}/chain.xml"/>')
         lines += ["  </worldbody>", "</mujoco>"]
         write(f"{robot}.xml", lines)
+        if robot == "panda":
+            # The same cell with the elastic arm.
+            write("panda_elastic.xml",
+                  [line.replace("panda/chain.xml", "panda/chain_elastic.xml")
+                   for line in lines])
 
     # --- scene
     lines = world_preamble("testbed_scene")

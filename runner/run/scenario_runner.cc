@@ -41,6 +41,7 @@ void CheckScenarioAgainstModel(const Scenario& scenario) {
   }
   const sim::World& world = *loaded;
   for (const StepSpec& step : scenario.steps) step.step->CheckModel(*world.model());
+  for (const WorldFeatureEntry& entry : scenario.world.errors) entry.feature->CheckWorld(world);
   for (const std::string& robot : scenario.robots) {
     if (!world.HasRobot(robot)) {
       throw std::runtime_error(scenario.file + ": robots: robot '" + robot + "' is not in model " +

@@ -5,6 +5,7 @@
 
 #include "runner/scenario/scenario.h"
 #include "runner/scenario/yaml_reader.h"
+#include "sim/mujoco_inertia.h"
 
 namespace testbed::runner {
 
@@ -15,5 +16,16 @@ std::string ReadScenarioRobot(MapReader& reader, const Scenario& scenario,
 
 /// Reads `key` as the name of a sensor declared under world.sensors.
 std::string ReadSensorName(MapReader& reader, const Scenario& scenario, const std::string& key);
+
+/// Reads what a step measuring with the laser tracker names: `robot` (a
+/// robot of the scenario carrying reflectors), `tracker` (a declared
+/// tracker) and `reflectors` (how many of its reflector sites are read;
+/// `*reflectors` holds the default).
+void ReadTrackerMeasurement(MapReader& reader, const Scenario& scenario, std::string* robot,
+                            std::string* tracker, int* reflectors);
+
+/// Reads a payload map {mass_kg, com_m (flange frame), inertia_kgm2 ([ixx,
+/// iyy, izz] or six values, about the COM; default: a point mass)}.
+sim::Payload ReadPayload(const YamlValue& value);
 
 }  // namespace testbed::runner

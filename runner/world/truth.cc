@@ -12,6 +12,15 @@ void Truth::SetEccentricity(const std::string& robot, std::vector<sim::JointMoti
   eccentricity_.insert_or_assign(robot, std::move(errors));
 }
 
+void Truth::SetDynamics(const std::string& robot, sim::ActualDynamics dynamics) {
+  dynamics_.insert_or_assign(robot, std::move(dynamics));
+}
+
+const sim::ActualDynamics* Truth::Dynamics(const std::string& robot) const {
+  const auto it = dynamics_.find(robot);
+  return it == dynamics_.end() ? nullptr : &it->second;
+}
+
 void Truth::SetTrackerStation(const std::string& tracker, const Eigen::Isometry3d& X_WS) {
   tracker_stations_.insert_or_assign(tracker, X_WS);
 }

@@ -15,6 +15,7 @@
 
 #include "sim/actual_geometry.h"
 #include "sim/joint_eccentricity.h"
+#include "sim/robot_dynamics.h"
 
 namespace testbed::runner {
 
@@ -23,6 +24,7 @@ class Truth {
   // ---- written by world features ----
   void SetGeometry(const std::string& robot, sim::ActualGeometry geometry);
   void SetEccentricity(const std::string& robot, std::vector<sim::JointMotionErrors> errors);
+  void SetDynamics(const std::string& robot, sim::ActualDynamics dynamics);
   void SetTrackerStation(const std::string& tracker, const Eigen::Isometry3d& X_WS);
   /// The true positions of a set of measured points (e.g. a step's workspace
   /// readings, in that tracker's frame), under a key the step documents.
@@ -34,6 +36,9 @@ class Truth {
   const sim::ActualGeometry* Geometry(const std::string& robot) const;
   /// The injected joint motion errors, or nullptr if none were.
   const std::vector<sim::JointMotionErrors>* Eccentricity(const std::string& robot) const;
+  /// The robot's actual dynamics (link inertias, friction, armature, payload,
+  /// stiffness), or nullptr if none were injected.
+  const sim::ActualDynamics* Dynamics(const std::string& robot) const;
   /// Where the tracker really stands; throws std::out_of_range for an
   /// unknown tracker (a sensor always records its station).
   const Eigen::Isometry3d& TrackerStation(const std::string& tracker) const;
@@ -43,6 +48,7 @@ class Truth {
  private:
   std::map<std::string, sim::ActualGeometry> geometry_;
   std::map<std::string, std::vector<sim::JointMotionErrors>> eccentricity_;
+  std::map<std::string, sim::ActualDynamics> dynamics_;
   std::map<std::string, Eigen::Isometry3d> tracker_stations_;
   std::map<std::string, std::vector<Eigen::Vector3d>> measured_points_;
 };

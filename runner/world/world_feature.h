@@ -17,6 +17,10 @@
 
 #include "runner/scenario/yaml_reader.h"
 
+namespace testbed::sim {
+class World;
+}
+
 namespace testbed::runner {
 
 class RunContext;
@@ -31,6 +35,10 @@ class WorldFeature {
   /// `rng`, the entry's own named stream, and records what it injects in
   /// `truth`.
   virtual void Apply(RunContext& context, std::mt19937_64& rng, Truth& truth) const = 0;
+  /// What `validate` can check against the loaded (unmodified) world before
+  /// anything runs: that the model has what the entry needs. Throws
+  /// ScenarioError naming the entry's key.
+  virtual void CheckWorld(const sim::World& /*world*/) const {}
 };
 
 /// A parsed `world.errors` / `world.sensors` entry and the name of its random

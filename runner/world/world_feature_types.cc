@@ -5,6 +5,7 @@
 
 #include "runner/world/joint_eccentricity_errors.h"
 #include "runner/world/laser_tracker_sensor.h"
+#include "runner/world/robot_dynamics_errors.h"
 #include "runner/world/robot_geometry_errors.h"
 
 namespace testbed::runner {
@@ -14,6 +15,7 @@ const std::vector<WorldFeatureType>& ErrorTypes() {
   static const std::vector<WorldFeatureType> types = {
       RobotGeometryErrorsType(),
       JointEccentricityErrorsType(),
+      RobotDynamicsErrorsType(),
   };
   return types;
 }
