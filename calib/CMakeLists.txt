@@ -3,6 +3,7 @@
 # point method and eccentricities.
 add_library(testbed_calib
   geometric_model.cc
+  gravity_load.cc
   identification.cc
   pose_selection.cc
   circle_point.cc

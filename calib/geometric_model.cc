@@ -201,7 +201,22 @@ GeometricModel::GeometricModel(const models::KinematicChain& nominal,
       allow_eliminated ? CompleteParameters(nominal, num_reflectors())
                        : IrreducibleParameters(nominal, num_reflectors(), &eliminated);
   std::map<std::string, int> position;  // name → index in free_
+  std::vector<ModelParameter> compliances;
   for (const std::string& name : free) {
+    if (name.size() > 1 && name[0] == 'c' &&
+        name.find_first_not_of("0123456789", 1) == std::string::npos) {
+      const int j = std::stoi(name.substr(1)) - 1;
+      if (j < 0 || j >= nominal.num_joints()) {
+        throw std::invalid_argument("compliance '" + name + "' of a joint the chain lacks (1.." +
+                                    std::to_string(nominal.num_joints()) + ")");
+      }
+      if (std::any_of(compliances.begin(), compliances.end(),
+                      [&](const ModelParameter& c) { return c.name == name; })) {
+        throw std::invalid_argument("parameter '" + name + "' listed twice");
+      }
+      compliances.push_back({name, Group::kCompliance, j, Motion::kRz});
+      continue;
+    }
     const auto p = std::find_if(irreducible.begin(), irreducible.end(),
                                 [&](const ModelParameter& x) { return x.name == name; });
     if (p == irreducible.end()) {
@@ -224,6 +239,13 @@ GeometricModel::GeometricModel(const models::KinematicChain& nominal,
       free_.push_back(p);
     }
   }
+  std::sort(compliances.begin(), compliances.end(),
+            [](const ModelParameter& a, const ModelParameter& b) { return a.index < b.index; });
+  std::vector<int> compliance_of(static_cast<size_t>(nominal.num_joints()), -1);
+  for (const ModelParameter& c : compliances) {
+    compliance_of[static_cast<size_t>(c.index)] = static_cast<int>(free_.size());
+    free_.push_back(c);
+  }
   // Which free parameter, if any, moves reflector k along axis a.
   reflector_param_.assign(static_cast<size_t>(3 * num_reflectors()), -1);
   for (size_t i = 0; i < free_.size(); ++i) {
@@ -239,43 +261,67 @@ GeometricModel::GeometricModel(const models::KinematicChain& nominal,
   auto add_params = [&](const std::vector<ModelParameter>& group) {
     for (const ModelParameter& p : group) {
       const int i = param_index(p.name);
-      if (i >= 0) elements_.push_back({Element::Kind::kParameter, {}, -1, -1, i, -1});
+      if (i >= 0) elements_.push_back({Element::Kind::kParameter, {}, -1, -1, -1, i, -1});
     }
   };
 
   const std::vector<ModelParameter> complete = CompleteParameters(nominal, num_reflectors());
   std::vector<ModelParameter> base(complete.begin(), complete.begin() + 6);
   add_params(base);
-  elements_.push_back({Element::Kind::kConstant, X_TB0_, -1, -1, -1, -1});  // replaced per call
+  elements_.push_back({Element::Kind::kConstant, X_TB0_, -1, -1, -1, -1, -1});  // replaced per call
   const int n = chain_.num_joints();
   for (int j = 0; j < n; ++j) {
     elements_.push_back({Element::Kind::kConstant,
-                         j == 0 ? chain_.before_joint(0) : Between(chain_, j - 1), -1, -1, -1, -1});
-    elements_.push_back(
-        {Element::Kind::kJoint, {}, j, param_index("dq" + std::to_string(j + 1)), -1, -1});
+                         j == 0 ? chain_.before_joint(0) : Between(chain_, j - 1), -1, -1, -1, -1,
+                         -1});
+    elements_.push_back({Element::Kind::kJoint,
+                         {},
+                         j,
+                         param_index("dq" + std::to_string(j + 1)),
+                         compliance_of[static_cast<size_t>(j)],
+                         -1,
+                         -1});
     std::vector<ModelParameter> link;
     for (Motion m : LinkMotions(chain_, j)) link.push_back({LinkName(j, m), Group::kLink, j, m});
     add_params(link);
   }
   elements_.push_back(
-      {Element::Kind::kConstant, chain_.after_joint(n - 1) * chain_.X_NT(), -1, -1, -1, -1});
+      {Element::Kind::kConstant, chain_.after_joint(n - 1) * chain_.X_NT(), -1, -1, -1, -1, -1});
   for (int k = 0; k < num_reflectors(); ++k) {
-    elements_.push_back({Element::Kind::kReflector, {}, -1, -1, -1, k});
+    elements_.push_back({Element::Kind::kReflector, {}, -1, -1, -1, -1, k});
   }
 }
 
-void GeometricModel::Points(const Eigen::VectorXd& q, const Eigen::VectorXd& pi,
-                            Eigen::VectorXd* p) const {
-  Evaluate(q, pi, p, nullptr);
+void GeometricModel::Points(const Eigen::VectorXd& q, const Eigen::VectorXd& pi, Eigen::VectorXd* p,
+                            const Eigen::VectorXd* tau) const {
+  Evaluate(q, pi, p, nullptr, tau);
 }
 
 void GeometricModel::PointsAndJacobian(const Eigen::VectorXd& q, const Eigen::VectorXd& pi,
-                                       Eigen::VectorXd* p, Eigen::MatrixXd* J) const {
-  Evaluate(q, pi, p, J);
+                                       Eigen::VectorXd* p, Eigen::MatrixXd* J,
+                                       const Eigen::VectorXd* tau) const {
+  Evaluate(q, pi, p, J, tau);
+}
+
+Eigen::VectorXd GeometricModel::Deflections(const Eigen::VectorXd& pi,
+                                            const Eigen::VectorXd* tau) const {
+  Eigen::VectorXd delta = Eigen::VectorXd::Zero(num_joints());
+  if (tau == nullptr || tau->size() == 0) return delta;
+  for (int i = 0; i < num_parameters(); ++i) {
+    const ModelParameter& param = free_[static_cast<size_t>(i)];
+    if (param.group == Group::kCompliance) delta[param.index] = pi[i] * (*tau)[param.index];
+  }
+  return delta;
 }
 
 void GeometricModel::Evaluate(const Eigen::VectorXd& q, const Eigen::VectorXd& pi,
-                              Eigen::VectorXd* p, Eigen::MatrixXd* J) const {
+                              Eigen::VectorXd* p, Eigen::MatrixXd* J,
+                              const Eigen::VectorXd* tau) const {
+  if (tau != nullptr && tau->size() == 0) tau = nullptr;
+  if (tau != nullptr && tau->size() != num_joints()) {
+    throw std::invalid_argument("GeometricModel: tau has " + std::to_string(tau->size()) +
+                                " entries (expected " + std::to_string(num_joints()) + ")");
+  }
   const int K = num_reflectors();
   const int P = num_parameters();
   if (q.size() != num_joints() || pi.size() != P) {
@@ -306,9 +352,14 @@ void GeometricModel::Evaluate(const Eigen::VectorXd& q, const Eigen::VectorXd& p
         break;
       case Element::Kind::kJoint: {
         const double dq = e.offset_param >= 0 ? pi[e.offset_param] : 0.0;
-        X = X * models::RotZ(q[e.joint] + chain_.theta_offset(e.joint) + dq);
+        const double deflection = e.compliance_param >= 0 && tau != nullptr
+                                      ? pi[e.compliance_param] * (*tau)[e.joint]
+                                      : 0.0;
+        X = X * models::RotZ(q[e.joint] + chain_.theta_offset(e.joint) + dq + deflection);
         if (e.offset_param >= 0)
           fronts[static_cast<size_t>(e.offset_param)] = {X.linear().col(2), X.translation()};
+        if (e.compliance_param >= 0)
+          fronts[static_cast<size_t>(e.compliance_param)] = {X.linear().col(2), X.translation()};
         break;
       }
       case Element::Kind::kParameter: {
@@ -344,6 +395,10 @@ void GeometricModel::Evaluate(const Eigen::VectorXd& q, const Eigen::VectorXd& p
       const Front& f = fronts[static_cast<size_t>(i)];
       J->block<3, 1>(3 * k, i) =
           param.is_rotation() ? Eigen::Vector3d(f.axis_T.cross(p_k - f.origin_T)) : f.axis_T;
+      // ∂(c_j·τ_j)/∂c_j = τ_j: the joint's rotation column, scaled.
+      if (param.group == Group::kCompliance) {
+        J->block<3, 1>(3 * k, i) *= tau != nullptr ? (*tau)[param.index] : 0.0;
+      }
     }
   }
 }

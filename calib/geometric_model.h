@@ -14,6 +14,12 @@
 //       eliminated term sits next to the term that absorbs it, which makes
 //       the eliminations exact, not only first-order)
 // F = the nominal flange transform, t_k = reflector k in the flange frame.
+//
+// Elastostatic extension (Klimchik et al., the work behind seed 001): a
+// joint compliance c_j (rad/(N·m)) turns joint j further by c_j·τ_j under
+// the load torque τ_j about its axis, Rz(q_j + θ0_j + Δq_j + c_j·τ_j); its
+// Jacobian column is τ_j times the joint's rotation column. The load torques
+// of a reading come with the measurement (PoseMeasurement::tau_Nm).
 
 #include <string>
 #include <vector>
@@ -29,13 +35,15 @@ enum class Motion { kTx, kTy, kTz, kRx, kRy, kRz };
 
 /// One scalar parameter of the complete model. Units: m or rad.
 struct ModelParameter {
-  enum class Group { kBase, kJointOffset, kLink, kReflector };
-  std::string name;  ///< base_tx, dq3, link4_ry, reflector2_tz (1-based indices)
+  enum class Group { kBase, kJointOffset, kLink, kReflector, kCompliance };
+  std::string name;  ///< base_tx, dq3, link4_ry, reflector2_tz, c2 (1-based indices)
   Group group = Group::kBase;
-  int index = -1;  ///< joint (0-based) for kJointOffset / kLink, reflector for kReflector
+  int index =
+      -1;  ///< joint (0-based) for kJointOffset / kLink / kCompliance, reflector for kReflector
   Motion motion = Motion::kTx;
   bool is_rotation() const {
-    return motion == Motion::kRx || motion == Motion::kRy || motion == Motion::kRz;
+    return group == Group::kCompliance || motion == Motion::kRx || motion == Motion::kRy ||
+           motion == Motion::kRz;
   }
 };
 
@@ -70,7 +78,9 @@ std::vector<ModelParameter> IrreducibleParameters(const models::KinematicChain& 
 /// at zero), evaluated at the reflector points in the tracker frame.
 class GeometricModel {
  public:
-  /// `free` must be a subset of IrreducibleParameters(...); asking for an
+  /// `free` must be a subset of IrreducibleParameters(...) and joint
+  /// compliances "c<j>" (kept after the geometric parameters, in joint
+  /// order); asking for an
   /// eliminated or unknown parameter throws std::invalid_argument naming it
   /// (and, if eliminated, the rule that removed it). `X_TB0` is the initial
   /// guess of the robot base in the tracker frame (B = [params] · X_TB0).
@@ -89,14 +99,19 @@ class GeometricModel {
   void set_X_TB0(const Eigen::Isometry3d& X) { X_TB0_ = X; }
 
   /// Reflector positions in the tracker frame, stacked (3K), at joint
-  /// encoder values q and parameter deviations pi (zero = nominal).
-  void Points(const Eigen::VectorXd& q, const Eigen::VectorXd& pi, Eigen::VectorXd* p) const;
+  /// encoder values q and parameter deviations pi (zero = nominal); `tau`
+  /// the load torques about the joints (N·m; nullptr or empty: none), used by
+  /// the compliances only.
+  void Points(const Eigen::VectorXd& q, const Eigen::VectorXd& pi, Eigen::VectorXd* p,
+              const Eigen::VectorXd* tau = nullptr) const;
   /// As Points, plus ∂p/∂π (3K × P) by semi-analytical differentiation: for
   /// the elementary transform H(π_k), ∂p/∂π_k = T1 · Ḣ(π_k) · T2 · t, i.e.
   /// R1·a for a translation along a and (R1·a) × (p − o1) for a rotation
   /// about a, where (R1, o1) is the frame in front of H (seed 001).
   void PointsAndJacobian(const Eigen::VectorXd& q, const Eigen::VectorXd& pi, Eigen::VectorXd* p,
-                         Eigen::MatrixXd* J) const;
+                         Eigen::MatrixXd* J, const Eigen::VectorXd* tau = nullptr) const;
+  /// The joint deflections c_j·τ_j the compliances in `pi` give (rad).
+  Eigen::VectorXd Deflections(const Eigen::VectorXd& pi, const Eigen::VectorXd* tau) const;
 
   /// The calibrated chain (base in the tracker frame, tool = nominal flange
   /// after the identified last link) for IK, planning and control.
@@ -109,13 +124,14 @@ class GeometricModel {
   struct Element {
     enum class Kind { kConstant, kJoint, kParameter, kReflector } kind = Kind::kConstant;
     Eigen::Isometry3d constant = Eigen::Isometry3d::Identity();
-    int joint = -1;         // kJoint
-    int offset_param = -1;  // kJoint: index of its dq in free_, or -1
-    int param = -1;         // kParameter: index in free_
-    int reflector = -1;     // kReflector
+    int joint = -1;             // kJoint
+    int offset_param = -1;      // kJoint: index of its dq in free_, or -1
+    int compliance_param = -1;  // kJoint: index of its c in free_, or -1
+    int param = -1;             // kParameter: index in free_
+    int reflector = -1;         // kReflector
   };
   void Evaluate(const Eigen::VectorXd& q, const Eigen::VectorXd& pi, Eigen::VectorXd* p,
-                Eigen::MatrixXd* J) const;
+                Eigen::MatrixXd* J, const Eigen::VectorXd* tau) const;
 
   models::KinematicChain chain_;
   std::vector<Eigen::Vector3d> reflectors_;

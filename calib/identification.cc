@@ -33,9 +33,9 @@ class PoseCost : public ceres::CostFunction {
     Eigen::VectorXd p;
     Eigen::MatrixXd J;
     if (jacobians != nullptr && jacobians[0] != nullptr) {
-      model_.PointsAndJacobian(measurement_.q, pi, &p, &J);
+      model_.PointsAndJacobian(measurement_.q, pi, &p, &J, &measurement_.tau_Nm);
     } else {
-      model_.Points(measurement_.q, pi, &p);
+      model_.Points(measurement_.q, pi, &p, &measurement_.tau_Nm);
     }
     const int P = model_.num_parameters();
     for (size_t r = 0; r < measurement_.reflectors.size(); ++r) {
@@ -108,9 +108,9 @@ IdentificationResult Identify(const GeometricModel& model,
                                     : nullptr;
     problem.AddResidualBlock(new PoseCost(model, m), loss, result.pi.data());
   }
-  const ceres::Solver::Options solver = LevenbergMarquardtOptions(
-      ceres::DENSE_QR, options.max_iterations, options.function_tolerance,
-      options.parameter_tolerance, options.gradient_tolerance);
+  const ceres::Solver::Options solver =
+      LevenbergMarquardtOptions(ceres::DENSE_QR, options.max_iterations, options.function_tolerance,
+                                options.parameter_tolerance, options.gradient_tolerance);
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
   result.solver = FromCeres(summary);
@@ -145,7 +145,7 @@ Eigen::MatrixXd FisherInformation(const GeometricModel& model,
   Eigen::VectorXd p;
   Eigen::MatrixXd J;
   for (const PoseMeasurement& m : measurements) {
-    model.PointsAndJacobian(m.q, pi, &p, &J);
+    model.PointsAndJacobian(m.q, pi, &p, &J, &m.tau_Nm);
     for (size_t r = 0; r < m.reflectors.size(); ++r) {
       const Eigen::MatrixXd Jk = J.middleRows(3 * m.reflectors[r], 3);
       F.noalias() += Jk.transpose() * m.covariance_T[r].inverse() * Jk;
@@ -163,7 +163,7 @@ double ScaledConditionNumber(const GeometricModel& model,
   Eigen::VectorXd p;
   Eigen::MatrixXd J;
   for (const PoseMeasurement& m : measurements) {
-    model.PointsAndJacobian(m.q, pi, &p, &J);
+    model.PointsAndJacobian(m.q, pi, &p, &J, &m.tau_Nm);
     for (const int k : m.reflectors) {
       stacked.middleRows(row, 3) = J.middleRows(3 * k, 3);
       row += 3;
@@ -183,7 +183,7 @@ double PredictedPositionRms(const GeometricModel& model, const Eigen::VectorXd& 
   Eigen::VectorXd p;
   Eigen::MatrixXd J;
   for (const PoseMeasurement& m : poses) {
-    model.PointsAndJacobian(m.q, pi, &p, &J);
+    model.PointsAndJacobian(m.q, pi, &p, &J, &m.tau_Nm);
     for (const int k : m.reflectors) {
       const Eigen::MatrixXd Jk = J.middleRows(3 * k, 3);
       sum += (Jk * covariance * Jk.transpose()).trace();

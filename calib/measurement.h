@@ -14,6 +14,10 @@ struct PoseMeasurement {
   std::vector<int> reflectors;                ///< which reflectors were read
   std::vector<Eigen::Vector3d> p_T;           ///< readings in the tracker frame (m)
   std::vector<Eigen::Matrix3d> covariance_T;  ///< per reading (m²)
+  /// Load torque about each joint while the pose was read (N·m, what the
+  /// estimator computes from its nominal model and the known payload: the
+  /// negative of the gravity torques); empty: not modelled.
+  Eigen::VectorXd tau_Nm;
 };
 
 }  // namespace testbed::calib

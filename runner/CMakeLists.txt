@@ -15,6 +15,7 @@ add_library(testbed_runner
   steps/circle_point_step.cc
   steps/identify_eccentricity_step.cc
   steps/calibrate_geometry_step.cc
+  steps/calibrate_compliance_step.cc
   steps/summarize_metrics_step.cc
   steps/calibration/candidate_poses.cc
   steps/calibration/model_export.cc

@@ -75,24 +75,6 @@ std::vector<int> All(int n) {
 
 // ---- estimator side ---------------------------------------------------------
 
-// Whitened identification Jacobian of a candidate (predicted-visible rows).
-Eigen::MatrixXd CandidateJacobian(const GeometricModel& model, const CandidatePose& c,
-                                  const sim::LaserTrackerOptions& spec, bool whiten) {
-  Eigen::VectorXd p;
-  Eigen::MatrixXd J;
-  model.PointsAndJacobian(c.q, Eigen::VectorXd::Zero(model.num_parameters()), &p, &J);
-  Eigen::MatrixXd out(3 * static_cast<Eigen::Index>(c.visible_reflectors.size()), J.cols());
-  for (size_t r = 0; r < c.visible_reflectors.size(); ++r) {
-    const int k = c.visible_reflectors[r];
-    Eigen::Matrix3d W = Eigen::Matrix3d::Identity();
-    if (whiten) {
-      W = sim::CartesianCovariance(spec, p.segment<3>(3 * k)).inverse().llt().matrixL().transpose();
-    }
-    out.middleRows(3 * static_cast<Eigen::Index>(r), 3) = W * J.middleRows(3 * k, 3);
-  }
-  return out;
-}
-
 struct Estimate {
   GeometricModel model;
   calib::IdentificationResult result;
@@ -222,14 +204,8 @@ std::pair<int, double> MapTableEntry(const models::RobotDescription& robot,
 
 std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
   CalibrateGeometryConfig c;
-  c.robot = ReadScenarioRobot(r, scenario);
+  ReadTrackerMeasurement(r, scenario, &c.robot, &c.tracker, &c.reflectors);
   const models::RobotDescription& d = scenario.Robot(c.robot);
-  if (d.reflector_sites.empty())
-    r.Required("robot").Fail("the " + c.robot + " carries no tracker reflectors");
-  c.tracker = ReadSensorName(r, scenario, "tracker");
-  c.reflectors =
-      static_cast<int>(r.Integer("reflectors", c.reflectors,
-                                 Range::Between(1, static_cast<double>(d.reflector_sites.size()))));
   if (auto params = r.Optional("parameters")) {
     const std::vector<calib::ModelParameter> irreducible =
         calib::IrreducibleParameters(d.chain, c.reflectors);

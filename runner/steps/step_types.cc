@@ -1,5 +1,6 @@
 #include "runner/steps/step_types.h"
 
+#include "runner/steps/calibrate_compliance_step.h"
 #include "runner/steps/calibrate_geometry_step.h"
 #include "runner/steps/summarize_metrics_step.h"
 #include "runner/steps/circle_point_step.h"
@@ -17,6 +18,7 @@ const std::vector<StepTypeInfo>& StepTypes() {
       IdentifyEccentricityStepType(), CalibrateGeometryStepType(),
       SummarizeMetricsStepType(),     PlanJointPathStepType(),
       ExecuteTrajectoryStepType(),    FollowHeadStepType(),
+      CalibrateComplianceStepType(),
   };
   return types;
 }

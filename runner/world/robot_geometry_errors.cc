@@ -118,6 +118,8 @@ class GeometryErrors : public WorldFeature {
           case Group::kReflector:
             sigma = s.reflector_m;
             break;
+          case Group::kCompliance:  // not geometry
+            break;
         }
         pi[i] = sigma * unit(rng);
       }

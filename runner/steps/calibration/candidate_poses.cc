@@ -4,6 +4,9 @@
 #include <cstring>
 #include <stdexcept>
 
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
 #include "sim/world.h"
 
 namespace testbed::runner {
@@ -145,6 +148,24 @@ std::vector<CandidatePose> NominalCell::Draw(int count, int max_draws, const Eig
       continue;
     }
     out.push_back({q, std::move(visible)});
+  }
+  return out;
+}
+
+Eigen::MatrixXd CandidateJacobian(const calib::GeometricModel& model, const CandidatePose& c,
+                                  const sim::LaserTrackerOptions& spec, bool whiten,
+                                  const Eigen::VectorXd* tau) {
+  Eigen::VectorXd p;
+  Eigen::MatrixXd J;
+  model.PointsAndJacobian(c.q, Eigen::VectorXd::Zero(model.num_parameters()), &p, &J, tau);
+  Eigen::MatrixXd out(3 * static_cast<Eigen::Index>(c.visible_reflectors.size()), J.cols());
+  for (size_t r = 0; r < c.visible_reflectors.size(); ++r) {
+    const int k = c.visible_reflectors[r];
+    Eigen::Matrix3d W = Eigen::Matrix3d::Identity();
+    if (whiten) {
+      W = sim::CartesianCovariance(spec, p.segment<3>(3 * k)).inverse().llt().matrixL().transpose();
+    }
+    out.middleRows(3 * static_cast<Eigen::Index>(r), 3) = W * J.middleRows(3 * k, 3);
   }
   return out;
 }

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "calib/geometric_model.h"
 #include "models/kinematics/robot_description.h"
 #include "sim/laser_tracker.h"
 #include "sim/mujoco_handles.h"
@@ -73,5 +74,13 @@ class NominalCell {
   Eigen::Isometry3d X_WS_declared_;
   sim::LaserTrackerOptions tracker_spec_;
 };
+
+/// The identification Jacobian of `model` at a candidate's predicted-visible
+/// readings (at zero parameter deviations), whitened by the tracker's
+/// specified covariance if `whiten`; `tau`: the load torques the estimator
+/// expects there (compliances), or nullptr.
+Eigen::MatrixXd CandidateJacobian(const calib::GeometricModel& model, const CandidatePose& c,
+                                  const sim::LaserTrackerOptions& spec, bool whiten,
+                                  const Eigen::VectorXd* tau = nullptr);
 
 }  // namespace testbed::runner

@@ -1,0 +1,45 @@
+#pragma once
+// `type: calibrate_compliance`: elastostatic calibration (Klimchik et al.,
+// the work behind seed 001) of a robot with elastic joints, with the laser
+// tracker: D-optimal poses for the geometric parameters and the joint
+// compliances together, each pose measured under two or more known
+// payloads; the compliances identified with the geometry in one Ceres
+// problem (the self-weight deflection is in every reading, so a geometry
+// fitted first would absorb part of it), and scored on fresh poses under a
+// payload not used in identification against the geometric-only model.
+
+#include <string>
+#include <vector>
+
+#include "runner/steps/step.h"
+#include "sim/mujoco_inertia.h"
+
+namespace testbed::runner {
+
+struct CalibrateComplianceConfig {
+  std::string robot;
+  std::string tracker;  ///< name of a laser_tracker sensor
+  int reflectors = 3;
+  int candidates = 500;
+  int max_candidate_draws = 50000;
+  int poses = 30;  ///< each measured under every payload
+  int validation_poses = 50;
+  double joint_margin_rad = 0.05;
+  /// The known loads mounted for identification (mass 0: the bare flange).
+  std::vector<sim::Payload> payloads;
+  /// The load of the validation poses, never used in identification.
+  sim::Payload validation_payload;
+};
+
+class CalibrateComplianceStep : public Step {
+ public:
+  explicit CalibrateComplianceStep(CalibrateComplianceConfig config) : config_(std::move(config)) {}
+  void Run(const std::string& name, RunContext& context) const override;
+
+ private:
+  CalibrateComplianceConfig config_;
+};
+
+StepTypeInfo CalibrateComplianceStepType();
+
+}  // namespace testbed::runner
