@@ -15,6 +15,7 @@ add_library(testbed_runner
   steps/circle_point_step.cc
   steps/identify_eccentricity_step.cc
   steps/calibrate_geometry_step.cc
+  steps/calibrate_compliance_step.cc
   steps/summarize_metrics_step.cc
   steps/calibration/candidate_poses.cc
   steps/calibration/model_export.cc
@@ -46,7 +47,8 @@ add_library(testbed_runner
   score/workspace_scores.cc
   world/laser_tracker_sensor.cc
   world/robot_geometry_errors.cc
-  world/joint_eccentricity_errors.cc)
+  world/joint_eccentricity_errors.cc
+  world/robot_dynamics_errors.cc)
 target_include_directories(testbed_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_runner PUBLIC
   testbed_sim testbed_render testbed_control testbed_calib testbed_planning
