@@ -19,6 +19,7 @@ add_library(testbed_runner
   steps/calibration/candidate_poses.cc
   steps/calibration/model_export.cc
   steps/calibration/pose_tour.cc
+  steps/calibration/circle_point_series.cc
   steps/plan_joint_path_step.cc
   steps/execute_trajectory_step.cc
   steps/follow_head_step.cc
@@ -37,6 +38,11 @@ add_library(testbed_runner
   run/study_runner.cc
   run/partial_result.cc
   report/report.cc
+  report/series.cc
+  report/joint_tracking_series.cc
+  report/report_page.cc
+  report/html.cc
+  report/run_index.cc
   world/world_feature_types.cc
   world/truth.cc
   score/tracking_scores.cc
@@ -49,6 +55,15 @@ target_link_libraries(testbed_runner PUBLIC
   testbed_sim testbed_render testbed_control testbed_calib testbed_planning
   ${TESTBED_YAML_TARGET} nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(testbed_runner PRIVATE TESTBED_VERSION="${PROJECT_VERSION}")
+# The report page's plots: Debian's libjs-chart.js, copied beside each page.
+find_file(TESTBED_CHART_JS chart.min.js PATHS /usr/share/javascript/chart.js NO_DEFAULT_PATH
+          DOC "Chart.js (UMD build) copied beside every report page")
+if(TESTBED_CHART_JS)
+  set_source_files_properties(report/report_page.cc PROPERTIES
+    COMPILE_DEFINITIONS TESTBED_CHART_JS="${TESTBED_CHART_JS}")
+else()
+  message(WARNING "chart.min.js not found (Debian package libjs-chart.js): report pages get no plots")
+endif()
 testbed_target_defaults(testbed_runner)
 
 add_executable(testbed main.cc)

@@ -15,6 +15,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "runner/report/run_index.h"
 #include "runner/run/interrupt.h"
 #include "runner/run/scenario_runner.h"
 #include "runner/scenario/scenario_loader.h"
@@ -144,10 +145,12 @@ int Run(const RunArgs& args, const std::vector<std::string>& overrides) {
     }
   }
   int status = kExitPassed;
+  std::vector<testbed::runner::IndexEntry> index;  // DIR/index.html of several scenarios
   for (size_t i = 0; i < studies.size(); ++i) {
     const testbed::runner::Study& study = studies[i];
     try {
       const testbed::runner::StudyRunResult result = testbed::runner::RunStudy(study, options[i]);
+      index.push_back(testbed::runner::IndexEntryOf(result.report, study.base.name));
       std::fputs(result.text.c_str(), stdout);
       if (result.trials_run > 1) {
         std::printf("  %d trials on %d threads: %.2f s wall, %.2f s CPU, %.3f trials/s\n",
@@ -166,6 +169,16 @@ int Run(const RunArgs& args, const std::vector<std::string>& overrides) {
     } catch (const std::exception& e) {
       std::fprintf(stderr, "error: %s: run did not complete: %s\n", study.request.file.c_str(),
                    e.what());
+      index.push_back({study.base.name, study.base.description, study.base.name,
+                       std::string("did not complete: ") + e.what()});
+      status = kExitBadInput;
+    }
+  }
+  if (studies.size() > 1 && !args.trial && base.shard.count == 1) {
+    try {
+      testbed::runner::WriteRunIndex(args.out.empty() ? "renders" : args.out, index);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
       status = kExitBadInput;
     }
   }

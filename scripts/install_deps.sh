@@ -13,6 +13,8 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   slurm-wlm munge                       # the Slurm integration test (tests/slurm/) runs a real one
+  libjs-chart.js                        # the report page's plots (copied beside each index.html)
+  chromium                              # the report page's browser test (tests/browser/)
 )
 
 missing=()

@@ -48,6 +48,14 @@ foreach(scenario ${scenario_files})
   set_tests_properties(scenario_${scenario_name} PROPERTIES LABELS scenario TIMEOUT 900)
 endforeach()
 
+# The report page in headless Chromium (tests/browser/): every plot drawn,
+# no console output, a screenshot kept in browser_test/. Label "browser".
+add_test(NAME browser_report_page
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_page_test.sh $<TARGET_FILE:testbed>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/browser_test)
+set_tests_properties(browser_report_page PROPERTIES LABELS browser TIMEOUT 300
+                     SKIP_RETURN_CODE 77)
+
 # scripts/slurm/ on a real single-node Slurm started by the test itself
 # (slurm-wlm and munge from scripts/install_deps.sh). Labels "slurm" and
 # "scenario" (a heavy run: `-LE scenario` skips it with the scenario files).

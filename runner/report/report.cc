@@ -80,40 +80,21 @@ nlohmann::ordered_json ExpectationsJson(const std::vector<ExpectationResult>& ex
   return j;
 }
 
-// The metric rows of the table with their verdicts; an expectation whose
-// metric was not produced gets a row of its own, so that a failure always
-// shows where it is.
-void MetricRows(const std::map<std::string, double>& metrics,
-                const std::vector<ExpectationResult>& expectations, std::ostringstream& os) {
+// The metric table as text, columns aligned.
+void MetricRowsText(const std::map<std::string, double>& metrics,
+                    const std::vector<ExpectationResult>& expectations, std::ostringstream& os) {
+  const std::vector<MetricRow> rows = MetricTableRows(metrics, expectations);
   size_t width = 6;
-  for (const auto& [name, value] : metrics) width = std::max(width, name.size());
-  for (const ExpectationResult& e : expectations) width = std::max(width, e.metric.size());
+  for (const MetricRow& r : rows) width = std::max(width, r.metric.size());
   char line[512];
-  std::snprintf(line, sizeof(line), "  %-*s %14s  %-18s %s\n", static_cast<int>(width), "metric",
-                "value", "expected", "verdict");
-  os << line;
-  auto judged_name = [](const ExpectationResult& e) {
-    return e.judged.empty() ? e.metric : e.judged;
-  };
-  for (const auto& [name, value] : metrics) {
-    std::vector<const ExpectationResult*> on_this;
-    for (const ExpectationResult& x : expectations) {
-      if (x.value && judged_name(x) == name) on_this.push_back(&x);
-    }
-    if (on_this.empty()) on_this.push_back(nullptr);
-    for (const ExpectationResult* e : on_this) {
-      std::snprintf(line, sizeof(line), "  %-*s %14s  %-18s %s\n", static_cast<int>(width),
-                    name.c_str(), FormatValue(value).c_str(), e ? Bound(*e).c_str() : "",
-                    e ? (e->passed ? "ok" : "MISSED") : "");
-      os << line;
-    }
-  }
-  for (const ExpectationResult& e : expectations) {
-    if (e.value) continue;
+  auto print = [&](const std::string& metric, const std::string& value, const std::string& expected,
+                   const std::string& verdict) {
     std::snprintf(line, sizeof(line), "  %-*s %14s  %-18s %s\n", static_cast<int>(width),
-                  e.metric.c_str(), "-", Bound(e).c_str(), "MISSED (not produced)");
+                  metric.c_str(), value.c_str(), expected.c_str(), verdict.c_str());
     os << line;
-  }
+  };
+  print("metric", "value", "expected", "verdict");
+  for (const MetricRow& r : rows) print(r.metric, r.value, r.expected, r.verdict);
 }
 
 }  // namespace
@@ -163,19 +144,42 @@ std::string Report::SummaryTable() const {
   if (trials > 1) os << ", " << trials << " Monte Carlo trials";
   if (!points.empty()) os << ", " << points.size() << " sweep points";
   os << "): " << (passed ? "PASSED" : "FAILED") << "\n";
-  if (points.empty()) MetricRows(metrics, expectations, os);
+  if (points.empty()) MetricRowsText(metrics, expectations, os);
   for (size_t p = 0; p < points.size(); ++p) {
     os << "point " << p << " (";
     for (size_t k = 0; k < sweep_keys.size(); ++k)
       os << (k == 0 ? "" : ", ") << sweep_keys[k] << "=" << points[p].values[k];
     os << "): " << (points[p].passed ? "PASSED" : "FAILED") << "\n";
-    MetricRows(points[p].metrics, points[p].expectations, os);
+    MetricRowsText(points[p].metrics, points[p].expectations, os);
   }
   if (mujoco_warning_count > 0) {
     os << "  WARNING: MuJoCo warned " << mujoco_warning_count
        << " time(s) during this run; the first: " << mujoco_warnings.front() << "\n";
   }
   return os.str();
+}
+
+std::vector<MetricRow> MetricTableRows(const std::map<std::string, double>& metrics,
+                                       const std::vector<ExpectationResult>& expectations) {
+  auto judged_name = [](const ExpectationResult& e) {
+    return e.judged.empty() ? e.metric : e.judged;
+  };
+  std::vector<MetricRow> rows;
+  for (const auto& [name, value] : metrics) {
+    std::vector<const ExpectationResult*> on_this;
+    for (const ExpectationResult& x : expectations) {
+      if (x.value && judged_name(x) == name) on_this.push_back(&x);
+    }
+    if (on_this.empty()) on_this.push_back(nullptr);
+    for (const ExpectationResult* e : on_this) {
+      rows.push_back(
+          {name, FormatValue(value), e ? Bound(*e) : "", e ? (e->passed ? "ok" : "MISSED") : ""});
+    }
+  }
+  for (const ExpectationResult& e : expectations) {
+    if (!e.value) rows.push_back({e.metric, "-", Bound(e), "MISSED (not produced)"});
+  }
+  return rows;
 }
 
 std::map<std::string, std::string> BuildVersions() {

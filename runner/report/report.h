@@ -66,6 +66,18 @@ struct Report {
   std::string SummaryTable() const;
 };
 
+/// One line of the metric table (stdout and the report page): a metric with
+/// the expectation judged on it, or an expectation whose metric was not
+/// produced (value "-"), so that a failure always shows where it is.
+struct MetricRow {
+  std::string metric;
+  std::string value;     ///< "%.6g", or "-" if not produced
+  std::string expected;  ///< "<= 0.01", ">= 1", "in [a, b]" or empty
+  std::string verdict;   ///< "ok", "MISSED", "MISSED (not produced)" or empty
+};
+std::vector<MetricRow> MetricTableRows(const std::map<std::string, double>& metrics,
+                                       const std::vector<ExpectationResult>& expectations);
+
 /// Versions of the testbed and of the libraries it was built with.
 std::map<std::string, std::string> BuildVersions();
 

@@ -64,4 +64,13 @@ void RunContext::SetMetric(const std::string& step, const std::string& name, dou
   metrics_[key] = value;
 }
 
+Series& RunContext::AddSeries(const std::string& step, const std::string& what,
+                              std::vector<std::string> columns) {
+  const std::string stem = step + "_" + what;
+  for (const Series& s : series_) {
+    if (s.stem() == stem) throw std::invalid_argument("series " + stem + " recorded twice");
+  }
+  return series_.emplace_back(stem, std::move(columns), !output_dir_.empty());
+}
+
 }  // namespace testbed::runner

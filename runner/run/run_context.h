@@ -4,6 +4,7 @@
 // the run's named random streams.
 
 #include <any>
+#include <deque>
 
 #include <Eigen/Core>
 #include <functional>
@@ -17,6 +18,7 @@
 #include "runner/run/frame_recorder.h"
 #include "runner/run/random_streams.h"
 #include "runner/report/report.h"
+#include "runner/report/series.h"
 #include "runner/run/robot_servo.h"
 #include "runner/scenario/scenario.h"
 #include "runner/world/truth.h"
@@ -68,6 +70,14 @@ class RunContext {
   /// A table for stdout and report.json.
   void AddTable(Table table) { tables_.push_back(std::move(table)); }
   const std::vector<Table>& tables() const { return tables_; }
+
+  /// A series `<step>_<what>` (series.h) the step appends rows to. It
+  /// records only in the run that writes files (output_dir() set: the first
+  /// Monte Carlo trial); elsewhere it drops its rows. Throws
+  /// std::invalid_argument if the step already has a series `what`.
+  Series& AddSeries(const std::string& step, const std::string& what,
+                    std::vector<std::string> columns);
+  const std::deque<Series>& series() const { return series_; }
 
   /// An estimator's parameter errors against the truth and their Cramér–Rao
   /// variances, for the Monte Carlo efficiency (CRLB trace / empirical MSE).
@@ -133,6 +143,7 @@ class RunContext {
   sim::Overlay overlay_;
   std::map<std::string, double> metrics_;
   std::vector<Table> tables_;
+  std::deque<Series> series_;  // a deque: the references steps hold stay valid
   std::map<std::string, EstimationRecord> estimations_;
   std::map<std::string, RatioSample> ratios_;
   std::map<std::string, std::any> artifacts_;

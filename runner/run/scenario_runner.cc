@@ -56,9 +56,10 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
   // The folder is this run's until it returns; nothing of an earlier run
   // stays beside what this one writes.
   const OutputLock lock(options.out_dir);
-  for (const char* stale :
-       {"report.json", "trials.csv", "summary.csv", "partial.json", "timings.json"})
+  for (const char* stale : {"report.json", "trials.csv", "summary.csv", "partial.json",
+                            "timings.json", "index.html", "chart.min.js"})
     fs::remove(out / stale);
+  fs::remove_all(out / "series");
 
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = CpuSeconds();
@@ -92,7 +93,14 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
                   "/partial.json\n";
   } else {
     StudyOutputs outputs = Summarize(study, results);
-    WriteStudyOutputs(options.out_dir, outputs);
+    try {
+      WriteStudyOutputs(options.out_dir, outputs);
+    } catch (...) {
+      // report.json is written last: without it nothing of this run stays.
+      fs::remove_all(out / "series");
+      fs::remove(out / "index.html");
+      throw;
+    }
     result.report = std::move(outputs.report);
     result.text = result.report.SummaryTable() + "  report: " + where + "/report.json\n";
   }

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "runner/report/report_page.h"
 #include "runner/run/frame_recorder.h"
 #include "runner/run/monte_carlo.h"
 #include "runner/run/progress.h"
@@ -81,6 +82,7 @@ TrialResult RunTrial(const Study& study, int job, FrameRecorder* recorder,
   r.estimations = context.estimations();
   r.ratios = context.ratios();
   if (keep_tables) r.tables = context.tables();
+  r.series.assign(context.series().begin(), context.series().end());
   r.mujoco_warning_count = warnings.count();
   r.mujoco_warnings = warnings.warnings();
   return r;
@@ -293,6 +295,7 @@ StudyOutputs Summarize(const Study& study, const std::vector<TrialResult>& resul
   }
   for (const TrialResult& r : results) {
     if (!r.tables.empty() && report.tables.empty()) report.tables = r.tables;
+    if (!r.series.empty() && out.series.empty()) out.series = r.series;
     report.mujoco_warning_count += r.mujoco_warning_count;
     for (const std::string& w : r.mujoco_warnings) {
       if (report.mujoco_warnings.size() < sim::kMaxKeptMujocoWarnings)
@@ -311,8 +314,10 @@ StudyOutputs Summarize(const Study& study, const std::vector<TrialResult>& resul
 
 void WriteStudyOutputs(const std::string& out_dir, const StudyOutputs& outputs) {
   const std::filesystem::path out(out_dir);
+  WriteSeriesFiles(out_dir, outputs.series);
   WriteFileAtomically((out / "trials.csv").string(), outputs.trials_csv);
   WriteFileAtomically((out / "summary.csv").string(), outputs.summary_csv);
+  WriteReportPage(out_dir, outputs.report, outputs.series);
   WriteFileAtomically((out / "report.json").string(), outputs.report.ToJson());
 }
 

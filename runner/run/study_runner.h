@@ -25,7 +25,8 @@ struct TrialResult {
   std::map<std::string, double> metrics;
   std::map<std::string, RunContext::EstimationRecord> estimations;
   std::map<std::string, RunContext::RatioSample> ratios;
-  std::vector<Table> tables;  ///< kept for the study's first job only
+  std::vector<Table> tables;   ///< kept for the study's first job only
+  std::vector<Series> series;  ///< recorded by the first job only (series.h)
   int mujoco_warning_count = 0;
   std::vector<std::string> mujoco_warnings;  ///< the first ones
   /// Wall-clock seconds per step (timings.json only; never in a report).
@@ -68,6 +69,7 @@ struct StudyOutputs {
   Report report;
   std::string trials_csv;
   std::string summary_csv;
+  std::vector<Series> series;  ///< the first job's (none after a merge)
 };
 
 /// Summarises a complete study; `results` holds every job once, in job order.
@@ -77,7 +79,8 @@ StudyOutputs Summarize(const Study& study, const std::vector<TrialResult>& resul
 /// metric with the shortest text that reads back exactly).
 std::string TrialsCsv(const Study& study, const std::vector<TrialResult>& results);
 
-/// Writes DIR/report.json, DIR/trials.csv and DIR/summary.csv (atomically).
+/// Writes DIR/series/*.csv, DIR/trials.csv, DIR/summary.csv, DIR/index.html
+/// and, last, DIR/report.json (each atomically).
 void WriteStudyOutputs(const std::string& out_dir, const StudyOutputs& outputs);
 
 }  // namespace testbed::runner

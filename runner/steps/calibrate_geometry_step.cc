@@ -132,6 +132,46 @@ ErrorStats Errors(const Estimate& e, const std::vector<PoseMeasurement>& referen
   return s;
 }
 
+// Series <step>_<set>_readings: each tracker reading with its pose and its
+// residual against the registered nominal model and the calibrated one;
+// with `truth` (validation) also the calibrated model's true error.
+void RecordReadings(RunContext& context, const std::string& step, const std::string& set,
+                    int joints, const Estimate& before, const Estimate& after,
+                    const std::vector<PoseMeasurement>& readings,
+                    const std::vector<PoseMeasurement>* truth) {
+  std::vector<std::string> columns = {"reading", "pose", "reflector"};
+  for (const std::string& q : NumberedColumns("q", joints, "rad")) columns.push_back(q);
+  for (const char* c : {"x_mm", "y_mm", "z_mm", "residual_before_mm", "residual_after_mm"})
+    columns.push_back(c);
+  if (truth) columns.push_back("error_after_true_mm");
+  Series& series = context.AddSeries(step, set + "_readings", columns);
+  std::vector<std::string> plotted = {"residual_before_mm", "residual_after_mm"};
+  if (truth) plotted.push_back("error_after_true_mm");
+  series.Plot({"Residual per " + set + " reading, before and after calibration (mm)", "reading",
+               plotted, SeriesPlot::Kind::kScatter});
+  if (!series.enabled()) return;
+  Eigen::VectorXd p_before, p_after;
+  std::vector<double> row;
+  for (size_t i = 0; i < readings.size(); ++i) {
+    const PoseMeasurement& m = readings[i];
+    before.model.Points(m.q, before.result.pi, &p_before);
+    after.model.Points(m.q, after.result.pi, &p_after);
+    for (size_t r = 0; r < m.reflectors.size(); ++r) {
+      const int k = m.reflectors[r];
+      row = {static_cast<double>(series.rows()), static_cast<double>(i), static_cast<double>(k)};
+      row.insert(row.end(), m.q.data(), m.q.data() + m.q.size());
+      for (int a = 0; a < 3; ++a) row.push_back(1e3 * m.p_T[r][a]);
+      row.push_back(1e3 * (p_before.segment<3>(3 * k) - m.p_T[r]).norm());
+      row.push_back(1e3 * (p_after.segment<3>(3 * k) - m.p_T[r]).norm());
+      if (truth) {
+        row.push_back(1e3 *
+                      (p_after.segment<3>(3 * k) - (*truth)[i].p_T[static_cast<size_t>(k)]).norm());
+      }
+      series.Append(row);
+    }
+  }
+}
+
 // ---- scoring side (reads the truth) -----------------------------------------
 
 // The true reflector positions in the true tracker frame at the same poses
@@ -462,6 +502,9 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   std::vector<double> true_rms;
   for (const Estimate& e : estimates) true_rms.push_back(Errors(e, truth_validation).rms);
   const ErrorStats e_after_true = Errors(after, truth_validation);
+  RecordReadings(context, name, "identification", robot.num_joints(), before, after, data, nullptr);
+  RecordReadings(context, name, "validation", robot.num_joints(), before, after,
+                 validation_set.poses, &truth_validation);
 
   std::vector<PoseMeasurement> truth_fit_set = TruePoints(world, robot, X_WS_true, sites, data);
   truth_fit_set.insert(truth_fit_set.end(), truth_validation.begin(), truth_validation.end());

@@ -15,6 +15,7 @@
 #include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
 #include "runner/score/workspace_scores.h"
+#include "runner/steps/calibration/circle_point_series.h"
 #include "runner/steps/calibration/model_export.h"
 #include "runner/steps/calibration/pose_tour.h"
 #include "runner/world/laser_tracker_sensor.h"
@@ -554,10 +555,14 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   nominal.set_base(X_MB);
   const Eigen::Vector3d target_nominal_F = Eigen::Vector3d(0.1, 0.0, 0.03);
   art.nominal_reflector_F = target_nominal_F;
-  const calib::DistanceErrors nom =
-      calib::PairwiseDistanceErrors(all_p, calib::ModelPoints(nominal, all_q, target_nominal_F));
-  const calib::DistanceErrors cp = calib::PairwiseDistanceErrors(
-      all_p, calib::ModelPoints(art.result.model.chain, all_q, art.result.reflector_F));
+  const std::vector<Eigen::Vector3d> nominal_M =
+      calib::ModelPoints(nominal, all_q, target_nominal_F);
+  const std::vector<Eigen::Vector3d> cp_M =
+      calib::ModelPoints(art.result.model.chain, all_q, art.result.reflector_F);
+  const calib::DistanceErrors nom = calib::PairwiseDistanceErrors(all_p, nominal_M);
+  const calib::DistanceErrors cp = calib::PairwiseDistanceErrors(all_p, cp_M);
+  RecordCirclePointReadings(context, name, "readings", art.sweeps, nominal_M, cp_M);
+  RecordPairErrorHistogram(context, name, all_p, nominal_M, cp_M);
   art.cp_average_m = cp.average_m;
   art.cp_max_m = cp.max_m;
   // The same criterion on the hold-out readings.

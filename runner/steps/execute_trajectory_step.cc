@@ -8,6 +8,7 @@
 #include "models/description/robot_catalog.h"
 #include "planning/collision_world.h"
 #include "planning/time_parameterization.h"
+#include "runner/report/joint_tracking_series.h"
 #include "runner/run/run_context.h"
 #include "runner/steps/plan_joint_path_step.h"
 #include "runner/steps/render_settings_parse.h"
@@ -104,6 +105,7 @@ struct RunScore {
   double torque_ratio_max = 0.0;
   double goal_error = 0.0;
   long samples = 0;
+  std::vector<double> ee_trace;  ///< end-effector error per control tick (m)
 };
 
 }  // namespace
@@ -197,8 +199,22 @@ void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& contex
          {1.0f, 0.6f, 0.1f, 1.0f}});
   }
 
+  // The series: the computed-torque run, with the end-effector error of the
+  // two runs before it at the same ticks.
+  Series& series =
+      AddJointTrackingSeries(context, step_name, n,
+                             {"ee_error_gravity_only_mm", "ee_error_no_feedforward_mm",
+                              "clearance_mm", "torque_ratio_max"},
+                             {"ee_error_gravity_only_mm", "ee_error_no_feedforward_mm"});
+  series.Plot({"True clearance to obstacles (mm)", "time_s", {"clearance_mm"}});
+  series.Plot({"Largest |torque| / limit over the joints", "time_s", {"torque_ratio_max"}});
+  std::vector<double> row;
+  std::vector<double> extra;
+  const RunScore* earlier[2] = {nullptr, nullptr};  // gravity only, PD only
+
   auto execute = [&](Feedforward feedforward, bool render, int run_index) {
     RunScore score;
+    const bool record = render;
     servo.Configure(step.kp_Nm_per_rad, step.kd_Nms_per_rad, feedforward);
     world.SetJointState(robot, motion.trajectory.q.front(), Eigen::VectorXd::Zero(n));
     servo.reference() = {Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n),
@@ -209,6 +225,7 @@ void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& contex
       context.recorder()->Begin(world, *step.render);
     }
     Eigen::VectorXd q(n), dq(n);
+    double ee = 0.0;  // at the last control tick (m)
     for (long k = 0; k < total_steps; ++k) {
       const bool control_tick = k % period == 0;
       if (control_tick) {
@@ -218,19 +235,33 @@ void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& contex
         score.joint_sq_sum += (q_ref - q).squaredNorm();
         score.joint_max = std::max(score.joint_max, (q_ref - q).cwiseAbs().maxCoeff());
         chain.ForwardKinematics(q_ref, &chain_data);
-        const double ee =
-            (world.FlangePose(robot).translation() - chain_data.X_WT.translation()).norm();
+        ee = (world.FlangePose(robot).translation() - chain_data.X_WT.translation()).norm();
         score.ee_sq_sum += ee * ee;
         score.ee_max = std::max(score.ee_max, ee);
-        score.clearance_min = std::min(score.clearance_min, true_clearance());
+        const double clearance = true_clearance();
+        score.clearance_min = std::min(score.clearance_min, clearance);
+        if (series.enabled() && !record) score.ee_trace.push_back(ee);
+        if (series.enabled() && record) {
+          const size_t tick = static_cast<size_t>(score.samples);
+          extra = {
+              1e3 * earlier[0]->ee_trace[tick], 1e3 * earlier[1]->ee_trace[tick],
+              std::isfinite(clearance) ? 1e3 * clearance : std::numeric_limits<double>::quiet_NaN(),
+              0.0};
+        }
         ++score.samples;
       }
       context.StepPhysics(control_tick);
       if (control_tick) {
+        double ratio = 0.0;
         for (int i = 0; i < n; ++i) {
           const double tau = world.data()->ctrl[robot.actuator_id[i]];
-          score.torque_ratio_max =
-              std::max(score.torque_ratio_max, std::abs(tau) / description.tau_max_Nm[i]);
+          ratio = std::max(ratio, std::abs(tau) / description.tau_max_Nm[i]);
+        }
+        score.torque_ratio_max = std::max(score.torque_ratio_max, ratio);
+        if (record && series.enabled()) {
+          extra.back() = ratio;
+          AppendJointTracking(series, static_cast<double>(k) * world.timestep_s(),
+                              servo.reference().q, q, ee, extra, &row);
         }
       }
       if ((k & 255) == 0) {
@@ -251,6 +282,8 @@ void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& contex
   // so the world ends in its final state.
   const RunScore none = execute(Feedforward::kNone, false, 0);
   const RunScore gravity = execute(Feedforward::kGravity, false, 1);
+  earlier[0] = &gravity;
+  earlier[1] = &none;
   const RunScore full = execute(Feedforward::kInverseDynamics, true, 2);
   servo.Configure(step.kp_Nm_per_rad, step.kd_Nms_per_rad, Feedforward::kGravity);
   servo.HoldCurrent(world);

@@ -26,6 +26,40 @@ const Eigen::Vector3d kHeadInPlatformAtStart(0.0, 0.0, -0.04);
 constexpr double kRestSpeed_m_s = 1e-3;
 constexpr double kRestRate_rad_s = 0.5 * kDeg;
 
+// The series: tracking errors and the filter's stages per control tick.
+std::vector<std::string> FollowColumns() {
+  std::vector<std::string> c = {"time_s"};
+  for (const char* stage : {"error", "measured", "estimated"}) {
+    for (const char* axis : {"x_mm", "y_mm", "z_mm", "rx_deg", "ry_deg", "rz_deg"})
+      c.push_back(std::string(stage) + "_" + axis);
+  }
+  for (const char* extra :
+       {"error_mm", "error_deg", "min_true_range_mm", "contact_force_N", "mode"})
+    c.push_back(extra);
+  return c;
+}
+
+Series& AddFollowSeries(RunContext& context, const std::string& step) {
+  Series& s = context.AddSeries(step, "follow", FollowColumns());
+  s.Plot({"Head position error vs reference, platform frame (mm)",
+          "time_s",
+          {"error_mm", "error_x_mm", "error_y_mm", "error_z_mm"}});
+  s.Plot({"Head orientation error vs reference (deg)",
+          "time_s",
+          {"error_deg", "error_rx_deg", "error_ry_deg", "error_rz_deg"}});
+  s.Plot({"Filter: measured and estimated head position - reference (mm)",
+          "time_s",
+          {"measured_x_mm", "measured_y_mm", "measured_z_mm", "estimated_x_mm", "estimated_y_mm",
+           "estimated_z_mm"}});
+  s.Plot({"Filter: measured and estimated head angles - reference (deg)",
+          "time_s",
+          {"measured_rx_deg", "measured_ry_deg", "measured_rz_deg", "estimated_rx_deg",
+           "estimated_ry_deg", "estimated_rz_deg"}});
+  s.Plot({"Closest true ToF range (mm)", "time_s", {"min_true_range_mm"}});
+  s.Plot({"Head-robot contact force (N)", "time_s", {"contact_force_N"}});
+  return s;
+}
+
 Eigen::Vector3d RotationVector(const Eigen::Matrix3d& R) {
   const Eigen::AngleAxisd aa(R);
   return aa.angle() * aa.axis();
@@ -191,6 +225,8 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
   Eigen::VectorXd q(n), dq(n);
   std::array<control::TofSample, 7> tof;
   bool started = false;
+  Series& series = AddFollowSeries(context, step_name);
+  std::vector<double> row;
   for (long k = 0; k < total_steps; ++k) {
     const double t = world.time_s() - t0;
     const double tp = t - path_start;
@@ -247,6 +283,30 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
         if (tp + 0.5 * h <= path->duration_s() && tp >= 0.5 * h) {
           tr.head_v.push_back(dv.head<3>());
           tr.head_w.push_back(dv.tail<3>());
+        }
+        if (series.enabled()) {
+          row.assign(1, t);
+          auto add = [&row](const Eigen::Vector3d& v, double scale) {
+            row.insert(row.end(), {scale * v.x(), scale * v.y(), scale * v.z()});
+          };
+          add(tr.e_pos.back(), 1e3);
+          add(tr.e_rot.back(), 1.0 / kDeg);
+          const control::Pose6 measured = controller.measured_pose() - controller.reference_pose();
+          const control::Pose6 estimated =
+              controller.estimated_pose() - controller.reference_pose();
+          for (const control::Pose6* p : {&measured, &estimated}) {
+            add(p->head<3>(), 1e3);
+            add(p->tail<3>(), 1.0 / kDeg);
+          }
+          const std::array<double, 7> ranges = TrueRanges(sensors, d);
+          double closest = std::numeric_limits<double>::quiet_NaN();
+          for (double r : ranges) {
+            if (r >= 0.0) closest = std::isnan(closest) ? r : std::min(closest, r);
+          }
+          row.insert(row.end(),
+                     {1e3 * tr.e_pos.back().norm(), tr.e_rot.back().norm() / kDeg, 1e3 * closest,
+                      contact_force, static_cast<double>(controller.mode())});
+          series.Append(row);
         }
       }
       // The safety event: the disconnection, else the supervisor's trip.

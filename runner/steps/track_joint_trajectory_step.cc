@@ -7,6 +7,7 @@
 
 #include "control/joint_trajectory.h"
 #include "models/description/robot_catalog.h"
+#include "runner/report/joint_tracking_series.h"
 #include "runner/run/run_context.h"
 #include "runner/steps/render_settings_parse.h"
 
@@ -121,6 +122,8 @@ void TrackJointTrajectoryStep::Run(const std::string& step_name, RunContext& con
   double ee_max = 0.0;
   long samples = 0;
   Eigen::VectorXd q(n), dq(n);
+  Series& series = AddJointTrackingSeries(context, step_name, n);
+  std::vector<double> row;
   const double t0 = world.time_s();
   for (long k = 0; k < total_steps; ++k) {
     const bool control_tick = k % period == 0;
@@ -136,6 +139,7 @@ void TrackJointTrajectoryStep::Run(const std::string& step_name, RunContext& con
           (world.FlangePose(robot).translation() - chain_data.X_WT.translation()).norm();
       ee_sq_sum += ee * ee;
       ee_max = std::max(ee_max, ee);
+      AppendJointTracking(series, world.time_s() - t0, q_ref, q, ee, {}, &row);
       ++samples;
     }
     context.StepPhysics(control_tick);

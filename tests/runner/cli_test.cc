@@ -2,6 +2,7 @@
 // message (file:line:column, key path, what was expected); a valid file
 // passes; two runs with the same seed give byte-identical reports and frames.
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -186,7 +187,53 @@ TEST(CliTest, RunsAreByteIdenticalAndReportIsComplete) {
   }
   EXPECT_FALSE(fs::exists(root / "a" / "frames" / "frame_00003.png"));
   EXPECT_FALSE(fs::exists(root / "a" / "report.json.tmp"));
+  // The series and the page: the same bytes too.
+  const std::string csv = ReadFile(root / "a" / "series" / "track_tracking.csv");
+  EXPECT_EQ(csv, ReadFile(root / "b" / "series" / "track_tracking.csv"));
+  EXPECT_EQ(csv.rfind("time_s,q_planned1_rad,", 0), 0u) << csv.substr(0, 200);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 500);  // header + 0.5 s at 1 kHz
+  const std::string page = ReadFile(root / "a" / "index.html");
+  EXPECT_EQ(page, ReadFile(root / "b" / "index.html"));
+  EXPECT_NE(page.find("<img src=\"frames/frame_00002.png\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(root / "a" / "chart.min.js"));
   fs::remove_all(root);
+}
+
+TEST(CliTest, ARunThatDoesNotCompleteLeavesNoSeriesOrPage) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("testbed_cli_stale_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  ASSERT_EQ(
+      RunCli("run --no-render " + Data("valid_panda.yaml") + " --out " + dir.string()).exit_code,
+      0);
+  ASSERT_TRUE(fs::exists(dir / "series" / "track_tracking.csv"));
+  ASSERT_TRUE(fs::exists(dir / "index.html"));
+  // The same folder, a run that stops with an error: nothing of either stays.
+  EXPECT_EQ(RunCli("run --no-render " + Data("too_few_candidates.yaml") + " --out " + dir.string())
+                .exit_code,
+            2);
+  EXPECT_FALSE(fs::exists(dir / "series"));
+  EXPECT_FALSE(fs::exists(dir / "index.html"));
+  EXPECT_FALSE(fs::exists(dir / "report.json"));
+  fs::remove_all(dir);
+}
+
+TEST(CliTest, SeveralScenariosGetAnIndexLinkingTheirPages) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("testbed_cli_index_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  const CommandResult r = RunCli("run --no-render " + Data("valid_panda.yaml") + " " +
+                                 Data("too_few_candidates.yaml") + " --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  const std::string index = ReadFile(dir / "index.html");
+  EXPECT_NE(index.find("<a href=\"tiny_panda/index.html\">tiny_panda</a></td><td "
+                       "class=\"ok\">PASSED</td><td>0 of 1</td>"),
+            std::string::npos)
+      << index;
+  EXPECT_NE(index.find("did not complete: only 0 usable candidate poses"), std::string::npos)
+      << index;
+  EXPECT_TRUE(fs::exists(dir / "tiny_panda" / "index.html"));
+  fs::remove_all(dir);
 }
 
 TEST(CliTest, MissedExpectationExitsOne) {

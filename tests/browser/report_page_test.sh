@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# The report page in a real browser (headless Chromium): the page of a short
+# rendered run and of a small sweep must draw every plot with data, with no
+# console message or script error, and keep a screenshot. Then the check
+# itself is checked: the same page without chart.min.js, and with its plot
+# data emptied, must be reported as broken.
+#
+# usage: report_page_test.sh TESTBED SOURCE_DIR WORK_DIR
+# Exit 0 passed, 1 failed, 77 skipped (no chromium).
+set -euo pipefail
+testbed=$1
+source_dir=$2
+work=$(realpath -m "$3")  # file:// needs an absolute path
+
+browser=$(command -v chromium || command -v chromium-browser || true)
+if [ -z "$browser" ]; then
+  echo "SKIP: chromium not installed (scripts/install_deps.sh installs it)"
+  exit 77
+fi
+rm -rf "$work"
+mkdir -p "$work"
+fixture="$source_dir/tests/runner/data/valid_panda.yaml"
+
+# Loads a page, writes its DOM and console log; screenshot optional.
+load() {  # page.html dom.html log.txt [screenshot.png]
+  local shot=()
+  [ $# -ge 4 ] && shot=(--window-size=1000,2600 "--screenshot=$4")
+  timeout 60 "$browser" --headless=new --no-sandbox --disable-gpu --hide-scrollbars \
+    --user-data-dir="$work/profile" --enable-logging=stderr --v=0 \
+    --virtual-time-budget=5000 "${shot[@]}" --dump-dom "file://$1" >"$2" 2>"$3"
+}
+
+status_of() {  # dom.html → the text of <pre id="status">
+  perl -0ne 'print $1 if /<pre id="status"[^>]*>(.*?)<\/pre>/s' "$1"
+}
+
+failed=0
+check_page() {  # name page_dir
+  local name=$1 dir=$2
+  local canvases
+  canvases=$(grep -o '<canvas ' "$dir/index.html" | wc -l)
+  load "$dir/index.html" "$work/$name.dom.html" "$work/$name.log" "$work/$name.png"
+  local status
+  status=$(status_of "$work/$name.dom.html")
+  if [ "$canvases" -lt 1 ] || [ "$status" != "ok: $canvases plots" ]; then
+    echo "FAIL $name: $canvases canvases, status: $status"
+    failed=1
+  elif grep -q ':CONSOLE' "$work/$name.log"; then
+    echo "FAIL $name: console output:"
+    grep ':CONSOLE' "$work/$name.log"
+    failed=1
+  else
+    echo "ok   $name: $status, screenshot $work/$name.png"
+  fi
+}
+
+check_broken() {  # name page_dir expected-status-text
+  local name=$1 dir=$2 expected=$3
+  load "$dir/index.html" "$work/$name.dom.html" "$work/$name.log"
+  local status
+  status=$(status_of "$work/$name.dom.html")
+  if [[ "$status" == *"$expected"* ]]; then
+    echo "ok   $name: reported as broken ($expected)"
+  else
+    echo "FAIL $name: the check did not see the fault; status: $status"
+    failed=1
+  fi
+}
+
+start=$(date +%s%N)
+"$testbed" run "$fixture" --out "$work/run" >"$work/run.txt"
+"$testbed" run --no-render "$fixture" --sweep steps.track.control_rate_hz=250,500,1000 \
+  --out "$work/sweep" >"$work/sweep.txt"
+ran=$(date +%s%N)
+
+check_page run "$work/run"
+check_page sweep "$work/sweep"
+
+mkdir -p "$work/no_chart"
+cp "$work/run/index.html" "$work/no_chart/"
+check_broken no_chart "$work/no_chart" "Chart.js did not load"
+
+mkdir -p "$work/blank"
+cp "$work/run/chart.min.js" "$work/blank/"
+sed -e 's/"points":\[\[[^]]*\]\(,\[[^]]*\]\)*\]/"points":[]/g' "$work/run/index.html" \
+  >"$work/blank/index.html"
+check_broken blank "$work/blank" "drew no data"
+
+end=$(date +%s%N)
+awk -v a="$start" -v b="$ran" -v c="$end" 'BEGIN { printf "runs %.1f s, browser checks %.1f s\n", (b - a) / 1e9, (c - b) / 1e9 }'
+exit $failed
