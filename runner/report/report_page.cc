@@ -64,6 +64,7 @@ Json SeriesPlotJson(const Series& s, const SeriesPlot& plot, const std::string& 
   j["title"] = plot.title;
   j["kind"] = KindName(plot.kind);
   j["x"] = plot.x;
+  if (plot.log_y) j["log_y"] = true;
   const std::vector<double> x = ColumnValues(s, s.Column(plot.x));
   if (plot.kind == SeriesPlot::Kind::kBars) {
     j["labels"] = Json::array();
@@ -203,10 +204,11 @@ constexpr const char* kDrawScript = R"(<script>
       const type = {line: 'line', scatter: 'scatter', bars: 'bar', category: 'line'}[p.kind];
       const x = {title: {display: true, text: p.x}};
       if (!categorical) x.type = 'linear';
+      const y = p.log_y ? {type: 'logarithmic'} : {};
       charts.push({p, chart: new Chart(document.getElementById(p.id), {
         type, data: categorical ? {labels: p.labels, datasets} : {datasets},
         options: {animation: false, responsive: false, spanGaps: false,
-                  plugins: {legend: {labels: {boxWidth: 12}}}, scales: {x}},
+                  plugins: {legend: {labels: {boxWidth: 12}}}, scales: {x, y}},
       })});
     }
   } catch (e) {

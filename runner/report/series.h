@@ -21,6 +21,7 @@ struct SeriesPlot {
   std::string x;               ///< a column name
   std::vector<std::string> y;  ///< column names, one dataset each
   Kind kind = Kind::kLine;
+  bool log_y = false;  ///< a logarithmic y axis (residuals spanning decades)
 };
 
 class Series {

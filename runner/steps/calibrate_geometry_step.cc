@@ -148,7 +148,7 @@ void RecordReadings(RunContext& context, const std::string& step, const std::str
   std::vector<std::string> plotted = {"residual_before_mm", "residual_after_mm"};
   if (truth) plotted.push_back("error_after_true_mm");
   series.Plot({"Residual per " + set + " reading, before and after calibration (mm)", "reading",
-               plotted, SeriesPlot::Kind::kScatter});
+               plotted, SeriesPlot::Kind::kScatter, /*log_y=*/true});
   if (!series.enabled()) return;
   Eigen::VectorXd p_before, p_after;
   std::vector<double> row;

@@ -40,7 +40,8 @@ void RecordCirclePointReadings(RunContext& context, const std::string& step,
   series.Plot({"Position residual per reading, nominal and circle point model (mm)",
                "reading",
                {"residual_nominal_mm", "residual_cp_mm"},
-               SeriesPlot::Kind::kScatter});
+               SeriesPlot::Kind::kScatter,
+               /*log_y=*/true});
   if (!series.enabled()) return;
   std::vector<double> row;
   size_t i = 0;
