@@ -17,6 +17,7 @@
 
 #include "runner/report/baseline_compare.h"
 #include "runner/report/junit.h"
+#include "runner/report/run_index.h"
 #include "runner/report/run_summary.h"
 #include "runner/run/interrupt.h"
 #include "runner/run/scenario_runner.h"
@@ -242,6 +243,20 @@ int Run(const RunArgs& args, const std::vector<std::string>& overrides) {
       const std::string summary = (std::filesystem::path(out_root) / "summary.json").string();
       testbed::runner::WriteFileAtomically(summary, testbed::runner::RunSummaryJson(judged));
       std::printf("  summary: %s\n", summary.c_str());
+    }
+    // DIR/index.html links every scenario's page (not for shards or a rerun
+    // trial: they write no pages).
+    if (planned.size() > 1 && run_any && !args.trial && base.shard.count == 1) {
+      std::vector<testbed::runner::IndexEntry> index;
+      for (size_t i = 0; i < planned.size(); ++i) {
+        if (reports[i]) {
+          index.push_back(testbed::runner::IndexEntryOf(*reports[i], outcomes[i]->name));
+        } else if (outcomes[i]) {
+          index.push_back({outcomes[i]->name, "", outcomes[i]->name,
+                           "did not complete: " + outcomes[i]->error});
+        }
+      }
+      testbed::runner::WriteRunIndex(out_root, index);
     }
     if (!args.junit.empty()) {
       std::vector<testbed::runner::JUnitSuite> suites;
