@@ -190,12 +190,12 @@ TEST(CliTest, RunsAreByteIdenticalAndReportIsComplete) {
   EXPECT_FALSE(fs::exists(root / "a" / "frames" / "frame_00003.png"));
   EXPECT_FALSE(fs::exists(root / "a" / "report.json.tmp"));
   // The series and the page: the same bytes too.
-  const std::string csv = ReadFile(root / "a" / "series" / "track_tracking.csv");
-  EXPECT_EQ(csv, ReadFile(root / "b" / "series" / "track_tracking.csv"));
+  const std::string csv = ReadTextFile(root / "a" / "series" / "track_tracking.csv");
+  EXPECT_EQ(csv, ReadTextFile(root / "b" / "series" / "track_tracking.csv"));
   EXPECT_EQ(csv.rfind("time_s,q_planned1_rad,", 0), 0u) << csv.substr(0, 200);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 500);  // header + 0.5 s at 1 kHz
-  const std::string page = ReadFile(root / "a" / "index.html");
-  EXPECT_EQ(page, ReadFile(root / "b" / "index.html"));
+  const std::string page = ReadTextFile(root / "a" / "index.html");
+  EXPECT_EQ(page, ReadTextFile(root / "b" / "index.html"));
   EXPECT_NE(page.find("<img src=\"frames/frame_00002.png\""), std::string::npos);
   EXPECT_TRUE(fs::exists(root / "a" / "chart.min.js"));
   fs::remove_all(root);
@@ -227,7 +227,7 @@ TEST(CliTest, SeveralScenariosGetAnIndexLinkingTheirPages) {
   const CommandResult r = RunCli("run --no-render " + Data("valid_panda.yaml") + " " +
                                  Data("too_few_candidates.yaml") + " --out " + dir.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  const std::string index = ReadFile(dir / "index.html");
+  const std::string index = ReadTextFile(dir / "index.html");
   EXPECT_NE(index.find("<a href=\"tiny_panda/index.html\">tiny_panda</a></td><td "
                        "class=\"ok\">PASSED</td><td>0 of 1</td>"),
             std::string::npos)

@@ -88,9 +88,11 @@ TEST_F(RobotDynamicsErrorsTest, ChangesTheSimulatedRobotAndNotTheNominalModel) {
   EXPECT_GT(std::abs(g_heavy[1] - g_nominal[1]), 5.0);
 
   // The controller's model, loaded from the same file, stays nominal.
-  control::NominalDynamics dynamics(heavy_scenario.world.model_path, models::RobotByName("panda"));
+  control::NominalDynamics dynamics(heavy_scenario.world.model_path);
+  const int arm = dynamics.AddArm(models::RobotByName("panda"));
   Eigen::VectorXd g_controller(7);
-  dynamics.BiasTorques(Pose(), Eigen::VectorXd::Zero(7), &g_controller);
+  dynamics.InverseDynamics(arm, Pose(), Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(7),
+                           &g_controller);
   EXPECT_TRUE(testing::MatricesNear(g_nominal, g_controller, 1e-9));
 }
 
