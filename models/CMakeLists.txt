@@ -14,6 +14,7 @@ testbed_target_defaults(testbed_models)
 # them: the only place models touch YAML.
 add_library(testbed_robot_description
   description/yaml_fields.cc
+  description/text_file.cc
   description/robot_file.cc
   description/robot_file_writer.cc
   description/robot_catalog.cc)

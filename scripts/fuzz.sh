@@ -35,7 +35,7 @@ dict=$work/scenario.dict
 # -timeout: one input may take at most 10 s (a hang is a finding);
 # -rss_limit_mb: an input that makes the loader allocate 2 GB is a finding.
 set +e
-build-asan/scenario_fuzzer -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+build-asan/tests/fuzz/scenario_fuzzer -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
   -dict="$dict" -artifact_prefix="$work/findings/" -print_final_stats=1 "$work/corpus" \
   >"$work/last_run.log" 2>&1
 status=$?

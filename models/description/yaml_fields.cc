@@ -4,6 +4,8 @@
 #include <cmath>
 #include <fstream>
 
+#include "models/description/text_file.h"
+
 namespace testbed::models {
 
 Field::Field(YAML::Node node, std::string key_path, std::string file)
@@ -135,10 +137,12 @@ void Fields::Finish() const {
 }
 
 Field LoadYaml(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw RobotFileError(path + ": cannot open the robot description file");
+  std::string text, why;
+  if (!ReadSmallTextFile(path, &text, &why)) {
+    throw RobotFileError(path + ": robot description file: " + why);
+  }
   try {
-    return Field(YAML::Load(in), "", path);
+    return Field(YAML::Load(text), "", path);
   } catch (const YAML::Exception& e) {
     throw RobotFileError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
                          std::to_string(e.mark.column + 1) + ": " + e.msg);

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <map>
 
+#include "models/description/text_file.h"
+
 namespace testbed::runner {
 namespace {
 
@@ -141,14 +143,14 @@ YAML::Node ParseFile(const std::string& file) {
   if (!fs::is_regular_file(file)) {
     throw ScenarioError({file, 0, 0}, "", "cannot open scenario file: no such file");
   }
+  std::string text, why;
+  if (!models::ReadSmallTextFile(file, &text, &why)) throw ScenarioError({file, 0, 0}, "", why);
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ScenarioError({file, e.mark.line + 1, e.mark.column + 1}, "",
                         "YAML syntax error: " + e.msg);
-  } catch (const std::exception& e) {  // a read error (EIO from a special file)
-    throw ScenarioError({file, 0, 0}, "", std::string("cannot read the file: ") + e.what());
   }
   int values = 0;
   CheckDocument(root, file, &values);

@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "models/description/robot_file_error.h"
 #include "runner/scenario/scenario_error.h"
 #include "runner/scenario/scenario_loader.h"
 
@@ -42,8 +43,9 @@ void WriteFile(const fs::path& path, const char* data, size_t size) {
   std::abort();
 }
 
-// Loads `path`: true with `*dump` set, or false after a ScenarioError. Bad
-// input must end in a ScenarioError: one located message (file:line:column:
+// Loads `path`: true with `*dump` set, or false after a ScenarioError (or a
+// RobotFileError for a loaded robot description). Bad input must end in one
+// of them: one located message (file:line:column:
 // key) that the CLI prints before exit 2. Any other exception means the
 // loader trusted its input somewhere (an unlocated message, an out_of_range
 // from a container, a bad_alloc from a size it did not bound).
@@ -52,6 +54,8 @@ bool Load(const fs::path& path, std::string* dump) {
     *dump = testbed::runner::LoadScenario(path.string()).resolved_document;
     return true;
   } catch (const testbed::runner::ScenarioError&) {
+    return false;
+  } catch (const testbed::models::RobotFileError&) {  // located in the robot's own file
     return false;
   } catch (const std::exception& e) {
     Finding(std::string("an error without a location escaped the loader: ") + e.what());
