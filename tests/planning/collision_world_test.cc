@@ -18,8 +18,11 @@ namespace testbed::planning {
 namespace {
 
 // FCL's primitive distances (sphere–capsule, sphere–box, capsule–capsule via
-// its closed forms or GJK with 1e-6 tolerance): 1e-5 m leaves margin.
-constexpr double kDistanceTol = 1e-5;
+// its closed forms or GJK with 1e-6 tolerance). FCL is templates compiled
+// into our code: under GCC the errors stay below 1e-5 m, under Clang (the
+// sanitizer build) sphere–capsule reached 1.7e-5 m. 0.1 mm still catches any
+// wrong frame, size or padding, which are off by millimetres or more.
+constexpr double kDistanceTol = 1e-4;
 
 double SegmentPointDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                             const Eigen::Vector3d& p) {
