@@ -105,11 +105,21 @@ void Overlay(YAML::Node target, const YAML::Node& over, const std::string& path,
 // aliases of … ("billion laughs") make a 1 KB file of 10^9 values, and every
 // walk over it would never end. The largest bundled scenario has ~3,000.
 constexpr int kMaxDocumentValues = 200000;
+// An alias inside its own anchor (`a: &a [*a]`) makes yaml-cpp build a
+// cycle: every walk would recurse until the stack overflows. Bundled
+// scenarios nest 8 levels at most.
+constexpr int kMaxDocumentDepth = 64;
 
 // YAML forbids a key twice in one map; yaml-cpp keeps both and finds the
 // first, so a second `name:` would be silently ignored. Refused, naming both.
 // Also counts the values, aliases expanded, against kMaxDocumentValues.
-void CheckDocument(const YAML::Node& node, const std::string& file, int* values) {
+void CheckDocument(const YAML::Node& node, const std::string& file, int* values, int depth = 0) {
+  if (depth > kMaxDocumentDepth) {
+    const YAML::Mark mark = node.Mark();
+    throw ScenarioError({file, mark.line + 1, mark.column + 1}, "",
+                        "the document nests deeper than " + std::to_string(kMaxDocumentDepth) +
+                            " levels (a YAML alias inside its own anchor?)");
+  }
   if (++*values > kMaxDocumentValues) {
     const YAML::Mark mark = node.Mark();
     throw ScenarioError({file, mark.line + 1, mark.column + 1}, "",
@@ -117,7 +127,7 @@ void CheckDocument(const YAML::Node& node, const std::string& file, int* values)
                             " values (through YAML aliases?); a scenario is far smaller");
   }
   if (node.IsSequence()) {
-    for (const YAML::Node& item : node) CheckDocument(item, file, values);
+    for (const YAML::Node& item : node) CheckDocument(item, file, values, depth + 1);
     return;
   }
   if (!node.IsMap()) return;
@@ -133,9 +143,9 @@ void CheckDocument(const YAML::Node& node, const std::string& file, int* values)
                                 std::to_string(it->second.line + 1) + ")");
       }
     } else {
-      CheckDocument(entry.first, file, values);
+      CheckDocument(entry.first, file, values, depth + 1);
     }
-    CheckDocument(entry.second, file, values);
+    CheckDocument(entry.second, file, values, depth + 1);
   }
 }
 

@@ -62,6 +62,15 @@ TEST(DegenerateInputTest, ADocumentThatExpandsWithoutEndIsRefused) {
                                                      " --set 'description=" + value + "'");
   EXPECT_EQ(set.exit_code, 2) << set.output;
   EXPECT_NE(set.output.find("--set description="), std::string::npos) << set.output;
+
+  // An alias inside its own anchor is a cycle (found by the fuzzer: a stack
+  // overflow).
+  const testing::CommandResult cycle =
+      testing::RunCli("validate " + std::string(TESTBED_SCENARIOS_DIR) +
+                      "/../tests/fuzz/regressions/alias_inside_its_anchor.yaml");
+  EXPECT_EQ(cycle.exit_code, 2) << cycle.output;
+  EXPECT_NE(cycle.output.find("the document nests deeper than 64 levels"), std::string::npos)
+      << cycle.output;
 }
 
 TEST(DegenerateInputTest, CommandLineSeedsAreRangeCheckedLikeScenarioSeeds) {
