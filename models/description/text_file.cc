@@ -5,6 +5,11 @@
 
 namespace testbed::models {
 
+bool IsRegularFile(const std::string& path) {
+  std::error_code error;
+  return std::filesystem::is_regular_file(path, error);
+}
+
 bool ReadSmallTextFile(const std::string& path, std::string* text, std::string* why) {
   auto too_big = [&]() {
     *why = "the file has more than " + std::to_string(kMaxTextFileBytes) + " bytes";

@@ -150,7 +150,7 @@ void CheckDocument(const YAML::Node& node, const std::string& file, int* values,
 }
 
 YAML::Node ParseFile(const std::string& file) {
-  if (!fs::is_regular_file(file)) {
+  if (!models::IsRegularFile(file)) {
     throw ScenarioError({file, 0, 0}, "", "cannot open scenario file: no such file");
   }
   std::string text, why;
@@ -182,14 +182,16 @@ ScenarioDocument LoadWithBases(const std::string& file, std::vector<std::string>
       (relative.is_absolute() ? relative : fs::path(file).parent_path() / relative)
           .lexically_normal()
           .string();
-  const std::string canonical = fs::weakly_canonical(base_file).string();
+  std::error_code canonical_error;  // a name the system refuses: compared as written
+  std::string canonical = fs::weakly_canonical(base_file, canonical_error).string();
+  if (canonical_error) canonical = base_file;
   if (std::find(chain->begin(), chain->end(), canonical) != chain->end()) {
     extends.Fail("extends itself through '" + base_file + "' (a cycle)");
   }
   if (static_cast<int>(chain->size()) >= kMaxExtendsDepth) {
     extends.Fail("more than " + std::to_string(kMaxExtendsDepth) + " levels of 'extends'");
   }
-  if (!fs::is_regular_file(base_file)) extends.Fail("base scenario not found: " + base_file);
+  if (!models::IsRegularFile(base_file)) extends.Fail("base scenario not found: " + base_file);
   chain->push_back(canonical);
   ScenarioDocument base = LoadWithBases(base_file, chain);
   chain->pop_back();
@@ -305,7 +307,10 @@ void ApplyOverride(ScenarioDocument* doc, const std::string& option, const std::
 ScenarioDocument LoadScenarioDocument(const std::string& file,
                                       const std::vector<std::string>& overrides,
                                       const std::vector<std::string>& point) {
-  std::vector<std::string> chain = {fs::weakly_canonical(file).string()};
+  std::error_code canonical_error;
+  std::string canonical = fs::weakly_canonical(file, canonical_error).string();
+  if (canonical_error) canonical = file;
+  std::vector<std::string> chain = {canonical};
   ScenarioDocument doc = LoadWithBases(file, &chain);
   if (!doc.root.IsMap()) {
     throw ScenarioError({file, 1, 1}, "", "expected a map of keys at the top of a scenario");

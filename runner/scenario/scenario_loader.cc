@@ -5,6 +5,7 @@
 #include <set>
 
 #include "models/description/robot_catalog.h"
+#include "models/description/text_file.h"
 #include "runner/scenario/identifiers.h"
 #include "runner/scenario/scenario_document.h"
 #include "runner/scenario/scenario_robots.h"
@@ -71,7 +72,7 @@ void ParseWorld(YamlValue value, Scenario* scenario) {
   if (auto model = r.Optional("model")) {
     world.model_path = ResolvePath(*model);
     world.model_where = model->where();
-    if (!std::filesystem::is_regular_file(world.model_path)) {
+    if (!models::IsRegularFile(world.model_path)) {
       model->Fail("model file not found: " + world.model_path);
     }
   }

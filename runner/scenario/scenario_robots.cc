@@ -7,6 +7,7 @@
 
 #include "models/description/robot_catalog.h"
 #include "models/description/robot_file.h"
+#include "models/description/text_file.h"
 
 namespace testbed::runner {
 namespace {
@@ -56,7 +57,7 @@ std::shared_ptr<const models::RobotDescription> LoadDescription(
   std::filesystem::path path(value.AsString());
   if (!path.is_absolute()) path = std::filesystem::path(value.source().base_directory) / path;
   const std::string file = path.lexically_normal().string();
-  if (!std::filesystem::is_regular_file(file)) value.Fail("description file not found: " + file);
+  if (!models::IsRegularFile(file)) value.Fail("description file not found: " + file);
   auto loaded =
       std::make_shared<const models::RobotDescription>(models::LoadRobotDescription(file));
   CheckFitsBundled(value, *loaded, bundled);
