@@ -1,40 +1,22 @@
 #include "runner/report/junit.h"
 
+#include "runner/report/html.h"
+
 #include <sstream>
 
 namespace testbed::runner {
 namespace {
 
-// Escapes text for XML attributes and character data; control characters
-// other than tab and newline are not allowed in XML 1.0 at all.
+// The page's escaping, plus what XML needs beyond it: &apos;, and no control
+// characters other than tab and newline (XML 1.0 allows none).
 std::string Escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') {
-          out += '?';
-        } else {
-          out += c;
-        }
-    }
+  std::string plain = text;
+  for (char& c : plain) {
+    if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') c = '?';
   }
+  std::string out;
+  for (const char c : HtmlEscape(plain))
+    out += c == '\'' ? std::string("&apos;") : std::string(1, c);
   return out;
 }
 
