@@ -72,11 +72,26 @@ bool Collide(const FclObject& a, const FclObject& b) {
   return result.isCollision();
 }
 
+// Signed distance: the gap when apart, minus the penetration depth when the
+// shapes overlap. FCL 0.7's own signed-distance query runs libccd's GJK/EPA
+// for every pair, which throws ("The origin is outside of the polytope") on
+// shapes that overlap by a fraction of a millimetre, as an arm sagging onto
+// an obstacle does. The unsigned query uses FCL's closed forms (sphere,
+// capsule pairs) or plain GJK, and the depth comes from the contact query.
 double Distance(const FclObject& a, const FclObject& b) {
   fcl::DistanceRequest<double> request;
-  request.enable_signed_distance = true;
   fcl::DistanceResult<double> result;
-  return fcl::distance(&a, &b, request, result);
+  const double gap = fcl::distance(&a, &b, request, result);
+  if (gap > 0.0) return gap;
+  fcl::CollisionRequest<double> contact_request;
+  contact_request.enable_contact = true;
+  fcl::CollisionResult<double> contacts;
+  fcl::collide(&a, &b, contact_request, contacts);
+  double depth = 0.0;  // touching without overlap
+  for (size_t i = 0; i < contacts.numContacts(); ++i) {
+    depth = std::max(depth, contacts.getContact(i).penetration_depth);
+  }
+  return -depth;
 }
 
 }  // namespace

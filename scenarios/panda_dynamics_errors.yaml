@@ -39,20 +39,27 @@ steps:
     planner: rrt_connect
     velocity_scale: 0.5
     acceleration_scale: 0.5
+    # The unknown payload sags the arm 15-18 mm under the PD gains: a 25 mm
+    # margin keeps the executed path off the obstacles (10 mm, the default,
+    # let it touch them in 98 of 100 trials; 20 mm in 1).
+    padding_m: 0.025
   - name: control
     type: execute_trajectory
     trajectory: plan
     settle_s: 0.3
-# Seeds 1-5: feedforward 9.7e-3-1.2e-2 rad joint RMS, PD alone 0.118-0.128,
-# gravity only 1.11e-2-1.30e-2; ratio 9.9-12.9 (exact dynamics: 190x at
-# 1.2e-4 rad). What limits it (seed 1, one error at a time): the unknown
-# payload alone 9.2e-3 rad (its weight is the feedforward's largest miss, a
-# 15-18 mm sag at the goal under the PD gains), Coulomb friction alone
-# 3.6e-3, the ±10 % link errors alone 4.9e-4. The sag uses up the planner's
-# 10 mm padding: control.min_clearance_mm is -0.66 to -1.14 mm (the arm
-# touches the obstacles), reported, not expected.
+# Over 100 Monte Carlo trials (testbed run --trials 100: new plans, new
+# dynamics draws): feedforward joint RMS 9.2e-3-1.2e-2 rad; PD alone is
+# 2.5-11x worse (median 6.1x: the ratio depends on the path the planner
+# finds, so one plan's ratio is not the feedforward's merit); executed
+# clearance 3.8-20.5 mm, so the arm never touches the obstacles. PD alone
+# does sag into them (control.min_clearance_no_feedforward_mm down to
+# -4.6 mm): reported, it is the comparison, not the controller under test.
+# Seed 1 at 10 mm padding: exact dynamics give 1.2e-4 rad (190x); one error
+# at a time, the unknown payload alone 9.2e-3 rad (its weight is the
+# feedforward's largest miss), Coulomb friction alone 3.6e-3, the ±10 % link
+# errors alone 4.9e-4.
 expect:
-  # Feedforward still cuts the joint RMS at least 5x against PD alone
-  # (bound with margin under the 9.9 of seed 5).
-  control.joint_rms_ratio: {min: 7}
+  # Every bound holds on all 100 trials, with margin.
+  control.min_clearance_mm: {min: 0.0}
+  control.joint_rms_ratio: {min: 2}
   control.joint_rms_rad: {max: 0.02}

@@ -68,11 +68,49 @@ TEST_F(CollisionWorldTest, SphereCapsuleDistanceMatchesClosedForm) {
     const double expected = SegmentPointDistance(0.1 * dir, 0.5 * dir, c) - 0.05 - 0.04;
     if (expected <= 1e-3) {
       EXPECT_FALSE(world.IsCollisionFree(qv)) << "expected " << expected;
+      // Overlapping shapes: minus the penetration depth.
+      if (expected < 0.0) {
+        EXPECT_NEAR(world.ObstacleDistance(qv), expected, kDistanceTol);
+      }
       continue;
     }
     EXPECT_TRUE(world.IsCollisionFree(qv));
     EXPECT_NEAR(world.ObstacleDistance(qv), expected, kDistanceTol);
   }
+}
+
+// A Panda link capsule overlapping the ball by 0.4 mm, where a Monte Carlo
+// trial of panda_dynamics_errors left it: FCL's signed-distance query threw
+// here ("The origin is outside of the polytope"); the distance must be the
+// closed form's minus the depth.
+TEST_F(CollisionWorldTest, ShallowOverlapGivesPenetrationDepthWithoutThrowing) {
+  RobotCollisionModel model;
+  model.robot = "one_link";
+  model.link_bodies = {"base", "link1"};
+  model.X_LBody = {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
+  Shape capsule{ShapeType::kCapsule, Eigen::Vector3d(0.04, 0.04, 0), Eigen::Isometry3d::Identity()};
+  Eigen::Matrix3d R;
+  R << 0.62900959352593988072, 0.77391248442384341644, 0.07352821026821115824,
+      -0.77641812690944100872, 0.63014709085102338371, 0.009462351633047772978,
+      -0.039010555735171592584, -0.063040545245950943554, 0.99724824702594827563;
+  capsule.X_FS.linear() = R;
+  capsule.X_FS.translation() =
+      Eigen::Vector3d(0.53524294925987170313, 0.056662368549002438411, 0.60218700485358833685);
+  model.link_shapes = {{}, {capsule}};
+  models::KinematicChain chain{{models::JointGeometry{}}};
+  Obstacle ball{"ball",
+                {ShapeType::kSphere, Eigen::Vector3d(0.05, 0, 0), Eigen::Isometry3d::Identity()}};
+  ball.shape.X_FS.translation() = Eigen::Vector3d(0.5, 0, 0.5);
+  CollisionWorld world(model, chain, {ball}, {});
+  const Eigen::Vector3d axis = R.col(2);
+  const Eigen::Vector3d c = capsule.X_FS.translation();
+  const double expected =
+      SegmentPointDistance(c - 0.04 * axis, c + 0.04 * axis, ball.shape.X_FS.translation()) - 0.04 -
+      0.05;
+  ASSERT_LT(expected, 0.0);
+  ASSERT_GT(expected, -1e-3);
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(1);
+  EXPECT_NEAR(world.ObstacleDistance(q), expected, 1e-6);
 }
 
 TEST_F(CollisionWorldTest, BoxDistanceAndPaddingMatchClosedForm) {
