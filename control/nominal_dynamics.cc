@@ -6,9 +6,14 @@ namespace testbed::control {
 
 NominalDynamics::NominalDynamics(const std::string& mjcf_path)
     : mjcf_path_(mjcf_path), model_(sim::LoadModel(mjcf_path)) {
-  // Free-space inverse dynamics: contacts of the nominal model must not leak
-  // into the feedforward torque (nor couple one arm's rows to another's).
-  model_->opt.disableflags |= mjDSBL_CONTACT;
+  // Free-space rigid-body inverse dynamics: contacts and joint-limit forces
+  // of the nominal model must not leak into the feedforward torque (nor
+  // couple one arm's rows to another's), and its sensors (the ToF
+  // rangefinders cast rays through the whole scene) have no say in it.
+  model_->opt.disableflags |= mjDSBL_CONSTRAINT | mjDSBL_SENSOR;
+  // Tendons (their passive forces need tendon velocities) and equality-
+  // coupled joints keep MuJoCo's whole inverse pipeline.
+  rigid_body_only_ = model_->ntendon == 0 && model_->neq == 0;
   data_.reset(mj_makeData(model_.get()));
 }
 
@@ -48,7 +53,27 @@ void NominalDynamics::SetMotion(int index, const Eigen::VectorXd& q, const Eigen
   }
 }
 
-void NominalDynamics::Solve() { mj_inverse(model_.get(), data_.get()); }
+void NominalDynamics::Solve() {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  if (!rigid_body_only_) {
+    mj_inverse(m, d);
+    return;
+  }
+  // What mj_inverse computes for a model without tendons, equalities or
+  // (disabled) constraints, without the stages the torque does not use: the
+  // mass matrix and its factorisation, cameras and lights, collision, the
+  // constraint rows and the second, acceleration-free RNE pass for
+  // qfrc_bias. τ = RNE(q, dq, ddq) + armature·ddq − passive.
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  mj_comVel(m, d);
+  mj_passive(m, d);
+  mj_rne(m, d, 1, d->qfrc_inverse);
+  for (int i = 0; i < m->nv; ++i) {
+    d->qfrc_inverse[i] += m->dof_armature[i] * d->qacc[i] - d->qfrc_passive[i];
+  }
+}
 
 void NominalDynamics::Torques(int index, Eigen::VectorXd* tau) const {
   const Arm& a = arm(index);

@@ -2,7 +2,7 @@
 // The controller's own dynamic model of the whole scene: one MuJoCo model
 // loaded from the nominal MJCF (no injected errors), used only for inverse
 // dynamics. It never reads the simulated world. Every arm writes the motion
-// whose torques it wants into the one mjData, then a single mj_inverse
+// whose torques it wants into the one mjData, then a single inverse pass
 // serves them all: the arms are separate kinematic trees (contacts are
 // disabled), so each arm's rows depend on its own joints only.
 
@@ -31,7 +31,8 @@ class NominalDynamics {
   /// other arms' entries are left as they are.
   void SetMotion(int arm, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
                  const Eigen::VectorXd& ddq);
-  /// One mj_inverse for every arm: τ = M(q)·ddq + c(q, dq) + g(q).
+  /// One inverse-dynamics pass for every arm: τ = M(q)·ddq + c(q, dq) +
+  /// g(q) − passive, as mj_inverse gives it without constraint forces.
   void Solve();
   /// Arm `arm`'s rows of the last Solve() (into `tau`, sized num_joints).
   void Torques(int arm, Eigen::VectorXd* tau) const;
@@ -51,6 +52,7 @@ class NominalDynamics {
   sim::MjModelPtr model_;
   sim::MjDataPtr data_;
   std::vector<Arm> arms_;
+  bool rigid_body_only_ = false;  ///< Solve() may skip mj_inverse's unused stages
 };
 
 }  // namespace testbed::control

@@ -1,4 +1,4 @@
-// The controller's scene-wide inverse dynamics: one mj_inverse for every arm
+// The controller's scene-wide inverse dynamics: one pass for every arm
 // of models/scene.xml gives each arm the torques a model holding that arm
 // alone gives (the arms are separate trees), whatever the others do.
 
@@ -62,6 +62,48 @@ TEST_F(NominalDynamicsTest, OneSolveForTheSceneMatchesEachArmAlone) {
       // so the same numbers (up to summation order, far below 1e-12 N·m).
       EXPECT_TRUE(testing::MatricesNear(expected, actual, 1e-12 * expected.norm()))
           << robots[a]->name;
+    }
+  }
+}
+
+// Solve() runs only the stages of mj_inverse the torque needs; it must give
+// mj_inverse's numbers on the same model without constraint forces.
+TEST_F(NominalDynamicsTest, SolveMatchesMujocoInverseDynamics) {
+  const std::string scene = std::string(TESTBED_MODELS_DIR) + "/scene.xml";
+  const std::vector<const models::RobotDescription*> robots = {
+      &models::Panda(), &models::Kr5(), &models::YumiLeft(), &models::YumiRight()};
+  NominalDynamics all(scene);
+  for (const auto* robot : robots) all.AddArm(*robot);
+  sim::MjModelPtr model = sim::LoadModel(scene);
+  model->opt.disableflags |= mjDSBL_CONSTRAINT | mjDSBL_SENSOR;
+  sim::MjDataPtr data(mj_makeData(model.get()));
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 3; ++trial) {
+    std::vector<Motion> motions;
+    for (size_t a = 0; a < robots.size(); ++a) {
+      motions.push_back(RandomMotion(*robots[a], rng));
+      all.SetMotion(static_cast<int>(a), motions[a].q, motions[a].dq, motions[a].ddq);
+      for (int i = 0; i < robots[a]->num_joints(); ++i) {
+        const int j = mj_name2id(model.get(), mjOBJ_JOINT, robots[a]->joint_names[i].c_str());
+        data->qpos[model->jnt_qposadr[j]] = motions[a].q[i];
+        data->qvel[model->jnt_dofadr[j]] = motions[a].dq[i];
+        data->qacc[model->jnt_dofadr[j]] = motions[a].ddq[i];
+      }
+    }
+    all.Solve();
+    mj_inverse(model.get(), data.get());
+    for (size_t a = 0; a < robots.size(); ++a) {
+      Eigen::VectorXd expected(robots[a]->num_joints()), actual(robots[a]->num_joints());
+      for (int i = 0; i < robots[a]->num_joints(); ++i) {
+        const int j = mj_name2id(model.get(), mjOBJ_JOINT, robots[a]->joint_names[i].c_str());
+        expected[i] = data->qfrc_inverse[model->jnt_dofadr[j]];
+      }
+      all.Torques(static_cast<int>(a), &actual);
+      ASSERT_GT(expected.norm(), 1.0) << robots[a]->name;
+      EXPECT_TRUE(testing::MatricesNear(expected, actual, 1e-12 * expected.norm()))
+          << robots[a]->name << "\n"
+          << expected.transpose() << "\n"
+          << actual.transpose();
     }
   }
 }
