@@ -51,14 +51,28 @@ void DOptimalDesign::Refresh() {
   valid_ = llt.info() == Eigen::Success;
   if (!valid_) return;
   M_inv_ = llt.solve(Eigen::MatrixXd::Identity(M_.rows(), M_.cols()));
+  removal_out_ = -1;
   const Eigen::MatrixXd Z = J_ * M_inv_;
   for (int c = 0; c + 1 < static_cast<int>(offset_.size()); ++c) {
     A_.block(Offset(c), 0, Rows(c), Rows(c)).noalias() =
         Z.middleRows(Offset(c), Rows(c)) * J_.middleRows(Offset(c), Rows(c)).transpose();
   }
+  UpdateBaseGains();
 }
 
-bool DOptimalDesign::RemovalGains(int out, Eigen::VectorXd* gains) {
+void DOptimalDesign::UpdateBaseGains() {
+  const int n = static_cast<int>(offset_.size()) - 1;
+  base_gain_.resize(n);
+  Small S;
+  for (int c = 0; c < n; ++c) {
+    const Eigen::Index k = Rows(c);
+    S = A_.block(Offset(c), 0, k, k);
+    S.diagonal().array() += 1.0;
+    base_gain_[c] = LogDetSpd(S);
+  }
+}
+
+bool DOptimalDesign::RemovalGains(int out, Eigen::VectorXd* gains, double relative_threshold) {
   if (!valid_) return false;
   const Eigen::Index ko = Rows(out);
   const auto J_o = J_.middleRows(Offset(out), ko);
@@ -73,41 +87,70 @@ bool DOptimalDesign::RemovalGains(int out, Eigen::VectorXd* gains) {
   if (llt_D.info() != Eigen::Success) return false;
   const Small K = llt_D.solve(Small::Identity(ko, ko));
   const Small L = Eigen::LLT<Small>(K).matrixL();
-  const Eigen::MatrixXd B_o = J_o * M_inv_;              // k_o × p
-  const Eigen::MatrixXd Y = (J_ * B_o.transpose()) * L;  // block c: X_c·L
+  const Eigen::MatrixXd B_o = J_o * M_inv_;  // k_o × p
+  // Block c: X_c·L, in one pass over the stacked rows.
+  removal_BL_.noalias() = B_o.transpose() * L;
+  removal_Y_.noalias() = J_ * removal_BL_;
+  removal_out_ = out;
+  const Eigen::MatrixXd& Y = removal_Y_;
   const int n = static_cast<int>(offset_.size()) - 1;
   gains->resize(n);
   Small S;
-  for (int c = 0; c < n; ++c) {
+  auto exact = [&](int c) {
     const Eigen::Index k = Rows(c);
     const auto Y_c = Y.middleRows(Offset(c), k);
     S = A_.block(Offset(c), 0, k, k);
-    S.noalias() += Y_c * Y_c.transpose();
+    S.noalias() += Y_c.lazyProduct(Y_c.transpose());  // small: no blocked GEMM
     S.diagonal().array() += 1.0;
-    (*gains)[c] = LogDetSpd(S);
+    return LogDetSpd(S);
+  };
+  const double g_out = exact(out);
+  // log det(I + A + YYᵀ) ≤ log det(I + A) + tr((I + A)⁻¹YYᵀ) ≤ log det(I + A)
+  // + ‖Y‖²: a candidate whose bound cannot beat `out` by the threshold is
+  // never taken, and gets −∞ without its factorisation.
+  const double floor = relative_threshold >= 0.0 ? g_out + relative_threshold * std::abs(g_out)
+                                                 : -std::numeric_limits<double>::infinity();
+  for (int c = 0; c < n; ++c) {
+    if (c == out) {
+      (*gains)[c] = g_out;
+      continue;
+    }
+    const double bound = base_gain_[c] + Y.middleRows(Offset(c), Rows(c)).squaredNorm();
+    (*gains)[c] = bound <= floor ? -std::numeric_limits<double>::infinity() : exact(c);
   }
   return true;
 }
 
 void DOptimalDesign::Swap(int out, int in) {
   const Eigen::Index ko = Rows(out), ki = Rows(in), p = M_.cols();
-  // M' = M + V·C·Vᵀ with V = [J_oᵀ J_inᵀ], C = diag(−I, I) (Woodbury):
-  // M'⁻¹ = M⁻¹ − M⁻¹V·(C + VᵀM⁻¹V)⁻¹·VᵀM⁻¹, so A_c' = A_c − Q_c·T·Q_cᵀ
-  // with Q_c = J_c·M⁻¹·V.
-  Eigen::MatrixXd Vt(ko + ki, p);
-  Vt.topRows(ko) = J_.middleRows(Offset(out), ko);
-  Vt.bottomRows(ki) = J_.middleRows(Offset(in), ki);
-  const Eigen::MatrixXd BV = Vt * M_inv_;  // VᵀM⁻¹
-  Eigen::MatrixXd G = BV * Vt.transpose();
-  G.diagonal().head(ko).array() -= 1.0;
-  G.diagonal().tail(ki).array() += 1.0;
-  const Eigen::MatrixXd T = G.partialPivLu().inverse();
-  const Eigen::MatrixXd Q = J_ * BV.transpose();
-  for (int c = 0; c + 1 < static_cast<int>(offset_.size()); ++c) {
-    const Eigen::Index k = Rows(c);
-    const auto Q_c = Q.middleRows(Offset(c), k);
-    A_.block(Offset(c), 0, k, k).noalias() -= Q_c * T * Q_c.transpose();
+  Eigen::VectorXd unused;
+  if (removal_out_ != out && !RemovalGains(out, &unused, 0.0)) {
+    throw std::invalid_argument("DOptimalDesign::Swap: the design needs pose " +
+                                std::to_string(out));
   }
+  const int n = static_cast<int>(offset_.size()) - 1;
+  // Out, with RemovalGains' products: M₋⁻¹ = M⁻¹ + (BL)(BL)ᵀ, so
+  // A_c(M₋) = A_c + Y_c·Y_cᵀ.
+  for (int c = 0; c < n; ++c) {
+    const auto Y_c = removal_Y_.middleRows(Offset(c), Rows(c));
+    A_.block(Offset(c), 0, Rows(c), Rows(c)).noalias() += Y_c.lazyProduct(Y_c.transpose());
+  }
+  Eigen::MatrixXd M_inv_minus = M_inv_;
+  M_inv_minus.noalias() += removal_BL_ * removal_BL_.transpose();
+  // In (Sherman–Morrison–Woodbury): M'⁻¹ = M₋⁻¹ − M₋⁻¹U·(I + A_in)⁻¹·UᵀM₋⁻¹
+  // with A_in against M₋, so A_c' = A_c − (X_c·L)(X_c·L)ᵀ, L·Lᵀ = (I + A_in)⁻¹.
+  Small D = A_.block(Offset(in), 0, ki, ki);
+  D.diagonal().array() += 1.0;
+  const Small K = Eigen::LLT<Small>(D).solve(Small::Identity(ki, ki));
+  const Small L = Eigen::LLT<Small>(K).matrixL();
+  const Eigen::MatrixXd BL = (J_.middleRows(Offset(in), ki) * M_inv_minus).transpose() * L;
+  const Eigen::MatrixXd Y = J_ * BL;
+  for (int c = 0; c < n; ++c) {
+    const auto Y_c = Y.middleRows(Offset(c), Rows(c));
+    A_.block(Offset(c), 0, Rows(c), Rows(c)).noalias() -= Y_c.lazyProduct(Y_c.transpose());
+  }
+  removal_out_ = -1;
+  UpdateBaseGains();
   // M as a refactorising exchange forms it (same operations, same rounding).
   const auto J_o = J_.middleRows(Offset(out), ko);
   const auto J_in = J_.middleRows(Offset(in), ki);

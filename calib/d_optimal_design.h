@@ -8,6 +8,10 @@
 //   J_c·(M − U_oU_oᵀ)⁻¹·J_cᵀ = A_c + X_c·(I − A_o)⁻¹·X_cᵀ,  X_c = J_c·M⁻¹·J_oᵀ,
 // so one trial swap costs O(k²·p) (one product of the stacked candidates
 // with J_o·M⁻¹) instead of O(k·p²) plus a factorisation of M per removal.
+// With L·Lᵀ = (I − A_o)⁻¹ and Y_c = X_c·L, log det(I + A_c + Y_cY_cᵀ) ≤
+// log det(I + A_c) + ‖Y_c‖² (log det(I + B) ≤ tr B), so most candidates are
+// ruled out from that product alone, without their k × k factorisation.
+// The product is also what Swap needs to take the pose out.
 
 #include <vector>
 
@@ -33,7 +37,10 @@ class DOptimalDesign {
   /// `gains` (size = candidates) log det(I + J_c·(M − U_oU_oᵀ)⁻¹·J_cᵀ) for
   /// every candidate c, `out` itself included: log det M − U_oU_oᵀ + U_cU_cᵀ
   /// up to the common term log det(M − U_oU_oᵀ).
-  bool RemovalGains(int out, Eigen::VectorXd* gains);
+  /// With `relative_threshold` ≥ 0, a candidate that cannot beat `out`'s
+  /// own gain g_out by more than relative_threshold·|g_out| gets −∞ instead
+  /// of its gain (bounded by log det(I + A_c) + ‖X_c·L‖², no factorisation).
+  bool RemovalGains(int out, Eigen::VectorXd* gains, double relative_threshold = -1.0);
   /// Replaces `out` by `in` in the design (rank-2k updates of M⁻¹'s
   /// products A_c; M itself refactorised, p³).
   void Swap(int out, int in);
@@ -54,7 +61,13 @@ class DOptimalDesign {
   std::vector<Eigen::Index> offset_;
   Eigen::Index max_rows_ = 0;
   Eigen::MatrixXd M_, M_inv_;
-  Eigen::MatrixXd A_;  ///< A_c in rows [offset_c, offset_c+1), columns [0, k_c)
+  Eigen::MatrixXd A_;          ///< A_c in rows [offset_c, offset_c+1), columns [0, k_c)
+  Eigen::VectorXd base_gain_;  ///< log det(I + A_c), the bound's first term
+  // The last RemovalGains' products, which Swap of the same pose reuses:
+  // BL = M⁻¹·J_oᵀ·L and Y = J·BL (block c: X_c·L).
+  int removal_out_ = -1;
+  Eigen::MatrixXd removal_BL_, removal_Y_;
+  void UpdateBaseGains();
   bool valid_ = false;
 };
 

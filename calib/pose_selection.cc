@@ -147,11 +147,12 @@ PoseSelection RankUpdateExchange(const std::vector<Eigen::MatrixXd>& J,
     bool changed = false;
     for (size_t s = 0; s < set.size(); ++s) {
       const int out = set[s];
-      if (!design.RemovalGains(out, &gains)) continue;  // this pose is essential
       // As in Exchange: an exchange must improve by more than rounding.
+      constexpr double kRelativeThreshold = 1e-9;
+      if (!design.RemovalGains(out, &gains, kRelativeThreshold)) continue;  // essential pose
       int best = out;
       double best_gain = gains[out];
-      const double threshold = 1e-9 * std::abs(best_gain);
+      const double threshold = kRelativeThreshold * std::abs(best_gain);
       for (int c = 0; c < n; ++c) {
         if (in[static_cast<size_t>(c)]) continue;
         if (gains[c] > best_gain + threshold) {

@@ -1,5 +1,6 @@
 // The D-optimal exchange's low-rank updates (calib/d_optimal_design.h):
-// every trial swap's log det against a refactorisation, the kept products
+// every trial swap's log det against a refactorisation, the pruning bound
+// never dropping a candidate that could win, the kept products
 // A_c = J_c·M⁻¹·J_cᵀ after swaps against fresh ones, and the exchange
 // choosing the same poses as the refactorising reference.
 
@@ -46,6 +47,7 @@ TEST(DOptimalDesignTest, TrialSwapsAndUpdatesMatchRefactorisation) {
   DOptimalDesign design(J, M);
   ASSERT_TRUE(design.IsValid());
   int next_in = 10;
+  int pruned_count = 0;
   for (int swap = 0; swap < 6; ++swap) {
     const int slot = swap % static_cast<int>(set.size());
     const int out = set[static_cast<size_t>(slot)];
@@ -61,6 +63,17 @@ TEST(DOptimalDesignTest, TrialSwapsAndUpdatesMatchRefactorisation) {
       EXPECT_NEAR(base + gains[c], direct, 1e-9 * std::abs(direct))
           << "swap " << swap << " c " << c;
     }
+    // Pruned: −∞ only for candidates that cannot beat `out`, the others exact.
+    Eigen::VectorXd pruned;
+    ASSERT_TRUE(design.RemovalGains(out, &pruned, 0.0));
+    for (int c = 0; c < static_cast<int>(J.size()); ++c) {
+      if (std::isinf(pruned[c])) {
+        ++pruned_count;
+        EXPECT_LE(gains[c], gains[out]) << "swap " << swap << " c " << c;
+      } else {
+        EXPECT_EQ(pruned[c], gains[c]) << "swap " << swap << " c " << c;
+      }
+    }
     design.Swap(out, next_in);
     M = M_minus + J[static_cast<size_t>(next_in)].transpose() * J[static_cast<size_t>(next_in)];
     set[static_cast<size_t>(slot)] = next_in++;
@@ -73,6 +86,7 @@ TEST(DOptimalDesignTest, TrialSwapsAndUpdatesMatchRefactorisation) {
           << "after swap " << swap << ", candidate " << c;
     }
   }
+  EXPECT_GT(pruned_count, 0);  // the bound does prune
 }
 
 TEST(DOptimalDesignTest, AnEssentialPoseIsReported) {
