@@ -21,6 +21,7 @@ add_library(testbed_runner
   steps/calibration/model_export.cc
   steps/calibration/pose_tour.cc
   steps/calibration/circle_point_series.cc
+  steps/calibration/measurement_frames.cc
   steps/plan_joint_path_step.cc
   steps/execute_trajectory_step.cc
   steps/follow_head_step.cc
@@ -28,6 +29,7 @@ add_library(testbed_runner
   steps/follow_head_scores.cc
   run/robot_servo.cc
   run/frame_recorder.cc
+  run/video_encoder.cc
   run/run_context.cc
   run/random_streams.cc
   run/progress.cc

@@ -21,6 +21,7 @@
 #include "runner/report/run_summary.h"
 #include "runner/run/interrupt.h"
 #include "runner/run/scenario_runner.h"
+#include "runner/run/video_encoder.h"
 #include "runner/scenario/scenario_loader.h"
 
 namespace {
@@ -100,6 +101,7 @@ struct RunArgs {
   std::string shard;
   int jobs = 0;  // 0: every core
   bool render = true;
+  bool video = false;       ///< encode DIR/video.mp4 from the frames
   bool keep_going = false;  ///< run the files that load even when others do not
   std::string junit;        ///< JUnit XML: one case per expectation
 };
@@ -149,6 +151,18 @@ int Run(const RunArgs& args, const std::vector<std::string>& overrides) {
   base.threads = args.jobs > 0 ? args.jobs
                                : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   try {
+    // --video is refused before anything runs, so no run is left without
+    // the video it was asked for.
+    if (args.video && !args.render)
+      throw std::invalid_argument("--video encodes the frames: it cannot go with --no-render");
+    if (args.video) {
+      base.ffmpeg = testbed::runner::FindOnPath("ffmpeg");
+      if (base.ffmpeg.empty()) {
+        throw std::invalid_argument(
+            "--video needs ffmpeg on PATH (Debian package ffmpeg; scripts/install_deps.sh "
+            "installs it)");
+      }
+    }
     if (!args.shard.empty()) base.shard = testbed::runner::ParseShard(args.shard);
     if (args.point && !args.trial) throw std::invalid_argument("--point needs --trial K");
     if (args.trial && base.shard.count > 1)
@@ -379,6 +393,8 @@ int main(int argc, char** argv) {
                   "With --trial: the sweep point (the 'point' column of trials.csv)")
       ->check(CLI::Range(0, 1000000));
   run->add_flag("--no-render", no_render, "Skip all frame rendering");
+  run->add_flag("--video", run_args.video,
+                "After the frames, encode DIR/video.mp4 with ffmpeg (H.264, at the render fps)");
   run->add_flag("--keep-going", run_args.keep_going,
                 "Run every file that loads even when others do not (they are reported, and the "
                 "exit status is still 2)");

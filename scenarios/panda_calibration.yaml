@@ -41,6 +41,15 @@ steps:
     design: d_optimal
     compare_designs: true
     validation_poses: 100
+    # Stills: 40 of the 250 poses (3 designs x 50, then 100 validation), the
+    # tracker (yellow) and its beams to the reflectors read at each.
+    render:
+      camera: {lookat_m: [1.0, 0.45, 0.45], distance_m: 2.9, azimuth_deg: 115, elevation_deg: -20}
+      width_px: 480
+      height_px: 360
+      fps: 4
+      frames: 40
+      quality: fast
 expect:
   # About a millimetre or more before (the random draws give 0.9-2.8 mm RMS
   # over seeds 1-30, so the bound is half a millimetre, still 40× the bound

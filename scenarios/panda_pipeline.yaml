@@ -41,6 +41,14 @@ steps:
     candidates: 1000
     poses: 50
     compare_designs: false
+    # Stills: 30 of the 150 poses (50 identification, 100 validation).
+    render:
+      camera: {lookat_m: [1.0, 0.45, 0.45], distance_m: 2.9, azimuth_deg: 115, elevation_deg: -20}
+      width_px: 480
+      height_px: 360
+      fps: 10
+      frames: 30
+      quality: fast
   - name: plan_nominal
     type: plan_joint_path
     robot: panda
@@ -66,6 +74,14 @@ steps:
     type: execute_trajectory
     trajectory: plan_calibrated
     settle_s: 0.3
+    # The execution on the calibrated model: sphere, table, planned flange path.
+    render:
+      camera: {lookat_m: [0.35, 0.0, 0.4], distance_m: 1.5, azimuth_deg: 200, elevation_deg: -55}
+      width_px: 480
+      height_px: 360
+      fps: 10
+      frames: 40
+      quality: fast
   - name: pipeline
     type: summarize_metrics
     copy:

@@ -45,6 +45,15 @@ steps:
       position_pole_rad_s: 2.0
       orientation_pole_rad_s: 0.5
       stop_ramp_s: 0.03
+    # The whole 4.5 s: following, the loss at 2 s, the stop.
+    render:
+      camera: head_view
+      width_px: 480
+      height_px: 360
+      fps: 10
+      frames: 45
+      show_rangefinders: true
+      quality: fast
 expect:
   safety.stop_time_s: {max: 0.1}
   # The reference distance is the closest ToF range at the start (38 mm, the

@@ -17,6 +17,7 @@ packages=(
   slurm-wlm munge                       # the Slurm integration test (tests/slurm/) runs a real one
   libjs-chart.js                        # the report page's plots (copied beside each index.html)
   chromium                              # the report page's browser test (tests/browser/)
+  ffmpeg                                # run --video (DIR/video.mp4) and its test (tests/video/)
 )
 if [ "${1:-}" = "sanitize" ]; then
   packages+=(clang-14 libclang-rt-14-dev)

@@ -26,10 +26,15 @@ testbed_add_module_tests(planning testbed_planning testbed_sim)
 testbed_add_module_tests(calib testbed_calib testbed_sim)
 testbed_add_module_tests(runner testbed_runner)
 
+# `run --video` end to end (label video; skips itself without ffmpeg).
+testbed_add_module_tests(video testbed_runner)
+
 # The CLI tests run the built `testbed` binary.
-if(TARGET runner_test)
-  add_dependencies(runner_test testbed)
-endif()
+foreach(cli_test runner_test video_test)
+  if(TARGET ${cli_test})
+    add_dependencies(${cli_test} testbed)
+  endif()
+endforeach()
 
 # The scenario loader under fuzzing (tests/fuzz/).
 add_subdirectory(fuzz)

@@ -37,6 +37,7 @@ td.ok { color: #176b1f; } td.missed { color: #b00020; font-weight: bold; }
 .passed { background: #2e7d32; } .failed { background: #b00020; }
 figure { margin: 1em 0; } figcaption { font-weight: bold; margin-bottom: 0.3em; }
 .strip img { width: 150px; margin: 2px; border: 1px solid #ccc; }
+video { max-width: 100%; }
 pre#status { background: #f6f6f6; padding: 4px; }
 pre#status.bad { color: #b00020; } pre#status.good { color: #176b1f; }
 .note { color: #666; font-size: 0.9em; }

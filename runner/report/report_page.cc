@@ -338,7 +338,12 @@ std::string ReportPageHtml(const Report& report, const PageContent& content) {
 
   if (!content.frames.empty()) {
     os << "<h2>Frames</h2>\n<p class=\"note\">" << content.frames.size()
-       << " frames in <a href=\"frames/\">frames/</a></p>\n<div class=\"strip\">";
+       << " frames in <a href=\"frames/\">frames/</a></p>\n";
+    if (content.video) {
+      os << "<video controls preload=\"metadata\" src=\"video.mp4\"></video>\n"
+            "<p class=\"note\"><a href=\"video.mp4\">video.mp4</a></p>\n";
+    }
+    os << "<div class=\"strip\">";
     const size_t n = content.frames.size();
     const size_t shown = std::min(n, kStripFrames);
     for (size_t i = 0; i < shown; ++i) {
@@ -383,6 +388,7 @@ void WriteReportPage(const std::string& out_dir, const Report& report,
     }
     std::sort(content.frames.begin(), content.frames.end());
   }
+  content.video = fs::is_regular_file(out / "video.mp4", ec);
   const std::string chart_js = ChartJsSource();
   content.chart_js = !chart_js.empty();
   if (content.chart_js) {

@@ -22,6 +22,7 @@ struct PageContent {
   std::vector<const Series*> series;
   std::vector<std::string> frames;  ///< frame files, relative to the page
   bool chart_js = true;             ///< chart.min.js is beside the page
+  bool video = false;               ///< video.mp4 is beside the page (run --video)
 };
 
 /// The page's HTML (no dates or times: the same run gives the same bytes).

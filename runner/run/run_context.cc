@@ -61,6 +61,11 @@ void RunContext::StepPhysics(bool control_tick) {
   if (recorder_ != nullptr) recorder_->MaybeCapture(*world_, overlay_);
 }
 
+void RunContext::BeginStepOverlay(const std::string& step, const std::string& type) {
+  overlay_ = {};
+  overlay_.text.top_left = scenario_.name + "\n" + step + " (" + type + ")";
+}
+
 void RunContext::SetMetric(const std::string& step, const std::string& name, double value) {
   const std::string key = step + "." + name;
   if (!std::isfinite(value)) {

@@ -44,8 +44,18 @@ class RunContext {
   /// nullptr when rendering is off (--no-render).
   FrameRecorder* recorder() { return recorder_; }
   /// Decorations drawn on every captured frame (e.g. a planned path); a step
-  /// that sets it resets it when it is done.
+  /// that sets it resets it when it is done. Its text: top left the scenario
+  /// and the step (BeginStepOverlay), top right the simulated time (the
+  /// recorder), bottom left the step's live status (SetStatusText).
   sim::Overlay& overlay() { return overlay_; }
+  /// True while frames of the current step are being captured: the only
+  /// time a step needs to spend on its status text.
+  bool capturing() const { return recorder_ != nullptr && recorder_->active(); }
+  /// The step's live line(s) on its frames, e.g. "ee error 1.23 mm".
+  void SetStatusText(std::string text) { overlay_.text.bottom_left = std::move(text); }
+  /// Called by the runner before each step: a clean overlay titled with the
+  /// scenario and the step.
+  void BeginStepOverlay(const std::string& step, const std::string& type);
   RobotServo& Servo(const std::string& robot);
   /// The injected truth. For scoring only: an estimator works from sensor
   /// readings and the nominal model, and every use of this is a place where

@@ -58,7 +58,7 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
   // stays beside what this one writes.
   const OutputLock lock(options.out_dir);
   for (const char* stale : {"report.json", "trials.csv", "summary.csv", "partial.json",
-                            "timings.json", "index.html", "chart.min.js"})
+                            "timings.json", "index.html", "chart.min.js", "video.mp4"})
     fs::remove(out / stale);
   // Old frames and series too, even under --no-render: they would sit beside
   // a report they do not belong to.
@@ -73,6 +73,7 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
   } catch (...) {
     // A run that did not complete leaves nothing half done behind.
     if (options.render) fs::remove_all(out / "frames");
+    fs::remove(out / "video.mp4");
     throw;
   }
   StudyRunResult result;

@@ -12,6 +12,7 @@
 
 #include "runner/report/report_page.h"
 #include "runner/run/frame_recorder.h"
+#include "runner/run/video_encoder.h"
 #include "runner/run/monte_carlo.h"
 #include "runner/run/progress.h"
 #include "runner/scenario/yaml_reader.h"
@@ -73,6 +74,7 @@ TrialResult RunTrial(const Study& study, int job, FrameRecorder* recorder,
     const StepSpec& step = scenario.steps[static_cast<size_t>(i)];
     context.report_progress = [&](double f) { progress->Step(label, i, count, step.name, f); };
     const auto start = std::chrono::steady_clock::now();
+    context.BeginStepOverlay(step.name, step.type);
     step.step->Run(step.name, context);
     r.step_seconds.emplace_back(
         step.name, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
@@ -236,6 +238,12 @@ std::vector<TrialResult> RunJobs(const Study& study, const std::vector<int>& job
     if (e) std::rethrow_exception(e);
   }
   recorder.Finish();
+  // The video plays the frames at the rate of simulated time they were
+  // taken at (the first rendered step's fps).
+  if (!options.ffmpeg.empty() && recorder.frames_captured() > 0) {
+    EncodeVideo(options.ffmpeg, (out / "frames").string(), recorder.first_fps(),
+                (out / "video.mp4").string());
+  }
   return results;
 }
 

@@ -53,6 +53,9 @@ struct StudyRunOptions {
   /// --trial K (with --point P): run that one trial alone.
   std::optional<int> only_trial;
   int only_point = 0;
+  /// --video: the path of ffmpeg, which encodes DIR/video.mp4 from the
+  /// frames once they are written; empty: no video.
+  std::string ffmpeg;
 };
 
 /// The jobs these options select, in job order. Throws std::invalid_argument

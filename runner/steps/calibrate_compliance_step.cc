@@ -11,6 +11,7 @@
 #include "calib/gravity_load.h"
 #include "runner/run/run_context.h"
 #include "runner/steps/calibration/candidate_poses.h"
+#include "runner/steps/calibration/measurement_frames.h"
 #include "runner/world/laser_tracker_sensor.h"
 #include "sim/mujoco_handles.h"
 #include "sim/robot_dynamics.h"
@@ -131,20 +132,32 @@ struct Measured {
   int missed = 0;
 };
 
+// What a rendered run shows of a measured set: its name and the nominal
+// model's prediction of each reading (residual on the frame).
+struct SetFrames {
+  MeasurementFrames* frames;
+  std::string what;
+  const GeometricModel* nominal;
+};
+
 void MeasureUnder(sim::World& world, const sim::RobotBinding& robot,
                   const std::vector<sim::BodyInertia>& links, sim::LaserTracker& tracker,
                   const std::vector<int>& sites, const std::vector<CandidatePose>& poses,
                   const std::vector<int>& which, const sim::Payload& payload, int payload_index,
-                  const LoadModel& load, const LoadFrame& frame, Measured* out) {
+                  const LoadModel& load, const LoadFrame& frame, const SetFrames& shown,
+                  Measured* out) {
   // The operator mounts the load; the springs take it at every pose.
   sim::MountPayload(world, robot, links, payload);
   const sim::LaserTrackerOptions& spec = tracker.options();
   const Eigen::VectorXd rest = Eigen::VectorXd::Zero(robot.num_joints());
+  Eigen::VectorXd predicted;
+  int shown_index = 0;
   for (int index : which) {
     const CandidatePose& pose = poses[static_cast<size_t>(index)];
     world.SetJointState(robot, pose.q, rest);
     PoseMeasurement m;
     m.q = world.JointPositions(robot);  // the encoders: motor side
+    std::vector<int> read_sites;
     for (int k : pose.visible_reflectors) {
       const sim::TrackerReading reading = tracker.Measure(world, sites[static_cast<size_t>(k)]);
       if (!reading.ok()) {
@@ -154,6 +167,19 @@ void MeasureUnder(sim::World& world, const sim::RobotBinding& robot,
       m.reflectors.push_back(k);
       m.p_T.push_back(reading.Cartesian());
       m.covariance_T.push_back(sim::CartesianCovariance(spec, m.p_T.back()));
+      read_sites.push_back(sites[static_cast<size_t>(k)]);
+    }
+    if (shown.frames->on()) {
+      double residual_mm = -1.0;
+      if (!m.reflectors.empty()) {
+        shown.nominal->Points(m.q, Eigen::VectorXd::Zero(shown.nominal->num_parameters()),
+                              &predicted);
+        residual_mm = 1e3 * (predicted.segment<3>(3 * m.reflectors.back()) - m.p_T.back()).norm();
+      }
+      shown.frames->AimAt(read_sites);
+      shown.frames->SetStatus(
+          PoseStatus(shown.what, ++shown_index, static_cast<int>(which.size()), residual_mm));
+      shown.frames->Still();
     }
     if (m.reflectors.empty()) continue;
     m.tau_Nm = load.Torques(frame.chain, frame.g, payload, m.q);
@@ -184,6 +210,7 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
         "deflection with the load)");
   }
   c.validation_payload = ReadPayload(r.Required("validation_payload"));
+  if (auto render = r.Optional("render")) c.render = ParseRenderSettings(*render);
   return std::make_unique<CalibrateComplianceStep>(std::move(c));
 }
 
@@ -295,16 +322,29 @@ void CalibrateComplianceStep::Run(const std::string& name, RunContext& context) 
                              "robot_dynamics on a model with elastic joints)");
   }
   const std::vector<sim::BodyInertia>& links = injected->links;
+  // Frames: the poses under every payload, then the validation poses. The
+  // residual shown is the reading against the rigid nominal model at the
+  // declared station.
+  MeasurementFrames frames(
+      context, c.render, sensor.X_WS_declared.translation(),
+      static_cast<int>(c.payloads.size() * chosen.selected.size() + validation.size()));
+  const GeometricModel shown_nominal(description.chain, cell.reflectors_F(), {}, X_TB_declared);
+  auto payload_name = [](const char* what, const sim::Payload& p) {
+    return std::string(what) + " (" + Fmt("%.2f", p.mass_kg) + " kg payload)";
+  };
   Measured measured;
   for (size_t p = 0; p < c.payloads.size(); ++p) {
+    const SetFrames shown{&frames, payload_name("pose", c.payloads[p]), &shown_nominal};
     MeasureUnder(world, robot, links, tracker, sites, candidates, chosen.selected, c.payloads[p],
-                 static_cast<int>(p), load, nominal_frame, &measured);
+                 static_cast<int>(p), load, nominal_frame, shown, &measured);
   }
   Measured held_out;
   std::vector<int> all(validation.size());
   for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
   MeasureUnder(world, robot, links, tracker, sites, validation, all, c.validation_payload, 0, load,
-               nominal_frame, &held_out);
+               nominal_frame,
+               {&frames, payload_name("validation pose", c.validation_payload), &shown_nominal},
+               &held_out);
   sim::MountPayload(world, robot, links, injected->payload);
   context.report_progress(0.6);
 

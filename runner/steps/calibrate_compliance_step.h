@@ -8,9 +8,12 @@
 // fitted first would absorb part of it), and scored on fresh poses under a
 // payload not used in identification against the geometric-only model.
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "runner/scenario/scenario.h"
+#include "runner/steps/render_settings_parse.h"
 #include "runner/steps/step.h"
 #include "sim/mujoco_inertia.h"
 
@@ -29,12 +32,18 @@ struct CalibrateComplianceConfig {
   std::vector<sim::Payload> payloads;
   /// The load of the validation poses, never used in identification.
   sim::Payload validation_payload;
+  /// Stills of the measurement poses (the step poses the robot without
+  /// stepping the physics): `frames` of them spread over every pose.
+  std::optional<RenderSettings> render;
 };
 
 class CalibrateComplianceStep : public Step {
  public:
   explicit CalibrateComplianceStep(CalibrateComplianceConfig config) : config_(std::move(config)) {}
   void Run(const std::string& name, RunContext& context) const override;
+  void CheckModel(const mjModel& model) const override {
+    if (config_.render) CheckRenderCamera(*config_.render, model);
+  }
 
  private:
   CalibrateComplianceConfig config_;

@@ -15,6 +15,7 @@
 #include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
 #include "runner/steps/calibration/candidate_poses.h"
+#include "runner/steps/calibration/measurement_frames.h"
 #include "runner/steps/calibration/model_export.h"
 #include "runner/world/laser_tracker_sensor.h"
 
@@ -37,12 +38,23 @@ struct MeasuredSet {
   int missed = 0;  // readings the tracker could not take
 };
 
+// What a rendered run shows of a measured set: its name and the nominal
+// model's prediction of each reading (residual on the frame).
+struct SetFrames {
+  MeasurementFrames* frames;
+  std::string what;
+  const GeometricModel* nominal;
+};
+
 MeasuredSet Measure(sim::World& world, const sim::RobotBinding& robot, sim::LaserTracker& tracker,
                     const std::vector<int>& sites, const std::vector<CandidatePose>& poses,
-                    const std::vector<int>& which) {
+                    const std::vector<int>& which, const SetFrames& shown) {
   MeasuredSet out;
   const sim::LaserTrackerOptions& spec = tracker.options();
   const Eigen::VectorXd rest = Eigen::VectorXd::Zero(robot.num_joints());
+  MeasurementFrames& frames = *shown.frames;
+  Eigen::VectorXd predicted;
+  int shown_index = 0;
   for (int index : which) {
     const CandidatePose& pose = poses[static_cast<size_t>(index)];
     world.SetJointState(robot, pose.q, rest);
@@ -50,6 +62,7 @@ MeasuredSet Measure(sim::World& world, const sim::RobotBinding& robot, sim::Lase
     m.q = world.JointPositions(robot);  // the encoders
     // Only the reflectors the plan expects to see are shot at; a planned
     // reading the tracker cannot take is a gap, counted.
+    std::vector<int> read_sites;
     for (int k : pose.visible_reflectors) {
       const sim::TrackerReading reading = tracker.Measure(world, sites[static_cast<size_t>(k)]);
       if (!reading.ok()) {
@@ -61,6 +74,19 @@ MeasuredSet Measure(sim::World& world, const sim::RobotBinding& robot, sim::Lase
       // The covariance the estimator assumes: the tracker's specification at
       // the measured point.
       m.covariance_T.push_back(sim::CartesianCovariance(spec, m.p_T.back()));
+      read_sites.push_back(sites[static_cast<size_t>(k)]);
+    }
+    if (frames.on()) {
+      double residual_mm = -1.0;
+      if (!m.reflectors.empty()) {
+        shown.nominal->Points(m.q, Eigen::VectorXd::Zero(shown.nominal->num_parameters()),
+                              &predicted);
+        residual_mm = 1e3 * (predicted.segment<3>(3 * m.reflectors.back()) - m.p_T.back()).norm();
+      }
+      frames.AimAt(read_sites);
+      frames.SetStatus(
+          PoseStatus(shown.what, ++shown_index, static_cast<int>(which.size()), residual_mm));
+      frames.Still();
     }
     if (!m.reflectors.empty()) out.poses.push_back(std::move(m));
   }
@@ -301,6 +327,7 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
       c.seed_table.push_back(entry);
     }
   }
+  if (auto render = r.Optional("render")) c.render = ParseRenderSettings(*render);
   return std::make_unique<CalibrateGeometryStep>(std::move(c));
 }
 
@@ -433,9 +460,16 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   options.huber_threshold_sigma = c.huber_threshold_sigma;
   std::vector<Estimate> estimates;
   std::vector<MeasuredSet> measured;
+  // Frames: every design's poses, then the validation poses. The residual
+  // shown is the reading against the nominal model at the declared station.
+  MeasurementFrames frames(
+      context, c.render, sensor.X_WS_declared.translation(),
+      static_cast<int>(designs.size()) * c.poses + static_cast<int>(validation.size()));
+  const GeometricModel shown_nominal(description.chain, cell.reflectors_F(), {}, X_TB_declared);
   for (size_t i = 0; i < designs.size(); ++i) {
     const calib::PoseSelection chosen = select(designs[i]);
-    measured.push_back(Measure(world, robot, tracker, sites, candidates, chosen.selected));
+    const SetFrames shown{&frames, std::string(DesignName(designs[i])) + " pose", &shown_nominal};
+    measured.push_back(Measure(world, robot, tracker, sites, candidates, chosen.selected, shown));
     estimates.push_back(
         IdentifyFrom(prior, measured.back().poses, options,
                      std::string("identification (") + DesignName(designs[i]) + " poses)"));
@@ -460,7 +494,8 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
 
   // Validation readings on fresh poses.
   const MeasuredSet validation_set =
-      Measure(world, robot, tracker, sites, validation, All(static_cast<int>(validation.size())));
+      Measure(world, robot, tracker, sites, validation, All(static_cast<int>(validation.size())),
+              {&frames, "validation pose", &shown_nominal});
   const ErrorStats e_before = Errors(before, validation_set.poses);
   const ErrorStats e_after = Errors(after, validation_set.poses);
   // What each design's covariance predicts at the validation poses: the

@@ -5,9 +5,12 @@
 // identification of the irreducible model with Ceres, validation on fresh
 // poses, and scoring of every parameter against the injected truth.
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "runner/scenario/scenario.h"
+#include "runner/steps/render_settings_parse.h"
 #include "runner/steps/step.h"
 
 namespace testbed::runner {
@@ -32,12 +35,18 @@ struct CalibrateGeometryConfig {
   /// Rows of seed 001's result table: table entries (q<j> = joint offset,
   /// a<j>, d<j>) shown as "recovered vs actual".
   std::vector<std::string> seed_table;
+  /// Stills of the measurement poses (the step poses the robot without
+  /// stepping the physics): `frames` of them spread over every pose.
+  std::optional<RenderSettings> render;
 };
 
 class CalibrateGeometryStep : public Step {
  public:
   explicit CalibrateGeometryStep(CalibrateGeometryConfig config) : config_(std::move(config)) {}
   void Run(const std::string& name, RunContext& context) const override;
+  void CheckModel(const mjModel& model) const override {
+    if (config_.render) CheckRenderCamera(*config_.render, model);
+  }
 
  private:
   CalibrateGeometryConfig config_;

@@ -17,7 +17,9 @@
 #include "runner/score/workspace_scores.h"
 #include "runner/steps/calibration/circle_point_series.h"
 #include "runner/steps/calibration/model_export.h"
+#include "runner/steps/calibration/measurement_frames.h"
 #include "runner/steps/calibration/pose_tour.h"
+#include "runner/steps/render_settings_parse.h"
 #include "runner/world/laser_tracker_sensor.h"
 #include "sim/actual_geometry.h"
 #include "sim/laser_tracker.h"
@@ -52,6 +54,31 @@ struct CirclePointConfig {
   std::optional<PoseSetSpec> identification;  // extra poses for identify_eccentricity
   // Where the sites were named, for CheckModel.
   std::optional<YamlValue> target_key, nests_key;
+  std::optional<RenderSettings> render;  // frames at its fps while the robot moves
+};
+
+// The nominal target offset in the flange frame (the circle point model
+// identifies the true one).
+const Eigen::Vector3d kTargetNominalF(0.1, 0.0, 0.03);
+
+// What a rendered run shows: the tracker's beam while the robot settles for
+// a reading, and the reading's number and residual against the nominal
+// model (once the base nests have registered it in the tracker frame).
+struct ReadingFrames {
+  MeasurementFrames* frames;
+  std::optional<models::KinematicChain> nominal_M;
+
+  void Show(const std::string& what, int index, int total, const Eigen::VectorXd& q,
+            const sim::TrackerReading* reading) const {
+    if (!frames->on()) return;
+    double residual_mm = -1.0;
+    if (reading != nullptr && reading->ok() && nominal_M) {
+      residual_mm = 1e3 * (calib::ModelPoints(*nominal_M, {q}, kTargetNominalF).front() -
+                           reading->Cartesian())
+                              .norm();
+    }
+    frames->SetStatus(PoseStatus(what, index, total, residual_mm));
+  }
 };
 
 // Seed 002 Table 3: "Avg. 2–6" and "σ 2–6" (mm, deg), rows as Table3Rows gives them for the KR5.
@@ -122,18 +149,23 @@ class CirclePointStep : public Step {
  private:
   // Moves the servo's reference to `q` in a quintic at `fraction` of the
   // robot's speed limits, then holds it for settle_s.
-  void MoveTo(RunContext& context, const Eigen::VectorXd& q, double fraction) const;
+  // With `frames` on and `beam_sites` given, the tracker's beam follows
+  // those sites while the robot settles (a reading is taken at the end).
+  void MoveTo(RunContext& context, const Eigen::VectorXd& q, double fraction,
+              MeasurementFrames* frames = nullptr, const std::vector<int>& beam_sites = {}) const;
   // Runs `sweeps` (`runs` times each), reporting progress from
   // `progress_from` to `progress_to`.
   Readings Measure(RunContext& context, const std::vector<SweepSpec>& sweeps, int runs,
-                   int target_site, double progress_from, double progress_to) const;
+                   int target_site, double progress_from, double progress_to,
+                   const ReadingFrames& shown) const;
   // Draws and orders the poses of `spec` (stream steps.<name>.<stream>).
   PoseTour PlanTour(RunContext& context, const std::string& name, const PoseSetSpec& spec,
                     const std::string& stream, const std::string& what) const;
   // Visits the tour's poses and reads the target at each; the target's true
   // world positions go to `true_W` (scoring only).
   PoseReadings MeasurePoses(RunContext& context, const PoseTour& tour, double fraction,
-                            int target_site, std::vector<Eigen::Vector3d>* true_W) const;
+                            int target_site, std::vector<Eigen::Vector3d>* true_W,
+                            const ReadingFrames& shown, const std::string& what) const;
   CirclePointConfig c_;
 };
 
@@ -292,12 +324,14 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
   c.seed_test = static_cast<int>(r.Integer("seed_test", 0, Range::Between(0, 6)));
   c.workspace = ReadPoseSetSpec(r, "workspace_validation");
   c.identification = ReadPoseSetSpec(r, "identification_poses");
+  if (auto render = r.Optional("render")) c.render = ParseRenderSettings(*render);
   return std::make_unique<CirclePointStep>(std::move(c));
 }
 
 }  // namespace
 
-void CirclePointStep::MoveTo(RunContext& context, const Eigen::VectorXd& q, double fraction) const {
+void CirclePointStep::MoveTo(RunContext& context, const Eigen::VectorXd& q, double fraction,
+                             MeasurementFrames* frames, const std::vector<int>& beam_sites) const {
   sim::World& world = context.world();
   RobotServo& servo = context.Servo(c_.robot);
   const models::RobotDescription& d = context.scenario().Robot(c_.robot);
@@ -308,9 +342,13 @@ void CirclePointStep::MoveTo(RunContext& context, const Eigen::VectorXd& q, doub
   }
   const control::QuinticWaypointTrajectory trajectory({q0, q}, {duration});
   const long steps = std::lround((duration + c_.settle_s) / world.timestep_s());
+  const long settle_from = std::lround(duration / world.timestep_s());
+  const bool beam = frames != nullptr && frames->on() && !beam_sites.empty();
+  if (frames != nullptr) frames->HideBeams();
   const double t0 = world.time_s();
   for (long k = 0; k < steps; ++k) {
     trajectory.Sample(world.time_s() - t0, &servo.reference());
+    if (beam && k >= settle_from) frames->AimAt(beam_sites);
     context.StepPhysics(true);
   }
   servo.reference().q = q;
@@ -333,7 +371,7 @@ Eigen::Vector3d Noisy(const sim::LaserTrackerOptions& noise, const Eigen::Vector
 
 Readings CirclePointStep::Measure(RunContext& context, const std::vector<SweepSpec>& sweeps,
                                   int runs, int target_site, double progress_from,
-                                  double progress_to) const {
+                                  double progress_to, const ReadingFrames& shown) const {
   sim::World& world = context.world();
   const sim::RobotBinding& robot = world.Robot(c_.robot);
   const models::RobotDescription& d = context.scenario().Robot(c_.robot);
@@ -351,10 +389,16 @@ Readings CirclePointStep::Measure(RunContext& context, const std::vector<SweepSp
       for (int k = 0; k < sw.points; ++k) {
         // Seed Table 2: angle step = range / points, starting at the start angle.
         target_q[sw.joint] = sw.start_rad + (sw.end_rad - sw.start_rad) * k / sw.points;
-        MoveTo(context, target_q, k == 0 ? c_.transfer_speed_fraction : c_.speed_fraction);
+        MoveTo(context, target_q, k == 0 ? c_.transfer_speed_fraction : c_.speed_fraction,
+               shown.frames, {target_site});
         world.Forward();
         ++out.total;
         const sim::TrackerReading reading = tracker.Measure(world, target_site);
+        if (shown.frames->on()) {
+          world.ReadJointState(robot, &q, &dq);
+          shown.Show("joint " + std::to_string(sw.joint + 1) + " sweep, reading", k + 1, sw.points,
+                     q, &reading);
+        }
         if (!reading.ok()) {
           ++out.lost_per_joint[static_cast<size_t>(sw.joint)];
           continue;
@@ -368,7 +412,7 @@ Readings CirclePointStep::Measure(RunContext& context, const std::vector<SweepSp
     }
     out.sweeps.push_back(std::move(sweep));
     out.true_W.push_back(std::move(true_W));
-    MoveTo(context, d.q_home_rad, c_.transfer_speed_fraction);
+    MoveTo(context, d.q_home_rad, c_.transfer_speed_fraction, shown.frames);
     context.report_progress(progress_from + (progress_to - progress_from) *
                                                 static_cast<double>(out.sweeps.size()) /
                                                 static_cast<double>(sweeps.size()));
@@ -386,6 +430,7 @@ void CirclePointStep::CheckModel(const mjModel& model) const {
     if (mj_name2id(&model, mjOBJ_SITE, site.c_str()) < 0 && c_.nests_key)
       c_.nests_key->Fail("the model has no base nest site '" + site + "'");
   }
+  if (c_.render) CheckRenderCamera(*c_.render, model);
 }
 
 PoseTour CirclePointStep::PlanTour(RunContext& context, const std::string& name,
@@ -414,7 +459,9 @@ PoseTour CirclePointStep::PlanTour(RunContext& context, const std::string& name,
 
 PoseReadings CirclePointStep::MeasurePoses(RunContext& context, const PoseTour& tour,
                                            double fraction, int target_site,
-                                           std::vector<Eigen::Vector3d>* true_W) const {
+                                           std::vector<Eigen::Vector3d>* true_W,
+                                           const ReadingFrames& shown,
+                                           const std::string& what) const {
   sim::World& world = context.world();
   const sim::RobotBinding& robot = world.Robot(c_.robot);
   const models::RobotDescription& d = context.scenario().Robot(c_.robot);
@@ -422,18 +469,23 @@ PoseReadings CirclePointStep::MeasurePoses(RunContext& context, const PoseTour& 
   Eigen::VectorXd q(robot.num_joints()), dq(robot.num_joints());
   PoseReadings out;
   for (size_t k = 0; k < tour.poses.size(); ++k) {
-    if (tour.via_home[k]) MoveTo(context, d.q_home_rad, fraction);
-    MoveTo(context, tour.poses[k], fraction);
+    if (tour.via_home[k]) MoveTo(context, d.q_home_rad, fraction, shown.frames);
+    MoveTo(context, tour.poses[k], fraction, shown.frames, {target_site});
     world.Forward();
     ++out.requested;
     const sim::TrackerReading reading = tracker.Measure(world, target_site);
+    if (shown.frames->on()) {
+      world.ReadJointState(robot, &q, &dq);
+      shown.Show(what + " pose", static_cast<int>(k) + 1, static_cast<int>(tour.poses.size()), q,
+                 &reading);
+    }
     if (!reading.ok()) continue;
     world.ReadJointState(robot, &q, &dq);
     out.q.push_back(q);
     out.p_M.push_back(reading.Cartesian());
     true_W->push_back(Eigen::Map<const Eigen::Vector3d>(world.data()->site_xpos + 3 * target_site));
   }
-  MoveTo(context, d.q_home_rad, c_.transfer_speed_fraction);
+  MoveTo(context, d.q_home_rad, c_.transfer_speed_fraction, shown.frames);
   return out;
 }
 
@@ -454,8 +506,19 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   const int blocked0 = tracker.blocked_count(), outside0 = tracker.outside_acceptance_count(),
             range0 = tracker.out_of_range_count();
 
-  // 1. Base frame: the target seated in each base nest, averaged readings.
-  MoveTo(context, d.q_home_rad, c_.transfer_speed_fraction);
+  // Frames at the render fps while the robot moves through the protocol.
+  MeasurementFrames frames(context, c_.render, sensor.X_WS_declared.translation(), 0);
+  ReadingFrames shown{&frames, std::nullopt};
+
+  // 1. Base frame: the target seated in each base nest, averaged readings
+  // (the beam shown on every nest while the robot settles at home).
+  std::vector<int> nest_ids;
+  for (const std::string& site_name : c_.nest_sites) {
+    const int id = mj_name2id(world.model(), mjOBJ_SITE, site_name.c_str());
+    if (id >= 0) nest_ids.push_back(id);  // a missing one is reported below
+  }
+  MoveTo(context, d.q_home_rad, c_.transfer_speed_fraction, &frames, nest_ids);
+  frames.HideBeams();
   std::vector<Eigen::Vector3d> nests_M, nests_true_W;
   for (const std::string& site_name : c_.nest_sites) {
     const int site = mj_name2id(world.model(), mjOBJ_SITE, site_name.c_str());
@@ -478,6 +541,10 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
     nests_true_W.push_back(Eigen::Map<const Eigen::Vector3d>(world.data()->site_xpos + 3 * site));
   }
   const Eigen::Isometry3d X_MB = calib::FitFrameFromPoints(c_.nest_nominal_B, nests_M);
+  if (frames.on()) {
+    shown.nominal_M = d.chain;
+    shown.nominal_M->set_base(X_MB);
+  }
 
   // 2. The protocol: each joint alone, the others held.
   CirclePointArtifact art;
@@ -487,12 +554,13 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   const double share = static_cast<double>(c_.sweeps.size() * static_cast<size_t>(c_.runs)) /
                        static_cast<double>(c_.sweeps.size() * static_cast<size_t>(c_.runs) +
                                            c_.validation_sweeps.size());
-  Readings readings = Measure(context, c_.sweeps, c_.runs, target, 0.0, share);
+  Readings readings = Measure(context, c_.sweeps, c_.runs, target, 0.0, share, shown);
   art.sweeps = readings.sweeps;
   const int total = readings.total, lost = readings.lost();
   const std::vector<int>& lost_per_joint = readings.lost_per_joint;
   if (!c_.validation_sweeps.empty()) {
-    const Readings validation = Measure(context, c_.validation_sweeps, 1, target, share, 1.0);
+    const Readings validation =
+        Measure(context, c_.validation_sweeps, 1, target, share, 1.0, shown);
     for (const calib::JointSweep& s : validation.sweeps) {
       art.validation_q.insert(art.validation_q.end(), s.q.begin(), s.q.end());
       art.validation_p_M.insert(art.validation_p_M.end(), s.p_M.begin(), s.p_M.end());
@@ -511,7 +579,8 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
                          const std::string& stream, std::vector<Eigen::Vector3d>* true_W) {
     if (!spec) return PoseReadings{};
     const PoseTour tour = PlanTour(context, name, *spec, stream, key);
-    PoseReadings set = MeasurePoses(context, tour, spec->speed_fraction, target, true_W);
+    PoseReadings set =
+        MeasurePoses(context, tour, spec->speed_fraction, target, true_W, shown, stream);
     const int needed = std::max(10, set.requested / 2);
     if (static_cast<int>(set.p_M.size()) < needed) {
       throw std::runtime_error("step '" + name + "': " + key + ": the tracker '" + c_.tracker +
@@ -553,7 +622,7 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   // Table 4: nominal model (nominal target offset) vs circle-point model.
   models::KinematicChain nominal = d.chain;
   nominal.set_base(X_MB);
-  const Eigen::Vector3d target_nominal_F = Eigen::Vector3d(0.1, 0.0, 0.03);
+  const Eigen::Vector3d& target_nominal_F = kTargetNominalF;
   art.nominal_reflector_F = target_nominal_F;
   const std::vector<Eigen::Vector3d> nominal_M =
       calib::ModelPoints(nominal, all_q, target_nominal_F);

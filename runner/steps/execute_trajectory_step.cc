@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -221,7 +222,8 @@ void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& contex
                          Eigen::VectorXd::Zero(n)};
     reference.Sample(0.0, &servo.reference());
     if (render && context.recorder() && step.render) {
-      context.overlay() = overlay;
+      context.overlay().polylines = overlay.polylines;
+      context.overlay().markers = overlay.markers;
       context.recorder()->Begin(world, *step.render);
     }
     Eigen::VectorXd q(n), dq(n);
@@ -241,6 +243,12 @@ void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& contex
         const double clearance = true_clearance();
         score.clearance_min = std::min(score.clearance_min, clearance);
         if (series.enabled() && !record) score.ee_trace.push_back(ee);
+        if (record && context.capturing()) {
+          char status[96];
+          std::snprintf(status, sizeof(status), "joint error %.4f rad\nflange error %.2f mm",
+                        (q_ref - q).cwiseAbs().maxCoeff(), 1e3 * ee);
+          context.SetStatusText(status);
+        }
         if (series.enabled() && record) {
           const size_t tick = static_cast<size_t>(score.samples);
           extra = {
@@ -271,7 +279,8 @@ void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& contex
     }
     if (render && context.recorder() && step.render) {
       context.recorder()->End();
-      context.overlay() = {};
+      context.overlay().polylines.clear();
+      context.overlay().markers.clear();
     }
     score.clearance_min = std::min(score.clearance_min, true_clearance());
     score.goal_error = (world.FlangePose(robot).translation() - motion.goal_target_m).norm();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include <random>
@@ -272,6 +273,12 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
         tr.e_rot.push_back(RotationVector(X_PH.linear() * X_PH_ref.linear().transpose()));
         tr.e_pos0.push_back(X_PH.translation() - X_PH0.translation());
         tr.e_rot0.push_back(RotationVector(X_PH.linear() * X_PH0.linear().transpose()));
+        if (context.capturing()) {
+          char status[112];
+          std::snprintf(status, sizeof(status), "position error %.2f mm\n%s",
+                        1e3 * tr.e_pos.back().norm(), control::ModeName(controller.mode()));
+          context.SetStatusText(status);
+        }
         tr.p_target.push_back((X_WH * X_PH_ref.inverse()).translation());
         tr.p_actual.push_back(X_WP.translation());
         mjtNum vel[6];

@@ -145,6 +145,12 @@ void TrackJointTrajectoryStep::Run(const std::string& step_name, RunContext& con
       ee_max = std::max(ee_max, ee);
       AppendJointTracking(series, world.time_s() - t0, q_ref, q, ee, {}, &row);
       ++samples;
+      if (context.capturing()) {
+        char status[96];
+        std::snprintf(status, sizeof(status), "joint error %.4f rad\nflange error %.2f mm",
+                      (q_ref - q).cwiseAbs().maxCoeff(), 1e3 * ee);
+        context.SetStatusText(status);
+      }
     }
     context.StepPhysics(control_tick);
     if ((k & 255) == 0)

@@ -100,6 +100,16 @@ steps:
     # fitted. The workspace_* metrics score each model there, against the
     # readings (pair distances) and against the true target positions.
     workspace_validation: {poses: 300, ranges: swept}
+    # The first 30 s of the protocol in real time: the base nests read at
+    # home, then joint 1's sweep, the tracker's beam on the target while it
+    # settles for each reading.
+    render:
+      camera: {lookat_m: [1.0, 0.6, 0.45], distance_m: 3.4, azimuth_deg: 120, elevation_deg: -20}
+      width_px: 480
+      height_px: 360
+      fps: 4
+      frames: 120
+      quality: fast
   - name: eccentricity
     type: identify_eccentricity
     from: circle_point

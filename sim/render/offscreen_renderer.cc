@@ -6,6 +6,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <variant>
 
 #include "sim/mujoco_handles.h"
@@ -71,6 +72,10 @@ bool OffscreenRenderer::Options::IsValid(std::string* why) const {
     return fail("multisamples must be -1 (model default) or in [0, 16], got " +
                 std::to_string(multisamples));
   }
+  if (font_scale < mjFONTSCALE_50 || font_scale > mjFONTSCALE_300 || font_scale % 50 != 0) {
+    return fail("font_scale must be one of 50, 100, 150, 200, 250, 300 (percent), got " +
+                std::to_string(font_scale));
+  }
   return true;
 }
 
@@ -108,7 +113,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const Options& option
       adjusted->vis.global.offheight = std::max(options_.height, vis.global.offheight);
       if (options_.multisamples >= 0) adjusted->vis.quality.offsamples = options_.multisamples;
     }
-    mjr_makeContext(adjusted ? adjusted.get() : model_, &context_, mjFONTSCALE_100);
+    mjr_makeContext(adjusted ? adjusted.get() : model_, &context_, options_.font_scale);
 
     mjr_setBuffer(mjFB_OFFSCREEN, &context_);
     // mjr_setBuffer silently falls back to the window buffer if there is no FBO.
@@ -188,6 +193,17 @@ void OffscreenRenderer::AppendOverlay(const Overlay& overlay) {
   }
 }
 
+void OffscreenRenderer::DrawText(const TextOverlay& text) {
+  const std::pair<const std::string*, int> corners[] = {{&text.top_left, mjGRID_TOPLEFT},
+                                                        {&text.top_right, mjGRID_TOPRIGHT},
+                                                        {&text.bottom_left, mjGRID_BOTTOMLEFT},
+                                                        {&text.bottom_right, mjGRID_BOTTOMRIGHT}};
+  for (const auto& [lines, grid] : corners) {
+    if (!lines->empty())
+      mjr_overlay(mjFONT_NORMAL, grid, viewport_, lines->c_str(), nullptr, &context_);
+  }
+}
+
 void OffscreenRenderer::Render(const mjData* data, const CameraSpec& camera, const Overlay& overlay,
                                Image* out) {
   if (data == nullptr) throw std::invalid_argument("OffscreenRenderer::Render: data is null");
@@ -228,6 +244,7 @@ void OffscreenRenderer::Render(const mjData* data, const CameraSpec& camera, con
 
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   mjr_render(viewport_, &scene_, &context_);
+  DrawText(overlay.text);
   mjr_readPixels(bottom_up_.data(), nullptr, viewport_, &context_);
   if (const int error = mjr_getError(); error != 0) {
     char code[16];

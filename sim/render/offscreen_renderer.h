@@ -45,6 +45,10 @@ class OffscreenRenderer {
     bool shadows = true;
     /// Mirror passes of reflective materials (mjRND_REFLECTION): the floor.
     bool reflections = true;
+    /// Scale of the overlay text font in percent, one of MuJoCo's
+    /// mjtFontScale values (50, 100, 150, 200, 250, 300); the font's
+    /// textures are built once, with the render context.
+    int font_scale = mjFONTSCALE_100;
 
     /// Largest accepted width or height, pixels: a sanity bound (llvmpipe
     /// allows 16384, but 8192 x 8192 with 4x multisampling already needs ~2 GB).
@@ -76,6 +80,9 @@ class OffscreenRenderer {
   /// be current, i.e. after mj_forward or mj_step) seen from `camera`, with
   /// `overlay` on top, into `out` (resized to width x height, rows top-down).
   ///
+  /// `overlay.text` is drawn last, over the rendered scene, in the renderer's
+  /// font (Options::font_scale).
+  ///
   /// `data` is only read. (mjv_updateScene takes a non-const mjData; in
   /// MuJoCo 2.2 its only write is the scene-full warning counter, and a full
   /// scene makes this call throw anyway.)
@@ -93,6 +100,7 @@ class OffscreenRenderer {
  private:
   void SetCamera(const CameraSpec& camera);
   void AppendOverlay(const Overlay& overlay);
+  void DrawText(const TextOverlay& text);
 
   const mjModel* model_;
   Options options_;

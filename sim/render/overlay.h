@@ -1,8 +1,10 @@
 #pragma once
-// Decorations drawn on top of the simulated scene: beams, paths, markers.
+// Decorations drawn on top of the simulated scene: beams, paths, markers,
+// and text in the frame's corners.
 
 #include <array>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace testbed::sim {
@@ -33,6 +35,20 @@ struct Marker {
   std::array<float, 4> rgba{1.0f, 1.0f, 0.0f, 1.0f};  ///< colour, each in [0, 1]
 };
 
+/// Text drawn over the finished frame with MuJoCo's own font (mjr_overlay):
+/// one block per corner, lines separated by '\n', on MuJoCo's translucent
+/// backing. An empty string draws nothing in that corner.
+struct TextOverlay {
+  std::string top_left;
+  std::string top_right;
+  std::string bottom_left;
+  std::string bottom_right;
+
+  bool empty() const {
+    return top_left.empty() && top_right.empty() && bottom_left.empty() && bottom_right.empty();
+  }
+};
+
 /// Everything a caller can add to a frame. Overlay geoms are appended to the
 /// MuJoCo scene after the model's own geoms, so they are depth-tested against
 /// the scene (hidden behind walls) like any other geometry. The renderer's
@@ -46,6 +62,8 @@ struct Overlay {
   /// rangefinder site along its +z axis, as long as the measured distance, so
   /// the mjData must hold current sensor values (after mj_forward/mj_step).
   bool show_rangefinder_rays = false;
+  /// Drawn in screen space after the scene, so never hidden by geometry.
+  TextOverlay text;
 
   /// Number of scene geoms this overlay adds (one per segment and marker).
   std::size_t GeomCount() const {

@@ -406,6 +406,55 @@ TEST_F(RenderTest, RangefinderRaysFollowTheFlag) {
   EXPECT_LE(box.max_y, ray_row + kOverlayBandPx);
 }
 
+TEST_F(RenderTest, TextOverlayChangesOnlyItsCorner) {
+  OffscreenRenderer renderer(model_, {});
+  const Image plain = RenderFront(renderer);
+  Overlay top_left;
+  top_left.text.top_left = "scenario\nstep  t = 1.234 s";
+  const Image with_text = RenderFront(renderer, top_left);
+  const DiffBox box = Diff(plain, with_text);
+  // Glyphs of two lines: hundreds of pixels, not a stray one...
+  ASSERT_GT(box.count, 200);
+  // ...all in the top-left corner (MuJoCo keeps a margin of a few pixels);
+  // the rest of the frame is untouched.
+  EXPECT_LT(box.min_x, 20);
+  EXPECT_LT(box.min_y, 20);
+  EXPECT_LT(box.max_x, 640 / 2);
+  EXPECT_LT(box.max_y, 480 / 4);
+
+  Overlay bottom_right;
+  bottom_right.text.bottom_right = "error 1.5 mm";
+  const DiffBox other = Diff(plain, RenderFront(renderer, bottom_right));
+  ASSERT_GT(other.count, 100);
+  EXPECT_GT(other.min_x, 640 / 2);
+  EXPECT_GT(other.min_y, 480 * 3 / 4);
+  EXPECT_GT(other.max_x, 640 - 20);
+  EXPECT_GT(other.max_y, 480 - 20);
+}
+
+TEST_F(RenderTest, FontScaleSetsTheTextSize) {
+  Overlay overlay;
+  overlay.text.top_left = "pose 12/50";
+  OffscreenRenderer::Options small;
+  small.font_scale = mjFONTSCALE_100;
+  OffscreenRenderer::Options large;
+  large.font_scale = mjFONTSCALE_200;
+  OffscreenRenderer small_renderer(model_, small);
+  OffscreenRenderer large_renderer(model_, large);
+  const DiffBox a = Diff(RenderFront(small_renderer), RenderFront(small_renderer, overlay));
+  const DiffBox b = Diff(RenderFront(large_renderer), RenderFront(large_renderer, overlay));
+  ASSERT_GT(a.count, 0);
+  // Twice the font: about twice as wide and as tall a block.
+  EXPECT_GT(b.max_x, 1.6 * a.max_x);
+  EXPECT_GT(b.max_y, 1.6 * a.max_y);
+
+  OffscreenRenderer::Options odd;
+  odd.font_scale = 120;
+  std::string why;
+  EXPECT_FALSE(odd.IsValid(&why));
+  EXPECT_TRUE(Contains(why, "font_scale"));
+}
+
 TEST_F(RenderTest, UnknownCameraNameThrowsWithNameAndChoices) {
   OffscreenRenderer renderer(model_, {});
   Image image;
