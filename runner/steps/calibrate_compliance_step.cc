@@ -330,11 +330,11 @@ void CalibrateComplianceStep::Run(const std::string& name, RunContext& context) 
       static_cast<int>(c.payloads.size() * chosen.selected.size() + validation.size()));
   const GeometricModel shown_nominal(description.chain, cell.reflectors_F(), {}, X_TB_declared);
   auto payload_name = [](const char* what, const sim::Payload& p) {
-    return std::string(what) + " (" + Fmt("%.2f", p.mass_kg) + " kg payload)";
+    return std::string(what) + Fmt("%.2f", p.mass_kg) + " kg payload: pose";
   };
   Measured measured;
   for (size_t p = 0; p < c.payloads.size(); ++p) {
-    const SetFrames shown{&frames, payload_name("pose", c.payloads[p]), &shown_nominal};
+    const SetFrames shown{&frames, payload_name("", c.payloads[p]), &shown_nominal};
     MeasureUnder(world, robot, links, tracker, sites, candidates, chosen.selected, c.payloads[p],
                  static_cast<int>(p), load, nominal_frame, shown, &measured);
   }
@@ -343,7 +343,7 @@ void CalibrateComplianceStep::Run(const std::string& name, RunContext& context) 
   for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
   MeasureUnder(world, robot, links, tracker, sites, validation, all, c.validation_payload, 0, load,
                nominal_frame,
-               {&frames, payload_name("validation pose", c.validation_payload), &shown_nominal},
+               {&frames, payload_name("validation, ", c.validation_payload), &shown_nominal},
                &held_out);
   sim::MountPayload(world, robot, links, injected->payload);
   context.report_progress(0.6);

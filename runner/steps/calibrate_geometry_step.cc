@@ -468,7 +468,8 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   const GeometricModel shown_nominal(description.chain, cell.reflectors_F(), {}, X_TB_declared);
   for (size_t i = 0; i < designs.size(); ++i) {
     const calib::PoseSelection chosen = select(designs[i]);
-    const SetFrames shown{&frames, std::string(DesignName(designs[i])) + " pose", &shown_nominal};
+    const SetFrames shown{&frames, std::string(DesignName(designs[i])) + " design: pose",
+                          &shown_nominal};
     measured.push_back(Measure(world, robot, tracker, sites, candidates, chosen.selected, shown));
     estimates.push_back(
         IdentifyFrom(prior, measured.back().poses, options,
@@ -495,7 +496,7 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   // Validation readings on fresh poses.
   const MeasuredSet validation_set =
       Measure(world, robot, tracker, sites, validation, All(static_cast<int>(validation.size())),
-              {&frames, "validation pose", &shown_nominal});
+              {&frames, "validation: pose", &shown_nominal});
   const ErrorStats e_before = Errors(before, validation_set.poses);
   const ErrorStats e_after = Errors(after, validation_set.poses);
   // What each design's covariance predicts at the validation poses: the

@@ -396,7 +396,7 @@ Readings CirclePointStep::Measure(RunContext& context, const std::vector<SweepSp
         const sim::TrackerReading reading = tracker.Measure(world, target_site);
         if (shown.frames->on()) {
           world.ReadJointState(robot, &q, &dq);
-          shown.Show("joint " + std::to_string(sw.joint + 1) + " sweep, reading", k + 1, sw.points,
+          shown.Show("joint " + std::to_string(sw.joint + 1) + " sweep: reading", k + 1, sw.points,
                      q, &reading);
         }
         if (!reading.ok()) {
@@ -476,7 +476,7 @@ PoseReadings CirclePointStep::MeasurePoses(RunContext& context, const PoseTour& 
     const sim::TrackerReading reading = tracker.Measure(world, target_site);
     if (shown.frames->on()) {
       world.ReadJointState(robot, &q, &dq);
-      shown.Show(what + " pose", static_cast<int>(k) + 1, static_cast<int>(tour.poses.size()), q,
+      shown.Show(what + ": pose", static_cast<int>(k) + 1, static_cast<int>(tour.poses.size()), q,
                  &reading);
     }
     if (!reading.ok()) continue;
@@ -517,6 +517,8 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
     const int id = mj_name2id(world.model(), mjOBJ_SITE, site_name.c_str());
     if (id >= 0) nest_ids.push_back(id);  // a missing one is reported below
   }
+  frames.SetStatus(PoseStatus("base nests:", static_cast<int>(nest_ids.size()),
+                              static_cast<int>(c_.nest_sites.size()), -1.0));
   MoveTo(context, d.q_home_rad, c_.transfer_speed_fraction, &frames, nest_ids);
   frames.HideBeams();
   std::vector<Eigen::Vector3d> nests_M, nests_true_W;

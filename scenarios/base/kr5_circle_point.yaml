@@ -104,7 +104,7 @@ steps:
     # home, then joint 1's sweep, the tracker's beam on the target while it
     # settles for each reading.
     render:
-      camera: {lookat_m: [1.0, 0.6, 0.45], distance_m: 3.4, azimuth_deg: 120, elevation_deg: -20}
+      camera: {lookat_m: [0.9, 0.5, 0.45], distance_m: 2.7, azimuth_deg: 120, elevation_deg: -20}
       width_px: 480
       height_px: 360
       fps: 4

@@ -49,7 +49,8 @@ class MeasurementFrames {
   bool on_ = false;
 };
 
-/// "pose 3/50, nominal residual 1.234 mm" (`residual_mm` < 0: no reading).
+/// "<what> 3/50" and a line "nominal residual 1.234 mm" (`residual_mm` < 0:
+/// no reading at the pose).
 std::string PoseStatus(const std::string& what, int index, int total, double residual_mm);
 
 }  // namespace testbed::runner
