@@ -1,5 +1,7 @@
 #include "runner/run/video_encoder.h"
 
+#include "runner/run/interrupt.h"
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -114,6 +116,7 @@ void EncodeVideo(const std::string& ffmpeg, const std::string& frames_dir, doubl
   fs::remove(log, ec);
   if (status != 0) {
     fs::remove(partial, ec);
+    ThrowIfInterrupted();  // Ctrl-C reached ffmpeg too: the run was stopped
     throw std::runtime_error("ffmpeg could not encode " + mp4_path + " (exit status " +
                              std::to_string(status) + "): " + Tail(output, 3));
   }
