@@ -3,6 +3,21 @@
 add_library(testbed_runner
   scenario/scenario_error.cc
   scenario/yaml_reader.cc
+  scenario/key_docs.cc
+  steps/docs/calibrate_compliance_docs.cc
+  steps/docs/calibrate_geometry_docs.cc
+  steps/docs/circle_point_calibration_docs.cc
+  steps/docs/execute_trajectory_docs.cc
+  steps/docs/follow_head_docs.cc
+  steps/docs/identify_eccentricity_docs.cc
+  steps/docs/plan_joint_path_docs.cc
+  steps/docs/render_docs.cc
+  steps/docs/summarize_metrics_docs.cc
+  steps/docs/track_joint_trajectory_docs.cc
+  world/docs/joint_eccentricity_docs.cc
+  world/docs/laser_tracker_docs.cc
+  world/docs/robot_dynamics_docs.cc
+  world/docs/robot_geometry_docs.cc
   scenario/scenario_loader.cc
   scenario/scenario_document.cc
   scenario/source_map.cc
@@ -47,6 +62,9 @@ add_library(testbed_runner
   report/report_page.cc
   report/html.cc
   report/run_index.cc
+  report/describe.cc
+  report/describe_cameras.cc
+  report/generated_docs.cc
   world/world_feature_types.cc
   world/truth.cc
   score/tracking_scores.cc

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -16,6 +18,9 @@
 #include <CLI/CLI.hpp>
 
 #include "runner/report/baseline_compare.h"
+#include "runner/report/describe.h"
+#include "runner/report/describe_cameras.h"
+#include "runner/report/generated_docs.h"
 #include "runner/report/junit.h"
 #include "runner/report/run_index.h"
 #include "runner/report/run_summary.h"
@@ -321,6 +326,66 @@ CLI::App* AddSubcommand(CLI::App& app, const char* name, const std::string& help
   return sub;
 }
 
+struct DescribeArgs {
+  std::vector<std::string> topic;  // [] | [TYPE] | [cameras, MODEL]
+  bool markdown = false;
+  std::string update_readme;
+  std::string check_readme;
+};
+
+// Writes a generated file only when its text changed, atomically.
+void WriteIfChanged(const testbed::runner::GeneratedFile& f) {
+  std::ifstream in(f.path, std::ios::binary);
+  std::ostringstream old;
+  if (in) old << in.rdbuf();
+  if (in && old.str() == f.text) return;
+  std::filesystem::create_directories(std::filesystem::path(f.path).parent_path());
+  const std::string tmp = f.path + ".tmp";
+  std::ofstream(tmp, std::ios::binary) << f.text;
+  std::filesystem::rename(tmp, f.path);
+  std::printf("wrote %s\n", f.path.c_str());
+}
+
+int Describe(const DescribeArgs& a) {
+  namespace r = testbed::runner;
+  try {
+    if (!a.update_readme.empty()) {
+      for (const r::GeneratedFile& f : r::GeneratedDocs(a.update_readme)) WriteIfChanged(f);
+      return kExitPassed;
+    }
+    if (!a.check_readme.empty()) {
+      const std::vector<std::string> stale = r::StaleGeneratedDocs(a.check_readme);
+      for (const std::string& path : stale) {
+        std::fprintf(stderr, "%s: out of date with the key tables; regenerate with: %s\n",
+                     path.c_str(), r::kRegenerateDocsCommand);
+      }
+      return stale.empty() ? kExitPassed : kExitMissed;
+    }
+    if (!a.topic.empty() && a.topic[0] == "cameras") {
+      if (a.topic.size() != 2) {
+        std::fprintf(stderr,
+                     "describe cameras: expected one MODEL (an MJCF path or a bundled "
+                     "model name such as scene or panda)\n");
+        return kExitBadInput;
+      }
+      std::fputs(r::DescribeCameras(a.topic[1], a.markdown).c_str(), stdout);
+      return kExitPassed;
+    }
+    if (a.topic.size() > 1) {
+      std::fprintf(stderr, "describe: expected at most one TYPE, got %zu arguments\n",
+                   a.topic.size());
+      return kExitBadInput;
+    }
+    const std::string text =
+        a.topic.empty() ? r::DescribeOverview(a.markdown) : r::DescribeType(a.topic[0], a.markdown);
+    std::fputs(text.c_str(), stdout);
+    return kExitPassed;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "describe: %s\n", e.what());
+    return kExitBadInput;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -428,6 +493,21 @@ int main(int argc, char** argv) {
       "YAML that validates and dumps to the same bytes again",
       kFiles, &dump_files, CLI::ExistingFile);
 
+  DescribeArgs describe_args;
+  CLI::App* describe = app.add_subcommand(
+      "describe",
+      "List the step, error and sensor types; with TYPE, its keys (type, unit, default, range, "
+      "meaning) and metrics; `describe cameras MODEL`, the cameras of an MJCF file or bundled "
+      "model");
+  describe->add_option("topic", describe_args.topic, "TYPE, or cameras MODEL");
+  describe->add_flag("--markdown", describe_args.markdown, "Print Markdown tables");
+  describe->add_option("--update-readme", describe_args.update_readme,
+                       "Rewrite the generated blocks of README FILE and docs/scenario_keys.md "
+                       "beside it");
+  describe->add_option("--check-readme", describe_args.check_readme,
+                       "Exit 1 if README FILE or docs/scenario_keys.md beside it differ from "
+                       "what --update-readme writes");
+
   // Overrides, the same on every subcommand.
   std::vector<std::string> overrides;
   for (CLI::App* sub : {run, validate, dump}) {
@@ -451,5 +531,6 @@ int main(int argc, char** argv) {
   if (*merge) return Merge(merge_dirs, merge_out);
   if (*compare) return Compare(compare_baseline, compare_run, compare_options, compare_junit);
   if (*dump) return Dump(dump_files, overrides);
+  if (*describe) return Describe(describe_args);
   return Validate(validate_files, overrides);
 }

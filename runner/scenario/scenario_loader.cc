@@ -103,7 +103,7 @@ void ParseWorld(YamlValue value, Scenario* scenario) {
 }
 
 StepSpec ParseStep(const YamlValue& value, const Scenario& scenario, std::set<std::string>* names) {
-  MapReader r(value);
+  MapReader r(value, &StepCommonKeys());
   StepSpec step;
   step.where = value.where();
   const YamlValue name = r.Required("name");
@@ -117,6 +117,7 @@ StepSpec ParseStep(const YamlValue& value, const Scenario& scenario, std::set<st
     for (const StepTypeInfo& t : StepTypes()) known += (known.empty() ? "" : ", ") + t.type;
     type.Fail("unknown step type '" + step.type + "' (expected one of: " + known + ")");
   }
+  r.UseKeys(&info->keys);
   step.step = info->parse(r, scenario);
   r.Finish();
   return step;
@@ -201,7 +202,7 @@ Expectation ParseExpectation(const YamlValue& key, const YamlValue& value,
   }
   if (!mc_only && !StepProducesMetric(info, name)) {
     std::string list;
-    for (const std::string& m : info.metrics) list += (list.empty() ? "" : ", ") + m;
+    for (const MetricDoc& m : info.metrics) list += (list.empty() ? "" : ", ") + m.name;
     key.Fail("step '" + step_name + "' (" + step->type + ") has no metric '" + name +
              "' (it has: " + list + ")");
   }

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace testbed::runner {
 namespace {
@@ -131,16 +132,63 @@ std::vector<YamlValue> YamlValue::AsSequence() const {
   if (!node_.IsSequence()) Fail("expected a sequence, got " + Describe());
   std::vector<YamlValue> items;
   for (size_t i = 0; i < node_.size(); ++i) {
-    items.push_back(Child(node_[i], ItemPath(key_path_, i)));
+    items.push_back(Child(node_[i], ItemPath(key_path_, i)).WithKeys(keys_, scope_ + "[]"));
   }
   return items;
 }
 
-MapReader::MapReader(const YamlValue& value) : self_(value) {
+YamlValue YamlValue::WithKeys(const KeyTable* keys, std::string scope) const {
+  YamlValue v = *this;
+  v.keys_ = keys;
+  v.scope_ = keys != nullptr ? std::move(scope) : std::string();
+  return v;
+}
+
+MapReader::MapReader(const YamlValue& value)
+    : self_(value), keys_(value.keys()), scope_(value.scope()) {
   if (!value.IsMap()) {
     value.Fail("expected a map of keys, got " +
                std::string(value.node().IsSequence() ? "a sequence" : "a scalar or nothing"));
   }
+}
+
+MapReader::MapReader(const YamlValue& value, const KeyTable* keys)
+    : MapReader(value.WithKeys(keys, "")) {}
+
+void MapReader::UseKeys(const KeyTable* keys) {
+  keys_ = keys;
+  scope_.clear();
+}
+
+const KeyDoc* MapReader::Documented(const std::string& key) const {
+  const std::string path = scope_.empty() ? key : scope_ + "." + key;
+  const KeyDoc* doc = keys_->Find(path);
+  if (doc == nullptr) {
+    throw std::logic_error("the parser of " + keys_->owner + " reads key '" + path +
+                           "', which its key table does not document");
+  }
+  return doc;
+}
+
+std::optional<YamlValue> MapReader::Lookup(const std::string& key, const std::string* default_text,
+                                           bool resolves) {
+  known_keys_.insert(key);
+  const KeyDoc* doc = keys_ != nullptr ? Documented(key) : nullptr;
+  // A fallback the document does not get (a sentinel outside the range, an
+  // empty string) may be documented as no default.
+  if (doc != nullptr && default_text != nullptr && doc->default_text.rfind('(', 0) != 0 &&
+      doc->default_text != *default_text && (resolves || !doc->default_text.empty())) {
+    throw std::logic_error("the key table of " + keys_->owner + " documents the default of '" +
+                           doc->name + "' as '" + doc->default_text +
+                           "', but its parser's default is '" + *default_text + "'");
+  }
+  const YAML::Node child = self_.node()[key];
+  if (!child) return std::nullopt;
+  const YamlValue value = self_.Child(child, ChildPath(self_.key_path(), key));
+  if (doc == nullptr) return value;
+  // A map with a table of its own is checked against that table's top.
+  if (doc->nested != nullptr) return value.WithKeys(doc->nested, "");
+  return value.WithKeys(keys_, scope_.empty() ? key : scope_ + "." + key);
 }
 
 bool MapReader::Has(const std::string& key) const { return bool(self_.node()[key]); }
@@ -152,10 +200,7 @@ YamlValue MapReader::Required(const std::string& key) {
 }
 
 std::optional<YamlValue> MapReader::Optional(const std::string& key) {
-  known_keys_.insert(key);
-  const YAML::Node child = self_.node()[key];
-  if (!child) return std::nullopt;
-  return self_.Child(child, ChildPath(self_.key_path(), key));
+  return Lookup(key, nullptr, false);
 }
 
 void MapReader::Resolve(const std::string& key, const std::string& text) {
@@ -164,29 +209,34 @@ void MapReader::Resolve(const std::string& key, const std::string& text) {
 }
 
 double MapReader::Number(const std::string& key, double fallback, const Range& range) {
-  const std::optional<YamlValue> v = Optional(key);
-  if (v) return v->AsNumber(range);
   // A sentinel default outside the accepted range ("unset") stays implicit.
-  if (std::isfinite(fallback) && range.Contains(fallback)) Resolve(key, ShortestDecimal(fallback));
+  const bool resolves = std::isfinite(fallback) && range.Contains(fallback);
+  const std::string text = ShortestDecimal(fallback);
+  const std::optional<YamlValue> v = Lookup(key, &text, resolves);
+  if (v) return v->AsNumber(range);
+  if (resolves) Resolve(key, text);
   return fallback;
 }
 
 std::int64_t MapReader::Integer(const std::string& key, std::int64_t fallback, const Range& range) {
-  const std::optional<YamlValue> v = Optional(key);
+  const bool resolves = range.Contains(static_cast<double>(fallback));
+  const std::string text = std::to_string(fallback);
+  const std::optional<YamlValue> v = Lookup(key, &text, resolves);
   if (v) return v->AsInteger(range);
-  if (range.Contains(static_cast<double>(fallback))) Resolve(key, std::to_string(fallback));
+  if (resolves) Resolve(key, text);
   return fallback;
 }
 
 bool MapReader::Bool(const std::string& key, bool fallback) {
-  const std::optional<YamlValue> v = Optional(key);
+  const std::string text = fallback ? "true" : "false";
+  const std::optional<YamlValue> v = Lookup(key, &text, true);
   if (v) return v->AsBool();
-  Resolve(key, fallback ? "true" : "false");
+  Resolve(key, text);
   return fallback;
 }
 
 std::string MapReader::String(const std::string& key, const std::string& fallback) {
-  const std::optional<YamlValue> v = Optional(key);
+  const std::optional<YamlValue> v = Lookup(key, &fallback, !fallback.empty());
   if (v) return v->AsString();
   if (!fallback.empty()) Resolve(key, fallback);
   return fallback;
@@ -194,7 +244,10 @@ std::string MapReader::String(const std::string& key, const std::string& fallbac
 
 Eigen::VectorXd MapReader::Vector(const std::string& key, const Eigen::VectorXd& fallback,
                                   const Range& range) {
-  const std::optional<YamlValue> v = Optional(key);
+  std::string text = "[";
+  for (const double x : fallback) text += (text.size() > 1 ? ", " : "") + ShortestDecimal(x);
+  text += "]";
+  const std::optional<YamlValue> v = Lookup(key, &text, true);
   if (v) return v->AsVector(static_cast<int>(fallback.size()), range);
   YAML::Node list(YAML::NodeType::Sequence);
   list.SetStyle(YAML::EmitterStyle::Flow);
@@ -205,7 +258,10 @@ Eigen::VectorXd MapReader::Vector(const std::string& key, const Eigen::VectorXd&
 }
 
 void MapReader::AcceptOnly(std::initializer_list<const char*> keys) {
-  for (const char* key : keys) known_keys_.insert(key);
+  for (const char* key : keys) {
+    if (keys_ != nullptr) Documented(key);
+    known_keys_.insert(key);
+  }
   Finish();
 }
 
@@ -213,8 +269,12 @@ void MapReader::Finish() const {
   for (const auto& entry : self_.node()) {
     const std::string key = entry.first.Scalar();
     if (known_keys_.count(key)) continue;
+    std::set<std::string> accepted = known_keys_;
+    if (keys_ != nullptr) {
+      for (const std::string& k : keys_->KeysUnder(scope_)) accepted.insert(k);
+    }
     std::string allowed;
-    for (const std::string& k : known_keys_) allowed += (allowed.empty() ? "" : ", ") + k;
+    for (const std::string& k : accepted) allowed += (allowed.empty() ? "" : ", ") + k;
     self_.Child(entry.first, ChildPath(self_.key_path(), key))
         .Fail("unknown key '" + key + "' (expected one of: " + allowed + ")");
   }

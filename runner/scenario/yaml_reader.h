@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
+#include "runner/scenario/key_docs.h"
 #include "runner/scenario/scenario_error.h"
 #include "runner/scenario/source_map.h"
 
@@ -40,10 +41,16 @@ class YamlValue {
 
   const YAML::Node& node() const { return node_; }
   const std::string& key_path() const { return key_path_; }
-  /// Another node of the same document.
+  /// Another node of the same document (not checked against a key table).
   YamlValue Child(YAML::Node node, std::string key_path) const {
     return YamlValue(std::move(node), std::move(key_path), sources_);
   }
+  /// This value with the key table a MapReader made from it checks against;
+  /// `scope` is its place in the table ("" for the table's top, "random" for
+  /// the map at key random, "links[]" for an item of the list at links).
+  YamlValue WithKeys(const KeyTable* keys, std::string scope) const;
+  const KeyTable* keys() const { return keys_; }
+  const std::string& scope() const { return scope_; }
   /// The file (or command-line option) this value came from.
   const Source& source() const { return sources_->SourceOf(key_path_); }
   SourceLocation where() const;
@@ -64,13 +71,26 @@ class YamlValue {
   YAML::Node node_;
   std::string key_path_;
   std::shared_ptr<const SourceMap> sources_;
+  const KeyTable* keys_ = nullptr;
+  std::string scope_;
 };
 
 /// Reads the keys of one map; Finish() rejects any key that was not read.
+///
+/// With a key table (from the value, see YamlValue::WithKeys, or UseKeys)
+/// every key asked for must be documented in it and every default must be
+/// the documented one; otherwise the parser and its documentation disagree,
+/// which is a programming error: std::logic_error naming the table's owner
+/// and the key. Values read from such a reader carry the table on, so the
+/// maps nested in them are checked too.
 class MapReader {
  public:
   /// Fails unless `value` is a map.
   explicit MapReader(const YamlValue& value);
+  MapReader(const YamlValue& value, const KeyTable* keys);
+
+  /// Checks the keys asked for from now on against `keys` (the top of it).
+  void UseKeys(const KeyTable* keys);
 
   const YamlValue& self() const { return self_; }
   bool Has(const std::string& key) const;
@@ -96,15 +116,25 @@ class MapReader {
   void AcceptOnly(std::initializer_list<const char*> keys);
 
   /// Fails on the first key that no Required/Optional/… call asked for,
-  /// listing the keys this map accepts.
+  /// listing the keys this map accepts (with a key table, the documented
+  /// ones too).
   void Finish() const;
 
  private:
   // Writes a default into the document (see Number).
   void Resolve(const std::string& key, const std::string& text);
+  // Optional() after checking `key` against the table; `default_text` is the
+  // parser's fallback as text (nullptr when it has none: Required,
+  // Optional), `resolves` whether it is written into the document when the
+  // key is absent.
+  std::optional<YamlValue> Lookup(const std::string& key, const std::string* default_text,
+                                  bool resolves);
+  const KeyDoc* Documented(const std::string& key) const;
 
   YamlValue self_;
   std::set<std::string> known_keys_;  // every key asked for, present or not
+  const KeyTable* keys_ = nullptr;
+  std::string scope_;
 };
 
 /// The shortest decimal text that reads back to exactly `v`.

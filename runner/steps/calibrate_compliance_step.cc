@@ -12,6 +12,7 @@
 #include "runner/run/run_context.h"
 #include "runner/steps/calibration/candidate_poses.h"
 #include "runner/world/laser_tracker_sensor.h"
+#include "runner/steps/step_docs.h"
 #include "sim/mujoco_handles.h"
 #include "sim/robot_dynamics.h"
 
@@ -193,11 +194,9 @@ StepTypeInfo CalibrateComplianceStepType() {
   return {"calibrate_compliance",
           "elastostatic calibration with the laser tracker: joint compliances with the geometry, "
           "known payloads, validation under a held-out payload",
-          {"parameter_error_max_sigma", "stiffness_error_max_pct", "position_rms_payload_before_mm",
-           "position_rms_payload_after_mm", "position_rms_payload_ratio", "tracker_noise_rms_mm",
-           "position_rms_fit_mm", "compliances", "unobservable_joints", "parameters",
-           "measurements", "missed_readings", "condition_number"},
-          &Parse};
+          CalibrateComplianceMetrics(),
+          &Parse,
+          {"", CalibrateComplianceKeys()}};
 }
 
 void CalibrateComplianceStep::Run(const std::string& name, RunContext& context) const {

@@ -17,6 +17,7 @@
 #include "runner/steps/calibration/candidate_poses.h"
 #include "runner/steps/calibration/model_export.h"
 #include "runner/world/laser_tracker_sensor.h"
+#include "runner/steps/step_docs.h"
 
 namespace testbed::runner {
 namespace {
@@ -322,32 +323,9 @@ StepTypeInfo CalibrateGeometryStepType() {
   return {"calibrate_geometry",
           "geometric calibration with the laser tracker: design of experiments, identification, "
           "validation, scoring",
-          {"position_mean_before_mm",
-           "position_rms_before_mm",
-           "position_max_before_mm",
-           "position_mean_after_mm",
-           "position_rms_after_mm",
-           "position_max_after_mm",
-           "position_rms_after_true_mm",
-           "position_max_after_true_mm",
-           "tracker_noise_rms_mm",
-           "parameter_error_max_sigma",
-           "parameter_error_rms_sigma",
-           "sigma_over_crlb_max",
-           "position_rms_after_predicted_mm",
-           "rms_ratio_random_vs_optimal",
-           "rms_ratio_test_pose_vs_optimal",
-           "predicted_rms_ratio_random_vs_optimal",
-           "predicted_rms_ratio_test_pose_vs_optimal",
-           "condition_number",
-           "parameters",
-           "measurements",
-           "missed_readings",
-           "skipped_colliding",
-           "skipped_invisible",
-           "seed_table_sign_errors",
-           "seed_table_error_max_sigma"},
-          &Parse};
+          CalibrateGeometryMetrics(),
+          &Parse,
+          {"", CalibrateGeometryKeys()}};
 }
 
 void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) const {

@@ -19,6 +19,7 @@
 #include "runner/steps/calibration/model_export.h"
 #include "runner/steps/calibration/pose_tour.h"
 #include "runner/world/laser_tracker_sensor.h"
+#include "runner/steps/step_docs.h"
 #include "sim/actual_geometry.h"
 #include "sim/laser_tracker.h"
 
@@ -136,39 +137,6 @@ class CirclePointStep : public Step {
                             int target_site, std::vector<Eigen::Vector3d>* true_W) const;
   CirclePointConfig c_;
 };
-
-std::vector<std::string> Metrics() {
-  return {"points",
-          "lost_readings",
-          "ill_conditioned_circles",
-          "distance_error_avg_nominal_mm",
-          "distance_error_max_nominal_mm",
-          "distance_error_avg_cp_mm",
-          "distance_error_max_cp_mm",
-          "improvement_pct",
-          "validation_points",
-          "validation_distance_error_avg_nominal_mm",
-          "validation_distance_error_avg_cp_mm",
-          "validation_distance_error_max_cp_mm",
-          "workspace_points",
-          "workspace_pair_error_avg_mm",
-          "workspace_pair_error_max_mm",
-          "workspace_position_rms_mm",
-          "workspace_position_max_mm",
-          "workspace_pair_error_avg_nominal_mm",
-          "workspace_pair_error_max_nominal_mm",
-          "workspace_position_rms_nominal_mm",
-          "workspace_position_max_nominal_mm",
-          "identification_points",
-          "dh_max_abs_error_mm",
-          "dh_max_abs_error_deg",
-          "dh_max_error_over_sigma",
-          "dh_max_noise_error_over_sigma",
-          "dh_absorbed_*",
-          "dh_error_*",
-          "dh_sigma_*",
-          "simulated_time_s"};
-}
 
 // The testbed's policy for every estimator (calib/solver_summary.h): no
 // estimate from a solver that did not converge is scored.
@@ -766,7 +734,9 @@ StepTypeInfo CirclePointCalibrationStepType() {
   return {"circle_point_calibration",
           "seed 002: joint-by-joint tracker sweeps, circle point DH/Hayati table, pair-distance "
           "criterion",
-          Metrics(), &Parse};
+          CirclePointCalibrationMetrics(),
+          &Parse,
+          {"", CirclePointCalibrationKeys()}};
 }
 
 }  // namespace testbed::runner

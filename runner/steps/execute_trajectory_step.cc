@@ -12,25 +12,10 @@
 #include "runner/run/run_context.h"
 #include "runner/steps/plan_joint_path_step.h"
 #include "runner/steps/render_settings_parse.h"
+#include "runner/steps/step_docs.h"
 
 namespace testbed::runner {
 namespace {
-
-std::vector<std::string> Metrics() {
-  return {"joint_rms_rad",
-          "joint_max_error_rad",
-          "joint_rms_no_feedforward_rad",
-          "joint_rms_gravity_only_rad",
-          "joint_rms_ratio",
-          "ee_rms_error_mm",
-          "ee_max_error_mm",
-          "ee_max_error_no_feedforward_mm",
-          "goal_error_mm",
-          "min_clearance_mm",
-          "min_clearance_no_feedforward_mm",
-          "max_torque_ratio",
-          "duration_s"};
-}
 
 std::unique_ptr<Step> ParseExecuteTrajectory(MapReader& r, const Scenario& scenario) {
   ExecuteTrajectoryConfig step;
@@ -113,7 +98,9 @@ struct RunScore {
 StepTypeInfo ExecuteTrajectoryStepType() {
   return {"execute_trajectory",
           "runs a planned motion under PD + computed-torque feedforward (and without) at 1 kHz",
-          Metrics(), &ParseExecuteTrajectory};
+          ExecuteTrajectoryMetrics(),
+          &ParseExecuteTrajectory,
+          {"", ExecuteTrajectoryKeys()}};
 }
 
 void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& context) const {

@@ -9,6 +9,7 @@
 #include "models/kinematics/camera_platform.h"
 #include "runner/steps/follow_head_step.h"
 #include "runner/steps/render_settings_parse.h"
+#include "runner/steps/step_docs.h"
 
 namespace testbed::runner {
 namespace {
@@ -376,7 +377,9 @@ StepTypeInfo FollowHeadStepType() {
   return {"follow_head",
           "the YuMi's camera platform follows a scripted or seeded head motion from seven "
           "simulated ToF sensors (seed 004)",
-          FollowHeadMetrics(), &ParseFollowHead};
+          FollowHeadMetrics(),
+          &ParseFollowHead,
+          {"", FollowHeadKeys()}};
 }
 
 }  // namespace testbed::runner

@@ -69,7 +69,6 @@ class FollowHeadStep : public Step {
 
 StepTypeInfo FollowHeadStepType();
 /// The step's metric names (follow_head_scores.cc fills them).
-std::vector<std::string> FollowHeadMetrics();
 
 /// Per-sensor Gaussian noise (m) that makes the §2.7 formulas reproduce seed
 /// 004 Table 4.1 on the platform's layout, given 1 mm quantisation

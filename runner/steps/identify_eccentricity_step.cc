@@ -12,6 +12,7 @@
 #include "runner/run/run_context.h"
 #include "runner/score/workspace_scores.h"
 #include "runner/steps/circle_point_step.h"
+#include "runner/steps/step_docs.h"
 #include "sim/joint_eccentricity.h"
 
 namespace testbed::runner {
@@ -271,30 +272,9 @@ StepTypeInfo IdentifyEccentricityStepType() {
   return {"identify_eccentricity",
           "seed 002: 90 joint-eccentricity parameters by Levenberg–Marquardt on per-reading point "
           "residuals with the tracker frame (or eq. 18's pair distances), scored by eq. 18",
-          {"distance_error_avg_mm",
-           "distance_error_max_mm",
-           "improvement_over_cp_pct",
-           "converged",
-           "iterations",
-           "parameters",
-           "observable_parameters",
-           "significant_components",
-           "function_error_rms_*",
-           "condition_number",
-           "identified_condition_number",
-           "workspace_pair_error_avg_mm",
-           "workspace_pair_error_max_mm",
-           "workspace_position_rms_mm",
-           "workspace_position_max_mm",
-           "workspace_pair_error_avg_cp_mm",
-           "workspace_pair_error_max_cp_mm",
-           "workspace_position_rms_cp_mm",
-           "workspace_position_max_cp_mm",
-           "workspace_pair_error_ratio_vs_cp",
-           "workspace_position_rms_ratio_vs_cp",
-           "validation_distance_error_avg_mm",
-           "validation_distance_error_max_mm"},
-          &Parse};
+          IdentifyEccentricityMetrics(),
+          &Parse,
+          {"", IdentifyEccentricityKeys()}};
 }
 
 }  // namespace testbed::runner

@@ -13,25 +13,11 @@
 #include "planning/inverse_kinematics.h"
 #include "planning/path_postprocessing.h"
 #include "runner/run/run_context.h"
+#include "runner/steps/step_docs.h"
 #include "sim/mujoco_handles.h"
 
 namespace testbed::runner {
 namespace {
-
-std::vector<std::string> Metrics() {
-  return {"path_length_raw_rad",
-          "path_length_shortcut_rad",
-          "path_length_final_rad",
-          "final_to_raw_length_ratio",
-          "min_clearance_mm",
-          "min_self_distance_mm",
-          "duration_s",
-          "raw_waypoints",
-          "validity_checks",
-          "smoothing_fallbacks",
-          "max_velocity_ratio",
-          "max_acceleration_ratio"};
-}
 
 std::unique_ptr<Step> ParsePlanJointPath(MapReader& r, const Scenario& scenario) {
   PlanJointPathConfig step;
@@ -120,7 +106,9 @@ StepTypeInfo PlanJointPathStepType() {
   return {"plan_joint_path",
           "IK + OMPL joint-space planning with FCL, shortcutting, Bézier smoothing, time "
           "parameterization",
-          Metrics(), &ParsePlanJointPath};
+          PlanJointPathMetrics(),
+          &ParsePlanJointPath,
+          {"", PlanJointPathKeys()}};
 }
 
 void PlanJointPathStep::Run(const std::string& step_name, RunContext& context) const {

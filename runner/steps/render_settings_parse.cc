@@ -3,10 +3,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "runner/steps/step_docs.h"
+
 namespace testbed::runner {
 
 RenderSettings ParseRenderSettings(const YamlValue& value, std::optional<double> step_duration_s) {
-  MapReader r(value);
+  MapReader r(value, &RenderKeys());
   RenderSettings s;
   if (auto camera = r.Optional("camera")) {
     if (camera->node().IsScalar()) {

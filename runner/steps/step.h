@@ -31,12 +31,15 @@ class Step {
 struct StepTypeInfo {
   std::string type;
   std::string summary;
-  /// Metric names without the "<step>." prefix; a trailing '*' stands for any
-  /// suffix (for per-parameter metrics).
-  std::vector<std::string> metrics;
+  /// Metric names without the "<step>." prefix (a trailing '*' stands for
+  /// any suffix, for per-parameter metrics), with their units and meanings.
+  std::vector<MetricDoc> metrics;
   /// Reads the step's keys (other than name and type) from `reader`; the
   /// scenario's robots and world are already parsed. Throws ScenarioError.
   std::unique_ptr<Step> (*parse)(MapReader& reader, const Scenario& scenario);
+  /// The keys `parse` reads; the reader checks every one against this table
+  /// (owner and the shared name/type are filled in by StepTypes()).
+  KeyTable keys;
 };
 
 }  // namespace testbed::runner

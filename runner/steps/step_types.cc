@@ -11,14 +11,33 @@
 
 namespace testbed::runner {
 
+namespace {
+
+StepTypeInfo Registered(StepTypeInfo info) {
+  info.keys.owner = "step type " + info.type;
+  info.keys.common = &StepCommonKeys();
+  return info;
+}
+
+}  // namespace
+
+const KeyTable& StepCommonKeys() {
+  static const KeyTable keys{
+      "every step",
+      {{"name", "string", "", kRequired, "letters, digits, _ and -",
+        "the step's name: its metrics are <name>.<metric>, its series <name>_*.csv"},
+       {"type", "string", "", kRequired, "a step type", "what the step does (the tables below)"}}};
+  return keys;
+}
+
 const std::vector<StepTypeInfo>& StepTypes() {
   // One line per step type.
   static const std::vector<StepTypeInfo> types = {
-      TrackJointTrajectoryStepType(), CirclePointCalibrationStepType(),
-      IdentifyEccentricityStepType(), CalibrateGeometryStepType(),
-      SummarizeMetricsStepType(),     PlanJointPathStepType(),
-      ExecuteTrajectoryStepType(),    FollowHeadStepType(),
-      CalibrateComplianceStepType(),
+      Registered(TrackJointTrajectoryStepType()), Registered(PlanJointPathStepType()),
+      Registered(ExecuteTrajectoryStepType()),    Registered(CirclePointCalibrationStepType()),
+      Registered(IdentifyEccentricityStepType()), Registered(CalibrateGeometryStepType()),
+      Registered(CalibrateComplianceStepType()),  Registered(FollowHeadStepType()),
+      Registered(SummarizeMetricsStepType()),
   };
   return types;
 }
@@ -31,7 +50,8 @@ const StepTypeInfo* FindStepType(const std::string& type) {
 }
 
 bool StepProducesMetric(const StepTypeInfo& info, const std::string& metric) {
-  for (const std::string& m : info.metrics) {
+  for (const MetricDoc& doc : info.metrics) {
+    const std::string& m = doc.name;
     if (m == metric) return true;
     if (!m.empty() && m.back() == '*' && metric.rfind(m.substr(0, m.size() - 1), 0) == 0)
       return true;

@@ -9,6 +9,8 @@
 namespace testbed::runner {
 
 const std::vector<StepTypeInfo>& StepTypes();
+/// The keys every step has (name, type), read by the scenario loader.
+const KeyTable& StepCommonKeys();
 /// nullptr if unknown.
 const StepTypeInfo* FindStepType(const std::string& type);
 /// True if `metric` (without the step prefix) is one `info` produces.

@@ -7,6 +7,7 @@
 #include "runner/scenario/identifiers.h"
 #include "runner/scenario/scenario.h"
 #include "runner/steps/step_types.h"
+#include "runner/steps/step_docs.h"
 
 namespace testbed::runner {
 namespace {
@@ -90,7 +91,11 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
 }  // namespace
 
 StepTypeInfo SummarizeMetricsStepType() {
-  return {"summarize_metrics", "names copies and ratios of earlier steps' metrics", {"*"}, &Parse};
+  return {"summarize_metrics",
+          "names copies and ratios of earlier steps' metrics",
+          SummarizeMetricsMetrics(),
+          &Parse,
+          {"", SummarizeMetricsKeys()}};
 }
 
 }  // namespace testbed::runner

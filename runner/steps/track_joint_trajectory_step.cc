@@ -10,6 +10,7 @@
 #include "runner/report/joint_tracking_series.h"
 #include "runner/run/run_context.h"
 #include "runner/steps/render_settings_parse.h"
+#include "runner/steps/step_docs.h"
 
 namespace testbed::runner {
 namespace {
@@ -18,11 +19,6 @@ std::string FormatRad(double v) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.4f", v);
   return buf;
-}
-
-std::vector<std::string> Metrics() {
-  return {"joint_rms_rad", "joint_max_error_rad", "ee_rms_error_mm", "ee_max_error_mm",
-          "duration_s"};
 }
 
 std::unique_ptr<Step> ParseTrackJointTrajectory(MapReader& r, const Scenario& scenario) {
@@ -89,8 +85,10 @@ std::unique_ptr<Step> ParseTrackJointTrajectory(MapReader& r, const Scenario& sc
 
 StepTypeInfo TrackJointTrajectoryStepType() {
   return {"track_joint_trajectory",
-          "one robot follows joint waypoints under PD (+ feedforward) control", Metrics(),
-          &ParseTrackJointTrajectory};
+          "one robot follows joint waypoints under PD (+ feedforward) control",
+          TrackJointTrajectoryMetrics(),
+          &ParseTrackJointTrajectory,
+          {"", TrackJointTrajectoryKeys()}};
 }
 
 void TrackJointTrajectoryStep::Run(const std::string& step_name, RunContext& context) const {

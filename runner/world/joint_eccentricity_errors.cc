@@ -7,6 +7,7 @@
 
 #include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
+#include "runner/world/feature_docs.h"
 #include "sim/actual_geometry.h"
 
 namespace testbed::runner {
@@ -130,7 +131,8 @@ WorldFeatureType JointEccentricityErrorsType() {
   return {"joint_eccentricity",
           "joint eccentricity (δx δy δz εx εy = D + A·sin(θ + φ) per joint) and backlash; preset "
           "seed_002",
-          &Parse};
+          &Parse,
+          {"", JointEccentricityErrorsKeys()}};
 }
 
 }  // namespace testbed::runner

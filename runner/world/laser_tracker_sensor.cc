@@ -5,6 +5,7 @@
 
 #include "models/kinematics/elementary_transforms.h"
 #include "runner/run/run_context.h"
+#include "runner/world/feature_docs.h"
 
 namespace testbed::runner {
 namespace {
@@ -83,10 +84,11 @@ std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario&) {
     else
       reflector->Fail("expected 'static' or 'active', got '" + text + "'");
   }
+  // The default in degrees as the shortest decimal (30, not the
+  // 29.999999999999996 the division leaves), for the resolved document.
+  const double acceptance_deg = std::round(n.acceptance_half_angle_rad / kDeg * 1e9) / 1e9;
   n.acceptance_half_angle_rad =
-      r.Number("acceptance_half_angle_deg", n.acceptance_half_angle_rad / kDeg,
-               Range::Between(1, 90)) *
-      kDeg;
+      r.Number("acceptance_half_angle_deg", acceptance_deg, Range::Between(1, 90)) * kDeg;
   n.max_range_m = r.Number("max_range_m", n.max_range_m, Range::Between(0.1, 100));
   return std::make_unique<LaserTrackerFeature>(std::move(c));
 }
@@ -94,7 +96,10 @@ std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario&) {
 }  // namespace
 
 WorldFeatureType LaserTrackerSensorType() {
-  return {"laser_tracker", "a virtual laser tracker (seed 002's API tracker by default)", &Parse};
+  return {"laser_tracker",
+          "a virtual laser tracker (seed 002's API tracker by default)",
+          &Parse,
+          {"", LaserTrackerSensorKeys()}};
 }
 
 const TrackerSensor& FindTrackerSensor(const RunContext& context, const std::string& name) {

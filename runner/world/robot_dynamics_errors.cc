@@ -8,6 +8,7 @@
 #include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
 #include "runner/scenario/scenario_error.h"
+#include "runner/world/feature_docs.h"
 #include "sim/world.h"
 #include "sim/robot_dynamics.h"
 
@@ -165,7 +166,8 @@ WorldFeatureType RobotDynamicsErrorsType() {
   return {"robot_dynamics",
           "dynamics errors: link mass/COM/inertia (table or random), friction, armature, payload, "
           "joint stiffness (elastic models)",
-          &Parse};
+          &Parse,
+          {"", RobotDynamicsErrorsKeys()}};
 }
 
 }  // namespace testbed::runner

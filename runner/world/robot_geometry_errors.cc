@@ -9,6 +9,7 @@
 #include "models/kinematics/elementary_transforms.h"
 #include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
+#include "runner/world/feature_docs.h"
 #include "sim/actual_geometry.h"
 
 namespace testbed::runner {
@@ -203,7 +204,8 @@ WorldFeatureType RobotGeometryErrorsType() {
   return {
       "robot_geometry",
       "static geometric errors: table entries, joint offsets, base, reflectors, random irreducible",
-      &Parse};
+      &Parse,
+      {"", RobotGeometryErrorsKeys()}};
 }
 
 }  // namespace testbed::runner

@@ -58,9 +58,13 @@ struct WorldFeatureType {
   std::string summary;
   /// Reads the entry's keys (other than type); robots and objects are known.
   std::unique_ptr<WorldFeature> (*parse)(MapReader& reader, const Scenario& scenario);
+  /// The keys `parse` reads (see StepTypeInfo::keys).
+  KeyTable keys;
 };
 
 const std::vector<WorldFeatureType>& ErrorTypes();
+/// The keys every entry has (type, name, seed), read by ParseWorldFeatures.
+const KeyTable& WorldFeatureCommonKeys();
 const std::vector<WorldFeatureType>& SensorTypes();
 
 /// Parses the `world.<list_name>` list (errors or sensors); unknown types

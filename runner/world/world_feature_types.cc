@@ -10,12 +10,35 @@
 
 namespace testbed::runner {
 
+namespace {
+
+WorldFeatureType Registered(WorldFeatureType info, const std::string& list) {
+  info.keys.owner = list + " type " + info.type;
+  info.keys.common = &WorldFeatureCommonKeys();
+  return info;
+}
+
+}  // namespace
+
+const KeyTable& WorldFeatureCommonKeys() {
+  static const KeyTable keys{
+      "every world.errors / world.sensors entry",
+      {{"type", "string", "", kRequired, "a type of the list", "what the entry injects or adds"},
+       {"name", "string", "", "", "unique in the list",
+        "lets an extending scenario change or remove the entry by name (sensors need one: steps "
+        "name their sensor)"},
+       {"seed", "integer", "", "", "in [0, 2^53]",
+        "the entry's draws come from this seed instead of the run's: the same entry whatever "
+        "--seed or Monte Carlo trial"}}};
+  return keys;
+}
+
 const std::vector<WorldFeatureType>& ErrorTypes() {
   // One line per injected-error type.
   static const std::vector<WorldFeatureType> types = {
-      RobotGeometryErrorsType(),
-      JointEccentricityErrorsType(),
-      RobotDynamicsErrorsType(),
+      Registered(RobotGeometryErrorsType(), "error"),
+      Registered(JointEccentricityErrorsType(), "error"),
+      Registered(RobotDynamicsErrorsType(), "error"),
   };
   return types;
 }
@@ -23,7 +46,7 @@ const std::vector<WorldFeatureType>& ErrorTypes() {
 const std::vector<WorldFeatureType>& SensorTypes() {
   // One line per sensor type.
   static const std::vector<WorldFeatureType> types = {
-      LaserTrackerSensorType(),
+      Registered(LaserTrackerSensorType(), "sensor"),
   };
   return types;
 }
@@ -36,7 +59,7 @@ std::vector<WorldFeatureEntry> ParseWorldFeatures(const YamlValue& list,
   std::map<std::string, int> uses;  // a stream name taken twice gets "#2", "#3", ...
   std::set<std::string> names;
   for (const YamlValue& entry : list.AsSequence()) {
-    MapReader r(entry);
+    MapReader r(entry, &WorldFeatureCommonKeys());
     // Every entry may carry a `name` (sensors need one): it lets a scenario
     // that extends this one change or remove the entry by name.
     if (auto name = r.Optional("name")) {
@@ -69,6 +92,7 @@ std::vector<WorldFeatureEntry> ParseWorldFeatures(const YamlValue& list,
       fixed_seed =
           static_cast<std::uint64_t>(seed->AsInteger(Range::Between(0, 9.007199254740992e15)));
     }
+    r.UseKeys(&info->keys);
     features.push_back({stream, fixed_seed, info->parse(r, scenario)});
     r.Finish();
   }

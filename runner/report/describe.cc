@@ -1,0 +1,221 @@
+#include "runner/report/describe.h"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+#include "runner/steps/step_docs.h"
+#include "runner/steps/step_types.h"
+#include "runner/world/world_feature.h"
+
+namespace testbed::runner {
+namespace {
+
+// One describable thing: a step type, a world feature type or render.
+struct Topic {
+  std::string type;
+  std::string kind;  // "step type", "world.errors type", ...
+  std::string summary;
+  const KeyTable* keys;
+  const std::vector<MetricDoc>* metrics;  // nullptr: none
+};
+
+const KeyTable& RenderTopicKeys() { return RenderKeys(); }
+
+std::vector<Topic> Topics() {
+  std::vector<Topic> topics;
+  for (const StepTypeInfo& t : StepTypes())
+    topics.push_back({t.type, "step type", t.summary, &t.keys, &t.metrics});
+  for (const WorldFeatureType& t : ErrorTypes())
+    topics.push_back({t.type, "world.errors type", t.summary, &t.keys, nullptr});
+  for (const WorldFeatureType& t : SensorTypes())
+    topics.push_back({t.type, "world.sensors type", t.summary, &t.keys, nullptr});
+  topics.push_back({"render", "map of a step",
+                    "the frames a step records (off-screen PNG under DIR/frames/)",
+                    &RenderTopicKeys(), nullptr});
+  return topics;
+}
+
+std::string Join(const std::vector<std::string>& items, const std::string& sep) {
+  std::string out;
+  for (const std::string& s : items) out += (out.empty() ? "" : sep) + s;
+  return out;
+}
+
+// Words of `text` on lines of at most `width` characters after `indent`.
+std::string Wrap(const std::string& text, const std::string& indent, size_t width = 78) {
+  std::istringstream words(text);
+  std::string word, line, out;
+  while (words >> word) {
+    if (!line.empty() && indent.size() + line.size() + 1 + word.size() > width) {
+      out += indent + line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  if (!line.empty()) out += indent + line + "\n";
+  return out;
+}
+
+std::string DefaultText(const KeyDoc& k) {
+  return k.default_text.empty() ? "none (not used)" : k.default_text;
+}
+
+std::string Meaning(const KeyDoc& k) {
+  if (k.nested == nullptr) return k.meaning;
+  return k.meaning + " (its keys: testbed describe " + k.nested->owner + ")";
+}
+
+std::string Cell(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n')
+      out += ' ';
+    else
+      out += c;
+  }
+  return out;
+}
+
+std::string Code(const std::string& text) { return "`" + text + "`"; }
+
+const Topic& FindTopic(const std::vector<Topic>& topics, const std::string& type) {
+  for (const Topic& t : topics) {
+    if (t.type == type) return t;
+  }
+  throw std::invalid_argument("unknown type '" + type + "' (expected one of: " +
+                              Join(DescribableTypes(), ", ") + ", or cameras MODEL)");
+}
+
+std::string CommonKeysNote(const Topic& t) {
+  if (t.keys->common == nullptr) return "";
+  std::vector<std::string> names;
+  for (const KeyDoc& k : t.keys->common->keys) names.push_back(k.name);
+  return t.keys->common->owner + " also has: " + Join(names, ", ");
+}
+
+std::string TypeText(const Topic& t) {
+  std::string out = t.type + " (" + t.kind + "): " + t.summary + "\n";
+  const std::string note = CommonKeysNote(t);
+  out += "\nKeys" + (note.empty() ? std::string(":") : " (" + note + "):") + "\n";
+  for (const KeyDoc& k : t.keys->keys) {
+    std::string head = "  " + k.name + "  " + k.type;
+    if (!k.unit.empty()) head += " [" + k.unit + "]";
+    head += ", default " + DefaultText(k);
+    if (!k.range.empty()) head += ", " + k.range;
+    out += head + "\n" + Wrap(Meaning(k), "      ");
+  }
+  if (t.metrics != nullptr) {
+    out += "\nMetrics (<step name>.<metric>; '*' stands for any suffix):\n";
+    for (const MetricDoc& m : *t.metrics) {
+      out += "  " + m.name + (m.unit.empty() ? "" : " [" + m.unit + "]") + "\n" +
+             Wrap(m.definition, "      ");
+    }
+  }
+  return out;
+}
+
+std::string TypeMarkdown(const Topic& t) {
+  std::string out = "### " + Code(t.type) + " (" + t.kind + ")\n\n" + t.summary + ".\n\n";
+  const std::string note = CommonKeysNote(t);
+  if (!note.empty()) out += "Keys (" + note + "):\n\n";
+  out += "| key | type | unit | default | range | meaning |\n|---|---|---|---|---|---|\n";
+  for (const KeyDoc& k : t.keys->keys) {
+    out += "| " + Code(k.name) + " | " + Cell(k.type) + " | " + Cell(k.unit) + " | " +
+           Cell(DefaultText(k)) + " | " + Cell(k.range) + " | " + Cell(Meaning(k)) + " |\n";
+  }
+  if (t.metrics != nullptr) {
+    out += "\n| metric | unit | definition |\n|---|---|---|\n";
+    for (const MetricDoc& m : *t.metrics) {
+      out += "| " + Code(m.name) + " | " + Cell(m.unit) + " | " + Cell(m.definition) + " |\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> DescribableTypes() {
+  std::vector<std::string> names;
+  for (const Topic& t : Topics()) names.push_back(t.type);
+  return names;
+}
+
+std::string DescribeOverview(bool markdown) {
+  if (markdown) {
+    return "Step types:\n\n" + StepTypesMarkdownTable() + "\nWorld errors and sensors:\n\n" +
+           WorldFeaturesMarkdownTable();
+  }
+  std::string out;
+  std::string kind;
+  for (const Topic& t : Topics()) {
+    if (t.kind != kind) {
+      kind = t.kind;
+      // Appended piecewise: GCC 12 warns (-Wrestrict) on "\n" + std::string.
+      if (!out.empty()) out += '\n';
+      out += kind == "step type" ? "Step types" : kind == "map of a step" ? "Other" : kind + "s";
+      out += ":\n";
+    }
+    std::string head = "  " + t.type;
+    head.resize(std::max<size_t>(head.size() + 2, 28), ' ');
+    out += head + t.summary + "\n";
+  }
+  out +=
+      "\ntestbed describe TYPE prints its keys and metrics; testbed describe cameras MODEL the "
+      "cameras of an MJCF file or bundled model.\n";
+  return out;
+}
+
+std::string DescribeType(const std::string& type, bool markdown) {
+  const std::vector<Topic> topics = Topics();
+  const Topic& t = FindTopic(topics, type);
+  return markdown ? TypeMarkdown(t) : TypeText(t);
+}
+
+std::string DescribeAllMarkdown() {
+  std::string out =
+      "# Scenario keys and metrics\n\n"
+      "<!-- generated by: testbed describe --update-readme README.md; do not edit -->\n\n"
+      "Every key each step type, `world.errors` / `world.sensors` type and `render:` map "
+      "accepts, and every metric a step records, from the tables the parsers are checked "
+      "against (`testbed describe TYPE` prints the same). A default in parentheses is not "
+      "written into the resolved scenario (it is computed from the robot or model, or stays "
+      "implicit); any other default is exactly what `testbed dump` fills in.\n";
+  for (const Topic& t : Topics()) {
+    out += '\n';
+    out += TypeMarkdown(t);
+  }
+  return out;
+}
+
+std::string StepTypesMarkdownTable() {
+  std::string out = "| type | what | metrics |\n|---|---|---|\n";
+  for (const StepTypeInfo& t : StepTypes()) {
+    std::vector<std::string> names;
+    for (const MetricDoc& m : t.metrics) names.push_back(Code(m.name));
+    out += "| [" + Code(t.type) + "](docs/scenario_keys.md#" + t.type + "-step-type) | " +
+           Cell(t.summary) + " | " + Cell(Join(names, ", ")) + " |\n";
+  }
+  return out;
+}
+
+std::string WorldFeaturesMarkdownTable() {
+  std::string out = "| type | what | keys |\n|---|---|---|\n";
+  auto rows = [&](const std::vector<WorldFeatureType>& types, const std::string& list) {
+    for (const WorldFeatureType& t : types) {
+      std::vector<std::string> names;
+      for (const KeyDoc& k : t.keys.keys) {
+        if (k.name.find_first_of(".[") == std::string::npos) names.push_back(Code(k.name));
+      }
+      out += "| [" + Code(list + ": " + t.type) + "](docs/scenario_keys.md#" + t.type + "-world" +
+             list + "-type) | " + Cell(t.summary) + " | " + Cell(Join(names, ", ")) + " |\n";
+    }
+  };
+  rows(ErrorTypes(), "errors");
+  rows(SensorTypes(), "sensors");
+  return out;
+}
+
+}  // namespace testbed::runner
