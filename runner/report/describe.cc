@@ -61,9 +61,13 @@ std::string DefaultText(const KeyDoc& k) {
   return k.default_text.empty() ? "none (not used)" : k.default_text;
 }
 
-std::string Meaning(const KeyDoc& k) {
+// A map with a table of its own points to it (in Markdown, to its section).
+std::string Meaning(const KeyDoc& k, bool markdown) {
   if (k.nested == nullptr) return k.meaning;
-  return k.meaning + " (its keys: testbed describe " + k.nested->owner + ")";
+  const std::string& name = k.nested->owner;
+  return k.meaning + " (its keys: " +
+         (markdown ? "[" + name + "](#" + name + "-map-of-a-step)" : "testbed describe " + name) +
+         ")";
 }
 
 std::string Cell(const std::string& text) {
@@ -105,7 +109,7 @@ std::string TypeText(const Topic& t) {
     if (!k.unit.empty()) head += " [" + k.unit + "]";
     head += ", default " + DefaultText(k);
     if (!k.range.empty()) head += ", " + k.range;
-    out += head + "\n" + Wrap(Meaning(k), "      ");
+    out += head + "\n" + Wrap(Meaning(k, false), "      ");
   }
   if (t.metrics != nullptr) {
     out += "\nMetrics (<step name>.<metric>; '*' stands for any suffix):\n";
@@ -124,7 +128,7 @@ std::string TypeMarkdown(const Topic& t) {
   out += "| key | type | unit | default | range | meaning |\n|---|---|---|---|---|---|\n";
   for (const KeyDoc& k : t.keys->keys) {
     out += "| " + Code(k.name) + " | " + Cell(k.type) + " | " + Cell(k.unit) + " | " +
-           Cell(DefaultText(k)) + " | " + Cell(k.range) + " | " + Cell(Meaning(k)) + " |\n";
+           Cell(DefaultText(k)) + " | " + Cell(k.range) + " | " + Cell(Meaning(k, true)) + " |\n";
   }
   if (t.metrics != nullptr) {
     out += "\n| metric | unit | definition |\n|---|---|---|\n";

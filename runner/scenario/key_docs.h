@@ -20,7 +20,8 @@ struct KeyDoc {
   /// chooses).
   std::string name;
   /// number, integer, bool, string, vector[n], map, list, enum{x|y}, or a
-  /// combination ("string | map").
+  /// combination ("string | map"); a typed read (Number, Integer, Bool,
+  /// String, Vector) must match it.
   std::string type;
   std::string unit;
   /// kRequired; "" when absent means "not used"; a text in parentheses is a
@@ -28,6 +29,9 @@ struct KeyDoc {
   /// from the robot or model, or implicit): described, not checked; anything
   /// else is exactly what the parser writes there, and is checked.
   std::string default_text;
+  /// As Range::Describe() words it ("in [0, 1]", "> 0"), then optionally
+  /// "; " and what else must hold: checked against the range the parser
+  /// passes. In parentheses: computed (from the robot), not checked.
   std::string range;
   std::string meaning;
   /// A map documented by a table of its own (render:).

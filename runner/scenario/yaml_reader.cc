@@ -23,6 +23,29 @@ bool ParseDouble(const std::string& text, double* out) {
   return ec == std::errc() && ptr == end && std::isfinite(*out);
 }
 
+// What a typed read (Number, Integer, …) asks of the key's documentation:
+// the same kind of value, and the same range unless the documented range is
+// computed (in parentheses, e.g. from the robot's limits).
+void CheckTypedRead(const KeyTable* keys, const std::string& scope, const std::string& key,
+                    const std::string& kind, const Range* range) {
+  if (keys == nullptr) return;
+  const KeyDoc& doc = *keys->Find(scope.empty() ? key : scope + "." + key);
+  const bool kind_ok = kind == "string"   ? doc.type == "string" || doc.type.rfind("enum{", 0) == 0
+                       : kind == "vector" ? doc.type.rfind("vector", 0) == 0
+                                          : doc.type == kind;
+  if (!kind_ok) {
+    throw std::logic_error("the key table of " + keys->owner + " documents '" + doc.name + "' as " +
+                           doc.type + ", but its parser reads a " + kind);
+  }
+  const std::string expected = range != nullptr ? range->Describe() : "";
+  if (expected.empty() || doc.range.rfind('(', 0) == 0) return;
+  if (doc.range.rfind(expected, 0) != 0) {
+    throw std::logic_error("the key table of " + keys->owner + " documents the range of '" +
+                           doc.name + "' as '" + doc.range + "', but its parser's range is '" +
+                           expected + "'");
+  }
+}
+
 }  // namespace
 
 std::string ShortestDecimal(double v) {
@@ -32,7 +55,10 @@ std::string ShortestDecimal(double v) {
 }
 
 std::string Range::Describe() const {
-  if (min && max) return "in [" + FormatNumber(*min) + ", " + FormatNumber(*max) + "]";
+  if (min && max) {
+    return std::string(min_exclusive ? "in (" : "in [") + FormatNumber(*min) + ", " +
+           FormatNumber(*max) + "]";
+  }
   if (min) return (min_exclusive ? "> " : ">= ") + FormatNumber(*min);
   if (max) return "<= " + FormatNumber(*max);
   return "";
@@ -213,6 +239,7 @@ double MapReader::Number(const std::string& key, double fallback, const Range& r
   const bool resolves = std::isfinite(fallback) && range.Contains(fallback);
   const std::string text = ShortestDecimal(fallback);
   const std::optional<YamlValue> v = Lookup(key, &text, resolves);
+  CheckTypedRead(keys_, scope_, key, "number", &range);
   if (v) return v->AsNumber(range);
   if (resolves) Resolve(key, text);
   return fallback;
@@ -222,6 +249,7 @@ std::int64_t MapReader::Integer(const std::string& key, std::int64_t fallback, c
   const bool resolves = range.Contains(static_cast<double>(fallback));
   const std::string text = std::to_string(fallback);
   const std::optional<YamlValue> v = Lookup(key, &text, resolves);
+  CheckTypedRead(keys_, scope_, key, "integer", &range);
   if (v) return v->AsInteger(range);
   if (resolves) Resolve(key, text);
   return fallback;
@@ -230,6 +258,7 @@ std::int64_t MapReader::Integer(const std::string& key, std::int64_t fallback, c
 bool MapReader::Bool(const std::string& key, bool fallback) {
   const std::string text = fallback ? "true" : "false";
   const std::optional<YamlValue> v = Lookup(key, &text, true);
+  CheckTypedRead(keys_, scope_, key, "bool", nullptr);
   if (v) return v->AsBool();
   Resolve(key, text);
   return fallback;
@@ -237,6 +266,7 @@ bool MapReader::Bool(const std::string& key, bool fallback) {
 
 std::string MapReader::String(const std::string& key, const std::string& fallback) {
   const std::optional<YamlValue> v = Lookup(key, &fallback, !fallback.empty());
+  CheckTypedRead(keys_, scope_, key, "string", nullptr);
   if (v) return v->AsString();
   if (!fallback.empty()) Resolve(key, fallback);
   return fallback;
@@ -248,6 +278,7 @@ Eigen::VectorXd MapReader::Vector(const std::string& key, const Eigen::VectorXd&
   for (const double x : fallback) text += (text.size() > 1 ? ", " : "") + ShortestDecimal(x);
   text += "]";
   const std::optional<YamlValue> v = Lookup(key, &text, true);
+  CheckTypedRead(keys_, scope_, key, "vector", &range);
   if (v) return v->AsVector(static_cast<int>(fallback.size()), range);
   YAML::Node list(YAML::NodeType::Sequence);
   list.SetStyle(YAML::EmitterStyle::Flow);

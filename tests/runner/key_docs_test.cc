@@ -80,6 +80,16 @@ TEST(KeyDocsTest, ADefaultOtherThanTheDocumentedOneIsAProgrammingError) {
   EXPECT_NE(LogicError([&] { r.String("design", "random"); }), "");
 }
 
+TEST(KeyDocsTest, ATypeOrRangeOtherThanTheDocumentedOneIsAProgrammingError) {
+  MapReader r(Parse("{}"), &Table());
+  EXPECT_EQ(LogicError([&] { r.Number("poses", 50, Range::Between(1, 100)); }),
+            "the key table of step type example documents 'poses' as integer, but its parser "
+            "reads a number");
+  EXPECT_EQ(LogicError([&] { r.Integer("poses", 50, Range::Between(1, 1000)); }),
+            "the key table of step type example documents the range of 'poses' as 'in [1, 100]', "
+            "but its parser's range is 'in [1, 1000]'");
+}
+
 TEST(KeyDocsTest, UnknownKeysListTheDocumentedOnes) {
   MapReader r(Parse("{posse: 3}"), &Table());
   r.Integer("poses", 50, Range::Between(1, 100));

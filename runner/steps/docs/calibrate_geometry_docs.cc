@@ -10,7 +10,7 @@ std::vector<KeyDoc> CalibrateGeometryKeys() {
        "the robot to calibrate"},
       {"tracker", "string", "", kRequired, "a laser_tracker under world.sensors",
        "the tracker that measures the reflectors"},
-      {"reflectors", "integer", "", "1", "in [1, the robot's reflector sites]",
+      {"reflectors", "integer", "", "1", "(in [1, the robot's reflector sites])",
        "how many of the robot's reflector sites are read at each pose"},
       {"parameters", "list of string", "", "(the whole irreducible set)",
        "parameters of the irreducible model",
@@ -18,7 +18,7 @@ std::vector<KeyDoc> CalibrateGeometryKeys() {
       {"candidates", "integer", "", "1000", "in [10, 100000]",
        "random candidate poses (within the limits, collision-free, predicted visible on the "
        "nominal model) the design chooses from"},
-      {"max_candidate_draws", "integer", "", "50000", "in [10, 10000000]",
+      {"max_candidate_draws", "integer", "", "50000", "in [10, 1e+07]",
        "draws allowed to find the candidates"},
       {"poses", "integer", "", "50", "in [1, 10000]; <= candidates",
        "poses measured for identification"},

@@ -109,7 +109,7 @@ std::vector<KeyDoc> FollowHeadKeys() {
        "N of the derivative filter (eq. 2.14)"},
       {"control.midrange_gain_per_s", "number", "1/s", "0.5", "in [0, 100]",
        "P gain of the null-space mid-ranging of ABB joint 7"},
-      {"control.midrange_reference_rad", "number", "rad", "0", "within joint 7's limits",
+      {"control.midrange_reference_rad", "number", "rad", "0", "(within joint 7's limits)",
        "the angle mid-ranging drives ABB joint 7 to"},
       {"control.stop_ramp_s", "number", "s", "0.04", "in [0.004, 1]",
        "a stop brings the joint velocity reference to zero along a raised cosine within this"},

@@ -30,7 +30,7 @@ std::vector<KeyDoc> IdentifyEccentricityKeys() {
       {"significance_sigma", "number", "", "3", "in [0, 100]",
        "with identify: observable, keep only the uncorrelated components of the estimate larger "
        "than this many σ (0 keeps all)"},
-      {"prior_weight_um", "number", "µm", "10", "in [0, 1000000]",
+      {"prior_weight_um", "number", "µm", "10", "in [0, 1e+06]",
        "weight of the minimum-norm prior on every D and A (0: the bare criterion)"},
   };
 }

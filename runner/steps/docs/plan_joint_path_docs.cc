@@ -23,15 +23,17 @@ std::vector<KeyDoc> PlanJointPathKeys() {
        "probability of sampling the goal (RRT, RRT*)"},
       {"motion_resolution_rad", "number", "rad", "0.02", "in [0.0001, 0.5]",
        "joint-space step at which motions are collision-checked"},
-      {"rrt_star_iterations", "integer", "", "5000", "in [1, 1e7]",
+      {"rrt_star_iterations", "integer", "", "5000", "in [1, 1e+07]",
        "RRT* stops after this many iterations (and needs an exact solution)"},
-      {"max_validity_checks", "integer", "", "2000000", "in [1, 1e10]",
+      {"max_validity_checks", "integer", "", "2000000", "in [1, 1e+10]",
        "every planner gives up after this many state-validity checks (the deterministic budget)"},
       {"failsafe_time_s", "number", "s", "120", "in [0.1, 3600]",
        "wall-clock failsafe only: reaching it is an error, never a result"},
       {"padding_m", "number", "m", "0.01", "in [0, 0.2]",
-       "safety margin added to every collision shape while planning"},
-      {"shortcut_iterations", "integer", "", "200", "in [0, 1e6]", "random shortcutting attempts"},
+       "safety margin added to every robot shape in the planner's checks against obstacles (not to "
+       "self-collision or the clearance metrics)"},
+      {"shortcut_iterations", "integer", "", "200", "in [0, 1e+06]",
+       "random shortcutting attempts"},
       {"bezier_blend_fraction", "number", "", "0.45", "in (0, 0.5]",
        "fraction of each segment blended by a Bézier corner (re-checked for collisions)"},
       {"velocity_scale", "number", "", "1", "in (0, 1]",
@@ -51,14 +53,16 @@ std::vector<MetricDoc> PlanJointPathMetrics() {
       {"path_length_final_rad", "rad", "the length of the smoothed, time-parameterized path"},
       {"final_to_raw_length_ratio", "", "path_length_final_rad / path_length_raw_rad"},
       {"min_clearance_mm", "mm",
-       "smallest distance between the robot (unpadded collision shapes, nominal model) and the "
-       "world's obstacles along the final samples"},
+       "smallest distance between the exact (unpadded) shapes of the moving links and any "
+       "obstacle over the final samples, on the model the plan was made with; 0 without "
+       "obstacles"},
       {"min_self_distance_mm", "mm",
-       "smallest distance between links three or more apart along the final samples"},
+       "smallest distance between the checked pairs of links (non-adjacent, except pairs that "
+       "touch at the home pose) over the final samples"},
       {"duration_s", "s", "duration of the time-parameterized trajectory"},
       {"raw_waypoints", "", "number of waypoints of the planner's path"},
       {"validity_checks", "", "state-validity checks the planner used"},
-      {"smoothing_fallbacks", "", "Bézier corners replaced by straight segments after a collision"},
+      {"smoothing_fallbacks", "", "corners kept sharp because every Bézier blend of them collided"},
       {"max_velocity_ratio", "",
        "largest |dq| / (velocity_scale · dq_max) over samples and joints (<= 1 when the limits "
        "hold)"},
