@@ -1,5 +1,7 @@
 #include "runner/scenario/yaml_reader.h"
 
+#include "runner/scenario/key_read_log.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -46,7 +48,16 @@ void CheckTypedRead(const KeyTable* keys, const std::string& scope, const std::s
   }
 }
 
+std::function<void(const KeyTable&, const KeyDoc&)>& KeyReadObserver() {
+  static std::function<void(const KeyTable&, const KeyDoc&)> observer;
+  return observer;
+}
+
 }  // namespace
+
+void SetKeyReadObserver(std::function<void(const KeyTable&, const KeyDoc&)> observer) {
+  KeyReadObserver() = std::move(observer);
+}
 
 std::string ShortestDecimal(double v) {
   char buf[32];
@@ -193,6 +204,7 @@ const KeyDoc* MapReader::Documented(const std::string& key) const {
     throw std::logic_error("the parser of " + keys_->owner + " reads key '" + path +
                            "', which its key table does not document");
   }
+  if (KeyReadObserver()) KeyReadObserver()(*keys_, *doc);
   return doc;
 }
 

@@ -2,15 +2,21 @@
 // document, or passes a default the table does not state, fails loudly, and
 // the loader hands every step and world entry its type's table.
 
+#include <filesystem>
+#include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include "runner/scenario/key_read_log.h"
 #include "runner/scenario/scenario_loader.h"
 #include "runner/scenario/yaml_reader.h"
+#include "runner/steps/step_docs.h"
 #include "runner/steps/step_types.h"
+#include "runner/world/world_feature.h"
 
 namespace testbed::runner {
 namespace {
@@ -133,6 +139,40 @@ TEST(KeyDocsTest, EveryTableIsComplete) {
     EXPECT_FALSE(t.metrics.empty()) << t.type;
     for (const MetricDoc& m : t.metrics) EXPECT_FALSE(m.definition.empty()) << t.type << m.name;
   }
+}
+
+// The other direction: every documented key is still asked for by its
+// parser when the bundled scenarios and the test data load.
+TEST(KeyDocsTest, EveryDocumentedKeyIsRead) {
+  std::set<const KeyDoc*> read;
+  SetKeyReadObserver([&](const KeyTable&, const KeyDoc& doc) { read.insert(&doc); });
+  int loaded = 0;
+  for (const char* dir : {TESTBED_SCENARIOS_DIR, TESTBED_TEST_DATA_DIR}) {
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+      if (entry.path().extension() != ".yaml") continue;
+      try {
+        LoadScenario(entry.path().string());
+        ++loaded;
+      } catch (const ScenarioError&) {
+        // Files that test a refusal still read the keys before it.
+      } catch (const std::runtime_error&) {
+        // Not a scenario (a robot description, a stored report).
+      }
+    }
+  }
+  SetKeyReadObserver({});
+  EXPECT_GE(loaded, 40);
+  std::vector<const KeyTable*> tables = {&RenderKeys()};
+  for (const StepTypeInfo& t : StepTypes()) tables.push_back(&t.keys);
+  for (const WorldFeatureType& t : ErrorTypes()) tables.push_back(&t.keys);
+  for (const WorldFeatureType& t : SensorTypes()) tables.push_back(&t.keys);
+  std::string unread;
+  for (const KeyTable* table : tables) {
+    for (const KeyDoc& doc : table->keys) {
+      if (!read.count(&doc)) unread += "\n  " + table->owner + ": " + doc.name;
+    }
+  }
+  EXPECT_TRUE(unread.empty()) << "documented but never read:" << unread;
 }
 
 }  // namespace
