@@ -2,6 +2,7 @@
 // and the README tables generated from them.
 
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 
@@ -87,6 +88,25 @@ TEST(DescribeTest, TheReadmeTablesAreUpToDate) {
   const std::vector<std::string> stale = StaleGeneratedDocs(kReadme);
   EXPECT_TRUE(stale.empty()) << stale.front() << " differs from the key tables; regenerate with: "
                              << kRegenerateDocsCommand;
+}
+
+// The command CI could run: exit 1 naming the stale file and the fix, and
+// --update-readme makes it pass.
+TEST(DescribeTest, CheckReadmeFailsOnAStaleCopyUntilUpdated) {
+  const std::filesystem::path dir = testing::FreshTempDir("describe_readme");
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path readme = dir / "README.md";
+  std::ofstream(readme) << testing::ReadTextFile(kReadme);  // no docs/ beside it
+  const testing::CommandResult stale = RunCli("describe --check-readme " + readme.string());
+  EXPECT_EQ(stale.exit_code, 1);
+  EXPECT_NE(stale.output.find(
+                (dir / "docs" / "scenario_keys.md").string() +
+                ": out of date with the key tables; regenerate with: " + kRegenerateDocsCommand),
+            std::string::npos)
+      << stale.output;
+  EXPECT_EQ(RunCli("describe --update-readme " + readme.string()).exit_code, 0);
+  EXPECT_EQ(RunCli("describe --check-readme " + readme.string()).exit_code, 0);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(DescribeTest, AReadmeWithoutTheMarkersIsRefused) {
