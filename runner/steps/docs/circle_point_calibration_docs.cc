@@ -67,7 +67,8 @@ std::vector<KeyDoc> CirclePointCalibrationKeys() {
        "each nest's nominal position in the base frame"},
       {"base_nests.readings", "integer", "", "5", "in [1, 1000]", "tracker readings per nest"},
       {"min_points", "integer", "", "4", "in [3, 1000]",
-       "fewest readings a circle is fitted to (3 fit any circle exactly)"},
+       "fewest readings a joint's circle is fitted to; fewer is an error (3 points fit any circle "
+       "exactly)"},
       {"min_arc_deg", "number", "deg", "20", "in [0, 359]",
        "a shorter swept arc is reported as an ill-conditioned circle"},
       {"max_center_sigma_mm", "number", "mm", "0.5", "> 0",
