@@ -35,6 +35,10 @@ std::vector<KeyDoc> CalibrateComplianceKeys() {
        "its COM, flange frame"},
       {"validation_payload.inertia_kgm2", "vector[3] | vector[6]", "kg·m²", "(a point mass)",
        "physical", "[ixx, iyy, izz] or six values, about the COM"},
+      {"render", "map", "", "", "",
+       "stills of the measurement poses with the tracker beams (frames spread over every pose; fps "
+       "sets the video rate)",
+       &RenderKeys()},
   };
 }
 

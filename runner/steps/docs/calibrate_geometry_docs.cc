@@ -36,6 +36,10 @@ std::vector<KeyDoc> CalibrateGeometryKeys() {
        "Huber loss threshold on the whitened residuals (0: plain least squares)"},
       {"seed_table", "list of string", "", "", "q<j>, a<j>, d<j>, alpha<j>",
        "table entries shown as seed 001's \"recovered vs actual\" table (q<j>: joint offset)"},
+      {"render", "map", "", "", "",
+       "stills of the measurement poses with the tracker beams (frames spread over every pose; fps "
+       "sets the video rate)",
+       &RenderKeys()},
   };
 }
 

@@ -87,6 +87,9 @@ std::vector<KeyDoc> CirclePointCalibrationKeys() {
                   "extra multi-joint poses for identify_eccentricity, which single-joint sweeps "
                   "leave unobservable"});
   AddPoseSetKeys("identification_poses", &keys);
+  keys.push_back({"render", "map", "", "", "",
+                  "frames of the protocol as it runs, with the tracker beam at each reading",
+                  &RenderKeys()});
   return keys;
 }
 
