@@ -133,12 +133,11 @@ struct Measured {
   int missed = 0;
 };
 
-// What a rendered run shows of a measured set: its name and the nominal
-// model's prediction of each reading (residual on the frame).
+// What a rendered run shows of a measured set: its name (and each
+// reading's range on the frame).
 struct SetFrames {
   MeasurementFrames* frames;
   std::string what;
-  const GeometricModel* nominal;
 };
 
 void MeasureUnder(sim::World& world, const sim::RobotBinding& robot,
@@ -151,7 +150,6 @@ void MeasureUnder(sim::World& world, const sim::RobotBinding& robot,
   sim::MountPayload(world, robot, links, payload);
   const sim::LaserTrackerOptions& spec = tracker.options();
   const Eigen::VectorXd rest = Eigen::VectorXd::Zero(robot.num_joints());
-  Eigen::VectorXd predicted;
   int shown_index = 0;
   for (int index : which) {
     const CandidatePose& pose = poses[static_cast<size_t>(index)];
@@ -171,15 +169,12 @@ void MeasureUnder(sim::World& world, const sim::RobotBinding& robot,
       read_sites.push_back(sites[static_cast<size_t>(k)]);
     }
     if (shown.frames->on()) {
-      double residual_mm = -1.0;
-      if (!m.reflectors.empty()) {
-        shown.nominal->Points(m.q, Eigen::VectorXd::Zero(shown.nominal->num_parameters()),
-                              &predicted);
-        residual_mm = 1e3 * (predicted.segment<3>(3 * m.reflectors.back()) - m.p_T.back()).norm();
-      }
+      // The reading itself: a residual against the nominal model would mix
+      // in the unregistered tracker placement (centimetres).
+      const double range_m = m.reflectors.empty() ? -1.0 : m.p_T.back().norm();
       shown.frames->AimAt(read_sites);
-      shown.frames->SetStatus(
-          PoseStatus(shown.what, ++shown_index, static_cast<int>(which.size()), residual_mm));
+      shown.frames->SetStatus(PoseStatus(shown.what, ++shown_index, static_cast<int>(which.size()),
+                                         "tracker range", range_m, "m"));
       shown.frames->Still();
     }
     if (m.reflectors.empty()) continue;
@@ -321,19 +316,16 @@ void CalibrateComplianceStep::Run(const std::string& name, RunContext& context) 
                              "robot_dynamics on a model with elastic joints)");
   }
   const std::vector<sim::BodyInertia>& links = injected->links;
-  // Frames: the poses under every payload, then the validation poses. The
-  // residual shown is the reading against the rigid nominal model at the
-  // declared station.
+  // Frames: the poses under every payload, then the validation poses.
   MeasurementFrames frames(
       context, c.render, sensor.X_WS_declared.translation(),
       static_cast<int>(c.payloads.size() * chosen.selected.size() + validation.size()));
-  const GeometricModel shown_nominal(description.chain, cell.reflectors_F(), {}, X_TB_declared);
   auto payload_name = [](const char* what, const sim::Payload& p) {
     return std::string(what) + Fmt("%.2f", p.mass_kg) + " kg payload: pose";
   };
   Measured measured;
   for (size_t p = 0; p < c.payloads.size(); ++p) {
-    const SetFrames shown{&frames, payload_name("", c.payloads[p]), &shown_nominal};
+    const SetFrames shown{&frames, payload_name("", c.payloads[p])};
     MeasureUnder(world, robot, links, tracker, sites, candidates, chosen.selected, c.payloads[p],
                  static_cast<int>(p), load, nominal_frame, shown, &measured);
   }
@@ -341,8 +333,7 @@ void CalibrateComplianceStep::Run(const std::string& name, RunContext& context) 
   std::vector<int> all(validation.size());
   for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
   MeasureUnder(world, robot, links, tracker, sites, validation, all, c.validation_payload, 0, load,
-               nominal_frame,
-               {&frames, payload_name("validation, ", c.validation_payload), &shown_nominal},
+               nominal_frame, {&frames, payload_name("validation, ", c.validation_payload)},
                &held_out);
   sim::MountPayload(world, robot, links, injected->payload);
   context.report_progress(0.6);

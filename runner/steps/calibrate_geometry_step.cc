@@ -39,12 +39,11 @@ struct MeasuredSet {
   int missed = 0;  // readings the tracker could not take
 };
 
-// What a rendered run shows of a measured set: its name and the nominal
-// model's prediction of each reading (residual on the frame).
+// What a rendered run shows of a measured set: its name (and each
+// reading's range on the frame).
 struct SetFrames {
   MeasurementFrames* frames;
   std::string what;
-  const GeometricModel* nominal;
 };
 
 MeasuredSet Measure(sim::World& world, const sim::RobotBinding& robot, sim::LaserTracker& tracker,
@@ -54,7 +53,6 @@ MeasuredSet Measure(sim::World& world, const sim::RobotBinding& robot, sim::Lase
   const sim::LaserTrackerOptions& spec = tracker.options();
   const Eigen::VectorXd rest = Eigen::VectorXd::Zero(robot.num_joints());
   MeasurementFrames& frames = *shown.frames;
-  Eigen::VectorXd predicted;
   int shown_index = 0;
   for (int index : which) {
     const CandidatePose& pose = poses[static_cast<size_t>(index)];
@@ -78,15 +76,12 @@ MeasuredSet Measure(sim::World& world, const sim::RobotBinding& robot, sim::Lase
       read_sites.push_back(sites[static_cast<size_t>(k)]);
     }
     if (frames.on()) {
-      double residual_mm = -1.0;
-      if (!m.reflectors.empty()) {
-        shown.nominal->Points(m.q, Eigen::VectorXd::Zero(shown.nominal->num_parameters()),
-                              &predicted);
-        residual_mm = 1e3 * (predicted.segment<3>(3 * m.reflectors.back()) - m.p_T.back()).norm();
-      }
+      // The reading itself: a residual against the nominal model would mix
+      // in the unregistered tracker placement (centimetres).
+      const double range_m = m.reflectors.empty() ? -1.0 : m.p_T.back().norm();
       frames.AimAt(read_sites);
-      frames.SetStatus(
-          PoseStatus(shown.what, ++shown_index, static_cast<int>(which.size()), residual_mm));
+      frames.SetStatus(PoseStatus(shown.what, ++shown_index, static_cast<int>(which.size()),
+                                  "tracker range", range_m, "m"));
       frames.Still();
     }
     if (!m.reflectors.empty()) out.poses.push_back(std::move(m));
@@ -438,16 +433,13 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   options.huber_threshold_sigma = c.huber_threshold_sigma;
   std::vector<Estimate> estimates;
   std::vector<MeasuredSet> measured;
-  // Frames: every design's poses, then the validation poses. The residual
-  // shown is the reading against the nominal model at the declared station.
+  // Frames: every design's poses, then the validation poses.
   MeasurementFrames frames(
       context, c.render, sensor.X_WS_declared.translation(),
       static_cast<int>(designs.size()) * c.poses + static_cast<int>(validation.size()));
-  const GeometricModel shown_nominal(description.chain, cell.reflectors_F(), {}, X_TB_declared);
   for (size_t i = 0; i < designs.size(); ++i) {
     const calib::PoseSelection chosen = select(designs[i]);
-    const SetFrames shown{&frames, std::string(DesignName(designs[i])) + " design: pose",
-                          &shown_nominal};
+    const SetFrames shown{&frames, std::string(DesignName(designs[i])) + " design: pose"};
     measured.push_back(Measure(world, robot, tracker, sites, candidates, chosen.selected, shown));
     estimates.push_back(
         IdentifyFrom(prior, measured.back().poses, options,
@@ -474,7 +466,7 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   // Validation readings on fresh poses.
   const MeasuredSet validation_set =
       Measure(world, robot, tracker, sites, validation, All(static_cast<int>(validation.size())),
-              {&frames, "validation: pose", &shown_nominal});
+              {&frames, "validation: pose"});
   const ErrorStats e_before = Errors(before, validation_set.poses);
   const ErrorStats e_after = Errors(after, validation_set.poses);
   // What each design's covariance predicts at the validation poses: the

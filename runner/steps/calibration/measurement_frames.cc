@@ -72,15 +72,20 @@ void MeasurementFrames::Still() {
   if (on_) context_.recorder()->Still(context_.world(), context_.overlay());
 }
 
-std::string PoseStatus(const std::string& what, int index, int total, double residual_mm) {
-  char text[160];
-  if (residual_mm < 0.0) {
+std::string PoseStatus(const std::string& what, int index, int total, const std::string& label,
+                       double value, const std::string& unit) {
+  char text[200];
+  if (value < 0.0) {
     std::snprintf(text, sizeof(text), "%s %d/%d", what.c_str(), index, total);
   } else {
-    std::snprintf(text, sizeof(text), "%s %d/%d\nnominal residual %.3f mm", what.c_str(), index,
-                  total, residual_mm);
+    std::snprintf(text, sizeof(text), "%s %d/%d\n%s %.3f %s", what.c_str(), index, total,
+                  label.c_str(), value, unit.c_str());
   }
   return text;
+}
+
+std::string PoseStatus(const std::string& what, int index, int total, double residual_mm) {
+  return PoseStatus(what, index, total, "nominal residual", residual_mm, "mm");
 }
 
 }  // namespace testbed::runner

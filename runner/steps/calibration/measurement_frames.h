@@ -49,8 +49,12 @@ class MeasurementFrames {
   bool on_ = false;
 };
 
-/// "<what> 3/50" and a line "nominal residual 1.234 mm" (`residual_mm` < 0:
-/// no reading at the pose).
+/// "<what> 3/50" and a line "<label> 1.234 <unit>" (`value` < 0: no reading
+/// at the pose, no second line).
+std::string PoseStatus(const std::string& what, int index, int total, const std::string& label,
+                       double value, const std::string& unit);
+/// The same with "nominal residual" in mm (a model registered in the
+/// tracker frame).
 std::string PoseStatus(const std::string& what, int index, int total, double residual_mm);
 
 }  // namespace testbed::runner
