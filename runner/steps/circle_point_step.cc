@@ -528,9 +528,11 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   art.sweeps = readings.sweeps;
   const int total = readings.total, lost = readings.lost();
   const std::vector<int>& lost_per_joint = readings.lost_per_joint;
+  std::vector<calib::JointSweep> validation_sweeps;  // for the series
   if (!c_.validation_sweeps.empty()) {
     const Readings validation =
         Measure(context, c_.validation_sweeps, 1, target, share, 1.0, shown);
+    validation_sweeps = validation.sweeps;
     for (const calib::JointSweep& s : validation.sweeps) {
       art.validation_q.insert(art.validation_q.end(), s.q.begin(), s.q.end());
       art.validation_p_M.insert(art.validation_p_M.end(), s.p_M.begin(), s.p_M.end());
@@ -600,7 +602,7 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
       calib::ModelPoints(art.result.model.chain, all_q, art.result.reflector_F);
   const calib::DistanceErrors nom = calib::PairwiseDistanceErrors(all_p, nominal_M);
   const calib::DistanceErrors cp = calib::PairwiseDistanceErrors(all_p, cp_M);
-  RecordCirclePointReadings(context, name, "readings", art.sweeps, nominal_M, cp_M);
+  RecordCirclePointReadings(context, name, "readings", "reading", art.sweeps, nominal_M, cp_M);
   RecordPairErrorHistogram(context, name, all_p, nominal_M, cp_M);
   art.cp_average_m = cp.average_m;
   art.cp_max_m = cp.max_m;
@@ -608,11 +610,14 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   calib::DistanceErrors nom_validation, cp_validation;
   const bool validated = !art.validation_p_M.empty();
   if (validated) {
-    nom_validation = calib::PairwiseDistanceErrors(
-        art.validation_p_M, calib::ModelPoints(nominal, art.validation_q, target_nominal_F));
-    cp_validation = calib::PairwiseDistanceErrors(
-        art.validation_p_M,
-        calib::ModelPoints(art.result.model.chain, art.validation_q, art.result.reflector_F));
+    const std::vector<Eigen::Vector3d> nominal_validation_M =
+        calib::ModelPoints(nominal, art.validation_q, target_nominal_F);
+    const std::vector<Eigen::Vector3d> cp_validation_M =
+        calib::ModelPoints(art.result.model.chain, art.validation_q, art.result.reflector_F);
+    nom_validation = calib::PairwiseDistanceErrors(art.validation_p_M, nominal_validation_M);
+    cp_validation = calib::PairwiseDistanceErrors(art.validation_p_M, cp_validation_M);
+    RecordCirclePointReadings(context, name, "validation_readings", "hold-out reading",
+                              validation_sweeps, nominal_validation_M, cp_validation_M);
   }
 
   // 4. Optional parametric Monte Carlo of the table's σ: synthetic readings
@@ -741,11 +746,14 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
     const Eigen::Isometry3d X_SW = context.TruthForScoring().TrackerStation(c_.tracker).inverse();
     std::vector<Eigen::Vector3d> true_M;
     for (const Eigen::Vector3d& p_W : workspace_W) true_M.push_back(X_SW * p_W);
-    ws_nominal = score::ScoreWorkspace(
-        art.workspace.p_M, true_M, calib::ModelPoints(nominal, art.workspace.q, target_nominal_F));
-    ws_cp = score::ScoreWorkspace(
-        art.workspace.p_M, true_M,
-        calib::ModelPoints(art.result.model.chain, art.workspace.q, art.result.reflector_F));
+    const std::vector<Eigen::Vector3d> nominal_ws_M =
+        calib::ModelPoints(nominal, art.workspace.q, target_nominal_F);
+    const std::vector<Eigen::Vector3d> cp_ws_M =
+        calib::ModelPoints(art.result.model.chain, art.workspace.q, art.result.reflector_F);
+    ws_nominal = score::ScoreWorkspace(art.workspace.p_M, true_M, nominal_ws_M);
+    ws_cp = score::ScoreWorkspace(art.workspace.p_M, true_M, cp_ws_M);
+    RecordWorkspacePoses(context, name, art.workspace.q, art.workspace.p_M, true_M, nominal_ws_M,
+                         cp_ws_M);
     context.TruthRecorder().SetMeasuredPoints(WorkspaceTruthKey(name), std::move(true_M));
     table4_row("workspace poses", ws_nominal->pairs, ws_cp->pairs);
   }

@@ -83,6 +83,34 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
   return std::make_unique<IdentifyEccentricityStep>(std::move(c));
 }
 
+// Series `<step>_residuals`: the fitted readings (the sweeps', then the
+// identification poses') with their position residual under the circle
+// point model (before) and the eccentric one (after).
+void RecordResiduals(RunContext& context, const std::string& step, const CirclePointArtifact& art,
+                     const std::vector<Eigen::VectorXd>& q, const std::vector<Eigen::Vector3d>& p,
+                     const std::vector<Eigen::Vector3d>& before,
+                     const std::vector<Eigen::Vector3d>& after) {
+  Series& series = context.AddSeries(
+      step, "residuals", {"reading", "joint", "residual_cp_mm", "residual_eccentric_mm"});
+  series.Plot(
+      {"Position residual per fitted reading, circle point model (before) and eccentric "
+       "model (after) (mm)",
+       "reading",
+       {"residual_cp_mm", "residual_eccentric_mm"},
+       SeriesPlot::Kind::kScatter,
+       /*log_y=*/true});
+  if (!series.enabled()) return;
+  // The swept joint (from 1); 0 for a multi-joint identification pose.
+  std::vector<double> joint;
+  for (const calib::JointSweep& s : art.sweeps)
+    joint.resize(joint.size() + s.q.size(), s.joint + 1);
+  joint.resize(q.size(), 0.0);
+  for (size_t i = 0; i < q.size(); ++i) {
+    series.Append({static_cast<double>(i), joint[i], 1e3 * (before[i] - p[i]).norm(),
+                   1e3 * (after[i] - p[i]).norm()});
+  }
+}
+
 // The scaled singular values and the combinations left out (or, when all
 // are fitted, held only by the prior).
 void PrintObservability(const calib::Observability& o, bool truncated) {
@@ -132,6 +160,9 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   // The model to predict with: the fitted motion in the re-fitted frame.
   const calib::EccentricModel fitted = calib::WithFrameCorrection(model, result);
+  RecordResiduals(context, name, art, q, p,
+                  calib::ModelPoints(art.result.model.chain, q, art.result.reflector_F),
+                  calib::EccentricModelPoints(fitted, q, result.parameters));
 
   // Scoring: the injected eccentricities (truth), if any.
   const int n = model.chain().num_joints();
@@ -183,14 +214,32 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
   static const char* const errors[5] = {"dx", "dy", "dz", "ex", "ey"};
   for (int j = 0; j < n; ++j) {
     std::vector<std::string> row = {std::to_string(j + 1)};
+    const calib::JointSweep& s = art.sweeps[static_cast<size_t>(j)];
+    // Both functions at the sweep's angles: the RMS below and the series.
+    std::vector<std::string> columns = {"q_rad"};
+    for (int k = 0; k < 5; ++k) {
+      const std::string unit = k < 3 ? "_um" : "_urad";
+      columns.push_back(std::string("identified_") + errors[k] + unit);
+      columns.push_back(std::string("injected_") + errors[k] + unit);
+    }
+    Series& series = context.AddSeries(name, "error_functions_j" + std::to_string(j + 1), columns);
+    series.Plot({"Joint " + std::to_string(j + 1) +
+                     ": identified vs injected error functions over its angle (um, urad)",
+                 "q_rad", std::vector<std::string>(columns.begin() + 1, columns.end()),
+                 SeriesPlot::Kind::kScatter});
+    std::vector<std::vector<double>> rows(s.q.size());
+    for (size_t i = 0; i < s.q.size(); ++i) rows[i] = {s.q[i][j]};
     for (int k = 0; k < 5; ++k) {
       double s2 = 0.0;
-      const calib::JointSweep& s = art.sweeps[static_cast<size_t>(j)];
-      for (const Eigen::VectorXd& qk : s.q) {
-        const double e =
-            result.parameters.Evaluate(j, k, qk[j]) -
-            truth[static_cast<size_t>(j)].errors[static_cast<size_t>(k)].Evaluate(qk[j]);
+      for (size_t i = 0; i < s.q.size(); ++i) {
+        const double qj = s.q[i][j];
+        const double identified = result.parameters.Evaluate(j, k, qj);
+        const double true_value =
+            truth[static_cast<size_t>(j)].errors[static_cast<size_t>(k)].Evaluate(qj);
+        const double e = identified - true_value;
         s2 += e * e;
+        rows[i].push_back(1e6 * identified);
+        rows[i].push_back(1e6 * true_value);
       }
       const double rms = 1e6 * std::sqrt(s2 / static_cast<double>(std::max<size_t>(1, s.q.size())));
       row.push_back(Fmt("%.2f", rms));
@@ -200,6 +249,9 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
                         rms);
     }
     recovery.rows.push_back(std::move(row));
+    if (series.enabled()) {
+      for (const std::vector<double>& r : rows) series.Append(r);
+    }
   }
   context.AddTable(std::move(recovery));
   std::printf(

@@ -68,6 +68,21 @@ std::string Vec3(const Eigen::Vector3d& v) {
   return buf;
 }
 
+// Series `<step>_<what>`: one row per waypoint of `path` (waypoint, q<j>_rad).
+void RecordWaypoints(RunContext& context, const std::string& step, const std::string& what,
+                     const planning::JointPath& path, int n) {
+  std::vector<std::string> columns = {"waypoint"};
+  for (const std::string& q : NumberedColumns("q", n, "rad")) columns.push_back(q);
+  Series& series = context.AddSeries(step, what, columns);
+  if (!series.enabled()) return;
+  std::vector<double> row;
+  for (size_t k = 0; k < path.size(); ++k) {
+    row = {static_cast<double>(k)};
+    row.insert(row.end(), path[k].data(), path[k].data() + path[k].size());
+    series.Append(row);
+  }
+}
+
 }  // namespace
 
 std::vector<planning::Obstacle> ObstaclesFromWorld(const std::vector<sim::WorldObject>& objects) {
@@ -206,14 +221,34 @@ void PlanJointPathStep::Run(const std::string& step_name, RunContext& context) c
 
   PlannedMotion motion{step.robot,      chain,     timed.trajectory, {}, step.start_m, step.goal_m,
                        collision_model, obstacles, robot.q_home_rad};
+  RecordWaypoints(context, step_name, "raw_path", plan.path, n);
+  RecordWaypoints(context, step_name, "shortcut_path", shortcut, n);
+  std::vector<std::string> columns = {"time_s"};
+  for (const std::string& q : NumberedColumns("q", n, "rad")) columns.push_back(q);
+  columns.push_back("clearance_mm");
+  Series& series = context.AddSeries(step_name, "trajectory", columns);
+  series.Plot({"Planned joint trajectory (rad)", "time_s", NumberedColumns("q", n, "rad")});
+  // Without obstacles the column is empty: a plot of it would hold no data.
+  if (!obstacles.empty())
+    series.Plot(
+        {"Obstacle clearance along the planned trajectory (mm)", "time_s", {"clearance_mm"}});
   double clearance = std::numeric_limits<double>::infinity();
   double self_distance = std::numeric_limits<double>::infinity();
   models::ChainData data = chain.MakeData();
-  for (const Eigen::VectorXd& q : timed.trajectory.q) {
-    clearance = std::min(clearance, world.ObstacleDistance(q));
+  std::vector<double> row;
+  for (size_t k = 0; k < timed.trajectory.q.size(); ++k) {
+    const Eigen::VectorXd& q = timed.trajectory.q[k];
+    const double distance = world.ObstacleDistance(q);
+    clearance = std::min(clearance, distance);
     self_distance = std::min(self_distance, world.SelfDistanceAtCurrent());
     chain.ForwardKinematics(q, &data);
     motion.ee_path_m.push_back(data.X_WT.translation());
+    if (series.enabled()) {
+      row = {timed.trajectory.dt_s * static_cast<double>(k)};
+      row.insert(row.end(), q.data(), q.data() + q.size());
+      row.push_back(obstacles.empty() ? std::numeric_limits<double>::quiet_NaN() : 1e3 * distance);
+      series.Append(row);
+    }
   }
   if (obstacles.empty()) clearance = 0.0;  // nothing to clear: report 0, never ∞
 

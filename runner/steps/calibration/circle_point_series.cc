@@ -25,7 +25,7 @@ double BinHigh(size_t bin) {
 }  // namespace
 
 void RecordCirclePointReadings(RunContext& context, const std::string& step,
-                               const std::string& what,
+                               const std::string& what, const std::string& label,
                                const std::vector<calib::JointSweep>& sweeps,
                                const std::vector<Eigen::Vector3d>& nominal_M,
                                const std::vector<Eigen::Vector3d>& cp_M) {
@@ -37,7 +37,7 @@ void RecordCirclePointReadings(RunContext& context, const std::string& step,
   for (const char* c : {"x_mm", "y_mm", "z_mm", "residual_nominal_mm", "residual_cp_mm"})
     columns.push_back(c);
   Series& series = context.AddSeries(step, what, columns);
-  series.Plot({"Position residual per reading, nominal and circle point model (mm)",
+  series.Plot({"Position residual per " + label + ", nominal and circle point model (mm)",
                "reading",
                {"residual_nominal_mm", "residual_cp_mm"},
                SeriesPlot::Kind::kScatter,
@@ -54,6 +54,39 @@ void RecordCirclePointReadings(RunContext& context, const std::string& step,
       row.push_back(1e3 * (cp_M[i] - sweep.p_M[k]).norm());
       series.Append(row);
     }
+  }
+}
+
+void RecordWorkspacePoses(RunContext& context, const std::string& step,
+                          const std::vector<Eigen::VectorXd>& q,
+                          const std::vector<Eigen::Vector3d>& measured,
+                          const std::vector<Eigen::Vector3d>& true_M,
+                          const std::vector<Eigen::Vector3d>& nominal_M,
+                          const std::vector<Eigen::Vector3d>& cp_M) {
+  const int joints = q.empty() ? 0 : static_cast<int>(q.front().size());
+  std::vector<std::string> columns = {"pose"};
+  for (const std::string& c : NumberedColumns("q", joints, "rad")) columns.push_back(c);
+  for (const char* c : {"x_mm", "y_mm", "z_mm", "residual_nominal_mm", "residual_cp_mm",
+                        "error_nominal_mm", "error_cp_mm"})
+    columns.push_back(c);
+  Series& series = context.AddSeries(step, "workspace", columns);
+  series.Plot(
+      {"Workspace poses: position error vs the true target, nominal and circle point "
+       "model (mm)",
+       "pose",
+       {"error_nominal_mm", "error_cp_mm"},
+       SeriesPlot::Kind::kScatter});
+  if (!series.enabled()) return;
+  std::vector<double> row;
+  for (size_t i = 0; i < q.size(); ++i) {
+    row = {static_cast<double>(i)};
+    row.insert(row.end(), q[i].data(), q[i].data() + q[i].size());
+    for (int a = 0; a < 3; ++a) row.push_back(1e3 * measured[i][a]);
+    row.push_back(1e3 * (nominal_M[i] - measured[i]).norm());
+    row.push_back(1e3 * (cp_M[i] - measured[i]).norm());
+    row.push_back(1e3 * (nominal_M[i] - true_M[i]).norm());
+    row.push_back(1e3 * (cp_M[i] - true_M[i]).norm());
+    series.Append(row);
   }
 }
 
