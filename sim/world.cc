@@ -62,6 +62,11 @@ bool World::Options::IsValid(std::string* why) const {
     *why = "timestep_s must be in (0, 0.01] s, got " + std::to_string(timestep_s);
     return false;
   }
+  if (integrator >= 0 && integrator != mjINT_EULER && integrator != mjINT_RK4 &&
+      integrator != mjINT_IMPLICIT) {
+    *why = "integrator must be an mjtIntegrator, got " + std::to_string(integrator);
+    return false;
+  }
   return true;
 }
 
@@ -70,6 +75,7 @@ World::World(const Options& options) {
   if (!options.IsValid(&why)) throw std::invalid_argument("World: " + why);
   model_ = LoadWithObjects(options);
   model_->opt.timestep = options.timestep_s;
+  if (options.integrator >= 0) model_->opt.integrator = options.integrator;
   data_.reset(mj_makeData(model_.get()));
   if (!data_) throw MujocoError("mj_makeData failed");
   BindRobots();

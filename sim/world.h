@@ -43,6 +43,9 @@ class World {
     std::string mjcf_path;
     /// Physics timestep (s); overrides the file's <option timestep>.
     double timestep_s = 0.001;
+    /// An mjtIntegrator overriding the file's <option integrator>; negative:
+    /// the file's.
+    int integrator = -1;
     /// Static objects added to the scene's worldbody.
     std::vector<WorldObject> objects;
 

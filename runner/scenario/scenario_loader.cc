@@ -68,7 +68,7 @@ void ParseWorld(YamlValue value, Scenario* scenario) {
   world.model_path = std::string(TESTBED_MODELS_DIR) + "/scene.xml";
   world.model_where = {value.where().file, 0, 0};
   MapReader r(value);
-  r.AcceptOnly({"model", "timestep_s", "objects", "errors", "sensors"});
+  r.AcceptOnly({"model", "timestep_s", "integrator", "objects", "errors", "sensors"});
   if (auto model = r.Optional("model")) {
     world.model_path = ResolvePath(*model);
     world.model_where = model->where();
@@ -80,6 +80,13 @@ void ParseWorld(YamlValue value, Scenario* scenario) {
   // validates wherever it is saved.
   YAML::Node(value.node())["model"] = world.model_path;
   world.timestep_s = r.Number("timestep_s", world.timestep_s, Range::Between(1e-5, 0.01));
+  if (auto integrator = r.Optional("integrator")) {
+    world.integrator = integrator->AsString();
+    if (world.integrator != "euler" && world.integrator != "rk4" &&
+        world.integrator != "implicit") {
+      integrator->Fail("expected one of: euler, rk4, implicit; got '" + world.integrator + "'");
+    }
+  }
   if (auto objects = r.Optional("objects")) {
     std::set<std::string> names;
     for (const YamlValue& o : objects->AsSequence())

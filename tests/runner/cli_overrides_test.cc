@@ -55,3 +55,38 @@ TEST(CliOverridesTest, ABadOverrideIsOneLocatedMessage) {
 }
 
 }  // namespace
+
+// world.integrator overrides the model file's: the same scenario then steps
+// with another integrator (different numbers), and an unknown one is one
+// located message.
+TEST(CliOverridesTest, TheIntegratorIsTheScenariosChoice) {
+  auto run = [](const std::string& extra, const std::string& dir) {
+    const fs::path out = fs::temp_directory_path() / dir;
+    const auto r = RunCli("run --no-render " + RunnerData("valid_panda.yaml") + extra + " --out " +
+                          out.string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream in(out / "report.json");
+    std::stringstream report;
+    report << in.rdbuf();
+    return report.str();
+  };
+  const std::string file_default = run("", "testbed_integrator_file");
+  const std::string implicit = run(" --set world.integrator=implicit", "testbed_integrator_impl");
+  const std::string euler = run(" --set world.integrator=euler", "testbed_integrator_euler");
+  ASSERT_FALSE(file_default.empty());
+  // The bundled models are implicit: naming it changes nothing but the
+  // resolved scenario's text; Euler changes the simulated motion.
+  const auto metrics = [](const std::string& report) {
+    return report.substr(report.find("\"metrics\""),
+                         report.find("\"expectations\"") - report.find("\"metrics\""));
+  };
+  EXPECT_EQ(metrics(implicit), metrics(file_default));
+  EXPECT_NE(metrics(euler), metrics(file_default));
+  const auto bad =
+      RunCli("validate " + RunnerData("valid_panda.yaml") + " --set world.integrator=verlet");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(
+      bad.output.find("world.integrator: expected one of: euler, rk4, implicit; got 'verlet'"),
+      std::string::npos)
+      << bad.output;
+}
