@@ -68,6 +68,32 @@ JointEccentricity::JointEccentricity(const World& world, const RobotBinding& rob
   direction_.assign(static_cast<size_t>(n), 0);
   moving_.assign(static_cast<size_t>(n), false);
   scatter_rad_.assign(static_cast<size_t>(n), 0.0);
+  for (const JointMotionErrors& joint : errors_) {
+    std::array<PreparedError, kNumMotionErrors> prepared;
+    for (int k = 0; k < kNumMotionErrors; ++k) {
+      const PeriodicError& e = joint.errors[static_cast<size_t>(k)];
+      prepared[static_cast<size_t>(k)].offset = e.offset;
+      for (const PeriodicError::Term& t : e.terms) {
+        if (t.period_rad == 2.0 * 3.14159265358979323846) {
+          prepared[static_cast<size_t>(k)].unit_period.push_back(
+              {t.amplitude * std::cos(t.phase_rad), t.amplitude * std::sin(t.phase_rad)});
+        } else {
+          prepared[static_cast<size_t>(k)].other.push_back(t);
+        }
+      }
+    }
+    prepared_.push_back(prepared);
+  }
+}
+
+double JointEccentricity::PreparedError::Evaluate(double theta, double sin_theta,
+                                                  double cos_theta) const {
+  double e = offset;
+  for (const auto& [a_cos, a_sin] : unit_period) e += a_cos * sin_theta + a_sin * cos_theta;
+  for (const PeriodicError::Term& t : other) {
+    e += t.amplitude * std::sin(2.0 * 3.14159265358979323846 / t.period_rad * theta + t.phase_rad);
+  }
+  return e;
 }
 
 void JointEccentricity::Apply(World& world) {
@@ -84,9 +110,11 @@ void JointEccentricity::Apply(World& world) {
       scatter_rad_[i] = std::normal_distribution<double>(0.0, e.rest_scatter_rad)(rng_);
     }
     moving_[i] = moving;
+    const std::array<PreparedError, kNumMotionErrors>& f = prepared_[i];
+    const double s = std::sin(q), c = std::cos(q);
     const Eigen::Isometry3d E = MotionErrorTransform(
-        e.errors[kDeltaX].Evaluate(q), e.errors[kDeltaY].Evaluate(q), e.errors[kDeltaZ].Evaluate(q),
-        e.errors[kEpsilonX].Evaluate(q), e.errors[kEpsilonY].Evaluate(q));
+        f[kDeltaX].Evaluate(q, s, c), f[kDeltaY].Evaluate(q, s, c), f[kDeltaZ].Evaluate(q, s, c),
+        f[kEpsilonX].Evaluate(q, s, c), f[kEpsilonY].Evaluate(q, s, c));
     const double lag = -0.5 * e.backlash_rad * direction_[i] + scatter_rad_[i];
     const Eigen::Isometry3d P = X_PJ_[i] * E * models::RotZ(theta0_[i] + lag);
     const Eigen::Quaterniond quat(P.linear());

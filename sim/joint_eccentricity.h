@@ -100,6 +100,16 @@ class JointEccentricity {
   std::vector<bool> moving_;
   std::vector<double> scatter_rad_;  ///< current rest offset per joint
   std::mt19937_64 rng_;
+  // Each error prepared for Apply's 1 kHz evaluation: terms of period 2π as
+  // (A·cos φ, A·sin φ), so that one sin/cos of the joint angle serves all of
+  // them (A·sin(θ + φ) = A·cos φ·sin θ + A·sin φ·cos θ); other periods as given.
+  struct PreparedError {
+    double offset = 0.0;
+    std::vector<std::array<double, 2>> unit_period;
+    std::vector<PeriodicError::Term> other;
+    double Evaluate(double theta, double sin_theta, double cos_theta) const;
+  };
+  std::vector<std::array<PreparedError, kNumMotionErrors>> prepared_;
 };
 
 }  // namespace testbed::sim
