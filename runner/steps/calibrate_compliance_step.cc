@@ -133,18 +133,11 @@ struct Measured {
   int missed = 0;
 };
 
-// What a rendered run shows of a measured set: its name (and each
-// reading's range on the frame).
-struct SetFrames {
-  MeasurementFrames* frames;
-  std::string what;
-};
-
 void MeasureUnder(sim::World& world, const sim::RobotBinding& robot,
                   const std::vector<sim::BodyInertia>& links, sim::LaserTracker& tracker,
                   const std::vector<int>& sites, const std::vector<CandidatePose>& poses,
                   const std::vector<int>& which, const sim::Payload& payload, int payload_index,
-                  const LoadModel& load, const LoadFrame& frame, const SetFrames& shown,
+                  const LoadModel& load, const LoadFrame& frame, const FramedSet& shown,
                   Measured* out) {
   // The operator mounts the load; the springs take it at every pose.
   sim::MountPayload(world, robot, links, payload);
@@ -168,15 +161,7 @@ void MeasureUnder(sim::World& world, const sim::RobotBinding& robot,
       m.covariance_T.push_back(sim::CartesianCovariance(spec, m.p_T.back()));
       read_sites.push_back(sites[static_cast<size_t>(k)]);
     }
-    if (shown.frames->on()) {
-      // The reading itself: a residual against the nominal model would mix
-      // in the unregistered tracker placement (centimetres).
-      const double range_m = m.reflectors.empty() ? -1.0 : m.p_T.back().norm();
-      shown.frames->AimAt(read_sites);
-      shown.frames->SetStatus(PoseStatus(shown.what, ++shown_index, static_cast<int>(which.size()),
-                                         "tracker range", range_m, "m"));
-      shown.frames->Still();
-    }
+    ShowPoseStill(shown, ++shown_index, static_cast<int>(which.size()), read_sites, m.p_T);
     if (m.reflectors.empty()) continue;
     m.tau_Nm = load.Torques(frame.chain, frame.g, payload, m.q);
     out->data.push_back(std::move(m));
@@ -325,7 +310,7 @@ void CalibrateComplianceStep::Run(const std::string& name, RunContext& context) 
   };
   Measured measured;
   for (size_t p = 0; p < c.payloads.size(); ++p) {
-    const SetFrames shown{&frames, payload_name("", c.payloads[p])};
+    const FramedSet shown{&frames, payload_name("", c.payloads[p])};
     MeasureUnder(world, robot, links, tracker, sites, candidates, chosen.selected, c.payloads[p],
                  static_cast<int>(p), load, nominal_frame, shown, &measured);
   }

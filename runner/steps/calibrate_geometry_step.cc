@@ -39,20 +39,12 @@ struct MeasuredSet {
   int missed = 0;  // readings the tracker could not take
 };
 
-// What a rendered run shows of a measured set: its name (and each
-// reading's range on the frame).
-struct SetFrames {
-  MeasurementFrames* frames;
-  std::string what;
-};
-
 MeasuredSet Measure(sim::World& world, const sim::RobotBinding& robot, sim::LaserTracker& tracker,
                     const std::vector<int>& sites, const std::vector<CandidatePose>& poses,
-                    const std::vector<int>& which, const SetFrames& shown) {
+                    const std::vector<int>& which, const FramedSet& shown) {
   MeasuredSet out;
   const sim::LaserTrackerOptions& spec = tracker.options();
   const Eigen::VectorXd rest = Eigen::VectorXd::Zero(robot.num_joints());
-  MeasurementFrames& frames = *shown.frames;
   int shown_index = 0;
   for (int index : which) {
     const CandidatePose& pose = poses[static_cast<size_t>(index)];
@@ -75,15 +67,7 @@ MeasuredSet Measure(sim::World& world, const sim::RobotBinding& robot, sim::Lase
       m.covariance_T.push_back(sim::CartesianCovariance(spec, m.p_T.back()));
       read_sites.push_back(sites[static_cast<size_t>(k)]);
     }
-    if (frames.on()) {
-      // The reading itself: a residual against the nominal model would mix
-      // in the unregistered tracker placement (centimetres).
-      const double range_m = m.reflectors.empty() ? -1.0 : m.p_T.back().norm();
-      frames.AimAt(read_sites);
-      frames.SetStatus(PoseStatus(shown.what, ++shown_index, static_cast<int>(which.size()),
-                                  "tracker range", range_m, "m"));
-      frames.Still();
-    }
+    ShowPoseStill(shown, ++shown_index, static_cast<int>(which.size()), read_sites, m.p_T);
     if (!m.reflectors.empty()) out.poses.push_back(std::move(m));
   }
   return out;
@@ -439,7 +423,7 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
       static_cast<int>(designs.size()) * c.poses + static_cast<int>(validation.size()));
   for (size_t i = 0; i < designs.size(); ++i) {
     const calib::PoseSelection chosen = select(designs[i]);
-    const SetFrames shown{&frames, std::string(DesignName(designs[i])) + " design: pose"};
+    const FramedSet shown{&frames, std::string(DesignName(designs[i])) + " design: pose"};
     measured.push_back(Measure(world, robot, tracker, sites, candidates, chosen.selected, shown));
     estimates.push_back(
         IdentifyFrom(prior, measured.back().poses, options,

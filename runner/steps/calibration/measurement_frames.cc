@@ -72,6 +72,15 @@ void MeasurementFrames::Still() {
   if (on_) context_.recorder()->Still(context_.world(), context_.overlay());
 }
 
+void ShowPoseStill(const FramedSet& set, int index, int total, const std::vector<int>& read_sites,
+                   const std::vector<Eigen::Vector3d>& readings_T) {
+  if (!set.frames->on()) return;
+  const double range_m = readings_T.empty() ? -1.0 : readings_T.back().norm();
+  set.frames->AimAt(read_sites);
+  set.frames->SetStatus(PoseStatus(set.what, index, total, "tracker range", range_m, "m"));
+  set.frames->Still();
+}
+
 std::string PoseStatus(const std::string& what, int index, int total, const std::string& label,
                        double value, const std::string& unit) {
   char text[200];

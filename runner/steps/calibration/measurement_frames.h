@@ -2,7 +2,7 @@
 // Frames of a calibration step: the robot at or on its way to each
 // measurement pose, the laser tracker's beam from its station to every
 // reflector it reads while the reading is taken, and the step's progress
-// (pose i/N, the last reading's residual) on the frame. Does nothing when
+// (pose i/N, the last reading's range or residual) on the frame. Does nothing when
 // rendering is off or the step has no `render:` block, and never touches the
 // world: rendering cannot change a measurement.
 
@@ -48,6 +48,22 @@ class MeasurementFrames {
   Eigen::Vector3d station_W_;
   bool on_ = false;
 };
+
+/// A measured set as a rendered run shows it: the frames and the set's name
+/// ("random design: pose").
+struct FramedSet {
+  MeasurementFrames* frames;
+  std::string what;
+};
+
+/// The still of pose `index` of `total` (from 1) of a set posed without
+/// stepping the physics, after its readings: beams to `read_sites` (MuJoCo
+/// ids) and "<what> i/N" with the last reading's tracker range (`readings_T`,
+/// tracker frame; a residual against the nominal model before registration
+/// would show the tracker's placement error, centimetres). Nothing when
+/// frames are off.
+void ShowPoseStill(const FramedSet& set, int index, int total, const std::vector<int>& read_sites,
+                   const std::vector<Eigen::Vector3d>& readings_T);
 
 /// "<what> 3/50" and a line "<label> 1.234 <unit>" (`value` < 0: no reading
 /// at the pose, no second line).
