@@ -7,6 +7,7 @@ add_library(testbed_calib
   identification.cc
   pose_selection.cc
   d_optimal_design.cc
+  stacked_blocks.cc
   circle_point.cc
   eccentricity.cc
   eccentricity_criterion.cc
@@ -18,3 +19,6 @@ add_library(testbed_calib
 target_include_directories(testbed_calib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_calib PUBLIC testbed_models Ceres::ceres Eigen3::Eigen)
 testbed_target_defaults(testbed_calib)
+# Bit-identical products on every CPU: the multi-versioned kernel fuses
+# exactly where it says so (calib/stacked_blocks.h).
+set_source_files_properties(stacked_blocks.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

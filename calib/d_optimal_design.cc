@@ -1,11 +1,11 @@
 #include "calib/d_optimal_design.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include <Eigen/Cholesky>
-#include <Eigen/LU>
 
 namespace testbed::calib {
 namespace {
@@ -14,12 +14,71 @@ namespace {
 constexpr int kMaxRows = DOptimalDesign::kMaxRowsPerCandidate;
 using Small =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxRows, kMaxRows>;
+constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
 
-// log det of a symmetric positive definite block; −∞ if it is not.
-double LogDetSpd(const Small& S) {
-  const Eigen::LLT<Small> llt(S);
-  if (llt.info() != Eigen::Success) return -std::numeric_limits<double>::infinity();
-  return 2.0 * llt.matrixLLT().diagonal().array().log().sum();
+// log det of the symmetric positive definite k × k matrix S (column-major,
+// overwritten by its Cholesky factor); −∞ if it is not positive definite.
+// Written out because Eigen's LLT on a dynamic block costs more than the
+// 9 × 9 factorisation itself, and it runs for every candidate and swap. K > 0:
+// the size known when compiling (the loops unroll), K = 0: any k.
+template <Eigen::Index K>
+double LogDetSpdOfSize(double* S, Eigen::Index k_any) {
+  const Eigen::Index k = K > 0 ? K : k_any;
+  double log_det = 0.0, product = 1.0;
+  for (Eigen::Index j = 0; j < k; ++j) {
+    double d = S[j + j * k];
+    for (Eigen::Index m = 0; m < j; ++m) d -= S[j + m * k] * S[j + m * k];
+    if (!(d > 0.0)) return kMinusInfinity;
+    const double l = std::sqrt(d);
+    for (Eigen::Index i = j + 1; i < k; ++i) {
+      double v = S[i + j * k];
+      for (Eigen::Index m = 0; m < j; ++m) v -= S[i + m * k] * S[j + m * k];
+      S[i + j * k] = v / l;
+    }
+    // One logarithm per block, unless the product of the pivots grows large.
+    product *= d;
+    if (product > 1e100 || product < 1e-100) {
+      log_det += std::log(product);
+      product = 1.0;
+    }
+  }
+  return log_det + std::log(product);
+}
+
+double LogDetSpd(double* S, Eigen::Index k) {
+  switch (k) {
+    case 3:
+      return LogDetSpdOfSize<3>(S, k);
+    case 6:
+      return LogDetSpdOfSize<6>(S, k);
+    case 9:
+      return LogDetSpdOfSize<9>(S, k);
+    case 12:
+      return LogDetSpdOfSize<12>(S, k);
+    default:
+      return LogDetSpdOfSize<0>(S, k);
+  }
+}
+
+// log det(I + block + Y_c·Y_cᵀ), Y_c the block's k rows of `cols` columns of
+// Y from `y` (leading dimension ld); the sums are AddBlockGrams', so that a
+// candidate's gain and its block after the swap agree.
+double GainWith(const double* block, Eigen::Index k, const double* y, Eigen::Index ld,
+                Eigen::Index cols) {
+  double S[kMaxRows * kMaxRows];
+  std::copy(block, block + k * k, S);
+  AddGramTo(S, k, y, ld, cols);
+  for (Eigen::Index a = 0; a < k; ++a) S[a + a * k] += 1.0;
+  return LogDetSpd(S, k);
+}
+
+// L with L·Lᵀ = D⁻¹ for a symmetric positive definite D; false if it is not.
+bool InverseFactor(const Small& D, Small* L) {
+  const Eigen::LLT<Small> llt(D);
+  if (llt.info() != Eigen::Success) return false;
+  const Small K = llt.solve(Small::Identity(D.rows(), D.cols()));
+  *L = Eigen::LLT<Small>(K).matrixL();
+  return true;
 }
 
 }  // namespace
@@ -29,128 +88,138 @@ DOptimalDesign::DOptimalDesign(const std::vector<Eigen::MatrixXd>& candidates,
     : M_(M) {
   if (candidates.empty()) throw std::invalid_argument("DOptimalDesign: no candidates");
   const Eigen::Index p = candidates.front().cols();
-  offset_.push_back(0);
+  std::vector<Eigen::Index> offsets = {0};
   for (const Eigen::MatrixXd& Jc : candidates) {
     if (Jc.cols() != p) throw std::invalid_argument("DOptimalDesign: column counts differ");
     if (Jc.rows() > kMaxRows) {
       throw std::invalid_argument("DOptimalDesign: a candidate has " + std::to_string(Jc.rows()) +
                                   " rows (at most " + std::to_string(kMaxRows) + ")");
     }
-    offset_.push_back(offset_.back() + Jc.rows());
-    max_rows_ = std::max(max_rows_, Jc.rows());
+    offsets.push_back(offsets.back() + Jc.rows());
   }
-  J_.resize(offset_.back(), p);
+  J_.resize(offsets.back(), p);
   for (size_t c = 0; c < candidates.size(); ++c)
-    J_.middleRows(offset_[c], candidates[c].rows()) = candidates[c];
-  A_.resize(J_.rows(), max_rows_);
+    J_.middleRows(offsets[c], candidates[c].rows()) = candidates[c];
+  J_panels_ = TallMatrix(J_);
+  A_ = CandidateBlocks(std::move(offsets));
   Refresh();
 }
 
 void DOptimalDesign::Refresh() {
+  removal_out_ = -1;
   const Eigen::LLT<Eigen::MatrixXd> llt(M_);
   valid_ = llt.info() == Eigen::Success;
   if (!valid_) return;
   M_inv_ = llt.solve(Eigen::MatrixXd::Identity(M_.rows(), M_.cols()));
-  removal_out_ = -1;
-  const Eigen::MatrixXd Z = J_ * M_inv_;
-  for (int c = 0; c + 1 < static_cast<int>(offset_.size()); ++c) {
-    A_.block(Offset(c), 0, Rows(c), Rows(c)).noalias() =
+  Eigen::MatrixXd Z;
+  J_panels_.Multiply(M_inv_, &Z);
+  for (int c = 0; c < A_.size(); ++c) {
+    Eigen::Map<Eigen::MatrixXd>(A_.Block(c), Rows(c), Rows(c)).noalias() =
         Z.middleRows(Offset(c), Rows(c)) * J_.middleRows(Offset(c), Rows(c)).transpose();
   }
   UpdateBaseGains();
 }
 
 void DOptimalDesign::UpdateBaseGains() {
-  const int n = static_cast<int>(offset_.size()) - 1;
-  base_gain_.resize(n);
-  Small S;
-  for (int c = 0; c < n; ++c) {
+  // The traces now; the log dets only when a trace bound cannot settle a
+  // candidate (BaseGain).
+  ++version_;
+  trace_.resize(A_.size());
+  base_gain_.resize(A_.size());
+  base_gain_version_.assign(static_cast<size_t>(A_.size()), version_ - 1);
+  for (int c = 0; c < A_.size(); ++c) {
     const Eigen::Index k = Rows(c);
-    S = A_.block(Offset(c), 0, k, k);
-    S.diagonal().array() += 1.0;
-    base_gain_[c] = LogDetSpd(S);
+    const double* block = A_.Block(c);
+    double trace = 0.0;
+    for (Eigen::Index a = 0; a < k; ++a) trace += block[a + a * k];
+    trace_[c] = trace;
   }
 }
 
-bool DOptimalDesign::RemovalGains(int out, Eigen::VectorXd* gains, double relative_threshold) {
-  if (!valid_) return false;
-  const Eigen::Index ko = Rows(out);
-  const auto J_o = J_.middleRows(Offset(out), ko);
-  // Essential pose: the same test as a refactorisation makes (M without it
-  // must stay positive definite).
-  const Eigen::MatrixXd M_minus = M_ - J_o.transpose() * J_o;
-  if (Eigen::LLT<Eigen::MatrixXd>(M_minus).info() != Eigen::Success) return false;
-  // K = (I − A_o)⁻¹ = L·Lᵀ, so X_c·K·X_cᵀ = (X_c·L)(X_c·L)ᵀ.
-  Small D = -A_.block(Offset(out), 0, ko, ko);
-  D.diagonal().array() += 1.0;
-  const Eigen::LLT<Small> llt_D(D);
-  if (llt_D.info() != Eigen::Success) return false;
-  const Small K = llt_D.solve(Small::Identity(ko, ko));
-  const Small L = Eigen::LLT<Small>(K).matrixL();
-  const Eigen::MatrixXd B_o = J_o * M_inv_;  // k_o × p
-  // Block c: X_c·L, in one pass over the stacked rows.
-  removal_BL_.noalias() = B_o.transpose() * L;
-  removal_Y_.noalias() = J_ * removal_BL_;
-  removal_out_ = out;
-  const Eigen::MatrixXd& Y = removal_Y_;
-  const int n = static_cast<int>(offset_.size()) - 1;
-  gains->resize(n);
-  Small S;
-  auto exact = [&](int c) {
+double DOptimalDesign::BaseGain(int c) {
+  if (base_gain_version_[static_cast<size_t>(c)] != version_) {
     const Eigen::Index k = Rows(c);
-    const auto Y_c = Y.middleRows(Offset(c), k);
-    S = A_.block(Offset(c), 0, k, k);
-    S.noalias() += Y_c.lazyProduct(Y_c.transpose());  // small: no blocked GEMM
-    S.diagonal().array() += 1.0;
-    return LogDetSpd(S);
-  };
+    double S[kMaxRows * kMaxRows];
+    std::copy(A_.Block(c), A_.Block(c) + k * k, S);
+    for (Eigen::Index a = 0; a < k; ++a) S[a + a * k] += 1.0;
+    base_gain_[c] = LogDetSpd(S, k);
+    base_gain_version_[static_cast<size_t>(c)] = version_;
+  }
+  return base_gain_[c];
+}
+
+bool DOptimalDesign::IsEssential(int out) const {
+  // The same test a refactorisation makes: M without the pose must stay
+  // positive definite.
+  const auto J_o = J_.middleRows(Offset(out), Rows(out));
+  const Eigen::MatrixXd M_minus = M_ - J_o.transpose() * J_o;
+  return Eigen::LLT<Eigen::MatrixXd>(M_minus).info() != Eigen::Success;
+}
+
+bool DOptimalDesign::PrepareRemoval(int out) {
+  if (removal_out_ == out) return true;
+  removal_out_ = -1;
+  const Eigen::Index ko = Rows(out);
+  Small D = -Eigen::Map<const Eigen::MatrixXd>(A_.Block(out), ko, ko);
+  D.diagonal().array() += 1.0;
+  Small L;
+  if (!InverseFactor(D, &L)) return false;  // M − U_oU_oᵀ is singular
+  removal_BL_.noalias() = M_inv_ * J_.middleRows(Offset(out), ko).transpose() * L;
+  J_panels_.Multiply(removal_BL_, &removal_Y_, &removal_row_norms_);
+  removal_out_ = out;
+  return true;
+}
+
+bool DOptimalDesign::RemovalGains(int out, Eigen::VectorXd* gains, double relative_threshold) {
+  if (!valid_ || IsEssential(out) || !PrepareRemoval(out)) return false;
+  const Eigen::Index ld = removal_Y_.rows(), ko = removal_Y_.cols();
+  const double* Y = removal_Y_.data();
+  auto exact = [&](int c) { return GainWith(A_.Block(c), Rows(c), Y + Offset(c), ld, ko); };
   const double g_out = exact(out);
   // log det(I + A + YYᵀ) ≤ log det(I + A) + tr((I + A)⁻¹YYᵀ) ≤ log det(I + A)
-  // + ‖Y‖²: a candidate whose bound cannot beat `out` by the threshold is
-  // never taken, and gets −∞ without its factorisation.
-  const double floor = relative_threshold >= 0.0 ? g_out + relative_threshold * std::abs(g_out)
-                                                 : -std::numeric_limits<double>::infinity();
-  for (int c = 0; c < n; ++c) {
+  // + ‖Y‖² ≤ tr(A) + ‖Y‖²: a candidate whose bound cannot beat `out` by the
+  // threshold is never taken, and gets −∞ without its factorisation. The
+  // trace bound first: it needs no factorisation at all.
+  const double floor =
+      relative_threshold >= 0.0 ? g_out + relative_threshold * std::abs(g_out) : kMinusInfinity;
+  gains->resize(A_.size());
+  for (int c = 0; c < A_.size(); ++c) {
     if (c == out) {
       (*gains)[c] = g_out;
       continue;
     }
-    const double bound = base_gain_[c] + Y.middleRows(Offset(c), Rows(c)).squaredNorm();
-    (*gains)[c] = bound <= floor ? -std::numeric_limits<double>::infinity() : exact(c);
+    const double y_norm = removal_row_norms_.segment(Offset(c), Rows(c)).sum();
+    const bool pruned = trace_[c] + y_norm <= floor || BaseGain(c) + y_norm <= floor;
+    (*gains)[c] = pruned ? kMinusInfinity : exact(c);
   }
   return true;
 }
 
 void DOptimalDesign::Swap(int out, int in) {
-  const Eigen::Index ko = Rows(out), ki = Rows(in), p = M_.cols();
   Eigen::VectorXd unused;
   if (removal_out_ != out && !RemovalGains(out, &unused, 0.0)) {
     throw std::invalid_argument("DOptimalDesign::Swap: the design needs pose " +
                                 std::to_string(out));
   }
-  const int n = static_cast<int>(offset_.size()) - 1;
-  // Out, with RemovalGains' products: M₋⁻¹ = M⁻¹ + (BL)(BL)ᵀ, so
-  // A_c(M₋) = A_c + Y_c·Y_cᵀ.
-  for (int c = 0; c < n; ++c) {
-    const auto Y_c = removal_Y_.middleRows(Offset(c), Rows(c));
-    A_.block(Offset(c), 0, Rows(c), Rows(c)).noalias() += Y_c.lazyProduct(Y_c.transpose());
-  }
+  const Eigen::Index ko = Rows(out), ki = Rows(in), p = M_.cols();
+  // Out, with the removal's products: M₋⁻¹ = M⁻¹ + (BL)(BL)ᵀ, so
+  // A_c(M₋) = A_c + Y_c·Y_cᵀ. In (Sherman–Morrison–Woodbury):
+  // M'⁻¹ = M₋⁻¹ − M₋⁻¹U·(I + A_in(M₋))⁻¹·UᵀM₋⁻¹, so
+  // A_c' = A_c(M₋) − (X_c·L)(X_c·L)ᵀ with L·Lᵀ = (I + A_in(M₋))⁻¹.
   Eigen::MatrixXd M_inv_minus = M_inv_;
   M_inv_minus.noalias() += removal_BL_ * removal_BL_.transpose();
-  // In (Sherman–Morrison–Woodbury): M'⁻¹ = M₋⁻¹ − M₋⁻¹U·(I + A_in)⁻¹·UᵀM₋⁻¹
-  // with A_in against M₋, so A_c' = A_c − (X_c·L)(X_c·L)ᵀ, L·Lᵀ = (I + A_in)⁻¹.
-  Small D = A_.block(Offset(in), 0, ki, ki);
+  double A_in_minus[kMaxRows * kMaxRows];
+  std::copy(A_.Block(in), A_.Block(in) + ki * ki, A_in_minus);
+  AddGramTo(A_in_minus, ki, removal_Y_.data() + Offset(in), removal_Y_.rows(), ko);
+  Small D = Eigen::Map<const Eigen::MatrixXd>(A_in_minus, ki, ki);
   D.diagonal().array() += 1.0;
-  const Small K = Eigen::LLT<Small>(D).solve(Small::Identity(ki, ki));
-  const Small L = Eigen::LLT<Small>(K).matrixL();
-  const Eigen::MatrixXd BL = (J_.middleRows(Offset(in), ki) * M_inv_minus).transpose() * L;
-  const Eigen::MatrixXd Y = J_ * BL;
-  for (int c = 0; c < n; ++c) {
-    const auto Y_c = Y.middleRows(Offset(c), Rows(c));
-    A_.block(Offset(c), 0, Rows(c), Rows(c)).noalias() -= Y_c.lazyProduct(Y_c.transpose());
-  }
-  removal_out_ = -1;
+  Small L;
+  if (!InverseFactor(D, &L)) throw std::logic_error("DOptimalDesign::Swap: I + A_in not definite");
+  const Eigen::MatrixXd BL_in = (J_.middleRows(Offset(in), ki) * M_inv_minus).transpose() * L;
+  J_panels_.Multiply(BL_in, &swap_Y_);
+  UpdateBlockGrams(removal_Y_, swap_Y_, &A_);
   UpdateBaseGains();
+  removal_out_ = -1;
   // M as a refactorising exchange forms it (same operations, same rounding).
   const auto J_o = J_.middleRows(Offset(out), ko);
   const auto J_in = J_.middleRows(Offset(in), ki);
@@ -163,12 +232,12 @@ void DOptimalDesign::Swap(int out, int in) {
 
 double DOptimalDesign::LogDet() const {
   const Eigen::LLT<Eigen::MatrixXd> llt(M_);
-  if (llt.info() != Eigen::Success) return -std::numeric_limits<double>::infinity();
+  if (llt.info() != Eigen::Success) return kMinusInfinity;
   return 2.0 * llt.matrixLLT().diagonal().array().log().sum();
 }
 
 Eigen::MatrixXd DOptimalDesign::ProjectedInverse(int c) const {
-  return A_.block(Offset(c), 0, Rows(c), Rows(c));
+  return Eigen::Map<const Eigen::MatrixXd>(A_.Block(c), Rows(c), Rows(c));
 }
 
 }  // namespace testbed::calib

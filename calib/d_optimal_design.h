@@ -9,13 +9,18 @@
 // so one trial swap costs O(k²·p) (one product of the stacked candidates
 // with J_o·M⁻¹) instead of O(k·p²) plus a factorisation of M per removal.
 // With L·Lᵀ = (I − A_o)⁻¹ and Y_c = X_c·L, log det(I + A_c + Y_cY_cᵀ) ≤
-// log det(I + A_c) + ‖Y_c‖² (log det(I + B) ≤ tr B), so most candidates are
-// ruled out from that product alone, without their k × k factorisation.
-// The product is also what Swap needs to take the pose out.
+// log det(I + A_c) + ‖Y_c‖² ≤ tr A_c + ‖Y_c‖² (log det(I + B) ≤ tr B), so
+// most candidates are ruled out from that product alone, without their
+// k × k factorisation.
+// The product is also what Swap needs to take the pose out. The products
+// with the stacked candidates and the k × k block updates run in the
+// kernels of calib/stacked_blocks.h.
 
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "calib/stacked_blocks.h"
 
 namespace testbed::calib {
 
@@ -54,20 +59,29 @@ class DOptimalDesign {
   Eigen::MatrixXd ProjectedInverse(int c) const;
 
  private:
-  Eigen::Index Rows(int c) const { return offset_[static_cast<size_t>(c) + 1] - Offset(c); }
-  Eigen::Index Offset(int c) const { return offset_[static_cast<size_t>(c)]; }
+  Eigen::Index Rows(int c) const { return A_.Rows(c); }
+  Eigen::Index Offset(int c) const { return A_.row_offset[static_cast<size_t>(c)]; }
+  bool IsEssential(int out) const;
+  // Forms removal_BL_ = M⁻¹·J_oᵀ·L with L·Lᵀ = (I − A_o)⁻¹, removal_Y_ =
+  // J·removal_BL_ (block c: X_c·L) and its rows' squared norms; false if
+  // I − A_o is not positive definite.
+  bool PrepareRemoval(int out);
+  void UpdateBaseGains();  ///< after A_ changed
+  double BaseGain(int c);  ///< log det(I + A_c), factorised once per change of A_
 
-  Eigen::MatrixXd J_;  ///< all candidates' rows, stacked
-  std::vector<Eigen::Index> offset_;
-  Eigen::Index max_rows_ = 0;
+  Eigen::MatrixXd J_;    ///< all candidates' rows, stacked
+  TallMatrix J_panels_;  ///< J_, packed for the products with it
   Eigen::MatrixXd M_, M_inv_;
-  Eigen::MatrixXd A_;          ///< A_c in rows [offset_c, offset_c+1), columns [0, k_c)
-  Eigen::VectorXd base_gain_;  ///< log det(I + A_c), the bound's first term
-  // The last RemovalGains' products, which Swap of the same pose reuses:
-  // BL = M⁻¹·J_oᵀ·L and Y = J·BL (block c: X_c·L).
-  int removal_out_ = -1;
+  CandidateBlocks A_;          ///< A_c = J_c·M⁻¹·J_cᵀ
+  Eigen::VectorXd trace_;      ///< tr A_c ≥ log det(I + A_c), the cheapest bound's first term
+  Eigen::VectorXd base_gain_;  ///< log det(I + A_c) where computed for A_ of version_
+  std::vector<long> base_gain_version_;
+  long version_ = 0;
+  // The last removal's products, which Swap of the same pose reuses.
+  int removal_out_ = -1;  ///< −1 once M has changed
   Eigen::MatrixXd removal_BL_, removal_Y_;
-  void UpdateBaseGains();
+  Eigen::VectorXd removal_row_norms_;
+  Eigen::MatrixXd swap_Y_;  ///< Swap's product for the pose taken in (kept: 2.6 MB at 4000 poses)
   bool valid_ = false;
 };
 

@@ -133,7 +133,10 @@ PoseSelection Exchange(const std::vector<Eigen::MatrixXd>& J, const Eigen::Matri
 }
 
 // D-optimal exchange with the low-rank updates of DOptimalDesign: the same
-// decisions as Exchange(…, d_optimal = true), O(k²·p) per trial swap.
+// decisions as Exchange(…, d_optimal = true), O(k²·p) per trial swap. It
+// stops once every pose has been tried against the design as it now is
+// (all but the last one taken in, which was just the best for its slot),
+// where Exchange goes on to a whole sweep that changes nothing.
 PoseSelection RankUpdateExchange(const std::vector<Eigen::MatrixXd>& J,
                                  const PoseSelectionOptions& options) {
   const int n = static_cast<int>(J.size());
@@ -142,13 +145,17 @@ PoseSelection RankUpdateExchange(const std::vector<Eigen::MatrixXd>& J,
   std::vector<char> in = Membership(n, set);
   DOptimalDesign design(J, StartInformation(J, Eigen::MatrixXd(), true, set));
   Eigen::VectorXd gains;
-  for (result.sweeps = 0; result.sweeps < options.max_sweeps && design.IsValid(); ++result.sweeps) {
-    if (result.sweeps > 0) design.Refresh();  // no drift across sweeps
+  const size_t stable_after = std::max<size_t>(set.size() - 1, 1);
+  size_t unchanged = 0;  // removals tried in a row without an exchange
+  for (int sweep = 0; sweep < options.max_sweeps && design.IsValid() && unchanged < stable_after;
+       ++sweep) {
+    if (sweep > 0) design.Refresh();  // no drift across sweeps
     bool changed = false;
-    for (size_t s = 0; s < set.size(); ++s) {
+    for (size_t s = 0; s < set.size() && unchanged < stable_after; ++s) {
       const int out = set[s];
       // As in Exchange: an exchange must improve by more than rounding.
       constexpr double kRelativeThreshold = 1e-9;
+      ++unchanged;
       if (!design.RemovalGains(out, &gains, kRelativeThreshold)) continue;  // essential pose
       int best = out;
       double best_gain = gains[out];
@@ -166,10 +173,11 @@ PoseSelection RankUpdateExchange(const std::vector<Eigen::MatrixXd>& J,
         set[s] = best;
         design.Swap(out, best);
         ++result.exchanges;
+        unchanged = 0;
         changed = true;
       }
     }
-    if (!changed) break;
+    if (changed) ++result.sweeps;  // counted as Exchange counts them
   }
   Finish(J, Eigen::MatrixXd(), true, &result);
   return result;

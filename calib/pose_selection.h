@@ -25,7 +25,7 @@ struct PoseSelectionOptions {
 struct PoseSelection {
   std::vector<int> selected;  ///< candidate indices, ascending
   double criterion = 0.0;     ///< log det(M) (D) or the mean test error (m²)
-  int sweeps = 0;
+  int sweeps = 0;             ///< sweeps that exchanged at least one pose
   int exchanges = 0;
 };
 
@@ -34,9 +34,11 @@ PoseSelection SelectRandom(int num_candidates, const PoseSelectionOptions& optio
 
 /// D-optimal exchange (Fedorov): from a random start, repeatedly replace a
 /// selected pose by the candidate that most increases det(M), until a sweep
-/// changes nothing. Trial swaps by the matrix determinant lemma on low-rank
-/// updates (calib/d_optimal_design.h): O(k²·p) each for k rows per candidate
-/// and p parameters. Throws std::invalid_argument if fewer candidates than
+/// changes nothing (in fact, once every pose has been tried against the
+/// design as it stands: the same result, without the last sweep's repeats).
+/// Trial swaps by the matrix determinant lemma on low-rank updates
+/// (calib/d_optimal_design.h): O(k²·p) each for k rows per candidate and p
+/// parameters. Throws std::invalid_argument if fewer candidates than
 /// poses or if the design cannot reach full rank.
 PoseSelection SelectDOptimal(const std::vector<Eigen::MatrixXd>& candidate_jacobians,
                              const PoseSelectionOptions& options);
