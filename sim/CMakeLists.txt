@@ -9,6 +9,7 @@ testbed_target_defaults(testbed_mujoco)
 # injection and sensors. Off-screen rendering lives in render/.
 add_library(testbed_sim
   world.cc
+  integrators.cc
   world_object.cc
   actual_geometry.cc
   laser_tracker.cc

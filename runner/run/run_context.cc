@@ -12,9 +12,7 @@ RunContext::RunContext(const Scenario& scenario, std::uint64_t seed, FrameRecord
   sim::World::Options options;
   options.mjcf_path = scenario.world.model_path;
   options.timestep_s = scenario.world.timestep_s;
-  if (scenario.world.integrator == "euler") options.integrator = mjINT_EULER;
-  if (scenario.world.integrator == "rk4") options.integrator = mjINT_RK4;
-  if (scenario.world.integrator == "implicit") options.integrator = mjINT_IMPLICIT;
+  options.integrator = scenario.world.integrator;
   options.objects = scenario.world.objects;
   world_ = std::make_unique<sim::World>(options);
   for (const std::string& name : scenario.robots) world_->Robot(name);  // throws if absent

@@ -1,7 +1,5 @@
 #include "runner/run/video_encoder.h"
 
-#include "runner/run/interrupt.h"
-
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -12,9 +10,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "models/description/text_file.h"
+#include "runner/run/interrupt.h"
 
 extern char** environ;
 
@@ -23,11 +23,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+// ffmpeg's log, or why it could not be read (a message's tail either way).
+std::string ReadLog(const std::string& path) {
+  std::string text, why;
+  return models::ReadSmallTextFile(path, &text, &why) ? text : "(ffmpeg's log: " + why + ")";
 }
 
 // The last `lines` lines of `text`, for an error message.
@@ -94,7 +93,7 @@ void EncodeVideo(const std::string& ffmpeg, const std::string& frames_dir, doubl
   const std::string partial = (out.parent_path() / ".video.partial.mp4").string();
   // H.264 if this ffmpeg was built with it (Debian's is), else MPEG-4.
   RunProcess({ffmpeg, "-hide_banner", "-encoders"}, log);
-  const bool x264 = ReadAll(log).find(" libx264 ") != std::string::npos;
+  const bool x264 = ReadLog(log).find(" libx264 ") != std::string::npos;
   char rate[32];
   std::snprintf(rate, sizeof(rate), "%.6g", fps);
   std::vector<std::string> args = {
@@ -111,7 +110,7 @@ void EncodeVideo(const std::string& ffmpeg, const std::string& frames_dir, doubl
   args.insert(args.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p",
                            "-movflags", "+faststart", "-f", "mp4", partial});
   const int status = RunProcess(args, log);
-  const std::string output = ReadAll(log);
+  const std::string output = ReadLog(log);
   std::error_code ec;
   fs::remove(log, ec);
   if (status != 0) {

@@ -65,8 +65,9 @@ struct WorldSpec {
   /// that a model MuJoCo cannot load is reported at the key that named it.
   SourceLocation model_where;
   double timestep_s = 0.001;
-  /// `world.integrator` (euler | rk4 | implicit); empty: the model file's.
-  std::string integrator;
+  /// `world.integrator` as MuJoCo's mjtIntegrator (sim/integrators.h); −1:
+  /// the model file's.
+  int integrator = -1;
   std::vector<sim::WorldObject> objects;
   /// `errors:` and `sensors:` entries, applied in this order before the steps.
   std::vector<WorldFeatureEntry> errors;

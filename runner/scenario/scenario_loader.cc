@@ -12,6 +12,7 @@
 #include "runner/scenario/yaml_reader.h"
 #include "runner/run/monte_carlo.h"
 #include "runner/steps/step_types.h"
+#include "sim/integrators.h"
 
 namespace testbed::runner {
 namespace {
@@ -81,11 +82,11 @@ void ParseWorld(YamlValue value, Scenario* scenario) {
   YAML::Node(value.node())["model"] = world.model_path;
   world.timestep_s = r.Number("timestep_s", world.timestep_s, Range::Between(1e-5, 0.01));
   if (auto integrator = r.Optional("integrator")) {
-    world.integrator = integrator->AsString();
-    if (world.integrator != "euler" && world.integrator != "rk4" &&
-        world.integrator != "implicit") {
-      integrator->Fail("expected one of: euler, rk4, implicit; got '" + world.integrator + "'");
-    }
+    const std::string name = integrator->AsString();
+    const std::optional<int> chosen = sim::IntegratorByName(name);
+    if (!chosen)
+      integrator->Fail("expected one of: " + sim::IntegratorNames() + "; got '" + name + "'");
+    world.integrator = *chosen;
   }
   if (auto objects = r.Optional("objects")) {
     std::set<std::string> names;
