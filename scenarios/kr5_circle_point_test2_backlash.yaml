@@ -19,8 +19,8 @@ steps:
     max_iterations: 120
 expect:
   # Backlash (outside both models) adds about 0.1 mm at the workspace poses,
-  # where each pose is approached from a random direction: circle point 0.41
-  # mm, with eccentricities 0.28 mm (seed 2).
+  # where each pose is approached from a random direction. Seeds 1-6: circle
+  # point 0.37-0.41 mm, with eccentricities 0.27-0.30 mm.
   circle_point.workspace_pair_error_avg_mm: {max: 0.6}
   eccentricity.distance_error_avg_mm: null
   circle_point.validation_distance_error_avg_cp_mm: null

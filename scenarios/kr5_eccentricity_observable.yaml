@@ -15,6 +15,6 @@ steps:
 expect:
   # Ten times better than circle point alone at fresh workspace poses, and
   # absolute positions within 0.05 mm. Seeds 1-6: 0.010-0.012 mm pair error
-  # (circle point 0.30-0.32 mm), 0.016-0.020 mm position RMS.
+  # (circle point 0.30-0.32 mm), 0.015-0.019 mm position RMS.
   eccentricity.workspace_pair_error_avg_mm: {max: 0.03}
   eccentricity.workspace_position_rms_mm: {max: 0.05}
