@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "runner/report/series.h"
 #include "runner/run/output_lock.h"
 #include "runner/scenario/scenario_error.h"
 #include "runner/run/partial_result.h"
@@ -83,11 +84,19 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
   if (options.only_trial) {
     result.kind = StudyRunResult::Kind::kSingleTrial;
     const std::string csv = TrialsCsv(study, results);
+    // The trial's own series, to look into what its row says; all or none.
+    try {
+      WriteSeriesFiles(options.out_dir, results.front().series);
+    } catch (...) {
+      fs::remove_all(out / "series");
+      throw;
+    }
     WriteFileAtomically((out / "trials.csv").string(), csv);
     result.text = "trial " + std::to_string(*options.only_trial) + " of point " +
                   std::to_string(options.only_point) + " (seed " +
-                  std::to_string(results.front().seed) + ") rerun alone: " + where +
-                  "/trials.csv\n" + csv;
+                  std::to_string(results.front().seed) + ") rerun alone: " + where + "/trials.csv" +
+                  (results.front().series.empty() ? "" : ", series in " + where + "/series/") +
+                  "\n" + csv;
   } else if (options.shard.count > 1) {
     result.kind = StudyRunResult::Kind::kShard;
     WriteFileAtomically((out / "partial.json").string(),

@@ -145,6 +145,21 @@ TEST_F(StudyCliTest, OneTrialRerunAloneReproducesItsRow) {
   ASSERT_EQ(rerun.size(), 2u);
   EXPECT_EQ(rerun[0], rows[0]);
   EXPECT_EQ(rerun[1], rows[6]);  // point 1, trial 2
+  // With its own series (the first trial's are the full run's).
+  EXPECT_TRUE(fs::is_regular_file(out / "series" / "calibration_identification_readings.csv"));
+  const fs::path first = FreshTempDir("study_rerun_first");
+  ASSERT_EQ(RunCli("run --no-render --trial 0 --point 0 --out " + first.string() + " " +
+                   RunnerData("study_small.yaml"))
+                .exit_code,
+            0);
+  int compared = 0;
+  for (const auto& entry : fs::directory_iterator(*serial_ / "series")) {
+    EXPECT_EQ(ReadTextFile(first / "series" / entry.path().filename()), ReadTextFile(entry.path()))
+        << entry.path().filename();
+    ++compared;
+  }
+  EXPECT_GT(compared, 0);
+  fs::remove_all(first);
 
   // Which point, when there are several, must be said.
   const CommandResult no_point = RunCli("run --no-render --trial 2 --out " + out.string() + " " +
