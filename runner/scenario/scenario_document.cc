@@ -234,6 +234,26 @@ bool IsIndex(const std::string& s) {
          std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
+// Metric names have dots of their own ("calibration.position_rms_after_mm.p95"):
+// under `expect`, {"expect", a, b, …} becomes {"expect", metric} or
+// {"expect", metric, "min" | "max"}, the metric being an expectation the file
+// has, or else everything after `expect` (but a final min or max).
+std::vector<std::string> ExpectationPath(const YAML::Node& root,
+                                         const std::vector<std::string>& parts) {
+  auto join = [&](size_t end) {
+    std::string metric;
+    for (size_t k = 1; k < end; ++k) metric += (k > 1 ? "." : "") + parts[k];
+    return metric;
+  };
+  const YAML::Node expect = root["expect"];
+  auto has = [&](const std::string& metric) { return expect.IsMap() && expect[metric]; };
+  const std::string whole = join(parts.size());
+  const std::string& last = parts.back();
+  if (!has(whole) && parts.size() > 2 && (last == "min" || last == "max"))
+    return {"expect", join(parts.size() - 1), last};
+  return {"expect", whole};
+}
+
 void ApplyOverride(ScenarioDocument* doc, const std::string& option, const std::string& kind) {
   const std::string label = kind + " " + option;
   const Source source{label, fs::current_path().string(), false};
@@ -260,7 +280,10 @@ void ApplyOverride(ScenarioDocument* doc, const std::string& option, const std::
                    (existing.IsMap() ? "map" : "list"));
     }
   };
-  const std::vector<std::string> parts = SplitPath(key_path);
+  std::vector<std::string> parts = SplitPath(key_path);
+  if (parts.size() > 1 && parts[0] == "expect") parts = ExpectationPath(doc->root, parts);
+  // `--set KEY=null` removes the key, as `KEY: null` does under extends.
+  const bool remove = kind == "--set" && value.IsNull();
   YAML::Node node = doc->root;
   std::string path;
   for (size_t k = 0; k < parts.size(); ++k) {
@@ -279,6 +302,7 @@ void ApplyOverride(ScenarioDocument* doc, const std::string& option, const std::
                        " items" + (names.empty() ? "" : ": " + names) + ")");
       }
       path = ItemPath(path, static_cast<size_t>(index));
+      if (last && remove) fail(path, "null removes a key of a map; a list item stays");
       if (last) {
         check_scalar(node[static_cast<size_t>(index)], path);
         node[static_cast<size_t>(index)] = value;
@@ -287,12 +311,20 @@ void ApplyOverride(ScenarioDocument* doc, const std::string& option, const std::
       }
     } else if (node.IsMap() || node.IsNull()) {
       path = ChildPath(path, part);
+      if (last && remove) {
+        if (!static_cast<const YAML::Node&>(node)[part])
+          fail(path, "null removes a key, but there is no '" + part + "' here");
+        node.remove(part);
+        return;
+      }
       if (last) {
         check_scalar(static_cast<const YAML::Node&>(node)[part], path);
         node[part] = value;
       } else {
-        if (!static_cast<const YAML::Node&>(node)[part])
+        if (!static_cast<const YAML::Node&>(node)[part]) {
           node[part] = YAML::Node(YAML::NodeType::Map);
+          doc->sources->Assign(path, source);  // a map the option made is the option's
+        }
         node.reset(node[part]);
       }
     } else {

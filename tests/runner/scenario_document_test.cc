@@ -118,6 +118,44 @@ TEST(ScenarioDocumentTest, OverridesAddressKeysIndicesAndNames) {
   EXPECT_EQ(doc.sources->SourceOf("steps[0].settle_s").label, "--set steps.track.settle_s=0.5");
 }
 
+TEST(ScenarioDocumentTest, OverridesAddressExpectationsByMetricName) {
+  // A metric name has dots of its own: the expectation the file has wins,
+  // and a final min or max addresses its bound.
+  const ScenarioDocument tighter =
+      LoadScenarioDocument(Data("base.yaml"), {"expect.track.joint_rms_rad.max=0.02"});
+  EXPECT_DOUBLE_EQ(tighter.root["expect"]["track.joint_rms_rad"]["max"].as<double>(), 0.02);
+  EXPECT_EQ(tighter.root["expect"].size(), 2u);
+  const Scenario replaced =
+      LoadScenario(Data("base.yaml"), {"expect.track.joint_max_error_rad={min: 0, max: 0.2}"});
+  ASSERT_EQ(replaced.expectations.size(), 2u);
+  for (const Expectation& e : replaced.expectations) {
+    if (e.metric != "track.joint_max_error_rad") continue;
+    EXPECT_EQ(e.min, 0.0);
+    EXPECT_EQ(e.max, 0.2);
+  }
+  const Scenario added = LoadScenario(Data("base.yaml"), {"expect.track.ee_rms_error_mm.max=5"});
+  EXPECT_EQ(added.expectations.size(), 3u);
+  // A new metric that the step does not have is the option's error.
+  EXPECT_EQ(LoadError(Data("base.yaml"), {"expect.track.settle_time_s.max=3"}),
+            "--set expect.track.settle_time_s.max=3: expect.track.settle_time_s: step 'track' "
+            "(track_joint_trajectory) has no metric 'settle_time_s' (it has: joint_rms_rad, "
+            "joint_max_error_rad, ee_rms_error_mm, ee_max_error_mm, duration_s)");
+}
+
+TEST(ScenarioDocumentTest, NullOverrideRemovesAKeyAsUnderExtends) {
+  const Scenario s = LoadScenario(Data("base.yaml"), {"expect.track.joint_rms_rad=null"});
+  ASSERT_EQ(s.expectations.size(), 1u);
+  EXPECT_EQ(s.expectations[0].metric, "track.joint_max_error_rad");
+  // A removed step key takes its default again.
+  const ScenarioDocument doc = LoadScenarioDocument(Data("base.yaml"), {"steps.track.settle_s=~"});
+  EXPECT_FALSE(doc.root["steps"][0]["settle_s"]);
+  EXPECT_EQ(LoadError(Data("base.yaml"), {"expect.track.nothing=null"}),
+            "--set expect.track.nothing=null: expect.track.nothing: null removes a key, but there "
+            "is no 'track.nothing' here");
+  EXPECT_EQ(LoadError(Data("base.yaml"), {"steps.track=null"}),
+            "--set steps.track=null: steps[0]: null removes a key of a map; a list item stays");
+}
+
 TEST(ScenarioDocumentTest, BadOverridesAreClearErrors) {
   EXPECT_EQ(LoadError(Data("base.yaml"), {"steps.track.settle_s=-2"}),
             "--set steps.track.settle_s=-2: steps[0].settle_s: expected a number in [0, 3600], "
