@@ -69,7 +69,9 @@ void Overlay(YAML::Node target, const YAML::Node& over, const std::string& path,
       } else if (existing) {
         Overlay(target[key], entry.second, child, source, sources);
       } else {
-        target[key] = entry.second;
+        // The file's own key node, not one made from its text: errors at
+        // the key keep its line.
+        target.force_insert(entry.first, entry.second);
         sources->Assign(child, source);
       }
     }

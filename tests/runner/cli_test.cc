@@ -84,7 +84,7 @@ INSTANTIATE_TEST_SUITE_P(
                      "unknown_metric.yaml:12:3: expect.track.speed_of_light: step 'track' "
                      "(track_joint_trajectory) has no metric 'speed_of_light'"},
         BadInputCase{"monte_carlo_metric_without_trials.yaml",
-                     "monte_carlo_metric_without_trials.yaml: "
+                     "monte_carlo_metric_without_trials.yaml:4:3: "
                      "expect.track.joint_rms_rad.p95: 'track.joint_rms_rad.p95' is a Monte "
                      "Carlo summary: it needs monte_carlo: {trials: N} with N > 1"},
         BadInputCase{"frames_beyond_duration.yaml",

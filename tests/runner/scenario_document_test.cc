@@ -88,6 +88,14 @@ TEST(ScenarioDocumentTest, ErrorsNameTheFileAndLineTheValueCameFrom) {
   EXPECT_EQ(LoadError(Data("grandchild_bad_value.yaml")),
             Data("grandchild_bad_value.yaml") +
                 ":5:15: steps[0].settle_s: expected a number in [0, 3600], got -1");
+  // Keys an extending file adds to its base's maps keep their lines.
+  EXPECT_EQ(LoadError(Data("child_bad_expectation.yaml")),
+            Data("child_bad_expectation.yaml") +
+                ":6:25: expect.track.joint_rms_rad.maxx: unknown key 'maxx' (expected one of: max, "
+                "min)");
+  EXPECT_EQ(LoadError(Data("child_unknown_metric.yaml")).substr(0, 100),
+            (Data("child_unknown_metric.yaml") + ":5:3: expect.track.settle_time_s: step 'track'")
+                .substr(0, 100));
 }
 
 TEST(ScenarioDocumentTest, BadExtendsAreClearErrors) {
