@@ -4,6 +4,7 @@ add_library(testbed_runner
   scenario/scenario_error.cc
   scenario/yaml_reader.cc
   scenario/key_docs.cc
+  scenario/docs/scenario_docs.cc
   steps/docs/calibrate_compliance_docs.cc
   steps/docs/calibrate_geometry_docs.cc
   steps/docs/circle_point_calibration_docs.cc

@@ -7,8 +7,9 @@
 
 namespace testbed::runner {
 
-/// Every type `DescribeType` knows: the step types, the world.errors and
-/// world.sensors types, and "render" (a step's render: map).
+/// Every type `DescribeType` knows: "scenario" (a file's top level), "world"
+/// (its world: map), the step types, the world.errors and world.sensors
+/// types, and "render" (a step's render: map).
 std::vector<std::string> DescribableTypes();
 
 /// The step types, error and sensor types with their summaries.

@@ -7,6 +7,7 @@
 #include "models/description/robot_catalog.h"
 #include "models/description/text_file.h"
 #include "runner/scenario/identifiers.h"
+#include "runner/scenario/scenario_docs.h"
 #include "runner/scenario/scenario_document.h"
 #include "runner/scenario/scenario_robots.h"
 #include "runner/scenario/yaml_reader.h"
@@ -227,10 +228,11 @@ std::vector<SweepAxis> ParseSweep(const YamlValue& value) {
         "{steps.calibration.poses: [10, 20, 50]}");
   }
   std::vector<SweepAxis> axes;
+  MapReader r(value);
   for (const auto& entry : value.node()) {
     SweepAxis axis;
     axis.key = entry.first.Scalar();
-    const YamlValue values = value.Child(entry.second, ChildPath(value.key_path(), axis.key));
+    const YamlValue values = *r.Optional(axis.key);
     if (axis.key == "sweep" || axis.key.rfind("sweep.", 0) == 0) {
       values.Fail("a sweep cannot sweep itself");
     }
@@ -252,7 +254,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
                       const std::vector<std::string>& point) {
   const ScenarioDocument doc = LoadScenarioDocument(path, overrides, point);
   const YamlValue document = doc.Root();
-  MapReader r(document);
+  MapReader r(document, &ScenarioKeys());
   r.AcceptOnly({"name", "description", "seed", "monte_carlo", "sweep", "robots", "world", "steps",
                 "expect"});
   Scenario s;

@@ -35,6 +35,22 @@ TEST(DescribeTest, ATypeListsItsKeysWithDefaultsAndItsMetrics) {
   EXPECT_NE(render.find("  quality  enum{report|fast}, default report"), std::string::npos);
 }
 
+// The file's own keys: its top level, pointing to the world: map's table.
+TEST(DescribeTest, TheTopLevelAndTheWorldMapAreDescribed) {
+  const std::string top = DescribeType("scenario", false);
+  EXPECT_NE(top.find("  seed  integer, default 0, in [0, 9.0072e+15]"), std::string::npos) << top;
+  EXPECT_NE(top.find("(its keys: testbed describe world)"), std::string::npos) << top;
+  EXPECT_NE(top.find("  expect.*  map"), std::string::npos) << top;
+  const std::string world = DescribeType("world", true);
+  EXPECT_NE(world.find("| `integrator` | enum{euler\\|rk4\\|implicit} |"), std::string::npos)
+      << world;
+  EXPECT_NE(world.find("| `timestep_s` | number | s | 0.001 | in [1e-05, 0.01] |"),
+            std::string::npos)
+      << world;
+  EXPECT_NE(DescribeType("scenario", true).find("[world](#world-map-of-the-top-level)"),
+            std::string::npos);
+}
+
 TEST(DescribeTest, MarkdownHasOneRowPerKey) {
   const std::string md = DescribeType("laser_tracker", true);
   EXPECT_NE(md.find("| `distance_sigma_ppm` | number | ppm | 1.5 | in [0, 1000] |"),
@@ -47,9 +63,10 @@ TEST(DescribeTest, AnUnknownTypeNamesTheKnownOnes) {
     DescribeType("teleport", false);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown type 'teleport' (expected one of: "
-                                         "track_joint_trajectory, plan_joint_path"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("unknown type 'teleport' (expected one of: "
+                                   "scenario, world, track_joint_trajectory, plan_joint_path"),
+        std::string::npos)
         << e.what();
   }
   const testing::CommandResult r = RunCli("describe teleport");

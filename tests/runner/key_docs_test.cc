@@ -12,6 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "runner/scenario/key_read_log.h"
+#include "runner/scenario/scenario_docs.h"
 #include "runner/scenario/scenario_loader.h"
 #include "runner/scenario/yaml_reader.h"
 #include "runner/steps/step_docs.h"
@@ -162,13 +163,15 @@ TEST(KeyDocsTest, EveryDocumentedKeyIsRead) {
   }
   SetKeyReadObserver({});
   EXPECT_GE(loaded, 40);
-  std::vector<const KeyTable*> tables = {&RenderKeys()};
+  std::vector<const KeyTable*> tables = {&RenderKeys(), &ScenarioKeys(), &WorldKeys()};
   for (const StepTypeInfo& t : StepTypes()) tables.push_back(&t.keys);
   for (const WorldFeatureType& t : ErrorTypes()) tables.push_back(&t.keys);
   for (const WorldFeatureType& t : SensorTypes()) tables.push_back(&t.keys);
   std::string unread;
   for (const KeyTable* table : tables) {
     for (const KeyDoc& doc : table->keys) {
+      // `extends` is merged away before the loader reads the document.
+      if (table == &ScenarioKeys() && doc.name == "extends") continue;
       if (!read.count(&doc)) unread += "\n  " + table->owner + ": " + doc.name;
     }
   }
