@@ -61,13 +61,14 @@ double LogDetSpd(double* S, Eigen::Index k) {
 }
 
 // log det(I + block + Y_c·Y_cᵀ), Y_c the block's k rows of `cols` columns of
-// Y from `y` (leading dimension ld); the sums are AddBlockGrams', so that a
-// candidate's gain and its block after the swap agree.
-double GainWith(const double* block, Eigen::Index k, const double* y, Eigen::Index ld,
-                Eigen::Index cols) {
+// Y from `y` (leading dimension ld; cols = 0: log det(I + block)); the sums
+// are UpdateBlockGrams', so that a candidate's gain and its block after the
+// swap agree.
+double GainWith(const double* block, Eigen::Index k, const double* y = nullptr, Eigen::Index ld = 0,
+                Eigen::Index cols = 0) {
   double S[kMaxRows * kMaxRows];
   std::copy(block, block + k * k, S);
-  AddGramTo(S, k, y, ld, cols);
+  if (cols > 0) AddGramTo(S, k, y, ld, cols);
   for (Eigen::Index a = 0; a < k; ++a) S[a + a * k] += 1.0;
   return LogDetSpd(S, k);
 }
@@ -123,10 +124,10 @@ void DOptimalDesign::Refresh() {
 void DOptimalDesign::UpdateBaseGains() {
   // The traces now; the log dets only when a trace bound cannot settle a
   // candidate (BaseGain).
-  ++version_;
+  ++version_;  // every base gain computed so far is stale
   trace_.resize(A_.size());
   base_gain_.resize(A_.size());
-  base_gain_version_.assign(static_cast<size_t>(A_.size()), version_ - 1);
+  base_gain_version_.resize(static_cast<size_t>(A_.size()), 0);
   for (int c = 0; c < A_.size(); ++c) {
     const Eigen::Index k = Rows(c);
     const double* block = A_.Block(c);
@@ -138,11 +139,7 @@ void DOptimalDesign::UpdateBaseGains() {
 
 double DOptimalDesign::BaseGain(int c) {
   if (base_gain_version_[static_cast<size_t>(c)] != version_) {
-    const Eigen::Index k = Rows(c);
-    double S[kMaxRows * kMaxRows];
-    std::copy(A_.Block(c), A_.Block(c) + k * k, S);
-    for (Eigen::Index a = 0; a < k; ++a) S[a + a * k] += 1.0;
-    base_gain_[c] = LogDetSpd(S, k);
+    base_gain_[c] = GainWith(A_.Block(c), Rows(c));
     base_gain_version_[static_cast<size_t>(c)] = version_;
   }
   return base_gain_[c];

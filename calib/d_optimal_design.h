@@ -44,7 +44,8 @@ class DOptimalDesign {
   /// up to the common term log det(M − U_oU_oᵀ).
   /// With `relative_threshold` ≥ 0, a candidate that cannot beat `out`'s
   /// own gain g_out by more than relative_threshold·|g_out| gets −∞ instead
-  /// of its gain (bounded by log det(I + A_c) + ‖X_c·L‖², no factorisation).
+  /// of its gain (bounded by tr A_c + ‖X_c·L‖², then log det(I + A_c) +
+  /// ‖X_c·L‖²; no factorisation of its updated block).
   bool RemovalGains(int out, Eigen::VectorXd* gains, double relative_threshold = -1.0);
   /// Replaces `out` by `in` in the design (rank-2k updates of M⁻¹'s
   /// products A_c; M itself refactorised, p³).
@@ -75,8 +76,8 @@ class DOptimalDesign {
   CandidateBlocks A_;          ///< A_c = J_c·M⁻¹·J_cᵀ
   Eigen::VectorXd trace_;      ///< tr A_c ≥ log det(I + A_c), the cheapest bound's first term
   Eigen::VectorXd base_gain_;  ///< log det(I + A_c) where computed for A_ of version_
-  std::vector<long> base_gain_version_;
-  long version_ = 0;
+  std::vector<long> base_gain_version_;  ///< version_ of A_ each base_gain_ is of (0: none)
+  long version_ = 0;                     ///< counts the changes of A_ (from 1)
   // The last removal's products, which Swap of the same pose reuses.
   int removal_out_ = -1;  ///< −1 once M has changed
   Eigen::MatrixXd removal_BL_, removal_Y_;

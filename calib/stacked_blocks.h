@@ -9,9 +9,10 @@
 // panels of rows that are contiguous and fit in L1. The loops are compiled
 // for x86-64-v4 (AVX-512), x86-64-v3 (AVX2 + FMA) and baseline x86-64, the
 // clone chosen when the program loads. Every clone sums each element in the
-// same order with std::fma (exactly rounded; a library call on CPUs without
-// FMA) and no other contraction (the file is built with -ffp-contract=off),
-// so the results are bit-identical on every machine.
+// same order, the product with std::fma (exactly rounded; a library call on
+// CPUs without FMA), the block updates by a rounded multiply and an add, and
+// with no other contraction (the file is built with -ffp-contract=off), so
+// the results are bit-identical on every machine.
 
 #include <vector>
 

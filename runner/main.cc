@@ -6,8 +6,6 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -347,24 +345,12 @@ struct DescribeArgs {
   std::string check_readme;
 };
 
-// Writes a generated file only when its text changed, atomically.
-void WriteIfChanged(const testbed::runner::GeneratedFile& f) {
-  std::ifstream in(f.path, std::ios::binary);
-  std::ostringstream old;
-  if (in) old << in.rdbuf();
-  if (in && old.str() == f.text) return;
-  std::filesystem::create_directories(std::filesystem::path(f.path).parent_path());
-  const std::string tmp = f.path + ".tmp";
-  std::ofstream(tmp, std::ios::binary) << f.text;
-  std::filesystem::rename(tmp, f.path);
-  std::printf("wrote %s\n", f.path.c_str());
-}
-
 int Describe(const DescribeArgs& a) {
   namespace r = testbed::runner;
   try {
     if (!a.update_readme.empty()) {
-      for (const r::GeneratedFile& f : r::GeneratedDocs(a.update_readme)) WriteIfChanged(f);
+      for (const std::string& path : r::WriteGeneratedDocs(a.update_readme))
+        std::printf("wrote %s\n", path.c_str());
       return kExitPassed;
     }
     if (!a.check_readme.empty()) {

@@ -10,10 +10,7 @@ namespace testbed::sim {
 
 double PeriodicError::Evaluate(double theta_rad) const {
   double e = offset;
-  for (const Term& t : terms) {
-    e += t.amplitude *
-         std::sin(2.0 * 3.14159265358979323846 / t.period_rad * theta_rad + t.phase_rad);
-  }
+  for (const Term& t : terms) e += t.At(theta_rad);
   return e;
 }
 
@@ -74,7 +71,7 @@ JointEccentricity::JointEccentricity(const World& world, const RobotBinding& rob
       const PeriodicError& e = joint.errors[static_cast<size_t>(k)];
       prepared[static_cast<size_t>(k)].offset = e.offset;
       for (const PeriodicError::Term& t : e.terms) {
-        if (t.period_rad == 2.0 * 3.14159265358979323846) {
+        if (t.period_rad == kTwoPi) {
           prepared[static_cast<size_t>(k)].unit_period.push_back(
               {t.amplitude * std::cos(t.phase_rad), t.amplitude * std::sin(t.phase_rad)});
         } else {
@@ -90,9 +87,7 @@ double JointEccentricity::PreparedError::Evaluate(double theta, double sin_theta
                                                   double cos_theta) const {
   double e = offset;
   for (const auto& [a_cos, a_sin] : unit_period) e += a_cos * sin_theta + a_sin * cos_theta;
-  for (const PeriodicError::Term& t : other) {
-    e += t.amplitude * std::sin(2.0 * 3.14159265358979323846 / t.period_rad * theta + t.phase_rad);
-  }
+  for (const PeriodicError::Term& t : other) e += t.At(theta);
   return e;
 }
 

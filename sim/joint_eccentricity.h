@@ -9,6 +9,7 @@
 // really moves. Only sim/ and scoring know these values.
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -27,11 +28,17 @@ namespace testbed::sim {
 /// e(θ) = D + Σ_k A_k · sin(2π/T_k · θ + φ_k) (seed 002 eq. 12; the seed uses
 /// one term with T = 2π; more harmonics are allowed here). Units: m for the
 /// δ errors, rad for the ε errors.
+inline constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+
 struct PeriodicError {
   struct Term {
-    double amplitude = 0.0;                            ///< A
-    double period_rad = 2.0 * 3.14159265358979323846;  ///< T
-    double phase_rad = 0.0;                            ///< φ
+    double amplitude = 0.0;      ///< A
+    double period_rad = kTwoPi;  ///< T
+    double phase_rad = 0.0;      ///< φ
+    /// A·sin(2π/T·θ + φ).
+    double At(double theta_rad) const {
+      return amplitude * std::sin(kTwoPi / period_rad * theta_rad + phase_rad);
+    }
   };
   double offset = 0.0;  ///< D
   std::vector<Term> terms;

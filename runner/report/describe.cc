@@ -68,16 +68,27 @@ std::string DefaultText(const KeyDoc& k) {
   return k.default_text.empty() ? "none (not used)" : k.default_text;
 }
 
-// A map with a table of its own points to it (in Markdown, to its section:
-// "### `world` (map of the top level)" is #world-map-of-the-top-level).
+// The link target of a topic's Markdown section "### `TYPE` (KIND)" as
+// GitHub makes it: spaces become '-', '.' goes ("robot_geometry-worlderrors-type").
+std::string Anchor(const std::string& type, const std::string& kind) {
+  std::string anchor;
+  for (const char c : type + " " + kind) {
+    if (c == ' ')
+      anchor += '-';
+    else if (c != '.')
+      anchor += c;
+  }
+  return anchor;
+}
+
+// A map with a table of its own points to it (in Markdown, to its section).
 std::string Meaning(const KeyDoc& k, bool markdown) {
   if (k.nested == nullptr) return k.meaning;
   std::string type, anchor;
   for (const Topic& t : Topics()) {
     if (t.keys != k.nested) continue;
     type = t.type;
-    anchor = t.type + "-" + t.kind;
-    std::replace(anchor.begin(), anchor.end(), ' ', '-');
+    anchor = Anchor(t.type, t.kind);
   }
   return k.meaning + " (its keys: " +
          (markdown ? "[" + type + "](#" + anchor + ")" : "testbed describe " + type) + ")";
@@ -218,8 +229,8 @@ std::string StepTypesMarkdownTable() {
   for (const StepTypeInfo& t : StepTypes()) {
     std::vector<std::string> names;
     for (const MetricDoc& m : t.metrics) names.push_back(Code(m.name));
-    out += "| [" + Code(t.type) + "](docs/scenario_keys.md#" + t.type + "-step-type) | " +
-           Cell(t.summary) + " | " + Cell(Join(names, ", ")) + " |\n";
+    out += "| [" + Code(t.type) + "](docs/scenario_keys.md#" + Anchor(t.type, "step type") +
+           ") | " + Cell(t.summary) + " | " + Cell(Join(names, ", ")) + " |\n";
   }
   return out;
 }
@@ -232,8 +243,9 @@ std::string WorldFeaturesMarkdownTable() {
       for (const KeyDoc& k : t.keys.keys) {
         if (k.name.find_first_of(".[") == std::string::npos) names.push_back(Code(k.name));
       }
-      out += "| [" + Code(list + ": " + t.type) + "](docs/scenario_keys.md#" + t.type + "-world" +
-             list + "-type) | " + Cell(t.summary) + " | " + Cell(Join(names, ", ")) + " |\n";
+      out += "| [" + Code(list + ": " + t.type) + "](docs/scenario_keys.md#" +
+             Anchor(t.type, "world." + list + " type") + ") | " + Cell(t.summary) + " | " +
+             Cell(Join(names, ", ")) + " |\n";
     }
   };
   rows(ErrorTypes(), "errors");

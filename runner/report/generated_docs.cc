@@ -1,11 +1,11 @@
 #include "runner/report/generated_docs.h"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
+#include "models/description/text_file.h"
 #include "runner/report/describe.h"
+#include "runner/report/report.h"
 
 namespace testbed::runner {
 namespace {
@@ -28,12 +28,8 @@ std::string Begin(const std::string& name) {
 std::string End(const std::string& name) { return "<!-- (end " + name + ") -->"; }
 
 bool ReadFile(const std::string& path, std::string* text) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream s;
-  s << in.rdbuf();
-  *text = s.str();
-  return true;
+  std::string why;
+  return models::ReadSmallTextFile(path, text, &why);
 }
 
 }  // namespace
@@ -60,6 +56,18 @@ std::vector<GeneratedFile> GeneratedDocs(const std::string& readme_path) {
   const std::filesystem::path folder = std::filesystem::path(readme_path).parent_path();
   return {{readme_path, WithGeneratedBlocks(readme)},
           {(folder / "docs" / "scenario_keys.md").string(), DescribeAllMarkdown()}};
+}
+
+std::vector<std::string> WriteGeneratedDocs(const std::string& readme_path) {
+  std::vector<std::string> written;
+  for (const GeneratedFile& f : GeneratedDocs(readme_path)) {
+    std::string on_disk;
+    if (ReadFile(f.path, &on_disk) && on_disk == f.text) continue;
+    std::filesystem::create_directories(std::filesystem::path(f.path).parent_path());
+    WriteFileAtomically(f.path, f.text);
+    written.push_back(f.path);
+  }
+  return written;
 }
 
 std::vector<std::string> StaleGeneratedDocs(const std::string& readme_path) {

@@ -27,6 +27,10 @@ std::string WithGeneratedBlocks(const std::string& readme_text);
 /// when the README cannot be read.
 std::vector<GeneratedFile> GeneratedDocs(const std::string& readme_path);
 
+/// Writes (atomically) each of GeneratedDocs whose file on disk differs;
+/// returns their paths.
+std::vector<std::string> WriteGeneratedDocs(const std::string& readme_path);
+
 /// The paths of GeneratedDocs whose files on disk differ (or are missing).
 std::vector<std::string> StaleGeneratedDocs(const std::string& readme_path);
 

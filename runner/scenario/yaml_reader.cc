@@ -1,11 +1,11 @@
 #include "runner/scenario/yaml_reader.h"
 
-#include "runner/scenario/key_read_log.h"
-
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+
+#include "runner/scenario/key_read_log.h"
 
 namespace testbed::runner {
 namespace {
@@ -28,10 +28,10 @@ bool ParseDouble(const std::string& text, double* out) {
 // What a typed read (Number, Integer, …) asks of the key's documentation:
 // the same kind of value, and the same range unless the documented range is
 // computed (in parentheses, e.g. from the robot's limits).
-void CheckTypedRead(const KeyTable* keys, const std::string& scope, const std::string& key,
-                    const std::string& kind, const Range* range) {
-  if (keys == nullptr) return;
-  const KeyDoc& doc = *keys->Find(scope.empty() ? key : scope + "." + key);
+void CheckTypedRead(const KeyTable* keys, const KeyDoc* documented, const std::string& kind,
+                    const Range* range) {
+  if (documented == nullptr) return;
+  const KeyDoc& doc = *documented;
   const bool kind_ok = kind == "string"   ? doc.type == "string" || doc.type.rfind("enum{", 0) == 0
                        : kind == "vector" ? doc.type.rfind("vector", 0) == 0
                                           : doc.type == kind;
@@ -209,9 +209,10 @@ const KeyDoc* MapReader::Documented(const std::string& key) const {
 }
 
 std::optional<YamlValue> MapReader::Lookup(const std::string& key, const std::string* default_text,
-                                           bool resolves) {
+                                           bool resolves, const KeyDoc** documented) {
   known_keys_.insert(key);
   const KeyDoc* doc = keys_ != nullptr ? Documented(key) : nullptr;
+  if (documented != nullptr) *documented = doc;
   // A fallback the document does not get (a sentinel outside the range, an
   // empty string) may be documented as no default.
   if (doc != nullptr && default_text != nullptr && doc->default_text.rfind('(', 0) != 0 &&
@@ -250,8 +251,9 @@ double MapReader::Number(const std::string& key, double fallback, const Range& r
   // A sentinel default outside the accepted range ("unset") stays implicit.
   const bool resolves = std::isfinite(fallback) && range.Contains(fallback);
   const std::string text = ShortestDecimal(fallback);
-  const std::optional<YamlValue> v = Lookup(key, &text, resolves);
-  CheckTypedRead(keys_, scope_, key, "number", &range);
+  const KeyDoc* doc = nullptr;
+  const std::optional<YamlValue> v = Lookup(key, &text, resolves, &doc);
+  CheckTypedRead(keys_, doc, "number", &range);
   if (v) return v->AsNumber(range);
   if (resolves) Resolve(key, text);
   return fallback;
@@ -260,8 +262,9 @@ double MapReader::Number(const std::string& key, double fallback, const Range& r
 std::int64_t MapReader::Integer(const std::string& key, std::int64_t fallback, const Range& range) {
   const bool resolves = range.Contains(static_cast<double>(fallback));
   const std::string text = std::to_string(fallback);
-  const std::optional<YamlValue> v = Lookup(key, &text, resolves);
-  CheckTypedRead(keys_, scope_, key, "integer", &range);
+  const KeyDoc* doc = nullptr;
+  const std::optional<YamlValue> v = Lookup(key, &text, resolves, &doc);
+  CheckTypedRead(keys_, doc, "integer", &range);
   if (v) return v->AsInteger(range);
   if (resolves) Resolve(key, text);
   return fallback;
@@ -269,16 +272,18 @@ std::int64_t MapReader::Integer(const std::string& key, std::int64_t fallback, c
 
 bool MapReader::Bool(const std::string& key, bool fallback) {
   const std::string text = fallback ? "true" : "false";
-  const std::optional<YamlValue> v = Lookup(key, &text, true);
-  CheckTypedRead(keys_, scope_, key, "bool", nullptr);
+  const KeyDoc* doc = nullptr;
+  const std::optional<YamlValue> v = Lookup(key, &text, true, &doc);
+  CheckTypedRead(keys_, doc, "bool", nullptr);
   if (v) return v->AsBool();
   Resolve(key, text);
   return fallback;
 }
 
 std::string MapReader::String(const std::string& key, const std::string& fallback) {
-  const std::optional<YamlValue> v = Lookup(key, &fallback, !fallback.empty());
-  CheckTypedRead(keys_, scope_, key, "string", nullptr);
+  const KeyDoc* doc = nullptr;
+  const std::optional<YamlValue> v = Lookup(key, &fallback, !fallback.empty(), &doc);
+  CheckTypedRead(keys_, doc, "string", nullptr);
   if (v) return v->AsString();
   if (!fallback.empty()) Resolve(key, fallback);
   return fallback;
@@ -289,8 +294,9 @@ Eigen::VectorXd MapReader::Vector(const std::string& key, const Eigen::VectorXd&
   std::string text = "[";
   for (const double x : fallback) text += (text.size() > 1 ? ", " : "") + ShortestDecimal(x);
   text += "]";
-  const std::optional<YamlValue> v = Lookup(key, &text, true);
-  CheckTypedRead(keys_, scope_, key, "vector", &range);
+  const KeyDoc* doc = nullptr;
+  const std::optional<YamlValue> v = Lookup(key, &text, true, &doc);
+  CheckTypedRead(keys_, doc, "vector", &range);
   if (v) return v->AsVector(static_cast<int>(fallback.size()), range);
   YAML::Node list(YAML::NodeType::Sequence);
   list.SetStyle(YAML::EmitterStyle::Flow);

@@ -126,9 +126,9 @@ class MapReader {
   // Optional() after checking `key` against the table; `default_text` is the
   // parser's fallback as text (nullptr when it has none: Required,
   // Optional), `resolves` whether it is written into the document when the
-  // key is absent.
+  // key is absent; `*documented` (if given) gets the key's table entry.
   std::optional<YamlValue> Lookup(const std::string& key, const std::string* default_text,
-                                  bool resolves);
+                                  bool resolves, const KeyDoc** documented = nullptr);
   const KeyDoc* Documented(const std::string& key) const;
 
   YamlValue self_;

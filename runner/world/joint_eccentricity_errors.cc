@@ -121,7 +121,7 @@ std::vector<sim::JointMotionErrors> Seed002Eccentricities() {
       const double unit = k < 3 ? 1e-3 : kDeg;
       sim::PeriodicError& e = out[static_cast<size_t>(j)].errors[static_cast<size_t>(k)];
       e.offset = kTableD[j][k] * unit;
-      e.terms = {{kTableA[j][k] * unit, 2.0 * 3.14159265358979323846, kTablePhi[j][k]}};
+      e.terms = {{kTableA[j][k] * unit, sim::kTwoPi, kTablePhi[j][k]}};
     }
   }
   return out;
