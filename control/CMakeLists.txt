@@ -11,6 +11,8 @@ add_library(testbed_control
   discrete_pd.cc
   quaternion_error.cc
   pseudo_inverse.cc
+  damped_least_squares.cc
+  saturated_resolver.cc
   tof_pose.cc
   safety_supervisor.cc
   safety_guard.cc

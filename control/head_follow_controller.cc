@@ -69,6 +69,7 @@ HeadFollowController::HeadFollowController(const models::RobotDescription& arm,
       }()),
       chain_(arm.chain),
       resolver_(arm.num_joints()),
+      saturated_(arm.num_joints()),
       supervisor_(options_.safety),
       guard_(options_.guard),
       approach_(options_.safety.approach_baseline_s > 0.0 ? options_.safety.approach_baseline_s
@@ -100,6 +101,8 @@ HeadFollowController::HeadFollowController(const models::RobotDescription& arm,
   dq_stop_from_.setZero(n);
   b_.setZero(n);
   dq_guard_.setZero(n);
+  guard_lower_.setZero(n);
+  guard_upper_.setZero(n);
   allowance_ = options_.safety.max_deviation;
   init_buffer_.reserve(static_cast<size_t>(options_.init_samples));
   scratch_.resize(static_cast<size_t>(options_.init_samples));
@@ -382,9 +385,22 @@ void HeadFollowController::Stop(double now_s, const Eigen::VectorXd& q, const Ei
   }
   const Eigen::Vector3d v = xi.head<3>();
   dq_guard_.setZero();
-  if (xi.squaredNorm() > 0.0 && resolver_.Compute(chain_data_.J_WT)) {
-    b_.setZero();
-    resolver_.Solve(xi, b_, &dq_guard_);
+  if (xi.squaredNorm() > 0.0) {
+    // The guard's share of each joint's bounds (speed, braking before the
+    // limit, the limit itself) is what the stop ramp leaves of them; a joint
+    // at its limit is then left out and the others carry the retreat.
+    const double a = options_.max_joint_accel_rad_s2;
+    for (int i = 0; i < arm_.num_joints(); ++i) {
+      const double room_up = std::max(0.0, arm_.q_max_rad[i] - q_ref_[i]);
+      const double room_down = std::max(0.0, q_ref_[i] - arm_.q_min_rad[i]);
+      const double up = std::min({arm_.dq_max_rad_s[i], std::sqrt(2.0 * a * room_up),
+                                  room_up / options_.h_s});
+      const double down = std::min({arm_.dq_max_rad_s[i], std::sqrt(2.0 * a * room_down),
+                                    room_down / options_.h_s});
+      guard_upper_[i] = std::max(0.0, up - dq_ref_[i]);
+      guard_lower_[i] = std::min(0.0, -down - dq_ref_[i]);
+    }
+    saturated_.Solve(chain_data_.J_WT, v, xi.tail<3>(), guard_lower_, guard_upper_, &dq_guard_);
     dq_ref_ += dq_guard_;
   }
   // Joint speed limits: scale the whole vector so the direction is kept.

@@ -33,6 +33,7 @@
 #include "control/median_filter.h"
 #include "control/pseudo_inverse.h"
 #include "control/safety_guard.h"
+#include "control/saturated_resolver.h"
 #include "control/safety_supervisor.h"
 #include "control/tof_pose.h"
 #include "control/tolerance_band.h"
@@ -137,6 +138,7 @@ class HeadFollowController {
   models::KinematicChain chain_;
   models::ChainData chain_data_;
   RedundancyResolver resolver_;
+  SaturatedResolver saturated_;  // the guard's retreat, joints at their limits left out
   SafetySupervisor supervisor_;
   SafetyGuard guard_;
   SafetyGuard::Inputs guard_inputs_;
@@ -167,6 +169,7 @@ class HeadFollowController {
   Eigen::Matrix<double, 6, 1> xi_ = Eigen::Matrix<double, 6, 1>::Zero();  // base frame
   Eigen::Matrix<double, 6, 1> xi_measured_ = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::VectorXd q_ref_, dq_ref_, dq_ref_last_, dq_stop_from_, b_, dq_guard_;
+  Eigen::VectorXd guard_lower_, guard_upper_;  // the guard's joint-velocity bounds
   long joint_limit_hits_ = 0;
   long rejected_samples_ = 0;
   long tested_samples_ = 0;

@@ -161,14 +161,23 @@ Eigen::Vector3d ExternalForceAtFrame(const Eigen::Matrix<double, 6, Eigen::Dynam
 }
 
 Eigen::Matrix<double, 6, 1> ExternalWrenchAtFrame(
-    const Eigen::Matrix<double, 6, Eigen::Dynamic>& J_WF, const Eigen::VectorXd& tau_ext_Nm) {
+    const Eigen::Matrix<double, 6, Eigen::Dynamic>& J_WF, const Eigen::VectorXd& tau_ext_Nm,
+    const WrenchEstimateOptions& options) {
   if (tau_ext_Nm.size() != J_WF.cols()) {
     throw std::invalid_argument("ExternalWrenchAtFrame: " + std::to_string(tau_ext_Nm.size()) +
                                 " torques for a Jacobian of " + std::to_string(J_WF.cols()) +
                                 " joints");
   }
-  const Eigen::Matrix<double, 6, 6> JJt = J_WF * J_WF.transpose();
-  return JJt.ldlt().solve(J_WF * tau_ext_Nm);
+  if (!(options.moment_arm_m > 0.0)) {
+    throw std::invalid_argument("ExternalWrenchAtFrame: moment_arm_m must be > 0");
+  }
+  const double L = options.moment_arm_m;
+  Eigen::MatrixXd A(J_WF.cols(), 6);
+  A.leftCols<3>() = J_WF.topRows<3>().transpose();
+  A.rightCols<3>() = L * J_WF.bottomRows<3>().transpose();
+  Eigen::Matrix<double, 6, 1> w = DampedLeastSquares(A, tau_ext_Nm, options.damping);
+  w.tail<3>() *= L;
+  return w;
 }
 
 Eigen::Matrix3d ExternalForceCovariance(const Eigen::Matrix<double, 6, Eigen::Dynamic>& J_WF,

@@ -63,6 +63,7 @@
 
 #include <Eigen/Core>
 
+#include "control/damped_least_squares.h"
 #include "control/nominal_dynamics.h"
 
 namespace testbed::control {
@@ -170,13 +171,24 @@ Eigen::Vector3d ExternalForceAtFrame(const Eigen::Matrix<double, 6, Eigen::Dynam
                                      const Eigen::VectorXd& tau_ext_Nm);
 
 /// The external wrench at frame F (force, then moment about F's origin; N,
-/// N·m, in the Jacobian's frame) that explains `tau_ext_Nm`:
-/// w = (J·Jᵀ)⁻¹·J·τ for a 6×n Jacobian of n ≥ 6 joints away from a
-/// singularity. Unlike ExternalForceAtFrame it does not assume the contact
-/// is at F: a force off F's origin (a band's edge, a turning head) comes
-/// back as that force plus its moment.
+/// N·m, in the Jacobian's frame) that explains `tau_ext_Nm` = Jᵀ·w. Unlike
+/// ExternalForceAtFrame it does not assume the contact is at F: a force off
+/// F's origin (a platform's edge against a turning head) comes back as that
+/// force plus its moment, where the force alone would be misread.
+///
+/// Solved for (F, M/L) with `moment_arm_m` L the size of the part in contact,
+/// so both unknowns are in newtons and A = [J_vᵀ, L·J_ωᵀ] in metres, by damped
+/// least squares (damped_least_squares.h, ε and λ_max in metres): the plain
+/// (J·Jᵀ)⁻¹·J·τ turns torque noise into kilonewtons near the wrist's
+/// singular poses (1.8 kN at rest, seed 9 of yumi_head_jerk); away from
+/// them (σ_min ≥ ε) it is exact.
+struct WrenchEstimateOptions {
+  double moment_arm_m = 0.05;
+  DampingOptions damping{0.02, 0.02};
+};
 Eigen::Matrix<double, 6, 1> ExternalWrenchAtFrame(
-    const Eigen::Matrix<double, 6, Eigen::Dynamic>& J_WF, const Eigen::VectorXd& tau_ext_Nm);
+    const Eigen::Matrix<double, 6, Eigen::Dynamic>& J_WF, const Eigen::VectorXd& tau_ext_Nm,
+    const WrenchEstimateOptions& options = {});
 
 /// Covariance (N²) of ExternalForceAtFrame's F̂ for noise of r independent
 /// between joints (as the motor-current noise is) with standard deviations

@@ -1,21 +1,16 @@
 #include "models/description/robot_file_writer.h"
 
-#include <charconv>
 #include <numbers>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
 
+#include "models/description/shortest_decimal.h"
+
 namespace testbed::models {
 namespace {
 
-// The shortest decimal that reads back (from_chars) as exactly `x`.
-std::string Number(double x) {
-  char buffer[32];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof(buffer), x);
-  if (ec != std::errc()) throw std::runtime_error("cannot format a number");
-  return std::string(buffer, end);
-}
+std::string Number(double x) { return ShortestDecimal(x); }
 
 std::string List(const Eigen::VectorXd& v) {
   std::string out = "[";

@@ -69,6 +69,15 @@ class KinematicChain {
   const Eigen::Isometry3d& X_NT() const { return X_NT_; }
 
   void set_base(const Eigen::Isometry3d& X_WB) { X_WB_ = X_WB; }
+  /// Places the chain on a mounting body at X_WM: a description's base is
+  /// the chain's pose on its mounting body, so a loaded (calibrated) one's
+  /// base offset stays on top of the body's pose. An identity base is
+  /// replaced rather than multiplied, so the bundled robots' numbers stay
+  /// bit for bit.
+  void mount_on(const Eigen::Isometry3d& X_WM) {
+    const bool has_base = X_WB_.matrix() != Eigen::Matrix4d::Identity();
+    X_WB_ = has_base ? X_WM * X_WB_ : X_WM;
+  }
   void set_tool(const Eigen::Isometry3d& X_NT) { X_NT_ = X_NT; }
 
   /// Allocates a ChainData sized for this chain.

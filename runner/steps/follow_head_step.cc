@@ -306,12 +306,10 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
         jacobian_filter.Reset(platform_data.J_WT);
       } else {
         const Eigen::VectorXd& r = observer.Update(tau_motor, q, dq, h);
-        // The force alone, through the linear rows: near the wrist's
-        // singular poses the full 6-D map (ExternalWrenchAtFrame) turns the
-        // torque noise into kilonewtons (1.8 kN at rest, seed 9 of
-        // yumi_head_jerk), so the controller gets no moment.
-        wrench.head<3>() =
-            control::ExternalForceAtFrame(jacobian_filter.Update(platform_data.J_WT, h), r);
+        // Force and moment: the head touches the platform off its frame's
+        // origin (its edge, when the head turns), where the force alone would
+        // be misread; damped near the wrist's singular poses.
+        wrench = control::ExternalWrenchAtFrame(jacobian_filter.Update(platform_data.J_WT, h), r);
       }
       const double external_force = wrench.head<3>().norm();
       tr.max_force_estimate_N = std::max(tr.max_force_estimate_N, external_force);

@@ -139,14 +139,9 @@ void PlanJointPathStep::Run(const std::string& step_name, RunContext& context) c
   // loaded for planning.
   planning::RobotCollisionModel collision_model =
       planning::RobotCollisionModelFromMjcf(nominal.get(), models::RobotByName(step.robot));
-  // The description's chain starts in the base body's frame; a loaded
-  // (calibrated) one may carry a base offset there, which stays on top of
-  // the base body's pose. (An identity base is skipped so that the bundled
-  // robots' numbers stay bit for bit.)
+  // The description's chain starts in the base body's frame.
   models::KinematicChain chain = robot.chain;
-  const bool has_base = chain.X_WB().matrix() != Eigen::Matrix4d::Identity();
-  chain.set_base(has_base ? collision_model.X_WB_nominal * chain.X_WB()
-                          : collision_model.X_WB_nominal);
+  chain.mount_on(collision_model.X_WB_nominal);
   if (!step.model_step.empty()) {
     chain = context.Artifact<models::KinematicChain>(step.model_step,
                                                      "a kinematic model (models::KinematicChain)");

@@ -106,10 +106,11 @@ void TrackJointTrajectoryStep::Run(const std::string& step_name, RunContext& con
   servo.reference() = trajectory.MakeReference();
   trajectory.Sample(0.0, &servo.reference());
 
-  // Scoring uses the truth: the simulated flange vs the nominal chain placed
-  // on the true base.
+  // Scoring uses the truth: the simulated flange vs the scenario's chain
+  // mounted on the true base body (with a loaded description's own base
+  // offset, which a calibrated export carries).
   models::KinematicChain nominal = context.scenario().Robot(step.robot).chain;
-  nominal.set_base(world.BasePose(robot));
+  nominal.mount_on(world.BasePose(robot));
   models::ChainData chain_data = nominal.MakeData();
 
   const int period =

@@ -17,8 +17,9 @@
 # (latency + 2 periods = 160 ms, follow.stale_limit_ms).
 #
 # Safety: contact is measured from MuJoCo's contact solver (the head against
-# any part of the robot); the controller sees it only through the arm's
-# collision detection (the contact force + 0.5 N noise) and trips above 5 N;
+# any part of the robot) for scoring only; the controller sees it through the
+# arm's collision detection (a momentum observer on the motor torques, 0.1 N m
+# noise per joint, force and moment at the platform) and trips above 5 N;
 # it also trips when both sensors of a pair (or the lone extrusion sensor,
 # three samples running) predict their range 0.15 s ahead below 20 mm, and
 # then backs the platform off by 45 mm away from the head at up to 0.4 m/s.

@@ -605,5 +605,31 @@ TEST(ExternalWrenchAtFrameTest, RecoversForceAndMomentExactly) {
   EXPECT_THROW(ExternalWrenchAtFrame(J, Eigen::VectorXd::Zero(6)), std::invalid_argument);
 }
 
+// At a pose where the joints cannot feel one moment (a row of J zero, J·Jᵀ
+// singular) a little torque noise would come back unbounded from
+// (J·Jᵀ)⁻¹·J·τ; damped, the force is still recovered to within the damping's
+// bias and nothing blows up.
+TEST(ExternalWrenchAtFrameTest, StaysBoundedWhereTheJointsCannotFeelAMoment) {
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> n(0.0, 1.0);
+  Jacobian J(6, 7);
+  for (int c = 0; c < 7; ++c) {
+    for (int r = 0; r < 3; ++r) J(r, c) = 0.3 * n(rng);
+    for (int r = 3; r < 6; ++r) J(r, c) = n(rng);
+  }
+  J.row(5).setZero();
+  Eigen::Matrix<double, 6, 1> w;
+  w << 8.0, -4.0, 3.0, 0.2, -0.1, 0.0;
+  Eigen::VectorXd tau = J.transpose() * w;
+  for (int i = 0; i < 7; ++i) tau[i] += 0.05 * n(rng);
+  const Eigen::Matrix<double, 6, 1> estimate = ExternalWrenchAtFrame(J, tau);
+  ASSERT_TRUE(estimate.allFinite());
+  EXPECT_LT((estimate.head<3>() - w.head<3>()).norm(), 0.1 * w.head<3>().norm());
+  EXPECT_LT(std::abs(estimate[5]), 1.0);
+  WrenchEstimateOptions no_arm;
+  no_arm.moment_arm_m = 0.0;
+  EXPECT_THROW(ExternalWrenchAtFrame(J, tau, no_arm), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace testbed::control

@@ -17,8 +17,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <mujoco/mujoco.h>
+
+#include <random>
+
 #include "models/description/robot_catalog.h"
 #include "models/description/robot_file.h"
+#include "models/description/urdf_writer.h"
+#include "sim/mujoco_handles.h"
 
 namespace {
 
@@ -35,6 +41,34 @@ nlohmann::json ReadReport(const fs::path& dir) {
   return nlohmann::json::parse(in);
 }
 
+// The largest flange distance (m) between MuJoCo's compile of the exported
+// URDF and the exported description's chain, at 1000 random joint vectors.
+double UrdfFlangeMismatch(const fs::path& urdf, const testbed::models::RobotDescription& robot) {
+  const testbed::sim::MjModelPtr model = testbed::sim::LoadModel(urdf.string());
+  mjData* data = mj_makeData(model.get());
+  const int flange =
+      mj_name2id(model.get(), mjOBJ_BODY, testbed::models::UrdfFlangeLink(robot).c_str());
+  if (flange < 0) return 1.0;
+  std::mt19937_64 rng(11);
+  double worst = 0.0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    Eigen::VectorXd q(robot.num_joints());
+    for (int i = 0; i < robot.num_joints(); ++i) {
+      q[i] = std::uniform_real_distribution<double>(robot.q_min_rad[i], robot.q_max_rad[i])(rng);
+      const int j = mj_name2id(model.get(), mjOBJ_JOINT,
+                               robot.joint_names[static_cast<size_t>(i)].c_str());
+      if (j < 0) return 1.0;
+      data->qpos[model->jnt_qposadr[j]] = q[i];
+    }
+    mj_kinematics(model.get(), data);
+    const Eigen::Vector3d p(data->xpos[3 * flange], data->xpos[3 * flange + 1],
+                            data->xpos[3 * flange + 2]);
+    worst = std::max(worst, (p - robot.chain.ToolPose(q).translation()).norm());
+  }
+  mj_deleteData(data);
+  return worst;
+}
+
 TEST(CalibratedHandoffTest, ALaterScenarioPlansOnTheExportedModel) {
   const fs::path root =
       fs::temp_directory_path() / ("testbed_calibrated_handoff_" + std::to_string(getpid()));
@@ -45,6 +79,11 @@ TEST(CalibratedHandoffTest, ALaterScenarioPlansOnTheExportedModel) {
   const fs::path model = root / "calibration" / "models" / "calibration_panda.yaml";
   ASSERT_TRUE(fs::is_regular_file(model)) << model;
   EXPECT_FALSE(fs::exists(model.string() + ".tmp"));
+  // The same model as a URDF: MuJoCo's URDF compiler puts the flange where
+  // the exported description does.
+  const fs::path urdf = root / "calibration" / "models" / "calibration_panda.urdf";
+  ASSERT_TRUE(fs::is_regular_file(urdf)) << urdf;
+  EXPECT_LT(UrdfFlangeMismatch(urdf, testbed::models::LoadRobotDescription(model.string())), 1e-9);
 
   const std::string scenario =
       std::string(TESTBED_TEST_DATA_DIR) + "/handoff/plan_and_execute.yaml";

@@ -169,3 +169,29 @@ TEST_F(OwnRobotTest, AnAlphaErrorWithRandomErrorsIsRefusedAtLoad) {
 }
 
 }  // namespace
+
+// A loaded description's base is the chain's pose on its base body: a
+// calibrated export carries one. track_joint_trajectory used to overwrite it
+// with the body's pose (a calibrated model then tracked worse than the
+// nominal table); now it stays on top, as plan_joint_path composes it. Here
+// the loaded UR5e says its chain sits 3 mm along x on the bundled body, the
+// simulated arm does not: the flange the step scores is 3 mm off the model,
+// where ignoring the base scored it at the servo's sub-millimetre error.
+TEST_F(OwnRobotTest, TrackingKeepsALoadedDescriptionsBase) {
+  const fs::path models = fs::path(TESTBED_SCENARIOS_DIR).parent_path() / "models";
+  Write(root_ / "shifted.yaml",
+        Replace(Read(models / "robots" / "ur5e.yaml"), "kinematics:\n",
+                "kinematics:\n  base: {position_m: [0.003, 0, 0], rpy_deg: [0, 0, 0]}\n"));
+  const fs::path file = root_ / "track.yaml";
+  Write(file, "extends: " + std::string(TESTBED_SCENARIOS_DIR) + "/smoke_ur5e.yaml\n" +
+                  "robots:\n  - {name: ur5e, description: shifted.yaml}\n" +
+                  "world:\n  model: " + (models / "ur5e.xml").string() + "\n");
+  const CliResult r =
+      RunCli("run --no-render " + file.string() + " --out " + (root_ / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(root_ / "out" / "report.json");
+  const nlohmann::json report = nlohmann::json::parse(in);
+  const double rms = report["metrics"]["track.ee_rms_error_mm"];
+  EXPECT_GT(rms, 2.0);
+  EXPECT_LT(rms, 4.5);
+}

@@ -6,6 +6,7 @@
 
 #include "models/description/robot_catalog.h"
 #include "models/description/robot_file_writer.h"
+#include "models/description/urdf_writer.h"
 #include "runner/report/report.h"
 
 namespace testbed::runner {
@@ -38,11 +39,21 @@ std::string ExportCalibratedModel(RunContext& context, const ModelExport& model)
       "Load it with robots: [{name: " + model.robot + ", description: <this file>}]."};
   for (const std::string& note : model.notes) options.header_comments.push_back(note);
 
+  // The same chain as a URDF, for the rest of a robot stack.
+  models::UrdfWriteOptions urdf;
+  urdf.header_comments = {options.header_comments[0],
+                          "Kinematics and joint limits only: the inertias and shapes stay in "
+                          "the robot's MJCF.",
+                          "The flange is the link " + models::UrdfFlangeLink(robot) + "."};
+  for (const std::string& note : model.notes) urdf.header_comments.push_back(note);
+
   const std::filesystem::path dir = std::filesystem::path(context.output_dir()) / "models";
   std::filesystem::create_directories(dir);
-  const std::string path = (dir / (model.step + "_" + model.robot + ".yaml")).string();
+  const std::string stem = (dir / (model.step + "_" + model.robot)).string();
+  const std::string path = stem + ".yaml";
   WriteFileAtomically(path, models::FormatRobotDescription(robot, options));
-  std::printf("[%s] calibrated model: %s\n", model.step.c_str(), path.c_str());
+  WriteFileAtomically(stem + ".urdf", models::FormatUrdf(robot, urdf));
+  std::printf("[%s] calibrated model: %s (and .urdf)\n", model.step.c_str(), path.c_str());
   std::fflush(stdout);
   return path;
 }

@@ -3,7 +3,9 @@
 // scenario's description of the robot with the kinematics replaced by the
 // identified ones (limits, servo, MJCF names, home copied), written to
 // DIR/models/<step>_<robot>.yaml, where a later scenario can load it with
-// `robots: [{name: <robot>, description: <file>}]`.
+// `robots: [{name: <robot>, description: <file>}]`, and the same chain as
+// DIR/models/<step>_<robot>.urdf for MoveIt, Pinocchio or a driver
+// (models/description/urdf_writer.h).
 
 #include <string>
 #include <vector>
