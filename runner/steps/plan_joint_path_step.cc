@@ -9,7 +9,6 @@
 #include <stdexcept>
 
 #include "models/kinematics/elementary_transforms.h"
-#include "models/description/robot_catalog.h"
 #include "planning/inverse_kinematics.h"
 #include "planning/path_postprocessing.h"
 #include "runner/run/run_context.h"
@@ -134,11 +133,12 @@ void PlanJointPathStep::Run(const std::string& step_name, RunContext& context) c
   // The planner's world: the nominal MJCF's collision geometry (never the
   // simulated one) and the scenario's objects, which a real cell would know.
   const sim::MjModelPtr nominal = sim::LoadModel(context.scenario().world.model_path);
-  // Its link shapes are placed by the MJCF's own kinematics, i.e. the bundled
-  // description it was generated from, whatever description the scenario
-  // loaded for planning.
-  planning::RobotCollisionModel collision_model =
-      planning::RobotCollisionModelFromMjcf(nominal.get(), models::RobotByName(step.robot));
+  // Its link shapes are placed in the link frames by the description the
+  // MJCF is built from (the user's own for their own arm and MJCF, the
+  // bundled one for a bundled model), whatever description the scenario
+  // loaded for planning (e.g. a calibration).
+  planning::RobotCollisionModel collision_model = planning::RobotCollisionModelFromMjcf(
+      nominal.get(), *context.world().Robot(step.robot).description);
   // The description's chain starts in the base body's frame.
   models::KinematicChain chain = robot.chain;
   chain.mount_on(collision_model.X_WB_nominal);

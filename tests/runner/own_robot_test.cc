@@ -195,3 +195,22 @@ TEST_F(OwnRobotTest, TrackingKeepsALoadedDescriptionsBase) {
   EXPECT_GT(rms, 2.0);
   EXPECT_LT(rms, 4.5);
 }
+
+// Planning on the user's own arm and MJCF: the collision shapes used to be
+// placed in the link frames by the bundled table, so a link of the long arm
+// "did not move rigidly" and no plan was possible; placed by the arm's own
+// description they are, and the long arm plans and executes the bundled
+// UR5e task (goals inside its longer reach).
+TEST_F(OwnRobotTest, TheUsersArmPlansOnItsOwnModel) {
+  const fs::path file = root_ / "plan.yaml";
+  Write(file, "extends: " + std::string(TESTBED_SCENARIOS_DIR) + "/ur5e_planning.yaml\n" +
+                  "robots:\n  - {name: ur5e, description: long_arm.yaml}\n" +
+                  "world:\n  model: long_arm.xml\n");
+  const CliResult r =
+      RunCli("run --no-render " + file.string() + " --out " + (root_ / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(root_ / "out" / "report.json");
+  const nlohmann::json report = nlohmann::json::parse(in);
+  EXPECT_GE(static_cast<double>(report["metrics"]["plan.min_clearance_mm"]), 0.0);
+  EXPECT_LT(static_cast<double>(report["metrics"]["control.goal_error_mm"]), 1.0);
+}
