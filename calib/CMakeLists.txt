@@ -15,7 +15,9 @@ add_library(testbed_calib
   eccentricity_point_criterion.cc
   solver_summary.cc
   circle_point_monte_carlo.cc
-  observability.cc)
+  observability.cc
+  tracker_readings.cc
+  registered_identification.cc)
 target_include_directories(testbed_calib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_calib PUBLIC testbed_models Ceres::ceres Eigen3::Eigen)
 testbed_target_defaults(testbed_calib)

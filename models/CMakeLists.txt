@@ -3,7 +3,8 @@
 add_library(testbed_models
   kinematics/elementary_transforms.cc
   kinematics/kinematic_chain.cc
-  kinematics/camera_platform.cc)
+  kinematics/camera_platform.cc
+  description/shortest_decimal.cc)
 target_include_directories(testbed_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_models PUBLIC Eigen3::Eigen)
 target_compile_definitions(testbed_models PUBLIC
@@ -18,7 +19,6 @@ add_library(testbed_robot_description
   description/robot_file.cc
   description/robot_file_writer.cc
   description/urdf_writer.cc
-  description/shortest_decimal.cc
   description/robot_catalog.cc)
 target_include_directories(testbed_robot_description PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_robot_description PUBLIC testbed_models Eigen3::Eigen

@@ -35,6 +35,8 @@ add_library(testbed_runner
   steps/summarize_metrics_step.cc
   steps/calibration/candidate_poses.cc
   steps/calibration/model_export.cc
+  steps/calibration/geometry_outputs.cc
+  steps/calibration/geometry_from_readings.cc
   steps/calibration/pose_tour.cc
   steps/calibration/circle_point_series.cc
   steps/calibration/measurement_frames.cc

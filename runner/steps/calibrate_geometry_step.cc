@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <random>
 
 #include <Eigen/Cholesky>
@@ -12,9 +13,14 @@
 #include "calib/geometric_model.h"
 #include "calib/identification.h"
 #include "calib/pose_selection.h"
+#include "calib/registered_identification.h"
+#include "calib/tracker_readings.h"
+#include "models/description/text_file.h"
 #include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
 #include "runner/steps/calibration/candidate_poses.h"
+#include "runner/steps/calibration/geometry_from_readings.h"
+#include "runner/steps/calibration/geometry_outputs.h"
 #include "runner/steps/calibration/measurement_frames.h"
 #include "runner/steps/calibration/model_export.h"
 #include "runner/world/laser_tracker_sensor.h"
@@ -25,6 +31,7 @@ namespace {
 
 using calib::GeometricModel;
 using calib::PoseMeasurement;
+using Estimate = calib::RegisteredEstimate;
 
 std::string Fmt(const char* format, double v) {
   char buf[64];
@@ -77,87 +84,6 @@ std::vector<int> All(int n) {
   std::vector<int> v(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) v[static_cast<size_t>(i)] = i;
   return v;
-}
-
-// ---- estimator side ---------------------------------------------------------
-
-struct Estimate {
-  GeometricModel model;
-  calib::IdentificationResult result;
-};
-
-Estimate IdentifyFrom(const GeometricModel& prior, const std::vector<PoseMeasurement>& measurements,
-                      const calib::IdentificationOptions& options, const std::string& what) {
-  GeometricModel model = prior;
-  model.set_X_TB0(calib::RegisterBase(prior, measurements));
-  calib::IdentificationResult r =
-      calib::Identify(model, measurements, Eigen::VectorXd::Zero(model.num_parameters()), options);
-  calib::RequireConverged(r.solver, what);
-  return {model, r};
-}
-
-// Position errors of a model's predictions against `reference` points.
-struct ErrorStats {
-  double mean = 0, rms = 0, max = 0;
-};
-
-ErrorStats Errors(const Estimate& e, const std::vector<PoseMeasurement>& reference) {
-  ErrorStats s;
-  int n = 0;
-  Eigen::VectorXd p;
-  for (const PoseMeasurement& m : reference) {
-    e.model.Points(m.q, e.result.pi, &p);
-    for (size_t r = 0; r < m.reflectors.size(); ++r) {
-      const double err = (p.segment<3>(3 * m.reflectors[r]) - m.p_T[r]).norm();
-      s.mean += err;
-      s.rms += err * err;
-      s.max = std::max(s.max, err);
-      ++n;
-    }
-  }
-  s.mean /= n;
-  s.rms = std::sqrt(s.rms / n);
-  return s;
-}
-
-// Series <step>_<set>_readings: each tracker reading with its pose and its
-// residual against the registered nominal model and the calibrated one;
-// with `truth` (validation) also the calibrated model's true error.
-void RecordReadings(RunContext& context, const std::string& step, const std::string& set,
-                    int joints, const Estimate& before, const Estimate& after,
-                    const std::vector<PoseMeasurement>& readings,
-                    const std::vector<PoseMeasurement>* truth) {
-  std::vector<std::string> columns = {"reading", "pose", "reflector"};
-  for (const std::string& q : NumberedColumns("q", joints, "rad")) columns.push_back(q);
-  for (const char* c : {"x_mm", "y_mm", "z_mm", "residual_before_mm", "residual_after_mm"})
-    columns.push_back(c);
-  if (truth) columns.push_back("error_after_true_mm");
-  Series& series = context.AddSeries(step, set + "_readings", columns);
-  std::vector<std::string> plotted = {"residual_before_mm", "residual_after_mm"};
-  if (truth) plotted.push_back("error_after_true_mm");
-  series.Plot({"Residual per " + set + " reading, before and after calibration (mm)", "reading",
-               plotted, SeriesPlot::Kind::kScatter, /*log_y=*/true});
-  if (!series.enabled()) return;
-  Eigen::VectorXd p_before, p_after;
-  std::vector<double> row;
-  for (size_t i = 0; i < readings.size(); ++i) {
-    const PoseMeasurement& m = readings[i];
-    before.model.Points(m.q, before.result.pi, &p_before);
-    after.model.Points(m.q, after.result.pi, &p_after);
-    for (size_t r = 0; r < m.reflectors.size(); ++r) {
-      const int k = m.reflectors[r];
-      row = {static_cast<double>(series.rows()), static_cast<double>(i), static_cast<double>(k)};
-      row.insert(row.end(), m.q.data(), m.q.data() + m.q.size());
-      for (int a = 0; a < 3; ++a) row.push_back(1e3 * m.p_T[r][a]);
-      row.push_back(1e3 * (p_before.segment<3>(3 * k) - m.p_T[r]).norm());
-      row.push_back(1e3 * (p_after.segment<3>(3 * k) - m.p_T[r]).norm());
-      if (truth) {
-        row.push_back(1e3 *
-                      (p_after.segment<3>(3 * k) - (*truth)[i].p_T[static_cast<size_t>(k)]).norm());
-      }
-      series.Append(row);
-    }
-  }
 }
 
 // ---- scoring side (reads the truth) -----------------------------------------
@@ -307,6 +233,31 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
       c.seed_table.push_back(entry);
     }
   }
+  if (auto readings = r.Optional("readings")) {
+    const std::filesystem::path p(readings->AsString());
+    c.readings_path = p.is_absolute()
+                          ? p.lexically_normal().string()
+                          : (std::filesystem::path(readings->source().base_directory) / p)
+                                .lexically_normal()
+                                .string();
+    // Checked whole here, so that a malformed file stops the run before
+    // anything is written; the step reads it again when it runs.
+    std::string text, why;
+    if (!models::IsRegularFile(c.readings_path)) {
+      readings->Fail("no readings file '" + c.readings_path + "'");
+    }
+    if (!models::ReadSmallTextFile(c.readings_path, &text, &why)) readings->Fail(why);
+    try {
+      calib::ParseTrackerReadings(text, c.readings_path, d.num_joints(), c.reflectors);
+    } catch (const std::runtime_error& e) {
+      readings->Fail(e.what());
+    }
+    // The resolved document names it absolutely, so that a dump validates
+    // anywhere (as world.model and robots' descriptions).
+    YAML::Node(readings->node()) = c.readings_path;
+  }
+  c.cross_validation_folds = static_cast<int>(
+      r.Integer("cross_validation_folds", c.cross_validation_folds, Range::Between(2, 100)));
   if (auto render = r.Optional("render")) c.render = ParseRenderSettings(*render);
   return std::make_unique<CalibrateGeometryStep>(std::move(c));
 }
@@ -336,6 +287,10 @@ StepTypeInfo CalibrateGeometryStepType() {
 
 void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) const {
   const CalibrateGeometryConfig& c = config_;
+  if (!c.readings_path.empty()) {
+    CalibrateGeometryFromReadings(c, name, context);
+    return;
+  }
   sim::World& world = context.world();
   const sim::RobotBinding& robot = world.Robot(c.robot);
   const models::RobotDescription& description = context.scenario().Robot(c.robot);
@@ -348,15 +303,9 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   // ---- estimator: candidates and design on the nominal model ----
   NominalCell cell(context.scenario().world.model_path, context.scenario().world.objects,
                    description, c.reflectors, sensor.X_WS_declared, spec);
-  std::vector<std::string> free = c.parameters;
-  if (free.empty()) {
-    for (const calib::ModelParameter& p :
-         calib::IrreducibleParameters(description.chain, c.reflectors)) {
-      free.push_back(p.name);
-    }
-  }
-  const Eigen::Isometry3d X_TB_declared = sensor.X_WS_declared.inverse() * cell.X_WB();
-  const GeometricModel prior(description.chain, cell.reflectors_F(), free, X_TB_declared);
+  const GeometryPriors priors =
+      MakeGeometryPriors(description, cell, c.parameters, c.reflectors, sensor.X_WS_declared);
+  const GeometricModel& prior = priors.full;
 
   CandidateStats stats;
   context.report_progress(0.0);
@@ -426,7 +375,7 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
     const FramedSet shown{&frames, std::string(DesignName(designs[i])) + " design: pose"};
     measured.push_back(Measure(world, robot, tracker, sites, candidates, chosen.selected, shown));
     estimates.push_back(
-        IdentifyFrom(prior, measured.back().poses, options,
+        calib::IdentifyRegistered(prior, measured.back().poses, options,
                      std::string("identification (") + DesignName(designs[i]) + " poses)"));
     context.report_progress(0.2 +
                             0.6 * static_cast<double>(i + 1) / static_cast<double>(designs.size()));
@@ -435,24 +384,15 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   const std::vector<PoseMeasurement>& data = measured.front().poses;
 
   // "Before": the nominal geometry with the base and reflectors registered.
-  std::vector<std::string> registration;
-  for (const calib::ModelParameter& p : prior.parameters()) {
-    if (p.group == calib::ModelParameter::Group::kBase ||
-        p.group == calib::ModelParameter::Group::kReflector) {
-      registration.push_back(p.name);
-    }
-  }
-  const GeometricModel nominal_prior(description.chain, cell.reflectors_F(), registration,
-                                     X_TB_declared);
-  const Estimate before =
-      IdentifyFrom(nominal_prior, data, options, "registration of the nominal model");
+  const Estimate before = calib::IdentifyRegistered(priors.registration, data, options,
+                                                    "registration of the nominal model");
 
   // Validation readings on fresh poses.
   const MeasuredSet validation_set =
       Measure(world, robot, tracker, sites, validation, All(static_cast<int>(validation.size())),
               {&frames, "validation: pose"});
-  const ErrorStats e_before = Errors(before, validation_set.poses);
-  const ErrorStats e_after = Errors(after, validation_set.poses);
+  const calib::PositionErrorStats e_before = calib::PositionErrors(before, validation_set.poses);
+  const calib::PositionErrorStats e_after = calib::PositionErrors(after, validation_set.poses);
   // What each design's covariance predicts at the validation poses: the
   // comparison of designs without the spread of one noise draw.
   std::vector<double> predicted_rms;
@@ -466,8 +406,8 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   const std::vector<PoseMeasurement> truth_validation =
       TruePoints(world, robot, X_WS_true, sites, validation_set.poses);
   std::vector<double> true_rms;
-  for (const Estimate& e : estimates) true_rms.push_back(Errors(e, truth_validation).rms);
-  const ErrorStats e_after_true = Errors(after, truth_validation);
+  for (const Estimate& e : estimates) true_rms.push_back(calib::PositionErrors(e, truth_validation).rms);
+  const calib::PositionErrorStats e_after_true = calib::PositionErrors(after, truth_validation);
   RecordReadings(context, name, "identification", robot.num_joints(), before, after, data, nullptr);
   RecordReadings(context, name, "validation", robot.num_joints(), before, after,
                  validation_set.poses, &truth_validation);
@@ -481,14 +421,6 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   const Eigen::VectorXd crlb_sigma = crlb.diagonal().cwiseSqrt();
   context.RecordEstimation(name, {error, crlb.diagonal()});
 
-  double noise_sq = 0.0;
-  int noise_n = 0;
-  for (const PoseMeasurement& m : validation_set.poses) {
-    for (const Eigen::Matrix3d& cov : m.covariance_T) {
-      noise_sq += cov.trace();
-      ++noise_n;
-    }
-  }
 
   const double condition = calib::ScaledConditionNumber(after.model, data, after.result.pi);
 
@@ -534,15 +466,9 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
 
   // ---- metrics ----
   auto mm = [](double m) { return 1e3 * m; };
-  context.SetMetric(name, "position_mean_before_mm", mm(e_before.mean));
-  context.SetMetric(name, "position_rms_before_mm", mm(e_before.rms));
-  context.SetMetric(name, "position_max_before_mm", mm(e_before.max));
-  context.SetMetric(name, "position_mean_after_mm", mm(e_after.mean));
-  context.SetMetric(name, "position_rms_after_mm", mm(e_after.rms));
-  context.SetMetric(name, "position_max_after_mm", mm(e_after.max));
+  SetPositionMetrics(context, name, e_before, e_after, calib::ReadingNoiseRms(validation_set.poses));
   context.SetMetric(name, "position_rms_after_true_mm", mm(e_after_true.rms));
   context.SetMetric(name, "position_max_after_true_mm", mm(e_after_true.max));
-  context.SetMetric(name, "tracker_noise_rms_mm", mm(std::sqrt(noise_sq / noise_n)));
   context.SetMetric(name, "parameter_error_max_sigma", max_z);
   context.SetMetric(name, "parameter_error_rms_sigma", std::sqrt(sum_z2 / prior.num_parameters()));
   context.SetMetric(name, "sigma_over_crlb_max", max_ratio);
@@ -568,16 +494,10 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
     context.SetMetric(name, "seed_table_sign_errors", seed_sign_errors);
     context.SetMetric(name, "seed_table_error_max_sigma", seed_max_z);
   }
-  // Publish the calibrated chain (in the world frame, through the declared
-  // tracker pose the estimator knows) for planning and control.
-  models::KinematicChain calibrated = after.model.ToChain(after.result.pi);
-  calibrated.set_base(sensor.X_WS_declared * calibrated.X_WB());
-  context.Publish(name, calibrated);
-  // ... and as a description file for later scenarios, based in the base
-  // body's frame like every description (cell.X_WB(): its nominal pose).
-  ModelExport exported{name, "calibrate_geometry", c.robot, calibrated, {}};
-  exported.chain.set_base(cell.X_WB().inverse() * calibrated.X_WB());
-  ExportCalibratedModel(context, exported);
+  // The readings the estimator saw, and the calibrated chain (in the world
+  // frame, through the declared tracker pose the estimator knows).
+  WriteTrackerReadingsFile(context, name, data);
+  PublishCalibratedGeometry(context, name, c.robot, after, sensor.X_WS_declared, cell.X_WB());
   world.ResetToHome();
   context.world().Forward();
   context.Servo(c.robot).HoldCurrent(world);

@@ -35,6 +35,10 @@ struct CalibrateGeometryConfig {
   /// Rows of seed 001's result table: table entries (q<j> = joint offset,
   /// a<j>, d<j>) shown as "recovered vs actual".
   std::vector<std::string> seed_table;
+  /// A readings file to calibrate from instead of measuring (absolute path;
+  /// empty: measure), and the folds of its cross-validation.
+  std::string readings_path;
+  int cross_validation_folds = 5;
   /// Stills of the measurement poses (the step poses the robot without
   /// stepping the physics): `frames` of them spread over every pose.
   std::optional<RenderSettings> render;

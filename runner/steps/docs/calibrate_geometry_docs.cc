@@ -36,6 +36,12 @@ std::vector<KeyDoc> CalibrateGeometryKeys() {
        "Huber loss threshold on the whitened residuals (0: plain least squares)"},
       {"seed_table", "list of string", "", "", "q<j>, a<j>, d<j>, alpha<j>",
        "table entries shown as seed 001's \"recovered vs actual\" table (q<j>: joint offset)"},
+      {"readings", "string", "", "", "a tracker readings file (calib/tracker_readings.h)",
+       "calibrate from these readings (a user's own measurements, or a run's "
+       "readings/<step>.csv) instead of measuring: no design, validation by k-fold "
+       "cross-validation, no truth-scored metrics; relative to the scenario file"},
+      {"cross_validation_folds", "integer", "", "5", "in [2, 100]; <= the readings' poses",
+       "folds of the cross-validation (with readings; pose i in fold i mod k)"},
       {"render", "map", "", "", "",
        "stills of the measurement poses with the tracker beams (frames spread over every pose; fps "
        "sets the video rate)",
@@ -52,7 +58,9 @@ std::vector<MetricDoc> CalibrateGeometryMetrics() {
       {"position_max_before_mm", "mm", "largest of those distances"},
       {"position_mean_after_mm", "mm",
        "mean distance of the calibrated model from the tracker readings at the validation poses "
-       "(fresh, never fitted; includes the tracker noise)"},
+       "(fresh, never fitted; includes the tracker noise); with readings, at each "
+       "cross-validation fold's poses from the model fitted to the other folds (before: the "
+       "same for the registered nominal model)"},
       {"position_rms_after_mm", "mm", "RMS of those distances"},
       {"position_max_after_mm", "mm", "largest of those distances"},
       {"position_rms_after_true_mm", "mm",
@@ -68,7 +76,9 @@ std::vector<MetricDoc> CalibrateGeometryMetrics() {
       {"parameter_error_rms_sigma", "", "RMS of |estimated − true| / σ over the parameters"},
       {"sigma_over_crlb_max", "", "largest σ / √CRLB over the parameters (1: efficient)"},
       {"position_rms_after_predicted_mm", "mm",
-       "position RMS at the validation poses the chosen design's covariance predicts"},
+       "position RMS at the validation poses the chosen design's covariance predicts (with "
+       "readings: at the readings' poses)"},
+      {"cross_validation_folds", "", "folds of the cross-validation (with readings)"},
       {"rms_ratio_random_vs_optimal", "",
        "true validation RMS of the random design / of the D-optimal design, one noise draw "
        "(with compare_designs)"},

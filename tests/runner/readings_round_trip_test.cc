@@ -1,0 +1,91 @@
+// Real measurements in (calibrate_geometry's `readings: FILE`): a run writes
+// the readings its estimator saw to DIR/readings/<step>.csv; a scenario that
+// calibrates from that file alone, with no simulated errors and nothing
+// measured, exports the same calibrated model to the last digit, reports a
+// cross-validated accuracy and no truth-scored metric. A malformed file
+// stops the run before anything is written.
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/runner/cli_runner.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using testbed::testing::CommandResult;
+using testbed::testing::RunCli;
+
+// The file without its header comments (which name the scenario and step).
+std::string WithoutComments(const fs::path& p) {
+  std::ifstream in(p);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    if (!line.starts_with("#")) out += line + "\n";
+  }
+  return out;
+}
+
+class ReadingsRoundTripTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = testbed::testing::FreshTempDir("readings");
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+  // The bundled from-readings scenario on another file.
+  fs::path FromReadings(const std::string& readings) {
+    const fs::path file = root_ / "from_readings.yaml";
+    std::ofstream(file) << "extends: " << TESTBED_SCENARIOS_DIR
+                        << "/panda_calibration_from_readings.yaml\n"
+                           "steps:\n  - name: calibration\n    readings: "
+                        << readings << "\n";
+    return file;
+  }
+  fs::path root_;
+};
+
+TEST_F(ReadingsRoundTripTest, ARunsOwnReadingsGiveTheSameModel) {
+  const CommandResult measured = RunCli(
+      "run --no-render " + std::string(TESTBED_SCENARIOS_DIR) + "/panda_calibration.yaml --out " +
+      (root_ / "measured").string() +
+      " --set steps.calibration.candidates=300 --set steps.calibration.poses=30 --set "
+      "steps.calibration.compare_designs=false --set steps.calibration.validation_poses=20");
+  // Exit 1 is fine: the smaller run misses the bundled expectations.
+  ASSERT_TRUE(measured.exit_code == 0 || measured.exit_code == 1) << measured.output;
+  const fs::path readings = root_ / "measured" / "readings" / "calibration.csv";
+  ASSERT_TRUE(fs::is_regular_file(readings));
+  const CommandResult fed = RunCli("run --no-render " + FromReadings(readings.string()).string() +
+                               " --out " + (root_ / "fed").string());
+  ASSERT_TRUE(fed.exit_code == 0 || fed.exit_code == 1) << fed.output;
+  const std::string a = WithoutComments(root_ / "measured" / "models" / "calibration_panda.yaml");
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, WithoutComments(root_ / "fed" / "models" / "calibration_panda.yaml"));
+  std::ifstream in(root_ / "fed" / "report.json");
+  const nlohmann::json metrics = nlohmann::json::parse(in)["metrics"];
+  EXPECT_TRUE(metrics.contains("calibration.position_rms_after_mm"));
+  EXPECT_EQ(static_cast<double>(metrics["calibration.cross_validation_folds"]), 5.0);
+  // No truth here: its metrics are absent, not zero.
+  EXPECT_FALSE(metrics.contains("calibration.position_rms_after_true_mm"));
+  EXPECT_FALSE(metrics.contains("calibration.parameter_error_max_sigma"));
+}
+
+TEST_F(ReadingsRoundTripTest, AMalformedFileStopsTheRunBeforeAnythingIsWritten) {
+  std::ofstream(root_ / "bad.csv") << "pose,reflector,q1_rad,q2_rad,q3_rad,q4_rad,q5_rad,q6_rad,"
+                                      "q7_rad,x_m,y_m,z_m\n0,0,0,0,0,-1.5,0,1.5,0,1,0.1,0.2\n"
+                                      "0,0,0,0,0,-1.5,0,1.5,0,1,0.1,zero\n";
+  const CommandResult r = RunCli("run --no-render " + FromReadings("bad.csv").string() + " --out " +
+                             (root_ / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("from_readings.yaml:4"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bad.csv:3: z_m: expected a finite number, got 'zero'"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(root_ / "out"));
+}
+
+}  // namespace
