@@ -78,7 +78,7 @@ World::World(const Options& options) {
   if (options.integrator >= 0) model_->opt.integrator = options.integrator;
   data_.reset(mj_makeData(model_.get()));
   if (!data_) throw MujocoError("mj_makeData failed");
-  BindRobots();
+  BindRobots(options.robots);
   ResetToHome();
 }
 
@@ -120,9 +120,11 @@ void World::SettleElasticJoints(const RobotBinding& robot) {
   }
 }
 
-void World::BindRobots() {
+void World::BindRobots(const std::vector<const models::RobotDescription*>& own) {
   const mjModel* m = model_.get();
-  for (const models::RobotDescription* description : models::AllRobots()) {
+  std::vector<const models::RobotDescription*> all = models::AllRobots();
+  all.insert(all.end(), own.begin(), own.end());
+  for (const models::RobotDescription* description : all) {
     const int base = mj_name2id(m, mjOBJ_BODY, description->base_body.c_str());
     if (base < 0) continue;
     RobotBinding binding;

@@ -48,6 +48,10 @@ class World {
     int integrator = -1;
     /// Static objects added to the scene's worldbody.
     std::vector<WorldObject> objects;
+    /// Robots besides the catalog's that the scene may hold (a user's own,
+    /// from their description files); bound like the catalog's by their MJCF
+    /// names. Each must outlive the world.
+    std::vector<const models::RobotDescription*> robots;
 
     bool IsValid(std::string* why) const;
   };
@@ -119,7 +123,7 @@ class World {
   Eigen::Isometry3d FlangePose(const RobotBinding& robot) const;
 
  private:
-  void BindRobots();
+  void BindRobots(const std::vector<const models::RobotDescription*>& own);
   void SettleElasticJoints(const RobotBinding& robot);
   void RunKinematicsHooks() {
     for (const auto& hook : hooks_) hook(*this);

@@ -50,6 +50,13 @@ const std::vector<const RobotDescription*>& AllRobots() {
   return catalog.all;
 }
 
+bool IsBundledRobot(std::string_view name) {
+  for (const RobotDescription* r : AllRobots()) {
+    if (r->name == name) return true;
+  }
+  return false;
+}
+
 const RobotDescription& RobotByName(std::string_view name) {
   std::string choices;
   for (const RobotDescription* r : AllRobots()) {

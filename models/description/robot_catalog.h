@@ -19,6 +19,8 @@ std::string RobotsDirectory();
 const std::vector<const RobotDescription*>& AllRobots();
 /// Looks a robot up by name; throws std::invalid_argument naming the choices.
 const RobotDescription& RobotByName(std::string_view name);
+/// Whether the catalog has a robot of that name.
+bool IsBundledRobot(std::string_view name);
 
 /// Bundled robots that tests and benchmarks use by name.
 inline const RobotDescription& Panda() { return RobotByName("panda"); }

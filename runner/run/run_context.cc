@@ -15,6 +15,7 @@ RunContext::RunContext(const Scenario& scenario, std::uint64_t seed, FrameRecord
   options.timestep_s = scenario.world.timestep_s;
   options.integrator = scenario.world.integrator;
   options.objects = scenario.world.objects;
+  options.robots = scenario.OwnRobots();
   world_ = std::make_unique<sim::World>(options);
   for (const std::string& name : scenario.robots) {
     // Throws if absent; the arm is simulated as the description it fits.

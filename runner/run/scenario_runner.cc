@@ -31,6 +31,7 @@ void CheckScenarioAgainstModel(const Scenario& scenario) {
   options.mjcf_path = scenario.world.model_path;
   options.timestep_s = scenario.world.timestep_s;
   options.objects = scenario.world.objects;
+  options.robots = scenario.OwnRobots();
   std::unique_ptr<sim::World> loaded;
   try {
     loaded = std::make_unique<sim::World>(options);

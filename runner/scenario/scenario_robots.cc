@@ -51,7 +51,7 @@ void CheckFitsBundled(const YamlValue& where, const models::RobotDescription& lo
 }
 
 std::shared_ptr<const models::RobotDescription> LoadDescription(
-    const YamlValue& value, const models::RobotDescription& bundled) {
+    const YamlValue& value, const models::RobotDescription* bundled, const std::string& name) {
   // Relative to the file that names it, like world.model; the resolved
   // document names it absolutely so that a dump validates anywhere.
   std::filesystem::path path(value.AsString());
@@ -60,7 +60,12 @@ std::shared_ptr<const models::RobotDescription> LoadDescription(
   if (!models::IsRegularFile(file)) value.Fail("description file not found: " + file);
   auto loaded =
       std::make_shared<const models::RobotDescription>(models::LoadRobotDescription(file));
-  CheckFitsBundled(value, *loaded, bundled);
+  if (bundled) {
+    CheckFitsBundled(value, *loaded, *bundled);
+  } else if (loaded->name != name) {
+    value.Fail("the file describes robot '" + loaded->name + "', expected '" + name + "' (" +
+               loaded->source_file + ")");
+  }
   YAML::Node(value.node()) = file;
   return loaded;
 }
@@ -76,18 +81,26 @@ void ParseRobots(const YamlValue& robots, Scenario* s) {
     const std::optional<YamlValue> description = map ? map->Optional("description") : std::nullopt;
     if (map) map->Finish();
     const std::string name = name_value.AsString();
+    // A name the catalog does not know is a robot of the user's own: its
+    // description file says everything about it.
     const models::RobotDescription* bundled = nullptr;
-    try {
+    if (models::IsBundledRobot(name)) {
       bundled = &models::RobotByName(name);
-    } catch (const std::invalid_argument& e) {
-      name_value.Fail(e.what());
+    } else if (!description) {
+      try {
+        models::RobotByName(name);
+      } catch (const std::invalid_argument& e) {
+        name_value.Fail(std::string(e.what()) +
+                        "; a robot of your own needs its description file: robots: [{name: " +
+                        name + ", description: FILE}]");
+      }
     }
     if (std::find(s->robots.begin(), s->robots.end(), name) != s->robots.end()) {
       name_value.Fail("robot '" + name + "' is listed twice");
     }
     s->robots.push_back(name);
     s->robot_where[name] = name_value.where();
-    if (description) s->loaded_descriptions[name] = LoadDescription(*description, *bundled);
+    if (description) s->loaded_descriptions[name] = LoadDescription(*description, bundled, name);
   }
   if (s->robots.empty()) robots.Fail("expected at least one robot");
 }
@@ -96,6 +109,19 @@ const models::RobotDescription& Scenario::Robot(std::string_view robot) const {
   const auto it = loaded_descriptions.find(std::string(robot));
   if (it != loaded_descriptions.end()) return *it->second;
   return models::RobotByName(robot);
+}
+
+const models::RobotDescription& Scenario::CatalogRobot(std::string_view robot) const {
+  if (models::IsBundledRobot(robot)) return models::RobotByName(robot);
+  return Robot(robot);
+}
+
+std::vector<const models::RobotDescription*> Scenario::OwnRobots() const {
+  std::vector<const models::RobotDescription*> own;
+  for (const auto& [robot, loaded] : loaded_descriptions) {
+    if (!models::IsBundledRobot(robot)) own.push_back(loaded.get());
+  }
+  return own;
 }
 
 }  // namespace testbed::runner

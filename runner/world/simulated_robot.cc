@@ -20,11 +20,24 @@ std::string Mm(double m) {
 const models::RobotDescription& SimulatedDescription(const Scenario& scenario,
                                                      const sim::World& world,
                                                      const std::string& robot) {
-  const models::RobotDescription& bundled = models::RobotByName(robot);
   const sim::RobotBinding& binding = world.Robot(robot);
   const auto where_it = scenario.robot_where.find(robot);
   const SourceLocation where =
       where_it != scenario.robot_where.end() ? where_it->second : SourceLocation{scenario.file};
+  if (!models::IsBundledRobot(robot)) {
+    // The user's own robot: its description is all there is.
+    const models::RobotDescription& own = scenario.Robot(robot);
+    const double off = sim::FlangeDisagreement_m(world.model(), binding, own);
+    if (off > kAgreement_m) {
+      throw ScenarioError(where, "robots",
+                          "the model's " + robot + " does not fit its description file " +
+                              own.source_file + " (flange up to " + Mm(off) +
+                              " off): a robot of your own is simulated as its description "
+                              "says, so give the description its MJCF is built from");
+    }
+    return own;
+  }
+  const models::RobotDescription& bundled = models::RobotByName(robot);
   const double off_bundled = sim::FlangeDisagreement_m(world.model(), binding, bundled);
   const auto loaded_it = scenario.loaded_descriptions.find(robot);
   if (loaded_it == scenario.loaded_descriptions.end()) {

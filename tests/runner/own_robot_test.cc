@@ -214,3 +214,83 @@ TEST_F(OwnRobotTest, TheUsersArmPlansOnItsOwnModel) {
   EXPECT_GE(static_cast<double>(report["metrics"]["plan.min_clearance_mm"]), 0.0);
   EXPECT_LT(static_cast<double>(report["metrics"]["control.goal_error_mm"]), 1.0);
 }
+
+// A robot the catalog does not know, under its own name: the long arm again,
+// every MJCF name and the robot's name "longarm" instead of "ur5e". Its
+// description file says everything; the same steps as for the bundled UR5e
+// run on it: a joint tour, a calibration with injected errors, a plan around
+// the sphere and its execution. (Before, any name but a bundled one was
+// refused.)
+class OwnNamedRobotTest : public OwnRobotTest {
+ protected:
+  void SetUp() override {
+    OwnRobotTest::SetUp();
+    const auto rename = [](std::string text) {
+      for (size_t at = text.find("ur5e"); at != std::string::npos; at = text.find("ur5e", at)) {
+        text.replace(at, 4, "longarm");
+      }
+      return text;
+    };
+    Write(root_ / "longarm.xml", rename(Read(root_ / "long_arm.xml")));
+    Write(root_ / "longarm" / "common.xml", rename(Read(root_ / "ur5e" / "common.xml")));
+    Write(root_ / "longarm" / "chain.xml", rename(Read(root_ / "ur5e" / "chain.xml")));
+    Write(root_ / "longarm.yaml", rename(Read(root_ / "long_arm.yaml")));
+  }
+  // `base` (a bundled UR5e scenario) on the long arm: every "ur5e" of the
+  // scenario's robot and step entries becomes "longarm".
+  fs::path OnLongArm(const std::string& base, const std::string& steps) {
+    const fs::path file = root_ / ("longarm_" + base);
+    Write(file, "extends: " + std::string(TESTBED_SCENARIOS_DIR) + "/" + base + "\n" +
+                    "robots:\n  - {name: longarm, description: longarm.yaml}\n" +
+                    "world:\n  model: longarm.xml\n" + steps);
+    return file;
+  }
+  nlohmann::json Run(const fs::path& scenario, const std::string& extra = "") {
+    const CliResult r = RunCli("run --no-render " + scenario.string() + " --out " +
+                               (root_ / "out").string() + " " + extra);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream in(root_ / "out" / "report.json");
+    return nlohmann::json::parse(in, nullptr, false)["metrics"];
+  }
+};
+
+TEST_F(OwnNamedRobotTest, ATourRunsOnARobotTheCatalogDoesNotKnow) {
+  const nlohmann::json m =
+      Run(OnLongArm("smoke_ur5e.yaml", "steps:\n  - name: track\n    robot: longarm\n"
+                                       "    render: {camera: longarm_view}\n"));
+  EXPECT_LT(static_cast<double>(m["track.ee_rms_error_mm"]), 2.0);
+}
+
+TEST_F(OwnNamedRobotTest, ItCalibratesDownToTheTrackerFloor) {
+  const nlohmann::json m = Run(
+      OnLongArm("ur5e_calibration.yaml",
+                "  errors:\n    - type: robot_geometry\n      robot: longarm\n      random:\n"
+                "        translation_m: 0.0005\n        rotation_rad: 0.0005\n"
+                "        joint_offset_rad: 0.0005\n        base_translation_m: 0.001\n"
+                "        base_rotation_rad: 0.001\n        reflector_m: 0.0002\n"
+                "steps:\n  - name: calibration\n    robot: longarm\n"));
+  EXPECT_GT(static_cast<double>(m["calibration.position_rms_before_mm"]), 0.5);
+  EXPECT_LT(static_cast<double>(m["calibration.position_rms_after_mm"]), 0.013);
+  EXPECT_TRUE(fs::is_regular_file(root_ / "out" / "models" / "calibration_longarm.urdf"));
+}
+
+TEST_F(OwnNamedRobotTest, ItPlansAndExecutesOnItsOwnModel) {
+  const nlohmann::json m = Run(OnLongArm(
+      "ur5e_planning.yaml", "steps:\n  - name: plan\n    robot: longarm\n"));
+  EXPECT_GE(static_cast<double>(m["plan.min_clearance_mm"]), 0.0);
+  EXPECT_LT(static_cast<double>(m["control.goal_error_mm"]), 1.0);
+}
+
+// Without its description file a name the catalog does not know is refused,
+// and the message says what to give.
+TEST_F(OwnNamedRobotTest, AnUnknownNameWithoutADescriptionIsRefused) {
+  const fs::path file = root_ / "bare.yaml";
+  Write(file, "extends: " + std::string(TESTBED_SCENARIOS_DIR) + "/smoke_ur5e.yaml\n" +
+                  "robots: [longarm]\nworld:\n  model: longarm.xml\n"
+                  "steps:\n  - name: track\n    robot: longarm\n");
+  const CliResult r = RunCli("validate " + file.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("bare.yaml:2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("a robot of your own needs its description file"), std::string::npos)
+      << r.output;
+}

@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
+#include "models/description/robot_catalog.h"
 #include "sim/world.h"
 
 namespace testbed::runner {
@@ -21,6 +22,8 @@ NominalCell::NominalCell(const std::string& mjcf_path, const std::vector<sim::Wo
   sim::World::Options options;
   options.mjcf_path = mjcf_path;
   options.objects = objects;
+  // The robot itself, in case the catalog does not know it (a user's own).
+  if (!models::IsBundledRobot(robot.name)) options.robots = {&robot};
   const sim::World world(options);
   model_.reset(mj_copyModel(nullptr, world.model()));
   data_.reset(mj_makeData(model_.get()));
