@@ -95,6 +95,9 @@ struct Scenario {
   /// Descriptions the scenario loads in place of the bundled ones
   /// (`robots: [{name, description: file}]`), by robot name.
   std::map<std::string, std::shared_ptr<const models::RobotDescription>> loaded_descriptions;
+  /// `robots: [{name, simulated_as: file}]`: the description the simulated
+  /// arm is (it must fit the model), by robot name.
+  std::map<std::string, std::shared_ptr<const models::RobotDescription>> simulated_descriptions;
   /// Where each robot is listed, for messages about it.
   std::map<std::string, SourceLocation> robot_where;
   WorldSpec world;

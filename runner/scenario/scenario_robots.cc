@@ -79,6 +79,8 @@ void ParseRobots(const YamlValue& robots, Scenario* s) {
     if (entry.IsMap()) map.emplace(entry);
     const YamlValue name_value = map ? map->Required("name") : entry;
     const std::optional<YamlValue> description = map ? map->Optional("description") : std::nullopt;
+    const std::optional<YamlValue> simulated_as =
+        map ? map->Optional("simulated_as") : std::nullopt;
     if (map) map->Finish();
     const std::string name = name_value.AsString();
     // A name the catalog does not know is a robot of the user's own: its
@@ -86,7 +88,7 @@ void ParseRobots(const YamlValue& robots, Scenario* s) {
     const models::RobotDescription* bundled = nullptr;
     if (models::IsBundledRobot(name)) {
       bundled = &models::RobotByName(name);
-    } else if (!description) {
+    } else if (!description && !simulated_as) {
       try {
         models::RobotByName(name);
       } catch (const std::invalid_argument& e) {
@@ -101,6 +103,11 @@ void ParseRobots(const YamlValue& robots, Scenario* s) {
     s->robots.push_back(name);
     s->robot_where[name] = name_value.where();
     if (description) s->loaded_descriptions[name] = LoadDescription(*description, bundled, name);
+    if (simulated_as) {
+      s->simulated_descriptions[name] = LoadDescription(*simulated_as, bundled, name);
+      // Only the simulated arm given: the estimators know it as it is.
+      if (!description) s->loaded_descriptions[name] = s->simulated_descriptions[name];
+    }
   }
   if (s->robots.empty()) robots.Fail("expected at least one robot");
 }
@@ -118,8 +125,12 @@ const models::RobotDescription& Scenario::CatalogRobot(std::string_view robot) c
 
 std::vector<const models::RobotDescription*> Scenario::OwnRobots() const {
   std::vector<const models::RobotDescription*> own;
+  // The world binds the simulated arm (both files name the same MJCF parts).
   for (const auto& [robot, loaded] : loaded_descriptions) {
-    if (!models::IsBundledRobot(robot)) own.push_back(loaded.get());
+    if (models::IsBundledRobot(robot)) continue;
+    const auto simulated = simulated_descriptions.find(robot);
+    own.push_back(simulated != simulated_descriptions.end() ? simulated->second.get()
+                                                            : loaded.get());
   }
   return own;
 }

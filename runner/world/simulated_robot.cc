@@ -24,6 +24,29 @@ const models::RobotDescription& SimulatedDescription(const Scenario& scenario,
   const auto where_it = scenario.robot_where.find(robot);
   const SourceLocation where =
       where_it != scenario.robot_where.end() ? where_it->second : SourceLocation{scenario.file};
+  const auto declared = scenario.simulated_descriptions.find(robot);
+  if (declared != scenario.simulated_descriptions.end()) {
+    // Declared: it must fit the model, and what the estimators know must be
+    // a calibration of it.
+    const models::RobotDescription& simulated = *declared->second;
+    const double off = sim::FlangeDisagreement_m(world.model(), binding, simulated);
+    if (off > kAgreement_m) {
+      throw ScenarioError(where, "robots",
+                          "the model's " + robot + " does not fit simulated_as " +
+                              simulated.source_file + " (flange up to " + Mm(off) + " off)");
+    }
+    const models::RobotDescription& known = scenario.Robot(robot);
+    const double apart = sim::FlangeDisagreement_m(world.model(), binding, known);
+    if (apart > kCalibrationBound_m) {
+      throw ScenarioError(where, "robots",
+                          "the description file " + known.source_file + " puts the flange up to " +
+                              Mm(apart) + " from simulated_as " + simulated.source_file +
+                              ": it describes another arm, not a calibration of this one (a calibration "
+                              "exported with a tracker not registered to the cell carries the "
+                              "tracker's placement error in its base:)");
+    }
+    return simulated;
+  }
   if (!models::IsBundledRobot(robot)) {
     // The user's own robot: its description is all there is.
     const models::RobotDescription& own = scenario.Robot(robot);
@@ -33,7 +56,8 @@ const models::RobotDescription& SimulatedDescription(const Scenario& scenario,
                           "the model's " + robot + " does not fit its description file " +
                               own.source_file + " (flange up to " + Mm(off) +
                               " off): a robot of your own is simulated as its description "
-                              "says, so give the description its MJCF is built from");
+                              "says, so give the description its MJCF is built from (for a "
+                              "calibration of it, add simulated_as: that file)");
     }
     return own;
   }

@@ -27,10 +27,17 @@ const KeyTable& ScenarioKeys() {
         "the values of the key path (as --set addresses it) this key names"},
        {"robots", "list", "", kRequired, "robots of the model",
         "the robots the scenario uses, by name (a bundled robot) or as {name, description}"},
-       {"robots[].name", "string", "", kRequired, "a bundled robot",
-        "the robot (its MJCF names and tables come from models/robots/<name>.yaml)"},
-       {"robots[].description", "string | map", "", "", "a robot description file or map",
-        "the robot's own description (models/robots/README.md), in place of the bundled one"},
+       {"robots[].name", "string", "", kRequired, "a bundled robot, or any name with a description",
+        "the robot (a bundled one's MJCF names and tables come from models/robots/<name>.yaml; "
+        "a name the catalog does not know is the robot its description file describes)"},
+       {"robots[].description", "string", "", "(the bundled one)",
+        "a robot description file (relative to the scenario)",
+        "the robot's description (models/robots/README.md) the estimators and controllers use, "
+        "in place of the bundled one (e.g. a calibrated export)"},
+       {"robots[].simulated_as", "string", "", "(the description the model fits)",
+        "a description file the model fits to 0.01 mm",
+        "the arm the simulation is: for a calibration of a robot of your own handed to a later "
+        "run, the description its MJCF is built from (description: then within 20 mm of it)"},
        {"world", "map", "", "(scene.xml, no objects)", "", "the simulated cell", &WorldKeys()},
        {"steps", "list", "", kRequired, "at least one step",
         "what the scenario does, in order (testbed describe TYPE for each step type's keys)"},

@@ -1,8 +1,12 @@
 # Gives the nested maps no bundled scenario uses (every motion component, a
-# base error, per-link dynamics changes), so that key_docs_test sees their
+# base error, per-link dynamics changes, a declared simulated arm), so that key_docs_test sees their
 # parsers ask for every key their tables document. Validates; not run.
 extends: ../../../scenarios/base/yumi_head_motion.yaml
 name: keys_nested_maps
+# The simulated arm declared explicitly (here the bundled file itself).
+robots:
+  - {name: yumi_right, simulated_as: ../../../models/robots/yumi_right.yaml}
+  - yumi_left
 world:
   errors:
     - type: robot_geometry
