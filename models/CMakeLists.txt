@@ -19,6 +19,7 @@ add_library(testbed_robot_description
   description/robot_file.cc
   description/robot_file_writer.cc
   description/urdf_writer.cc
+  description/mjcf_writer.cc
   description/robot_catalog.cc)
 target_include_directories(testbed_robot_description PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_robot_description PUBLIC testbed_models Eigen3::Eigen

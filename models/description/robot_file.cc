@@ -195,6 +195,24 @@ void ReadMjcfNames(const Field& value, RobotDescription* r) {
   if (auto sites = f.Optional("reflector_sites")) {
     for (const Field& s : sites->Sequence()) r->reflector_sites.push_back(s.String());
   }
+  // What `testbed mjcf` needs beyond the names (models/description/mjcf_writer.h).
+  if (auto positions = f.Optional("reflector_positions_m")) {
+    const int sites = static_cast<int>(r->reflector_sites.size());
+    for (const Field& p : positions->Sequence(sites)) {
+      const Eigen::VectorXd v = p.Vector(3);
+      r->reflector_positions_m.emplace_back(v[0], v[1], v[2]);
+    }
+  }
+  if (auto radius = f.Optional("link_radius_m")) {
+    r->link_radius_m = radius->Number();
+    if (!(r->link_radius_m > 0.0 && r->link_radius_m < 1.0)) {
+      radius->Fail("expected a radius in (0, 1) m");
+    }
+  }
+  if (auto masses = f.Optional("link_masses_kg")) {
+    r->link_masses_kg = masses->Vector(n);
+    RequirePositive(*masses, r->link_masses_kg);
+  }
   f.Finish();
 }
 

@@ -115,6 +115,15 @@ std::string FormatRobotDescription(const RobotDescription& r,
   out += "  joints: " + Names(r.joint_names) + "\n";
   out += "  actuators: " + Names(r.actuator_names) + "\n";
   if (!r.reflector_sites.empty()) out += "  reflector_sites: " + Names(r.reflector_sites) + "\n";
+  if (!r.reflector_positions_m.empty()) {
+    out += "  reflector_positions_m: [";
+    for (size_t k = 0; k < r.reflector_positions_m.size(); ++k) {
+      out += (k ? ", " : "") + List(r.reflector_positions_m[k]);
+    }
+    out += "]\n";
+  }
+  if (r.link_radius_m > 0.0) out += "  link_radius_m: " + Number(r.link_radius_m) + "\n";
+  if (r.link_masses_kg.size() > 0) out += "  link_masses_kg: " + List(r.link_masses_kg) + "\n";
   if (!r.controller_angles.empty()) {
     out += "\ncontroller_angles:\n";
     for (const auto& [name, c] : r.controller_angles) {

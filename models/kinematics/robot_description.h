@@ -50,6 +50,13 @@ struct RobotDescription {
   Eigen::VectorXd kd_Nms_per_rad;
   /// MJCF sites of the laser-tracker reflectors on the last link (may be empty).
   std::vector<std::string> reflector_sites;
+  /// For an MJCF generated from the description (models/description/mjcf_writer.h),
+  /// all optional: each reflector site's position in the tool frame (m),
+  /// the links' capsule radius (m; 0: the writer's rule) and masses (kg;
+  /// empty: the writer's estimate).
+  std::vector<Eigen::Vector3d> reflector_positions_m;
+  double link_radius_m = 0.0;
+  Eigen::VectorXd link_masses_kg;
   /// Named controller angle conventions (may be empty).
   std::map<std::string, ControllerAngles> controller_angles;
 

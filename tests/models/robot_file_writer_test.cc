@@ -110,12 +110,27 @@ TEST(RobotFileWriterTest, EveryBundledRobotReadsBackExactly) {
     EXPECT_EQ(read.joint_names, bundled->joint_names);
     EXPECT_EQ(read.actuator_names, bundled->actuator_names);
     EXPECT_EQ(read.reflector_sites, bundled->reflector_sites);
+    EXPECT_TRUE(read.reflector_positions_m.empty());
+    EXPECT_EQ(read.link_masses_kg.size(), 0);
     ASSERT_EQ(read.controller_angles.size(), bundled->controller_angles.size());
     for (const auto& [name, c] : bundled->controller_angles) {
       EXPECT_EQ(read.controller_angles.at(name).sign, c.sign);
       EXPECT_EQ(read.controller_angles.at(name).offset_rad, c.offset_rad);
     }
   }
+}
+
+// What `testbed mjcf` reads beyond the names reads back too.
+TEST(RobotFileWriterTest, TheGenerationKeysReadBackExactly) {
+  RobotDescription robot = RobotByName("ur5e");
+  robot.reflector_positions_m = {{0.07, 0.0, 0.03}, {-0.035, 0.0606218, 0.03},
+                                 {-0.035, -0.0606218, 0.03}};
+  robot.link_radius_m = 0.05;
+  robot.link_masses_kg = Eigen::VectorXd::LinSpaced(6, 3.7, 0.25);
+  const RobotDescription read = WriteAndRead(robot, "robot_file_writer_generation.yaml");
+  EXPECT_EQ(read.reflector_positions_m, robot.reflector_positions_m);
+  EXPECT_EQ(read.link_radius_m, robot.link_radius_m);
+  EXPECT_EQ(read.link_masses_kg, robot.link_masses_kg);
 }
 
 }  // namespace

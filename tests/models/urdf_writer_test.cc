@@ -21,6 +21,7 @@
 #include "models/description/robot_catalog.h"
 #include "sim/mujoco_handles.h"
 #include "tests/mujoco_test_fixture.h"
+#include "tests/random_joints.h"
 
 namespace testbed::models {
 namespace {
@@ -63,16 +64,9 @@ std::pair<double, double> WorstFlangeDifference(const RobotDescription& robot) {
   const int flange = mj_name2id(model.get(), mjOBJ_BODY, UrdfFlangeLink(robot).c_str());
   EXPECT_GE(flange, 0);
   std::mt19937_64 rng(17);
-  const int n = robot.num_joints();
   double worst_p = 0.0, worst_r = 0.0;
   for (int trial = 0; trial < 1000 && flange >= 0; ++trial) {
-    Eigen::VectorXd q(n);
-    for (int i = 0; i < n; ++i) {
-      q[i] = std::uniform_real_distribution<double>(robot.q_min_rad[i], robot.q_max_rad[i])(rng);
-      const int j = mj_name2id(model.get(), mjOBJ_JOINT, robot.joint_names[static_cast<size_t>(i)].c_str());
-      EXPECT_GE(j, 0);
-      data->qpos[model->jnt_qposadr[j]] = q[i];
-    }
+    const Eigen::VectorXd q = testbed::testing::SetRandomJoints(robot, model.get(), data, &rng);
     mj_kinematics(model.get(), data);
     const Eigen::Isometry3d X = robot.chain.ToolPose(q);
     const Eigen::Vector3d p(data->xpos[3 * flange], data->xpos[3 * flange + 1],

@@ -25,6 +25,7 @@
 #include "models/description/robot_file.h"
 #include "models/description/urdf_writer.h"
 #include "sim/mujoco_handles.h"
+#include "tests/random_joints.h"
 
 namespace {
 
@@ -52,14 +53,7 @@ double UrdfFlangeMismatch(const fs::path& urdf, const testbed::models::RobotDesc
   std::mt19937_64 rng(11);
   double worst = 0.0;
   for (int trial = 0; trial < 1000; ++trial) {
-    Eigen::VectorXd q(robot.num_joints());
-    for (int i = 0; i < robot.num_joints(); ++i) {
-      q[i] = std::uniform_real_distribution<double>(robot.q_min_rad[i], robot.q_max_rad[i])(rng);
-      const int j = mj_name2id(model.get(), mjOBJ_JOINT,
-                               robot.joint_names[static_cast<size_t>(i)].c_str());
-      if (j < 0) return 1.0;
-      data->qpos[model->jnt_qposadr[j]] = q[i];
-    }
+    const Eigen::VectorXd q = testbed::testing::SetRandomJoints(robot, model.get(), data, &rng);
     mj_kinematics(model.get(), data);
     const Eigen::Vector3d p(data->xpos[3 * flange], data->xpos[3 * flange + 1],
                             data->xpos[3 * flange + 2]);
