@@ -318,6 +318,20 @@ void HeadFollowController::Track(double now_s, const Eigen::VectorXd& q,
   IntegrateAndSaturate();
 }
 
+double BrakingSpeed(double room_rad, double accel_rad_s2, double h_s) {
+  // A reference slowing by a·h per tick from v covers h·(v + (v − a·h) +
+  // …) ≈ v²/(2a) + v·h/2 before it stops, so v ≤ a·h·(√(1/4 + 2·room/(a·h²))
+  // − 1/2) stops inside `room`; one more half tick off (− 1 instead of
+  // − 1/2) lets a reference that follows the envelope tick by tick slow by
+  // at most a·h per tick (the continuous √(2·a·room), clamped, needs more
+  // near the limit: 0.094 rad/s to 0 in one tick before). Within the last
+  // tick v ≤ room/h, so the reference lands on the limit, never past it.
+  if (!(room_rad > 0.0)) return 0.0;
+  const double ah = accel_rad_s2 * h_s;
+  const double v = ah * (std::sqrt(0.25 + 2.0 * room_rad / (ah * h_s)) - 1.0);
+  return std::clamp(v, 0.0, room_rad / h_s);
+}
+
 void HeadFollowController::IntegrateAndSaturate() {
   const int n = arm_.num_joints();
   const double h = options_.h_s;
@@ -341,8 +355,8 @@ void HeadFollowController::IntegrateAndSaturate() {
   // which it can still stop at a) and is saturated at it.
   bool hit = false;
   for (int i = 0; i < n; ++i) {
-    const double up = std::sqrt(2.0 * a * std::max(0.0, arm_.q_max_rad[i] - q_ref_[i]));
-    const double down = std::sqrt(2.0 * a * std::max(0.0, q_ref_[i] - arm_.q_min_rad[i]));
+    const double up = BrakingSpeed(arm_.q_max_rad[i] - q_ref_[i], a, h);
+    const double down = BrakingSpeed(q_ref_[i] - arm_.q_min_rad[i], a, h);
     if (dq_ref_[i] > up || dq_ref_[i] < -down) {
       dq_ref_[i] = std::clamp(dq_ref_[i], -down, up);
       clipped = true;
@@ -391,12 +405,10 @@ void HeadFollowController::Stop(double now_s, const Eigen::VectorXd& q, const Ei
     // at its limit is then left out and the others carry the retreat.
     const double a = options_.max_joint_accel_rad_s2;
     for (int i = 0; i < arm_.num_joints(); ++i) {
-      const double room_up = std::max(0.0, arm_.q_max_rad[i] - q_ref_[i]);
-      const double room_down = std::max(0.0, q_ref_[i] - arm_.q_min_rad[i]);
-      const double up = std::min({arm_.dq_max_rad_s[i], std::sqrt(2.0 * a * room_up),
-                                  room_up / options_.h_s});
-      const double down = std::min({arm_.dq_max_rad_s[i], std::sqrt(2.0 * a * room_down),
-                                    room_down / options_.h_s});
+      const double up =
+          std::min(arm_.dq_max_rad_s[i], BrakingSpeed(arm_.q_max_rad[i] - q_ref_[i], a, options_.h_s));
+      const double down =
+          std::min(arm_.dq_max_rad_s[i], BrakingSpeed(q_ref_[i] - arm_.q_min_rad[i], a, options_.h_s));
       guard_upper_[i] = std::max(0.0, up - dq_ref_[i]);
       guard_lower_[i] = std::min(0.0, -down - dq_ref_[i]);
     }

@@ -177,6 +177,11 @@ class HeadFollowController {
   bool fresh_ = false;
 };
 
+/// The fastest joint-reference speed (rad/s) from which a reference `room_rad`
+/// before its limit still stops there, decelerating by at most
+/// accel·h per tick of h_s: the discrete braking envelope (0 for no room).
+double BrakingSpeed(double room_rad, double accel_rad_s2, double h_s);
+
 const char* ModeName(HeadFollowController::Mode mode);
 
 }  // namespace testbed::control
