@@ -91,7 +91,9 @@ class HeadFollowController {
   /// encoder readings and the external force and moment (about the
   /// platform's origin) the arm's collision detection estimates (N, N·m,
   /// base frame); updates q_ref() and
-  /// dq_ref(). Allocation-free.
+  /// dq_ref(). Allocation-free while tracking; after a trip the guard's
+  /// retreat (SaturatedResolver) solves small least-squares problems that
+  /// allocate.
   void Step(const std::array<TofSample, 7>& tof, double now_s, const Eigen::VectorXd& q,
             const Eigen::VectorXd& dq,
             const Eigen::Vector3d& external_force_N = Eigen::Vector3d::Zero(),

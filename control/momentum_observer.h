@@ -37,7 +37,11 @@
 //  - the Cartesian view. F̂ = (J_vᵀ)⁺·r (ExternalForceAtFrame; during motion
 //    with the Jacobian low-passed like r, FrameJacobianFilter) carries
 //    Σ_F = (J_vᵀ)⁺·Σ_r·(J_vᵀ)⁺ᵀ (ExternalForceCovariance): near a singular
-//    configuration a small torque noise is a large force noise.
+//    configuration a small torque noise is a large force noise. The force
+//    and moment together (ExternalWrenchAtFrame, what follow_head uses, so
+//    that an off-centre contact is read at its force) spread the same noise
+//    over six unknowns instead of three: about twice the force-only noise
+//    at the YuMi's poses (1.1–1.3 N peak at rest against 0.5–0.65 N).
 //  - the limits. ISO/TS 15066:2016 Annex A (Table A.2) allows the face 65 N
 //    quasi-static, and transient contact twice the quasi-static value; a
 //    platform at a subject's head should not count on the transient

@@ -113,11 +113,12 @@ struct Scenario {
   /// (runner/world/simulated_robot.h). Throws std::invalid_argument for a
   /// robot the catalog does not know.
   const models::RobotDescription& Robot(std::string_view robot) const;
-  /// The robot as its MJCF is built: the bundled description of that name,
-  /// or, for a robot of the user's own (a name the catalog does not know),
-  /// its description file. What error tables and joint counts refer to.
-  const models::RobotDescription& CatalogRobot(std::string_view robot) const;
-  /// The loaded descriptions of robots the catalog does not know, for the
+  /// The robot as its MJCF is built: its `simulated_as` file, else the
+  /// bundled description of that name, else (a robot of the user's own, a
+  /// name the catalog does not know) its description file. What the error
+  /// tables and joint counts refer to, and what the world binds.
+  const models::RobotDescription& ModelRobot(std::string_view robot) const;
+  /// ModelRobot of each listed robot the catalog does not know, for the
   /// world to bind.
   std::vector<const models::RobotDescription*> OwnRobots() const;
 };

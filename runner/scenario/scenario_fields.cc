@@ -3,8 +3,15 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <filesystem>
 
 namespace testbed::runner {
+
+std::string ResolvePath(const YamlValue& value) {
+  const std::filesystem::path p(value.AsString());
+  if (p.is_absolute()) return p.lexically_normal().string();
+  return (std::filesystem::path(value.source().base_directory) / p).lexically_normal().string();
+}
 
 std::string ReadScenarioRobot(MapReader& reader, const Scenario& scenario, const std::string& key) {
   const YamlValue value = reader.Required(key);

@@ -9,6 +9,11 @@
 
 namespace testbed::runner {
 
+/// The path `value` names, absolute and normalised: a relative one is
+/// relative to the file that wrote it (a base scenario's own folder for a
+/// path it sets), or to the working directory for --set.
+std::string ResolvePath(const YamlValue& value);
+
 /// Reads `key` (default "robot") as a robot of the catalog that the scenario
 /// lists under `robots`; fails naming it otherwise.
 std::string ReadScenarioRobot(MapReader& reader, const Scenario& scenario,

@@ -9,6 +9,7 @@
 #include "runner/scenario/identifiers.h"
 #include "runner/scenario/scenario_docs.h"
 #include "runner/scenario/scenario_document.h"
+#include "runner/scenario/scenario_fields.h"
 #include "runner/scenario/scenario_robots.h"
 #include "runner/scenario/yaml_reader.h"
 #include "runner/run/monte_carlo.h"
@@ -33,14 +34,6 @@ std::string ReadIdentifier(const YamlValue& value, const std::string& what) {
                (text.size() > 40 ? ")" : ""));
   }
   return text;
-}
-
-// A relative path is relative to the file that wrote it (a base scenario's
-// own folder for a path it sets), or to the working directory for --set.
-std::string ResolvePath(const YamlValue& value) {
-  const std::filesystem::path p(value.AsString());
-  if (p.is_absolute()) return p.lexically_normal().string();
-  return (std::filesystem::path(value.source().base_directory) / p).lexically_normal().string();
 }
 
 sim::WorldObject ParseObject(const YamlValue& value, std::set<std::string>* names) {

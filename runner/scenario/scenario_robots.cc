@@ -8,6 +8,7 @@
 #include "models/description/robot_catalog.h"
 #include "models/description/robot_file.h"
 #include "models/description/text_file.h"
+#include "runner/scenario/scenario_fields.h"
 
 namespace testbed::runner {
 namespace {
@@ -54,9 +55,7 @@ std::shared_ptr<const models::RobotDescription> LoadDescription(
     const YamlValue& value, const models::RobotDescription* bundled, const std::string& name) {
   // Relative to the file that names it, like world.model; the resolved
   // document names it absolutely so that a dump validates anywhere.
-  std::filesystem::path path(value.AsString());
-  if (!path.is_absolute()) path = std::filesystem::path(value.source().base_directory) / path;
-  const std::string file = path.lexically_normal().string();
+  const std::string file = ResolvePath(value);
   if (!models::IsRegularFile(file)) value.Fail("description file not found: " + file);
   auto loaded =
       std::make_shared<const models::RobotDescription>(models::LoadRobotDescription(file));
@@ -118,19 +117,17 @@ const models::RobotDescription& Scenario::Robot(std::string_view robot) const {
   return models::RobotByName(robot);
 }
 
-const models::RobotDescription& Scenario::CatalogRobot(std::string_view robot) const {
+const models::RobotDescription& Scenario::ModelRobot(std::string_view robot) const {
+  const auto simulated = simulated_descriptions.find(std::string(robot));
+  if (simulated != simulated_descriptions.end()) return *simulated->second;
   if (models::IsBundledRobot(robot)) return models::RobotByName(robot);
   return Robot(robot);
 }
 
 std::vector<const models::RobotDescription*> Scenario::OwnRobots() const {
   std::vector<const models::RobotDescription*> own;
-  // The world binds the simulated arm (both files name the same MJCF parts).
-  for (const auto& [robot, loaded] : loaded_descriptions) {
-    if (models::IsBundledRobot(robot)) continue;
-    const auto simulated = simulated_descriptions.find(robot);
-    own.push_back(simulated != simulated_descriptions.end() ? simulated->second.get()
-                                                            : loaded.get());
+  for (const std::string& robot : robots) {
+    if (!models::IsBundledRobot(robot)) own.push_back(&ModelRobot(robot));
   }
   return own;
 }

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <random>
 
 #include <Eigen/Cholesky>
@@ -234,21 +233,16 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
     }
   }
   if (auto readings = r.Optional("readings")) {
-    const std::filesystem::path p(readings->AsString());
-    c.readings_path = p.is_absolute()
-                          ? p.lexically_normal().string()
-                          : (std::filesystem::path(readings->source().base_directory) / p)
-                                .lexically_normal()
-                                .string();
-    // Checked whole here, so that a malformed file stops the run before
-    // anything is written; the step reads it again when it runs.
+    c.readings_path = ResolvePath(*readings);
+    // Read whole here, so that a malformed file stops the run before
+    // anything is written.
     std::string text, why;
     if (!models::IsRegularFile(c.readings_path)) {
       readings->Fail("no readings file '" + c.readings_path + "'");
     }
     if (!models::ReadSmallTextFile(c.readings_path, &text, &why)) readings->Fail(why);
     try {
-      calib::ParseTrackerReadings(text, c.readings_path, d.num_joints(), c.reflectors);
+      c.readings = calib::ParseTrackerReadings(text, c.readings_path, d.num_joints(), c.reflectors);
     } catch (const std::runtime_error& e) {
       readings->Fail(e.what());
     }
@@ -258,6 +252,11 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
   }
   c.cross_validation_folds = static_cast<int>(
       r.Integer("cross_validation_folds", c.cross_validation_folds, Range::Between(2, 100)));
+  if (!c.readings.empty() && c.cross_validation_folds > static_cast<int>(c.readings.size())) {
+    r.Required("cross_validation_folds")
+        .Fail("more folds than the readings file's " + std::to_string(c.readings.size()) +
+              " poses (each fold needs one)");
+  }
   if (auto render = r.Optional("render")) c.render = ParseRenderSettings(*render);
   return std::make_unique<CalibrateGeometryStep>(std::move(c));
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "calib/measurement.h"
 #include "runner/scenario/scenario.h"
 #include "runner/steps/render_settings_parse.h"
 #include "runner/steps/step.h"
@@ -36,8 +37,10 @@ struct CalibrateGeometryConfig {
   /// a<j>, d<j>) shown as "recovered vs actual".
   std::vector<std::string> seed_table;
   /// A readings file to calibrate from instead of measuring (absolute path;
-  /// empty: measure), and the folds of its cross-validation.
+  /// empty: measure), its readings as read (covariances not yet filled),
+  /// and the folds of its cross-validation.
   std::string readings_path;
+  std::vector<calib::PoseMeasurement> readings;
   int cross_validation_folds = 5;
   /// Stills of the measurement poses (the step poses the robot without
   /// stepping the physics): `frames` of them spread over every pose.

@@ -65,7 +65,7 @@ class EccentricityErrors : public WorldFeature {
 std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario& scenario) {
   Config c;
   c.robot = ReadScenarioRobot(r, scenario);
-  const int n = scenario.CatalogRobot(c.robot).num_joints();
+  const int n = scenario.ModelRobot(c.robot).num_joints();
   c.errors.assign(static_cast<size_t>(n), sim::JointMotionErrors{});
   const std::string preset = r.String("preset", "none");
   if (preset == "seed_002") {

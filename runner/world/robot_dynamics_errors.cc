@@ -113,7 +113,7 @@ class DynamicsErrors : public WorldFeature {
 std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario& scenario) {
   Config c;
   c.robot = ReadScenarioRobot(r, scenario);
-  const int n = scenario.CatalogRobot(c.robot).num_joints();
+  const int n = scenario.ModelRobot(c.robot).num_joints();
   if (auto links = r.Optional("links")) {
     for (const YamlValue& item : links->AsSequence()) {
       MapReader l(item);

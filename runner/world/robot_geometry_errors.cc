@@ -143,7 +143,7 @@ class GeometryErrors : public WorldFeature {
 std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario& scenario) {
   GeometryErrorsConfig c;
   c.robot = ReadScenarioRobot(r, scenario);
-  const models::RobotDescription& d = scenario.CatalogRobot(c.robot);
+  const models::RobotDescription& d = scenario.ModelRobot(c.robot);
   const int n = d.num_joints();
   if (auto table = r.Optional("table")) {
     MapReader t(*table);

@@ -119,8 +119,8 @@ TEST(DampedLeastSquaresTest, ExactWhenWellConditionedBoundedNearARankLoss) {
   EXPECT_LT((DampedLeastSquares(A, r, options) - r / 0.1).norm(), 1e-12);
   A(2, 2) = 1e-6;  // nearly singular third direction
   const Eigen::VectorXd x = DampedLeastSquares(A, r, options);
+  // The plain solve would give 0.5 / 1e-6 = 5e5.
   EXPECT_LE(std::abs(x[2]), 0.5 / (2.0 * 0.02) + 1e-9);
-  EXPECT_GT(std::abs(0.5 / A(2, 2)), 1e5);  // what the plain solve would give
   // The damping biases the well-conditioned directions by at most
   // λ²/(σ² + λ²) = 4 % at σ = 0.1.
   EXPECT_NEAR(x[0], 10.0, 10.0 * 0.04);

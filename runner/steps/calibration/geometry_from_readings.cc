@@ -1,13 +1,12 @@
 #include "runner/steps/calibration/geometry_from_readings.h"
 
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <stdexcept>
 
 #include "calib/identification.h"
 #include "calib/registered_identification.h"
-#include "calib/tracker_readings.h"
-#include "models/description/text_file.h"
 #include "runner/report/report.h"
 #include "runner/steps/calibration/geometry_outputs.h"
 #include "runner/world/laser_tracker_sensor.h"
@@ -21,16 +20,10 @@ std::string Fixed(double v) {
   return text;
 }
 
-std::vector<calib::PoseMeasurement> ReadReadings(const CalibrateGeometryConfig& c, int joints,
-                                                 const sim::LaserTrackerOptions& spec) {
-  std::string text, why;
-  if (!models::ReadSmallTextFile(c.readings_path, &text, &why)) {
-    throw std::runtime_error(c.readings_path + ": " + why);
-  }
-  std::vector<calib::PoseMeasurement> readings =
-      calib::ParseTrackerReadings(text, c.readings_path, joints, c.reflectors);
-  // The covariance the estimator assumes: the tracker's datasheet at the
-  // measured point, as for a measured run.
+// The readings with the covariance the estimator assumes: the tracker's
+// datasheet at the measured point, as for a measured run.
+std::vector<calib::PoseMeasurement> WithCovariances(std::vector<calib::PoseMeasurement> readings,
+                                                    const sim::LaserTrackerOptions& spec) {
   for (calib::PoseMeasurement& m : readings) {
     for (const Eigen::Vector3d& p : m.p_T) m.covariance_T.push_back(sim::CartesianCovariance(spec, p));
   }
@@ -66,13 +59,7 @@ void CalibrateGeometryFromReadings(const CalibrateGeometryConfig& c, const std::
   const models::RobotDescription& description = context.scenario().Robot(c.robot);
   const TrackerSensor& sensor = FindTrackerSensor(context, c.tracker);
   const sim::LaserTrackerOptions& spec = sensor.tracker->options();  // the datasheet only
-  const std::vector<calib::PoseMeasurement> readings =
-      ReadReadings(c, description.num_joints(), spec);
-  if (c.cross_validation_folds > static_cast<int>(readings.size())) {
-    throw std::runtime_error(c.readings_path + ": " + std::to_string(readings.size()) +
-                             " poses, fewer than cross_validation_folds (" +
-                             std::to_string(c.cross_validation_folds) + ")");
-  }
+  const std::vector<calib::PoseMeasurement> readings = WithCovariances(c.readings, spec);
   const NominalCell cell(context.scenario().world.model_path, context.scenario().world.objects,
                          description, c.reflectors, sensor.X_WS_declared, spec);
   const GeometryPriors priors =
@@ -94,7 +81,8 @@ void CalibrateGeometryFromReadings(const CalibrateGeometryConfig& c, const std::
                  readings, nullptr);
 
   const Eigen::VectorXd sigma = after.result.covariance.diagonal().cwiseSqrt();
-  Table params{"Parameters of " + description.name + " from " + c.readings_path + " (" +
+  Table params{"Parameters of " + description.name + " from " +
+                   std::filesystem::path(c.readings_path).filename().string() + " (" +
                    std::to_string(priors.full.num_parameters()) + " irreducible; mm and mrad)",
                {"parameter", "estimated", "sigma"},
                {}};
