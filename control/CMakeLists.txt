@@ -14,6 +14,7 @@ add_library(testbed_control
   damped_least_squares.cc
   saturated_resolver.cc
   tof_pose.cc
+  head_shape_fit.cc
   safety_supervisor.cc
   safety_guard.cc
   head_approach.cc

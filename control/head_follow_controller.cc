@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "control/quaternion_error.h"
@@ -54,6 +55,11 @@ bool HeadFollowController::Options::IsValid(std::string* why) const {
   if (!WithPeriod(kalman_position, h_s).IsValid(why)) return false;
   if (!WithPeriod(kalman_orientation, h_s).IsValid(why)) return false;
   if (!position_band.IsValid(why) || !orientation_band.IsValid(why)) return false;
+  if (!head_fit.IsValid(why)) return false;
+  if (!(max_inconsistent_s > 0.0)) {
+    *why = "max_inconsistent_s must be > 0";
+    return false;
+  }
   return safety.IsValid(why);
 }
 
@@ -79,7 +85,8 @@ HeadFollowController::HeadFollowController(const models::RobotDescription& arm,
       pd_orientation_(PdOptions(options_.orientation_pole_rad_s, options_.derivative_filter_N, 2.0,
                                 options_.h_s)),
       position_band_(options_.position_band),
-      orientation_band_(options_.orientation_band) {
+      orientation_band_(options_.orientation_band),
+      estimator_(design, options_.head_shape, options_.head_fit) {
   if (options_.midrange_joint < 0 || options_.midrange_joint >= arm.num_joints()) {
     throw std::invalid_argument("HeadFollowController: midrange_joint out of range");
   }
@@ -153,10 +160,9 @@ void HeadFollowController::Step(const std::array<TofSample, 7>& tof, double now_
     if (mode_ != Mode::kStopping && mode_ != Mode::kInitialising) {
       // The resume conditions: besides the guard's own, no sensor fault
       // now and a reference to return to.
-      for (size_t i = 0; i < 7; ++i) ranges_[i] = tof[i].range_m;
-      measured_ = PoseFromRanges(design_, ranges_);
+      const bool consistent = MeasurePose(tof, now_s);
       const bool ok = sensor_fault_ == SafetySupervisor::Fault::kNone && have_reference_ &&
-                      measured_.allFinite();
+                      consistent && measured_.allFinite();
       if (guard_.ReadyToResume(guard_inputs_, ok, options_.h_s)) Resume(q);
     }
     return;
@@ -167,12 +173,17 @@ void HeadFollowController::Step(const std::array<TofSample, 7>& tof, double now_
   // than half its window would outvote the truth).
   bool fresh = false;
   for (size_t i = 0; i < 7; ++i) {
-    ranges_[i] = tof[i].range_m;
     fresh = fresh || tof[i].stamp_s != last_stamp_s_[i];
     last_stamp_s_[i] = tof[i].stamp_s;
   }
-  measured_ = PoseFromRanges(design_, ranges_);
   fresh_ = fresh;
+  sample_consistent_ = MeasurePose(tof, now_s);
+  if (!sample_consistent_ && mode_ == Mode::kTracking &&
+      now_s - inconsistent_since_s_ > options_.max_inconsistent_s) {
+    supervisor_.Trip(SafetySupervisor::Fault::kInconsistentEstimate, now_s);
+    Stop(now_s, q, dq);
+    return;
+  }
   if (mode_ == Mode::kInitialising) {
     Initialise(tof);
     return;
@@ -183,6 +194,7 @@ void HeadFollowController::Step(const std::array<TofSample, 7>& tof, double now_
 void HeadFollowController::Initialise(const std::array<TofSample, 7>& /*tof*/) {
   // §3.3: the reference is the head's pose when the program starts, the
   // median of several measurements.
+  if (!sample_consistent_) return;
   init_buffer_.push_back(measured_);
   accepted_.fill(true);
   if (static_cast<int>(init_buffer_.size()) < options_.init_samples) return;
@@ -233,7 +245,12 @@ void HeadFollowController::Track(double now_s, const Eigen::VectorXd& q,
   // into the platform frame with R_0^7 = (R_7^0)ᵀ (§3.3).
   xi_measured_.noalias() = chain_data_.J_WT * dq;
   Eigen::Matrix<double, 6, 1> velocity_P;
-  velocity_P.head<3>() = R_BP.transpose() * xi_measured_.head<3>();
+  // The loops move the rotation centre C (xi_ holds its velocity and the
+  // angular velocity): the observer gets the platform's velocity at C,
+  // v_C = v_P − ω × (P − C).
+  const Eigen::Vector3d r_CP = R_BP * (-options_.rotation_center_P);
+  velocity_P.head<3>() =
+      R_BP.transpose() * (xi_measured_.head<3>() - xi_measured_.tail<3>().cross(r_CP));
   velocity_P.tail<3>() = R_BP.transpose() * xi_measured_.tail<3>();
   const SafetySupervisor::Fault motion = supervisor_.CheckMotion(xi_measured_.head<3>(), now_s);
   if (motion != SafetySupervisor::Fault::kNone) {
@@ -245,7 +262,9 @@ void HeadFollowController::Track(double now_s, const Eigen::VectorXd& q,
   for (int a = 0; a < 6; ++a) {
     const size_t i = static_cast<size_t>(a);
     // A held pose keeps the verdict it got when it was new.
-    if (fresh_ && options_.median_enabled) {
+    if (fresh_ && !sample_consistent_) {
+      accepted_[i] = false;  // no pose explains it: the observer predicts
+    } else if (fresh_ && options_.median_enabled) {
       accepted_[i] = medians_[i].Push(measured_[a]);
       ++tested_samples_;
       if (!accepted_[i]) ++rejected_samples_;
@@ -314,8 +333,95 @@ void HeadFollowController::Track(double now_s, const Eigen::VectorXd& q,
   b_.setZero();
   const int m = options_.midrange_joint;
   b_[m] = options_.midrange_gain_per_s * (options_.midrange_reference_rad - q[m]);
-  resolver_.Solve(xi_, b_, &dq_ref_);
+  // The platform turns about C: its velocity at P is v_C + ω × (P − C).
+  Eigen::Matrix<double, 6, 1> xi_P = xi_;
+  xi_P.head<3>() += xi_.tail<3>().cross(r_CP);
+  resolver_.Solve(xi_P, b_, &dq_ref_);
   IntegrateAndSaturate();
+}
+
+bool HeadFollowController::MeasurePose(const std::array<TofSample, 7>& tof, double now_s) {
+  for (size_t i = 0; i < 7; ++i) ranges_[i] = tof[i].range_m;
+  if (!options_.fit_head_shape) {
+    measured_ = PoseFromRanges(design_, ranges_);
+    return true;
+  }
+  // One fit per new sample (the tracking and the tripped paths both ask on
+  // every tick).
+  bool fresh = false;
+  for (size_t i = 0; i < 7; ++i) {
+    if (tof[i].stamp_s == fit_stamp_s_[i]) continue;
+    fresh = true;
+    previous_stamp_s_[i] = fit_stamp_s_[i];
+    fit_stamp_s_[i] = tof[i].stamp_s;
+  }
+  if (!fresh) return fit_.consistent;
+  std::array<bool, 7> valid{};
+  for (size_t i = 0; i < 7; ++i) valid[i] = tof[i].status == TofSample::Status::kOk;
+  fit_ = estimator_.Fit(ranges_, valid);
+  std::array<bool, 7> held{};
+  if (!fit_.consistent) HoldOneOutlier(valid, &held);
+  if (fit_.consistent) {
+    estimator_.Accept(fit_);
+    for (size_t i = 0; i < 7; ++i) {
+      good_range_m_[i] = ranges_[i];
+      if (!held[i]) good_stamp_s_[i] = fit_stamp_s_[i];
+    }
+  } else {
+    if (inconsistent_since_s_ < 0.0) inconsistent_since_s_ = now_s;
+    ++inconsistent_total_;
+    return false;
+  }
+  inconsistent_since_s_ = -1.0;
+  // The fit's angles always (less noisy than the pairs' formulas: all seven
+  // ranges inform them). Its position couples the extrusion sensor's z with
+  // the pitch noise (2.2 mm against the formulas' 0.75 mm per sample), so
+  // near the reference, where the formulas are exact to first order, the
+  // position is theirs, blended into the fit's between 4° and 8° of
+  // estimated orientation error, where the formulas' errors grow.
+  const Pose6 flat = PoseFromRanges(design_, ranges_);
+  if (!options_.use_fitted_pose) {
+    measured_ = flat;
+    return true;
+  }
+  constexpr double kBlendFrom = 4.0 * 3.14159265358979323846 / 180.0;
+  constexpr double kBlendTo = 2.0 * kBlendFrom;
+  const double off = have_reference_ ? (estimate_ - reference_).tail<3>().cwiseAbs().maxCoeff() : 0.0;
+  const double w = std::clamp((off - kBlendFrom) / (kBlendTo - kBlendFrom), 0.0, 1.0);
+  measured_.head<3>() = (1.0 - w) * flat.head<3>() + w * fit_.pose.head<3>();
+  measured_.tail<3>() = fit_.pose.tail<3>();
+  return true;
+}
+
+void HeadFollowController::HoldOneOutlier(const std::array<bool, 7>& valid,
+                                          std::array<bool, 7>* held) {
+  // A sample no pose explains is most often one sensor's outlier (ST's
+  // gross errors), held until that sensor's next sample while the others
+  // update. If putting back one sensor's preceding sample — the one the last
+  // consistent fit used, and only that one, never an older one — explains
+  // the rest, the new sample of that sensor is the outlier.
+  double best_rms = std::numeric_limits<double>::infinity();
+  int best = -1;
+  HeadFit best_fit;
+  for (size_t i = 0; i < 7; ++i) {
+    if (!valid[i] || fit_stamp_s_[i] == good_stamp_s_[i] ||
+        good_stamp_s_[i] != previous_stamp_s_[i])
+      continue;
+    std::array<double, 7> r = ranges_;
+    r[i] = good_range_m_[i];
+    const HeadFit f = estimator_.Fit(r, valid);
+    if (f.consistent && f.residual_rms_m < best_rms) {
+      best_rms = f.residual_rms_m;
+      best = static_cast<int>(i);
+      best_fit = f;
+    }
+  }
+  if (best < 0) return;
+  const size_t b = static_cast<size_t>(best);
+  ranges_[b] = good_range_m_[b];
+  (*held)[b] = true;
+  fit_ = best_fit;
+  ++held_samples_;
 }
 
 double BrakingSpeed(double room_rad, double accel_rad_s2, double h_s) {

@@ -23,12 +23,14 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "control/axis_kalman.h"
 #include "control/discrete_pd.h"
+#include "control/head_shape_fit.h"
 #include "control/head_approach.h"
 #include "control/median_filter.h"
 #include "control/pseudo_inverse.h"
@@ -38,6 +40,7 @@
 #include "control/tof_pose.h"
 #include "control/tolerance_band.h"
 #include "models/kinematics/camera_platform.h"
+#include "models/kinematics/head_shape.h"
 #include "models/kinematics/robot_description.h"
 
 namespace testbed::control {
@@ -72,6 +75,28 @@ class HeadFollowController {
     ToleranceBand::Options orientation_band;
     SafetySupervisor::Options safety;
     SafetyGuard::Options guard;
+    /// The head's pose from its surface model (control/head_shape_fit.h)
+    /// instead of the §2.7 flat-surface formulas: a sample no pose explains
+    /// is rejected, and inconsistent samples for longer than
+    /// `max_inconsistent_s` trip the supervisor (kInconsistentEstimate);
+    /// resuming needs a consistent fit. The sensors are polled one after
+    /// the other (each at ~13 Hz), so one outlier is held for a whole cycle
+    /// (77 ms) while the others update: the limit must outlast it.
+    /// The point the platform turns about, in the platform frame (m). The
+    /// thesis turns it about its own origin P (the default); a head turns
+    /// about a point inside it, and a platform turning about P must then
+    /// also translate (at 140°/s and 40 mm, 100 mm/s), which the position
+    /// loop only learns with its lag. Turning about the skull's centre
+    /// (0, 0, −0.04) removed that drift in 45° turns but made nods touch
+    /// the head in 2 of 20 seeds (up to 48 N): measured, not adopted.
+    Eigen::Vector3d rotation_center_P = Eigen::Vector3d::Zero();
+    bool fit_head_shape = false;
+    /// With fit_head_shape: take the pose from the fit (true) or keep the
+    /// formulas' pose and use the fit only to judge the sample (false).
+    bool use_fitted_pose = true;
+    models::HeadShape head_shape = models::YumiHeadShape();
+    HeadFitOptions head_fit;
+    double max_inconsistent_s = 0.12;
 
     bool IsValid(std::string* why) const;
   };
@@ -109,10 +134,18 @@ class HeadFollowController {
 
   /// Diagnostics of the last tick.
   const Pose6& measured_pose() const { return measured_; }
+  /// The last head-shape fit (fit_head_shape), and the new samples no pose
+  /// explained, total.
+  const HeadFit& head_fit() const { return fit_; }
+  long inconsistent_samples() const { return inconsistent_total_; }
+  /// New samples explained once one sensor's outlier was replaced by its
+  /// preceding range, total.
+  long held_outliers() const { return held_samples_; }
   const Pose6& estimated_pose() const { return estimate_; }
   const Pose6& reference_pose() const { return reference_; }
   const std::array<bool, 6>& accepted() const { return accepted_; }
-  /// Cartesian velocity command ξ (base frame: linear; angular).
+  /// Cartesian velocity command ξ (base frame: linear at the rotation
+  /// centre; angular).
   const Eigen::Matrix<double, 6, 1>& xi() const { return xi_; }
   /// Ticks on which a joint reference was clipped to its limit, total.
   long joint_limit_hits() const { return joint_limit_hits_; }
@@ -133,6 +166,13 @@ class HeadFollowController {
   /// Back to tracking after the guard's resume conditions held.
   void Resume(const Eigen::VectorXd& q);
   void IntegrateAndSaturate();
+  /// measured_ from the ranges of a new sample; false if the head-shape fit
+  /// found no pose that explains them (measured_ then keeps its value).
+  bool MeasurePose(const std::array<TofSample, 7>& tof, double now_s);
+  /// After an inconsistent fit: whether one sensor's new sample is an
+  /// outlier (see the .cc); if so, its preceding range is put back into
+  /// ranges_ and fit_ is the consistent fit.
+  void HoldOneOutlier(const std::array<bool, 7>& valid, std::array<bool, 7>* held);
 
   const models::RobotDescription& arm_;
   models::CameraPlatformDesign design_;
@@ -177,6 +217,22 @@ class HeadFollowController {
   long tested_samples_ = 0;
   std::array<double, 7> last_stamp_s_{};
   bool fresh_ = false;
+  bool sample_consistent_ = true;  // the newest sample's fit explained it
+  HeadPoseEstimator estimator_;
+  HeadFit fit_;
+  std::array<double, 7> fit_stamp_s_{};       // each sensor's newest stamp
+  std::array<double, 7> previous_stamp_s_{};  // and the one before it
+  // Each sensor's range and stamp as the last consistent fit used them.
+  std::array<double, 7> good_range_m_{};
+  std::array<double, 7> good_stamp_s_ = NotYet();
+  static std::array<double, 7> NotYet() {
+    std::array<double, 7> a;
+    a.fill(std::numeric_limits<double>::quiet_NaN());
+    return a;
+  }
+  long held_samples_ = 0;
+  double inconsistent_since_s_ = -1.0;  // start of the current inconsistent run; < 0 none
+  long inconsistent_total_ = 0;
 };
 
 /// The fastest joint-reference speed (rad/s) from which a reference `room_rad`

@@ -225,6 +225,8 @@ const char* FaultName(SafetySupervisor::Fault fault) {
       return "invalid_estimate";
     case SafetySupervisor::Fault::kImplausibleEstimate:
       return "implausible_estimate";
+    case SafetySupervisor::Fault::kInconsistentEstimate:
+      return "inconsistent_estimate";
     case SafetySupervisor::Fault::kSingularJacobian:
       return "singular_jacobian";
     case SafetySupervisor::Fault::kContact:

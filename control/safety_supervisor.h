@@ -10,7 +10,8 @@
 // resume conditions of control/safety_guard.h held), and the controller
 // reacts by its kind (Reaction()):
 //  - stop, for a fault that leaves the head's position unknown (lost, stale
-//    or empty sensors, a bad estimate, an implausible motion): from the
+//    or empty sensors, a bad or inconsistent estimate, an implausible
+//    motion): from the
 //    measured joint state at the fault, the joint-velocity reference falls
 //    to zero along a raised cosine within `stop_ramp_s`, keeping its
 //    direction, so the platform only decelerates; then it guards;
@@ -52,6 +53,7 @@ class SafetySupervisor {
     kContact,              ///< the external force exceeded contact_force_limit_N
     kApproach,             ///< a sensor's range is predicted below min_distance_m
     kImplausibleMotion,    ///< the platform accelerated faster than max_accel_m_s2
+    kInconsistentEstimate,  ///< no head pose explains the ranges (control/head_shape_fit.h)
   };
   enum class Reaction { kNone, kStop, kRetreat };
 

@@ -4,6 +4,7 @@ add_library(testbed_models
   kinematics/elementary_transforms.cc
   kinematics/kinematic_chain.cc
   kinematics/camera_platform.cc
+  kinematics/head_shape.cc
   description/shortest_decimal.cc)
 target_include_directories(testbed_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_models PUBLIC Eigen3::Eigen)

@@ -365,6 +365,11 @@ std::unique_ptr<Step> ParseFollowHead(MapReader& r, const Scenario& scenario) {
   ParseSensors(r.Optional("sensors"), &c);
 
   control::HeadFollowController::Options& o = c.controller;
+  // Where the testbed is safer than the thesis it defaults to it: the
+  // formulas' pose, every sample checked against the head's shape
+  // (base/yumi_head_follow.yaml keeps the thesis's unchecked formulas).
+  o.fit_head_shape = true;
+  o.use_fitted_pose = false;
   if (auto f = r.Optional("filter")) {
     MapReader m(*f);
     o.median_enabled = m.Bool("median", o.median_enabled);
@@ -408,6 +413,23 @@ std::unique_ptr<Step> ParseFollowHead(MapReader& r, const Scenario& scenario) {
           kDeg * Interval(m, "orientation_band_deg", {0, 0}, Range::Between(0, 20));
       o.orientation_band = {b[0], b[1]};
     }
+    if (m.Has("rotation_center_mm")) {
+      o.rotation_center_P = 1e-3 * m.Required("rotation_center_mm").AsVector(3, Range::Between(-500, 500));
+    }
+    const std::string current =
+        !o.fit_head_shape ? "flat" : (o.use_fitted_pose ? "head_shape" : "flat_checked");
+    const std::string pose_model = m.String("pose_model", current);
+    if (pose_model != "flat" && pose_model != "flat_checked" && pose_model != "head_shape") {
+      m.Required("pose_model")
+          .Fail("expected 'flat', 'flat_checked' or 'head_shape', got '" + pose_model + "'");
+    }
+    o.fit_head_shape = pose_model != "flat";
+    o.use_fitted_pose = pose_model == "head_shape";
+    o.head_fit.consistent_rms_m =
+        1e-3 * m.Number("consistent_rms_mm", 1e3 * o.head_fit.consistent_rms_m,
+                        Range::Between(0.1, 50));
+    o.max_inconsistent_s =
+        m.Number("max_inconsistent_s", o.max_inconsistent_s, Range::Between(0.004, 10));
     m.Finish();
   }
   ParseSafety(r.Optional("safety"), &c);

@@ -89,6 +89,8 @@ void ScoreFollowRun(const FollowTraces& tr, const FollowRunFacts& f, const std::
   set("lag_s",
       score::EstimateLag(Head(tr.p_target, n_follow), Head(tr.p_actual, n_follow), h, 1.0));
   set("joint_limit_hits", static_cast<double>(f.joint_limit_hits));
+  set("inconsistent_samples", static_cast<double>(f.inconsistent_samples));
+  set("held_outliers", static_cast<double>(f.held_outliers));
   set("min_joint_margin_deg", tr.min_joint_margin_rad / kDeg);
 
   // Jabs and oscillation: the fast part of the errors (minus their centred

@@ -63,6 +63,8 @@ struct FollowRunFacts {
   double follow_end_s = 1e9;  ///< tracking is scored until this step time
   long joint_limit_hits = 0;
   long rejected_samples = 0;
+  long inconsistent_samples = 0;  ///< new samples the head-shape fit found no pose for
+  long held_outliers = 0;         ///< new samples explained by holding one sensor's outlier
   long tested_samples = 0;
   double midrange_error_rad = 0.0;
   bool tripped = false;

@@ -250,8 +250,11 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
   world.Forward();
 
   const std::unique_ptr<sim::HeadTrajectory> path = MakeTrajectory(cfg, context, step_name);
+  // The fit knows the sensors' range: beyond it a ray reads no target.
+  control::HeadFollowController::Options controller_options = cfg.controller;
+  controller_options.head_fit.max_range_m = cfg.sensors.front().max_range_m;
   control::HeadFollowController controller(context.scenario().Robot(cfg.robot), design,
-                                           cfg.controller);
+                                           controller_options);
   const int period =
       static_cast<int>(std::lround(1.0 / (cfg.control_rate_hz * world.timestep_s())));
   const double h = 1.0 / cfg.control_rate_hz;
@@ -463,6 +466,8 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
   facts.follow_end_s = tr.event ? tr.event_time_s : duration + 1.0;
   facts.joint_limit_hits = controller.joint_limit_hits();
   facts.rejected_samples = controller.rejected_samples();
+  facts.inconsistent_samples = controller.inconsistent_samples();
+  facts.held_outliers = controller.held_outliers();
   facts.tested_samples = controller.tested_samples();
   world.ReadJointState(robot, &q, &dq);
   facts.midrange_error_rad =

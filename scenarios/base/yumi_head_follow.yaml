@@ -70,6 +70,12 @@ steps:
       derivative_filter_N: 10
       midrange_gain_per_s: 0.5
       midrange_reference_rad: 0.0
+      # The thesis's estimator and kinematics, which these files reproduce:
+      # the flat-surface formulas of §2.7 (the testbed's default checks
+      # every sample against the head's shape) and the platform turning
+      # about its own origin.
+      pose_model: flat
+      rotation_center_mm: [0, 0, 0]
     render:
       camera: head_view
       width_px: 320

@@ -311,6 +311,48 @@ TEST_F(ControllerLoopTest, AHeldOutlierIsJudgedOnceAndStaysRejected) {
   EXPECT_EQ(controller_->mode(), HeadFollowController::Mode::kTracking);
 }
 
+// With the head-shape fit: a side range 20 mm off (sensor 2; the side pairs
+// then disagree about y) is inconsistent. As one outlier sample, held while
+// the other sensors deliver, it is found and replaced by the
+// sensor's preceding range: no sample goes unexplained and tracking goes
+// on. As a sensor that keeps reading 20 mm off, sample after sample, it is
+// unexplained, and after max_inconsistent_s (0.12 s) it trips a stop.
+TEST_F(ControllerLoopTest, ASustainedInconsistencyTripsAHeldOutlierDoesNot) {
+  HeadFollowController::Options o = Options();
+  o.fit_head_shape = true;
+  controller_.emplace(arm_, design_, o);
+  controller_->Start(q_);
+  double t = 0.0;
+  for (int k = 0; k < 40; ++k, t += 0.004) Tick(t);
+  ASSERT_EQ(controller_->mode(), HeadFollowController::Mode::kTracking);
+  ASSERT_TRUE(controller_->head_fit().consistent);
+  // sensor2_stamp < 0: sensor 2 delivers a new sample on every tick.
+  const auto run = [&](int ticks, double sensor2_stamp) {
+    for (int k = 0; k < ticks; ++k, t += 0.004) {
+      std::array<double, 7> r = Ranges(chain_.ToolPose(q_), X_BH_);
+      r[2] += 0.020;
+      std::array<TofSample, 7> samples;
+      for (size_t i = 0; i < 7; ++i) samples[i] = {r[i], Status::kOk, t};
+      if (sensor2_stamp >= 0.0) samples[2].stamp_s = sensor2_stamp;
+      controller_->Step(samples, t, q_, dq_);
+      dq_ = controller_->dq_ref();
+      q_ = controller_->q_ref();
+    }
+  };
+  run(14, t);  // one outlier, held for 56 ms (within the 60 ms stale limit)
+  EXPECT_EQ(controller_->mode(), HeadFollowController::Mode::kTracking);
+  EXPECT_EQ(controller_->inconsistent_samples(), 0);
+  EXPECT_EQ(controller_->held_outliers(), 14);
+  for (int k = 0; k < 5; ++k, t += 0.004) Tick(t);
+  run(25, -1.0);  // 0.1 s of a sensor 20 mm off
+  EXPECT_EQ(controller_->mode(), HeadFollowController::Mode::kTracking);
+  EXPECT_EQ(controller_->inconsistent_samples(), 24);  // the first one is held
+  EXPECT_FALSE(controller_->accepted()[1]);
+  run(15, -1.0);  // 0.16 s in all
+  EXPECT_TRUE(controller_->supervisor().tripped());
+  EXPECT_EQ(controller_->supervisor().fault(), SafetySupervisor::Fault::kInconsistentEstimate);
+}
+
 // A joint limit 10 mrad beyond the start of ABB joint 2 (chain index 1) and
 // head steps that drive the arm every way: the reference brakes before the
 // limit instead of being clamped at it (Table 3.2: the internal controller

@@ -20,6 +20,7 @@
 #include "sim/neck_drive.h"
 #include "sim/world.h"
 #include "tests/test_helpers.h"
+#include "tests/control/yumi_head_world.h"
 #include "tests/mujoco_test_fixture.h"
 
 namespace testbed::control {
@@ -32,12 +33,8 @@ class PlatformModelTest : public testbed::testing::MujocoTest {
  protected:
   void SetUp() override {
     MujocoTest::SetUp();
-    sim::World::Options o;
-    o.mjcf_path = std::string(TESTBED_MODELS_DIR) + "/yumi_head.xml";
-    world_ = std::make_unique<sim::World>(o);
-    q_ = Eigen::VectorXd(7);
-    q_ << 0.903, -1.491, -0.633, -0.468, 2.697, 1.400, 2.913;
-    world_->SetJointState(world_->Robot("yumi_right"), q_, Eigen::VectorXd::Zero(7));
+    world_ = testbed::testing::YumiHeadWorldAtStart();
+    q_ = testbed::testing::YumiFollowStartQ();
   }
   Eigen::Isometry3d X_WP() const {
     const sim::RobotBinding& r = world_->Robot("yumi_right");

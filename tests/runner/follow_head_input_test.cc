@@ -56,6 +56,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadSetting{"steps.follow.safety.retreat_speed_mm_s=0",
                    "steps[0].safety.retreat_speed_mm_s: expected a number in [1, 1000], got 0"},
         BadSetting{"steps.follow.safety.missed_samples=1.5",
-                   "steps[0].safety.missed_samples: expected an integer"}));
+                   "steps[0].safety.missed_samples: expected an integer"},
+        BadSetting{"steps.follow.control.pose_model=spherical",
+                   "steps[0].control.pose_model: expected 'flat', 'flat_checked' or 'head_shape', "
+                   "got 'spherical'"},
+        BadSetting{"steps.follow.control.max_inconsistent_s=0",
+                   "steps[0].control.max_inconsistent_s: expected a number in [0.004, 10], got 0"},
+        BadSetting{"steps.follow.control.rotation_center_mm=[0, 0]",
+                   "steps[0].control.rotation_center_mm: expected"}));
 
 }  // namespace

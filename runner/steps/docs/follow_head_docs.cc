@@ -137,6 +137,24 @@ std::vector<KeyDoc> FollowHeadKeys() {
       {"control.max_joint_accel_rad_s2", "number", "rad/s²", "10", "in [0.1, 1000]",
        "bound on the change of the joint velocity reference while tracking, and the braking "
        "before a joint limit (√(2·a·distance))"},
+      {"control.rotation_center_mm", "vector[3]", "mm", "[0, 0, 0]", "in [-500, 500]",
+       "the point the platform turns about, in the platform frame: the thesis's origin of the "
+       "semicircle; [0, 0, -40] is the skull's centre at the design pose, about which the head "
+       "turns (then no turn needs a translation the position loop learns late)"},
+      {"control.pose_model", "string", "", "flat_checked", "flat, flat_checked or head_shape",
+       "the head's pose from the seven ranges: the §2.7 flat-surface formulas (flat, the "
+       "thesis); the formulas with every sample checked by a fit of the head's surface model "
+       "(control/head_shape_fit.h: a sample no pose explains is rejected, one sensor's outlier "
+       "replaced by its preceding range, and the supervisor trips when the rays leave their "
+       "plates); or the fit's own pose (head_shape: exact far from the reference, but seven "
+       "ranges leave x, z and pitch to three of them, which admit a second pose in nods)"},
+      {"control.consistent_rms_mm", "number", "mm", "1.5", "in [0.1, 50]",
+       "flat_checked, head_shape: the RMS range residual above which no pose explains a "
+       "sample (99.9 % of a consistent fit's at 1 mm noise lie below 1.4 mm)"},
+      {"control.max_inconsistent_s", "number", "s", "0.12", "in [0.004, 10]",
+       "flat_checked, head_shape: samples inconsistent for longer than this trip the supervisor "
+       "(inconsistent_estimate, a stop); above one sensor cycle (77 ms), so that one held "
+       "outlier does not"},
       {"neck", "map", "", "", "",
        "the subject's neck: a spring–damper pulls the free 4.4 kg head towards its scripted "
        "pose, so it yields to contact (sim/neck_drive.h)"},
@@ -230,6 +248,12 @@ std::vector<MetricDoc> FollowHeadMetrics() {
       {"lag_s", "s",
        "the shift τ in [0, 1] s that best aligns where the platform is with where it should be"},
       {"joint_limit_hits", "", "control ticks whose joint reference was clamped at a limit"},
+      {"inconsistent_samples", "",
+       "new ToF samples for which the head-shape fit found no pose (control.pose_model: "
+       "flat_checked or head_shape; 0 with flat)"},
+      {"held_outliers", "",
+       "new ToF samples the head-shape fit explained once one sensor's new range, an outlier, "
+       "was replaced by its preceding one"},
       {"min_joint_margin_deg", "deg", "smallest distance of a joint from its limits"},
       {"jab_mm", "mm",
        "largest fast position error (minus its centred 0.2 s moving average: above ~2.5 Hz)"},
@@ -289,7 +313,8 @@ std::vector<MetricDoc> FollowHeadMetrics() {
       {"tripped", "", "1 if the safety supervisor tripped at least once"},
       {"fault_code", "",
        "the first trip's fault: 0 none, 1 sensor lost, 2 no target, 3 stale, 4 invalid / 5 "
-       "implausible estimate, 6 singular J, 7 contact, 8 approach, 9 implausible motion"},
+       "implausible estimate, 6 singular J, 7 contact, 8 approach, 9 implausible motion, 10 "
+       "inconsistent estimate (head_shape)"},
   };
 }
 

@@ -44,6 +44,8 @@ steps:
       max_joint_accel_rad_s2: 10
       position_band_mm: [0, 0]
       orientation_band_deg: [0, 0]
+      consistent_rms_mm: 1.5
+      max_inconsistent_s: 0.12
     safety:
       collision_noise_N: 0.5
       keep_out_mm: 28
