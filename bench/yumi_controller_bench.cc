@@ -9,10 +9,12 @@
 #include <vector>
 
 #include "control/head_follow_controller.h"
+#include "control/head_shape_fit.h"
 #include "control/median_filter.h"
 #include "control/pseudo_inverse.h"
 #include "control/tof_pose.h"
 #include "models/kinematics/camera_platform.h"
+#include "models/kinematics/head_shape.h"
 #include "models/description/robot_catalog.h"
 
 namespace {
@@ -83,6 +85,30 @@ void BM_PoseFromRanges(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PoseFromRanges);
+
+// The shape check of every new sample (flat_checked): one fit from the last
+// consistent pose, on ranges of the head at its design pose with 1 mm noise.
+void BM_HeadShapeFit(benchmark::State& state) {
+  const auto& design = testbed::models::YumiCameraPlatform();
+  const auto& shape = testbed::models::YumiHeadShape();
+  testbed::control::HeadFitOptions options;
+  const std::array<double, 7> r0 = testbed::control::PredictRanges(
+      design, shape, testbed::control::Pose6::Zero(), options.max_range_m);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.001);
+  std::vector<std::array<double, 7>> samples(256);
+  for (auto& s : samples) {
+    for (size_t i = 0; i < 7; ++i) s[i] = r0[i] + noise(rng);
+  }
+  std::array<bool, 7> valid;
+  valid.fill(true);
+  testbed::control::HeadPoseEstimator estimator(design, shape, options);
+  size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(estimator.Estimate(samples[k++ & 255], valid));
+  }
+}
+BENCHMARK(BM_HeadShapeFit);
 
 void BM_MovingMedian25(benchmark::State& state) {
   testbed::control::MovingMedianRejector::Options o;

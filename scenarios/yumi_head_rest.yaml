@@ -21,13 +21,18 @@
 # loop, not the noise, was the limit. A resting subject is tuned here as
 # such: the reference is the median of 8 s at rest, the orientation loop
 # (pole -0.05) corrects posture shifts and drift but not the sway, and the
-# position loop is faster (pole -3) on a slower observer (kp/kv 8/1).
-# Seeds 1-20: orientation 0.38-0.95 x the standing platform (RMS), position
-# 0.20-0.86 x; orientation median 1.33-1.55 deg; position median
-# 1.08-1.36 mm (1.34 missed by seed 14 only); RMS 1.22-1.55 mm and
-# 1.49-1.72 deg; no trip, no contact. A tolerance band on the orientation
-# loop (control.orientation_band_deg) did not help (1.07-1.55 x). The
-# bounds below record what holds over seeds 1-20 with margin.
+# position loop is faster (pole -4) on a slower observer (kp/kv 8/1).
+# Seeds 1-20 (every sample checked against the head's shape, the default):
+# orientation 0.38-0.94 x the standing platform (RMS), position
+# 0.20-0.83 x; orientation median 1.34-1.52 deg; position median
+# 1.08-1.31 mm; RMS 1.23-1.49 mm and 1.49-1.67 deg; no trip, no contact.
+# With pole -3 the position median reached 1.36 mm (seed 14); poles -4 to
+# -6 give 1.27-1.31 on the four worst seeds, -2 gives 1.41-1.44; -4 is the
+# slowest that meets the target (peak acceleration 0.43 m/s^2, oscillation
+# 0.10 mm). A tolerance band on the orientation loop
+# (control.orientation_band_deg) did not help (1.07-1.55 x). The bounds
+# below are the targets themselves or record what holds over seeds 1-20
+# with margin.
 extends: base/yumi_head_motion.yaml
 name: yumi_head_rest
 description: camera platform follows a resting subject's head for 3 minutes (seeded drift, sway, posture shifts)
@@ -40,14 +45,14 @@ steps:
     filter:
       kalman_position: [8, 1]
     control:
-      position_pole_rad_s: 3.0
+      position_pole_rad_s: 4.0
       orientation_pole_rad_s: 0.05
 expect:
   follow.max_contact_force_N: {max: 10}
   follow.tripped: {max: 0}
   follow.position_rms_mm: {max: 2.0}
   follow.orientation_median_deg: {max: 2.0}
-  follow.position_median_mm: {max: 1.45}
+  follow.position_median_mm: {max: 1.34}
   follow.orientation_rms_deg: {max: 2.0}
   follow.orientation_rms_vs_static_ratio: {max: 1.0}
   follow.position_rms_vs_static_ratio: {max: 1.0}

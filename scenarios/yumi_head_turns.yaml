@@ -16,8 +16,11 @@
 # - the joint range (Table 3.2) in one seed of ten (seed 6: 239 ticks with
 #   a clipped joint reference, 41 mm position error), where the supervisor
 #   then trips on the approach;
-# - the supervisor trips in 2 of 10 (seed 6: approach; seed 9: estimate
-#   20 deg off the reference, "implausible", a stop). No contact in any.
+# - with the thesis's unchecked formulas the supervisor tripped in 2 of 10
+#   (seed 6: approach; seed 9: estimate 20 deg off the reference,
+#   "implausible", a stop). With every sample checked against the head's
+#   shape (the default since) seeds 1-20 give 4.2-5.8 deg RMS, no trip and
+#   no contact.
 # The thesis's orientation tuning (Kalman kp = 1, pole -0.5) lags a 20 deg
 # turn by up to 38 deg; its plates then touch the band (up to 6.9 N in
 # seeds 1-10, tripping on contact). Turns use kp = 4 and a double pole at -1.
