@@ -58,23 +58,20 @@ struct CirclePointConfig {
   std::optional<RenderSettings> render;  // frames at its fps while the robot moves
 };
 
-// The nominal target offset in the flange frame (the circle point model
-// identifies the true one).
-const Eigen::Vector3d kTargetNominalF(0.1, 0.0, 0.03);
-
 // What a rendered run shows: the tracker's beam while the robot settles for
 // a reading, and the reading's number and residual against the nominal
 // model (once the base nests have registered it in the tracker frame).
 struct ReadingFrames {
   MeasurementFrames* frames;
   std::optional<models::KinematicChain> nominal_M;
+  Eigen::Vector3d target_nominal_F = Eigen::Vector3d::Zero();
 
   void Show(const std::string& what, int index, int total, const Eigen::VectorXd& q,
             const sim::TrackerReading* reading) const {
     if (!frames->on()) return;
     double residual_mm = -1.0;
     if (reading != nullptr && reading->ok() && nominal_M) {
-      residual_mm = 1e3 * (calib::ModelPoints(*nominal_M, {q}, kTargetNominalF).front() -
+      residual_mm = 1e3 * (calib::ModelPoints(*nominal_M, {q}, target_nominal_F).front() -
                            reading->Cartesian())
                               .norm();
     }
@@ -476,7 +473,13 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
 
   // Frames at the render fps while the robot moves through the protocol.
   MeasurementFrames frames(context, c_.render, sensor.X_WS_declared.translation(), 0);
-  ReadingFrames shown{&frames, std::nullopt};
+  // The target's nominal place on the flange, from the nominal model (the
+  // circle point model identifies the true one).
+  const Eigen::Vector3d target_nominal_F =
+      NominalCell(context.scenario().world.model_path, context.scenario().world.objects, d, 1,
+                  sensor.X_WS_declared, sensor.tracker->options())
+          .SiteInFlange(c_.target_site);
+  ReadingFrames shown{&frames, std::nullopt, target_nominal_F};
 
   // 1. Base frame: the target seated in each base nest, averaged readings
   // (the beam shown on every nest while the robot settles at home).
@@ -594,7 +597,6 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   // Table 4: nominal model (nominal target offset) vs circle-point model.
   models::KinematicChain nominal = d.chain;
   nominal.set_base(X_MB);
-  const Eigen::Vector3d& target_nominal_F = kTargetNominalF;
   art.nominal_reflector_F = target_nominal_F;
   const std::vector<Eigen::Vector3d> nominal_M =
       calib::ModelPoints(nominal, all_q, target_nominal_F);

@@ -5,6 +5,7 @@
 #include "runner/steps/calibration/pose_tour.h"
 
 #include <random>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -75,6 +76,19 @@ TEST_F(PoseTourTest, ATrackerThatSeesNothingIsRefusedWithTheCounts) {
         << what;
     EXPECT_NE(what.find("hidden from the tracker"), std::string::npos) << what;
   }
+}
+
+// The circle point step's nominal target comes from the nominal model, not
+// a constant: for the KR5 the seed's 100 mm / 30 mm offset on the flange
+// (models/kr5/chain.xml), to 1e-12 (two site poses composed); a site the
+// model lacks is an error, not a zero offset.
+TEST_F(PoseTourTest, TheNominalTargetIsTheModelsSiteOnTheFlange) {
+  NominalCell cell = Kr5Cell(Eigen::Vector3d(2.0, 1.2, 1.0));
+  const Eigen::Vector3d p = cell.SiteInFlange("kr5_target");
+  EXPECT_NEAR(p.x(), 0.1, 1e-12);
+  EXPECT_NEAR(p.y(), 0.0, 1e-12);
+  EXPECT_NEAR(p.z(), 0.03, 1e-12);
+  EXPECT_THROW(cell.SiteInFlange("no_such_site"), std::runtime_error);
 }
 
 TEST(WorkspaceValidationBlockTest, MalformedBlocksAreLocated) {

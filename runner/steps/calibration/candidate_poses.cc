@@ -68,6 +68,22 @@ NominalCell::NominalCell(const std::string& mjcf_path, const std::vector<sim::Wo
   }
 }
 
+Eigen::Vector3d NominalCell::SiteInFlange(const std::string& site_name) {
+  const mjModel* m = model_.get();
+  const int site = mj_name2id(m, mjOBJ_SITE, site_name.c_str());
+  if (site < 0) throw std::runtime_error("the model has no site '" + site_name + "'");
+  SetQ(robot_.q_home_rad);
+  const auto pose = [&](int s) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * s);
+    X.linear() =
+        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data_->site_xmat + 9 * s);
+    return X;
+  };
+  const int flange = mj_name2id(m, mjOBJ_SITE, robot_.flange_site.c_str());
+  return pose(flange).inverse() * pose(site).translation();
+}
+
 void NominalCell::SetQ(const Eigen::VectorXd& q) {
   for (size_t i = 0; i < qpos_address_.size(); ++i) {
     data_->qpos[qpos_address_[i]] = q[static_cast<Eigen::Index>(i)];

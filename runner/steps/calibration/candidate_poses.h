@@ -44,6 +44,10 @@ class NominalCell {
   const std::vector<Eigen::Vector3d>& reflectors_F() const { return reflectors_F_; }
   /// Nominal base pose in the world.
   const Eigen::Isometry3d& X_WB() const { return X_WB_; }
+  /// The nominal position of any site on the robot's last link in the
+  /// flange frame (the design the estimator knows: a reflector or a target
+  /// placed elsewhere than robot.reflector_sites); throws on an unknown site.
+  Eigen::Vector3d SiteInFlange(const std::string& site);
 
   /// True if q collides (robot vs world, or links three or more apart).
   bool Collides(const Eigen::VectorXd& q);
