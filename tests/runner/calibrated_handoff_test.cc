@@ -42,25 +42,35 @@ nlohmann::json ReadReport(const fs::path& dir) {
   return nlohmann::json::parse(in);
 }
 
-// The largest flange distance (m) between MuJoCo's compile of the exported
-// URDF and the exported description's chain, at 1000 random joint vectors.
-double UrdfFlangeMismatch(const fs::path& urdf, const testbed::models::RobotDescription& robot) {
-  const testbed::sim::MjModelPtr model = testbed::sim::LoadModel(urdf.string());
+// The largest flange distance (m) between MuJoCo's compile of an exported
+// file and the exported description's chain, at 1000 random joint vectors;
+// the flange is a body (the URDF's flange link) or a site (the MJCF's).
+double FlangeMismatch(const fs::path& file, const testbed::models::RobotDescription& robot,
+                      mjtObj flange_type, const std::string& flange_name) {
+  const testbed::sim::MjModelPtr model = testbed::sim::LoadModel(file.string());
   mjData* data = mj_makeData(model.get());
-  const int flange =
-      mj_name2id(model.get(), mjOBJ_BODY, testbed::models::UrdfFlangeLink(robot).c_str());
+  const int flange = mj_name2id(model.get(), flange_type, flange_name.c_str());
   if (flange < 0) return 1.0;
+  const mjtNum* positions = flange_type == mjOBJ_SITE ? data->site_xpos : data->xpos;
   std::mt19937_64 rng(11);
   double worst = 0.0;
   for (int trial = 0; trial < 1000; ++trial) {
     const Eigen::VectorXd q = testbed::testing::SetRandomJoints(robot, model.get(), data, &rng);
     mj_kinematics(model.get(), data);
-    const Eigen::Vector3d p(data->xpos[3 * flange], data->xpos[3 * flange + 1],
-                            data->xpos[3 * flange + 2]);
+    const Eigen::Vector3d p(positions[3 * flange], positions[3 * flange + 1],
+                            positions[3 * flange + 2]);
     worst = std::max(worst, (p - robot.chain.ToolPose(q).translation()).norm());
   }
   mj_deleteData(data);
   return worst;
+}
+
+double UrdfFlangeMismatch(const fs::path& urdf, const testbed::models::RobotDescription& robot) {
+  return FlangeMismatch(urdf, robot, mjOBJ_BODY, testbed::models::UrdfFlangeLink(robot));
+}
+
+double MjcfFlangeMismatch(const fs::path& xml, const testbed::models::RobotDescription& robot) {
+  return FlangeMismatch(xml, robot, mjOBJ_SITE, robot.flange_site);
 }
 
 TEST(CalibratedHandoffTest, ALaterScenarioPlansOnTheExportedModel) {
@@ -78,6 +88,10 @@ TEST(CalibratedHandoffTest, ALaterScenarioPlansOnTheExportedModel) {
   const fs::path urdf = root / "calibration" / "models" / "calibration_panda.urdf";
   ASSERT_TRUE(fs::is_regular_file(urdf)) << urdf;
   EXPECT_LT(UrdfFlangeMismatch(urdf, testbed::models::LoadRobotDescription(model.string())), 1e-9);
+  // And as an MJCF: MuJoCo puts its flange site there too.
+  const fs::path xml = root / "calibration" / "models" / "calibration_panda.xml";
+  ASSERT_TRUE(fs::is_regular_file(xml)) << xml;
+  EXPECT_LT(MjcfFlangeMismatch(xml, testbed::models::LoadRobotDescription(model.string())), 1e-9);
 
   const std::string scenario =
       std::string(TESTBED_TEST_DATA_DIR) + "/handoff/plan_and_execute.yaml";
@@ -128,6 +142,8 @@ TEST(CalibratedHandoffTest, CirclePointExportIsATableAKr5ScenarioLoads) {
                              .norm();
   EXPECT_GT(moved_m, 1e-6);
   EXPECT_LT(moved_m, 0.01);
+  // Its MJCF (Hayati joints included) puts the flange where the table does.
+  EXPECT_LT(MjcfFlangeMismatch(root / "models" / "circle_point_kr5.xml", exported), 1e-9);
   EXPECT_EQ(RunCli("run --no-render " + std::string(TESTBED_SCENARIOS_DIR) +
                    "/smoke_kr5.yaml --out " + (root / "smoke").string() +
                    " --set 'robots=[{name: kr5, description: " + model.string() + "}]'"),

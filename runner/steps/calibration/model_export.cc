@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "models/description/mjcf_writer.h"
 #include "models/description/robot_catalog.h"
 #include "models/description/robot_file_writer.h"
 #include "models/description/urdf_writer.h"
@@ -53,7 +54,17 @@ std::string ExportCalibratedModel(RunContext& context, const ModelExport& model)
   const std::string path = stem + ".yaml";
   WriteFileAtomically(path, models::FormatRobotDescription(robot, options));
   WriteFileAtomically(stem + ".urdf", models::FormatUrdf(robot, urdf));
-  std::printf("[%s] calibrated model: %s (and .urdf)\n", model.step.c_str(), path.c_str());
+  // And as an MJCF generated from the calibrated description (capsules and
+  // masses by the writer's rule unless the description declares them), for
+  // a simulator that should move as the calibrated robot does.
+  models::MjcfWriteOptions mjcf;
+  mjcf.header_comments = {options.header_comments[0],
+                          "Generated from the calibrated description: the kinematics are the "
+                          "identified ones; shapes and masses follow the description's mjcf: "
+                          "block or the writer's rule, not the robot's own MJCF."};
+  WriteFileAtomically(stem + ".xml", models::FormatMjcf(robot, mjcf));
+  std::printf("[%s] calibrated model: %s (and .urdf, .xml)\n", model.step.c_str(),
+              path.c_str());
   std::fflush(stdout);
   return path;
 }
