@@ -254,6 +254,13 @@ std::string TopicAppendix(const Topic& t, bool markdown) {
   return markdown ? MotionPresetsMarkdown() : MotionPresetsText();
 }
 
+
+// A metric's definition, with the judging rule of a safety metric.
+std::string MetricDefinition(const MetricDoc& m) {
+  return m.worst_case ? m.definition + "; safety: under --trials judged on the worst trial"
+                      : m.definition;
+}
+
 std::string TypeText(const Topic& t) {
   std::string out = t.type + " (" + t.kind + "): " + t.summary + "\n";
   const std::string note = CommonKeysNote(t);
@@ -269,7 +276,7 @@ std::string TypeText(const Topic& t) {
     out += "\nMetrics (<step name>.<metric>; '*' stands for any suffix):\n";
     for (const MetricDoc& m : *t.metrics) {
       out += "  " + m.name + (m.unit.empty() ? "" : " [" + m.unit + "]") + "\n" +
-             Wrap(m.definition, "      ");
+             Wrap(MetricDefinition(m), "      ");
     }
   }
   out += TopicAppendix(t, false);
@@ -288,7 +295,8 @@ std::string TypeMarkdown(const Topic& t) {
   if (t.metrics != nullptr) {
     out += "\n| metric | unit | definition |\n|---|---|---|\n";
     for (const MetricDoc& m : *t.metrics) {
-      out += "| " + Code(m.name) + " | " + Cell(m.unit) + " | " + Cell(m.definition) + " |\n";
+      out += "| " + Code(m.name) + " | " + Cell(m.unit) + " | " + Cell(MetricDefinition(m)) +
+             " |\n";
     }
   }
   out += TopicAppendix(t, true);

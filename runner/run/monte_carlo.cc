@@ -39,7 +39,7 @@ std::uint64_t TrialSeed(std::uint64_t seed, int trial) {
 }
 
 const std::vector<std::string>& SummarySuffixes() {
-  static const std::vector<std::string> suffixes = {"mean", "p05", "p50", "p95", "max"};
+  static const std::vector<std::string> suffixes = {"mean", "min", "p05", "p50", "p95", "max"};
   return suffixes;
 }
 
@@ -63,6 +63,7 @@ std::map<std::string, double> MonteCarloSummary::Metrics() const {
   for (const auto& [name, v] : values_) {
     if (static_cast<int>(v.size()) != trials_) continue;  // not produced by every trial
     out[name + ".mean"] = Mean(v);
+    out[name + ".min"] = *std::min_element(v.begin(), v.end());
     out[name + ".p05"] = Percentile(v, 0.05);
     out[name + ".p50"] = Percentile(v, 0.50);
     out[name + ".p95"] = Percentile(v, 0.95);

@@ -16,6 +16,7 @@
 #include "runner/run/monte_carlo.h"
 #include "runner/run/progress.h"
 #include "runner/scenario/yaml_reader.h"
+#include "runner/steps/step_types.h"
 #include "sim/mujoco_handles.h"
 
 namespace testbed::runner {
@@ -90,26 +91,6 @@ TrialResult RunTrial(const Study& study, int job, FrameRecorder* recorder,
   return r;
 }
 
-std::vector<ExpectationResult> Evaluate(const Scenario& scenario,
-                                        const std::map<std::string, double>& metrics) {
-  std::vector<ExpectationResult> results;
-  for (const Expectation& e : scenario.expectations) {
-    ExpectationResult r{e.metric, e.metric, e.min, e.max, std::nullopt, false};
-    // Under --trials a plain metric name is judged on its Monte Carlo mean.
-    auto it = metrics.find(e.metric);
-    if (it == metrics.end()) {
-      it = metrics.find(e.metric + ".mean");
-      if (it != metrics.end()) r.judged = it->first;
-    }
-    if (it != metrics.end()) {
-      r.value = it->second;
-      r.passed = (!e.min || it->second >= *e.min) && (!e.max || it->second <= *e.max);
-    }
-    results.push_back(r);
-  }
-  return results;
-}
-
 bool AllPassed(const std::vector<ExpectationResult>& expectations) {
   bool passed = true;
   for (const ExpectationResult& e : expectations) passed = passed && e.passed;
@@ -162,6 +143,52 @@ void WideRows(std::vector<std::string> header, const std::vector<std::vector<std
 }
 
 }  // namespace
+
+// Whether <step>.<metric> is documented as a safety or clearance metric.
+bool IsWorstCaseMetric(const Scenario& scenario, const std::string& metric) {
+  const size_t dot = metric.find('.');
+  if (dot == std::string::npos) return false;
+  for (const StepSpec& step : scenario.steps) {
+    if (step.name != metric.substr(0, dot)) continue;
+    const StepTypeInfo* info = FindStepType(step.type);
+    const MetricDoc* doc = info ? FindMetricDoc(*info, metric.substr(dot + 1)) : nullptr;
+    return doc != nullptr && doc->worst_case;
+  }
+  return false;
+}
+
+std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario,
+                                                    const std::map<std::string, double>& metrics) {
+  std::vector<ExpectationResult> results;
+  for (const Expectation& e : scenario.expectations) {
+    ExpectationResult r{e.metric, e.metric, e.min, e.max, std::nullopt, false};
+    auto it = metrics.find(e.metric);
+    if (it != metrics.end()) {
+      r.value = it->second;
+      r.passed = (!e.min || it->second >= *e.min) && (!e.max || it->second <= *e.max);
+    } else if (IsWorstCaseMetric(scenario, e.metric)) {
+      // Under --trials a safety or clearance metric is judged on the worst
+      // trial: a lower bound on the smallest value, an upper on the largest.
+      const auto lo = metrics.find(e.metric + ".min");
+      const auto hi = metrics.find(e.metric + ".max");
+      if (lo != metrics.end() && hi != metrics.end()) {
+        const bool low_ok = !e.min || lo->second >= *e.min;
+        const bool high_ok = !e.max || hi->second <= *e.max;
+        const auto shown = (e.min && (!e.max || !low_ok)) ? lo : hi;
+        r.judged = shown->first;
+        r.value = shown->second;
+        r.passed = low_ok && high_ok;
+      }
+    } else if (const auto mean = metrics.find(e.metric + ".mean"); mean != metrics.end()) {
+      // Any other plain metric under --trials is judged on its mean.
+      r.judged = mean->first;
+      r.value = mean->second;
+      r.passed = (!e.min || mean->second >= *e.min) && (!e.max || mean->second <= *e.max);
+    }
+    results.push_back(r);
+  }
+  return results;
+}
 
 Shard ParseShard(const std::string& text) {
   const size_t slash = text.find('/');
@@ -287,7 +314,7 @@ StudyOutputs Summarize(const Study& study, const std::vector<TrialResult>& resul
     PointReport point;
     point.values = study.points[p].values;
     point.metrics = study.monte_carlo ? summary.Metrics() : results[p * study.trials].metrics;
-    point.expectations = Evaluate(study.points[p].scenario, point.metrics);
+    point.expectations = EvaluateExpectations(study.points[p].scenario, point.metrics);
     point.passed = AllPassed(point.expectations);
     report.passed = report.passed && point.passed;
     std::vector<std::string> lead = PointFields(study, static_cast<int>(p));

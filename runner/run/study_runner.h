@@ -18,6 +18,16 @@
 namespace testbed::runner {
 
 /// What one trial produced.
+/// The scenario's expectations judged on `metrics`. A metric named plainly
+/// but produced only as Monte Carlo summaries (a single-run file under
+/// --trials) is judged on its mean, except a safety or clearance metric
+/// (MetricDoc::worst_case), judged on the worst trial: a min: bound on
+/// `.min`, a max: bound on `.max`.
+std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario,
+                                                    const std::map<std::string, double>& metrics);
+/// Whether <step>.<metric> is documented as a safety or clearance metric.
+bool IsWorstCaseMetric(const Scenario& scenario, const std::string& metric);
+
 struct TrialResult {
   int point = 0;
   int trial = 0;

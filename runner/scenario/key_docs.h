@@ -56,6 +56,10 @@ struct MetricDoc {
   std::string name;
   std::string unit;
   std::string definition;
+  /// A safety or clearance metric: under --trials a plain expectation on it
+  /// is judged on the worst trial (a min: bound on .min, a max: on .max),
+  /// not on the mean, so that one colliding trial fails the study.
+  bool worst_case = false;
 };
 
 }  // namespace testbed::runner

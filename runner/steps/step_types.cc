@@ -49,14 +49,18 @@ const StepTypeInfo* FindStepType(const std::string& type) {
   return nullptr;
 }
 
-bool StepProducesMetric(const StepTypeInfo& info, const std::string& metric) {
+const MetricDoc* FindMetricDoc(const StepTypeInfo& info, const std::string& metric) {
   for (const MetricDoc& doc : info.metrics) {
     const std::string& m = doc.name;
-    if (m == metric) return true;
+    if (m == metric) return &doc;
     if (!m.empty() && m.back() == '*' && metric.rfind(m.substr(0, m.size() - 1), 0) == 0)
-      return true;
+      return &doc;
   }
-  return false;
+  return nullptr;
+}
+
+bool StepProducesMetric(const StepTypeInfo& info, const std::string& metric) {
+  return FindMetricDoc(info, metric) != nullptr;
 }
 
 }  // namespace testbed::runner

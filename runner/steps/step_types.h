@@ -15,5 +15,7 @@ const KeyTable& StepCommonKeys();
 const StepTypeInfo* FindStepType(const std::string& type);
 /// True if `metric` (without the step prefix) is one `info` produces.
 bool StepProducesMetric(const StepTypeInfo& info, const std::string& metric);
+/// The documentation of `metric` (without the step prefix), or nullptr.
+const MetricDoc* FindMetricDoc(const StepTypeInfo& info, const std::string& metric);
 
 }  // namespace testbed::runner

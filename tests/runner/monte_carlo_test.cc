@@ -9,6 +9,7 @@
 
 #include "runner/run/study.h"
 #include "runner/run/study_runner.h"
+#include "runner/scenario/scenario.h"
 
 namespace testbed::runner {
 namespace {
@@ -31,6 +32,35 @@ TEST(MonteCarloSummaryTest, PercentilesInterpolateBetweenOrderStatistics) {
   EXPECT_DOUBLE_EQ(m.at("a.x.p05"), 1.2);  // type 7: 1 + 0.05·4·(2 − 1)
   EXPECT_DOUBLE_EQ(m.at("a.x.p95"), 4.8);
   EXPECT_DOUBLE_EQ(m.at("a.x.max"), 5.0);
+  EXPECT_DOUBLE_EQ(m.at("a.x.min"), 1.0);
+}
+
+// Under --trials a clearance is judged on the worst trial, an accuracy on the
+// mean: the case of issue 26, a mean clearance of 10.7 mm with one trial
+// through the obstacle, fails; the same summaries on the goal error pass.
+TEST(MonteCarloSummaryTest, SafetyMetricsAreJudgedOnTheWorstTrial) {
+  Scenario scenario;
+  scenario.steps.push_back({"control", "execute_trajectory", nullptr, {}});
+  scenario.expectations.push_back({"control.min_clearance_mm", 0.0, std::nullopt, {}});
+  scenario.expectations.push_back({"control.goal_error_mm", std::nullopt, 1.0, {}});
+  MonteCarloSummary s;
+  for (double clearance : {12.0, 11.5, -0.4, 14.0, 16.4}) {
+    s.AddTrial({{"control.min_clearance_mm", clearance},
+                {"control.goal_error_mm", clearance > 0 ? 0.2 : 1.6}},
+               {});
+  }
+  const std::map<std::string, double> m = s.Metrics();
+  ASSERT_NEAR(m.at("control.min_clearance_mm.mean"), 10.7, 1e-12);
+  EXPECT_TRUE(IsWorstCaseMetric(scenario, "control.min_clearance_mm"));
+  EXPECT_FALSE(IsWorstCaseMetric(scenario, "control.goal_error_mm"));
+  const std::vector<ExpectationResult> r = EvaluateExpectations(scenario, m);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ(r[0].judged, "control.min_clearance_mm.min");
+  EXPECT_DOUBLE_EQ(*r[0].value, -0.4);
+  EXPECT_FALSE(r[0].passed);
+  EXPECT_EQ(r[1].judged, "control.goal_error_mm.mean");
+  EXPECT_NEAR(*r[1].value, 0.48, 1e-12);
+  EXPECT_TRUE(r[1].passed);
 }
 
 // Errors of exactly one σ on parameters of very different units (a metre

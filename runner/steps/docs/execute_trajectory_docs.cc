@@ -43,8 +43,8 @@ std::vector<MetricDoc> ExecuteTrajectoryMetrics() {
        "target"},
       {"min_clearance_mm", "mm",
        "smallest true distance of the simulated arm (FCL on MuJoCo's body poses) from the "
-       "obstacles, computed-torque run; 0 without obstacles"},
-      {"min_clearance_no_feedforward_mm", "mm", "the same under PD only"},
+       "obstacles, computed-torque run; 0 without obstacles", true},
+      {"min_clearance_no_feedforward_mm", "mm", "the same under PD only", true},
       {"max_torque_ratio", "", "largest |τ| / τ_max over ticks and joints, computed-torque run"},
       {"duration_s", "s", "the trajectory's duration plus settle_s"},
   };

@@ -55,10 +55,10 @@ std::vector<MetricDoc> PlanJointPathMetrics() {
       {"min_clearance_mm", "mm",
        "smallest distance between the exact (unpadded) shapes of the moving links and any "
        "obstacle over the final samples, on the model the plan was made with; 0 without "
-       "obstacles"},
+       "obstacles", true},
       {"min_self_distance_mm", "mm",
        "smallest distance between the checked pairs of links (non-adjacent, except pairs that "
-       "touch at the home pose) over the final samples"},
+       "touch at the home pose) over the final samples", true},
       {"duration_s", "s", "duration of the time-parameterized trajectory"},
       {"raw_waypoints", "", "number of waypoints of the planner's path"},
       {"validity_checks", "", "state-validity checks the planner used"},
