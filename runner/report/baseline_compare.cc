@@ -42,6 +42,18 @@ struct Section {
 
 Section ReadSection(const Json& j, const fs::path& file) {
   Section s;
+  const auto malformed = [&](const std::string& why) {
+    return std::invalid_argument(file.string() + ": not a report.json: " + why);
+  };
+  if (!j.is_object() || !j.contains("metrics") || !j.at("metrics").is_object()) {
+    throw malformed("expected \"metrics\" to be an object of numbers");
+  }
+  for (const auto& [name, value] : j.at("metrics").items()) {
+    if (!value.is_number()) throw malformed("metric '" + name + "' is not a number");
+  }
+  if (j.contains("expectations") && !j.at("expectations").is_array()) {
+    throw malformed("expected \"expectations\" to be an array");
+  }
   try {
     for (const auto& [name, value] : j.at("metrics").items()) s.metrics[name] = value.get<double>();
     std::map<std::string, std::pair<bool, bool>> bounds;  // has min, has max
@@ -66,6 +78,10 @@ std::vector<std::pair<std::string, Section>> ReadSections(const fs::path& file) 
   if (!j.contains("points")) {
     sections.emplace_back("", ReadSection(j, file));
     return sections;
+  }
+  if (!j.at("points").is_array()) {
+    throw std::invalid_argument(file.string() + ": not a report.json: expected \"points\" to be "
+                                "an array");
   }
   for (const Json& point : j.at("points")) {
     std::string label = "point " + std::to_string(point.value("point", 0)) + " (";

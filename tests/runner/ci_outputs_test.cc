@@ -167,6 +167,28 @@ TEST_F(CompareTest, IdenticalRunsHaveNoRegression) {
   EXPECT_NE(c.ToText().find("no regression"), std::string::npos);
 }
 
+// A report whose shape is not a report's: `compare` exits 2 naming the
+// file and what was expected, never "compared 1 metrics" ({"metrics": 3}
+// used to pass as one metric named "").
+TEST_F(CompareTest, AMalformedReportExitsTwoWithTheReason) {
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"metrics": 3})", "expected \"metrics\" to be an object of numbers"},
+      {R"({"metrics": {"a.x": "1"}})", "metric 'a.x' is not a number"},
+      {R"({"metrics": {}, "expectations": {}})", "expected \"expectations\" to be an array"},
+      {R"({"points": 7})", "expected \"points\" to be an array"},
+      {R"([1, 2])", "not a JSON object"},
+  };
+  for (const auto& [text, message] : cases) {
+    WriteFile(root_ / "new" / "report.json", text);
+    const CommandResult r =
+        RunCli("compare " + (root_ / "old").string() + " " + (root_ / "new").string());
+    EXPECT_EQ(r.exit_code, 2) << text << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << text << "\n" << r.output;
+    EXPECT_NE(r.output.find((root_ / "new" / "report.json").string()), std::string::npos)
+        << r.output;
+  }
+}
+
 // A sweep report (points with their values) compared with itself: the
 // point labels were read through a dangling reference (items() of a
 // temporary) and every sweep report failed ("type must be string, but is
