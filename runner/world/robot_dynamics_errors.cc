@@ -147,12 +147,17 @@ std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario& scenario) {
   c.armature_kgm2 = per_joint("armature_kgm2", Range::Between(0, 100));
   if (auto payload = r.Optional("payload")) c.payload = ReadPayload(*payload);
   // Before the reads below: a default they fill in is no key the file gave.
+  // A zero stiffness_random_relative asks for no elasticity (it is what
+  // `dump` writes for an error without one), so it needs no elastic model.
   for (const char* key :
        {"stiffness_Nm_per_rad", "stiffness_random_relative", "elastic_damping_Nms_per_rad"}) {
-    if (auto v = r.Optional(key); v && !c.elastic_where) {
-      c.elastic_where = v->where();
-      c.elastic_key_path = v->key_path();
-    }
+    const std::optional<YamlValue> v = r.Optional(key);
+    if (!v || c.elastic_where) continue;
+    if (std::string(key) == "stiffness_random_relative" &&
+        v->AsNumber(Range::Between(0, 0.9)) == 0.0)
+      continue;
+    c.elastic_where = v->where();
+    c.elastic_key_path = v->key_path();
   }
   c.stiffness_Nm_per_rad = per_joint("stiffness_Nm_per_rad", Range::Between(1, 1e8));
   c.stiffness_random_relative = r.Number("stiffness_random_relative", 0.0, Range::Between(0, 0.9));

@@ -31,6 +31,28 @@ TEST(CliOverridesTest, DumpPrintsAResolvedScenarioThatValidates) {
   EXPECT_EQ(again.output, r.output);
 }
 
+// The README's round-trip promise for every bundled scenario, through the
+// CLI: its dump validates and dumps to the same text (panda_dynamics_errors'
+// dump filled in stiffness_random_relative: 0 and was then refused on its
+// rigid model).
+TEST(CliOverridesTest, EveryBundledScenarioDumpValidatesAndRoundTrips) {
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(TESTBED_SCENARIOS_DIR)) {
+    if (entry.path().extension() != ".yaml") continue;
+    const auto r = RunCli("dump " + entry.path().string());
+    ASSERT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.output;
+    const fs::path dumped = fs::temp_directory_path() / ("testbed_cli_dump_" +
+                                                         entry.path().filename().string());
+    std::ofstream(dumped) << r.output;
+    const auto again = RunCli("dump " + dumped.string());
+    EXPECT_EQ(again.exit_code, 0) << entry.path() << "\n" << again.output;
+    EXPECT_EQ(again.output, r.output) << entry.path();
+    fs::remove(dumped);
+    ++checked;
+  }
+  EXPECT_GE(checked, 30);
+}
+
 TEST(CliOverridesTest, SetReachesTheRunBeforeOrAfterTheFiles) {
   const fs::path out = fs::temp_directory_path() / "testbed_cli_set";
   const auto r = RunCli("run --no-render --set seed=43 " + RunnerData("valid_panda.yaml") +
