@@ -1,6 +1,6 @@
-// Runs the scenario fuzz target once over each file given (the regression
-// files of tests/fuzz/regressions/ and the bundled scenarios), for builds
-// without libFuzzer: a finding aborts, so the test fails.
+// Runs a fuzz target once over each file given (its regression files under
+// tests/fuzz/regressions/ and its seeds: the bundled scenarios, or readings
+// files), for builds without libFuzzer: a finding aborts, so the test fails.
 
 #include <cstdint>
 #include <cstdio>
@@ -16,12 +16,12 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     std::ifstream in(argv[i], std::ios::binary);
     if (!in) {
-      std::fprintf(stderr, "scenario_fuzz_replay: cannot read %s\n", argv[i]);
+      std::fprintf(stderr, "%s: cannot read %s\n", argv[0], argv[i]);
       return 1;
     }
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
   }
-  std::printf("scenario_fuzz_replay: %d inputs, no finding\n", argc - 1);
+  std::printf("%s: %d inputs, no finding\n", argv[0], argc - 1);
   return 0;
 }
