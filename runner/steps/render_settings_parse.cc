@@ -33,12 +33,15 @@ RenderSettings ParseRenderSettings(const YamlValue& value, std::optional<double>
     // The half-step slack of FrameRecorder is far below this 1e-9.
     const int reachable = static_cast<int>(std::floor(*step_duration_s * s.fps + 1e-9)) + 1;
     if (s.max_frames > reachable) {
-      char text[200];
-      std::snprintf(text, sizeof(text),
-                    "asks for %d frames, but the step lasts %g s: at %g fps it gives at most %d "
-                    "(raise fps or lower frames)",
-                    s.max_frames, *step_duration_s, s.fps, reachable);
-      r.Optional("frames")->Fail(text);
+      // Files from before this check gave what the step had: they keep
+      // running, with a warning, and render the frames that exist.
+      const YamlValue frames = *r.Optional("frames");
+      std::fprintf(stderr,
+                   "warning: %s: %s: asks for %d frames, but the step lasts %g s: at %g fps it "
+                   "gives at most %d, and renders those (raise fps or lower frames)\n",
+                   frames.where().ToString().c_str(), frames.key_path().c_str(), s.max_frames,
+                   *step_duration_s, s.fps, reachable);
+      s.max_frames = reachable;
     }
   }
   s.show_rangefinders = r.Bool("show_rangefinders", s.show_rangefinders);

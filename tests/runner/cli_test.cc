@@ -87,9 +87,6 @@ INSTANTIATE_TEST_SUITE_P(
                      "monte_carlo_metric_without_trials.yaml:4:3: "
                      "expect.track.joint_rms_rad.p95: 'track.joint_rms_rad.p95' is a Monte "
                      "Carlo summary: it needs monte_carlo: {trials: N} with N > 1"},
-        BadInputCase{"frames_beyond_duration.yaml",
-                     "frames_beyond_duration.yaml:5:22: steps[0].render.frames: asks for 10 "
-                     "frames, but the step lasts 0.5 s: at 6 fps it gives at most 4"},
         BadInputCase{"syntax_error.yaml", "syntax_error.yaml:3:"},
         BadInputCase{"model_not_mjcf.yaml", "model_not_mjcf.yaml:5:10: world.model: cannot load "},
         BadInputCase{"duplicate_key.yaml",
@@ -155,6 +152,26 @@ TEST(CliTest, MissingScenarioFileExitsTwo) {
 TEST(CliTest, ValidFileValidates) {
   const CommandResult r = RunCli("validate " + Data("valid_panda.yaml"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+// A file from an earlier version that asks for more frames than its step
+// lasts (it used to get the frames there were) keeps working: one located
+// warning, and the frames that exist are rendered (issue 26: warn, don't
+// break).
+TEST(CliTest, MoreFramesThanTheStepLastsWarnsAndRendersThoseThereAre) {
+  const fs::path out = testbed::testing::FreshTempDir("frames_clamped");
+  const CommandResult r = RunCli("run --out " + out.string() + " " +
+                                 Data("frames_beyond_duration.yaml"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: " + Data("frames_beyond_duration.yaml") +
+                          ":6:22: steps[0].render.frames: asks for 10 frames, but the step lasts "
+                          "0.5 s: at 6 fps it gives at most 4, and renders those"),
+            std::string::npos)
+      << r.output;
+  int pngs = 0;
+  for (const auto& e : fs::recursive_directory_iterator(out)) pngs += e.path().extension() == ".png";
+  EXPECT_EQ(pngs, 4);
+  fs::remove_all(out);
 }
 
 TEST(CliTest, HelpExitsZero) {

@@ -24,7 +24,7 @@ const KeyTable& RenderKeys() {
         "frames per second of simulated time (the first at the step's start)"},
        {"frames", "integer", "", "0", "in [0, 100000]",
         "the most frames to write; 0: as many as the step lasts. A count the step cannot reach "
-        "at fps (more than floor(duration · fps) + 1) is refused"},
+        "at fps (more than floor(duration · fps) + 1) gives a warning, and the frames there are"},
        {"show_rangefinders", "bool", "", "false", "",
         "draw the rangefinder (ToF) beams of the model"},
        {"quality", "enum{report|fast}", "", "report", "",
