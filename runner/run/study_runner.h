@@ -17,7 +17,6 @@
 
 namespace testbed::runner {
 
-/// What one trial produced.
 /// The scenario's expectations judged on `metrics`. A metric named plainly
 /// but produced only as Monte Carlo summaries (a single-run file under
 /// --trials) is judged on its mean, except a safety or clearance metric
@@ -28,6 +27,7 @@ std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario,
 /// Whether <step>.<metric> is documented as a safety or clearance metric.
 bool IsWorstCaseMetric(const Scenario& scenario, const std::string& metric);
 
+/// What one trial produced.
 struct TrialResult {
   int point = 0;
   int trial = 0;
