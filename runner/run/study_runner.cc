@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <mutex>
@@ -270,6 +271,12 @@ std::vector<TrialResult> RunJobs(const Study& study, const std::vector<int>& job
   if (!options.ffmpeg.empty() && recorder.frames_captured() > 0) {
     EncodeVideo(options.ffmpeg, (out / "frames").string(), recorder.first_fps(),
                 (out / "video.mp4").string());
+  } else if (!options.ffmpeg.empty()) {
+    // --video asked for, nothing to encode: say why rather than stay silent.
+    std::fprintf(stderr,
+                 "warning: --video: %s rendered no frames (no step has a render: block), so no "
+                 "video.mp4 is written\n",
+                 study.base.name.c_str());
   }
   return results;
 }

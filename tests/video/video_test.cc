@@ -69,4 +69,21 @@ TEST(VideoTest, VideoHasEveryFrame) {
   fs::remove_all(out);
 }
 
+// --video on a scenario that renders nothing: the run passes, says why
+// there is no video, and writes none (it used to stay silent).
+TEST(VideoTest, NoFramesMeansAWarningAndNoVideo) {
+  if (testbed::runner::FindOnPath("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg is not on PATH";
+  const fs::path out = FreshTempDir("video_none");
+  const std::string scenario =
+      std::string(TESTBED_SCENARIOS_DIR) + "/../tests/runner/data/no_render.yaml";
+  const auto result = RunCli("run " + scenario + " --video --out " + out.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("warning: --video: tiny_panda_no_render rendered no frames (no "
+                               "step has a render: block), so no video.mp4 is written"),
+            std::string::npos)
+      << result.output;
+  EXPECT_FALSE(fs::exists(out / "video.mp4"));
+  fs::remove_all(out);
+}
+
 }  // namespace
