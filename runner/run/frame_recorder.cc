@@ -75,11 +75,16 @@ void FrameRecorder::BeginStills(const sim::World& world, const RenderSettings& s
 }
 
 void FrameRecorder::Capture(const sim::World& world, const sim::Overlay& overlay) {
-  // The simulated time goes in the top-right corner of every frame.
+  // The simulated time goes in the top-right corner of every frame; a still
+  // (a pose the robot was placed at, no time passing) says which pose it is.
   sim::Overlay frame = overlay;
-  char time[48];
-  std::snprintf(time, sizeof(time), "t = %.3f s", world.time_s());
-  frame.text.top_right = time;
+  char corner[48];
+  if (stills_total_ > 0) {
+    std::snprintf(corner, sizeof(corner), "still %d of %ld", frames_in_step_ + 1, StillsShown());
+  } else {
+    std::snprintf(corner, sizeof(corner), "t = %.3f s", world.time_s());
+  }
+  frame.text.top_right = corner;
   // The render block's show_rangefinders flag draws MuJoCo's rangefinder
   // rays whatever overlay the step passes.
   if (settings_.show_rangefinders) frame.show_rangefinder_rays = true;
@@ -100,12 +105,15 @@ void FrameRecorder::MaybeCapture(const sim::World& world, const sim::Overlay& ov
   next_frame_time_s_ += 1.0 / settings_.fps;
 }
 
+long FrameRecorder::StillsShown() const {
+  return settings_.max_frames > 0 && settings_.max_frames < stills_total_ ? settings_.max_frames
+                                                                           : stills_total_;
+}
+
 void FrameRecorder::Still(const sim::World& world, const sim::Overlay& overlay) {
   if (!active_ || stills_seen_ >= stills_total_) return;
   const int i = stills_seen_++;
-  const long frames = settings_.max_frames > 0 && settings_.max_frames < stills_total_
-                          ? settings_.max_frames
-                          : stills_total_;
+  const long frames = StillsShown();
   // Pose i is chosen when it starts a new one of `frames` equal shares.
   const long share = static_cast<long>(i) * frames / stills_total_;
   const bool first_of_share = i == 0 || share != static_cast<long>(i - 1) * frames / stills_total_;

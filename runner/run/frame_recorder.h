@@ -61,6 +61,8 @@ class FrameRecorder {
   int frames_captured_ = 0;
   double first_fps_ = 0.0;
   // BeginStills: how many poses the sequence has, and how many were offered.
+  /// How many of the stills' poses get a frame.
+  long StillsShown() const;
   int stills_total_ = 0;
   int stills_seen_ = 0;
 };

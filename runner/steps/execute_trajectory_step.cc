@@ -232,8 +232,8 @@ void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& contex
         if (series.enabled() && !record) score.ee_trace.push_back(ee);
         if (record && context.capturing()) {
           char status[96];
-          std::snprintf(status, sizeof(status), "joint error %.4f rad\nflange error %.2f mm",
-                        (q_ref - q).cwiseAbs().maxCoeff(), 1e3 * ee);
+          std::snprintf(status, sizeof(status), "joint error %.3f mrad\nflange error %.2f mm",
+                        1e3 * (q_ref - q).cwiseAbs().maxCoeff(), 1e3 * ee);
           context.SetStatusText(status);
         }
         if (series.enabled() && record) {

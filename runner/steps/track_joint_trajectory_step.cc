@@ -146,8 +146,8 @@ void TrackJointTrajectoryStep::Run(const std::string& step_name, RunContext& con
       ++samples;
       if (context.capturing()) {
         char status[96];
-        std::snprintf(status, sizeof(status), "joint error %.4f rad\nflange error %.2f mm",
-                      (q_ref - q).cwiseAbs().maxCoeff(), 1e3 * ee);
+        std::snprintf(status, sizeof(status), "joint error %.3f mrad\nflange error %.2f mm",
+                      1e3 * (q_ref - q).cwiseAbs().maxCoeff(), 1e3 * ee);
         context.SetStatusText(status);
       }
     }
