@@ -24,3 +24,9 @@ testbed_target_defaults(testbed_calib)
 # Bit-identical products on every CPU: the multi-versioned kernel fuses
 # exactly where it says so (calib/stacked_blocks.h).
 set_source_files_properties(stacked_blocks.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+if(TESTBED_BUILD_FUZZERS)
+  # The readings parser is what the readings fuzzer explores
+  # (tests/fuzz/readings_fuzz_target.cc): coverage for it alone.
+  set_source_files_properties(tracker_readings.cc PROPERTIES COMPILE_OPTIONS
+                              -fsanitize=fuzzer-no-link)
+endif()
