@@ -9,6 +9,7 @@
 #include "calib/identification.h"
 #include "calib/pose_selection.h"
 #include "calib/gravity_load.h"
+#include "runner/report/series.h"
 #include "runner/run/run_context.h"
 #include "runner/steps/calibration/candidate_poses.h"
 #include "runner/steps/calibration/measurement_frames.h"
@@ -123,6 +124,33 @@ double PositionRms(const GeometricModel& model, const Eigen::VectorXd& pi,
     }
   }
   return std::sqrt(sq / n);
+}
+
+// One row per held-out reading: its residual under the rigid model and under
+// the elastic one (the page's plot of what the compliances buy).
+void RecordValidation(RunContext& context, const std::string& step, const GeometricModel& rigid,
+                      const Eigen::VectorXd& rigid_pi, const GeometricModel& elastic,
+                      const Eigen::VectorXd& elastic_pi, const std::vector<PoseMeasurement>& data) {
+  Series& series = context.AddSeries(step, "validation",
+                                     {"reading", "pose", "reflector", "load_torque_norm_Nm",
+                                      "residual_rigid_mm", "residual_elastic_mm"});
+  series.Plot({"Held-out payload: residual per reading, rigid vs elastic model (mm)", "reading",
+               {"residual_rigid_mm", "residual_elastic_mm"}, SeriesPlot::Kind::kScatter,
+               /*log_y=*/true});
+  if (!series.enabled()) return;
+  Eigen::VectorXd p_rigid, p_elastic;
+  for (size_t i = 0; i < data.size(); ++i) {
+    const PoseMeasurement& m = data[i];
+    rigid.Points(m.q, rigid_pi, &p_rigid);
+    elastic.Points(m.q, elastic_pi, &p_elastic, &m.tau_Nm);
+    for (size_t r = 0; r < m.reflectors.size(); ++r) {
+      const int k = m.reflectors[r];
+      series.Append({static_cast<double>(series.rows()), static_cast<double>(i),
+                     static_cast<double>(k), m.tau_Nm.norm(),
+                     1e3 * (p_rigid.segment<3>(3 * k) - m.p_T[r]).norm(),
+                     1e3 * (p_elastic.segment<3>(3 * k) - m.p_T[r]).norm()});
+    }
+  }
 }
 
 // ---- simulation side: mounting loads and reading the tracker ----------------
@@ -348,6 +376,7 @@ void CalibrateComplianceStep::Run(const std::string& name, RunContext& context) 
                  validation_load, held_out.payload_of, &held_out.data);
   const double rms_after = PositionRms(model, fit.pi, held_out.data, true);
   const double rms_before = PositionRms(rigid, rigid_fit.pi, held_out.data, false);
+  RecordValidation(context, name, rigid, rigid_fit.pi, model, fit.pi, held_out.data);
   double noise_sq = 0.0;
   int noise_n = 0;
   for (const PoseMeasurement& m : held_out.data) {

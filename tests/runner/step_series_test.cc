@@ -117,6 +117,32 @@ TEST(StepSeriesTest, PlanJointPathRecordsItsPathsAndTheClearanceOfItsMinimum) {
   fs::remove_all(dir);
 }
 
+// calibrate_compliance's held-out payload readings, one row each: their RMS
+// is the step's before/after metrics (the rigid and the elastic model), so
+// the page's plot shows what the reported numbers are made of.
+TEST(StepSeriesTest, CalibrateComplianceRecordsEveryHeldOutReading) {
+  const fs::path dir = FreshTempDir("compliance_series");
+  const auto r = RunCli("run --no-render --out " + dir.string() + " " +
+                        std::string(TESTBED_SCENARIOS_DIR) + "/panda_elastostatic.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string report = ReadTextFile(dir / "report.json");
+  const Csv v = ReadCsv(dir / "series" / "compliance_validation.csv");
+  EXPECT_EQ(v.header,
+            "reading,pose,reflector,load_torque_norm_Nm,residual_rigid_mm,residual_elastic_mm");
+  ASSERT_FALSE(v.rows.empty());
+  double rigid = 0.0, elastic = 0.0;
+  for (const auto& row : v.rows) {
+    rigid += row[v.Column("residual_rigid_mm")] * row[v.Column("residual_rigid_mm")];
+    elastic += row[v.Column("residual_elastic_mm")] * row[v.Column("residual_elastic_mm")];
+  }
+  const double n = static_cast<double>(v.rows.size());
+  const double before = Metric(report, "compliance.position_rms_payload_before_mm");
+  const double after = Metric(report, "compliance.position_rms_payload_after_mm");
+  EXPECT_NEAR(std::sqrt(rigid / n), before, 1e-6 * before);
+  EXPECT_NEAR(std::sqrt(elastic / n), after, 1e-6 * after);
+  fs::remove_all(dir);
+}
+
 TEST(StepSeriesTest, CirclePointAndEccentricityRecordEveryPoseAndTheirFunctions) {
   const fs::path dir = FreshTempDir("kr5_series");
   // Test 2's protocol, one run of each sweep and 20 workspace poses.
