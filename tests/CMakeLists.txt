@@ -36,7 +36,7 @@ foreach(cli_test runner_test video_test)
   endif()
 endforeach()
 
-# The scenario loader under fuzzing (tests/fuzz/).
+# The fuzz targets and their regression replays (tests/fuzz/).
 add_subdirectory(fuzz)
 
 # The dependency rule: estimators and controllers cannot include the
@@ -44,6 +44,9 @@ add_subdirectory(fuzz)
 # compile).
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh)
 set_tests_properties(layering PROPERTIES LABELS layering)
+# ... and the check itself catches every spelling of a forbidden include.
+add_test(NAME layering_catches_bypasses COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering_test.sh)
+set_tests_properties(layering_catches_bypasses PROPERTIES LABELS layering)
 
 # Every scenario file is a regression test of its own expectations: it must
 # run headless and meet every bound (exit 0). Label "scenario".

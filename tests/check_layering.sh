@@ -4,20 +4,47 @@
 # models/ and MuJoCo's adapters (to load a *nominal* MJCF), never the
 # simulated world, its sensors or the injected truth in sim/ and runner/.
 # So an estimator cannot ask for the truth: it would not compile. This test
-# fails on any #include that breaks the rule.
+# fails on any #include that breaks the rule, however it is spelled: "..."
+# or <...>, with spaces after the #, through ../ segments or relative to
+# the including file, in any C++ source or header extension; and on any
+# #include that names no file (a macro), since what it includes cannot be
+# checked. `tests/check_layering.sh [ROOT]` checks ROOT (default: the
+# checkout); tests/check_layering_test.sh runs it on a tree of bypasses.
 set -euo pipefail
-root="$(cd "$(dirname "$0")/.." && pwd)"
+root="$(cd "${1:-$(dirname "$0")/..}" && pwd)"
+project='^(calib|planning|control|models|sim|runner|bench|tests|scripts)/'
 status=0
+report() {  # file, line, message
+  echo "layering: ${1#"$root"/}:$2: $3"
+  status=1
+}
 check() {  # folder, allowed-include regex
   local folder=$1 allowed=$2
-  while IFS= read -r line; do
-    local header
-    header=$(sed -E 's/.*#include "([^"]+)".*/\1/' <<<"${line#*:*:}")
-    if ! grep -Eq "$allowed" <<<"$header"; then
-      echo "layering: ${line%%:*} includes \"$header\" (allowed here: $allowed)"
-      status=1
-    fi
-  done < <(grep -rn '#include "' "$root/$folder" --include='*.h' --include='*.cc' || true)
+  [ -d "$root/$folder" ] || return 0
+  local file
+  while IFS= read -r file; do
+    local hit
+    while IFS= read -r hit; do
+      local number=${hit%%:*} text=${hit#*:} header relative
+      if [[ $text =~ ^[[:space:]]*#[[:space:]]*include[[:space:]]*[\"\<]([^\"\>]+)[\"\>] ]]; then
+        header=${BASH_REMATCH[1]}
+        # A file next to the includer wins, as the preprocessor has it.
+        relative=$(realpath -m --relative-to="$root" "$(dirname "$file")/$header")
+        if [[ $relative != ../* && -e "$root/$relative" ]]; then
+          header=$relative
+        else
+          header=$(realpath -m --relative-to="$root" "$root/$header")
+        fi
+        if [[ $header =~ $project ]] && ! grep -Eq "$allowed" <<<"$header"; then
+          report "$file" "$number" "includes \"$header\" (allowed here: $allowed)"
+        fi
+      else
+        report "$file" "$number" "an #include of no file name (a macro?) cannot be checked: $text"
+      fi
+    done < <(grep -nE '^[[:space:]]*#[[:space:]]*include' "$file" || true)
+  done < <(find "$root/$folder" -type f \( -name '*.h' -o -name '*.hh' -o -name '*.hpp' -o \
+             -name '*.hxx' -o -name '*.cc' -o -name '*.cpp' -o -name '*.cxx' -o -name '*.c' -o \
+             -name '*.inc' -o -name '*.ipp' -o -name '*.tcc' \) | sort)
 }
 check calib '^(calib|models)/'
 check planning '^(planning|models)/|^sim/mujoco_(handles|pose)\.h$'

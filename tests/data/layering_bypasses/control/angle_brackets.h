@@ -1,0 +1,2 @@
+// Angle brackets.
+#include <sim/world.h>

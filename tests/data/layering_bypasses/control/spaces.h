@@ -1,0 +1,2 @@
+// Spaces after the #.
+#  include   "runner/run/run_context.h"

@@ -1,0 +1,2 @@
+// A ../ segment.
+#include "control/../sim/world.h"

@@ -1,0 +1,2 @@
+// Relative to the including file.
+#include "../sim/world.h"

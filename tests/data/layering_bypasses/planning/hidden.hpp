@@ -1,0 +1,2 @@
+// A .hpp file.
+#include "sim/laser_tracker.h"

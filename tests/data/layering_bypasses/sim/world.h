@@ -1,0 +1,1 @@
+// A sim header for the bypasses to reach.
