@@ -9,7 +9,14 @@
 // pose tens of degrees from the truth that still looks plausible. The fit
 // knows which face each ray meets, and its residual says when no pose
 // explains the ranges (seven ranges, six unknowns: one degree of freedom
-// to check with).
+// to check with, in y, which both side pairs see).
+//
+// What it cannot do: x, z and the pitch rest on three rays only (the front
+// pair and the extrusion sensor), and from about 20° of turn on they admit
+// a second exact pose some 6° of pitch away, on the plates and with zero
+// residual (tests/control/head_shape_fit_test.cc). So the controller's
+// default (pose_model flat_checked) keeps the formulas' pose and uses the
+// fit to judge each sample; its own pose is the head_shape option.
 //
 // The pose is reported in the formulas' coordinates, so it can replace
 // them: PoseFromRanges at the design pose plus the displacement (x, y, z,
@@ -48,11 +55,12 @@ struct HeadFit {
   double residual_rms_m = 0.0;
   int rays = 0;  ///< valid ranges used
   /// Every valid ray meets its own plate at the fitted pose. Off its plate a
-  /// ray meets the skull or another plate, and seven ranges no longer fix
-  /// the pose: other poses explain them as well (found at a 30° turn).
+  /// ray meets the skull or another plate, where the model is least like a
+  /// real head and other poses explain the ranges as well.
   bool on_plates = false;
   /// All seven rays valid and on their plates, and the residual within
-  /// consistent_rms_m: the pose is measured, not guessed.
+  /// consistent_rms_m: some pose explains the sample (see above for why it
+  /// need not be the only one).
   bool consistent = false;
 };
 
