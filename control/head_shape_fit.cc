@@ -151,7 +151,7 @@ HeadFit HeadPoseEstimator::Fit(const std::array<double, 7>& ranges_m,
                                const std::array<bool, 7>& valid) const {
   // From the last consistent pose first: the head moves a few degrees
   // between samples, and far from the design pose seven ranges can admit a
-  // second exact pose (5° of pitch off at a 17° turn), which continuity
+  // second exact pose (6° of pitch off from about 20° of turn), which continuity
   // rules out. Without one, or when that fit fails, from the formulas'
   // pose, which is accurate near the design pose, where tracking starts.
   HeadFit best;
