@@ -31,6 +31,14 @@ Pose6 ReturnMargin() {
   return (Pose6() << 0.01, 0.01, 0.01, 0.1, 0.1, 0.1).finished();
 }
 
+// The share of `command` that `achieved` realises: its component along the
+// command over the command's length, in [0, 1] (0 for no command).
+double ShareAlong(const Eigen::Vector3d& achieved, const Eigen::Vector3d& command) {
+  const double c2 = command.squaredNorm();
+  if (!(c2 > 0.0)) return 0.0;
+  return std::clamp(achieved.dot(command) / c2, 0.0, 1.0);
+}
+
 }  // namespace
 
 bool HeadFollowController::Options::IsValid(std::string* why) const {
@@ -478,8 +486,17 @@ void HeadFollowController::IntegrateAndSaturate() {
   }
   if (hit) ++joint_limit_hits_;
   dq_ref_last_ = dq_ref_;
-  // Anti-windup: the velocity integrator keeps only what the arm can do.
-  if (hit || clipped) xi_.noalias() = chain_data_.J_WT * dq_ref_;
+  // Anti-windup: the velocity integrator keeps only what the arm can do of
+  // what the loops asked for. The arm's velocity J·q̇_ref is projected onto
+  // the command, linear and angular parts each: taking it whole would turn
+  // a bounded or braked joint into a velocity the loops never asked for,
+  // and the integrator would hold it (near a singular pose the rate limit
+  // bent a 20° nod's command into 120 mm/s sideways).
+  if (hit || clipped) {
+    xi_achieved_.noalias() = chain_data_.J_WT * dq_ref_;
+    xi_.head<3>() *= ShareAlong(xi_achieved_.head<3>(), xi_.head<3>());
+    xi_.tail<3>() *= ShareAlong(xi_achieved_.tail<3>(), xi_.tail<3>());
+  }
 }
 
 void HeadFollowController::Stop(double now_s, const Eigen::VectorXd& q, const Eigen::VectorXd& dq) {

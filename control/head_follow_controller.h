@@ -210,6 +210,7 @@ class HeadFollowController {
   Eigen::Matrix<double, 6, 1> u_ = Eigen::Matrix<double, 6, 1>::Zero();   // P frame
   Eigen::Matrix<double, 6, 1> xi_ = Eigen::Matrix<double, 6, 1>::Zero();  // base frame
   Eigen::Matrix<double, 6, 1> xi_measured_ = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 1> xi_achieved_ = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::VectorXd q_ref_, dq_ref_, dq_ref_last_, dq_stop_from_, b_, dq_guard_;
   Eigen::VectorXd guard_lower_, guard_upper_;  // the guard's joint-velocity bounds
   long joint_limit_hits_ = 0;

@@ -397,6 +397,36 @@ TEST_F(ControllerLoopTest, TheReferenceBrakesBeforeAJointLimit) {
   EXPECT_EQ(controller_->joint_limit_hits(), 0) << "clamped at the limit instead of braking";
 }
 
+// A braked joint must not steer the platform: when the reference brakes
+// before a limit, the arm does less of the command, and what the velocity
+// integrator keeps is that share of it, never a velocity in another
+// direction (taken whole, J·q̇_ref with one joint braked becomes such a
+// velocity, and the integrator holds it after the joint is free again).
+TEST_F(ControllerLoopTest, ABrakedJointDoesNotSteerTheCommand) {
+  const Eigen::VectorXd start = q_;
+  arm_.q_max_rad[1] = start[1] + 0.01;
+  arm_.q_min_rad[1] = start[1] - 0.01;
+  Rebuild();
+  controller_->Start(q_);
+  double t = 0.0;
+  for (int k = 0; k < 20; ++k, t += 0.004) Tick(t);
+  ASSERT_EQ(controller_->mode(), HeadFollowController::Mode::kTracking);
+  // A 10 mm step along x that takes joint 2 to its limit in ~40 ticks.
+  const Eigen::Vector3d along = Eigen::Vector3d::UnitX();
+  X_BH_.translation() += 0.01 * along;
+  double across_max = 0.0, along_max = 0.0;
+  for (int k = 0; k < 1500 && controller_->mode() == HeadFollowController::Mode::kTracking;
+       ++k, t += 0.004) {
+    Tick(t);
+    const Eigen::Vector3d v = controller_->xi().head<3>();
+    along_max = std::max(along_max, std::abs(v.dot(along)));
+    if (arm_.q_max_rad[1] - q_[1] > 1e-3) continue;  // not yet braked
+    across_max = std::max(across_max, (v - v.dot(along) * along).norm());
+  }
+  ASSERT_GT(along_max, 0.02);
+  EXPECT_LT(across_max, 0.3 * along_max);  // 0.18 here; 1.1 taking J·q̇_ref whole
+}
+
 // The discrete envelope: from BrakingSpeed(room) the reference, slowing by
 // a·h per tick and never above BrakingSpeed of what is left, stops inside
 // the room; and it is the continuous √(2·a·room) less about a·h.
