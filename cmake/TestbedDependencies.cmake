@@ -10,6 +10,8 @@ find_package(PNG REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(urdfdom REQUIRED)   # URDF in (models/description/urdf_reader.h)
+find_package(tinyxml2 REQUIRED)  # the URDF's element lines, for messages
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 # OMPL 1.5 exports variables only: wrap them in a target so the rest of the
@@ -18,6 +20,13 @@ if(NOT TARGET testbed::ompl)
   add_library(testbed::ompl INTERFACE IMPORTED)
   target_include_directories(testbed::ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
   target_link_libraries(testbed::ompl INTERFACE ${OMPL_LIBRARIES})
+endif()
+
+# urdfdom 3.0 exports variables only (its targets are not imported).
+if(NOT TARGET testbed::urdfdom)
+  add_library(testbed::urdfdom INTERFACE IMPORTED)
+  target_include_directories(testbed::urdfdom SYSTEM INTERFACE ${urdfdom_INCLUDE_DIRS})
+  target_link_libraries(testbed::urdfdom INTERFACE ${urdfdom_LIBRARIES})
 endif()
 
 # yaml-cpp's Debian target name changed across releases.

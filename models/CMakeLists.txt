@@ -20,11 +20,12 @@ add_library(testbed_robot_description
   description/robot_file.cc
   description/robot_file_writer.cc
   description/urdf_writer.cc
+  description/urdf_reader.cc
   description/mjcf_writer.cc
   description/robot_catalog.cc)
 target_include_directories(testbed_robot_description PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_robot_description PUBLIC testbed_models Eigen3::Eigen
-  PRIVATE ${TESTBED_YAML_TARGET})
+  PRIVATE ${TESTBED_YAML_TARGET} testbed::urdfdom tinyxml2::tinyxml2)
 testbed_target_defaults(testbed_robot_description)
 if(TESTBED_BUILD_FUZZERS)
   # Robot description files are read by the scenario loader the fuzzer explores.

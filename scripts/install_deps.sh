@@ -13,6 +13,7 @@ packages=(
   libfcl-dev libceres-dev
   libosmesa6-dev libpng-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  liburdfdom-dev libtinyxml2-dev        # URDF in (urdfdom) and its element lines (tinyxml2)
   libgtest-dev libgmock-dev libbenchmark-dev
   slurm-wlm munge                       # the Slurm integration test (tests/slurm/) runs a real one
   libjs-chart.js                        # the report page's plots (copied beside each index.html)

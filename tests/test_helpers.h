@@ -5,6 +5,7 @@
 #include <string>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 namespace testbed::testing {
@@ -24,5 +25,17 @@ inline constexpr double kCentralDifferenceTol = 1e-8;
 /// difference with its position.
 ::testing::AssertionResult MatricesNear(const Eigen::MatrixXd& expected,
                                         const Eigen::MatrixXd& actual, double tolerance);
+
+/// A URDF <origin>: translation xyz, rotation R = Rz(yaw)·Ry(pitch)·Rx(roll)
+/// for rpy = (roll, pitch, yaw), about fixed axes.
+inline Eigen::Isometry3d UrdfPose(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = xyz;
+  X.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  return X;
+}
 
 }  // namespace testbed::testing

@@ -1,8 +1,12 @@
 #include "models/description/robot_file.h"
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
+#include <optional>
 
+#include "models/description/text_file.h"
+#include "models/description/urdf_reader.h"
 #include "models/description/yaml_fields.h"
 #include "models/kinematics/elementary_transforms.h"
 
@@ -152,22 +156,70 @@ KinematicChain ReadKinematics(const Field& value) {
                                         X_NT);
 }
 
-void ReadLimits(const Field& value, RobotDescription* r) {
+// A per-joint angle vector as Angles, or, absent, the URDF's (which must
+// then give every joint one: `what` names the URDF's attribute).
+Eigen::VectorXd AnglesOr(Fields& f, const std::string& key, const std::string& per, int n,
+                         const Eigen::VectorXd* urdf, const std::string& what,
+                         bool positive = false) {
+  std::string suffix;
+  if (urdf == nullptr || f.Optional(key + "_deg" + per) || f.Optional(key + "_rad" + per)) {
+    return Angles(f, key, per, n, positive);
+  }
+  for (int i = 0; i < n; ++i) {
+    if (std::isnan((*urdf)[i])) {
+      f.self().Fail("the URDF gives joint " + std::to_string(i + 1) + " no " + what + ": give " +
+                    key + "_deg" + per + " or " + key + "_rad" + per);
+    }
+  }
+  return *urdf;
+}
+
+// limits: every key required, or with a URDF every key but the
+// accelerations (URDF has none) optional, taken from its <limit>s.
+void ReadLimits(const Field& value, const UrdfChain* urdf, RobotDescription* r) {
   const int n = r->num_joints();
   Fields f(value);
-  r->q_min_rad = Angles(f, "q_min", "", n);
-  r->q_max_rad = Angles(f, "q_max", "", n);
-  r->dq_max_rad_s = Angles(f, "dq_max", "_s", n, true);
+  r->q_min_rad = AnglesOr(f, "q_min", "", n, urdf ? &urdf->q_min_rad : nullptr, "lower limit");
+  r->q_max_rad = AnglesOr(f, "q_max", "", n, urdf ? &urdf->q_max_rad : nullptr, "upper limit");
+  r->dq_max_rad_s =
+      AnglesOr(f, "dq_max", "_s", n, urdf ? &urdf->dq_max_rad_s : nullptr, "velocity limit", true);
   r->ddq_max_rad_s2 = Angles(f, "ddq_max", "_s2", n, true);
-  const Field tau = f.Required("tau_max_Nm");
-  r->tau_max_Nm = tau.Vector(n);
-  RequirePositive(tau, r->tau_max_Nm);
+  const std::optional<Field> tau =
+      urdf ? f.Optional("tau_max_Nm") : std::optional<Field>(f.Required("tau_max_Nm"));
+  if (tau) {
+    r->tau_max_Nm = tau->Vector(n);
+    RequirePositive(*tau, r->tau_max_Nm);
+  } else {
+    for (int i = 0; i < n; ++i) {
+      if (std::isnan(urdf->tau_max_Nm[i])) {
+        value.Fail("the URDF gives joint " + std::to_string(i + 1) +
+                   " no effort limit: give tau_max_Nm");
+      }
+    }
+    r->tau_max_Nm = urdf->tau_max_Nm;
+  }
   f.Finish();
   for (int i = 0; i < n; ++i) {
     if (!(r->q_min_rad[i] < r->q_max_rad[i])) {
       value.Fail("joint " + std::to_string(i + 1) + ": q_min must be below q_max");
     }
   }
+}
+
+// urdf: {file, base_link, tip_link}: the chain, limits and masses from a
+// URDF (models/description/urdf_reader.h); the file is relative to the
+// description's folder.
+UrdfChain ReadUrdf(const Field& value) {
+  Fields f(value);
+  const Field file = f.Required("file");
+  UrdfChainOptions options;
+  if (auto base = f.Optional("base_link")) options.base_link = base->String();
+  if (auto tip = f.Optional("tip_link")) options.tip_link = tip->String();
+  f.Finish();
+  std::filesystem::path urdf = file.String();
+  if (urdf.is_relative()) urdf = std::filesystem::path(value.file()).parent_path() / urdf;
+  if (!IsRegularFile(urdf.string())) file.Fail("no such file: " + urdf.string());
+  return ReadUrdfChain(urdf.string(), options);
 }
 
 void ReadServo(const Field& value, RobotDescription* r) {
@@ -181,22 +233,46 @@ void ReadServo(const Field& value, RobotDescription* r) {
   f.Finish();
 }
 
-void ReadMjcfNames(const Field& value, RobotDescription* r) {
+// The names an MJCF written from a URDF-based description gets unless its
+// mjcf: block names them: the URDF's links and joints, `<joint>_motor`,
+// `<robot>_flange`; masses from the URDF's inertials when every link has one.
+void UrdfMjcfDefaults(const UrdfChain& urdf, RobotDescription* r) {
+  r->base_body = urdf.base_link;
+  r->flange_site = r->name + "_flange";
+  r->link_bodies = urdf.link_names;
+  r->joint_names = urdf.joint_names;
+  r->actuator_names.clear();
+  for (const std::string& j : urdf.joint_names) r->actuator_names.push_back(j + "_motor");
+  if (urdf.link_masses_kg.allFinite()) r->link_masses_kg = urdf.link_masses_kg;
+}
+
+// mjcf: the names, all required, or with a URDF all optional (defaults
+// above; reflector sites then default to `<robot>_reflector<k>`).
+void ReadMjcfNames(const Field& value, bool from_urdf, RobotDescription* r) {
   const int n = r->num_joints();
   Fields f(value);
-  for (const Field& file : f.Required("model_files").Sequence()) {
-    r->model_files.push_back(file.String());
+  const auto key = [&](const std::string& k) {
+    return from_urdf ? f.Optional(k) : std::optional<Field>(f.Required(k));
+  };
+  // The bundled MJCF files tests/models checks: none for a robot of one's own.
+  if (auto files = f.Optional("model_files")) {
+    for (const Field& file : files->Sequence()) r->model_files.push_back(file.String());
   }
-  r->base_body = f.Required("base_body").String();
-  r->flange_site = f.Required("flange_site").String();
-  r->link_bodies = f.Required("link_bodies").Strings(n);
-  r->joint_names = f.Required("joints").Strings(n);
-  r->actuator_names = f.Required("actuators").Strings(n);
+  if (auto v = key("base_body")) r->base_body = v->String();
+  if (auto v = key("flange_site")) r->flange_site = v->String();
+  if (auto v = key("link_bodies")) r->link_bodies = v->Strings(n);
+  if (auto v = key("joints")) r->joint_names = v->Strings(n);
+  if (auto v = key("actuators")) r->actuator_names = v->Strings(n);
   if (auto sites = f.Optional("reflector_sites")) {
     for (const Field& s : sites->Sequence()) r->reflector_sites.push_back(s.String());
   }
   // What `testbed mjcf` needs beyond the names (models/description/mjcf_writer.h).
   if (auto positions = f.Optional("reflector_positions_m")) {
+    if (from_urdf && r->reflector_sites.empty()) {
+      for (size_t k = 0; k < positions->Sequence().size(); ++k) {
+        r->reflector_sites.push_back(r->name + "_reflector" + std::to_string(k + 1));
+      }
+    }
     const int sites = static_cast<int>(r->reflector_sites.size());
     for (const Field& p : positions->Sequence(sites)) {
       const Eigen::VectorXd v = p.Vector(3);
@@ -223,21 +299,40 @@ RobotDescription LoadRobotDescription(const std::string& path) {
   RobotDescription r;
   r.source_file = path;
   r.name = top.Required("name").String();
-  r.chain = ReadKinematics(top.Required("kinematics"));
+  // The chain from a joint table or from a URDF, one of the two.
+  std::optional<UrdfChain> urdf;
+  const std::optional<Field> kinematics = top.Optional("kinematics");
+  if (const std::optional<Field> from = top.Optional("urdf")) {
+    if (kinematics) kinematics->Fail("give either kinematics or urdf, not both");
+    urdf = ReadUrdf(*from);
+    r.chain = urdf->chain;
+  } else if (kinematics) {
+    r.chain = ReadKinematics(*kinematics);
+  } else {
+    top.self().Fail("missing required key kinematics (or urdf)");
+  }
   const int n = r.num_joints();
-  ReadLimits(top.Required("limits"), &r);
+  ReadLimits(top.Required("limits"), urdf ? &*urdf : nullptr, &r);
 
   std::string suffix;
-  const Field home = top.OneOf("home", "_deg", "_rad", &suffix);
-  r.q_home_rad = home.Vector(n) * Scale(suffix);
-  for (int i = 0; i < n; ++i) {
-    if (r.q_home_rad[i] < r.q_min_rad[i] || r.q_home_rad[i] > r.q_max_rad[i]) {
-      home.Fail("joint " + std::to_string(i + 1) + " is outside the limits");
+  if (urdf && !top.Optional("home_deg") && !top.Optional("home_rad")) {
+    // No home: the zero pose, each joint moved inside its range if need be.
+    r.q_home_rad = Eigen::VectorXd::Zero(n).cwiseMax(r.q_min_rad).cwiseMin(r.q_max_rad);
+  } else {
+    const Field home = top.OneOf("home", "_deg", "_rad", &suffix);
+    r.q_home_rad = home.Vector(n) * Scale(suffix);
+    for (int i = 0; i < n; ++i) {
+      if (r.q_home_rad[i] < r.q_min_rad[i] || r.q_home_rad[i] > r.q_max_rad[i]) {
+        home.Fail("joint " + std::to_string(i + 1) + " is outside the limits");
+      }
     }
   }
 
   ReadServo(top.Required("servo"), &r);
-  ReadMjcfNames(top.Required("mjcf"), &r);
+  if (urdf) UrdfMjcfDefaults(*urdf, &r);
+  if (const std::optional<Field> mjcf = urdf ? top.Optional("mjcf") : top.Required("mjcf")) {
+    ReadMjcfNames(*mjcf, urdf.has_value(), &r);
+  }
   if (auto conventions = top.Optional("controller_angles")) {
     Fields named(*conventions);
     for (const std::string& key : conventions->Keys()) {

@@ -108,7 +108,7 @@ std::string FormatRobotDescription(const RobotDescription& r,
   out += "  kp_Nm_per_rad: " + List(r.kp_Nm_per_rad) + "\n";
   out += "  kd_Nms_per_rad: " + List(r.kd_Nms_per_rad) + "\n\n";
   out += "mjcf:\n";
-  out += "  model_files: " + Names(r.model_files) + "\n";
+  if (!r.model_files.empty()) out += "  model_files: " + Names(r.model_files) + "\n";
   out += "  base_body: " + r.base_body + "\n";
   out += "  flange_site: " + r.flange_site + "\n";
   out += "  link_bodies: " + Names(r.link_bodies) + "\n";

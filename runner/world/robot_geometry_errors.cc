@@ -52,6 +52,47 @@ std::vector<Eigen::Vector3d> ReflectorsInFlange(const sim::World& world,
   return out;
 }
 
+// A table chain with the config's table entries and joint offsets.
+models::KinematicChain TableWithErrors(const models::KinematicChain& nominal,
+                                       const GeometryErrorsConfig& config,
+                                       const Eigen::Isometry3d& X_WB) {
+  std::vector<models::JointGeometry> joints = nominal.joints();
+  for (const auto& [key, value] : config.table) {
+    const size_t digit = key.find_first_of("0123456789");
+    const std::string field = key.substr(0, digit);
+    models::JointGeometry& j = joints[static_cast<size_t>(std::stoi(key.substr(digit)) - 1)];
+    if (field == "a")
+      j.a_m += value;
+    else if (field == "d")
+      j.d_m += value;
+    else if (field == "alpha")
+      j.alpha_rad += value;
+    else if (field == "theta")
+      j.theta_offset_rad += value;
+    else if (field == "beta")
+      j.beta_rad += value;
+  }
+  for (int i = 0; i < config.joint_offsets_rad.size(); ++i) {
+    joints[static_cast<size_t>(i)].theta_offset_rad += config.joint_offsets_rad[i];
+  }
+  return models::KinematicChain(joints, X_WB, nominal.X_NT());
+}
+
+// A chain given as transforms (a URDF's, a calibrated export's) with joint
+// offsets: it has no table to put errors on.
+models::KinematicChain WithOffsets(const models::KinematicChain& nominal,
+                                   const Eigen::VectorXd& offsets_rad,
+                                   const Eigen::Isometry3d& X_WB) {
+  std::vector<Eigen::Isometry3d> before, after;
+  std::vector<double> theta;
+  for (int i = 0; i < nominal.num_joints(); ++i) {
+    before.push_back(nominal.before_joint(i));
+    after.push_back(nominal.after_joint(i));
+    theta.push_back(nominal.theta_offset(i) + (i < offsets_rad.size() ? offsets_rad[i] : 0.0));
+  }
+  return models::KinematicChain::FromTransforms(before, after, theta, X_WB, nominal.X_NT());
+}
+
 class GeometryErrors : public WorldFeature {
  public:
   explicit GeometryErrors(GeometryErrorsConfig config) : config_(std::move(config)) {}
@@ -60,29 +101,14 @@ class GeometryErrors : public WorldFeature {
     sim::World& world = context.world();
     const sim::RobotBinding& robot = world.Robot(config_.robot);
     const models::RobotDescription& d = *robot.description;
-    // 1. The nominal table with its explicit errors.
-    std::vector<models::JointGeometry> joints = d.chain.joints();
-    for (const auto& [key, value] : config_.table) {
-      const size_t digit = key.find_first_of("0123456789");
-      const std::string field = key.substr(0, digit);
-      models::JointGeometry& j = joints[static_cast<size_t>(std::stoi(key.substr(digit)) - 1)];
-      if (field == "a")
-        j.a_m += value;
-      else if (field == "d")
-        j.d_m += value;
-      else if (field == "alpha")
-        j.alpha_rad += value;
-      else if (field == "theta")
-        j.theta_offset_rad += value;
-      else if (field == "beta")
-        j.beta_rad += value;
-    }
-    for (int i = 0; i < config_.joint_offsets_rad.size(); ++i) {
-      joints[static_cast<size_t>(i)].theta_offset_rad += config_.joint_offsets_rad[i];
-    }
-    models::KinematicChain chain(
-        joints, models::PoseFromXyzRpy(config_.base_position_m, config_.base_rpy_rad),
-        d.chain.X_NT());
+    // 1. The nominal chain with its explicit errors: table entries (a table
+    //    chain only, Parse checks), joint offsets and the base offset, which
+    //    moves the chain's own base on its mounting body.
+    const Eigen::Isometry3d X_WB =
+        models::PoseFromXyzRpy(config_.base_position_m, config_.base_rpy_rad) * d.chain.X_WB();
+    const models::KinematicChain chain =
+        d.chain.joints().empty() ? WithOffsets(d.chain, config_.joint_offsets_rad, X_WB)
+                                 : TableWithErrors(d.chain, config_, X_WB);
     sim::ActualGeometry actual{chain, {}};
     const std::vector<Eigen::Vector3d> reflectors = ReflectorsInFlange(world, robot);
     std::vector<Eigen::Vector3d> offsets(reflectors.size(), Eigen::Vector3d::Zero());
@@ -146,6 +172,11 @@ std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario& scenario) {
   const models::RobotDescription& d = scenario.ModelRobot(c.robot);
   const int n = d.num_joints();
   if (auto table = r.Optional("table")) {
+    if (d.chain.joints().empty()) {
+      table->Fail("table entries need a robot described by a joint table (dh, mdh, hayati); the " +
+                  c.robot + "'s chain is given as transforms (a URDF's or a calibrated export's): " +
+                  "use joint_offsets_rad, base or random");
+    }
     MapReader t(*table);
     for (const auto& entry : table->node()) {
       const std::string key = entry.first.Scalar();

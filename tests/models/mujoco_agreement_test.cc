@@ -34,6 +34,7 @@ namespace {
 using models::RobotDescription;
 using testbed::testing::kKinematicsAgreementTol;
 using testbed::testing::MatricesNear;
+using testbed::testing::UrdfPose;
 
 constexpr int kRandomConfigurations = 1000;
 constexpr std::uint64_t kSeed = 0x5eed2024u;
@@ -448,17 +449,7 @@ TEST_F(BasePoseTest, StandaloneBasesSitAtTheWorldOrigin) {
   }
 }
 
-// ABB's description mounts the arms with URDF fixed-axis rpy,
-// R = Rz(yaw)·Ry(pitch)·Rx(roll).
-Eigen::Isometry3d UrdfPose(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = xyz;
-  X.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  return X;
-}
+// ABB's description mounts the arms with URDF fixed-axis rpy (UrdfPose).
 
 TEST_F(BasePoseTest, YumiArmBasesFollowAbbsMounting) {
   for (const char* file : {"yumi.xml", "scene.xml"}) {
