@@ -92,19 +92,29 @@ void BM_IdentificationJacobian(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());  // Jacobian evaluations (9 × 37) per second
 }
 
+// The identification Jacobians of `count` random poses, divided by `scale`
+// (4 µm: whitened as the step whitens them; 1: the test poses' position
+// Jacobians), drawn from `rng` after whatever it drew before.
+std::vector<Eigen::MatrixXd> PoseJacobians(const calib::GeometricModel& model, int count,
+                                           double scale, std::mt19937_64* rng) {
+  std::vector<Eigen::MatrixXd> out;
+  Eigen::VectorXd p;
+  Eigen::MatrixXd J;
+  for (int i = 0; i < count; ++i) {
+    model.PointsAndJacobian(RandomQ(*rng), Eigen::VectorXd::Zero(model.num_parameters()), &p, &J);
+    out.push_back(J / scale);
+  }
+  return out;
+}
+
 // Args: candidates, poses, 0 = rank-update exchange (the project) or 1 =
 // the refactorising exchange (the former implementation, the anchor); the
 // label says whether both chose the same poses.
 void BM_DOptimalExchange(benchmark::State& state) {
   const calib::GeometricModel model = Model();
   std::mt19937_64 rng(4);
-  std::vector<Eigen::MatrixXd> candidates;
-  Eigen::VectorXd p;
-  Eigen::MatrixXd J;
-  for (int i = 0; i < state.range(0); ++i) {
-    model.PointsAndJacobian(RandomQ(rng), Eigen::VectorXd::Zero(model.num_parameters()), &p, &J);
-    candidates.push_back(J / 4e-6);
-  }
+  const std::vector<Eigen::MatrixXd> candidates =
+      PoseJacobians(model, static_cast<int>(state.range(0)), 4e-6, &rng);
   calib::PoseSelectionOptions options;
   options.num_poses = static_cast<int>(state.range(1));
   const bool reference = state.range(2) != 0;
@@ -119,9 +129,41 @@ void BM_DOptimalExchange(benchmark::State& state) {
                  " sweeps, " + std::to_string(s.exchanges) + " exchanges");
 }
 
+// Args: candidates, poses, 0 = rank-update exchange (the project) or 1 =
+// the refactorising exchange (the former implementation, the anchor); 100
+// test poses (unwhitened position Jacobians) as calibrate_geometry draws.
+void BM_TestPoseExchange(benchmark::State& state) {
+  const calib::GeometricModel model = Model();
+  std::mt19937_64 rng(4);
+  const std::vector<Eigen::MatrixXd> candidates =
+      PoseJacobians(model, static_cast<int>(state.range(0)), 4e-6, &rng);
+  const std::vector<Eigen::MatrixXd> test = PoseJacobians(model, 100, 1.0, &rng);
+  calib::PoseSelectionOptions options;
+  options.num_poses = static_cast<int>(state.range(1));
+  const bool reference = state.range(2) != 0;
+  calib::PoseSelection s;
+  for (auto _ : state) {
+    s = reference ? calib::SelectTestPoseOptimalByRefactorisation(candidates, test, options)
+                  : calib::SelectTestPoseOptimal(candidates, test, options);
+    benchmark::DoNotOptimize(s.criterion);
+  }
+  state.SetLabel(std::string(reference ? "refactorisation (anchor)" : "rank updates") +
+                 ", mean test error " + std::to_string(s.criterion * 1e12) + " µm², " +
+                 std::to_string(s.sweeps) + " sweeps, " + std::to_string(s.exchanges) +
+                 " exchanges");
+}
+
 BENCHMARK(BM_IdentifyFullModel50Poses)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_IdentificationJacobian);
 BENCHMARK(BM_DOptimalExchange)
+    ->Args({1000, 50, 0})
+    ->Args({1000, 50, 1})
+    ->Args({4000, 200, 0})
+    ->Args({4000, 200, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->Iterations(1);
+BENCHMARK(BM_TestPoseExchange)
     ->Args({1000, 50, 0})
     ->Args({1000, 50, 1})
     ->Args({4000, 200, 0})

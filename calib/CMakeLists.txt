@@ -7,6 +7,7 @@ add_library(testbed_calib
   identification.cc
   pose_selection.cc
   d_optimal_design.cc
+  test_pose_design.cc
   stacked_blocks.cc
   circle_point.cc
   eccentricity.cc

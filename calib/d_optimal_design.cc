@@ -11,9 +11,8 @@ namespace testbed::calib {
 namespace {
 
 // Small symmetric blocks (k ≤ kMaxRows) live on the stack in the inner loop.
-constexpr int kMaxRows = DOptimalDesign::kMaxRowsPerCandidate;
-using Small =
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxRows, kMaxRows>;
+constexpr int kMaxRows = kMaxCandidateRows;
+using Small = SmallBlock;
 constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
 
 // log det of the symmetric positive definite k × k matrix S (column-major,
@@ -73,34 +72,13 @@ double GainWith(const double* block, Eigen::Index k, const double* y = nullptr, 
   return LogDetSpd(S, k);
 }
 
-// L with L·Lᵀ = D⁻¹ for a symmetric positive definite D; false if it is not.
-bool InverseFactor(const Small& D, Small* L) {
-  const Eigen::LLT<Small> llt(D);
-  if (llt.info() != Eigen::Success) return false;
-  const Small K = llt.solve(Small::Identity(D.rows(), D.cols()));
-  *L = Eigen::LLT<Small>(K).matrixL();
-  return true;
-}
-
 }  // namespace
 
 DOptimalDesign::DOptimalDesign(const std::vector<Eigen::MatrixXd>& candidates,
                                const Eigen::MatrixXd& M)
     : M_(M) {
-  if (candidates.empty()) throw std::invalid_argument("DOptimalDesign: no candidates");
-  const Eigen::Index p = candidates.front().cols();
-  std::vector<Eigen::Index> offsets = {0};
-  for (const Eigen::MatrixXd& Jc : candidates) {
-    if (Jc.cols() != p) throw std::invalid_argument("DOptimalDesign: column counts differ");
-    if (Jc.rows() > kMaxRows) {
-      throw std::invalid_argument("DOptimalDesign: a candidate has " + std::to_string(Jc.rows()) +
-                                  " rows (at most " + std::to_string(kMaxRows) + ")");
-    }
-    offsets.push_back(offsets.back() + Jc.rows());
-  }
-  J_.resize(offsets.back(), p);
-  for (size_t c = 0; c < candidates.size(); ++c)
-    J_.middleRows(offsets[c], candidates[c].rows()) = candidates[c];
+  std::vector<Eigen::Index> offsets;
+  StackCandidates(candidates, "DOptimalDesign", &J_, &offsets);
   J_panels_ = TallMatrix(J_);
   A_ = CandidateBlocks(std::move(offsets));
   Refresh();
@@ -198,7 +176,7 @@ void DOptimalDesign::Swap(int out, int in) {
     throw std::invalid_argument("DOptimalDesign::Swap: the design needs pose " +
                                 std::to_string(out));
   }
-  const Eigen::Index ko = Rows(out), ki = Rows(in), p = M_.cols();
+  const Eigen::Index ko = Rows(out), ki = Rows(in);
   // Out, with the removal's products: M₋⁻¹ = M⁻¹ + (BL)(BL)ᵀ, so
   // A_c(M₋) = A_c + Y_c·Y_cᵀ. In (Sherman–Morrison–Woodbury):
   // M'⁻¹ = M₋⁻¹ − M₋⁻¹U·(I + A_in(M₋))⁻¹·UᵀM₋⁻¹, so
@@ -217,14 +195,8 @@ void DOptimalDesign::Swap(int out, int in) {
   UpdateBlockGrams(removal_Y_, swap_Y_, &A_);
   UpdateBaseGains();
   removal_out_ = -1;
-  // M as a refactorising exchange forms it (same operations, same rounding).
-  const auto J_o = J_.middleRows(Offset(out), ko);
-  const auto J_in = J_.middleRows(Offset(in), ki);
-  const Eigen::MatrixXd M_minus = M_ - J_o.transpose() * J_o;
-  M_ = M_minus + J_in.transpose() * J_in;
-  const Eigen::LLT<Eigen::MatrixXd> llt(M_);
-  valid_ = llt.info() == Eigen::Success;
-  if (valid_) M_inv_ = llt.solve(Eigen::MatrixXd::Identity(p, p));
+  valid_ = ExchangeInformation(J_.middleRows(Offset(out), ko), J_.middleRows(Offset(in), ki), &M_,
+                               &M_inv_);
 }
 
 double DOptimalDesign::LogDet() const {

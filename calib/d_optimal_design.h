@@ -27,7 +27,7 @@ namespace testbed::calib {
 class DOptimalDesign {
  public:
   /// Rows a candidate may have (its blocks are kept on the stack).
-  static constexpr int kMaxRowsPerCandidate = 24;
+  static constexpr int kMaxRowsPerCandidate = kMaxCandidateRows;
 
   /// `candidates`: whitened Jacobians, same column count; `M`: the current
   /// design's information (positive definite, else IsValid() is false).
@@ -35,6 +35,7 @@ class DOptimalDesign {
 
   /// False if M is not positive definite (no exchange is possible).
   bool IsValid() const { return valid_; }
+  int num_candidates() const { return A_.size(); }
   const Eigen::MatrixXd& information() const { return M_; }
 
   /// For removing selected candidate `out`: whether M stays positive

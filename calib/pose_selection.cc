@@ -10,6 +10,7 @@
 #include <Eigen/LU>
 
 #include "calib/d_optimal_design.h"
+#include "calib/test_pose_design.h"
 
 namespace testbed::calib {
 namespace {
@@ -132,54 +133,84 @@ PoseSelection Exchange(const std::vector<Eigen::MatrixXd>& J, const Eigen::Matri
   return result;
 }
 
-// D-optimal exchange with the low-rank updates of DOptimalDesign: the same
-// decisions as Exchange(…, d_optimal = true), O(k²·p) per trial swap. It
-// stops once every pose has been tried against the design as it now is
-// (all but the last one taken in, which was just the best for its slot),
-// where Exchange goes on to a whole sweep that changes nothing.
-PoseSelection RankUpdateExchange(const std::vector<Eigen::MatrixXd>& J,
-                                 const PoseSelectionOptions& options) {
-  const int n = static_cast<int>(J.size());
-  PoseSelection result = SelectRandom(n, options);  // the start; throws if n < poses
-  std::vector<int>& set = result.selected;
+// The sweeps of an exchange whose design is kept by low-rank updates
+// (DOptimalDesign, TestPoseDesign): the same decisions as Exchange, but it
+// stops once every pose has been tried against the design as it now is (all
+// but the last one taken in, which was just the best for its slot), where
+// Exchange goes on to a whole sweep that changes nothing. `best_for(out, in,
+// &best)` finds the replacement of selected pose `out` (itself if none is
+// better by more than rounding), false if the pose is essential.
+template <typename Design, typename BestFor>
+void SweepWithRankUpdates(const PoseSelectionOptions& options, Design* design, BestFor best_for,
+                          PoseSelection* result) {
+  std::vector<int>& set = result->selected;
+  const int n = design->num_candidates();
   std::vector<char> in = Membership(n, set);
-  DOptimalDesign design(J, StartInformation(J, Eigen::MatrixXd(), true, set));
-  Eigen::VectorXd gains;
   const size_t stable_after = std::max<size_t>(set.size() - 1, 1);
   size_t unchanged = 0;  // removals tried in a row without an exchange
-  for (int sweep = 0; sweep < options.max_sweeps && design.IsValid() && unchanged < stable_after;
+  for (int sweep = 0; sweep < options.max_sweeps && design->IsValid() && unchanged < stable_after;
        ++sweep) {
-    if (sweep > 0) design.Refresh();  // no drift across sweeps
+    if (sweep > 0) design->Refresh();  // no drift across sweeps
     bool changed = false;
     for (size_t s = 0; s < set.size() && unchanged < stable_after; ++s) {
       const int out = set[s];
-      // As in Exchange: an exchange must improve by more than rounding.
-      constexpr double kRelativeThreshold = 1e-9;
       ++unchanged;
-      if (!design.RemovalGains(out, &gains, kRelativeThreshold)) continue;  // essential pose
       int best = out;
-      double best_gain = gains[out];
-      const double threshold = kRelativeThreshold * std::abs(best_gain);
-      for (int c = 0; c < n; ++c) {
-        if (in[static_cast<size_t>(c)]) continue;
-        if (gains[c] > best_gain + threshold) {
-          best_gain = gains[c];
-          best = c;
-        }
-      }
+      if (!best_for(out, in, &best)) continue;  // essential pose
       if (best != out) {
         in[static_cast<size_t>(out)] = 0;
         in[static_cast<size_t>(best)] = 1;
         set[s] = best;
-        design.Swap(out, best);
-        ++result.exchanges;
+        design->Swap(out, best);
+        ++result->exchanges;
         unchanged = 0;
         changed = true;
       }
     }
-    if (changed) ++result.sweeps;  // counted as Exchange counts them
+    if (changed) ++result->sweeps;  // counted as Exchange counts them
   }
+}
+
+// As in Exchange: an exchange must improve by more than rounding.
+constexpr double kRelativeThreshold = 1e-9;
+
+// D-optimal exchange with the low-rank updates of DOptimalDesign, O(k²·p)
+// per trial swap.
+PoseSelection RankUpdateExchange(const std::vector<Eigen::MatrixXd>& J,
+                                 const PoseSelectionOptions& options) {
+  PoseSelection result = SelectRandom(static_cast<int>(J.size()), options);  // throws if too few
+  DOptimalDesign design(J, StartInformation(J, Eigen::MatrixXd(), true, result.selected));
+  Eigen::VectorXd gains;
+  const auto best_for = [&](int out, const std::vector<char>& in, int* best) {
+    if (!design.RemovalGains(out, &gains, kRelativeThreshold)) return false;
+    double best_gain = gains[out];
+    const double threshold = kRelativeThreshold * std::abs(best_gain);
+    for (int c = 0; c < gains.size(); ++c) {
+      if (in[static_cast<size_t>(c)]) continue;
+      if (gains[c] > best_gain + threshold) {
+        best_gain = gains[c];
+        *best = c;
+      }
+    }
+    return true;
+  };
+  SweepWithRankUpdates(options, &design, best_for, &result);
   Finish(J, Eigen::MatrixXd(), true, &result);
+  return result;
+}
+
+// The test-pose exchange with the low-rank updates of TestPoseDesign.
+PoseSelection RankUpdateTestPoseExchange(const std::vector<Eigen::MatrixXd>& J,
+                                         const Eigen::MatrixXd& W,
+                                         const PoseSelectionOptions& options) {
+  PoseSelection result = SelectRandom(static_cast<int>(J.size()), options);  // throws if too few
+  TestPoseDesign design(J, W, StartInformation(J, W, false, result.selected));
+  const auto best_for = [&](int out, const std::vector<char>& in, int* best) {
+    double best_gain = 0.0;
+    return design.BestReplacement(out, in, kRelativeThreshold, best, &best_gain);
+  };
+  SweepWithRankUpdates(options, &design, best_for, &result);
+  Finish(J, W, false, &result);
   return result;
 }
 
@@ -221,9 +252,9 @@ PoseSelection SelectDOptimalByRefactorisation(
   return Exchange(candidate_jacobians, Eigen::MatrixXd(), true, options);
 }
 
-PoseSelection SelectTestPoseOptimal(const std::vector<Eigen::MatrixXd>& candidate_jacobians,
-                                    const std::vector<Eigen::MatrixXd>& test_jacobians,
-                                    const PoseSelectionOptions& options) {
+// W = Σ_t J_tᵀ J_t over the test poses, per test point.
+static Eigen::MatrixXd TestPoseWeight(const std::vector<Eigen::MatrixXd>& candidate_jacobians,
+                               const std::vector<Eigen::MatrixXd>& test_jacobians) {
   if (test_jacobians.empty())
     throw std::invalid_argument("the test-pose criterion needs test poses");
   const Eigen::Index P = candidate_jacobians.front().cols();
@@ -234,6 +265,24 @@ PoseSelection SelectTestPoseOptimal(const std::vector<Eigen::MatrixXd>& candidat
     rows += Jt.rows() / 3;
   }
   W /= static_cast<double>(rows);
+  return W;
+}
+
+PoseSelection SelectTestPoseOptimal(const std::vector<Eigen::MatrixXd>& candidate_jacobians,
+                                    const std::vector<Eigen::MatrixXd>& test_jacobians,
+                                    const PoseSelectionOptions& options) {
+  const Eigen::MatrixXd W = TestPoseWeight(candidate_jacobians, test_jacobians);
+  for (const Eigen::MatrixXd& Jc : candidate_jacobians) {
+    if (Jc.rows() > TestPoseDesign::kMaxRowsPerCandidate)
+      return Exchange(candidate_jacobians, W, false, options);
+  }
+  return RankUpdateTestPoseExchange(candidate_jacobians, W, options);
+}
+
+PoseSelection SelectTestPoseOptimalByRefactorisation(
+    const std::vector<Eigen::MatrixXd>& candidate_jacobians,
+    const std::vector<Eigen::MatrixXd>& test_jacobians, const PoseSelectionOptions& options) {
+  const Eigen::MatrixXd W = TestPoseWeight(candidate_jacobians, test_jacobians);
   return Exchange(candidate_jacobians, W, false, options);
 }
 

@@ -51,9 +51,18 @@ PoseSelection SelectDOptimalByRefactorisation(
 
 /// Test-pose criterion exchange: minimises tr(W M⁻¹) with W = Σ_t J_tᵀ J_t
 /// over the test poses' (unwhitened, position) Jacobians, divided by the
-/// number of test points.
+/// number of test points. Trial swaps by low-rank updates
+/// (calib/test_pose_design.h): O(k²·p) each, most candidates settled by a
+/// trace bound.
 PoseSelection SelectTestPoseOptimal(const std::vector<Eigen::MatrixXd>& candidate_jacobians,
                                     const std::vector<Eigen::MatrixXd>& test_jacobians,
                                     const PoseSelectionOptions& options);
+
+/// The same exchange with M⁻¹ refactorised for every removed pose and every
+/// trial swap evaluated from it (O(k·p²) each): the reference the
+/// rank-update version is checked and timed against.
+PoseSelection SelectTestPoseOptimalByRefactorisation(
+    const std::vector<Eigen::MatrixXd>& candidate_jacobians,
+    const std::vector<Eigen::MatrixXd>& test_jacobians, const PoseSelectionOptions& options);
 
 }  // namespace testbed::calib

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <string>
+
+#include <Eigen/Cholesky>
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define TESTBED_VECTOR_CLONES \
@@ -193,6 +196,44 @@ void TallMatrix::Multiply(const Eigen::MatrixXd& B, Eigen::MatrixXd* Y,
                  row_norms != nullptr ? row_norms->data() : nullptr);
 }
 
+void StackCandidates(const std::vector<Eigen::MatrixXd>& candidates, const char* who,
+                     Eigen::MatrixXd* J, std::vector<Eigen::Index>* row_offsets) {
+  if (candidates.empty()) throw std::invalid_argument(std::string(who) + ": no candidates");
+  const Eigen::Index p = candidates.front().cols();
+  row_offsets->assign(1, 0);
+  for (const Eigen::MatrixXd& Jc : candidates) {
+    if (Jc.cols() != p) throw std::invalid_argument(std::string(who) + ": column counts differ");
+    if (Jc.rows() > kMaxCandidateRows) {
+      throw std::invalid_argument(std::string(who) + ": a candidate has " +
+                                  std::to_string(Jc.rows()) + " rows (at most " +
+                                  std::to_string(kMaxCandidateRows) + ")");
+    }
+    row_offsets->push_back(row_offsets->back() + Jc.rows());
+  }
+  J->resize(row_offsets->back(), p);
+  for (size_t c = 0; c < candidates.size(); ++c)
+    J->middleRows((*row_offsets)[c], candidates[c].rows()) = candidates[c];
+}
+
+bool InverseFactor(const SmallBlock& D, SmallBlock* L) {
+  const Eigen::LLT<SmallBlock> llt(D);
+  if (llt.info() != Eigen::Success) return false;
+  const SmallBlock K = llt.solve(SmallBlock::Identity(D.rows(), D.cols()));
+  *L = Eigen::LLT<SmallBlock>(K).matrixL();
+  return true;
+}
+
+bool ExchangeInformation(const Eigen::Ref<const Eigen::MatrixXd>& J_o,
+                         const Eigen::Ref<const Eigen::MatrixXd>& J_in, Eigen::MatrixXd* M,
+                         Eigen::MatrixXd* M_inv) {
+  const Eigen::MatrixXd M_minus = *M - J_o.transpose() * J_o;
+  *M = M_minus + J_in.transpose() * J_in;
+  const Eigen::LLT<Eigen::MatrixXd> llt(*M);
+  if (llt.info() != Eigen::Success) return false;
+  *M_inv = llt.solve(Eigen::MatrixXd::Identity(M->rows(), M->cols()));
+  return true;
+}
+
 CandidateBlocks::CandidateBlocks(std::vector<Eigen::Index> row_offsets)
     : row_offset(std::move(row_offsets)) {
   block_offset.assign(1, 0);
@@ -200,11 +241,13 @@ CandidateBlocks::CandidateBlocks(std::vector<Eigen::Index> row_offsets)
   values.assign(static_cast<size_t>(block_offset.back()), 0.0);
 }
 
-void UpdateBlockGrams(const Eigen::MatrixXd& plus, const Eigen::MatrixXd& minus,
-                      CandidateBlocks* blocks) {
+void UpdateBlockGrams(const Eigen::Ref<const Eigen::MatrixXd>& plus,
+                      const Eigen::Ref<const Eigen::MatrixXd>& minus, CandidateBlocks* blocks) {
   const Eigen::Index n = blocks->row_offset.back();
   if (plus.rows() != n || minus.rows() != n)
     throw std::invalid_argument("UpdateBlockGrams: the products do not match the blocks");
+  if ((plus.cols() > 1 && plus.outerStride() != n) || (minus.cols() > 1 && minus.outerStride() != n))
+    throw std::invalid_argument("UpdateBlockGrams: columns not one block height apart");
   UpdateGrams(plus.data(), plus.cols(), minus.data(), minus.cols(), n, blocks->size(),
               blocks->row_offset.data(), blocks->block_offset.data(), blocks->values.data());
 }

@@ -57,8 +57,34 @@ struct CandidateBlocks {
 /// For every candidate c: block_c += P_c·P_cᵀ − N_c·N_cᵀ, P_c and N_c its
 /// rows of `plus` and `minus` (same row count as J, any column counts; each
 /// term rounded once and added, columns in order, P before N).
-void UpdateBlockGrams(const Eigen::MatrixXd& plus, const Eigen::MatrixXd& minus,
-                      CandidateBlocks* blocks);
+/// (Column blocks of a taller matrix pass without a copy: their columns
+/// must lie J's row count apart.)
+void UpdateBlockGrams(const Eigen::Ref<const Eigen::MatrixXd>& plus,
+                      const Eigen::Ref<const Eigen::MatrixXd>& minus, CandidateBlocks* blocks);
+
+/// Rows a candidate may have in the exchanges' designs: its small blocks
+/// live on the stack.
+inline constexpr int kMaxCandidateRows = 24;
+using SmallBlock = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
+                                 kMaxCandidateRows, kMaxCandidateRows>;
+
+/// The candidates' Jacobians one after another (*J) and where each starts
+/// (*row_offsets, size candidates + 1); throws std::invalid_argument naming
+/// `who` if there are none, their column counts differ or one has more than
+/// kMaxCandidateRows rows.
+void StackCandidates(const std::vector<Eigen::MatrixXd>& candidates, const char* who,
+                     Eigen::MatrixXd* J, std::vector<Eigen::Index>* row_offsets);
+
+/// L with L·Lᵀ = D⁻¹ for a symmetric positive definite D; false if it is not.
+bool InverseFactor(const SmallBlock& D, SmallBlock* L);
+
+/// An exchange of J_o for J_in in the information M, formed as a
+/// refactorising exchange forms it (same operations, same rounding), and
+/// M⁻¹ from a fresh factorisation; false (M⁻¹ untouched) if M is then not
+/// positive definite.
+bool ExchangeInformation(const Eigen::Ref<const Eigen::MatrixXd>& J_o,
+                         const Eigen::Ref<const Eigen::MatrixXd>& J_in, Eigen::MatrixXd* M,
+                         Eigen::MatrixXd* M_inv);
 
 /// block += Y_c·Y_cᵀ for one k × k block, Y_c the k rows from `y` of `cols`
 /// columns with leading dimension ld; the same sums as UpdateBlockGrams.

@@ -14,22 +14,11 @@
 #include <gtest/gtest.h>
 
 #include "calib/pose_selection.h"
+#include "tests/calib/random_candidates.h"
 #include "tests/test_helpers.h"
 
 namespace testbed::calib {
 namespace {
-
-// Candidates of 3, 6 or 9 rows (one to three reflectors), p columns.
-std::vector<Eigen::MatrixXd> RandomCandidates(int count, int p, std::mt19937_64& rng) {
-  std::normal_distribution<double> g(0.0, 1.0);
-  std::vector<Eigen::MatrixXd> out;
-  for (int c = 0; c < count; ++c) {
-    Eigen::MatrixXd J(3 * (1 + c % 3), p);
-    for (Eigen::Index i = 0; i < J.size(); ++i) J.data()[i] = g(rng);
-    out.push_back(J);
-  }
-  return out;
-}
 
 double LogDet(const Eigen::MatrixXd& M) {
   const Eigen::LLT<Eigen::MatrixXd> llt(M);
