@@ -2,6 +2,8 @@
 
 #include "models/description/robot_catalog.h"
 
+#include "models/description/text_file.h"
+#include "sim/model_cache.h"
 #include "sim/mujoco_pose.h"
 
 #include <algorithm>
@@ -51,6 +53,16 @@ MjModelPtr LoadWithObjects(const World::Options& options) {
   return MjModelPtr(m);
 }
 
+// The scene compiled once per process (sim/model_cache.h), known by its
+// file's path and bytes and the composed objects.
+MjModelPtr CompileOrCopy(const World::Options& options) {
+  std::string key = std::filesystem::absolute(options.mjcf_path).string(), bytes, why;
+  if (!models::ReadSmallTextFile(options.mjcf_path, &bytes, &why)) return LoadWithObjects(options);
+  key += '\n' + bytes;
+  for (const WorldObject& object : options.objects) key += '\n' + ObjectToMjcf(object);
+  return CompiledModelCopy(key, [&] { return LoadWithObjects(options); });
+}
+
 }  // namespace
 
 bool World::Options::IsValid(std::string* why) const {
@@ -73,7 +85,7 @@ bool World::Options::IsValid(std::string* why) const {
 World::World(const Options& options) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("World: " + why);
-  model_ = LoadWithObjects(options);
+  model_ = CompileOrCopy(options);
   model_->opt.timestep = options.timestep_s;
   if (options.integrator >= 0) model_->opt.integrator = options.integrator;
   data_.reset(mj_makeData(model_.get()));

@@ -14,6 +14,7 @@
 #include "runner/world/simulated_robot.h"
 #include "runner/scenario/scenario_error.h"
 #include "runner/run/partial_result.h"
+#include "sim/model_cache.h"
 #include "sim/mujoco_handles.h"
 #include "sim/world.h"
 
@@ -127,14 +128,28 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
   nlohmann::ordered_json timings;
   timings["scenario"] = study.base.name;
   if (!results.empty()) {
-    for (const auto& [step, seconds] : results.front().step_seconds)
+    // The first trial's steps, and how fast its world ran against the wall
+    // clock (simulated seconds per wall-clock second of its steps).
+    double steps_s = 0.0;
+    for (const auto& [step, seconds] : results.front().step_seconds) {
       timings["steps"][step + "_s"] = seconds;
+      steps_s += seconds;
+    }
+    timings["simulated_s"] = results.front().simulated_s;
+    timings["real_time_factor"] = steps_s > 0.0 ? results.front().simulated_s / steps_s : 0.0;
   }
   timings["threads"] = options.threads;
   timings["trials"] = result.trials_run;
   timings["total_s"] = result.wall_s;
   timings["cpu_s"] = result.cpu_s;
   timings["trials_per_s"] = result.trials_run / result.wall_s;
+  // The serial part of the setup: compiling the models (once per process,
+  // under the compiler's lock, validation's included); every world of every
+  // trial gets a copy.
+  const sim::ModelCacheStats cache = sim::ModelCacheStatistics();
+  timings["model_compiles"] = cache.compiles;
+  timings["model_copies"] = cache.copies;
+  timings["model_compile_locked_s"] = cache.locked_s;
   WriteFileAtomically((out / "timings.json").string(), timings.dump(2) + "\n");
   return result;
 }

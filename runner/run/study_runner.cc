@@ -82,6 +82,7 @@ TrialResult RunTrial(const Study& study, int job, FrameRecorder* recorder,
         step.name, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   progress->TrialDone(scenario.name);
+  r.simulated_s = context.world().time_s();
   r.metrics = context.metrics();
   r.estimations = context.estimations();
   r.ratios = context.ratios();

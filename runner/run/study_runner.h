@@ -41,6 +41,8 @@ struct TrialResult {
   std::vector<std::string> mujoco_warnings;  ///< the first ones
   /// Wall-clock seconds per step (timings.json only; never in a report).
   std::vector<std::pair<std::string, double>> step_seconds;
+  /// Simulated seconds the trial's world advanced (timings.json only).
+  double simulated_s = 0.0;
 
   int Job(const Study& study) const { return point * study.trials + trial; }
 };
