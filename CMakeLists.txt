@@ -34,3 +34,15 @@ endif()
 if(TESTBED_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# `cmake --install build --prefix P`: P/bin/testbed and its data under
+# P/share/testbed (models: the MJCF scenes and robots/ description files;
+# scenarios; examples), which the installed binary reads instead of this
+# source tree (models/description/data_directory.h).
+include(GNUInstallDirs)
+install(TARGETS testbed RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/testbed/models
+        FILES_MATCHING PATTERN "*.xml" PATTERN "*.yaml" PATTERN "README.md"
+        PATTERN "kinematics" EXCLUDE PATTERN "description" EXCLUDE PATTERN "tools" EXCLUDE)
+install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/testbed/scenarios)
+install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/testbed/examples)

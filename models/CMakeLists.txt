@@ -17,6 +17,7 @@ testbed_target_defaults(testbed_models)
 add_library(testbed_robot_description
   description/yaml_fields.cc
   description/text_file.cc
+  description/data_directory.cc
   description/robot_file.cc
   description/robot_file_writer.cc
   description/urdf_writer.cc

@@ -1,4 +1,5 @@
 #include "planning/seed_task.h"
+#include "models/description/data_directory.h"
 
 #include <stdexcept>
 
@@ -21,7 +22,7 @@ std::vector<Obstacle> SeedTaskObstacles() {
 SeedTask MakeSeedTask(double padding_m) {
   sim::InstallMujocoErrorHandlers();
   const models::RobotDescription& panda = models::Panda();
-  const sim::MjModelPtr model = sim::LoadModel(std::string(TESTBED_MODELS_DIR) + "/panda.xml");
+  const sim::MjModelPtr model = sim::LoadModel(models::ModelsDirectory() + "/panda.xml");
   RobotCollisionModel robot = RobotCollisionModelFromMjcf(model.get(), panda);
   models::KinematicChain chain = panda.chain;
   chain.set_base(robot.X_WB_nominal);

@@ -102,5 +102,6 @@ endif()
 
 add_executable(testbed main.cc)
 target_link_libraries(testbed PRIVATE testbed_runner CLI11::CLI11)
+target_compile_definitions(testbed PRIVATE TESTBED_VERSION="${PROJECT_VERSION}")
 set_target_properties(testbed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 testbed_target_defaults(testbed)

@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include "models/description/mjcf_writer.h"
+#include "models/description/data_directory.h"
 #include "models/description/robot_file.h"
 #include "runner/report/baseline_compare.h"
 #include "runner/report/report.h"
@@ -426,6 +427,11 @@ int main(int argc, char** argv) {
       "Exit status: 0 all expectations met, 1 a metric missed its expectation, "
       "2 bad input or a run that could not complete."};
   app.require_subcommand(1);
+  // The build and where its bundled data comes from (an installed testbed
+  // reads its own copy, models/description/data_directory.h).
+  app.set_version_flag("--version", std::string("testbed ") + TESTBED_VERSION + "\ndata: " +
+                                        testbed::models::ModelsDirectory() + " (" +
+                                        testbed::models::ModelsDirectoryOrigin() + ")");
 
   RunArgs run_args;
   bool no_render = false;

@@ -67,6 +67,12 @@ add_test(NAME browser_report_page
 set_tests_properties(browser_report_page PROPERTIES LABELS browser TIMEOUT 300
                      SKIP_RETURN_CODE 77)
 
+# `cmake --install` into a temporary prefix; the installed binary reads its
+# own data (tests/install/). Label "install".
+add_test(NAME installed_testbed
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_testbed_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(installed_testbed PROPERTIES LABELS install TIMEOUT 120)
+
 # scripts/slurm/ on a real single-node Slurm started by the test itself
 # (slurm-wlm and munge from scripts/install_deps.sh). Labels "slurm" and
 # "scenario" (a heavy run: `-LE scenario` skips it with the scenario files).

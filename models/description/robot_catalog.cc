@@ -1,5 +1,7 @@
 #include "models/description/robot_catalog.h"
 
+#include "models/description/data_directory.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <memory>
@@ -43,7 +45,7 @@ Catalog Load() {
 
 }  // namespace
 
-std::string RobotsDirectory() { return std::string(TESTBED_MODELS_DIR) + "/robots"; }
+std::string RobotsDirectory() { return ModelsDirectory() + "/robots"; }
 
 const std::vector<const RobotDescription*>& AllRobots() {
   static const Catalog catalog = Load();

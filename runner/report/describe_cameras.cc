@@ -1,4 +1,5 @@
 #include "runner/report/describe_cameras.h"
+#include "models/description/data_directory.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -18,11 +19,11 @@ namespace {
 // means the file.
 std::string ModelPath(const std::string& model) {
   if (std::filesystem::is_regular_file(model)) return model;
-  const std::string bundled = std::string(TESTBED_MODELS_DIR) + "/" + model + ".xml";
+  const std::string bundled = models::ModelsDirectory() + "/" + model + ".xml";
   if (model.find('/') == std::string::npos && std::filesystem::is_regular_file(bundled))
     return bundled;
   std::set<std::string> bundled_names;  // sorted: the message does not depend on the disk
-  for (const auto& entry : std::filesystem::directory_iterator(TESTBED_MODELS_DIR)) {
+  for (const auto& entry : std::filesystem::directory_iterator(models::ModelsDirectory())) {
     if (entry.path().extension() == ".xml") bundled_names.insert(entry.path().stem().string());
   }
   std::string names;

@@ -1,4 +1,5 @@
 #include "runner/scenario/scenario_loader.h"
+#include "models/description/data_directory.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -60,7 +61,7 @@ sim::WorldObject ParseObject(const YamlValue& value, std::set<std::string>* name
 
 void ParseWorld(YamlValue value, Scenario* scenario) {
   WorldSpec& world = scenario->world;
-  world.model_path = std::string(TESTBED_MODELS_DIR) + "/scene.xml";
+  world.model_path = models::ModelsDirectory() + "/scene.xml";
   world.model_where = {value.where().file, 0, 0};
   MapReader r(value);
   r.AcceptOnly({"model", "timestep_s", "integrator", "objects", "errors", "sensors"});
