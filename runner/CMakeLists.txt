@@ -62,6 +62,7 @@ add_library(testbed_runner
   report/junit.cc
   report/run_summary.cc
   report/baseline_compare.cc
+  report/provenance.cc
   report/series.cc
   report/joint_tracking_series.cc
   report/report_page.cc
@@ -84,6 +85,14 @@ target_link_libraries(testbed_runner PUBLIC
   testbed_sim testbed_render testbed_control testbed_calib testbed_planning
   ${TESTBED_YAML_TARGET} nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(testbed_runner PRIVATE TESTBED_VERSION="${PROJECT_VERSION}")
+# The git revision for provenance.json, refreshed on every build.
+set(TESTBED_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(testbed_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUT=${TESTBED_GENERATED_DIR}/git_revision.h -P ${PROJECT_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${TESTBED_GENERATED_DIR}/git_revision.h)
+add_dependencies(testbed_runner testbed_git_revision)
+target_include_directories(testbed_runner PRIVATE ${TESTBED_GENERATED_DIR})
 # The report page's plots: Debian's libjs-chart.js, copied beside each page.
 find_file(TESTBED_CHART_JS chart.min.js PATHS /usr/share/javascript/chart.js NO_DEFAULT_PATH
           DOC "Chart.js (UMD build) copied beside every report page")

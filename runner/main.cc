@@ -17,6 +17,7 @@
 
 #include "models/description/mjcf_writer.h"
 #include "models/description/data_directory.h"
+#include "runner/report/provenance.h"
 #include "models/description/robot_file.h"
 #include "runner/report/baseline_compare.h"
 #include "runner/report/report.h"
@@ -431,7 +432,8 @@ int main(int argc, char** argv) {
   // reads its own copy, models/description/data_directory.h).
   app.set_version_flag("--version", std::string("testbed ") + TESTBED_VERSION + "\ndata: " +
                                         testbed::models::ModelsDirectory() + " (" +
-                                        testbed::models::ModelsDirectoryOrigin() + ")");
+                                        testbed::models::ModelsDirectoryOrigin() + ")\n" +
+                                        testbed::runner::Provenance().dump(2));
 
   RunArgs run_args;
   bool no_render = false;

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "runner/report/provenance.h"
 #include "runner/report/report.h"
 
 namespace testbed::runner {
@@ -20,6 +21,32 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 enum class Better { kEither, kLower, kHigher };
+
+// The provenance of a run folder (its own, or its first scenario's in a
+// multi-file run); null if there is none or it does not parse.
+Json ReadProvenance(const fs::path& root) {
+  fs::path file = root / "provenance.json";
+  if (!fs::is_regular_file(file)) {
+    std::vector<fs::path> found;
+    if (fs::is_directory(root)) {
+      for (const auto& entry : fs::directory_iterator(root)) {
+        if (fs::is_regular_file(entry.path() / "provenance.json"))
+          found.push_back(entry.path() / "provenance.json");
+      }
+    }
+    if (found.empty()) return Json();
+    std::sort(found.begin(), found.end());
+    file = found.front();
+  }
+  std::ifstream in(file);
+  return Json::parse(in, nullptr, false);
+}
+
+std::string DifferingProvenance(const fs::path& old_root, const fs::path& new_root) {
+  const Json a = ReadProvenance(old_root), b = ReadProvenance(new_root);
+  if (a.is_discarded() || b.is_discarded()) return "";
+  return ProvenanceDifferences(a, b);
+}
 
 Json ReadReport(const fs::path& path) {
   std::ifstream in(path);
@@ -186,6 +213,7 @@ Comparison CompareRunDirs(const std::string& baseline_dir, const std::string& ru
   if (!fs::is_directory(old_root)) throw std::invalid_argument(baseline_dir + ": not a folder");
   if (!fs::is_directory(new_root)) throw std::invalid_argument(run_dir + ": not a folder");
   Comparison out;
+  out.provenance_differences = DifferingProvenance(old_root, new_root);
   if (fs::is_regular_file(old_root / "report.json")) {
     const std::string name = ReadReport(old_root / "report.json").value("scenario", "scenario");
     CompareScenario(name, old_root / "report.json", new_root / "report.json", options, &out);
@@ -227,6 +255,9 @@ std::string Comparison::ToText() const {
                   name.c_str(), c.baseline ? FormatValue(*c.baseline).c_str() : "-",
                   c.current ? FormatValue(*c.current).c_str() : "-", KindText(c.kind));
     os << line;
+  }
+  if (!provenance_differences.empty()) {
+    os << "the runs were made differently (provenance.json):\n" << provenance_differences;
   }
   os << "compared " << metrics << " metrics of " << scenarios
      << " scenario(s): " << count[MetricChange::Kind::kRegressed] << " regressed, "

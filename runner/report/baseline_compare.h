@@ -39,6 +39,9 @@ struct Comparison {
   std::vector<MetricChange> changes;
   std::vector<JUnitSuite> junit;  ///< a case per baseline metric
   bool regressed = false;
+  /// Where the runs' provenance.json differ ("key: a -> b" lines; "" if the
+  /// same or not both there): why two machines' numbers may differ.
+  std::string provenance_differences;
 
   /// The changed metrics as a table and a one-line verdict.
   std::string ToText() const;

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "runner/report/provenance.h"
 #include "runner/report/series.h"
 #include "runner/run/output_lock.h"
 #include "runner/world/simulated_robot.h"
@@ -63,7 +64,7 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
   // stays beside what this one writes.
   const OutputLock lock(options.out_dir);
   for (const char* stale : {"report.json", "trials.csv", "summary.csv", "partial.json",
-                            "timings.json", "index.html", "chart.min.js", "video.mp4"})
+                            "timings.json", "provenance.json", "index.html", "chart.min.js", "video.mp4"})
     fs::remove(out / stale);
   // Old frames and series too, even under --no-render: they would sit beside
   // a report they do not belong to.
@@ -151,6 +152,9 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
   timings["model_copies"] = cache.copies;
   timings["model_compile_locked_s"] = cache.locked_s;
   WriteFileAtomically((out / "timings.json").string(), timings.dump(2) + "\n");
+  // What produced the run: versions, compiler, CPU (never in report.json,
+  // which must be the same bytes on every machine).
+  WriteFileAtomically((out / "provenance.json").string(), Provenance().dump(2) + "\n");
   return result;
 }
 

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runner/report/baseline_compare.h"
+#include "runner/report/provenance.h"
 #include "runner/report/junit.h"
 #include "tests/runner/cli_runner.h"
 
@@ -165,6 +166,25 @@ TEST_F(CompareTest, IdenticalRunsHaveNoRegression) {
   EXPECT_EQ(c.metrics, 3);
   EXPECT_TRUE(c.changes.empty());
   EXPECT_NE(c.ToText().find("no regression"), std::string::npos);
+}
+
+// The runs' provenance.json (what made them) is compared too: a different
+// CPU or kernel instruction set is named, as why numbers may differ; the
+// same provenance says nothing.
+TEST_F(CompareTest, DifferentProvenanceIsNamed) {
+  WriteReport(root_ / "new", 1.0, 5.0, 3.0);
+  nlohmann::ordered_json p = testbed::runner::Provenance();
+  ASSERT_TRUE(p.contains("mujoco") && p.contains("kernel_isa") && p.contains("git_revision"));
+  WriteFile(root_ / "old" / "provenance.json", p.dump(2));
+  WriteFile(root_ / "new" / "provenance.json", p.dump(2));
+  EXPECT_EQ(Compare().provenance_differences, "");
+  p["kernel_isa"] = "elsewhere";
+  WriteFile(root_ / "new" / "provenance.json", p.dump(2));
+  const Comparison c = Compare();
+  EXPECT_NE(c.provenance_differences.find("kernel_isa: \""), std::string::npos)
+      << c.provenance_differences;
+  EXPECT_NE(c.ToText().find("the runs were made differently"), std::string::npos);
+  EXPECT_FALSE(c.regressed);
 }
 
 // A report whose shape is not a report's: `compare` exits 2 naming the
