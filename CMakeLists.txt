@@ -46,3 +46,22 @@ install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/testbed/models
         PATTERN "kinematics" EXCLUDE PATTERN "description" EXCLUDE PATTERN "tools" EXCLUDE)
 install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/testbed/scenarios)
 install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/testbed/examples)
+
+# A Debian package of that install (`cpack --config build/CPackConfig.cmake`,
+# scripts/package.sh): /usr/bin/testbed and /usr/share/testbed/, its
+# Depends: from the binary's shared libraries (dpkg-shlibdeps) plus the
+# report page's Chart.js.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME testbed)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "physics-simulation testbed: robot calibration, planning and control scored against the truth")
+set(CPACK_PACKAGE_CONTACT "robotics testbed <testbed@localhost>")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libjs-chart.js")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_PACKAGE_DIRECTORY ${PROJECT_BINARY_DIR}/package)
+include(CPack)
