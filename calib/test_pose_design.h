@@ -8,12 +8,16 @@
 // Adding c to a design lowers the criterion by tr((I + A_c)⁻¹·T_c)
 // (Woodbury), the gain. Taking pose o out first: with L·Lᵀ = (I − A_o)⁻¹ and
 // Z = M⁻¹·J_oᵀ·L, M₋⁻¹ = M⁻¹ + Z·Zᵀ, so with Y = J·Z, P = J·(M⁻¹·W·Z) and
-// Q = Zᵀ·W·Z (one product of the stacked candidates with [Z, M⁻¹WZ])
+// Q = Zᵀ·W·Z
 //   A_c(M₋) = A_c + Y_c·Y_cᵀ,
-//   T_c(M₋) = T_c + P_c·Y_cᵀ + Y_c·P_cᵀ + Y_c·Q·Y_cᵀ,
-// and one trial swap costs O(k²·k_o) instead of O(k·p²). The gain is at most
-// tr T_c(M₋) (I + A ≥ I), which the rows of Y and P give without a
-// factorisation: most candidates are ruled out by it.
+//   T_c(M₋) = T_c + P_c·Y_cᵀ + Y_c·P_cᵀ + Y_c·Q·Y_cᵀ = T_c + S_c·Y_cᵀ + Y_c·S_cᵀ
+// with S = P + ½·Y·Q = J·(M⁻¹·W·Z + ½·Z·Q): one product of the stacked
+// candidates with [Z, M⁻¹·W·Z + ½·Z·Q] per removed pose, and one trial swap
+// costs O(k²·k_o) instead of O(k·p²). The gain is at most tr T_c(M₋)
+// (I + A ≥ I), which the rows of Y and S give without a factorisation: most
+// candidates are ruled out by it. A swap updates every block by four Grams
+// (S·Yᵀ + Y·Sᵀ = G((aS + Y/a)/√2) − G((aS − Y/a)/√2)) in the kernels of
+// calib/stacked_blocks.h.
 
 #include <vector>
 
