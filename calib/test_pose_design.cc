@@ -11,7 +11,6 @@
 namespace testbed::calib {
 namespace {
 
-constexpr int kMaxRows = kMaxCandidateRows;
 using Small = SmallBlock;
 using ConstBlockMap = Eigen::Map<const Eigen::MatrixXd>;
 

@@ -26,12 +26,18 @@ std::string CpuModel() {
 }
 
 // The clone the loader picks for the kernels built with target_clones
-// (x86-64-v4: AVX-512; v3: AVX2 + FMA; otherwise the baseline).
+// (x86-64-v4: AVX-512; v3: AVX2 + FMA; otherwise the baseline), by the
+// levels' defining features (Clang 14 does not know the level names).
 std::string KernelIsa() {
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
   __builtin_cpu_init();
-  if (__builtin_cpu_supports("x86-64-v4")) return "x86-64-v4";
-  if (__builtin_cpu_supports("x86-64-v3")) return "x86-64-v3";
+  const bool v3 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+                  __builtin_cpu_supports("bmi2");
+  const bool v4 = v3 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+                  __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") &&
+                  __builtin_cpu_supports("avx512vl");
+  if (v4) return "x86-64-v4";
+  if (v3) return "x86-64-v3";
   return "x86-64";
 #else
   return "portable";
