@@ -248,8 +248,12 @@ void UpdateBlockGrams(const Eigen::Ref<const Eigen::MatrixXd>& plus,
     throw std::invalid_argument("UpdateBlockGrams: the products do not match the blocks");
   if ((plus.cols() > 1 && plus.outerStride() != n) || (minus.cols() > 1 && minus.outerStride() != n))
     throw std::invalid_argument("UpdateBlockGrams: columns not one block height apart");
-  UpdateGrams(plus.data(), plus.cols(), minus.data(), minus.cols(), n, blocks->size(),
-              blocks->row_offset.data(), blocks->block_offset.data(), blocks->values.data());
+  // An empty side has no storage (a null pointer no offset may be added
+  // to): it is given the other side's, which it never reads.
+  const double* p = plus.cols() > 0 ? plus.data() : minus.data();
+  const double* m = minus.cols() > 0 ? minus.data() : plus.data();
+  UpdateGrams(p, plus.cols(), m, minus.cols(), n, blocks->size(), blocks->row_offset.data(),
+              blocks->block_offset.data(), blocks->values.data());
 }
 
 void AddGramTo(double* block, Eigen::Index k, const double* y, Eigen::Index ld, Eigen::Index cols) {
