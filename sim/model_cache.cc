@@ -28,6 +28,7 @@ MjModelPtr CompiledModelCopy(const std::string& key, const std::function<MjModel
     const std::lock_guard<std::mutex> hold(cache.mutex);
     const auto it = cache.models.find(key);
     if (it != cache.models.end()) compiled = it->second;
+    ++cache.stats.copies;
   }
   if (!compiled) {
     // Compiled outside the cache's lock (under the compiler's own): two
@@ -46,10 +47,6 @@ MjModelPtr CompiledModelCopy(const std::string& key, const std::function<MjModel
   }
   mjModel* copy = mj_copyModel(nullptr, compiled.get());
   if (copy == nullptr) throw MujocoError("mj_copyModel failed");
-  {
-    const std::lock_guard<std::mutex> hold(TheCache().mutex);
-    ++TheCache().stats.copies;
-  }
   return MjModelPtr(copy);
 }
 

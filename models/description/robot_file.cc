@@ -161,7 +161,6 @@ KinematicChain ReadKinematics(const Field& value) {
 Eigen::VectorXd AnglesOr(Fields& f, const std::string& key, const std::string& per, int n,
                          const Eigen::VectorXd* urdf, const std::string& what,
                          bool positive = false) {
-  std::string suffix;
   if (urdf == nullptr || f.Optional(key + "_deg" + per) || f.Optional(key + "_rad" + per)) {
     return Angles(f, key, per, n, positive);
   }

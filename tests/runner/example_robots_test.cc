@@ -76,15 +76,12 @@ class ExampleRobotTest : public ::testing::Test {
 class OwnUrdfRobotTest : public ExampleRobotTest {
  protected:
   void SetUp() override { Bring("iiwa14"); }
-  fs::path OnIiwa(const std::string& base, const std::string& step, const std::string& extra) {
-    return On(base, step, extra);
-  }
 };
 
 TEST_F(OwnUrdfRobotTest, ATourRunsOnTheUrdfsArm) {
   // The Panda's waypoints leave the iiwa's ±120° on joint 4: the iiwa's own
   // (30, -90, 60 deg on joints 2, 4, 6 at home).
-  const fs::path file = OnIiwa("smoke_panda.yaml", "track", "");
+  const fs::path file = On("smoke_panda.yaml", "track", "");
   std::ofstream(file, std::ios::app)
       << "    render: {camera: iiwa14_view}\n    waypoints_rad:\n"
          "      - [0, 0.5236, 0, -1.5708, 0, 1.0472, 0]\n"
@@ -99,7 +96,7 @@ TEST_F(OwnUrdfRobotTest, ATourRunsOnTheUrdfsArm) {
 
 TEST_F(OwnUrdfRobotTest, ItCalibratesDownToTheTrackerFloor) {
   const nlohmann::json m =
-      Run(OnIiwa("panda_calibration.yaml", "calibration", kErrors));
+      Run(On("panda_calibration.yaml", "calibration", kErrors));
   const double floor_mm = m["calibration.tracker_noise_rms_mm"];
   EXPECT_GT(static_cast<double>(m["calibration.position_rms_before_mm"]), 1.0);
   EXPECT_LT(static_cast<double>(m["calibration.position_rms_after_mm"]), 2.0 * floor_mm);
@@ -109,11 +106,11 @@ TEST_F(OwnUrdfRobotTest, ItCalibratesDownToTheTrackerFloor) {
 TEST_F(OwnUrdfRobotTest, ItPlansAndExecutesAndItsCalibrationHandsOff) {
   // The tracker registered to the cell, so that the calibrated base is known
   // in the world (as in panda_pipeline).
-  Run(OnIiwa("panda_calibration.yaml", "calibration", kErrors),
+  Run(On("panda_calibration.yaml", "calibration", kErrors),
       "--set world.sensors.tracker.placement_sigma_m=0 "
       "--set world.sensors.tracker.placement_sigma_deg=0");
   fs::copy_file(root_ / "out" / "models" / "calibration_iiwa14.yaml", root_ / "calibrated.yaml");
-  const nlohmann::json nominal = Run(OnIiwa("panda_planning.yaml", "plan", kErrors + "seed: 7\n"));
+  const nlohmann::json nominal = Run(On("panda_planning.yaml", "plan", kErrors + "seed: 7\n"));
   EXPECT_GE(static_cast<double>(nominal["control.min_clearance_mm"]), 0.0);
   const double nominal_mm = nominal["control.goal_error_mm"];
   const fs::path handoff = root_ / "handoff.yaml";
@@ -129,7 +126,7 @@ TEST_F(OwnUrdfRobotTest, ItPlansAndExecutesAndItsCalibrationHandsOff) {
 // A URDF's chain has no DH table to put a table error on: refused where it
 // is written, with what to use instead (it used to crash the run).
 TEST_F(OwnUrdfRobotTest, ATableErrorOnAUrdfChainIsRefused) {
-  const fs::path file = OnIiwa("panda_calibration.yaml", "calibration",
+  const fs::path file = On("panda_calibration.yaml", "calibration",
                                "  errors:\n    - type: robot_geometry\n      robot: iiwa14\n"
                                "      table: {a2: 0.001}\n");
   const auto r = RunCli("validate " + file.string());
