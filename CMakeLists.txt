@@ -37,8 +37,8 @@ endif()
 
 # `cmake --install build --prefix P`: P/bin/testbed and its data under
 # P/share/testbed (models: the MJCF scenes and robots/ description files;
-# scenarios; examples), which the installed binary reads instead of this
-# source tree (models/description/data_directory.h).
+# scenarios; examples; slurm: the cluster scripts), which the installed
+# binary reads instead of this source tree (models/description/data_directory.h).
 include(GNUInstallDirs)
 install(TARGETS testbed RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/testbed/models
@@ -46,6 +46,8 @@ install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/testbed/models
         PATTERN "kinematics" EXCLUDE PATTERN "description" EXCLUDE PATTERN "tools" EXCLUDE)
 install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/testbed/scenarios)
 install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/testbed/examples)
+install(PROGRAMS scripts/slurm/submit.sh scripts/slurm/resubmit.sh scripts/slurm/shard.sbatch
+                 scripts/slurm/merge.sbatch DESTINATION ${CMAKE_INSTALL_DATADIR}/testbed/slurm)
 
 # A Debian package of that install (`cpack --config build/CPackConfig.cmake`,
 # scripts/package.sh): /usr/bin/testbed and /usr/share/testbed/, its

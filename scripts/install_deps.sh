@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages the testbed builds and runs with. Skips the
 # network entirely when everything is already there. `install_deps.sh
 # sanitize` adds what scripts/sanitize.sh and scripts/fuzz.sh need (Clang and
-# its sanitizer and libFuzzer runtimes).
+# its sanitizer and libFuzzer runtimes); `install_deps.sh container` what the
+# container image's build and check need (scripts/container.sh).
 set -euo pipefail
 
 packages=(
@@ -20,9 +21,10 @@ packages=(
   chromium                              # the report page's browser test (tests/browser/)
   ffmpeg                                # run --video (DIR/video.mp4) and its test (tests/video/)
 )
-if [ "${1:-}" = "sanitize" ]; then
-  packages+=(clang-14 libclang-rt-14-dev)
-fi
+case "${1:-}" in
+  sanitize) packages+=(clang-14 libclang-rt-14-dev) ;;
+  container) packages+=(podman runc debootstrap) ;;  # scripts/container.sh, ctest --preset container
+esac
 
 missing=()
 for p in "${packages[@]}"; do

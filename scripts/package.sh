@@ -2,8 +2,9 @@
 # Builds the Debian package (build/package/testbed_<version>_amd64.deb, CPack;
 # Depends: from dpkg-shlibdeps). With --check it then installs it with
 # apt-get, runs the installed /usr/bin/testbed from an empty folder on its
-# own /usr/share/testbed data (the UR5e's smoke tour and calibration), and
-# removes it again, leaving nothing under /usr/share/testbed. CI runs the
+# own /usr/share/testbed data (the UR5e's smoke tour and calibration) and a
+# study on a real single-node Slurm with the installed scripts
+# (tests/slurm/), and removes it again, leaving nothing under /usr/share/testbed. CI runs the
 # check (.ci/run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,6 +35,7 @@ for scenario in smoke_ur5e ur5e_calibration; do
   grep -q '"passed": true' "$scenario/report.json"
   echo "installed package: $scenario passed"
 done
+"$OLDPWD/tests/slurm/slurm_study_test.sh" --prefix /usr | grep -E "^(slurm|same bytes)"
 cd /
 cleanup
 trap - EXIT

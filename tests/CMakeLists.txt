@@ -73,10 +73,20 @@ add_test(NAME installed_testbed
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_testbed_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(installed_testbed PROPERTIES LABELS install TIMEOUT 120)
 
-# scripts/slurm/ on a real single-node Slurm started by the test itself
-# (slurm-wlm and munge from scripts/install_deps.sh). Labels "slurm" and
-# "scenario" (a heavy run: `-LE scenario` skips it with the scenario files).
+# The installed scripts/slurm/ and testbed on a real single-node Slurm started
+# by the test itself (slurm-wlm and munge from scripts/install_deps.sh); the
+# package check runs it on the installed .deb. Labels "slurm" and "scenario"
+# (a heavy run: `-LE scenario` skips it with the scenario files).
 add_test(NAME slurm_study
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_study_test.sh $<TARGET_FILE:testbed>
-                 ${PROJECT_SOURCE_DIR})
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_study_test.sh --install ${PROJECT_BINARY_DIR})
 set_tests_properties(slurm_study PROPERTIES LABELS "slurm;scenario" TIMEOUT 900 SKIP_RETURN_CODE 77)
+
+# The container image (Containerfile, scripts/container.sh): Debian 12 from
+# debootstrap, the testbed installed from its package, two scenarios run
+# inside. Label "container": not in the default preset (it needs podman,
+# runc and debootstrap from `scripts/install_deps.sh container`, and about a
+# minute); CI runs it with `ctest --preset container`. Skips (77) where
+# podman cannot run a container.
+add_test(NAME container_image COMMAND ${PROJECT_SOURCE_DIR}/scripts/container.sh --check
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(container_image PROPERTIES LABELS "container" TIMEOUT 1200 SKIP_RETURN_CODE 77)

@@ -1,5 +1,6 @@
 #include "runner/run/partial_result.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -78,6 +79,37 @@ std::string Describe(const Partial& p) {
          std::to_string(p.shard.count) + ")";
 }
 
+// Single-quotes `arg` for a POSIX shell unless it needs no quoting.
+std::string ShellQuoted(const std::string& arg) {
+  const bool plain = !arg.empty() && arg.find_first_not_of(
+                                         "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                         "0123456789_-+=/.,:@%") == std::string::npos;
+  if (plain) return arg;
+  std::string quoted = "'";
+  for (const char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+// Where shard `index` was expected: the unfinished folder named shard_<index>,
+// else a sibling of the partials' folders when they follow that pattern, else
+// a placeholder.
+std::string ExpectedShardDir(int index, const std::vector<Partial>& partials,
+                             const std::vector<std::string>& unfinished) {
+  namespace fs = std::filesystem;
+  const std::string name = "shard_" + std::to_string(index);
+  for (const std::string& dir : unfinished) {
+    if (fs::path(dir).lexically_normal().filename() == name ||
+        fs::path(dir).lexically_normal().parent_path().filename() == name) {
+      return dir;
+    }
+  }
+  const fs::path first = fs::path(partials.front().path).parent_path();
+  if (first.filename() == "shard_" + std::to_string(partials.front().shard.index)) {
+    return (first.parent_path() / name).string();
+  }
+  return "DIR";
+}
+
 }  // namespace
 
 std::string StudyFingerprint(const Study& study) {
@@ -111,6 +143,20 @@ std::string PartialJson(const Study& study, const Shard& shard,
   return j.dump(1) + "\n";
 }
 
+bool HasPartial(const std::string& dir) {
+  return std::filesystem::exists(std::filesystem::path(dir) / "partial.json");
+}
+
+std::string RerunCommand(const StudyRequest& request, const Shard& shard, const std::string& out) {
+  std::string command = "testbed run " + ShellQuoted(request.file) + " --no-render --shard " +
+                        std::to_string(shard.index) + "/" + std::to_string(shard.count);
+  if (request.seed) command += " --seed " + std::to_string(*request.seed);
+  if (request.trials) command += " --trials " + std::to_string(*request.trials);
+  for (const std::string& o : request.overrides) command += " --set " + ShellQuoted(o);
+  for (const std::string& s : request.sweeps) command += " --sweep " + ShellQuoted(s);
+  return command + " --out " + ShellQuoted(out);
+}
+
 Partial ReadPartial(const std::string& dir) {
   Partial p;
   p.path = (std::filesystem::path(dir) / "partial.json").string();
@@ -139,8 +185,14 @@ Partial ReadPartial(const std::string& dir) {
   return p;
 }
 
-std::vector<TrialResult> MergePartials(const std::vector<Partial>& partials, Study* study) {
-  if (partials.empty()) throw std::invalid_argument("merge: no partial results given");
+std::vector<TrialResult> MergePartials(const std::vector<Partial>& partials, Study* study,
+                                       const std::vector<std::string>& unfinished) {
+  if (partials.empty()) {
+    throw std::invalid_argument(
+        unfinished.empty() ? std::string("merge: no partial results given")
+                           : unfinished.front() + ": no partial result here, nor in any other "
+                                                  "folder given (run --shard i/N first)");
+  }
   const Partial& first = partials.front();
   std::vector<const Partial*> by_shard(static_cast<size_t>(first.shard.count), nullptr);
   for (const Partial& p : partials) {
@@ -159,11 +211,23 @@ std::vector<TrialResult> MergePartials(const std::vector<Partial>& partials, Stu
     }
     slot = &p;
   }
+  std::string missing;
+  std::string reruns;
+  int missing_count = 0;
   for (size_t i = 0; i < by_shard.size(); ++i) {
-    if (by_shard[i] == nullptr) {
-      throw std::invalid_argument("merge: shard " + std::to_string(i) + "/" +
-                                  std::to_string(first.shard.count) + " is missing");
-    }
+    if (by_shard[i] != nullptr) continue;
+    const Shard shard{static_cast<int>(i), first.shard.count};
+    const std::string dir = ExpectedShardDir(shard.index, partials, unfinished);
+    const bool given = std::find(unfinished.begin(), unfinished.end(), dir) != unfinished.end();
+    missing += std::string(missing_count++ ? ", " : "") + std::to_string(i) + "/" +
+               std::to_string(shard.count) + (given ? " (" + dir + " has no partial.json)" : "");
+    reruns += "\n  " + RerunCommand(first.request, shard, dir);
+  }
+  if (missing_count > 0) {
+    throw std::invalid_argument("merge: " + std::to_string(missing_count) + " of " +
+                                std::to_string(first.shard.count) +
+                                " shards did not finish: " + missing +
+                                ". Rerun each, then merge again:" + reruns);
   }
   *study = PlanStudy(first.request);
   if (StudyFingerprint(*study) != first.fingerprint) {

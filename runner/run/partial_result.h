@@ -33,13 +33,24 @@ std::string StudyFingerprint(const Study& study);
 std::string PartialJson(const Study& study, const Shard& shard,
                         const std::vector<TrialResult>& results);
 
+/// Whether DIR holds a partial result (a shard that finished).
+bool HasPartial(const std::string& dir);
+
 /// Reads DIR/partial.json. Throws std::invalid_argument naming the file.
 Partial ReadPartial(const std::string& dir);
+
+/// The command line that reruns shard `shard` of the study `request`
+/// describes into `out`, each argument shell-quoted where it needs it.
+std::string RerunCommand(const StudyRequest& request, const Shard& shard, const std::string& out);
 
 /// Checks that `partials` are the shards 0..N-1 of one study, rebuilds that
 /// study into *study and returns every job's result in job order. Throws
 /// std::invalid_argument (one message: which partials differ, and in what)
-/// or ScenarioError (the scenario no longer loads).
-std::vector<TrialResult> MergePartials(const std::vector<Partial>& partials, Study* study);
+/// or ScenarioError (the scenario no longer loads). A missing shard is
+/// named with the command that reruns it; `unfinished` are the folders given
+/// that hold no partial (a shard that failed or is still running), used to
+/// say where each missing shard was expected.
+std::vector<TrialResult> MergePartials(const std::vector<Partial>& partials, Study* study,
+                                       const std::vector<std::string>& unfinished = {});
 
 }  // namespace testbed::runner

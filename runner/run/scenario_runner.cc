@@ -160,9 +160,16 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
 
 Report MergeStudy(const std::vector<std::string>& dirs, std::string* out_dir) {
   std::vector<Partial> partials;
-  for (const std::string& dir : dirs) partials.push_back(ReadPartial(dir));
+  std::vector<std::string> unfinished;  // a shard that failed or still runs
+  for (const std::string& dir : dirs) {
+    if (HasPartial(dir)) {
+      partials.push_back(ReadPartial(dir));
+    } else {
+      unfinished.push_back(dir);
+    }
+  }
   Study study;
-  const std::vector<TrialResult> results = MergePartials(partials, &study);
+  const std::vector<TrialResult> results = MergePartials(partials, &study, unfinished);
   if (out_dir->empty()) *out_dir = (fs::path("renders") / study.base.name).string();
   const OutputLock lock(*out_dir);
   StudyOutputs outputs = Summarize(study, results);

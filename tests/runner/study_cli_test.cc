@@ -98,11 +98,30 @@ TEST_F(StudyCliTest, ShardsMergeIntoTheSameBytes) {
     EXPECT_EQ(ReadTextFile(root / "merged" / f), ReadTextFile(*serial_ / f)) << f;
   }
 
-  // A shard missing, or given twice: refused.
-  const CommandResult missing =
-      RunCli("merge --out " + (root / "m2").string() + " " + (root / "shard_0").string());
+  // Shards missing: refused, each named with the command that reruns it;
+  // an empty folder given (a shard that failed) is where its rerun goes.
+  const fs::path failed = root / "failed" / "shard_1";
+  fs::create_directories(failed);
+  const CommandResult missing = RunCli("merge --out " + (root / "m2").string() + " " +
+                                       (root / "shard_0").string() + " " + failed.string());
   EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_NE(missing.output.find("shard 1/4 is missing"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("3 of 4 shards did not finish: 1/4 (" + failed.string() +
+                                " has no partial.json), 2/4, 3/4. Rerun each"),
+            std::string::npos)
+      << missing.output;
+  const std::string rerun_prefix = "\n  testbed run ";
+  const size_t rerun = missing.output.find(rerun_prefix);
+  ASSERT_NE(rerun, std::string::npos) << missing.output;
+  const std::string rerun_args = missing.output.substr(
+      rerun + rerun_prefix.size() - 4,
+      missing.output.find('\n', rerun + 1) - (rerun + rerun_prefix.size() - 4));
+  EXPECT_NE(rerun_args.find("--shard 1/4 --out " + failed.string()), std::string::npos)
+      << rerun_args;
+  ASSERT_EQ(RunCli(rerun_args).exit_code, 0) << rerun_args;
+  EXPECT_EQ(ReadTextFile(failed / "partial.json"), ReadTextFile(root / "shard_1" / "partial.json"));
+  EXPECT_NE(missing.output.find("--shard 3/4 --out " + (root / "shard_3").string()),
+            std::string::npos)
+      << missing.output;
   const CommandResult twice =
       RunCli("merge --out " + (root / "m3").string() + dirs + " " + (root / "shard_2").string());
   EXPECT_EQ(twice.exit_code, 2);

@@ -1,19 +1,24 @@
 #!/usr/bin/env bash
-# Integration test of scripts/slurm/ on a real, single-node Slurm: starts
-# munged, slurmctld and slurmd on this machine (config, keys, state and logs
-# in a temporary folder, ports chosen free), submits a study as a 4-task job
-# array plus the dependent merge job (scripts/slurm/submit.sh), waits for
-# them, and compares the merged report.json, trials.csv and summary.csv with
-# a one-process run byte for byte. Stops its daemons on every exit.
+# Integration test of the installed testbed's Slurm scripts on a real,
+# single-node Slurm: starts munged, slurmctld and slurmd on this machine
+# (config, keys, state and logs in a temporary folder, ports chosen free),
+# submits a study as a 4-task job array plus the dependent merge job
+# (share/testbed/slurm/submit.sh) with one shard made to fail, checks that
+# the merge says which shard did not finish, resubmits it (resubmit.sh),
+# and compares the merged report.json, trials.csv and summary.csv with a
+# one-process run byte for byte. Stops its daemons on every exit.
 #
-#   slurm_study_test.sh TESTBED_BINARY REPO_DIR
+#   slurm_study_test.sh --install BUILD   installs BUILD into a temporary prefix first
+#   slurm_study_test.sh --prefix P        the testbed installed in P (the package: /usr)
 #
 # Exit 0 pass, 1 fail, 77 skip (ctest SKIP_RETURN_CODE): only when Slurm or
 # munge is not installed (scripts/install_deps.sh installs both).
 set -euo pipefail
-testbed=$(realpath "$1")
-repo=$(realpath "$2")
 timeout_s=${SLURM_TEST_TIMEOUT_S:-600}
+case "${1:-}" in
+  --install | --prefix) [ $# -eq 2 ] || { echo "usage: $0 --install BUILD | --prefix P" >&2; exit 1; } ;;
+  *) echo "usage: $0 --install BUILD | --prefix P" >&2; exit 1 ;;
+esac
 
 for tool in munged mungekey slurmctld slurmd sbatch squeue scontrol; do
   if ! command -v "$tool" >/dev/null; then
@@ -43,6 +48,17 @@ cleanup() {
   exit "$status"
 }
 trap cleanup EXIT
+
+if [ "$1" = "--install" ]; then
+  prefix=$tmp/prefix
+  cmake --install "$2" --prefix "$prefix" >/dev/null
+else
+  prefix=$(realpath "$2")
+fi
+testbed=$prefix/bin/testbed
+share=$prefix/share/testbed
+[ -x "$testbed" ] && [ -x "$share/slurm/submit.sh" ] ||
+  { echo "FAIL: no installed testbed with its Slurm scripts in $prefix"; exit 1; }
 
 # A TCP port nobody listens on (several of these tests may run at once).
 free_port() {
@@ -115,12 +131,28 @@ done
 [ "$state" = "idle" ] || { echo "FAIL: the Slurm node did not come up (state '$state')"; exit 1; }
 echo "slurm: node $node idle ($hardware)"
 
+# Waits until none of the given jobs is queued or running; prints its state.
+wait_for() {
+  local start=$SECONDS
+  while squeue -h -j "$1" 2>/dev/null | grep -q .; do
+    if [ $((SECONDS - start)) -gt "$timeout_s" ]; then
+      echo "FAIL: jobs $1 did not finish within ${timeout_s} s" >&2
+      squeue >&2
+      exit 1
+    fi
+    sleep 1
+  done
+}
+job_state() { scontrol show job "$1" | grep -o 'JobState=[A-Z_]*' | head -n 1; }
+
 # --- the study: the bundled study's 2 x 2 grid at 2 trials, made cheap
-study=("$repo/scenarios/panda_calibration_study.yaml" --trials 2
+study=("$share/scenarios/panda_calibration_study.yaml" --trials 2
   --set steps.calibration.candidates=200 --set steps.calibration.validation_poses=20)
+mkdir -p "$tmp/study"
+: >"$tmp/study/shard_2"  # a file where shard 2 writes its folder: that shard fails
 export TESTBED="$testbed"
-read -r array merge < <("$repo/scripts/slurm/submit.sh" -n 4 "$tmp/study" "${study[@]}")
-echo "slurm: array job $array, merge job $merge"
+read -r array merge < <("$share/slurm/submit.sh" -n 4 "$tmp/study" "${study[@]}")
+echo "slurm: array job $array, merge job $merge (shard 2 made to fail)"
 
 # Meanwhile, the same study in one process.
 single_status=0
@@ -128,22 +160,27 @@ single_status=0
   single_status=$?
 [ "$single_status" -eq 0 ] || { echo "FAIL: the one-process run exited $single_status"; cat "$tmp/single.log"; exit 1; }
 
-start=$SECONDS
-while squeue -h -j "$array,$merge" 2>/dev/null | grep -q .; do
-  if [ $((SECONDS - start)) -gt "$timeout_s" ]; then
-    echo "FAIL: the jobs did not finish within ${timeout_s} s"
-    squeue
-    exit 1
-  fi
-  sleep 1
-done
-merge_state=$(scontrol show job "$merge" | grep -o 'JobState=[A-Z_]*' | head -n 1)
-echo "slurm: merge job $merge_state, $((SECONDS - start)) s after the one-process run"
+wait_for "$array,$merge"
+[ "$(job_state "$merge")" = "JobState=FAILED" ] ||
+  { echo "FAIL: the merge of a study with a failed shard did not fail ($(job_state "$merge"))"; exit 1; }
+grep -qF "1 of 4 shards did not finish: 2/4" "$tmp/study/logs/merge.log" &&
+  grep -qF -- "--shard 2/4 --trials 2" "$tmp/study/logs/merge.log" &&
+  grep -qF -- "--out $tmp/study/shard_2" "$tmp/study/logs/merge.log" &&
+  grep -qF "$share/slurm/resubmit.sh $tmp/study" "$tmp/study/logs/merge.log" ||
+  { echo "FAIL: the merge did not say which shard to rerun, and how"; cat "$tmp/study/logs/merge.log"; exit 1; }
+echo "slurm: the merge named the failed shard and the resubmission"
+
+rm "$tmp/study/shard_2"
+read -r array merge < <("$share/slurm/resubmit.sh" "$tmp/study")
+echo "slurm: resubmitted: array job $array, merge job $merge"
+wait_for "$array,$merge"
+tasks=$(scontrol show job "$array" | grep -c 'ArrayTaskId=' || true)
+[ "$tasks" -eq 1 ] || { echo "FAIL: the resubmission ran $tasks tasks, not the one missing shard"; exit 1; }
 for task in 0 1 2 3; do
   [ -f "$tmp/study/shard_$task/partial.json" ] || { echo "FAIL: array task $task wrote no partial"; exit 1; }
 done
-[ "$merge_state" = "JobState=COMPLETED" ] ||
-  { echo "FAIL: the merge job did not complete ($merge_state)"; exit 1; }
+[ "$(job_state "$merge")" = "JobState=COMPLETED" ] ||
+  { echo "FAIL: the merge job did not complete ($(job_state "$merge"))"; exit 1; }
 
 status=0
 for f in report.json trials.csv summary.csv; do
