@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 #include <algorithm>
@@ -415,6 +416,15 @@ int Describe(const DescribeArgs& a) {
   }
 }
 
+// Whether the command line names the models folder itself (then a wrong
+// TESTBED_MODELS_DIR does not matter).
+bool HasModelsDirOption(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::string_view(argv[i]).substr(0, 12) == "--models-dir") return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -422,6 +432,12 @@ int main(int argc, char** argv) {
   // raster threads would starve it. One raster thread is faster end to end
   // (bench/render_bench.cc). A value set by the user wins.
   setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
+  if (!HasModelsDirOption(argc, argv)) {
+    if (const std::string problem = testbed::models::ModelsEnvironmentProblem(); !problem.empty()) {
+      std::fprintf(stderr, "error: %s\n", problem.c_str());
+      return kExitBadInput;
+    }
+  }
   CLI::App app{
       "robotics testbed: runs scenario files headless, scores them against the "
       "simulated truth and renders off-screen frames.\n"
@@ -430,10 +446,23 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   // The build and where its bundled data comes from (an installed testbed
   // reads its own copy, models/description/data_directory.h).
-  app.set_version_flag("--version", std::string("testbed ") + TESTBED_VERSION + "\ndata: " +
-                                        testbed::models::ModelsDirectory() + " (" +
-                                        testbed::models::ModelsDirectoryOrigin() + ")\n" +
-                                        testbed::runner::Provenance().dump(2));
+  app.add_option_function<std::string>(
+         "--models-dir",
+         [](const std::string& dir) {
+           try {
+             testbed::models::OverrideModelsDirectory(dir);
+           } catch (const std::invalid_argument& e) {
+             throw CLI::ValidationError(e.what());
+           }
+         },
+         "The bundled data's models folder (MJCF scenes, robots/ description files) to use "
+         "instead of the installed one; TESTBED_MODELS_DIR does the same. Before --version.")
+      ->trigger_on_parse();
+  app.set_version_flag("--version", [] {
+    return std::string("testbed ") + TESTBED_VERSION + "\ndata: " +
+           testbed::models::ModelsDirectory() + " (" + testbed::models::ModelsDirectoryOrigin() +
+           ")\n" + testbed::runner::Provenance().dump(2);
+  });
 
   RunArgs run_args;
   bool no_render = false;

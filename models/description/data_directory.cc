@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
+#include <stdexcept>
 #include <system_error>
 #include <utility>
 
@@ -15,7 +17,20 @@ bool IsDirectory(const fs::path& p) {
   return fs::is_directory(p, error);
 }
 
-std::pair<std::string, std::string> Resolve() {
+using Location = std::pair<std::string, std::string>;  // folder, origin
+
+std::optional<Location>& Override() {
+  static std::optional<Location> location;
+  return location;
+}
+
+bool& ResolvedOnce() {
+  static bool resolved = false;
+  return resolved;
+}
+
+Location Resolve() {
+  if (Override()) return *Override();
   if (const char* env = std::getenv("TESTBED_MODELS_DIR"); env != nullptr && IsDirectory(env)) {
     return {fs::path(env).lexically_normal().string(), "environment"};
   }
@@ -28,8 +43,9 @@ std::pair<std::string, std::string> Resolve() {
   return {TESTBED_MODELS_DIR, "source tree"};
 }
 
-const std::pair<std::string, std::string>& Resolved() {
-  static const std::pair<std::string, std::string> resolved = Resolve();
+const Location& Resolved() {
+  static const Location resolved = Resolve();
+  ResolvedOnce() = true;
   return resolved;
 }
 
@@ -37,5 +53,20 @@ const std::pair<std::string, std::string>& Resolved() {
 
 const std::string& ModelsDirectory() { return Resolved().first; }
 const std::string& ModelsDirectoryOrigin() { return Resolved().second; }
+
+void OverrideModelsDirectory(const std::string& dir) {
+  if (!IsDirectory(dir)) throw std::invalid_argument("--models-dir " + dir + ": not a folder");
+  if (ResolvedOnce()) {
+    throw std::invalid_argument("--models-dir " + dir + ": the models folder is already in use");
+  }
+  Override() = Location{fs::path(dir).lexically_normal().string(), "option"};
+}
+
+std::string ModelsEnvironmentProblem() {
+  const char* env = std::getenv("TESTBED_MODELS_DIR");
+  if (env == nullptr || IsDirectory(env)) return "";
+  return std::string("TESTBED_MODELS_DIR=") + env +
+         ": not a folder (unset it to use the bundled data)";
+}
 
 }  // namespace testbed::models
