@@ -22,8 +22,7 @@ std::string SolverSummary::Brief() const {
 }
 
 void RequireConverged(const SolverSummary& summary, const std::string& what) {
-  if (!summary.converged())
-    throw std::runtime_error(what + " did not converge: " + summary.Brief());
+  if (!summary.converged()) throw NotConverged(what + " did not converge: " + summary.Brief());
 }
 
 }  // namespace testbed::calib

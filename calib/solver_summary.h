@@ -5,6 +5,7 @@
 // RequireConverged(): an estimate whose solver did not converge is never
 // scored; the run stops with exit 2 and this summary in the message.
 
+#include <stdexcept>
 #include <string>
 
 namespace testbed::calib {
@@ -27,7 +28,14 @@ struct SolverSummary {
   std::string Brief() const;
 };
 
-/// Throws std::runtime_error "<what> did not converge: <Brief()>" unless
+/// An estimator that did not converge: in a study, a trial's outcome (its
+/// step failed on that draw), not an error of the scenario.
+class NotConverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Throws NotConverged "<what> did not converge: <Brief()>" unless
 /// `summary` converged.
 void RequireConverged(const SolverSummary& summary, const std::string& what);
 

@@ -136,6 +136,7 @@ struct RunArgs {
   bool render = true;
   bool video = false;       ///< encode DIR/video.mp4 from the frames
   bool keep_going = false;  ///< run the files that load even when others do not
+  bool fail_fast = false;   ///< a step failure stops a study (exit 2)
   std::string junit;        ///< JUnit XML: one case per expectation
 };
 
@@ -197,6 +198,7 @@ int Run(const RunArgs& args, const std::vector<std::string>& overrides) {
       }
     }
     if (!args.shard.empty()) base.shard = testbed::runner::ParseShard(args.shard);
+    base.fail_fast = args.fail_fast;
     if (args.point && !args.trial) throw std::invalid_argument("--point needs --trial K");
     if (args.trial && base.shard.count > 1)
       throw std::invalid_argument("--trial reruns one trial alone: it takes no --shard");
@@ -459,9 +461,9 @@ int main(int argc, char** argv) {
          "instead of the installed one; TESTBED_MODELS_DIR does the same. Before --version.")
       ->trigger_on_parse();
   app.set_version_flag("--version", [] {
-    return std::string("testbed ") + TESTBED_VERSION + "\ndata: " +
-           testbed::models::ModelsDirectory() + " (" + testbed::models::ModelsDirectoryOrigin() +
-           ")\n" + testbed::runner::Provenance().dump(2);
+    return std::string("testbed ") + TESTBED_VERSION +
+           "\ndata: " + testbed::models::ModelsDirectory() + " (" +
+           testbed::models::ModelsDirectoryOrigin() + ")\n" + testbed::runner::Provenance().dump(2);
   });
 
   RunArgs run_args;
@@ -473,15 +475,18 @@ int main(int argc, char** argv) {
   run->add_option("--out", run_args.out,
                   "Output directory (one scenario: DIR; several: DIR/<scenario>; "
                   "default renders/<scenario>)");
-  // Checked like a scenario's `seed:` (an integer in [0, 2^53]): CLI11 would
-  // wrap -1 to 2^64 - 1 and clamp 2^64 silently.
-  run->add_option("--seed", run_args.seed, "Override the scenarios' random seed (0 .. 2^53)")
+  // Any 64-bit seed, as trials.csv's seed column prints them (a single run
+  // with --seed S repeats the trial that had seed S). Checked here: CLI11
+  // would wrap -1 to 2^64 - 1 and clamp 2^64 silently.
+  run->add_option("--seed", run_args.seed,
+                  "Override the scenarios' random seed (0 .. 2^64 - 1; trials.csv's seed of a "
+                  "trial, in a single run (--set monte_carlo.trials=1), repeats that trial)")
       ->check(CLI::Validator(
           [](std::string& text) -> std::string {
-            const bool digits = !text.empty() && text.size() <= 16 &&
+            const bool digits = !text.empty() && text.size() <= 20 &&
                                 text.find_first_not_of("0123456789") == std::string::npos;
-            if (digits && std::stoull(text) <= (1ULL << 53)) return "";
-            return "expected an integer in [0, 9007199254740992], got '" + text + "'";
+            if (digits && (text.size() < 20 || text <= "18446744073709551615")) return "";
+            return "expected an integer in [0, 18446744073709551615], got '" + text + "'";
           },
           "SEED"));
   run->add_option("--trials", run_args.trials,
@@ -510,6 +515,10 @@ int main(int argc, char** argv) {
   run->add_flag("--no-render", no_render, "Skip all frame rendering");
   run->add_flag("--video", run_args.video,
                 "After the frames, encode DIR/video.mp4 with ffmpeg (H.264, at the render fps)");
+  run->add_flag("--fail-fast", run_args.fail_fast,
+                "Stop a study at the first trial whose step fails (no path, no convergence, a "
+                "pose out of reach), exit 2, instead of recording it in trials.csv and the "
+                "step's success_rate");
   run->add_flag("--keep-going", run_args.keep_going,
                 "Run every file that loads even when others do not (they are reported, and the "
                 "exit status is still 2)");

@@ -130,6 +130,16 @@ std::string Report::ToJson() const {
     j["tables"].push_back(x);
   }
   j["mujoco_warnings"] = {{"count", mujoco_warning_count}, {"first", mujoco_warnings}};
+  if (!failures.empty()) {
+    j["failures"] = nlohmann::ordered_json::array();
+    for (const TrialFailure& f : failures) {
+      j["failures"].push_back({{"point", f.point},
+                               {"trial", f.trial},
+                               {"seed", f.seed},
+                               {"step", f.step},
+                               {"reason", f.reason}});
+    }
+  }
   j["passed"] = passed;
   return j.dump(2) + "\n";
 }
@@ -148,6 +158,12 @@ std::string Report::SummaryTable() const {
       os << (k == 0 ? "" : ", ") << sweep_keys[k] << "=" << points[p].values[k];
     os << "): " << (points[p].passed ? "PASSED" : "FAILED") << "\n";
     MetricRowsText(points[p].metrics, points[p].expectations, os);
+  }
+  if (!failures.empty()) {
+    const TrialFailure& f = failures.front();
+    os << "  " << failures.size() << " trial(s) failed; the first: point " << f.point << ", trial "
+       << f.trial << " (seed " << f.seed << "), step '" << f.step << "': " << f.reason
+       << " (rerun it alone: --point " << f.point << " --trial " << f.trial << ")\n";
   }
   if (mujoco_warning_count > 0) {
     os << "  WARNING: MuJoCo warned " << mujoco_warning_count

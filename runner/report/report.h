@@ -45,6 +45,15 @@ struct PointReport {
   bool passed = false;
 };
 
+/// A trial of a study whose step failed on its draw (study_runner.h).
+struct TrialFailure {
+  int point = 0;
+  int trial = 0;
+  std::uint64_t seed = 0;
+  std::string step;
+  std::string reason;
+};
+
 struct Report {
   std::string scenario;
   std::string description;
@@ -63,6 +72,9 @@ struct Report {
   /// computed through a warning is suspect, so the CLI says so too.
   int mujoco_warning_count = 0;
   std::vector<std::string> mujoco_warnings;
+  /// The trials whose step failed, in job order ("failures" in report.json,
+  /// absent when there are none).
+  std::vector<TrialFailure> failures;
   bool passed = false;
 
   /// Pretty JSON text (2-space indent, trailing newline).

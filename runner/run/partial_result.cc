@@ -43,6 +43,7 @@ Json ResultJson(const TrialResult& r) {
   for (const auto& [name, s] : r.ratios) j["ratios"][name] = {s.numerator_ms, s.denominator_ms};
   j["tables"] = TablesJson(r.tables);
   j["mujoco_warnings"] = {{"count", r.mujoco_warning_count}, {"first", r.mujoco_warnings}};
+  if (r.failed()) j["failure"] = {{"step", r.failed_step}, {"reason", r.failure}};
   return j;
 }
 
@@ -70,6 +71,10 @@ TrialResult ResultFromJson(const Json& j) {
   }
   r.mujoco_warning_count = j.at("mujoco_warnings").at("count").get<int>();
   r.mujoco_warnings = j.at("mujoco_warnings").at("first").get<std::vector<std::string>>();
+  if (j.contains("failure")) {
+    r.failed_step = j.at("failure").at("step").get<std::string>();
+    r.failure = j.at("failure").at("reason").get<std::string>();
+  }
   return r;
 }
 
@@ -188,10 +193,11 @@ Partial ReadPartial(const std::string& dir) {
 std::vector<TrialResult> MergePartials(const std::vector<Partial>& partials, Study* study,
                                        const std::vector<std::string>& unfinished) {
   if (partials.empty()) {
-    throw std::invalid_argument(
-        unfinished.empty() ? std::string("merge: no partial results given")
-                           : unfinished.front() + ": no partial result here, nor in any other "
-                                                  "folder given (run --shard i/N first)");
+    throw std::invalid_argument(unfinished.empty()
+                                    ? std::string("merge: no partial results given")
+                                    : unfinished.front() +
+                                          ": no partial result here, nor in any other "
+                                          "folder given (run --shard i/N first)");
   }
   const Partial& first = partials.front();
   std::vector<const Partial*> by_shard(static_cast<size_t>(first.shard.count), nullptr);
@@ -224,10 +230,9 @@ std::vector<TrialResult> MergePartials(const std::vector<Partial>& partials, Stu
     reruns += "\n  " + RerunCommand(first.request, shard, dir);
   }
   if (missing_count > 0) {
-    throw std::invalid_argument("merge: " + std::to_string(missing_count) + " of " +
-                                std::to_string(first.shard.count) +
-                                " shards did not finish: " + missing +
-                                ". Rerun each, then merge again:" + reruns);
+    throw std::invalid_argument(
+        "merge: " + std::to_string(missing_count) + " of " + std::to_string(first.shard.count) +
+        " shards did not finish: " + missing + ". Rerun each, then merge again:" + reruns);
   }
   *study = PlanStudy(first.request);
   if (StudyFingerprint(*study) != first.fingerprint) {

@@ -11,12 +11,14 @@
 #include <stdexcept>
 #include <thread>
 
+#include "calib/solver_summary.h"
 #include "runner/report/report_page.h"
 #include "runner/run/frame_recorder.h"
 #include "runner/run/video_encoder.h"
 #include "runner/run/monte_carlo.h"
 #include "runner/run/progress.h"
 #include "runner/scenario/yaml_reader.h"
+#include "runner/steps/step_failure.h"
 #include "runner/steps/step_types.h"
 #include "sim/mujoco_handles.h"
 
@@ -56,7 +58,8 @@ class SharedProgress {
 };
 
 TrialResult RunTrial(const Study& study, int job, FrameRecorder* recorder,
-                     const std::string& out_dir, bool keep_tables, SharedProgress* progress) {
+                     const std::string& out_dir, bool keep_tables, bool failures_as_data,
+                     SharedProgress* progress) {
   TrialResult r;
   r.point = job / study.trials;
   r.trial = job % study.trials;
@@ -77,9 +80,21 @@ TrialResult RunTrial(const Study& study, int job, FrameRecorder* recorder,
     context.report_progress = [&](double f) { progress->Step(label, i, count, step.name, f); };
     const auto start = std::chrono::steady_clock::now();
     context.BeginStepOverlay(step.name, step.type);
-    step.step->Run(step.name, context);
+    try {
+      step.step->Run(step.name, context);
+    } catch (const std::runtime_error& e) {
+      const bool outcome = dynamic_cast<const StepFailure*>(&e) != nullptr ||
+                           dynamic_cast<const calib::NotConverged*>(&e) != nullptr;
+      if (!outcome || !failures_as_data) throw;
+      r.failed_step = step.name;
+      r.failure = e.what();
+      const std::string prefix = "step '" + step.name + "': ";  // the step is named already
+      if (r.failure.rfind(prefix, 0) == 0) r.failure.erase(0, prefix.size());
+      if (recorder != nullptr && recorder->active()) recorder->End();
+    }
     r.step_seconds.emplace_back(
         step.name, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    if (r.failed()) break;
   }
   progress->TrialDone(scenario.name);
   r.simulated_s = context.world().time_s();
@@ -141,6 +156,49 @@ void WideRows(std::vector<std::string> header, const std::vector<std::vector<std
       fields.push_back(it == rows[r].end() ? "" : ShortestDecimal(it->second));
     }
     CsvLine(fields, os);
+  }
+}
+
+// <step>.success_rate for every step: the fraction of `trials` in which the
+// step completed (a failed trial's later steps did not run).
+std::map<std::string, double> SuccessRates(const Scenario& scenario,
+                                           const std::vector<TrialResult>& trials) {
+  std::map<std::string, double> rates;
+  for (const StepSpec& step : scenario.steps) {
+    int completed = 0;
+    for (const TrialResult& r : trials) {
+      bool ran = !r.failed();
+      if (!ran) {
+        for (const StepSpec& s : scenario.steps) {
+          if (s.name == r.failed_step) break;
+          if (s.name == step.name) ran = true;
+        }
+      }
+      completed += ran ? 1 : 0;
+    }
+    rates[step.name + ".success_rate"] =
+        static_cast<double>(completed) / static_cast<double>(trials.size());
+  }
+  return rates;
+}
+
+bool NamesSuccessRate(const Scenario& scenario) {
+  for (const Expectation& e : scenario.expectations) {
+    if (e.metric.size() > 13 && e.metric.compare(e.metric.size() - 13, 13, ".success_rate") == 0)
+      return true;
+  }
+  return false;
+}
+
+// A step that failed in some trial, with no expectation on its success rate,
+// fails the point: `<step>.success_rate: {min: 1}` is added, unmet.
+void AddUndeclaredFailures(const Scenario& scenario, const std::map<std::string, double>& rates,
+                           std::vector<ExpectationResult>* expectations) {
+  for (const auto& [metric, rate] : rates) {
+    if (rate >= 1.0) continue;
+    bool declared = false;
+    for (const Expectation& e : scenario.expectations) declared = declared || e.metric == metric;
+    if (!declared) expectations->push_back({metric, metric, 1.0, std::nullopt, rate, false});
   }
 }
 
@@ -229,6 +287,10 @@ std::vector<int> SelectJobs(const Study& study, const StudyRunOptions& options) 
   return jobs;
 }
 
+bool FailuresAsData(const Study& study, const StudyRunOptions& options) {
+  return study.jobs() > 1 && !options.fail_fast;
+}
+
 std::vector<TrialResult> RunJobs(const Study& study, const std::vector<int>& jobs,
                                  const StudyRunOptions& options) {
   namespace fs = std::filesystem;
@@ -238,6 +300,7 @@ std::vector<TrialResult> RunJobs(const Study& study, const std::vector<int>& job
   const int threads = std::max(1, std::min<int>(options.threads, static_cast<int>(jobs.size())));
   SharedProgress progress(options.show_progress, static_cast<int>(jobs.size()), threads == 1);
 
+  const bool failures_as_data = FailuresAsData(study, options);
   std::vector<TrialResult> results(jobs.size());
   std::vector<std::exception_ptr> errors(jobs.size());
   std::atomic<bool> failed{false};
@@ -247,7 +310,7 @@ std::vector<TrialResult> RunJobs(const Study& study, const std::vector<int>& job
     try {
       const bool first = i == 0 && (jobs[0] == 0 || options.only_trial);
       results[i] = RunTrial(study, jobs[i], first && options.render ? &recorder : nullptr,
-                            first ? options.out_dir : "", first, &progress);
+                            first ? options.out_dir : "", first, failures_as_data, &progress);
     } catch (...) {
       errors[i] = std::current_exception();
       failed = true;
@@ -286,12 +349,16 @@ std::string TrialsCsv(const Study& study, const std::vector<TrialResult>& result
   std::vector<std::string> header = PointColumns(study);
   header.push_back("trial");
   header.push_back("seed");
+  header.push_back("status");
+  header.push_back("failure");
   std::vector<std::vector<std::string>> leads;
   std::vector<std::map<std::string, double>> rows;
   for (const TrialResult& r : results) {
     std::vector<std::string> lead = PointFields(study, r.point);
     lead.push_back(std::to_string(r.trial));
     lead.push_back(std::to_string(r.seed));
+    lead.push_back(r.failed() ? "failed" : "ok");
+    lead.push_back(r.failed() ? r.failed_step + ": " + r.failure : "");
     leads.push_back(std::move(lead));
     rows.push_back(r.metrics);
   }
@@ -314,21 +381,31 @@ StudyOutputs Summarize(const Study& study, const std::vector<TrialResult>& resul
   std::vector<std::vector<std::string>> leads;
   std::vector<std::map<std::string, double>> summaries;
   for (size_t p = 0; p < study.points.size(); ++p) {
+    const Scenario& scenario = study.points[p].scenario;
+    const std::vector<TrialResult> trials(results.begin() + p * study.trials,
+                                          results.begin() + (p + 1) * study.trials);
+    // The statistics are those of the trials that completed: a failed
+    // trial counts in the success rates only.
     MonteCarloSummary summary;
-    for (int t = 0; t < study.trials; ++t) {
-      const TrialResult& r = results[p * study.trials + t];
-      summary.AddTrial(r.metrics, r.estimations, r.ratios);
+    for (const TrialResult& r : trials) {
+      if (!r.failed()) summary.AddTrial(r.metrics, r.estimations, r.ratios);
     }
     PointReport point;
     point.values = study.points[p].values;
-    point.metrics = study.monte_carlo ? summary.Metrics() : results[p * study.trials].metrics;
-    point.expectations = EvaluateExpectations(study.points[p].scenario, point.metrics);
+    point.metrics = study.monte_carlo ? summary.Metrics() : trials.front().metrics;
+    std::map<std::string, double> rates;
+    if (study.jobs() > 1 || NamesSuccessRate(scenario)) rates = SuccessRates(scenario, trials);
+    point.metrics.insert(rates.begin(), rates.end());
+    point.expectations = EvaluateExpectations(scenario, point.metrics);
+    AddUndeclaredFailures(scenario, rates, &point.expectations);
     point.passed = AllPassed(point.expectations);
     report.passed = report.passed && point.passed;
     std::vector<std::string> lead = PointFields(study, static_cast<int>(p));
     lead.push_back(std::to_string(study.trials));
     leads.push_back(std::move(lead));
-    summaries.push_back(summary.Metrics());
+    std::map<std::string, double> summary_row = summary.Metrics();
+    summary_row.insert(rates.begin(), rates.end());
+    summaries.push_back(std::move(summary_row));
     if (study.axes.empty()) {
       report.metrics = point.metrics;
       report.expectations = point.expectations;
@@ -337,6 +414,7 @@ StudyOutputs Summarize(const Study& study, const std::vector<TrialResult>& resul
     }
   }
   for (const TrialResult& r : results) {
+    if (r.failed()) report.failures.push_back({r.point, r.trial, r.seed, r.failed_step, r.failure});
     if (!r.tables.empty() && report.tables.empty()) report.tables = r.tables;
     if (!r.series.empty() && out.series.empty()) out.series = r.series;
     report.mujoco_warning_count += r.mujoco_warning_count;

@@ -43,6 +43,13 @@ struct TrialResult {
   std::vector<std::pair<std::string, double>> step_seconds;
   /// Simulated seconds the trial's world advanced (timings.json only).
   double simulated_s = 0.0;
+  /// The step that failed on this trial's draw (runner/steps/step_failure.h)
+  /// and its message; empty when every step completed. The steps after it
+  /// did not run; the metrics are those of the steps before it.
+  std::string failed_step;
+  std::string failure;
+
+  bool failed() const { return !failed_step.empty(); }
 
   int Job(const Study& study) const { return point * study.trials + trial; }
 };
@@ -68,15 +75,24 @@ struct StudyRunOptions {
   /// --video: the path of ffmpeg, which encodes DIR/video.mp4 from the
   /// frames once they are written; empty: no video.
   std::string ffmpeg;
+  /// --fail-fast: a step failure stops the study with exit 2 instead of
+  /// being recorded (a single run always stops).
+  bool fail_fast = false;
 };
 
 /// The jobs these options select, in job order. Throws std::invalid_argument
 /// for a trial or point out of range.
 std::vector<int> SelectJobs(const Study& study, const StudyRunOptions& options);
 
+/// Whether a step failure (StepFailure, calib::NotConverged) is recorded as
+/// the trial's outcome: in a study of more than one trial, unless --fail-fast.
+bool FailuresAsData(const Study& study, const StudyRunOptions& options);
+
 /// Runs `jobs` on options.threads threads; results in the order of `jobs`.
-/// The first job renders (if options.render) on the calling thread. Rethrows
-/// the error of the first job (in job order) that failed.
+/// The first job renders (if options.render) on the calling thread. A step
+/// failure is recorded in the trial's result when FailuresAsData(); any
+/// other error (and then a step failure too) is rethrown, the first in job
+/// order.
 std::vector<TrialResult> RunJobs(const Study& study, const std::vector<int>& jobs,
                                  const StudyRunOptions& options);
 
@@ -88,6 +104,14 @@ struct StudyOutputs {
 };
 
 /// Summarises a complete study; `results` holds every job once, in job order.
+/// Summary statistics cover the trials that completed (a failed trial counts
+/// in the success rates only, its row of trials.csv keeps what its steps
+/// before the failure measured); in a study every
+/// step has <step>.success_rate (the fraction of the point's trials in which
+/// it completed; a single run has them when an expectation names one), and a step that failed in
+/// some trial without an expectation on its success rate adds the expectation
+/// `<step>.success_rate: {min: 1}`, failed: a study fails by its
+/// expectations, and a failure nobody declared acceptable is not one.
 StudyOutputs Summarize(const Study& study, const std::vector<TrialResult>& results);
 
 /// trials.csv: one row per result (point, sweep values, trial, seed, every

@@ -175,6 +175,8 @@ Expectation ParseExpectation(const YamlValue& key, const YamlValue& value,
   }
   const StepTypeInfo& info = *FindStepType(step->type);
   std::string name = metric.substr(dot + 1);
+  // Every step's share of trials it completed (study_runner.h), in any run.
+  if (name == "success_rate") return ParseBounds(metric, value);
   const bool monte_carlo = scenario.monte_carlo_trials > 1;
   const bool mc_only = monte_carlo && IsMonteCarloOnlyMetric(info, name);
   if (monte_carlo && !mc_only) {

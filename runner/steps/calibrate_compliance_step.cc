@@ -15,6 +15,7 @@
 #include "runner/steps/calibration/measurement_frames.h"
 #include "runner/world/laser_tracker_sensor.h"
 #include "runner/steps/step_docs.h"
+#include "runner/steps/step_failure.h"
 #include "sim/mujoco_handles.h"
 #include "sim/robot_dynamics.h"
 
@@ -134,8 +135,10 @@ void RecordValidation(RunContext& context, const std::string& step, const Geomet
   Series& series = context.AddSeries(step, "validation",
                                      {"reading", "pose", "reflector", "load_torque_norm_Nm",
                                       "residual_rigid_mm", "residual_elastic_mm"});
-  series.Plot({"Held-out payload: residual per reading, rigid vs elastic model (mm)", "reading",
-               {"residual_rigid_mm", "residual_elastic_mm"}, SeriesPlot::Kind::kScatter,
+  series.Plot({"Held-out payload: residual per reading, rigid vs elastic model (mm)",
+               "reading",
+               {"residual_rigid_mm", "residual_elastic_mm"},
+               SeriesPlot::Kind::kScatter,
                /*log_y=*/true});
   if (!series.enabled()) return;
   Eigen::VectorXd p_rigid, p_elastic;
@@ -259,9 +262,9 @@ void CalibrateComplianceStep::Run(const std::string& name, RunContext& context) 
       cell.Draw(c.validation_poses, c.max_candidate_draws, c.joint_margin_rad, rng, &stats);
   if (static_cast<int>(candidates.size()) < c.poses ||
       static_cast<int>(validation.size()) < c.validation_poses) {
-    throw std::runtime_error("step '" + name + "': too few usable candidate or validation poses (" +
-                             std::to_string(stats.colliding) + " colliding, " +
-                             std::to_string(stats.invisible) + " invisible)");
+    throw StepFailure("step '" + name + "': too few usable candidate or validation poses (" +
+                      std::to_string(stats.colliding) + " colliding, " +
+                      std::to_string(stats.invisible) + " invisible)");
   }
   // A joint whose axis no load ever turns about (the Panda's vertical
   // joint 1 under gravity) has no observable compliance.

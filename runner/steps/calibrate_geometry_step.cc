@@ -24,6 +24,7 @@
 #include "runner/steps/calibration/model_export.h"
 #include "runner/world/laser_tracker_sensor.h"
 #include "runner/steps/step_docs.h"
+#include "runner/steps/step_failure.h"
 
 namespace testbed::runner {
 namespace {
@@ -311,11 +312,10 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   const std::vector<CandidatePose> candidates =
       cell.Draw(c.candidates, c.max_candidate_draws, c.joint_margin_rad, rng, &stats);
   if (static_cast<int>(candidates.size()) < c.poses) {
-    throw std::runtime_error("only " + std::to_string(candidates.size()) +
-                             " usable candidate poses (" + std::to_string(stats.colliding) +
-                             " colliding, " + std::to_string(stats.invisible) +
-                             " invisible to the tracker, of " + std::to_string(stats.drawn) +
-                             " drawn); need " + std::to_string(c.poses));
+    throw StepFailure("only " + std::to_string(candidates.size()) + " usable candidate poses (" +
+                      std::to_string(stats.colliding) + " colliding, " +
+                      std::to_string(stats.invisible) + " invisible to the tracker, of " +
+                      std::to_string(stats.drawn) + " drawn); need " + std::to_string(c.poses));
   }
   CandidateStats other_stats;
   const std::vector<CandidatePose> test =
@@ -323,8 +323,8 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   const std::vector<CandidatePose> validation =
       cell.Draw(c.validation_poses, c.max_candidate_draws, c.joint_margin_rad, rng, &other_stats);
   if (static_cast<int>(validation.size()) < c.validation_poses) {
-    throw std::runtime_error("could not draw " + std::to_string(c.validation_poses) +
-                             " visible validation poses");
+    throw StepFailure("could not draw " + std::to_string(c.validation_poses) +
+                      " visible validation poses");
   }
 
   std::vector<Eigen::MatrixXd> J_candidates;
@@ -373,9 +373,9 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
     const calib::PoseSelection chosen = select(designs[i]);
     const FramedSet shown{&frames, std::string(DesignName(designs[i])) + " design: pose"};
     measured.push_back(Measure(world, robot, tracker, sites, candidates, chosen.selected, shown));
-    estimates.push_back(
-        calib::IdentifyRegistered(prior, measured.back().poses, options,
-                     std::string("identification (") + DesignName(designs[i]) + " poses)"));
+    estimates.push_back(calib::IdentifyRegistered(
+        prior, measured.back().poses, options,
+        std::string("identification (") + DesignName(designs[i]) + " poses)"));
     context.report_progress(0.2 +
                             0.6 * static_cast<double>(i + 1) / static_cast<double>(designs.size()));
   }
@@ -405,7 +405,8 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   const std::vector<PoseMeasurement> truth_validation =
       TruePoints(world, robot, X_WS_true, sites, validation_set.poses);
   std::vector<double> true_rms;
-  for (const Estimate& e : estimates) true_rms.push_back(calib::PositionErrors(e, truth_validation).rms);
+  for (const Estimate& e : estimates)
+    true_rms.push_back(calib::PositionErrors(e, truth_validation).rms);
   const calib::PositionErrorStats e_after_true = calib::PositionErrors(after, truth_validation);
   RecordReadings(context, name, "identification", robot.num_joints(), before, after, data, nullptr);
   RecordReadings(context, name, "validation", robot.num_joints(), before, after,
@@ -419,7 +420,6 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   const Eigen::MatrixXd crlb = calib::FisherInformation(after.model, data, pi_true).inverse();
   const Eigen::VectorXd crlb_sigma = crlb.diagonal().cwiseSqrt();
   context.RecordEstimation(name, {error, crlb.diagonal()});
-
 
   const double condition = calib::ScaledConditionNumber(after.model, data, after.result.pi);
 
@@ -465,7 +465,8 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
 
   // ---- metrics ----
   auto mm = [](double m) { return 1e3 * m; };
-  SetPositionMetrics(context, name, e_before, e_after, calib::ReadingNoiseRms(validation_set.poses));
+  SetPositionMetrics(context, name, e_before, e_after,
+                     calib::ReadingNoiseRms(validation_set.poses));
   context.SetMetric(name, "position_rms_after_true_mm", mm(e_after_true.rms));
   context.SetMetric(name, "position_max_after_true_mm", mm(e_after_true.max));
   context.SetMetric(name, "parameter_error_max_sigma", max_z);

@@ -22,6 +22,7 @@
 #include "runner/steps/render_settings_parse.h"
 #include "runner/world/laser_tracker_sensor.h"
 #include "runner/steps/step_docs.h"
+#include "runner/steps/step_failure.h"
 #include "sim/actual_geometry.h"
 #include "sim/laser_tracker.h"
 
@@ -582,8 +583,8 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
       gaps += (j ? ", " : "") + std::to_string(art.sweeps[static_cast<size_t>(j)].p_M.size()) +
               "/" + std::to_string(c_.runs * c_.sweeps[static_cast<size_t>(j)].points);
     }
-    throw std::runtime_error(std::string("circle point analysis impossible: ") + e.what() +
-                             " (readings per joint: " + gaps + ")");
+    throw StepFailure(std::string("circle point analysis impossible: ") + e.what() +
+                      " (readings per joint: " + gaps + ")");
   }
   RequireCirclesConverged(art.result);
   const double analysis_ms =

@@ -13,6 +13,7 @@
 #include "control/nominal_dynamics.h"
 #include "runner/run/run_context.h"
 #include "runner/steps/follow_head_scores.h"
+#include "runner/steps/step_failure.h"
 #include "sim/contact_force.h"
 #include "sim/neck_drive.h"
 
@@ -450,9 +451,9 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
   if (context.recorder()) context.recorder()->End();
   servo.HoldCurrent(world);
   if (!have_reference) {
-    throw std::runtime_error("the controller never took a reference (mode " +
-                             std::string(control::ModeName(controller.mode())) + ", fault " +
-                             control::FaultName(controller.supervisor().fault()) + ")");
+    throw StepFailure("the controller never took a reference (mode " +
+                      std::string(control::ModeName(controller.mode())) + ", fault " +
+                      control::FaultName(controller.supervisor().fault()) + ")");
   }
 
   const control::SafetySupervisor& supervisor = controller.supervisor();

@@ -13,6 +13,7 @@
 #include "runner/score/workspace_scores.h"
 #include "runner/steps/circle_point_step.h"
 #include "runner/steps/step_docs.h"
+#include "runner/steps/step_failure.h"
 #include "sim/joint_eccentricity.h"
 
 namespace testbed::runner {
@@ -153,7 +154,7 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
   try {
     result = calib::IdentifyEccentricity(model, q, p, fixed, c_.options);
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(std::string("eccentricity identification impossible: ") + e.what());
+    throw StepFailure(std::string("eccentricity identification impossible: ") + e.what());
   }
   calib::RequireConverged(result.solver, "the eccentricity fit (Levenberg-Marquardt)");
   const double solve_s =

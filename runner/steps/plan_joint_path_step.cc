@@ -13,6 +13,7 @@
 #include "planning/path_postprocessing.h"
 #include "runner/run/run_context.h"
 #include "runner/steps/step_docs.h"
+#include "runner/steps/step_failure.h"
 #include "sim/mujoco_handles.h"
 
 namespace testbed::runner {
@@ -178,20 +179,19 @@ void PlanJointPathStep::Run(const std::string& step_name, RunContext& context) c
   const planning::IkResult ik_start = planning::SolveIk(
       chain, robot.q_min_rad, robot.q_max_rad, X_start, robot.q_home_rad, ik_rng, {}, is_valid);
   if (!ik_start.success) {
-    throw std::runtime_error("step '" + step_name + "': start " + Vec3(step.start_m) + ": " +
-                             ik_start.message);
+    throw StepFailure("step '" + step_name + "': start " + Vec3(step.start_m) + ": " +
+                      ik_start.message);
   }
   const planning::IkResult ik_goal = planning::SolveIk(chain, robot.q_min_rad, robot.q_max_rad,
                                                        X_goal, ik_start.q, ik_rng, {}, is_valid);
   if (!ik_goal.success) {
-    throw std::runtime_error("step '" + step_name + "': goal " + Vec3(step.goal_m) + ": " +
-                             ik_goal.message);
+    throw StepFailure("step '" + step_name + "': goal " + Vec3(step.goal_m) + ": " +
+                      ik_goal.message);
   }
 
   const planning::PlanResult plan = planning::PlanJointPath(
       ik_start.q, ik_goal.q, robot.q_min_rad, robot.q_max_rad, is_valid, planner_options);
-  if (!plan.solved())
-    throw std::runtime_error("step '" + step_name + "': no path found: " + plan.message);
+  if (!plan.solved()) throw StepFailure("step '" + step_name + "': no path found: " + plan.message);
   std::printf("%s: %s in %.1f ms\n", step_name.c_str(), plan.message.c_str(),
               1e3 * plan.planning_time_s);
   context.report_progress(0.5);

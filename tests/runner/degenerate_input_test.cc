@@ -73,15 +73,17 @@ TEST(DegenerateInputTest, ADocumentThatExpandsWithoutEndIsRefused) {
       << cycle.output;
 }
 
-TEST(DegenerateInputTest, CommandLineSeedsAreRangeCheckedLikeScenarioSeeds) {
-  for (const std::string bad : {"-1", "18446744073709551616", "9007199254740993", "1e3"}) {
+// --seed takes any 64-bit seed (trials.csv's), nothing else.
+TEST(DegenerateInputTest, CommandLineSeedsAreRangeChecked) {
+  for (const std::string bad :
+       {"-1", "18446744073709551616", "99999999999999999999", "1e3", "184467440737095516150"}) {
     const testing::CommandResult r =
         testing::RunCli("run --no-render " + Scenario("smoke_kr5.yaml") + " --seed " + bad +
                         " --out " + ::testing::TempDir() + "/seed_range");
     EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
-    EXPECT_NE(
-        r.output.find("--seed: expected an integer in [0, 9007199254740992], got '" + bad + "'"),
-        std::string::npos)
+    EXPECT_NE(r.output.find("--seed: expected an integer in [0, 18446744073709551615], got '" +
+                            bad + "'"),
+              std::string::npos)
         << r.output;
   }
 }

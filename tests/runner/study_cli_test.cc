@@ -53,7 +53,9 @@ fs::path* StudyCliTest::serial_ = nullptr;
 TEST_F(StudyCliTest, TrialsAndSummaryHaveOneRowPerTrialAndPoint) {
   const std::vector<std::string> trials = Lines(ReadTextFile(*serial_ / "trials.csv"));
   ASSERT_EQ(trials.size(), 1u + 2 * 3);  // header, 2 points × 3 trials
-  EXPECT_EQ(trials[0].rfind("point,steps.calibration.poses,trial,seed,calibration.", 0), 0u)
+  EXPECT_EQ(
+      trials[0].rfind("point,steps.calibration.poses,trial,seed,status,failure,calibration.", 0),
+      0u)
       << trials[0];
   EXPECT_EQ(trials[1].rfind("0,15,0,", 0), 0u) << trials[1];
   EXPECT_EQ(trials[6].rfind("1,20,2,", 0), 0u) << trials[6];
@@ -112,9 +114,9 @@ TEST_F(StudyCliTest, ShardsMergeIntoTheSameBytes) {
   const std::string rerun_prefix = "\n  testbed run ";
   const size_t rerun = missing.output.find(rerun_prefix);
   ASSERT_NE(rerun, std::string::npos) << missing.output;
-  const std::string rerun_args = missing.output.substr(
-      rerun + rerun_prefix.size() - 4,
-      missing.output.find('\n', rerun + 1) - (rerun + rerun_prefix.size() - 4));
+  const std::string rerun_args =
+      missing.output.substr(rerun + rerun_prefix.size() - 4, missing.output.find('\n', rerun + 1) -
+                                                                 (rerun + rerun_prefix.size() - 4));
   EXPECT_NE(rerun_args.find("--shard 1/4 --out " + failed.string()), std::string::npos)
       << rerun_args;
   ASSERT_EQ(RunCli(rerun_args).exit_code, 0) << rerun_args;

@@ -1,4 +1,5 @@
 #include "runner/steps/calibration/pose_tour.h"
+#include "runner/steps/step_failure.h"
 
 #include <algorithm>
 #include <cmath>
@@ -51,12 +52,12 @@ PoseTour PlanPoseTour(NominalCell& cell, int count, const Eigen::VectorXd& lo,
   PoseTour tour;
   std::vector<CandidatePose> drawn = cell.Draw(count, 200 * count, lo, hi, rng, &tour.stats);
   if (static_cast<int>(drawn.size()) < count) {
-    throw std::runtime_error(what + ": only " + std::to_string(drawn.size()) + " of " +
-                             std::to_string(count) + " poses found in " +
-                             std::to_string(tour.stats.drawn) + " draws (" +
-                             std::to_string(tour.stats.colliding) + " colliding, " +
-                             std::to_string(tour.stats.invisible) +
-                             " hidden from the tracker): widen the ranges or move the tracker");
+    throw StepFailure(what + ": only " + std::to_string(drawn.size()) + " of " +
+                      std::to_string(count) + " poses found in " +
+                      std::to_string(tour.stats.drawn) + " draws (" +
+                      std::to_string(tour.stats.colliding) + " colliding, " +
+                      std::to_string(tour.stats.invisible) +
+                      " hidden from the tracker): widen the ranges or move the tracker");
   }
   std::vector<bool> used(drawn.size(), false);
   Eigen::VectorXd at = start;
