@@ -137,6 +137,7 @@ struct RunArgs {
   bool video = false;       ///< encode DIR/video.mp4 from the frames
   bool keep_going = false;  ///< run the files that load even when others do not
   bool fail_fast = false;   ///< a step failure stops a study (exit 2)
+  bool quiet = false;       ///< verdicts and expectation rows only
   std::string junit;        ///< JUnit XML: one case per expectation
 };
 
@@ -199,6 +200,7 @@ int Run(const RunArgs& args, const std::vector<std::string>& overrides) {
     }
     if (!args.shard.empty()) base.shard = testbed::runner::ParseShard(args.shard);
     base.fail_fast = args.fail_fast;
+    base.quiet = args.quiet;
     if (args.point && !args.trial) throw std::invalid_argument("--point needs --trial K");
     if (args.trial && base.shard.count > 1)
       throw std::invalid_argument("--trial reruns one trial alone: it takes no --shard");
@@ -515,6 +517,9 @@ int main(int argc, char** argv) {
   run->add_flag("--no-render", no_render, "Skip all frame rendering");
   run->add_flag("--video", run_args.video,
                 "After the frames, encode DIR/video.mp4 with ffmpeg (H.264, at the render fps)");
+  run->add_flag("-q,--quiet", run_args.quiet,
+                "Print only the verdicts and the expectation rows (no progress, no step output, "
+                "no other metric); the files written are the same");
   run->add_flag("--fail-fast", run_args.fail_fast,
                 "Stop a study at the first trial whose step fails (no path, no convergence, a "
                 "pose out of reach), exit 2, instead of recording it in trials.csv and the "

@@ -79,8 +79,13 @@ nlohmann::ordered_json ExpectationsJson(const std::vector<ExpectationResult>& ex
 
 // The metric table as text, columns aligned.
 void MetricRowsText(const std::map<std::string, double>& metrics,
-                    const std::vector<ExpectationResult>& expectations, std::ostringstream& os) {
-  const std::vector<MetricRow> rows = MetricTableRows(metrics, expectations);
+                    const std::vector<ExpectationResult>& expectations, bool expectations_only,
+                    std::ostringstream& os) {
+  std::vector<MetricRow> rows = MetricTableRows(metrics, expectations);
+  if (expectations_only) {
+    std::erase_if(rows, [](const MetricRow& r) { return r.expected.empty(); });
+    if (rows.empty()) return;
+  }
   size_t width = 6;
   for (const MetricRow& r : rows) width = std::max(width, r.metric.size());
   char line[512];
@@ -144,20 +149,21 @@ std::string Report::ToJson() const {
   return j.dump(2) + "\n";
 }
 
-std::string Report::SummaryTable() const {
+std::string Report::SummaryTable(bool expectations_only) const {
   std::ostringstream os;
-  for (const Table& t : tables) os << t.ToText() << "\n";
+  if (!expectations_only)
+    for (const Table& t : tables) os << t.ToText() << "\n";
   os << "scenario " << scenario << " (seed " << seed;
   if (trials > 1) os << ", " << trials << " Monte Carlo trials";
   if (!points.empty()) os << ", " << points.size() << " sweep points";
   os << "): " << (passed ? "PASSED" : "FAILED") << "\n";
-  if (points.empty()) MetricRowsText(metrics, expectations, os);
+  if (points.empty()) MetricRowsText(metrics, expectations, expectations_only, os);
   for (size_t p = 0; p < points.size(); ++p) {
     os << "point " << p << " (";
     for (size_t k = 0; k < sweep_keys.size(); ++k)
       os << (k == 0 ? "" : ", ") << sweep_keys[k] << "=" << points[p].values[k];
     os << "): " << (points[p].passed ? "PASSED" : "FAILED") << "\n";
-    MetricRowsText(points[p].metrics, points[p].expectations, os);
+    MetricRowsText(points[p].metrics, points[p].expectations, expectations_only, os);
   }
   if (!failures.empty()) {
     const TrialFailure& f = failures.front();

@@ -79,8 +79,9 @@ struct Report {
 
   /// Pretty JSON text (2-space indent, trailing newline).
   std::string ToJson() const;
-  /// Human-readable table of metrics and verdicts.
-  std::string SummaryTable() const;
+  /// Human-readable table of metrics and verdicts; `expectations_only`
+  /// (--quiet): the verdicts and the expectation rows, no other metric.
+  std::string SummaryTable(bool expectations_only = false) const;
 };
 
 /// One line of the metric table (stdout and the report page): a metric with

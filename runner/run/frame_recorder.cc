@@ -107,7 +107,7 @@ void FrameRecorder::MaybeCapture(const sim::World& world, const sim::Overlay& ov
 
 long FrameRecorder::StillsShown() const {
   return settings_.max_frames > 0 && settings_.max_frames < stills_total_ ? settings_.max_frames
-                                                                           : stills_total_;
+                                                                          : stills_total_;
 }
 
 void FrameRecorder::Still(const sim::World& world, const sim::Overlay& overlay) {

@@ -69,6 +69,10 @@ class RunContext {
   /// held between ticks), then the world steps and a frame is captured if one
   /// is due.
   void StepPhysics(bool control_tick);
+  /// Whether steps print what they found (their tables and solver reports
+  /// go to report.json either way); off under --quiet.
+  bool verbose() const { return verbose_; }
+  void set_verbose(bool verbose) { verbose_ = verbose; }
   /// Progress of the current step in [0, 1], shown on a terminal.
   std::function<void(double)> report_progress = [](double) {};
 
@@ -143,6 +147,7 @@ class RunContext {
   }
 
  private:
+  bool verbose_ = true;
   const Scenario& scenario_;
   std::string output_dir_;
   std::unique_ptr<sim::World> world_;

@@ -63,8 +63,9 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
   // The folder is this run's until it returns; nothing of an earlier run
   // stays beside what this one writes.
   const OutputLock lock(options.out_dir);
-  for (const char* stale : {"report.json", "trials.csv", "summary.csv", "partial.json",
-                            "timings.json", "provenance.json", "index.html", "chart.min.js", "video.mp4"})
+  for (const char* stale :
+       {"report.json", "trials.csv", "summary.csv", "partial.json", "timings.json",
+        "provenance.json", "index.html", "chart.min.js", "video.mp4"})
     fs::remove(out / stale);
   // Old frames and series too, even under --no-render: they would sit beside
   // a report they do not belong to.
@@ -121,7 +122,8 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
       throw;
     }
     result.report = std::move(outputs.report);
-    result.text = result.report.SummaryTable() + "  report: " + where + "/report.json\n";
+    result.text =
+        result.report.SummaryTable(options.quiet) + "  report: " + where + "/report.json\n";
   }
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.cpu_s = CpuSeconds() - cpu_start;

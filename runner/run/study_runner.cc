@@ -59,7 +59,7 @@ class SharedProgress {
 
 TrialResult RunTrial(const Study& study, int job, FrameRecorder* recorder,
                      const std::string& out_dir, bool keep_tables, bool failures_as_data,
-                     SharedProgress* progress) {
+                     bool quiet, SharedProgress* progress) {
   TrialResult r;
   r.point = job / study.trials;
   r.trial = job % study.trials;
@@ -69,6 +69,7 @@ TrialResult RunTrial(const Study& study, int job, FrameRecorder* recorder,
   const sim::MujocoWarningCapture warnings;
   RunContext context(scenario, r.seed, recorder);
   if (!out_dir.empty()) context.set_output_dir(out_dir);
+  context.set_verbose(!quiet);
   std::string label = scenario.name;
   if (study.points.size() > 1) label += " point " + std::to_string(r.point);
   if (study.monte_carlo) {
@@ -298,7 +299,8 @@ std::vector<TrialResult> RunJobs(const Study& study, const std::vector<int>& job
   if (options.render) fs::remove_all(out / "frames");
   FrameRecorder recorder((out / "frames").string());
   const int threads = std::max(1, std::min<int>(options.threads, static_cast<int>(jobs.size())));
-  SharedProgress progress(options.show_progress, static_cast<int>(jobs.size()), threads == 1);
+  SharedProgress progress(options.show_progress && !options.quiet, static_cast<int>(jobs.size()),
+                          threads == 1);
 
   const bool failures_as_data = FailuresAsData(study, options);
   std::vector<TrialResult> results(jobs.size());
@@ -309,8 +311,9 @@ std::vector<TrialResult> RunJobs(const Study& study, const std::vector<int>& job
   auto run = [&](size_t i) {
     try {
       const bool first = i == 0 && (jobs[0] == 0 || options.only_trial);
-      results[i] = RunTrial(study, jobs[i], first && options.render ? &recorder : nullptr,
-                            first ? options.out_dir : "", first, failures_as_data, &progress);
+      results[i] =
+          RunTrial(study, jobs[i], first && options.render ? &recorder : nullptr,
+                   first ? options.out_dir : "", first, failures_as_data, options.quiet, &progress);
     } catch (...) {
       errors[i] = std::current_exception();
       failed = true;

@@ -68,6 +68,9 @@ struct StudyRunOptions {
   bool render = true;
   int threads = 1;  ///< worker threads (the calling thread is one of them)
   bool show_progress = true;
+  /// --quiet: no progress, no step output, and the printed table keeps the
+  /// verdicts and expectation rows only (the files are the same).
+  bool quiet = false;
   Shard shard;
   /// --trial K (with --point P): run that one trial alone.
   std::optional<int> only_trial;

@@ -667,19 +667,22 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   }
 
   // Tables on stdout.
-  std::printf(
-      "\n[%s] circle point method, %d/%d readings (%d lost: blocked %d, outside acceptance %d, out "
-      "of range %d),"
-      " %.1f s simulated, analysis %.1f ms\n",
-      name.c_str(), total - lost, total, lost, tracker.blocked_count() - blocked0,
-      tracker.outside_acceptance_count() - outside0, tracker.out_of_range_count() - range0,
-      simulated, analysis_ms);
-  std::printf("lost readings per joint sweep:");
-  for (int j = 0; j < n; ++j) std::printf(" %d", lost_per_joint[static_cast<size_t>(j)]);
-  std::printf("\n%s", art.result.FullReport().c_str());
-  std::printf("reflector in flange frame: (%.4f, %.4f, %.4f) mm (nominal 100, 0, 30)\n",
-              art.result.reflector_F.x() * 1e3, art.result.reflector_F.y() * 1e3,
-              art.result.reflector_F.z() * 1e3);
+  if (context.verbose()) {
+    std::printf(
+        "\n[%s] circle point method, %d/%d readings (%d lost: blocked %d, outside acceptance %d, "
+        "out "
+        "of range %d),"
+        " %.1f s simulated, analysis %.1f ms\n",
+        name.c_str(), total - lost, total, lost, tracker.blocked_count() - blocked0,
+        tracker.outside_acceptance_count() - outside0, tracker.out_of_range_count() - range0,
+        simulated, analysis_ms);
+    std::printf("lost readings per joint sweep:");
+    for (int j = 0; j < n; ++j) std::printf(" %d", lost_per_joint[static_cast<size_t>(j)]);
+    std::printf("\n%s", art.result.FullReport().c_str());
+    std::printf("reflector in flange frame: (%.4f, %.4f, %.4f) mm (nominal 100, 0, 30)\n",
+                art.result.reflector_F.x() * 1e3, art.result.reflector_F.y() * 1e3,
+                art.result.reflector_F.z() * 1e3);
+  }
   // Table 3 layout, as data (report.json) and text (printed once per run).
   Table table3{"Table 3 layout. Circle point kinematic parameters (mm, deg)",
                {"parameter", "nominal", "seed avg", "injected", "protocol limit", "this test",

@@ -285,14 +285,13 @@ void ParseSafety(std::optional<YamlValue> value, FollowHeadConfig* c) {
         1e-3 * m.Number("retreat_speed_mm_s", 1e3 * g.max_speed_m_s, Range::Between(1, 1000));
     g.keep_out_m = 1e-3 * m.Number("keep_out_mm", 1e3 * g.keep_out_m, Range::Between(1, 150));
     g.gain_per_s = m.Number("retreat_gain_per_s", g.gain_per_s, Range::Between(0.1, 200));
-    g.max_accel_m_s2 =
-        m.Number("retreat_accel_m_s2", g.max_accel_m_s2, Range::Between(0.1, 50));
+    g.max_accel_m_s2 = m.Number("retreat_accel_m_s2", g.max_accel_m_s2, Range::Between(0.1, 50));
     g.admittance_m_s_per_N =
         1e-3 * m.Number("yield_mm_s_per_N", 1e3 * g.admittance_m_s_per_N, Range::Between(0, 1000));
     g.force_deadband_N = m.Number("yield_deadband_N", g.force_deadband_N, Range::Between(0, 100));
     g.resume = m.Bool("resume", g.resume);
-    g.resume_distance_m = 1e-3 * m.Number("resume_distance_mm", 1e3 * g.resume_distance_m,
-                                          Range::Between(1, 150));
+    g.resume_distance_m =
+        1e-3 * m.Number("resume_distance_mm", 1e3 * g.resume_distance_m, Range::Between(1, 150));
     g.resume_after_s = m.Number("resume_after_s", g.resume_after_s, Range::Between(0, 600));
     g.resume_force_N = m.Number("resume_force_N", g.resume_force_N, Range::Between(0, 100));
     if (!(g.resume_distance_m > g.keep_out_m)) {
@@ -405,7 +404,8 @@ std::unique_ptr<Step> ParseFollowHead(MapReader& r, const Scenario& scenario) {
     o.max_joint_accel_rad_s2 =
         m.Number("max_joint_accel_rad_s2", o.max_joint_accel_rad_s2, Range::Between(0.1, 1000));
     if (m.Has("position_band_mm")) {
-      const Eigen::Vector2d b = 1e-3 * Interval(m, "position_band_mm", {0, 0}, Range::Between(0, 20));
+      const Eigen::Vector2d b =
+          1e-3 * Interval(m, "position_band_mm", {0, 0}, Range::Between(0, 20));
       o.position_band = {b[0], b[1]};
     }
     if (m.Has("orientation_band_deg")) {
@@ -414,7 +414,8 @@ std::unique_ptr<Step> ParseFollowHead(MapReader& r, const Scenario& scenario) {
       o.orientation_band = {b[0], b[1]};
     }
     if (m.Has("rotation_center_mm")) {
-      o.rotation_center_P = 1e-3 * m.Required("rotation_center_mm").AsVector(3, Range::Between(-500, 500));
+      o.rotation_center_P =
+          1e-3 * m.Required("rotation_center_mm").AsVector(3, Range::Between(-500, 500));
     }
     const std::string current =
         !o.fit_head_shape ? "flat" : (o.use_fitted_pose ? "head_shape" : "flat_checked");
@@ -426,8 +427,8 @@ std::unique_ptr<Step> ParseFollowHead(MapReader& r, const Scenario& scenario) {
     o.fit_head_shape = pose_model != "flat";
     o.use_fitted_pose = pose_model == "head_shape";
     o.head_fit.consistent_rms_m =
-        1e-3 * m.Number("consistent_rms_mm", 1e3 * o.head_fit.consistent_rms_m,
-                        Range::Between(0.1, 50));
+        1e-3 *
+        m.Number("consistent_rms_mm", 1e3 * o.head_fit.consistent_rms_m, Range::Between(0.1, 50));
     o.max_inconsistent_s =
         m.Number("max_inconsistent_s", o.max_inconsistent_s, Range::Between(0.004, 10));
     m.Finish();

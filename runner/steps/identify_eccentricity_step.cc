@@ -177,8 +177,11 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
     if (e.terms.empty()) return 0.0;
     return which == 1 ? e.terms.front().amplitude : e.terms.front().phase_rad;
   };
-  std::printf("\n[%s] %s; solve %.2f s wall\n", name.c_str(), result.FullReport().c_str(), solve_s);
-  PrintObservability(result.observability, c_.options.observable_only);
+  if (context.verbose()) {
+    std::printf("\n[%s] %s; solve %.2f s wall\n", name.c_str(), result.FullReport().c_str(),
+                solve_s);
+    PrintObservability(result.observability, c_.options.observable_only);
+  }
   // Tables 5–7 layouts and the recovery of each error function, as data
   // (report.json) and text (printed once per run).
   const char* titles[3] = {"Table 5 layout. Eccentricity displacement parameters D",
@@ -255,12 +258,13 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
     }
   }
   context.AddTable(std::move(recovery));
-  std::printf(
-      "\nDistance error after: average %.4f mm, max %.4f mm (circle point: %.4f / %.4f; seed 002 "
-      "test 2: "
-      "0.4031 / 1.4906 -> 0.1096 / 0.8673)\n",
-      result.after.average_m * 1e3, result.after.max_m * 1e3, art.cp_average_m * 1e3,
-      art.cp_max_m * 1e3);
+  if (context.verbose())
+    std::printf(
+        "\nDistance error after: average %.4f mm, max %.4f mm (circle point: %.4f / %.4f; seed 002 "
+        "test 2: "
+        "0.4031 / 1.4906 -> 0.1096 / 0.8673)\n",
+        result.after.average_m * 1e3, result.after.max_m * 1e3, art.cp_average_m * 1e3,
+        art.cp_max_m * 1e3);
   // The hold-out readings of the circle point step, never fitted.
   calib::DistanceErrors validation;
   const bool validated = !art.validation_p_M.empty();
@@ -268,8 +272,9 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
     validation = calib::PairwiseDistanceErrors(
         art.validation_p_M,
         calib::EccentricModelPoints(fitted, art.validation_q, result.parameters));
-    std::printf("Hold-out distance error: average %.4f mm, max %.4f mm (%ld pairs)\n",
-                validation.average_m * 1e3, validation.max_m * 1e3, validation.pairs);
+    if (context.verbose())
+      std::printf("Hold-out distance error: average %.4f mm, max %.4f mm (%ld pairs)\n",
+                  validation.average_m * 1e3, validation.max_m * 1e3, validation.pairs);
   }
   // Where the model is used: the circle point step's fresh workspace poses,
   // scored for the eccentric model beside the circle point one.
@@ -282,13 +287,15 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
     const score::WorkspaceScore ecc = score::ScoreWorkspace(
         art.workspace.p_M, true_M,
         calib::EccentricModelPoints(fitted, art.workspace.q, result.parameters));
-    std::printf(
-        "Workspace (%d fresh multi-joint poses): pair distance error avg %.4f mm, max %.4f mm "
-        "(circle point %.4f / %.4f); position vs truth RMS %.4f mm, max %.4f mm (circle point "
-        "%.4f / %.4f)\n",
-        static_cast<int>(art.workspace.q.size()), ecc.pairs.average_m * 1e3, ecc.pairs.max_m * 1e3,
-        cp.pairs.average_m * 1e3, cp.pairs.max_m * 1e3, ecc.position_rms_m * 1e3,
-        ecc.position_max_m * 1e3, cp.position_rms_m * 1e3, cp.position_max_m * 1e3);
+    if (context.verbose())
+      std::printf(
+          "Workspace (%d fresh multi-joint poses): pair distance error avg %.4f mm, max %.4f mm "
+          "(circle point %.4f / %.4f); position vs truth RMS %.4f mm, max %.4f mm (circle point "
+          "%.4f / %.4f)\n",
+          static_cast<int>(art.workspace.q.size()), ecc.pairs.average_m * 1e3,
+          ecc.pairs.max_m * 1e3, cp.pairs.average_m * 1e3, cp.pairs.max_m * 1e3,
+          ecc.position_rms_m * 1e3, ecc.position_max_m * 1e3, cp.position_rms_m * 1e3,
+          cp.position_max_m * 1e3);
     score::RecordWorkspaceScore(context, name, "", ecc);
     score::RecordWorkspaceScore(context, name, "_cp", cp);
     context.SetMetric(name, "workspace_pair_error_ratio_vs_cp",

@@ -192,8 +192,9 @@ void PlanJointPathStep::Run(const std::string& step_name, RunContext& context) c
   const planning::PlanResult plan = planning::PlanJointPath(
       ik_start.q, ik_goal.q, robot.q_min_rad, robot.q_max_rad, is_valid, planner_options);
   if (!plan.solved()) throw StepFailure("step '" + step_name + "': no path found: " + plan.message);
-  std::printf("%s: %s in %.1f ms\n", step_name.c_str(), plan.message.c_str(),
-              1e3 * plan.planning_time_s);
+  if (context.verbose())
+    std::printf("%s: %s in %.1f ms\n", step_name.c_str(), plan.message.c_str(),
+                1e3 * plan.planning_time_s);
   context.report_progress(0.5);
 
   planning::ShortcutOptions shortcut_options;

@@ -81,6 +81,21 @@ TEST_F(StudyCliTest, TwoThreadsGiveTheSameBytesAsOne) {
   fs::remove_all(out);
 }
 
+TEST_F(StudyCliTest, QuietPrintsVerdictsAndExpectationsOnlyAndWritesTheSameFiles) {
+  const fs::path out = FreshTempDir("study_quiet");
+  const CommandResult r = RunCli("run --no-render -j 1 --quiet --out " + out.string() + " " +
+                                 RunnerData("study_small.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : kOutputs) EXPECT_EQ(ReadTextFile(out / f), ReadTextFile(*serial_ / f)) << f;
+  // The scenario line, per point a verdict, a header and the 2 expectation
+  // rows, the report's path and the timing: 11 lines, no other metric.
+  EXPECT_EQ(Lines(r.output).size(), 11u) << r.output;
+  EXPECT_NE(r.output.find("calibration.efficiency"), std::string::npos);
+  EXPECT_EQ(r.output.find("calibration.position_rms_before_mm"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("calibrated model"), std::string::npos) << r.output;
+  fs::remove_all(out);
+}
+
 TEST_F(StudyCliTest, ShardsMergeIntoTheSameBytes) {
   const fs::path root = FreshTempDir("study_shards");
   std::string dirs;

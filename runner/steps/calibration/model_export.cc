@@ -63,9 +63,10 @@ std::string ExportCalibratedModel(RunContext& context, const ModelExport& model)
                           "identified ones; shapes and masses follow the description's mjcf: "
                           "block or the writer's rule, not the robot's own MJCF."};
   WriteFileAtomically(stem + ".xml", models::FormatMjcf(robot, mjcf));
-  std::printf("[%s] calibrated model: %s (and .urdf, .xml)\n", model.step.c_str(),
-              path.c_str());
-  std::fflush(stdout);
+  if (context.verbose()) {
+    std::printf("[%s] calibrated model: %s (and .urdf, .xml)\n", model.step.c_str(), path.c_str());
+    std::fflush(stdout);
+  }
   return path;
 }
 
