@@ -332,13 +332,24 @@ int Run(const RunArgs& args, const std::vector<std::string>& overrides) {
   return status;
 }
 
-int Merge(const std::vector<std::string>& dirs, std::string out) {
+int Merge(const std::vector<std::string>& dirs, std::string out, const std::string& junit) {
   try {
-    const testbed::runner::Report report = testbed::runner::MergeStudy(dirs, &out);
+    std::string file;
+    const testbed::runner::Report report = testbed::runner::MergeStudy(dirs, &out, &file);
     std::printf("%s  report: %s/report.json\n", report.SummaryTable().c_str(), out.c_str());
+    if (!junit.empty()) WriteJUnit(junit, {testbed::runner::SuiteFromReport(report, file)});
     return report.passed ? kExitPassed : kExitMissed;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
+    // A CI job that reads the JUnit file sees the merge that did not happen.
+    if (!junit.empty()) {
+      try {
+        WriteJUnit(junit, {testbed::runner::SuiteForError("merge", dirs.empty() ? "" : dirs.front(),
+                                                          e.what())});
+      } catch (const std::exception& write) {
+        std::fprintf(stderr, "error: %s\n", write.what());
+      }
+    }
     return kExitBadInput;
   }
 }
@@ -548,6 +559,10 @@ int main(int argc, char** argv) {
       "report.json, trials.csv and summary.csv one process would have written",
       {"dirs", "Output directories of the shards"}, &merge_dirs, CLI::ExistingDirectory);
   merge->add_option("--out", merge_out, "Output directory (default renders/<scenario>)");
+  std::string merge_junit;
+  merge->add_option("--junit", merge_junit,
+                    "Write JUnit XML to FILE: one test case per expectation of the merged study "
+                    "(one failed case when the merge cannot be made)");
 
   std::string compare_baseline, compare_run, compare_junit;
   testbed::runner::CompareOptions compare_options;
@@ -617,7 +632,7 @@ int main(int argc, char** argv) {
     run_args.render = !no_render;
     return Run(run_args, overrides);
   }
-  if (*merge) return Merge(merge_dirs, merge_out);
+  if (*merge) return Merge(merge_dirs, merge_out, merge_junit);
   if (*mjcf) {
     if (mjcf_files.size() != 1) {
       std::fprintf(stderr, "error: mjcf: expected one description file, got %zu\n",

@@ -160,7 +160,8 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
   return result;
 }
 
-Report MergeStudy(const std::vector<std::string>& dirs, std::string* out_dir) {
+Report MergeStudy(const std::vector<std::string>& dirs, std::string* out_dir,
+                  std::string* scenario_file) {
   std::vector<Partial> partials;
   std::vector<std::string> unfinished;  // a shard that failed or still runs
   for (const std::string& dir : dirs) {
@@ -172,8 +173,20 @@ Report MergeStudy(const std::vector<std::string>& dirs, std::string* out_dir) {
   }
   Study study;
   const std::vector<TrialResult> results = MergePartials(partials, &study, unfinished);
+  if (scenario_file != nullptr) *scenario_file = study.request.file;
   if (out_dir->empty()) *out_dir = (fs::path("renders") / study.base.name).string();
   const OutputLock lock(*out_dir);
+  // The files the first trial wrote (calibrated models, the readings its
+  // estimators saw) are in shard 0's folder: job 0 is always shard 0's.
+  for (const char* files : {"models", "readings"}) {
+    fs::remove_all(fs::path(*out_dir) / files);
+    for (const Partial& p : partials) {
+      const fs::path from = fs::path(p.path).parent_path() / files;
+      if (p.shard.index == 0 && fs::is_directory(from)) {
+        fs::copy(from, fs::path(*out_dir) / files, fs::copy_options::recursive);
+      }
+    }
+  }
   StudyOutputs outputs = Summarize(study, results);
   WriteStudyOutputs(*out_dir, outputs);
   return outputs.report;

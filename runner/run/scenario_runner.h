@@ -42,8 +42,11 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options);
 
 /// Merges the partial results in `dirs` into `*out_dir` (empty: the default
 /// of `run`, renders/<scenario>, set on return): the report.json, trials.csv
-/// and summary.csv one process would have written, byte for byte. Throws
-/// std::invalid_argument for partials that do not make one complete study.
-Report MergeStudy(const std::vector<std::string>& dirs, std::string* out_dir);
+/// and summary.csv one process would have written, byte for byte, and the
+/// first trial's models/ (from shard 0). `*scenario_file` (if given) gets the
+/// study's scenario file. Throws std::invalid_argument for partials that do
+/// not make one complete study.
+Report MergeStudy(const std::vector<std::string>& dirs, std::string* out_dir,
+                  std::string* scenario_file = nullptr);
 
 }  // namespace testbed::runner

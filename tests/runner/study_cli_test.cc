@@ -109,18 +109,37 @@ TEST_F(StudyCliTest, ShardsMergeIntoTheSameBytes) {
     EXPECT_FALSE(fs::exists(dir / "report.json"));
     dirs += " " + dir.string();
   }
-  const CommandResult merged = RunCli("merge --out " + (root / "merged").string() + dirs);
+  const CommandResult merged = RunCli("merge --out " + (root / "merged").string() + " --junit " +
+                                      (root / "junit.xml").string() + dirs);
   ASSERT_EQ(merged.exit_code, 0) << merged.output;
   for (const char* f : kOutputs) {
     EXPECT_EQ(ReadTextFile(root / "merged" / f), ReadTextFile(*serial_ / f)) << f;
   }
+  // The first trial's calibrated model and readings come along (from shard 0), and the
+  // JUnit file has a case per expectation of each point.
+  const fs::path model = fs::path("models") / "calibration_panda.yaml";
+  ASSERT_TRUE(fs::exists(*serial_ / model));
+  EXPECT_EQ(ReadTextFile(root / "merged" / model), ReadTextFile(*serial_ / model));
+  const fs::path readings = fs::path("readings") / "calibration.csv";
+  ASSERT_TRUE(fs::exists(*serial_ / readings));
+  EXPECT_EQ(ReadTextFile(root / "merged" / readings), ReadTextFile(*serial_ / readings));
+  const std::string junit = ReadTextFile(root / "junit.xml");
+  size_t cases = 0;
+  for (size_t at = junit.find("<testcase"); at != std::string::npos;
+       at = junit.find("<testcase", at + 1))
+    ++cases;
+  EXPECT_EQ(cases, 4u) << junit;
+  EXPECT_EQ(junit.find("<failure"), std::string::npos) << junit;
 
   // Shards missing: refused, each named with the command that reruns it;
   // an empty folder given (a shard that failed) is where its rerun goes.
   const fs::path failed = root / "failed" / "shard_1";
   fs::create_directories(failed);
-  const CommandResult missing = RunCli("merge --out " + (root / "m2").string() + " " +
+  const CommandResult missing = RunCli("merge --out " + (root / "m2").string() + " --junit " +
+                                       (root / "junit_missing.xml").string() + " " +
                                        (root / "shard_0").string() + " " + failed.string());
+  EXPECT_NE(ReadTextFile(root / "junit_missing.xml").find("<error message=\"merge: 3 of 4 shards"),
+            std::string::npos);
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.output.find("3 of 4 shards did not finish: 1/4 (" + failed.string() +
                                 " has no partial.json), 2/4, 3/4. Rerun each"),

@@ -181,6 +181,8 @@ for task in 0 1 2 3; do
 done
 [ "$(job_state "$merge")" = "JobState=COMPLETED" ] ||
   { echo "FAIL: the merge job did not complete ($(job_state "$merge"))"; exit 1; }
+grep -q '<testsuites name="testbed" tests="[1-9][0-9]*" failures="0" errors="0">' "$tmp/study/junit.xml" ||
+  { echo "FAIL: the merge job's junit.xml does not say every expectation passed"; exit 1; }
 
 status=0
 for f in report.json trials.csv summary.csv; do
