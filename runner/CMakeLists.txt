@@ -20,6 +20,7 @@ add_library(testbed_runner
   world/docs/robot_dynamics_docs.cc
   world/docs/robot_geometry_docs.cc
   scenario/scenario_loader.cc
+  scenario/renamed_metrics.cc
   scenario/scenario_document.cc
   scenario/source_map.cc
   scenario/identifiers.cc

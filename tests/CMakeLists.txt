@@ -90,3 +90,19 @@ set_tests_properties(slurm_study PROPERTIES LABELS "slurm;scenario" TIMEOUT 900 
 add_test(NAME container_image COMMAND ${PROJECT_SOURCE_DIR}/scripts/container.sh --check
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(container_image PROPERTIES LABELS "container" TIMEOUT 1200 SKIP_RETURN_CODE 77)
+
+# Scenario files of earlier versions (tests/compat/<date>_<commit>/) must keep
+# running: validate, run to their verdicts (tests/compat/README.md). Labels
+# "compat" and "scenario" (heavy: `-LE scenario` skips them).
+file(GLOB compat_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/compat/*/scenarios/*.yaml)
+foreach(compat ${compat_files})
+  get_filename_component(compat_name ${compat} NAME_WE)
+  get_filename_component(compat_version ${compat} DIRECTORY)
+  get_filename_component(compat_version ${compat_version} DIRECTORY)
+  get_filename_component(compat_version ${compat_version} NAME)
+  add_test(NAME compat_${compat_version}_${compat_name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compat/compat_test.sh $<TARGET_FILE:testbed> ${compat}
+                   ${CMAKE_BINARY_DIR}/compat_runs/${compat_version}_${compat_name})
+  set_tests_properties(compat_${compat_version}_${compat_name} PROPERTIES LABELS "compat;scenario"
+                       TIMEOUT 600)
+endforeach()

@@ -2,12 +2,14 @@
 #include "models/description/data_directory.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 
 #include "models/description/robot_catalog.h"
 #include "models/description/text_file.h"
 #include "runner/scenario/identifiers.h"
+#include "runner/scenario/renamed_metrics.h"
 #include "runner/scenario/scenario_docs.h"
 #include "runner/scenario/scenario_document.h"
 #include "runner/scenario/scenario_fields.h"
@@ -162,9 +164,10 @@ bool IsMonteCarloOnlyMetric(const StepTypeInfo& info, const std::string& name) {
 
 // A metric name is <step>.<metric>; under Monte Carlo it is
 // <step>.<metric>.<summary> or a Monte-Carlo-only metric (above).
-Expectation ParseExpectation(const YamlValue& key, const YamlValue& value,
-                             const Scenario& scenario) {
-  const std::string metric = key.node().Scalar();
+// `metric` as the file names it (`key`'s text) or, for a renamed metric,
+// its current name.
+Expectation ParseExpectation(const std::string& metric, const YamlValue& key,
+                             const YamlValue& value, const Scenario& scenario) {
   const size_t dot = metric.find('.');
   const std::string step_name = metric.substr(0, dot);
   const auto step = std::find_if(scenario.steps.begin(), scenario.steps.end(),
@@ -175,6 +178,12 @@ Expectation ParseExpectation(const YamlValue& key, const YamlValue& value,
   }
   const StepTypeInfo& info = *FindStepType(step->type);
   std::string name = metric.substr(dot + 1);
+  if (const std::string current = CurrentMetricName(step->type, name); !current.empty()) {
+    // A file of an earlier version: judged on the metric's current name.
+    std::fprintf(stderr, "warning: %s: expect.%s: the metric '%s' is now '%s'; judged on it\n",
+                 key.where().ToString().c_str(), metric.c_str(), name.c_str(), current.c_str());
+    return ParseExpectation(step_name + "." + current, key, value, scenario);
+  }
   // Every step's share of trials it completed (study_runner.h), in any run.
   if (name == "success_rate") return ParseBounds(metric, value);
   const bool monte_carlo = scenario.monte_carlo_trials > 1;
@@ -288,7 +297,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
       // An empty key (`: …`) names no metric; asking the map for it would
       // escape as an unlocated key-table error.
       if (metric.empty()) key.Fail("expected a metric named <step>.<metric>, got an empty key");
-      s.expectations.push_back(ParseExpectation(key, *e.Optional(metric), s));
+      s.expectations.push_back(ParseExpectation(key.node().Scalar(), key, *e.Optional(metric), s));
     }
   }
   r.Finish();
