@@ -135,6 +135,7 @@ std::string Report::ToJson() const {
     j["tables"].push_back(x);
   }
   j["mujoco_warnings"] = {{"count", mujoco_warning_count}, {"first", mujoco_warnings}};
+  if (rerun_of) j["rerun_of"] = {{"point", rerun_of->first}, {"trial", rerun_of->second}};
   if (!failures.empty()) {
     j["failures"] = nlohmann::ordered_json::array();
     for (const TrialFailure& f : failures) {

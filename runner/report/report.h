@@ -75,6 +75,9 @@ struct Report {
   /// The trials whose step failed, in job order ("failures" in report.json,
   /// absent when there are none).
   std::vector<TrialFailure> failures;
+  /// `--trial K --point P`: the one trial of a study this report is of (its
+  /// plain metrics; a trial judges no expectation).
+  std::optional<std::pair<int, int>> rerun_of;  ///< point, trial
   bool passed = false;
 
   /// Pretty JSON text (2-space indent, trailing newline).

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runner/report/provenance.h"
+#include "runner/report/report_page.h"
 #include "runner/report/series.h"
 #include "runner/run/output_lock.h"
 #include "runner/world/simulated_robot.h"
@@ -90,19 +91,27 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
   if (options.only_trial) {
     result.kind = StudyRunResult::Kind::kSingleTrial;
     const std::string csv = TrialsCsv(study, results);
-    // The trial's own series, to look into what its row says; all or none.
+    // The trial's own report, page and series, to look into what its row
+    // says; all or none (report.json last).
+    StudyOutputs outputs;
+    outputs.report = TrialReport(study, results.front());
+    outputs.trials_csv = csv;
+    outputs.series = results.front().series;
     try {
-      WriteSeriesFiles(options.out_dir, results.front().series);
+      WriteSeriesFiles(options.out_dir, outputs.series);
+      WriteFileAtomically((out / "trials.csv").string(), csv);
+      WriteReportPage(options.out_dir, outputs.report, outputs.series);
+      WriteFileAtomically((out / "report.json").string(), outputs.report.ToJson());
     } catch (...) {
       fs::remove_all(out / "series");
+      fs::remove(out / "index.html");
       throw;
     }
-    WriteFileAtomically((out / "trials.csv").string(), csv);
     result.text = "trial " + std::to_string(*options.only_trial) + " of point " +
                   std::to_string(options.only_point) + " (seed " +
-                  std::to_string(results.front().seed) + ") rerun alone: " + where + "/trials.csv" +
-                  (results.front().series.empty() ? "" : ", series in " + where + "/series/") +
-                  "\n" + csv;
+                  std::to_string(results.front().seed) + ") rerun alone: " + where +
+                  "/report.json, index.html, trials.csv" +
+                  (results.front().series.empty() ? "" : ", series/") + "\n" + csv;
   } else if (options.shard.count > 1) {
     result.kind = StudyRunResult::Kind::kShard;
     WriteFileAtomically((out / "partial.json").string(),

@@ -370,6 +370,22 @@ std::string TrialsCsv(const Study& study, const std::vector<TrialResult>& result
   return os.str();
 }
 
+Report TrialReport(const Study& study, const TrialResult& r) {
+  Report report;
+  report.scenario = study.base.name;
+  report.description = study.base.description;
+  report.seed = r.seed;
+  report.versions = BuildVersions();
+  report.metrics = r.metrics;
+  report.tables = r.tables;
+  report.mujoco_warning_count = r.mujoco_warning_count;
+  report.mujoco_warnings = r.mujoco_warnings;
+  report.rerun_of = std::make_pair(r.point, r.trial);
+  if (r.failed()) report.failures.push_back({r.point, r.trial, r.seed, r.failed_step, r.failure});
+  report.passed = !r.failed();
+  return report;
+}
+
 StudyOutputs Summarize(const Study& study, const std::vector<TrialResult>& results) {
   StudyOutputs out;
   Report& report = out.report;

@@ -117,6 +117,11 @@ struct StudyOutputs {
 /// expectations, and a failure nobody declared acceptable is not one.
 StudyOutputs Summarize(const Study& study, const std::vector<TrialResult>& results);
 
+/// The report of one trial rerun alone (--trial K): its plain metrics and
+/// tables, its seed, its failure if its step failed; no expectation (a trial
+/// of a study judges none), passed unless a step failed.
+Report TrialReport(const Study& study, const TrialResult& result);
+
 /// trials.csv: one row per result (point, sweep values, trial, seed, every
 /// metric with the shortest text that reads back exactly).
 std::string TrialsCsv(const Study& study, const std::vector<TrialResult>& results);

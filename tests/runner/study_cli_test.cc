@@ -200,8 +200,19 @@ TEST_F(StudyCliTest, OneTrialRerunAloneReproducesItsRow) {
   ASSERT_EQ(rerun.size(), 2u);
   EXPECT_EQ(rerun[0], rows[0]);
   EXPECT_EQ(rerun[1], rows[6]);  // point 1, trial 2
-  // With its own series (the first trial's are the full run's).
+  // With its own series (the first trial's are the full run's), report and
+  // page: the trial's own metrics and seed, no expectation judged.
   EXPECT_TRUE(fs::is_regular_file(out / "series" / "calibration_identification_readings.csv"));
+  EXPECT_TRUE(fs::is_regular_file(out / "index.html"));
+  const std::string report = ReadTextFile(out / "report.json");
+  EXPECT_NE(report.find("\"rerun_of\": {\n    \"point\": 1,\n    \"trial\": 2\n  }"),
+            std::string::npos)
+      << report;
+  EXPECT_NE(report.find("\"seed\": " + rows[6].substr(7, rows[6].find(',', 7) - 7) + ","),
+            std::string::npos)
+      << report;
+  EXPECT_NE(report.find("\"expectations\": []"), std::string::npos);
+  EXPECT_NE(report.find("\"calibration.position_rms_after_mm\": "), std::string::npos);
   const fs::path first = FreshTempDir("study_rerun_first");
   ASSERT_EQ(RunCli("run --no-render --trial 0 --point 0 --out " + first.string() + " " +
                    RunnerData("study_small.yaml"))
