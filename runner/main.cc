@@ -507,7 +507,8 @@ int main(int argc, char** argv) {
                   "summaries (overrides monte_carlo.trials)")
       ->check(CLI::Range(1, 100000));
   run->add_option("--sweep", run_args.sweeps,
-                  "Sweep one scalar: key.path=v1,v2,… (as --set addresses it); repeatable, the "
+                  "Sweep one key: key.path=v1,v2,… or key.path=[v1, v2, …] (a YAML list: any "
+                  "values, e.g. positions) as --set addresses it; repeatable, the "
                   "grid of all sweeps (replaces the scenario's sweep: entry for the same key)")
       ->allow_extra_args(false)
       ->take_all();

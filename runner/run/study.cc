@@ -24,6 +24,20 @@ SweepAxis ParseSweepOption(const std::string& option) {
   }
   SweepAxis axis;
   axis.key = option.substr(0, eq);
+  if (option[eq + 1] == '[') {
+    // A YAML list of values, each any YAML.
+    YAML::Node list;
+    try {
+      list = YAML::Load(option.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+      throw std::invalid_argument(label + ": the list of values is not valid YAML: " + e.msg);
+    }
+    if (!list.IsSequence() || list.size() == 0) {
+      throw std::invalid_argument(label + ": expected a non-empty YAML list of values");
+    }
+    for (const YAML::Node& v : list) axis.values.push_back(SweepValueText(v));
+    return axis;
+  }
   size_t start = eq + 1;
   while (true) {
     const size_t comma = option.find(',', start);

@@ -48,8 +48,10 @@ struct Study {
   std::uint64_t TrialSeedOf(int point, int trial) const;
 };
 
-/// Parses "key.path=v1,v2,…" (values are YAML scalars; no commas inside
-/// one). Throws std::invalid_argument naming the option.
+/// Parses "key.path=v1,v2,…" (YAML scalars, no commas inside one) or
+/// "key.path=[v1, v2, …]" (a YAML list: any values, e.g. positions
+/// [[0.4, 0.2, 0.5], [0.4, -0.2, 0.5]]). Throws std::invalid_argument naming
+/// the option.
 SweepAxis ParseSweepOption(const std::string& option);
 
 /// Loads the scenario and every point of its grid (so that a bad value

@@ -275,11 +275,14 @@ void ApplyOverride(ScenarioDocument* doc, const std::string& option, const std::
   }
   int values = 0;
   CheckDocument(value, label, &values);
-  // A sweep point sets single values: it may not replace a map or a list.
+  // A sweep point replaces a value with one of its kind: a list (a
+  // position) with a list, a map with a map, never a whole block with a
+  // scalar.
   auto check_scalar = [&](const YAML::Node& existing, const std::string& at) {
-    if (kind == "sweep" && existing && (existing.IsMap() || existing.IsSequence())) {
-      fail(at, std::string("a sweep sets single values, but this is a ") +
-                   (existing.IsMap() ? "map" : "list"));
+    if (kind != "sweep" || !existing) return;
+    if ((existing.IsMap() && !value.IsMap()) || (existing.IsSequence() && !value.IsSequence())) {
+      fail(at, std::string("a sweep value here replaces a ") +
+                   (existing.IsMap() ? "map: it must be a map" : "list: it must be a list"));
     }
   };
   std::vector<std::string> parts = SplitPath(key_path);

@@ -223,7 +223,8 @@ Expectation ParseExpectation(const std::string& metric, const YamlValue& key,
   return ParseBounds(metric, value);
 }
 
-// `sweep:` is a map of key paths to non-empty lists of scalars. Whether a
+// `sweep:` is a map of key paths to non-empty lists of values (any YAML: a
+// scalar, a list such as a position, a map). Whether a
 // path names a value of the scenario, and each value has its type, is
 // checked when the points are loaded (the values applied as overrides).
 std::vector<SweepAxis> ParseSweep(const YamlValue& value) {
@@ -244,10 +245,7 @@ std::vector<SweepAxis> ParseSweep(const YamlValue& value) {
     if (!values.IsSequence() || values.node().size() == 0) {
       values.Fail("expected a non-empty list of values");
     }
-    for (const YamlValue& v : values.AsSequence()) {
-      if (!v.node().IsScalar()) v.Fail("a sweep value must be a single value (a scalar)");
-      axis.values.push_back(v.node().Scalar());
-    }
+    for (const YamlValue& v : values.AsSequence()) axis.values.push_back(SweepValueText(v.node()));
     axes.push_back(std::move(axis));
   }
   return axes;

@@ -59,6 +59,13 @@ void SetKeyReadObserver(std::function<void(const KeyTable&, const KeyDoc&)> obse
   KeyReadObserver() = std::move(observer);
 }
 
+std::string SweepValueText(const YAML::Node& value) {
+  if (value.IsScalar()) return value.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << value;
+  return out.c_str();
+}
+
 std::string ShortestDecimal(double v) {
   char buf[32];
   const auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), v);

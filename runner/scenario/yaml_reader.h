@@ -140,4 +140,8 @@ class MapReader {
 /// The shortest decimal text that reads back to exactly `v`.
 std::string ShortestDecimal(double v);
 
+/// A sweep value as the text of a `--set` override: a scalar as it is, a
+/// list or map in YAML's flow style ("[0.4, 0.2, 0.5]", "{min: 1}").
+std::string SweepValueText(const YAML::Node& value);
+
 }  // namespace testbed::runner

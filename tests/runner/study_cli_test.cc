@@ -267,10 +267,47 @@ INSTANTIATE_TEST_SUITE_P(
                      "error: sweep steps.calibration.poses=many: steps[0].poses: expected an "
                      "integer"},
         BadStudyCase{"--sweep steps.calibration=1,2",
-                     "a sweep sets single values, but this is a map"},
+                     "a sweep value here replaces a map: it must be a map"},
+        BadStudyCase{"--sweep 'steps.calibration.poses=[10, 20'",
+                     "--sweep steps.calibration.poses=[10, 20: the list of values is not valid "
+                     "YAML"},
+        BadStudyCase{"--sweep 'steps.calibration.poses=[]'",
+                     "expected a non-empty YAML list of values"},
         BadStudyCase{"--sweep steps.calibration.poses", "expected key.path=v1,v2"},
         BadStudyCase{"--shard 4/4", "--shard 4/4: the shard index must be in 0..3"},
         BadStudyCase{"--shard 1of4", "--shard 1of4: expected i/N"}));
+
+// A sweep value may be any YAML value: here a position, as a --sweep list
+// and in the scenario's sweep: block; a scalar cannot replace it.
+TEST(StudyBlockTest, ASweepValueMayBeAList) {
+  const std::string goals = "[[0.45, -0.25, 0.5], [0.4, -0.3, 0.45]]";
+  const std::string common = " --no-render --trials 1 --set steps.plan.planner=rrt_connect ";
+  const fs::path out = FreshTempDir("study_list_sweep");
+  const CommandResult r =
+      RunCli("run" + common + "--sweep 'steps.plan.goal_m=" + goals + "' --out " + out.string() +
+             " " + RunnerData("plan_budget_study.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::vector<std::string> rows = Lines(ReadTextFile(out / "trials.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1].rfind("0,\"[0.45, -0.25, 0.5]\",0,", 0), 0u) << rows[1];
+  EXPECT_EQ(rows[2].rfind("1,\"[0.4, -0.3, 0.45]\",0,", 0), 0u) << rows[2];
+  // The same grid from the scenario's own sweep: block gives the same bytes.
+  const fs::path block = FreshTempDir("study_list_sweep_block");
+  const CommandResult b =
+      RunCli("run" + common + "--set 'sweep={steps.plan.goal_m: " + goals + "}' --out " +
+             block.string() + " " + RunnerData("plan_budget_study.yaml"));
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_EQ(ReadTextFile(block / "trials.csv"), ReadTextFile(out / "trials.csv"));
+  const CommandResult scalar = RunCli("run" + common + "--sweep steps.plan.goal_m=1,2 --out " +
+                                      out.string() + " " + RunnerData("plan_budget_study.yaml"));
+  EXPECT_EQ(scalar.exit_code, 2);
+  EXPECT_NE(scalar.output.find("steps[0].goal_m: a sweep value here replaces a list: it must be a "
+                               "list"),
+            std::string::npos)
+      << scalar.output;
+  fs::remove_all(out);
+  fs::remove_all(block);
+}
 
 TEST(StudyBlockTest, ASweepEntryMustListItsValues) {
   const CommandResult r = RunCli("validate " + RunnerData("sweep_not_a_list.yaml"));

@@ -23,7 +23,7 @@ const KeyTable& ScenarioKeys() {
         "overrides it)"},
        {"sweep", "map", "", "", "",
         "key path → list of values: one run (or Monte Carlo) per point of the grid"},
-       {"sweep.*", "list", "", "", "single values",
+       {"sweep.*", "list", "", "", "values of the key's kind (scalars, lists, maps)",
         "the values of the key path (as --set addresses it) this key names"},
        {"robots", "list", "", kRequired, "robots of the model",
         "the robots the scenario uses, by name (a bundled robot) or as {name, description}"},
