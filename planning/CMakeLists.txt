@@ -6,6 +6,7 @@ add_library(testbed_planning
   collision_world.cc
   inverse_kinematics.cc
   joint_space_planner.cc
+  planner_factory.cc
   path_postprocessing.cc
   seed_task.cc
   time_parameterization.cc)

@@ -162,9 +162,8 @@ RobotCollisionModel RobotCollisionModelFromMjcf(const mjModel* model,
       throw std::runtime_error("MJCF body '" + out.link_bodies[l] +
                                "' does not move rigidly with link " + std::to_string(l) +
                                " of the " + robot.name + "'s chain (offset changes by " +
-                               std::to_string(diff) +
-                               "): the MJCF and the description " + robot.source_file +
-                               " describe different arms");
+                               std::to_string(diff) + "): the MJCF and the description " +
+                               robot.source_file + " describe different arms");
     }
   }
 

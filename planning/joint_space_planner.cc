@@ -1,5 +1,6 @@
 #include "planning/joint_space_planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,12 +13,12 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/RealVectorStateProjections.h>
 #include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/planners/rrt/RRT.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
-#include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+
+#include "planning/planner_factory.h"
 
 namespace testbed::planning {
 namespace {
@@ -35,15 +36,6 @@ class SeededRealVectorSampler : public ob::RealVectorStateSampler {
   }
 };
 
-/// A planner whose own random stream (goal bias) is seeded locally.
-template <class P>
-class Seeded : public P {
- public:
-  Seeded(const ob::SpaceInformationPtr& si, std::uint32_t seed) : P(si) {
-    this->rng_.setLocalSeed(seed);
-  }
-};
-
 // splitmix-style mixing so that consecutive seeds give unrelated streams.
 std::uint32_t Mix(std::uint32_t seed, std::uint32_t k) {
   std::uint64_t z = (static_cast<std::uint64_t>(seed) << 32) + k + 0x9E3779B97F4A7C15ULL;
@@ -56,27 +48,24 @@ std::uint32_t Mix(std::uint32_t seed, std::uint32_t k) {
 }  // namespace
 
 bool ParsePlannerType(const std::string& text, PlannerType* type) {
-  if (text == "rrt")
-    *type = PlannerType::kRrt;
-  else if (text == "rrt_connect")
-    *type = PlannerType::kRrtConnect;
-  else if (text == "rrt_star")
-    *type = PlannerType::kRrtStar;
-  else
-    return false;
-  return true;
+  for (const PlannerInfo& p : Planners()) {
+    if (text == p.name) {
+      *type = p.type;
+      return true;
+    }
+  }
+  return false;
 }
 
-const char* PlannerTypeName(PlannerType type) {
-  switch (type) {
-    case PlannerType::kRrt:
-      return "rrt";
-    case PlannerType::kRrtConnect:
-      return "rrt_connect";
-    case PlannerType::kRrtStar:
-      return "rrt_star";
+const char* PlannerTypeName(PlannerType type) { return InfoOf(type).name; }
+
+std::string PlannerTypeNames(const std::string& separator) {
+  std::string names;
+  for (const PlannerInfo& p : Planners()) {
+    if (!names.empty()) names += separator;
+    names += p.name;
   }
-  return "?";
+  return names;
 }
 
 bool PlannerOptions::IsValid(std::string* why) const {
@@ -92,8 +81,11 @@ bool PlannerOptions::IsValid(std::string* why) const {
     *why = "motion_resolution_rad must be positive";
     return false;
   }
-  if (rrt_star_iterations < 1 || max_validity_checks < 1 || !(failsafe_time_s > 0.0)) {
-    *why = "rrt_star_iterations, max_validity_checks and failsafe_time_s must be positive";
+  if (rrt_star_iterations < 1 || max_validity_checks < 1 || optimization_checks < 1 ||
+      !(failsafe_time_s > 0.0)) {
+    *why =
+        "rrt_star_iterations, optimization_checks, max_validity_checks and failsafe_time_s must "
+        "be positive";
     return false;
   }
   return true;
@@ -175,6 +167,13 @@ PlanResult PlanJointPath(const Eigen::VectorXd& q_start, const Eigen::VectorXd& 
   });
   si->setStateValidityCheckingResolution(options.motion_resolution_rad / space->getMaximumExtent());
   si->setup();
+  // The planners that work on a projection (ProjEST, SBL, PDST)
+  // get the first two joints: OMPL's default for more than two dimensions
+  // is a random projection drawn from the process-wide seed sequence.
+  auto projection = std::make_shared<ob::RealVectorOrthogonalProjectionEvaluator>(
+      space.get(), std::vector<unsigned>{0, static_cast<unsigned>(std::min(n, 2) - 1)});
+  projection->setup();
+  space->registerDefaultProjection(projection);
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
@@ -185,41 +184,23 @@ PlanResult PlanJointPath(const Eigen::VectorXd& q_start, const Eigen::VectorXd& 
   pdef->setStartAndGoalStates(start, goal);
   pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
 
-  ob::PlannerPtr planner;
-  og::RRTstar* rrt_star = nullptr;
-  switch (options.type) {
-    case PlannerType::kRrt: {
-      auto p = std::make_shared<Seeded<og::RRT>>(si, Mix(seed, 1));
-      p->setGoalBias(options.goal_bias);
-      if (options.range_rad > 0) p->setRange(options.range_rad);
-      planner = p;
-      break;
-    }
-    case PlannerType::kRrtConnect: {
-      auto p = std::make_shared<Seeded<og::RRTConnect>>(si, Mix(seed, 1));
-      if (options.range_rad > 0) p->setRange(options.range_rad);
-      planner = p;
-      break;
-    }
-    case PlannerType::kRrtStar: {
-      auto p = std::make_shared<Seeded<og::RRTstar>>(si, Mix(seed, 1));
-      p->setGoalBias(options.goal_bias);
-      if (options.range_rad > 0) p->setRange(options.range_rad);
-      rrt_star = p.get();
-      planner = p;
-      break;
-    }
-  }
+  const ob::PlannerPtr planner = MakePlanner(si, options, Mix(seed, 1));
+  const bool rrt_star = options.type == PlannerType::kRrtStar;
+  const bool anytime = InfoOf(options.type).anytime_optimizing;
   planner->setProblemDefinition(pdef);
   planner->setup();
 
   bool timed_out = false;
   const long budget = checks + options.max_validity_checks;
+  long first_solution_checks = -1;
   const ob::PlannerTerminationCondition ptc([&] {
     if (checks >= budget) return true;
-    if (rrt_star != nullptr &&
-        rrt_star->numIterations() >= static_cast<unsigned>(options.rrt_star_iterations)) {
-      return true;
+    if (rrt_star && IterationsOf(*planner) >= options.rrt_star_iterations) return true;
+    if (anytime && !rrt_star) {
+      if (first_solution_checks < 0 && pdef->hasExactSolution()) first_solution_checks = checks;
+      if (first_solution_checks >= 0 &&
+          checks - first_solution_checks >= options.optimization_checks)
+        return true;
     }
     if (elapsed() > options.failsafe_time_s) {
       timed_out = true;
@@ -242,7 +223,7 @@ PlanResult PlanJointPath(const Eigen::VectorXd& q_start, const Eigen::VectorXd& 
   }
   if (!pdef->hasExactSolution()) {
     result.status = PlanResult::Status::kNoPath;
-    if (rrt_star != nullptr && checks < budget) {
+    if (rrt_star && checks < budget) {
       std::snprintf(buf, sizeof(buf), "rrt_star found no path to the goal in %d iterations",
                     options.rrt_star_iterations);
     } else {
@@ -261,7 +242,7 @@ PlanResult PlanJointPath(const Eigen::VectorXd& q_start, const Eigen::VectorXd& 
   std::snprintf(
       buf, sizeof(buf), "%s: %zu waypoints, %ld validity checks%s", PlannerTypeName(options.type),
       result.path.size(), checks,
-      rrt_star ? (", " + std::to_string(rrt_star->numIterations()) + " iterations").c_str() : "");
+      rrt_star ? (", " + std::to_string(IterationsOf(*planner)) + " iterations").c_str() : "");
   result.message = buf;
   return result;
 }

@@ -1,10 +1,14 @@
 #pragma once
-// Sampling-based planning in the robot's joint space with OMPL: RRT (seed
-// 001's planner, LaValle 1998), RRTConnect and RRT*, deterministic for a given
-// seed. Wall-clock time never decides the result: RRT and RRTConnect stop at
-// their first exact solution, RRT* after a fixed number of iterations, every
-// planner gives up after a budget of state-validity checks; the time limit is
-// only a failsafe whose expiry is reported as an error.
+// Sampling-based planning in the robot's joint space with OMPL's geometric
+// planners (planner_factory.h: RRT, seed 001's planner, LaValle 1998;
+// RRTConnect, RRT*, RRT#, RRTX, T-RRT, BiT-RRT, LazyRRT, EST, BiEST, ProjEST,
+// SBL, PDST, FMT*, BFMT*, SST), deterministic for a given seed.
+// Wall-clock time never decides the result: a planner that is not anytime
+// stops at its first exact solution (FMT* and BFMT* after their samples), RRT*
+// after a fixed number of iterations, the other anytime planners a fixed
+// number of validity checks after their first exact solution; every planner
+// gives up after a budget of state-validity checks; the time limit is only a
+// failsafe whose expiry is reported as an error.
 
 #include <cstdint>
 #include <functional>
@@ -15,11 +19,30 @@
 
 namespace testbed::planning {
 
-enum class PlannerType { kRrt, kRrtConnect, kRrtStar };
+enum class PlannerType {
+  kRrt,
+  kRrtConnect,
+  kRrtStar,
+  kRrtSharp,
+  kRrtXStatic,
+  kTrrt,
+  kBiTrrt,
+  kLazyRrt,
+  kEst,
+  kBiEst,
+  kProjEst,
+  kSbl,
+  kPdst,
+  kFmtStar,
+  kBfmtStar,
+  kSst,
+};
 
-/// "rrt", "rrt_connect", "rrt_star"; false if unknown.
+/// The planner's name ("rrt", "rrt_connect", …); false if unknown.
 bool ParsePlannerType(const std::string& text, PlannerType* type);
 const char* PlannerTypeName(PlannerType type);
+/// "rrt, rrt_connect, …": every name, for messages and docs.
+std::string PlannerTypeNames(const std::string& separator = ", ");
 
 /// True if the robot at q is collision-free.
 using StateValidityFn = std::function<bool(const Eigen::VectorXd&)>;
@@ -35,6 +58,9 @@ struct PlannerOptions {
   double motion_resolution_rad = 0.02;
   /// RRT* stops after this many iterations (and must have an exact solution).
   int rrt_star_iterations = 5000;
+  /// The other anytime planners (RRT#, RRTX, SST) stop this many validity
+  /// checks after their first exact solution.
+  long optimization_checks = 100'000;
   /// Every planner gives up after this many state-validity checks.
   long max_validity_checks = 2'000'000;
   /// Failsafe only: reaching it is reported as kTimeout, never as a result.

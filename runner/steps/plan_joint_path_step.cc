@@ -36,8 +36,8 @@ std::unique_ptr<Step> ParsePlanJointPath(MapReader& r, const Scenario& scenario)
 
   if (auto planner = r.Optional("planner")) {
     if (!planning::ParsePlannerType(planner->AsString(), &step.planner.type)) {
-      planner->Fail("expected one of: rrt, rrt_connect, rrt_star; got '" + planner->AsString() +
-                    "'");
+      planner->Fail("expected one of: " + planning::PlannerTypeNames() + "; got '" +
+                    planner->AsString() + "'");
     }
   }
   step.planner.range_rad = r.Number("range_rad", step.planner.range_rad, Range::AtLeast(0));
@@ -46,6 +46,8 @@ std::unique_ptr<Step> ParsePlanJointPath(MapReader& r, const Scenario& scenario)
       "motion_resolution_rad", step.planner.motion_resolution_rad, Range::Between(1e-4, 0.5));
   step.planner.rrt_star_iterations = static_cast<int>(
       r.Integer("rrt_star_iterations", step.planner.rrt_star_iterations, Range::Between(1, 1e7)));
+  step.planner.optimization_checks =
+      r.Integer("optimization_checks", step.planner.optimization_checks, Range::Between(1, 1e10));
   step.planner.max_validity_checks =
       r.Integer("max_validity_checks", step.planner.max_validity_checks, Range::Between(1, 1e10));
   step.planner.failsafe_time_s =

@@ -1,8 +1,15 @@
 // What `testbed describe plan_joint_path` prints; the parser is checked
 // against it.
+#include "planning/joint_space_planner.h"
 #include "runner/steps/step_docs.h"
 
 namespace testbed::runner {
+namespace {
+
+// enum{rrt|rrt_connect|…} from the planners offered (planner_factory.h).
+std::string PlannerEnum() { return "enum{" + planning::PlannerTypeNames("|") + "}"; }
+
+}  // namespace
 
 std::vector<KeyDoc> PlanJointPathKeys() {
   return {
@@ -16,7 +23,8 @@ std::vector<KeyDoc> PlanJointPathKeys() {
        "flange orientation at start and goal (roll, pitch, yaw about fixed axes)"},
       {"model", "string", "", "", "an earlier step that published a kinematic chain",
        "plan with that step's calibrated chain; absent: the nominal chain at the nominal base"},
-      {"planner", "enum{rrt|rrt_connect|rrt_star}", "", "(rrt_connect)", "", "the OMPL planner"},
+      {"planner", PlannerEnum(), "", "(rrt_connect)", "",
+       "the OMPL planner (planning/planner_factory.h: the deterministic ones of OMPL 1.5)"},
       {"range_rad", "number", "rad", "0", ">= 0",
        "longest tree edge; 0 lets OMPL choose (0.2 × the space's extent)"},
       {"goal_bias", "number", "", "0.05", "in [0, 1]",
@@ -25,6 +33,9 @@ std::vector<KeyDoc> PlanJointPathKeys() {
        "joint-space step at which motions are collision-checked"},
       {"rrt_star_iterations", "integer", "", "5000", "in [1, 1e+07]",
        "RRT* stops after this many iterations (and needs an exact solution)"},
+      {"optimization_checks", "integer", "", "100000", "in [1, 1e+10]",
+       "the other anytime planners (rrt_sharp, rrtx_static, sst) stop this many validity checks "
+       "after their first exact solution"},
       {"max_validity_checks", "integer", "", "2000000", "in [1, 1e+10]",
        "every planner gives up after this many state-validity checks (the deterministic budget)"},
       {"failsafe_time_s", "number", "s", "120", "in [0.1, 3600]",
@@ -55,10 +66,12 @@ std::vector<MetricDoc> PlanJointPathMetrics() {
       {"min_clearance_mm", "mm",
        "smallest distance between the exact (unpadded) shapes of the moving links and any "
        "obstacle over the final samples, on the model the plan was made with; 0 without "
-       "obstacles", true},
+       "obstacles",
+       true},
       {"min_self_distance_mm", "mm",
        "smallest distance between the checked pairs of links (non-adjacent, except pairs that "
-       "touch at the home pose) over the final samples", true},
+       "touch at the home pose) over the final samples",
+       true},
       {"duration_s", "s", "duration of the time-parameterized trajectory"},
       {"raw_waypoints", "", "number of waypoints of the planner's path"},
       {"validity_checks", "", "state-validity checks the planner used"},
