@@ -7,6 +7,7 @@ add_library(testbed_planning
   inverse_kinematics.cc
   joint_space_planner.cc
   planner_factory.cc
+  benchmark_log.cc
   path_postprocessing.cc
   seed_task.cc
   time_parameterization.cc)

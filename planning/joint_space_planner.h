@@ -1,7 +1,7 @@
 #pragma once
 // Sampling-based planning in the robot's joint space with OMPL's geometric
 // planners (planner_factory.h: RRT, seed 001's planner, LaValle 1998;
-// RRTConnect, RRT*, RRT#, RRTX, T-RRT, BiT-RRT, LazyRRT, EST, BiEST, ProjEST,
+// RRTConnect, RRT*, RRT#, RRTX, T-RRT, BiT-RRT, EST, BiEST, ProjEST,
 // SBL, PDST, FMT*, BFMT*, SST), deterministic for a given seed.
 // Wall-clock time never decides the result: a planner that is not anytime
 // stops at its first exact solution (FMT* and BFMT* after their samples), RRT*
@@ -27,7 +27,6 @@ enum class PlannerType {
   kRrtXStatic,
   kTrrt,
   kBiTrrt,
-  kLazyRrt,
   kEst,
   kBiEst,
   kProjEst,

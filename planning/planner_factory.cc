@@ -10,7 +10,6 @@
 #include <ompl/geometric/planners/fmt/FMT.h>
 #include <ompl/geometric/planners/pdst/PDST.h>
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
-#include <ompl/geometric/planners/rrt/LazyRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTXstatic.h>
@@ -64,7 +63,6 @@ const std::vector<Entry>& Entries() {
       {{T::kRrtXStatic, "rrtx_static", "RRTXstatic", true}, Build<og::RRTXstatic>},
       {{T::kTrrt, "trrt", "TRRT", false}, Build<og::TRRT>},
       {{T::kBiTrrt, "bitrrt", "BiTRRT", false}, Build<og::BiTRRT>},
-      {{T::kLazyRrt, "lazy_rrt", "LazyRRT", false}, Build<og::LazyRRT>},
       {{T::kEst, "est", "EST", false}, Build<og::EST>},
       {{T::kBiEst, "biest", "BiEST", false}, Build<og::BiEST>},
       {{T::kProjEst, "proj_est", "ProjEST", false}, Build<og::ProjEST>},

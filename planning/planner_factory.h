@@ -7,9 +7,10 @@
 // `-j 2`, or between a study and its shards): informed RRT*, SORRT*, LBT-RRT,
 // KPIECE1, BKPIECE1, LBKPIECE1, STRIDE, LazyPRM, LazyPRM*, BIT*, ABIT*, AIT* (random
 // draws inside their discretisations, informed samplers or nearest-neighbour
-// structures) and PRM, PRM* (they search the roadmap for a solution on a
-// second thread). tests/planning/planner_factory_test.cc checks each offered
-// planner against the moved sequence.
+// structures), PRM, PRM* (they search the roadmap for a solution on a
+// second thread) and LazyRRT (it checks validity only once a path reaches
+// the goal, so no budget of validity checks bounds it: only the wall clock).
+// tests/planning/planner_factory_test.cc checks each offered planner against the moved sequence.
 
 #include <cstdint>
 #include <string>

@@ -64,6 +64,7 @@ add_library(testbed_runner
   report/run_summary.cc
   report/baseline_compare.cc
   report/provenance.cc
+  report/planner_benchmark.cc
   report/series.cc
   report/joint_tracking_series.cc
   report/report_page.cc

@@ -80,6 +80,13 @@ class RunContext {
   /// is not finite (a metric must never be NaN).
   void SetMetric(const std::string& step, const std::string& name, double value);
   const std::map<std::string, double>& metrics() const { return metrics_; }
+  /// Records `<step>.<name>` = value outside report.json: what varies with
+  /// the machine (a planning time) or belongs to a benchmark log, never a
+  /// result (timings.json, DIR/planner_benchmark.log).
+  void RecordTiming(const std::string& step, const std::string& name, double value) {
+    timings_[step + "." + name] = value;
+  }
+  const std::map<std::string, double>& timings() const { return timings_; }
 
   /// A table for stdout and report.json.
   void AddTable(Table table) { tables_.push_back(std::move(table)); }
@@ -148,6 +155,7 @@ class RunContext {
 
  private:
   bool verbose_ = true;
+  std::map<std::string, double> timings_;
   const Scenario& scenario_;
   std::string output_dir_;
   std::unique_ptr<sim::World> world_;

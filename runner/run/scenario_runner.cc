@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "runner/report/planner_benchmark.h"
 #include "runner/report/provenance.h"
 #include "runner/report/report_page.h"
 #include "runner/report/series.h"
@@ -66,7 +67,7 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
   const OutputLock lock(options.out_dir);
   for (const char* stale :
        {"report.json", "trials.csv", "summary.csv", "partial.json", "timings.json",
-        "provenance.json", "index.html", "chart.min.js", "video.mp4"})
+        "provenance.json", "index.html", "chart.min.js", "video.mp4", "planner_benchmark.log"})
     fs::remove(out / stale);
   // Old frames and series too, even under --no-render: they would sit beside
   // a report they do not belong to.
@@ -131,6 +132,13 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
       throw;
     }
     result.report = std::move(outputs.report);
+    // A study that plans: OMPL's benchmark log, for Planner Arena.
+    const double total_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (const auto log = PlannerBenchmarkOf(study, results, total_s)) {
+      WriteFileAtomically((out / "planner_benchmark.log").string(),
+                          planning::OmplBenchmarkLogText(*log));
+    }
     result.text =
         result.report.SummaryTable(options.quiet) + "  report: " + where + "/report.json\n";
   }

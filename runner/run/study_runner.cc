@@ -100,6 +100,7 @@ TrialResult RunTrial(const Study& study, int job, FrameRecorder* recorder,
   progress->TrialDone(scenario.name);
   r.simulated_s = context.world().time_s();
   r.metrics = context.metrics();
+  r.timings = context.timings();
   r.estimations = context.estimations();
   r.ratios = context.ratios();
   if (keep_tables) r.tables = context.tables();

@@ -43,6 +43,9 @@ struct TrialResult {
   std::vector<std::pair<std::string, double>> step_seconds;
   /// Simulated seconds the trial's world advanced (timings.json only).
   double simulated_s = 0.0;
+  /// RunContext::RecordTiming's values (never in a report; not in a
+  /// partial, so a merged study has none).
+  std::map<std::string, double> timings;
   /// The step that failed on this trial's draw (runner/steps/step_failure.h)
   /// and its message; empty when every step completed. The steps after it
   /// did not run; the metrics are those of the steps before it.

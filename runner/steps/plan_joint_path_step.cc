@@ -193,6 +193,12 @@ void PlanJointPathStep::Run(const std::string& step_name, RunContext& context) c
 
   const planning::PlanResult plan = planning::PlanJointPath(
       ik_start.q, ik_goal.q, robot.q_min_rad, robot.q_max_rad, is_valid, planner_options);
+  // For the benchmark log, solved or not (a time is never a metric).
+  context.RecordTiming(step_name, "planning_s", plan.planning_time_s);
+  context.RecordTiming(step_name, "validity_checks", static_cast<double>(plan.validity_checks));
+  // The wall-clock failsafe depends on the machine: an error, never data.
+  if (plan.status == planning::PlanResult::Status::kTimeout)
+    throw std::runtime_error("step '" + step_name + "': " + plan.message);
   if (!plan.solved()) throw StepFailure("step '" + step_name + "': no path found: " + plan.message);
   if (context.verbose())
     std::printf("%s: %s in %.1f ms\n", step_name.c_str(), plan.message.c_str(),

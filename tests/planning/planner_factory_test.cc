@@ -63,7 +63,7 @@ TEST(PlannerFactoryTest, NamesRoundTripAndExcludedPlannersAreRefused) {
   }
   PlannerType type;
   for (const char* excluded :
-       {"prm", "prm_star", "kpiece", "lbkpiece", "bit_star", "informed_rrt_star"})
+       {"prm", "prm_star", "kpiece", "lbkpiece", "bit_star", "informed_rrt_star", "lazy_rrt"})
     EXPECT_FALSE(ParsePlannerType(excluded, &type)) << excluded;
 }
 
