@@ -585,6 +585,9 @@ int main(int argc, char** argv) {
   compare->add_option("--atol", compare_options.atol, "Absolute tolerance")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  compare->add_flag("--only-expected", compare_options.only_expected,
+                    "Compare only the metrics the baseline's expectations judge (a CI gate on "
+                    "the scenario's own bounds, not on every digit)");
   compare->add_option("--junit", compare_junit, "Write JUnit XML: one test case per metric");
 
   std::vector<std::string> validate_files;

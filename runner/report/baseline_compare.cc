@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -65,6 +66,7 @@ Json ReadReport(const fs::path& path) {
 struct Section {
   std::map<std::string, double> metrics;
   std::map<std::string, Better> better;
+  std::set<std::string> expected;  ///< the metrics an expectation judges
 };
 
 Section ReadSection(const Json& j, const fs::path& file) {
@@ -86,6 +88,7 @@ Section ReadSection(const Json& j, const fs::path& file) {
     std::map<std::string, std::pair<bool, bool>> bounds;  // has min, has max
     for (const Json& e : j.value("expectations", Json::array())) {
       const std::string judged = e.value("judged_on", e.at("metric").get<std::string>());
+      s.expected.insert(judged);
       bounds[judged].first |= e.contains("min");
       bounds[judged].second |= e.contains("max");
     }
@@ -107,7 +110,8 @@ std::vector<std::pair<std::string, Section>> ReadSections(const fs::path& file) 
     return sections;
   }
   if (!j.at("points").is_array()) {
-    throw std::invalid_argument(file.string() + ": not a report.json: expected \"points\" to be "
+    throw std::invalid_argument(file.string() +
+                                ": not a report.json: expected \"points\" to be "
                                 "an array");
   }
   for (const Json& point : j.at("points")) {
@@ -155,6 +159,7 @@ void CompareScenario(const std::string& name, const fs::path& old_file, const fs
                                   "in the new run");
     }
     for (const auto& [metric, old_value] : old_s.metrics) {
+      if (options.only_expected && !old_s.expected.count(metric)) continue;
       ++out->metrics;
       JUnitCase c{label + metric, "", ""};
       const auto found = new_s.metrics.find(metric);
@@ -178,6 +183,7 @@ void CompareScenario(const std::string& name, const fs::path& old_file, const fs
       suite.cases.push_back(c);
     }
     for (const auto& [metric, new_value] : new_s.metrics) {
+      if (options.only_expected && !new_s.expected.count(metric)) continue;
       if (!old_s.metrics.count(metric))
         out->changes.push_back({MetricChange::Kind::kNew, name, label + metric, {}, new_value});
     }

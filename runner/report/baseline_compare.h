@@ -22,6 +22,8 @@ namespace testbed::runner {
 struct CompareOptions {
   double rtol = 1e-9;  ///< relative tolerance (default: reproduction to ~9 digits)
   double atol = 0.0;   ///< absolute tolerance, in the metric's unit
+  /// --only-expected: only the metrics the baseline's expectations judge.
+  bool only_expected = false;
 };
 
 struct MetricChange {

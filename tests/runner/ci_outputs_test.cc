@@ -267,6 +267,16 @@ TEST_F(CompareTest, TolerancesAreRelativePlusAbsolute) {
   EXPECT_FALSE(Compare({.rtol = 0, .atol = 1e-6}).regressed);
 }
 
+TEST_F(CompareTest, OnlyExpectedComparesTheMetricsTheBaselinesBoundsJudge) {
+  WriteReport(root_ / "new", 1.0, 5.0, 2.0);  // only the metric without a bound changed
+  EXPECT_TRUE(Compare().regressed);
+  const Comparison c = Compare({.rtol = 1e-9, .atol = 0, .only_expected = true});
+  EXPECT_FALSE(c.regressed) << c.ToText();
+  EXPECT_EQ(c.metrics, 2);
+  WriteReport(root_ / "new", 1.5, 5.0, 2.0);  // and a bounded one regressed
+  EXPECT_TRUE(Compare({.rtol = 1e-9, .atol = 0, .only_expected = true}).regressed);
+}
+
 TEST_F(CompareTest, AMissingMetricIsARegressionAndANewOneIsNot) {
   WriteReport(root_ / "new", 1.0, 5.0, 3.0, /*with_count=*/false);
   Comparison c = Compare();
