@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -162,7 +163,9 @@ void WideRows(std::vector<std::string> header, const std::vector<std::vector<std
 }
 
 // <step>.success_rate for every step: the fraction of `trials` in which the
-// step completed (a failed trial's later steps did not run).
+// step completed (a failed trial's later steps did not run), with its 95 %
+// Wilson score interval (_ci95_low, _ci95_high: sound at 0 and 1 and for few
+// trials, where the normal approximation is not).
 std::map<std::string, double> SuccessRates(const Scenario& scenario,
                                            const std::vector<TrialResult>& trials) {
   std::map<std::string, double> rates;
@@ -178,16 +181,22 @@ std::map<std::string, double> SuccessRates(const Scenario& scenario,
       }
       completed += ran ? 1 : 0;
     }
-    rates[step.name + ".success_rate"] =
-        static_cast<double>(completed) / static_cast<double>(trials.size());
+    const double n = static_cast<double>(trials.size());
+    const double p = static_cast<double>(completed) / n;
+    constexpr double z = 1.959963984540054;
+    const double scale = 1.0 + z * z / n;
+    const double center = (p + z * z / (2.0 * n)) / scale;
+    const double half = z * std::sqrt(p * (1.0 - p) / n + z * z / (4.0 * n * n)) / scale;
+    rates[step.name + ".success_rate"] = p;
+    rates[step.name + ".success_rate_ci95_low"] = std::max(0.0, center - half);
+    rates[step.name + ".success_rate_ci95_high"] = std::min(1.0, center + half);
   }
   return rates;
 }
 
 bool NamesSuccessRate(const Scenario& scenario) {
   for (const Expectation& e : scenario.expectations) {
-    if (e.metric.size() > 13 && e.metric.compare(e.metric.size() - 13, 13, ".success_rate") == 0)
-      return true;
+    if (e.metric.find(".success_rate") != std::string::npos) return true;
   }
   return false;
 }
@@ -197,7 +206,7 @@ bool NamesSuccessRate(const Scenario& scenario) {
 void AddUndeclaredFailures(const Scenario& scenario, const std::map<std::string, double>& rates,
                            std::vector<ExpectationResult>* expectations) {
   for (const auto& [metric, rate] : rates) {
-    if (rate >= 1.0) continue;
+    if (rate >= 1.0 || !metric.ends_with(".success_rate")) continue;
     bool declared = false;
     for (const Expectation& e : scenario.expectations) declared = declared || e.metric == metric;
     if (!declared) expectations->push_back({metric, metric, 1.0, std::nullopt, rate, false});

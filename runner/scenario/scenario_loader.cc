@@ -185,7 +185,10 @@ Expectation ParseExpectation(const std::string& metric, const YamlValue& key,
     return ParseExpectation(step_name + "." + current, key, value, scenario);
   }
   // Every step's share of trials it completed (study_runner.h), in any run.
-  if (name == "success_rate") return ParseBounds(metric, value);
+  if (name == "success_rate" || name == "success_rate_ci95_low" ||
+      name == "success_rate_ci95_high") {
+    return ParseBounds(metric, value);
+  }
   const bool monte_carlo = scenario.monte_carlo_trials > 1;
   const bool mc_only = monte_carlo && IsMonteCarloOnlyMetric(info, name);
   if (monte_carlo && !mc_only) {

@@ -90,6 +90,9 @@ TEST_F(FailuresAsDataTest, FailedTrialsAreRowsAndTheStudyIsJudgedByItsExpectatio
   EXPECT_EQ(failed, 3);
   const std::string report = ReadTextFile(*out_ / "report.json");
   EXPECT_NE(report.find("\"plan.success_rate\": 0.5"), std::string::npos) << report;
+  // Its 95 % Wilson interval for 3 of 6: [0.1876, 0.8124].
+  EXPECT_NE(report.find("\"plan.success_rate_ci95_low\": 0.1876"), std::string::npos) << report;
+  EXPECT_NE(report.find("\"plan.success_rate_ci95_high\": 0.8123"), std::string::npos) << report;
   EXPECT_NE(report.find("\"failures\": ["), std::string::npos);
   EXPECT_NE(report.find("\"step\": \"plan\""), std::string::npos);
   EXPECT_NE(run_->output.find("3 trial(s) failed; the first: point 0, trial 0"), std::string::npos)
