@@ -133,6 +133,31 @@ bool Unchanged(double old_value, double new_value, const CompareOptions& o) {
   return std::abs(new_value - old_value) <= o.atol + o.rtol * std::abs(old_value);
 }
 
+// The baseline scenario's own tolerances (report.json "tolerances"), by metric.
+std::map<std::string, CompareOptions> ReadTolerances(const fs::path& file,
+                                                     const CompareOptions& defaults) {
+  const Json j = ReadReport(file);
+  std::map<std::string, CompareOptions> tolerances;
+  if (!j.contains("tolerances")) return tolerances;
+  const auto malformed =
+      std::invalid_argument(file.string() +
+                            ": not a report.json: expected \"tolerances\" to map metrics to "
+                            "{rtol, atol} numbers >= 0");
+  if (!j.at("tolerances").is_object()) throw malformed;
+  for (const auto& [metric, t] : j.at("tolerances").items()) {
+    if (!t.is_object() || !t.value("rtol", Json(0)).is_number() ||
+        !t.value("atol", Json(0)).is_number()) {
+      throw malformed;
+    }
+    CompareOptions o = defaults;
+    o.rtol = t.value("rtol", 0.0);
+    o.atol = t.value("atol", 0.0);
+    if (!(o.rtol >= 0) || !(o.atol >= 0)) throw malformed;
+    tolerances[metric] = o;
+  }
+  return tolerances;
+}
+
 void CompareScenario(const std::string& name, const fs::path& old_file, const fs::path& new_file,
                      const CompareOptions& options, Comparison* out) {
   JUnitSuite suite{name, new_file.string(), {}};
@@ -145,6 +170,7 @@ void CompareScenario(const std::string& name, const fs::path& old_file, const fs
   }
   const auto old_sections = ReadSections(old_file);
   const auto new_sections = ReadSections(new_file);
+  const std::map<std::string, CompareOptions> tolerances = ReadTolerances(old_file, options);
   if (old_sections.size() != new_sections.size()) {
     throw std::invalid_argument(name + ": the baseline has " + std::to_string(old_sections.size()) +
                                 " sweep points, the new run " +
@@ -166,7 +192,8 @@ void CompareScenario(const std::string& name, const fs::path& old_file, const fs
       if (found == new_s.metrics.end()) {
         out->changes.push_back({MetricChange::Kind::kMissing, name, label + metric, old_value, {}});
         c.failure = "not produced by the new run (baseline " + FormatValue(old_value) + ")";
-      } else if (!Unchanged(old_value, found->second, options)) {
+      } else if (const auto t = tolerances.find(metric); !Unchanged(
+                     old_value, found->second, t == tolerances.end() ? options : t->second)) {
         const auto b = old_s.better.find(metric);
         const Better better = b == old_s.better.end() ? Better::kEither : b->second;
         const bool improved = (better == Better::kLower && found->second < old_value) ||

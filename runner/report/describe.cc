@@ -254,7 +254,6 @@ std::string TopicAppendix(const Topic& t, bool markdown) {
   return markdown ? MotionPresetsMarkdown() : MotionPresetsText();
 }
 
-
 // A metric's definition, with the judging rule of a safety metric.
 std::string MetricDefinition(const MetricDoc& m) {
   return m.worst_case ? m.definition + "; safety: under --trials judged on the worst trial"
@@ -295,8 +294,8 @@ std::string TypeMarkdown(const Topic& t) {
   if (t.metrics != nullptr) {
     out += "\n| metric | unit | definition |\n|---|---|---|\n";
     for (const MetricDoc& m : *t.metrics) {
-      out += "| " + Code(m.name) + " | " + Cell(m.unit) + " | " + Cell(MetricDefinition(m)) +
-             " |\n";
+      out +=
+          "| " + Code(m.name) + " | " + Cell(m.unit) + " | " + Cell(MetricDefinition(m)) + " |\n";
     }
   }
   out += TopicAppendix(t, true);

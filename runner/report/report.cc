@@ -135,6 +135,11 @@ std::string Report::ToJson() const {
     j["tables"].push_back(x);
   }
   j["mujoco_warnings"] = {{"count", mujoco_warning_count}, {"first", mujoco_warnings}};
+  if (!tolerances.empty()) {
+    j["tolerances"] = nlohmann::ordered_json::object();
+    for (const auto& [metric, t] : tolerances)
+      j["tolerances"][metric] = {{"rtol", t.first}, {"atol", t.second}};
+  }
   if (rerun_of) j["rerun_of"] = {{"point", rerun_of->first}, {"trial", rerun_of->second}};
   if (!failures.empty()) {
     j["failures"] = nlohmann::ordered_json::array();

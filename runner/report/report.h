@@ -78,6 +78,9 @@ struct Report {
   /// `--trial K --point P`: the one trial of a study this report is of (its
   /// plain metrics; a trial judges no expectation).
   std::optional<std::pair<int, int>> rerun_of;  ///< point, trial
+  /// The scenario's `tolerances:` (rtol, atol per metric) for `compare`
+  /// ("tolerances" in report.json, absent when none).
+  std::map<std::string, std::pair<double, double>> tolerances;
   bool passed = false;
 
   /// Pretty JSON text (2-space indent, trailing newline).

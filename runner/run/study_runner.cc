@@ -405,6 +405,8 @@ StudyOutputs Summarize(const Study& study, const std::vector<TrialResult>& resul
   report.trials = study.trials;
   report.versions = BuildVersions();
   for (const SweepAxis& axis : study.axes) report.sweep_keys.push_back(axis.key);
+  for (const auto& [metric, t] : study.base.tolerances)
+    report.tolerances[metric] = {t.rtol, t.atol};
   report.passed = true;
 
   std::vector<std::vector<std::string>> leads;

@@ -82,6 +82,12 @@ struct SweepAxis {
   std::vector<std::string> values;
 };
 
+/// |new − old| ≤ atol + rtol·|old| counts as unchanged (`testbed compare`).
+struct MetricTolerance {
+  double rtol = 0.0;
+  double atol = 0.0;
+};
+
 struct Scenario {
   std::string file;  ///< the scenario file as given
   std::string name;
@@ -103,6 +109,9 @@ struct Scenario {
   WorldSpec world;
   std::vector<StepSpec> steps;
   std::vector<Expectation> expectations;
+  /// `tolerances: {metric: {rtol, atol}}`: how much a metric may move before
+  /// `testbed compare` calls it changed (carried in report.json).
+  std::map<std::string, MetricTolerance> tolerances;
   /// The whole scenario as read, defaults filled in (`testbed dump`): it
   /// validates, and dumps to the same bytes again.
   std::string resolved_document;

@@ -237,23 +237,24 @@ bool IsIndex(const std::string& s) {
 }
 
 // Metric names have dots of their own ("calibration.position_rms_after_mm.p95"):
-// under `expect`, {"expect", a, b, …} becomes {"expect", metric} or
-// {"expect", metric, "min" | "max"}, the metric being an expectation the file
-// has, or else everything after `expect` (but a final min or max).
-std::vector<std::string> ExpectationPath(const YAML::Node& root,
-                                         const std::vector<std::string>& parts) {
+// under `expect` (`tolerances`), {"expect", a, b, …} becomes {"expect", metric}
+// or {"expect", metric, "min" | "max"} ({…, "rtol" | "atol"}), the metric
+// being one the block has, or else everything after the block's name (but a
+// final bound).
+std::vector<std::string> MetricPath(const YAML::Node& root, const std::vector<std::string>& parts,
+                                    const std::string& low, const std::string& high) {
   auto join = [&](size_t end) {
     std::string metric;
     for (size_t k = 1; k < end; ++k) metric += (k > 1 ? "." : "") + parts[k];
     return metric;
   };
-  const YAML::Node expect = root["expect"];
-  auto has = [&](const std::string& metric) { return expect.IsMap() && expect[metric]; };
+  const YAML::Node block = root[parts[0]];
+  auto has = [&](const std::string& metric) { return block.IsMap() && block[metric]; };
   const std::string whole = join(parts.size());
   const std::string& last = parts.back();
-  if (!has(whole) && parts.size() > 2 && (last == "min" || last == "max"))
-    return {"expect", join(parts.size() - 1), last};
-  return {"expect", whole};
+  if (!has(whole) && parts.size() > 2 && (last == low || last == high))
+    return {parts[0], join(parts.size() - 1), last};
+  return {parts[0], whole};
 }
 
 void ApplyOverride(ScenarioDocument* doc, const std::string& option, const std::string& kind) {
@@ -286,7 +287,9 @@ void ApplyOverride(ScenarioDocument* doc, const std::string& option, const std::
     }
   };
   std::vector<std::string> parts = SplitPath(key_path);
-  if (parts.size() > 1 && parts[0] == "expect") parts = ExpectationPath(doc->root, parts);
+  if (parts.size() > 1 && parts[0] == "expect") parts = MetricPath(doc->root, parts, "min", "max");
+  if (parts.size() > 1 && parts[0] == "tolerances")
+    parts = MetricPath(doc->root, parts, "rtol", "atol");
   // `--set KEY=null` removes the key, as `KEY: null` does under extends.
   const bool remove = kind == "--set" && value.IsNull();
   YAML::Node node = doc->root;

@@ -226,6 +226,33 @@ Expectation ParseExpectation(const std::string& metric, const YamlValue& key,
   return ParseBounds(metric, value);
 }
 
+// `tolerances:` is a map of metric names (<step>.<metric>[.<summary>], a
+// step of this scenario) to {rtol, atol}, each finite and ≥ 0.
+void ParseTolerances(const YamlValue& value, Scenario* s) {
+  if (!value.IsMap()) value.Fail("expected a map of metrics to {rtol: R, atol: A}");
+  MapReader r(value);
+  for (const auto& entry : value.node()) {
+    const std::string metric = entry.first.Scalar();
+    const YamlValue bounds = *r.Optional(metric);
+    const std::string step = metric.substr(0, metric.find('.'));
+    const bool known = std::any_of(s->steps.begin(), s->steps.end(),
+                                   [&](const StepSpec& spec) { return spec.name == step; });
+    if (metric.find('.') == std::string::npos || !known) {
+      bounds.Fail("expected a metric named <step>.<metric> with a step of this scenario, got '" +
+                  metric + "'");
+    }
+    MapReader b(bounds);
+    MetricTolerance t;
+    const auto rtol = b.Optional("rtol");
+    const auto atol = b.Optional("atol");
+    if (rtol) t.rtol = rtol->AsNumber(Range::Between(0, 1e300));
+    if (atol) t.atol = atol->AsNumber(Range::Between(0, 1e300));
+    b.Finish();
+    if (!rtol && !atol) bounds.Fail("expected at least one of 'rtol' or 'atol'");
+    s->tolerances[metric] = t;
+  }
+}
+
 // `sweep:` is a map of key paths to non-empty lists of values (any YAML: a
 // scalar, a list such as a position, a map). Whether a
 // path names a value of the scenario, and each value has its type, is
@@ -262,7 +289,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   const YamlValue document = doc.Root();
   MapReader r(document, &ScenarioKeys());
   r.AcceptOnly({"name", "description", "seed", "monte_carlo", "sweep", "robots", "world", "steps",
-                "expect"});
+                "tolerances", "expect"});
   Scenario s;
   s.file = path;
   s.name = ReadIdentifier(r.Required("name"), "a scenario name");
@@ -301,6 +328,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
       s.expectations.push_back(ParseExpectation(key.node().Scalar(), key, *e.Optional(metric), s));
     }
   }
+  if (auto tolerances = r.Optional("tolerances")) ParseTolerances(*tolerances, &s);
   r.Finish();
   s.resolved_document = DumpDocument(doc.root);
   return s;

@@ -277,6 +277,43 @@ TEST_F(CompareTest, OnlyExpectedComparesTheMetricsTheBaselinesBoundsJudge) {
   EXPECT_TRUE(Compare({.rtol = 1e-9, .atol = 0, .only_expected = true}).regressed);
 }
 
+TEST_F(CompareTest, TheBaselineScenariosOwnTolerancesApplyToTheirMetrics) {
+  // The baseline's scenario allows a.count to move by 0.5 absolute.
+  nlohmann::ordered_json j = nlohmann::json::parse(ReadTextFile(root_ / "old" / "report.json"));
+  j["tolerances"] = {{"a.count", {{"rtol", 0.0}, {"atol", 0.5}}}};
+  WriteFile(root_ / "old" / "report.json", j.dump(2));
+  WriteReport(root_ / "new", 1.0, 5.0, 3.4);
+  EXPECT_FALSE(Compare().regressed) << Compare().ToText();
+  WriteReport(root_ / "new", 1.0 + 1e-6, 5.0, 3.4);  // the others keep the command line's
+  EXPECT_TRUE(Compare().regressed);
+  WriteReport(root_ / "new", 1.0, 5.0, 3.6);
+  EXPECT_TRUE(Compare().regressed);
+  j["tolerances"] = {{"a.count", {{"rtol", -1.0}}}};
+  WriteFile(root_ / "old" / "report.json", j.dump(2));
+  EXPECT_THROW(Compare(), std::invalid_argument);
+}
+
+TEST(Tolerances, AScenariosToleranceBlockIsCarriedInItsReportAndChecked) {
+  const fs::path out = FreshTempDir("tolerances_run");
+  const CommandResult r =
+      RunCli("run --no-render --out " + out.string() + " " + RunnerData("tolerances.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(ReadTextFile(out / "report.json"));
+  EXPECT_EQ(j["tolerances"]["plan.path_length_final_rad"]["rtol"].get<double>(), 0.05);
+  EXPECT_EQ(j["tolerances"]["plan.duration_s"]["atol"].get<double>(), 0.02);
+  for (const auto& [set, message] :
+       {std::pair<std::string, std::string>{"tolerances.nowhere.x={rtol: 1}",
+                                            "with a step of this scenario, got 'nowhere.x'"},
+        {"tolerances.plan.duration_s={rtol: -1}", "tolerances.plan.duration_s.rtol"},
+        {"tolerances.plan.duration_s={}", "expected at least one of 'rtol' or 'atol'"}}) {
+    const CommandResult bad =
+        RunCli("validate " + RunnerData("tolerances.yaml") + " --set '" + set + "'");
+    EXPECT_EQ(bad.exit_code, 2) << set;
+    EXPECT_NE(bad.output.find(message), std::string::npos) << set << ": " << bad.output;
+  }
+  fs::remove_all(out);
+}
+
 TEST_F(CompareTest, AMissingMetricIsARegressionAndANewOneIsNot) {
   WriteReport(root_ / "new", 1.0, 5.0, 3.0, /*with_count=*/false);
   Comparison c = Compare();

@@ -45,7 +45,13 @@ const KeyTable& ScenarioKeys() {
         "metric → bounds: the run exits 1 if a metric misses one (report.json lists each)"},
        {"expect.*", "map", "", "", "{min: A} and/or {max: B}, min ≤ max",
         "the bounds of the metric <step>.<metric> this key names (under monte_carlo a summary: "
-        "<step>.<metric>.p95, …)"}}};
+        "<step>.<metric>.p95, …)"},
+       {"tolerances", "map", "", "", "",
+        "metric → {rtol, atol}: how far the metric may move before `testbed compare` calls it "
+        "changed (in report.json; the command line's --rtol/--atol for the others)"},
+       {"tolerances.*", "map", "", "", "{rtol: R} and/or {atol: A}, each >= 0 (absent: 0)",
+        "the tolerance of the metric this key names: unchanged if |new − old| <= atol + "
+        "rtol·|old| (atol in the metric's unit)"}}};
   return keys;
 }
 
