@@ -77,8 +77,12 @@ void ScoreFollowRun(const FollowTraces& tr, const FollowRunFacts& f, const std::
   // head's true start pose, the target a user cares about): < 1 is better.
   set("position_rms_static_mm", 1e3 * std::sqrt(sps / nf));
   set("orientation_rms_static_deg", std::sqrt(srs / nf) / kDeg);
-  set("position_rms_vs_static_ratio", sps > 0.0 ? std::sqrt(sp0 / sps) : 0.0);
-  set("orientation_rms_vs_static_ratio", srs > 0.0 ? std::sqrt(sr0 / srs) : 0.0);
+  // A ratio to a baseline that did not move (the head held still in
+  // position or in orientation: under 1 µm or 1 µrad RMS) means nothing: it
+  // is not produced (it read 1.9e20 on yumi_sensor_loss's still head).
+  constexpr double kStillSquared = 1e-12;  // (1 µm)², (1 µrad)²
+  if (sps / nf > kStillSquared) set("position_rms_vs_static_ratio", std::sqrt(sp0 / sps));
+  if (srs / nf > kStillSquared) set("orientation_rms_vs_static_ratio", std::sqrt(sr0 / srs));
   set("reference_error_mm", 1e3 * f.reference_error_m);
   set("reference_error_deg", f.reference_error_rad / kDeg);
 

@@ -296,9 +296,11 @@ std::vector<MetricDoc> FollowHeadMetrics() {
        "true start pose (" + span + ")"},
       {"orientation_rms_static_deg", "deg", "the same for the orientation"},
       {"position_rms_vs_static_ratio", "",
-       "position_rms_vs_start_mm / position_rms_static_mm: < 1 is better than standing still"},
+       "position_rms_vs_start_mm / position_rms_static_mm: < 1 is better than standing still "
+       "(absent when the head does not translate: below 1 µm RMS)"},
       {"orientation_rms_vs_static_ratio", "",
-       "orientation_rms_vs_start_deg / orientation_rms_static_deg"},
+       "orientation_rms_vs_start_deg / orientation_rms_static_deg (absent when the head does "
+       "not turn: below 1 µrad RMS)"},
       {"min_head_distance_mm", "mm", "smallest true (noise-free) ToF range while the head moves", true},
       {"out_of_range_s", "s",
        "time a true ray missed the head or saw it beyond the sensor's range, before any trip"},
