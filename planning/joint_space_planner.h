@@ -2,7 +2,7 @@
 // Sampling-based planning in the robot's joint space with OMPL's geometric
 // planners (planner_factory.h: RRT, seed 001's planner, LaValle 1998;
 // RRTConnect, RRT*, RRT#, RRTX, T-RRT, BiT-RRT, EST, BiEST, ProjEST,
-// SBL, PDST, FMT*, BFMT*, SST), deterministic for a given seed.
+// SBL, PDST, FMT*, BFMT*), deterministic for a given seed.
 // Wall-clock time never decides the result: a planner that is not anytime
 // stops at its first exact solution (FMT* and BFMT* after their samples), RRT*
 // after a fixed number of iterations, the other anytime planners a fixed
@@ -34,7 +34,6 @@ enum class PlannerType {
   kPdst,
   kFmtStar,
   kBfmtStar,
-  kSst,
 };
 
 /// The planner's name ("rrt", "rrt_connect", …); false if unknown.
@@ -57,7 +56,7 @@ struct PlannerOptions {
   double motion_resolution_rad = 0.02;
   /// RRT* stops after this many iterations (and must have an exact solution).
   int rrt_star_iterations = 5000;
-  /// The other anytime planners (RRT#, RRTX, SST) stop this many validity
+  /// The other anytime planners (RRT#, RRTX) stop this many validity
   /// checks after their first exact solution.
   long optimization_checks = 100'000;
   /// Every planner gives up after this many state-validity checks.

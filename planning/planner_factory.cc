@@ -17,7 +17,6 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
-#include <ompl/geometric/planners/sst/SST.h>
 
 namespace testbed::planning {
 namespace {
@@ -70,7 +69,6 @@ const std::vector<Entry>& Entries() {
       {{T::kPdst, "pdst", "PDST", false}, Build<og::PDST>},
       {{T::kFmtStar, "fmt_star", "FMT", false}, Build<og::FMT>},
       {{T::kBfmtStar, "bfmt_star", "BFMT", false}, Build<og::BFMT>},
-      {{T::kSst, "sst", "SST", true}, Build<og::SST>},
   };
   return entries;
 }

@@ -8,8 +8,10 @@
 // KPIECE1, BKPIECE1, LBKPIECE1, STRIDE, LazyPRM, LazyPRM*, BIT*, ABIT*, AIT* (random
 // draws inside their discretisations, informed samplers or nearest-neighbour
 // structures), PRM, PRM* (they search the roadmap for a solution on a
-// second thread) and LazyRRT (it checks validity only once a path reaches
-// the goal, so no budget of validity checks bounds it: only the wall clock).
+// second thread), LazyRRT (it checks validity only once a path reaches the
+// goal, so no budget of validity checks bounds it: only the wall clock) and
+// SST (1.5's does not free the states of the motions it prunes: a leak on
+// every plan, which LeakSanitizer reports).
 // tests/planning/planner_factory_test.cc checks each offered planner against the moved sequence.
 
 #include <cstdint>

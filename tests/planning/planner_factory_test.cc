@@ -46,12 +46,9 @@ TEST(PlannerFactoryTest, EveryPlannerDependsOnItsSeedAlone) {
   }
 }
 
-TEST(PlannerFactoryTest, MostPlannersSolveTheWall) {
-  int solved = 0;
-  for (const PlannerInfo& p : Planners()) solved += Plan(p.type, 3).solved() ? 1 : 0;
-  // SST, a near-optimal planner for kinodynamic problems, may not within
-  // the budget; the others do (a planner that never would is broken wiring).
-  EXPECT_GE(solved, static_cast<int>(Planners().size()) - 1);
+TEST(PlannerFactoryTest, EveryPlannerSolvesTheWall) {
+  // Within the budget each does: one that never would is broken wiring.
+  for (const PlannerInfo& p : Planners()) EXPECT_TRUE(Plan(p.type, 3).solved()) << p.name;
 }
 
 TEST(PlannerFactoryTest, NamesRoundTripAndExcludedPlannersAreRefused) {
@@ -63,7 +60,7 @@ TEST(PlannerFactoryTest, NamesRoundTripAndExcludedPlannersAreRefused) {
   }
   PlannerType type;
   for (const char* excluded :
-       {"prm", "prm_star", "kpiece", "lbkpiece", "bit_star", "informed_rrt_star", "lazy_rrt"})
+       {"prm", "prm_star", "kpiece", "lbkpiece", "bit_star", "informed_rrt_star", "lazy_rrt", "sst"})
     EXPECT_FALSE(ParsePlannerType(excluded, &type)) << excluded;
 }
 

@@ -34,7 +34,7 @@ std::vector<KeyDoc> PlanJointPathKeys() {
       {"rrt_star_iterations", "integer", "", "5000", "in [1, 1e+07]",
        "RRT* stops after this many iterations (and needs an exact solution)"},
       {"optimization_checks", "integer", "", "100000", "in [1, 1e+10]",
-       "the other anytime planners (rrt_sharp, rrtx_static, sst) stop this many validity checks "
+       "the other anytime planners (rrt_sharp, rrtx_static) stop this many validity checks "
        "after their first exact solution"},
       {"max_validity_checks", "integer", "", "2000000", "in [1, 1e+10]",
        "every planner gives up after this many state-validity checks (the deterministic budget)"},
