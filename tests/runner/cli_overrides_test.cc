@@ -41,8 +41,8 @@ TEST(CliOverridesTest, EveryBundledScenarioDumpValidatesAndRoundTrips) {
     if (entry.path().extension() != ".yaml") continue;
     const auto r = RunCli("dump " + entry.path().string());
     ASSERT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.output;
-    const fs::path dumped = fs::temp_directory_path() / ("testbed_cli_dump_" +
-                                                         entry.path().filename().string());
+    const fs::path dumped =
+        fs::temp_directory_path() / ("testbed_cli_dump_" + entry.path().filename().string());
     std::ofstream(dumped) << r.output;
     const auto again = RunCli("dump " + dumped.string());
     EXPECT_EQ(again.exit_code, 0) << entry.path() << "\n" << again.output;

@@ -160,8 +160,8 @@ TEST(CliTest, ValidFileValidates) {
 // break).
 TEST(CliTest, MoreFramesThanTheStepLastsWarnsAndRendersThoseThereAre) {
   const fs::path out = testbed::testing::FreshTempDir("frames_clamped");
-  const CommandResult r = RunCli("run --out " + out.string() + " " +
-                                 Data("frames_beyond_duration.yaml"));
+  const CommandResult r =
+      RunCli("run --out " + out.string() + " " + Data("frames_beyond_duration.yaml"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("warning: " + Data("frames_beyond_duration.yaml") +
                           ":6:22: steps[0].render.frames: asks for 10 frames, but the step lasts "
@@ -169,7 +169,8 @@ TEST(CliTest, MoreFramesThanTheStepLastsWarnsAndRendersThoseThereAre) {
             std::string::npos)
       << r.output;
   int pngs = 0;
-  for (const auto& e : fs::recursive_directory_iterator(out)) pngs += e.path().extension() == ".png";
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    pngs += e.path().extension() == ".png";
   EXPECT_EQ(pngs, 4);
   fs::remove_all(out);
 }

@@ -25,7 +25,8 @@ using testbed::testing::RunCli;
 
 // world.errors: random geometric errors on robot `name`.
 std::string ErrorsOn(const std::string& name) {
-  return "  errors:\n    - type: robot_geometry\n      robot: " + name + "\n      random:\n"
+  return "  errors:\n    - type: robot_geometry\n      robot: " + name +
+         "\n      random:\n"
          "        translation_m: 0.0005\n        rotation_rad: 0.0005\n"
          "        joint_offset_rad: 0.0005\n        base_translation_m: 0.001\n"
          "        base_rotation_rad: 0.001\n        reflector_m: 0.0002\n";
@@ -40,7 +41,8 @@ class ExampleRobotTest : public ::testing::Test {
     name_ = name;
     root_ = testbed::testing::FreshTempDir("example_robot_" + name);
     fs::create_directories(root_);
-    const fs::path example = fs::path(TESTBED_SCENARIOS_DIR).parent_path() / "examples/robots" / name;
+    const fs::path example =
+        fs::path(TESTBED_SCENARIOS_DIR).parent_path() / "examples/robots" / name;
     for (const auto& entry : fs::directory_iterator(example))
       fs::copy_file(entry.path(), root_ / entry.path().filename());
     const auto generated = RunCli("mjcf " + (root_ / (name + ".yaml")).string() + " --out " +
@@ -54,7 +56,8 @@ class ExampleRobotTest : public ::testing::Test {
   fs::path On(const std::string& base, const std::string& step, const std::string& extra) {
     const fs::path file = root_ / (name_ + "_" + base);
     std::ofstream(file) << "extends: " << TESTBED_SCENARIOS_DIR << "/" << base << "\n"
-                        << "robots:\n  - {name: " << name_ << ", description: " << name_ << ".yaml}\n"
+                        << "robots:\n  - {name: " << name_ << ", description: " << name_
+                        << ".yaml}\n"
                         << "world:\n  model: " << name_ << ".xml\n"
                         << extra << "steps:\n  - name: " << step << "\n    robot: " << name_
                         << "\n";
@@ -95,8 +98,7 @@ TEST_F(OwnUrdfRobotTest, ATourRunsOnTheUrdfsArm) {
 }
 
 TEST_F(OwnUrdfRobotTest, ItCalibratesDownToTheTrackerFloor) {
-  const nlohmann::json m =
-      Run(On("panda_calibration.yaml", "calibration", kErrors));
+  const nlohmann::json m = Run(On("panda_calibration.yaml", "calibration", kErrors));
   const double floor_mm = m["calibration.tracker_noise_rms_mm"];
   EXPECT_GT(static_cast<double>(m["calibration.position_rms_before_mm"]), 1.0);
   EXPECT_LT(static_cast<double>(m["calibration.position_rms_after_mm"]), 2.0 * floor_mm);
@@ -127,8 +129,8 @@ TEST_F(OwnUrdfRobotTest, ItPlansAndExecutesAndItsCalibrationHandsOff) {
 // is written, with what to use instead (it used to crash the run).
 TEST_F(OwnUrdfRobotTest, ATableErrorOnAUrdfChainIsRefused) {
   const fs::path file = On("panda_calibration.yaml", "calibration",
-                               "  errors:\n    - type: robot_geometry\n      robot: iiwa14\n"
-                               "      table: {a2: 0.001}\n");
+                           "  errors:\n    - type: robot_geometry\n      robot: iiwa14\n"
+                           "      table: {a2: 0.001}\n");
   const auto r = RunCli("validate " + file.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("table entries need a robot described by a joint table"),

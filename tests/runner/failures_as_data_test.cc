@@ -65,7 +65,7 @@ fs::path* FailuresAsDataTest::out_ = nullptr;
 CommandResult* FailuresAsDataTest::run_ = nullptr;
 
 TEST_F(FailuresAsDataTest, FailedTrialsAreRowsAndTheStudyIsJudgedByItsExpectation) {
-  // 3 of 6 trials find no path within 150,000 validity checks: the declared
+  // 3 of 6 trials find no path within 300 validity checks: the declared
   // bound (success rate ≥ 0.3) is met, so the study passes.
   ASSERT_EQ(run_->exit_code, 0) << run_->output;
   const auto rows = CsvRows(ReadTextFile(*out_ / "trials.csv"));
@@ -78,8 +78,7 @@ TEST_F(FailuresAsDataTest, FailedTrialsAreRowsAndTheStudyIsJudgedByItsExpectatio
     if (rows[r][status] == "failed") {
       ++failed;
       EXPECT_EQ(rows[r][failure],
-                "plan: no path found: rrt found no path to the goal within 150000 validity "
-                "checks");
+                "plan: no path found: biest found no path to the goal within 300 validity checks");
       EXPECT_EQ(rows[r][checks], "") << "a failed step has no metrics";
     } else {
       EXPECT_EQ(rows[r][status], "ok");
@@ -95,7 +94,7 @@ TEST_F(FailuresAsDataTest, FailedTrialsAreRowsAndTheStudyIsJudgedByItsExpectatio
   EXPECT_NE(report.find("\"plan.success_rate_ci95_high\": 0.8123"), std::string::npos) << report;
   EXPECT_NE(report.find("\"failures\": ["), std::string::npos);
   EXPECT_NE(report.find("\"step\": \"plan\""), std::string::npos);
-  EXPECT_NE(run_->output.find("3 trial(s) failed; the first: point 0, trial 0"), std::string::npos)
+  EXPECT_NE(run_->output.find("3 trial(s) failed; the first: point 0, trial 1"), std::string::npos)
       << run_->output;
 }
 
@@ -157,8 +156,7 @@ TEST_F(FailuresAsDataTest, ATrialSeedRerunsThatTrialAsASingleRun) {
       // A single run that cannot complete stops, as it always did.
       ran_failed = true;
       EXPECT_EQ(rerun.exit_code, 2) << rerun.output;
-      EXPECT_NE(rerun.output.find("within 150000 validity checks"), std::string::npos)
-          << rerun.output;
+      EXPECT_NE(rerun.output.find("within 300 validity checks"), std::string::npos) << rerun.output;
     }
     fs::remove_all(out);
   }

@@ -33,10 +33,11 @@ TEST_P(FollowHeadBadSetting, ExitsTwoWithALocatedMessage) {
 INSTANTIATE_TEST_SUITE_P(
     Issue11, FollowHeadBadSetting,
     ::testing::Values(
-        BadSetting{"steps.follow.motion.preset=sleep",
-                   "steps[0].motion.preset: unknown preset 'sleep' (known: rest, turns, turns_fast, jerk, "
-                   "jerk_back, jerk_left, jerk_right, jerk_up, jerk_down, jerk_diagonal, "
-                   "jerk_diagonal_back)"},
+        BadSetting{
+            "steps.follow.motion.preset=sleep",
+            "steps[0].motion.preset: unknown preset 'sleep' (known: rest, turns, turns_fast, jerk, "
+            "jerk_back, jerk_left, jerk_right, jerk_up, jerk_down, jerk_diagonal, "
+            "jerk_diagonal_back)"},
         BadSetting{"steps.follow.motion.swey={}", "steps[0].motion.swey: unknown key 'swey'"},
         BadSetting{"steps.follow.motion.sway.frequency_hz=[0.3, 0.2]",
                    "steps[0].motion.sway.frequency_hz: expected [min, max] with min <= max"},

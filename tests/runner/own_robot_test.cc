@@ -64,8 +64,8 @@ class OwnRobotTest : public ::testing::Test {
     root_ = fs::temp_directory_path() / ("testbed_own_robot_" + std::to_string(getpid()));
     fs::remove_all(root_);
     const fs::path models = fs::path(TESTBED_SCENARIOS_DIR).parent_path() / "models";
-    Write(root_ / "long_arm.xml",
-          Replace(Read(models / "ur5e.xml"), "<!-- Generated", "<!-- Copied, two links longer; generated"));
+    Write(root_ / "long_arm.xml", Replace(Read(models / "ur5e.xml"), "<!-- Generated",
+                                          "<!-- Copied, two links longer; generated"));
     Write(root_ / "ur5e" / "common.xml", Read(models / "ur5e" / "common.xml"));
     std::string chain = Read(models / "ur5e" / "chain.xml");
     chain = Replace(chain, "<body name=\"ur5e_forearm\" pos=\"-0.425 0 0\"",
@@ -98,10 +98,10 @@ class OwnRobotTest : public ::testing::Test {
 // millimetre or so and ends at the tracker's floor.
 TEST_F(OwnRobotTest, AnInjectedErrorPerturbsTheScenariosOwnArm) {
   const fs::path scenario = Scenario("long_arm.xml", "long_arm.yaml");
-  const CliResult r = RunCli("run --no-render " + scenario.string() + " --out " +
-                             (root_ / "out").string() +
-                             " --set steps.calibration.poses=30 --set "
-                             "steps.calibration.candidates=300");
+  const CliResult r =
+      RunCli("run --no-render " + scenario.string() + " --out " + (root_ / "out").string() +
+             " --set steps.calibration.poses=30 --set "
+             "steps.calibration.candidates=300");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(root_ / "out" / "report.json");
   const nlohmann::json report = nlohmann::json::parse(in);
@@ -131,18 +131,19 @@ TEST_F(OwnRobotTest, AModelTheBundledTableDoesNotFitNeedsItsDescription) {
                   "world:\n  model: long_arm.xml\n");
   const CliResult r = RunCli("validate " + file.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("does not fit the bundled ur5e table"), std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("does not fit the bundled ur5e table"), std::string::npos) << r.output;
 }
 
 // Two robot_geometry entries for one robot: the second used to replace the
 // first silently (a 5 mm d4 error vanished); refused at the second entry.
 TEST_F(OwnRobotTest, TwoGeometryEntriesForOneRobotAreRefused) {
   const fs::path file = root_ / "twice.yaml";
-  Write(file, "extends: " + std::string(TESTBED_SCENARIOS_DIR) + "/ur5e_calibration.yaml\n" +
-                  "world:\n  errors:\n"
-                  "    - {type: robot_geometry, robot: ur5e, table: {d4: 0.005}}\n"
-                  "    - {type: robot_geometry, robot: ur5e, joint_offsets_rad: [0, 0.001, 0, 0, 0, 0]}\n");
+  Write(
+      file,
+      "extends: " + std::string(TESTBED_SCENARIOS_DIR) + "/ur5e_calibration.yaml\n" +
+          "world:\n  errors:\n"
+          "    - {type: robot_geometry, robot: ur5e, table: {d4: 0.005}}\n"
+          "    - {type: robot_geometry, robot: ur5e, joint_offsets_rad: [0, 0.001, 0, 0, 0, 0]}\n");
   const CliResult r = RunCli("validate " + file.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("twice.yaml:5"), std::string::npos) << r.output;
@@ -262,9 +263,9 @@ class OwnNamedRobotTest : public OwnRobotTest {
 };
 
 TEST_F(OwnNamedRobotTest, ATourRunsOnARobotTheCatalogDoesNotKnow) {
-  const nlohmann::json m =
-      Run(OnLongArm("smoke_ur5e.yaml", "steps:\n  - name: track\n    robot: longarm\n"
-                                       "    render: {camera: longarm_view}\n"));
+  const nlohmann::json m = Run(OnLongArm("smoke_ur5e.yaml",
+                                         "steps:\n  - name: track\n    robot: longarm\n"
+                                         "    render: {camera: longarm_view}\n"));
   // The UR5e's gains on a longer, heavier arm: the bundled tour's joint
   // bound holds; the flange lags by millimetres.
   EXPECT_LT(static_cast<double>(m["track.joint_rms_rad"]), 0.01);
@@ -272,21 +273,21 @@ TEST_F(OwnNamedRobotTest, ATourRunsOnARobotTheCatalogDoesNotKnow) {
 }
 
 TEST_F(OwnNamedRobotTest, ItCalibratesDownToTheTrackerFloor) {
-  const nlohmann::json m = Run(
-      OnLongArm("ur5e_calibration.yaml",
-                "  errors:\n    - type: robot_geometry\n      robot: longarm\n      random:\n"
-                "        translation_m: 0.0005\n        rotation_rad: 0.0005\n"
-                "        joint_offset_rad: 0.0005\n        base_translation_m: 0.001\n"
-                "        base_rotation_rad: 0.001\n        reflector_m: 0.0002\n"
-                "steps:\n  - name: calibration\n    robot: longarm\n"));
+  const nlohmann::json m =
+      Run(OnLongArm("ur5e_calibration.yaml",
+                    "  errors:\n    - type: robot_geometry\n      robot: longarm\n      random:\n"
+                    "        translation_m: 0.0005\n        rotation_rad: 0.0005\n"
+                    "        joint_offset_rad: 0.0005\n        base_translation_m: 0.001\n"
+                    "        base_rotation_rad: 0.001\n        reflector_m: 0.0002\n"
+                    "steps:\n  - name: calibration\n    robot: longarm\n"));
   EXPECT_GT(static_cast<double>(m["calibration.position_rms_before_mm"]), 0.5);
   EXPECT_LT(static_cast<double>(m["calibration.position_rms_after_mm"]), 0.013);
   EXPECT_TRUE(fs::is_regular_file(root_ / "out" / "models" / "calibration_longarm.urdf"));
 }
 
 TEST_F(OwnNamedRobotTest, ItPlansAndExecutesOnItsOwnModel) {
-  const nlohmann::json m = Run(OnLongArm(
-      "ur5e_planning.yaml", "steps:\n  - name: plan\n    robot: longarm\n"));
+  const nlohmann::json m =
+      Run(OnLongArm("ur5e_planning.yaml", "steps:\n  - name: plan\n    robot: longarm\n"));
   EXPECT_GE(static_cast<double>(m["plan.min_clearance_mm"]), 0.0);
   EXPECT_LT(static_cast<double>(m["control.goal_error_mm"]), 1.0);
 }
@@ -325,18 +326,19 @@ TEST_F(OwnNamedRobotTest, ItsCalibratedExportHandsOffToALaterRun) {
   const fs::path calibrated = root_ / "calibrated.yaml";
   fs::copy_file(root_ / "out" / "models" / "calibration_longarm.yaml", calibrated);
   const std::string plan = errors + "seed: 7\nsteps:\n  - name: plan\n    robot: longarm\n";
-  const double nominal_mm =
-      Run(OnLongArm("ur5e_planning.yaml", plan))["control.goal_error_mm"];
+  const double nominal_mm = Run(OnLongArm("ur5e_planning.yaml", plan))["control.goal_error_mm"];
   const fs::path handoff = root_ / "handoff.yaml";
-  Write(handoff, "extends: longarm_ur5e_planning.yaml\n"
-                 "robots:\n  - {name: longarm, description: calibrated.yaml, "
-                 "simulated_as: longarm.yaml}\n");
+  Write(handoff,
+        "extends: longarm_ur5e_planning.yaml\n"
+        "robots:\n  - {name: longarm, description: calibrated.yaml, "
+        "simulated_as: longarm.yaml}\n");
   const double calibrated_mm = Run(handoff)["control.goal_error_mm"];
   EXPECT_GT(nominal_mm, 0.5);
   EXPECT_GE(nominal_mm / calibrated_mm, 10.0)
       << "nominal " << nominal_mm << " mm, calibrated " << calibrated_mm << " mm";
-  Write(handoff, "extends: longarm_ur5e_planning.yaml\n"
-                 "robots:\n  - {name: longarm, description: calibrated.yaml}\n");
+  Write(handoff,
+        "extends: longarm_ur5e_planning.yaml\n"
+        "robots:\n  - {name: longarm, description: calibrated.yaml}\n");
   const CliResult refused = RunCli("validate " + handoff.string());
   EXPECT_EQ(refused.exit_code, 2) << refused.output;
   EXPECT_NE(refused.output.find("add simulated_as"), std::string::npos) << refused.output;

@@ -29,9 +29,10 @@ std::string Scenario(const std::string& name) {
 
 TEST(PlannerBenchmarkTest, AStudyOverPlannersWritesOmplsBenchmarkLog) {
   const fs::path out = FreshTempDir("planner_benchmark");
-  const CommandResult r =
-      RunCli("run --no-render -q --trials 3 --sweep steps.plan.planner=rrt_connect,rrt --out " +
-             out.string() + " " + Scenario("panda_benchmark_shelf.yaml"));
+  const CommandResult r = RunCli(
+      "run --no-render -q --trials 3 --sweep steps.plan.planner=rrt_connect,biest --set "
+      "steps.plan.max_validity_checks=2000 --out " +
+      out.string() + " " + Scenario("panda_benchmark_shelf.yaml"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::istringstream log(ReadTextFile(out / "planner_benchmark.log"));
   std::vector<std::string> lines;
@@ -42,7 +43,7 @@ TEST(PlannerBenchmarkTest, AStudyOverPlannersWritesOmplsBenchmarkLog) {
   // Two planners, each with its five properties and three runs.
   std::vector<size_t> planners;
   for (size_t i = 0; i < lines.size(); ++i)
-    if (lines[i] == "rrt_connect" || lines[i] == "rrt") planners.push_back(i);
+    if (lines[i] == "rrt_connect" || lines[i] == "biest") planners.push_back(i);
   ASSERT_EQ(planners.size(), 2u);
   EXPECT_NE(std::find(lines.begin(), lines.end(), "2 planners"), lines.end());
   const nlohmann::json report = nlohmann::json::parse(ReadTextFile(out / "report.json"));

@@ -50,17 +50,17 @@ class ReadingsRoundTripTest : public ::testing::Test {
 };
 
 TEST_F(ReadingsRoundTripTest, ARunsOwnReadingsGiveTheSameModel) {
-  const CommandResult measured = RunCli(
-      "run --no-render " + std::string(TESTBED_SCENARIOS_DIR) + "/panda_calibration.yaml --out " +
-      (root_ / "measured").string() +
-      " --set steps.calibration.candidates=300 --set steps.calibration.poses=30 --set "
-      "steps.calibration.compare_designs=false --set steps.calibration.validation_poses=20");
+  const CommandResult measured =
+      RunCli("run --no-render " + std::string(TESTBED_SCENARIOS_DIR) +
+             "/panda_calibration.yaml --out " + (root_ / "measured").string() +
+             " --set steps.calibration.candidates=300 --set steps.calibration.poses=30 --set "
+             "steps.calibration.compare_designs=false --set steps.calibration.validation_poses=20");
   // Exit 1 is fine: the smaller run misses the bundled expectations.
   ASSERT_TRUE(measured.exit_code == 0 || measured.exit_code == 1) << measured.output;
   const fs::path readings = root_ / "measured" / "readings" / "calibration.csv";
   ASSERT_TRUE(fs::is_regular_file(readings));
   const CommandResult fed = RunCli("run --no-render " + FromReadings(readings.string()).string() +
-                               " --out " + (root_ / "fed").string());
+                                   " --out " + (root_ / "fed").string());
   ASSERT_TRUE(fed.exit_code == 0 || fed.exit_code == 1) << fed.output;
   const std::string a = WithoutComments(root_ / "measured" / "models" / "calibration_panda.yaml");
   ASSERT_FALSE(a.empty());
@@ -79,7 +79,7 @@ TEST_F(ReadingsRoundTripTest, AMalformedFileStopsTheRunBeforeAnythingIsWritten) 
                                       "q7_rad,x_m,y_m,z_m\n0,0,0,0,0,-1.5,0,1.5,0,1,0.1,0.2\n"
                                       "0,0,0,0,0,-1.5,0,1.5,0,1,0.1,zero\n";
   const CommandResult r = RunCli("run --no-render " + FromReadings("bad.csv").string() + " --out " +
-                             (root_ / "out").string());
+                                 (root_ / "out").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("from_readings.yaml:4"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("bad.csv:3: z_m: expected a finite number, got 'zero'"),

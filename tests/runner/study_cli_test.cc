@@ -281,7 +281,9 @@ INSTANTIATE_TEST_SUITE_P(
 // and in the scenario's sweep: block; a scalar cannot replace it.
 TEST(StudyBlockTest, ASweepValueMayBeAList) {
   const std::string goals = "[[0.45, -0.25, 0.5], [0.4, -0.3, 0.45]]";
-  const std::string common = " --no-render --trials 1 --set steps.plan.planner=rrt_connect ";
+  const std::string common =
+      " --no-render --trials 1 --set steps.plan.planner=rrt_connect "
+      "--set steps.plan.max_validity_checks=100000 ";
   const fs::path out = FreshTempDir("study_list_sweep");
   const CommandResult r =
       RunCli("run" + common + "--sweep 'steps.plan.goal_m=" + goals + "' --out " + out.string() +

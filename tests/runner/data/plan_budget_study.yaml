@@ -1,5 +1,6 @@
-# A planner benchmark in miniature: RRT with a budget of validity checks it
-# sometimes exceeds, over Monte Carlo trials. A trial whose planner finds no
+# A planner benchmark in miniature: BiEST with a budget of validity checks it
+# sometimes exceeds (300: cheap enough for the sanitizer run), over Monte
+# Carlo trials. A trial whose planner finds no
 # path is a data point (trials.csv's status, plan.success_rate), and the
 # study is judged by its expectation on the success rate.
 name: plan_budget_study
@@ -17,7 +18,7 @@ steps:
     robot: panda
     start_m: [0.45, 0.25, 0.5]
     goal_m: [0.45, -0.25, 0.5]
-    planner: rrt
-    max_validity_checks: 150000
+    planner: biest
+    max_validity_checks: 300
 expect:
   plan.success_rate: {min: 0.3}
