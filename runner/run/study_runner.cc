@@ -208,7 +208,9 @@ void AddUndeclaredFailures(const Scenario& scenario, const std::map<std::string,
   for (const auto& [metric, rate] : rates) {
     if (rate >= 1.0 || !metric.ends_with(".success_rate")) continue;
     bool declared = false;
-    for (const Expectation& e : scenario.expectations) declared = declared || e.metric == metric;
+    // A bound on the rate or on its interval declares what failures are acceptable.
+    for (const Expectation& e : scenario.expectations)
+      declared = declared || e.metric.rfind(metric, 0) == 0;
     if (!declared) expectations->push_back({metric, metric, 1.0, std::nullopt, rate, false});
   }
 }

@@ -117,6 +117,16 @@ TEST_F(FailuresAsDataTest, AFailureNobodyDeclaredAcceptableFailsTheStudy) {
   }
 }
 
+TEST_F(FailuresAsDataTest, ABoundOnTheRatesIntervalDeclaresFailuresAcceptable) {
+  const fs::path out = FreshTempDir("failures_interval");
+  const CommandResult r = RunCli(
+      "run --no-render -q --out " + out.string() + " " + RunnerData("plan_budget_study.yaml") +
+      " --set expect.plan.success_rate=null --set expect.plan.success_rate_ci95_high.min=0.6");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find(">= 1 "), std::string::npos) << r.output;
+  fs::remove_all(out);
+}
+
 TEST_F(FailuresAsDataTest, FailFastStopsAtTheFirstFailureAndWritesNothing) {
   const fs::path out = FreshTempDir("failures_fail_fast");
   const CommandResult r = RunCli("run --no-render --fail-fast --out " + out.string() + " " +
