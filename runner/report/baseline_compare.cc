@@ -102,8 +102,7 @@ Section ReadSection(const Json& j, const fs::path& file) {
   return s;
 }
 
-std::vector<std::pair<std::string, Section>> ReadSections(const fs::path& file) {
-  const Json j = ReadReport(file);
+std::vector<std::pair<std::string, Section>> ReadSections(const Json& j, const fs::path& file) {
   std::vector<std::pair<std::string, Section>> sections;
   if (!j.contains("points")) {
     sections.emplace_back("", ReadSection(j, file));
@@ -134,9 +133,8 @@ bool Unchanged(double old_value, double new_value, const CompareOptions& o) {
 }
 
 // The baseline scenario's own tolerances (report.json "tolerances"), by metric.
-std::map<std::string, CompareOptions> ReadTolerances(const fs::path& file,
+std::map<std::string, CompareOptions> ReadTolerances(const Json& j, const fs::path& file,
                                                      const CompareOptions& defaults) {
-  const Json j = ReadReport(file);
   std::map<std::string, CompareOptions> tolerances;
   if (!j.contains("tolerances")) return tolerances;
   const auto malformed =
@@ -168,9 +166,11 @@ void CompareScenario(const std::string& name, const fs::path& old_file, const fs
     ++out->scenarios;
     return;
   }
-  const auto old_sections = ReadSections(old_file);
-  const auto new_sections = ReadSections(new_file);
-  const std::map<std::string, CompareOptions> tolerances = ReadTolerances(old_file, options);
+  const Json old_report = ReadReport(old_file);
+  const auto old_sections = ReadSections(old_report, old_file);
+  const auto new_sections = ReadSections(ReadReport(new_file), new_file);
+  const std::map<std::string, CompareOptions> tolerances =
+      ReadTolerances(old_report, old_file, options);
   if (old_sections.size() != new_sections.size()) {
     throw std::invalid_argument(name + ": the baseline has " + std::to_string(old_sections.size()) +
                                 " sweep points, the new run " +

@@ -38,6 +38,11 @@ inline std::string RunnerData(const std::string& name) {
   return std::string(TESTBED_TEST_DATA_DIR) + "/" + name;
 }
 
+/// A bundled scenario file (scenarios/NAME).
+inline std::string BundledScenario(const std::string& name) {
+  return std::string(TESTBED_SCENARIOS_DIR) + "/" + name;
+}
+
 /// A whole file's bytes ("" if it cannot be read).
 inline std::string ReadTextFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);

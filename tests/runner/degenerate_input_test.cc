@@ -11,19 +11,17 @@
 namespace testbed::runner {
 namespace {
 
-std::string Scenario(const std::string& name) {
-  return std::string(TESTBED_SCENARIOS_DIR) + "/" + name;
-}
+using testing::BundledScenario;
 
 TEST(DegenerateInputTest, ANoiselessTrackerIsRefused) {
   const testing::CommandResult distance =
-      testing::RunCli("validate " + Scenario("kr5_circle_point_test2.yaml") +
+      testing::RunCli("validate " + BundledScenario("kr5_circle_point_test2.yaml") +
                       " --set world.sensors.tracker.distance_sigma_ppm=0");
   EXPECT_EQ(distance.exit_code, 2) << distance.output;
   EXPECT_NE(distance.output.find("tracker 'tracker' has no distance noise"), std::string::npos)
       << distance.output;
   const testing::CommandResult angle =
-      testing::RunCli("validate " + Scenario("panda_calibration.yaml") +
+      testing::RunCli("validate " + BundledScenario("panda_calibration.yaml") +
                       " --set world.sensors.tracker.elevation_sigma_urad=0");
   EXPECT_EQ(angle.exit_code, 2) << angle.output;
   EXPECT_NE(angle.output.find("has no angle noise"), std::string::npos) << angle.output;
@@ -31,7 +29,8 @@ TEST(DegenerateInputTest, ANoiselessTrackerIsRefused) {
 
 TEST(DegenerateInputTest, TooFewDOptimalPosesAreCounted) {
   const testing::CommandResult r = testing::RunCli(
-      "run --no-render " + Scenario("panda_calibration.yaml") + " --out " + ::testing::TempDir() +
+      "run --no-render " + BundledScenario("panda_calibration.yaml") + " --out " +
+      ::testing::TempDir() +
       "/too_few_poses --set steps.calibration.poses=4 --set "
       "steps.calibration.candidates=100 --set steps.calibration.compare_designs=false --set "
       "steps.calibration.validation_poses=10");
@@ -58,8 +57,8 @@ TEST(DegenerateInputTest, ADocumentThatExpandsWithoutEndIsRefused) {
     value += "]";
   }
   value += "]";
-  const testing::CommandResult set = testing::RunCli("validate " + Scenario("smoke_panda.yaml") +
-                                                     " --set 'description=" + value + "'");
+  const testing::CommandResult set = testing::RunCli(
+      "validate " + BundledScenario("smoke_panda.yaml") + " --set 'description=" + value + "'");
   EXPECT_EQ(set.exit_code, 2) << set.output;
   EXPECT_NE(set.output.find("--set description="), std::string::npos) << set.output;
 
@@ -78,7 +77,7 @@ TEST(DegenerateInputTest, CommandLineSeedsAreRangeChecked) {
   for (const std::string bad :
        {"-1", "18446744073709551616", "99999999999999999999", "1e3", "184467440737095516150"}) {
     const testing::CommandResult r =
-        testing::RunCli("run --no-render " + Scenario("smoke_kr5.yaml") + " --seed " + bad +
+        testing::RunCli("run --no-render " + BundledScenario("smoke_kr5.yaml") + " --seed " + bad +
                         " --out " + ::testing::TempDir() + "/seed_range");
     EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
     EXPECT_NE(r.output.find("--seed: expected an integer in [0, 18446744073709551615], got '" +
@@ -109,7 +108,7 @@ TEST(DegenerateInputTest, NamesTheModelLacksFailValidation) {
   };
   for (const auto& c : cases) {
     const testing::CommandResult r =
-        testing::RunCli("validate " + Scenario(c.scenario) + " --set " + c.set);
+        testing::RunCli("validate " + BundledScenario(c.scenario) + " --set " + c.set);
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find(c.expected), std::string::npos) << r.output;
   }

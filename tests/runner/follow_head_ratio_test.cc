@@ -17,7 +17,7 @@ TEST(FollowHeadRatioTest, ARatioToABaselineThatDidNotMoveIsNotProduced) {
   const std::filesystem::path out = testbed::testing::FreshTempDir("follow_ratio");
   const testbed::testing::CommandResult r =
       testbed::testing::RunCli("run --no-render -q --out " + out.string() + " " +
-                               std::string(TESTBED_SCENARIOS_DIR) + "/yumi_sensor_loss.yaml");
+                               testbed::testing::BundledScenario("yumi_sensor_loss.yaml"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json metrics =
       nlohmann::json::parse(testbed::testing::ReadTextFile(out / "report.json"))["metrics"];

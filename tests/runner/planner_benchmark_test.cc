@@ -18,21 +18,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
+using testbed::testing::BundledScenario;
 using testbed::testing::CommandResult;
 using testbed::testing::FreshTempDir;
 using testbed::testing::ReadTextFile;
 using testbed::testing::RunCli;
-
-std::string Scenario(const std::string& name) {
-  return std::string(TESTBED_SCENARIOS_DIR) + "/" + name;
-}
 
 TEST(PlannerBenchmarkTest, AStudyOverPlannersWritesOmplsBenchmarkLog) {
   const fs::path out = FreshTempDir("planner_benchmark");
   const CommandResult r = RunCli(
       "run --no-render -q --trials 3 --sweep steps.plan.planner=rrt_connect,biest --set "
       "steps.plan.max_validity_checks=2000 --out " +
-      out.string() + " " + Scenario("panda_benchmark_shelf.yaml"));
+      out.string() + " " + BundledScenario("panda_benchmark_shelf.yaml"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::istringstream log(ReadTextFile(out / "planner_benchmark.log"));
   std::vector<std::string> lines;
@@ -78,7 +75,7 @@ TEST(PlannerBenchmarkTest, TheWallClockFailsafeIsAnErrorNotAFailedTrial) {
   const CommandResult r = RunCli(
       "run --no-render -q --trials 2 --sweep steps.plan.planner=rrt --set "
       "steps.plan.failsafe_time_s=0.1 --set steps.plan.max_validity_checks=100000000 --out " +
-      out.string() + " " + Scenario("panda_benchmark_bookshelf.yaml"));
+      out.string() + " " + BundledScenario("panda_benchmark_bookshelf.yaml"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("hit the failsafe time limit of 0.1 s"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out / "report.json"));
