@@ -26,7 +26,7 @@ void AddExpectations(const std::vector<ExpectationResult>& expectations, const s
     JUnitCase c;
     const std::string judged = e.judged.empty() ? e.metric : e.judged;
     c.name = prefix + judged + " " + Bound(e);
-    if (!e.value) {
+    if (!e.value && !e.not_applicable) {
       c.failure = "metric " + judged + " was not produced";
     } else if (!e.passed) {
       c.failure = judged + " = " + FormatValue(*e.value) + ", expected " + Bound(e);

@@ -72,6 +72,7 @@ nlohmann::ordered_json ExpectationsJson(const std::vector<ExpectationResult>& ex
     if (e.max) x["max"] = *e.max;
     x["value"] = e.value ? nlohmann::ordered_json(*e.value) : nlohmann::ordered_json(nullptr);
     x["passed"] = e.passed;
+    if (e.not_applicable) x["not_applicable"] = true;
     j.push_back(x);
   }
   return j;
@@ -202,7 +203,11 @@ std::vector<MetricRow> MetricTableRows(const std::map<std::string, double>& metr
     }
   }
   for (const ExpectationResult& e : expectations) {
-    if (!e.value) rows.push_back({e.metric, "-", Bound(e), "MISSED (not produced)"});
+    if (!e.value) {
+      rows.push_back(
+          {e.metric, "-", Bound(e),
+           e.not_applicable ? "n/a (its step completed in no trial)" : "MISSED (not produced)"});
+    }
   }
   return rows;
 }

@@ -20,6 +20,10 @@ struct ExpectationResult {
   std::optional<double> max;
   std::optional<double> value;  ///< nullopt if the metric was not produced
   bool passed = false;
+  /// Nothing to judge: the metric's step completed in no trial of the
+  /// point, and the scenario's bound on that step's success rate accepts
+  /// that (passed; a planner benchmark's planner that never solved).
+  bool not_applicable = false;
 };
 
 /// A metric value as every report prints it (6 significant digits).

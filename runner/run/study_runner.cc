@@ -201,6 +201,28 @@ bool NamesSuccessRate(const Scenario& scenario) {
   return false;
 }
 
+// A bound on a metric of a step that completed in no trial of the point has
+// nothing to judge. Where the point meets a declared bound on that step's
+// success rate (failures are data there, e.g. a planner benchmark's planner
+// that never solved), it is not applicable, not missed; otherwise the
+// undeclared failure itself fails the point (below).
+void ExcuseStepsThatNeverCompleted(const std::map<std::string, double>& rates,
+                                   std::vector<ExpectationResult>* expectations) {
+  for (ExpectationResult& e : *expectations) {
+    if (e.value) continue;
+    const std::string step = e.metric.substr(0, e.metric.find('.'));
+    const auto rate = rates.find(step + ".success_rate");
+    if (rate == rates.end() || rate->second > 0.0) continue;
+    bool accepted = false;
+    for (const ExpectationResult& bound : *expectations) {
+      accepted = accepted || (bound.metric.rfind(step + ".success_rate", 0) == 0 && bound.value &&
+                              bound.passed);
+    }
+    e.not_applicable = accepted;
+    e.passed = accepted;
+  }
+}
+
 // A step that failed in some trial, with no expectation on its success rate,
 // fails the point: `<step>.success_rate: {min: 1}` is added, unmet.
 void AddUndeclaredFailures(const Scenario& scenario, const std::map<std::string, double>& rates,
@@ -430,6 +452,7 @@ StudyOutputs Summarize(const Study& study, const std::vector<TrialResult>& resul
     if (study.jobs() > 1 || NamesSuccessRate(scenario)) rates = SuccessRates(scenario, trials);
     point.metrics.insert(rates.begin(), rates.end());
     point.expectations = EvaluateExpectations(scenario, point.metrics);
+    ExcuseStepsThatNeverCompleted(rates, &point.expectations);
     AddUndeclaredFailures(scenario, rates, &point.expectations);
     point.passed = AllPassed(point.expectations);
     report.passed = report.passed && point.passed;

@@ -127,6 +127,28 @@ TEST_F(FailuresAsDataTest, ABoundOnTheRatesIntervalDeclaresFailuresAcceptable) {
   fs::remove_all(out);
 }
 
+TEST_F(FailuresAsDataTest, ABoundOnAStepThatNeverCompletedIsNotApplicableWhereFailuresAreData) {
+  // One validity check: no trial plans. With failures declared acceptable,
+  // the bound on the plan's length has nothing to judge (n/a, passed);
+  // without that declaration it is missed, as is the undeclared failure.
+  const std::string run = "run --no-render -q " + RunnerData("plan_budget_study.yaml") +
+                          " --set steps.plan.max_validity_checks=1"
+                          " --set expect.plan.path_length_final_rad.mean.max=100";
+  const fs::path out = FreshTempDir("failures_never");
+  const CommandResult accepted =
+      RunCli(run + " --set expect.plan.success_rate.min=0 --out " + out.string());
+  EXPECT_EQ(accepted.exit_code, 0) << accepted.output;
+  EXPECT_NE(accepted.output.find("n/a (its step completed in no trial)"), std::string::npos)
+      << accepted.output;
+  EXPECT_NE(ReadTextFile(out / "report.json").find("\"not_applicable\": true"), std::string::npos);
+  const CommandResult undeclared =
+      RunCli(run + " --set expect.plan.success_rate=null --out " + out.string());
+  EXPECT_EQ(undeclared.exit_code, 1) << undeclared.output;
+  EXPECT_NE(undeclared.output.find("MISSED (not produced)"), std::string::npos)
+      << undeclared.output;
+  fs::remove_all(out);
+}
+
 TEST_F(FailuresAsDataTest, FailFastStopsAtTheFirstFailureAndWritesNothing) {
   const fs::path out = FreshTempDir("failures_fail_fast");
   const CommandResult r = RunCli("run --no-render --fail-fast --out " + out.string() + " " +
