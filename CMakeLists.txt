@@ -15,17 +15,21 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TestbedDependencies)
 include(TestbedWarnings)
+include(TestbedTruthWall)
 
 # Where the bundled MJCF models and scenarios live; the CLI also resolves paths
 # relative to each scenario file, so this is only the default.
 set(TESTBED_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(models)
+add_subdirectory(mujoco_adapter)
 add_subdirectory(sim)
 add_subdirectory(control)
 add_subdirectory(calib)
 add_subdirectory(planning)
 add_subdirectory(runner)
+# calib/, planning/ and control/ link nothing beyond the folders they see.
+testbed_check_walls()
 
 if(TESTBED_BUILD_TESTS)
   enable_testing()

@@ -7,7 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include "models/description/robot_catalog.h"
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 
 namespace {
 

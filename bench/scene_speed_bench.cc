@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 
 namespace {
 
@@ -34,8 +34,9 @@ const bool registered = [] {
   }
   std::sort(scenes.begin(), scenes.end());
   for (const std::filesystem::path& scene : scenes) {
-    benchmark::RegisterBenchmark(("BM_StepScene/" + scene.stem().string()).c_str(),
-                                 [file = scene.string()](benchmark::State& s) { StepScene(s, file); })
+    benchmark::RegisterBenchmark(
+        ("BM_StepScene/" + scene.stem().string()).c_str(),
+        [file = scene.string()](benchmark::State& s) { StepScene(s, file); })
         ->MinTime(0.5);
   }
   return true;

@@ -7,7 +7,7 @@
 
 #include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 
 namespace {
 

@@ -1,7 +1,7 @@
 # Calibration: the complete/irreducible geometric model and its identification
 # Jacobian, design of experiments, Ceres identification; (later) the circle
 # point method and eccentricities.
-add_library(testbed_calib
+testbed_walled_library(testbed_calib FOLDER calib SEES models SOURCES
   geometric_model.cc
   gravity_load.cc
   identification.cc
@@ -19,15 +19,14 @@ add_library(testbed_calib
   observability.cc
   tracker_readings.cc
   registered_identification.cc)
-target_include_directories(testbed_calib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_calib PUBLIC testbed_models Ceres::ceres Eigen3::Eigen)
 testbed_target_defaults(testbed_calib)
 # Bit-identical products on every CPU: the multi-versioned kernel fuses
 # exactly where it says so (calib/stacked_blocks.h).
-set_source_files_properties(stacked_blocks.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(${TESTBED_VIEW_testbed_calib}/stacked_blocks.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 if(TESTBED_BUILD_FUZZERS)
   # The readings parser is what the readings fuzzer explores
   # (tests/fuzz/readings_fuzz_target.cc): coverage for it alone.
-  set_source_files_properties(tracker_readings.cc PROPERTIES COMPILE_OPTIONS
+  set_source_files_properties(${TESTBED_VIEW_testbed_calib}/tracker_readings.cc PROPERTIES COMPILE_OPTIONS
                               -fsanitize=fuzzer-no-link)
 endif()

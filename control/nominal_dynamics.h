@@ -13,7 +13,7 @@
 #include <Eigen/Core>
 
 #include "models/kinematics/robot_description.h"
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 
 namespace testbed::control {
 

@@ -1,12 +1,11 @@
 # Kinematic chains and robot descriptions (Eigen only). The MJCF files beside
 # this one are data: the simulator loads them at run time.
-add_library(testbed_models
+testbed_walled_library(testbed_models FOLDER models SOURCES
   kinematics/elementary_transforms.cc
   kinematics/kinematic_chain.cc
   kinematics/camera_platform.cc
   kinematics/head_shape.cc
   description/shortest_decimal.cc)
-target_include_directories(testbed_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_models PUBLIC Eigen3::Eigen)
 target_compile_definitions(testbed_models PUBLIC
   TESTBED_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -14,7 +13,7 @@ testbed_target_defaults(testbed_models)
 
 # The robot description files (robots/*.yaml) and the catalog that serves
 # them: the only place models touch YAML.
-add_library(testbed_robot_description
+testbed_walled_library(testbed_robot_description FOLDER models SOURCES
   description/yaml_fields.cc
   description/text_file.cc
   description/data_directory.cc
@@ -24,7 +23,6 @@ add_library(testbed_robot_description
   description/urdf_reader.cc
   description/mjcf_writer.cc
   description/robot_catalog.cc)
-target_include_directories(testbed_robot_description PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_robot_description PUBLIC testbed_models Eigen3::Eigen
   PRIVATE ${TESTBED_YAML_TARGET} testbed::urdfdom tinyxml2::tinyxml2)
 testbed_target_defaults(testbed_robot_description)

@@ -2,7 +2,7 @@
 # smoothing, time parameterization (seed 001's planning part). Reads the
 # robot's collision geometry from a compiled nominal MuJoCo model, hence
 # testbed_mujoco; it never sees the simulated world.
-add_library(testbed_planning
+testbed_walled_library(testbed_planning FOLDER planning SEES models mujoco_adapter SOURCES
   collision_world.cc
   inverse_kinematics.cc
   joint_space_planner.cc
@@ -11,7 +11,6 @@ add_library(testbed_planning
   path_postprocessing.cc
   seed_task.cc
   time_parameterization.cc)
-target_include_directories(testbed_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(testbed_planning PUBLIC testbed_models testbed_robot_description
   testbed_mujoco testbed::ompl fcl Eigen3::Eigen)
 testbed_target_defaults(testbed_planning)

@@ -1,5 +1,5 @@
 #include "planning/collision_world.h"
-#include "sim/mujoco_pose.h"
+#include "mujoco_adapter/mujoco_pose.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 
 #include "models/description/robot_catalog.h"
 #include "planning/inverse_kinematics.h"
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 
 namespace testbed::planning {
 

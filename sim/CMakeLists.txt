@@ -1,10 +1,3 @@
-# MuJoCo adapter (owning handles, error handlers, model loading): shared by the
-# simulated world and by controllers that keep a nominal model of their own.
-add_library(testbed_mujoco mujoco_handles.cc mujoco_inertia.cc model_cache.cc)
-target_include_directories(testbed_mujoco PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(testbed_mujoco PUBLIC mujoco::mujoco Eigen3::Eigen)
-testbed_target_defaults(testbed_mujoco)
-
 # The simulated world: MuJoCo model of the actual robots, stepping, error
 # injection and sensors. Off-screen rendering lives in render/.
 add_library(testbed_sim

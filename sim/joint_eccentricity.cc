@@ -1,5 +1,5 @@
 #include "sim/joint_eccentricity.h"
-#include "sim/mujoco_pose.h"
+#include "mujoco_adapter/mujoco_pose.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <random>
 
-#include "sim/mujoco_handles.h"
-#include "sim/mujoco_pose.h"
+#include "mujoco_adapter/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_pose.h"
 
 namespace testbed::sim {
 

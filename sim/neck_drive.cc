@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "sim/mujoco_pose.h"
+#include "mujoco_adapter/mujoco_pose.h"
 
 namespace testbed::sim {
 namespace {

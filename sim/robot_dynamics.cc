@@ -1,5 +1,5 @@
 #include "sim/robot_dynamics.h"
-#include "sim/mujoco_pose.h"
+#include "mujoco_adapter/mujoco_pose.h"
 
 #include <stdexcept>
 #include <string>

@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "sim/mujoco_inertia.h"
+#include "mujoco_adapter/mujoco_inertia.h"
 #include "sim/world.h"
 
 namespace testbed::sim {

@@ -3,8 +3,8 @@
 #include "models/description/robot_catalog.h"
 
 #include "models/description/text_file.h"
-#include "sim/model_cache.h"
-#include "sim/mujoco_pose.h"
+#include "mujoco_adapter/model_cache.h"
+#include "mujoco_adapter/mujoco_pose.h"
 
 #include <algorithm>
 #include <cmath>
@@ -53,7 +53,7 @@ MjModelPtr LoadWithObjects(const World::Options& options) {
   return MjModelPtr(m);
 }
 
-// The scene compiled once per process (sim/model_cache.h), known by its
+// The scene compiled once per process (mujoco_adapter/model_cache.h), known by its
 // file's path and bytes and the composed objects.
 MjModelPtr CompileOrCopy(const World::Options& options) {
   std::string key = std::filesystem::absolute(options.mjcf_path).string(), bytes, why;

@@ -12,7 +12,7 @@
 #include <Eigen/Geometry>
 
 #include "models/kinematics/robot_description.h"
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 #include "sim/world_object.h"
 
 namespace testbed::sim {

@@ -47,6 +47,24 @@ set_tests_properties(layering PROPERTIES LABELS layering)
 # ... and the check itself catches every spelling of a forbidden include.
 add_test(NAME layering_catches_bypasses COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layering_test.sh)
 set_tests_properties(layering_catches_bypasses PROPERTIES LABELS layering)
+# ... and the build itself refuses them: probes compiled as files of calib/,
+# planning/ and control/ through those libraries' include views.
+set(truth_wall_probes calib_angle_brackets calib_parent_segment planning_through_own_folder
+    control_sensor control_spaces control_allowed)
+foreach(probe IN LISTS truth_wall_probes)
+  string(REGEX MATCH "^[a-z]+" folder ${probe})
+  set(sees models)
+  if(NOT folder STREQUAL "calib")
+    list(APPEND sees mujoco_adapter)
+  endif()
+  testbed_walled_library(truth_wall_probe_${probe} FOLDER ${folder} SEES ${sees}
+                         SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/truth_wall/${probe}.cc EXCLUDE_FROM_ALL)
+  target_link_libraries(truth_wall_probe_${probe} PRIVATE Eigen3::Eigen mujoco::mujoco)
+endforeach()
+add_test(NAME truth_wall COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/truth_wall/truth_wall_test.sh
+         ${CMAKE_BINARY_DIR})
+# It runs the build tool on this tree: no other test may at the same time.
+set_tests_properties(truth_wall PROPERTIES LABELS layering RESOURCE_LOCK build_tree)
 
 # Every scenario file is a regression test of its own expectations: it must
 # run headless and meet every bound (exit 0). Label "scenario".

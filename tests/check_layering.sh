@@ -1,18 +1,21 @@
 #!/usr/bin/env bash
 # The dependency rule of the testbed (DESIGN.md, README "Conventions"): the
 # estimators and controllers in calib/, planning/ and control/ see only
-# models/ and MuJoCo's adapters (to load a *nominal* MJCF), never the
-# simulated world, its sensors or the injected truth in sim/ and runner/.
+# models/ and the MuJoCo adapter in mujoco_adapter/ (to load a *nominal*
+# MJCF), never the simulated world, its sensors or the injected truth in
+# sim/ and runner/.
 # So an estimator cannot ask for the truth: it would not compile. This test
 # fails on any #include that breaks the rule, however it is spelled: "..."
 # or <...>, with spaces after the #, through ../ segments or relative to
 # the including file, in any C++ source or header extension; and on any
-# #include that names no file (a macro), since what it includes cannot be
-# checked. `tests/check_layering.sh [ROOT]` checks ROOT (default: the
-# checkout); tests/check_layering_test.sh runs it on a tree of bypasses.
+# #include that names no file (a macro) or an absolute path, since what it
+# includes cannot be checked. The build refuses the rest too (ctest
+# truth_wall); this check keeps the spellings a view cannot see.
+# `tests/check_layering.sh [ROOT]` checks ROOT (default: the checkout);
+# tests/check_layering_test.sh runs it on a tree of bypasses.
 set -euo pipefail
 root="$(cd "${1:-$(dirname "$0")/..}" && pwd)"
-project='^(calib|planning|control|models|sim|runner|bench|tests|scripts)/'
+project='^(mujoco_adapter|calib|planning|control|models|sim|runner|bench|tests|scripts)/'
 status=0
 report() {  # file, line, message
   echo "layering: ${1#"$root"/}:$2: $3"
@@ -28,6 +31,10 @@ check() {  # folder, allowed-include regex
       local number=${hit%%:*} text=${hit#*:} header relative
       if [[ $text =~ ^[[:space:]]*#[[:space:]]*include[[:space:]]*[\"\<]([^\"\>]+)[\"\>] ]]; then
         header=${BASH_REMATCH[1]}
+        if [[ $header == /* ]]; then
+          report "$file" "$number" "an absolute #include cannot be checked: $text"
+          continue
+        fi
         # A file next to the includer wins, as the preprocessor has it.
         relative=$(realpath -m --relative-to="$root" "$(dirname "$file")/$header")
         if [[ $relative != ../* && -e "$root/$relative" ]]; then
@@ -47,7 +54,8 @@ check() {  # folder, allowed-include regex
              -name '*.inc' -o -name '*.ipp' -o -name '*.tcc' \) | sort)
 }
 check calib '^(calib|models)/'
-check planning '^(planning|models)/|^sim/mujoco_(handles|pose)\.h$'
-check control '^(control|models)/|^sim/mujoco_(handles|pose)\.h$'
+check planning '^(planning|models)/|^mujoco_adapter/'
+check control '^(control|models)/|^mujoco_adapter/'
 check models '^models/'
+check mujoco_adapter '^mujoco_adapter/'
 exit $status

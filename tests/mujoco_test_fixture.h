@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 
 namespace testbed::testing {
 

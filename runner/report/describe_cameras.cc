@@ -10,7 +10,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 
 namespace testbed::runner {
 namespace {

@@ -17,8 +17,8 @@
 #include "runner/world/simulated_robot.h"
 #include "runner/scenario/scenario_error.h"
 #include "runner/run/partial_result.h"
-#include "sim/model_cache.h"
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/model_cache.h"
+#include "mujoco_adapter/mujoco_handles.h"
 #include "sim/world.h"
 
 namespace testbed::runner {

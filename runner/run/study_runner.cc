@@ -21,7 +21,7 @@
 #include "runner/scenario/yaml_reader.h"
 #include "runner/steps/step_failure.h"
 #include "runner/steps/step_types.h"
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 
 namespace testbed::runner {
 namespace {

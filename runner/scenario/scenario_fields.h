@@ -5,7 +5,7 @@
 
 #include "runner/scenario/scenario.h"
 #include "runner/scenario/yaml_reader.h"
-#include "sim/mujoco_inertia.h"
+#include "mujoco_adapter/mujoco_inertia.h"
 
 namespace testbed::runner {
 

@@ -16,7 +16,7 @@
 #include "runner/world/laser_tracker_sensor.h"
 #include "runner/steps/step_docs.h"
 #include "runner/steps/step_failure.h"
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 #include "sim/robot_dynamics.h"
 
 namespace testbed::runner {

@@ -15,7 +15,7 @@
 #include "runner/scenario/scenario.h"
 #include "runner/steps/render_settings_parse.h"
 #include "runner/steps/step.h"
-#include "sim/mujoco_inertia.h"
+#include "mujoco_adapter/mujoco_inertia.h"
 
 namespace testbed::runner {
 

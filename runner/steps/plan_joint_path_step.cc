@@ -14,7 +14,7 @@
 #include "runner/run/run_context.h"
 #include "runner/steps/step_docs.h"
 #include "runner/steps/step_failure.h"
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 
 namespace testbed::runner {
 namespace {

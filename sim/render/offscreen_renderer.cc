@@ -9,7 +9,7 @@
 #include <utility>
 #include <variant>
 
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 
 namespace testbed::sim {
 namespace {

@@ -18,7 +18,7 @@
 #include <mujoco/mujoco.h>
 
 #include "models/description/robot_catalog.h"
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 #include "tests/mujoco_test_fixture.h"
 #include "tests/random_joints.h"
 

@@ -24,7 +24,7 @@
 #include "models/kinematics/elementary_transforms.h"
 #include "models/kinematics/kinematic_chain.h"
 #include "models/description/robot_catalog.h"
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 #include "tests/test_helpers.h"
 #include "tests/mujoco_test_fixture.h"
 

@@ -11,7 +11,7 @@
 #include "models/description/robot_catalog.h"
 #include "planning/collision_world.h"
 #include "planning/seed_task.h"
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 #include "tests/mujoco_test_fixture.h"
 
 namespace testbed::planning {

@@ -24,7 +24,7 @@
 #include "models/description/robot_catalog.h"
 #include "models/description/robot_file.h"
 #include "models/description/urdf_writer.h"
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 #include "tests/random_joints.h"
 
 namespace {

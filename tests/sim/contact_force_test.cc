@@ -9,7 +9,7 @@
 
 #include <string>
 
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 #include "tests/mujoco_test_fixture.h"
 
 namespace testbed::sim {

@@ -1,9 +1,9 @@
-// The compiled-model cache (sim/model_cache.h): a scene is compiled once per
+// The compiled-model cache (mujoco_adapter/model_cache.h): a scene is compiled once per
 // process and every World gets its own copy, equal to a fresh compilation;
 // a change to one world's model (as an injected error makes) reaches no
 // other; a different file's bytes or other objects are another model.
 
-#include "sim/model_cache.h"
+#include "mujoco_adapter/model_cache.h"
 
 #include <filesystem>
 #include <fstream>
@@ -44,8 +44,8 @@ TEST(ModelCacheTest, EveryWorldGetsItsOwnCopyOfOneCompilation) {
 }
 
 TEST(ModelCacheTest, OtherBytesOrObjectsAreAnotherModel) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("testbed_model_cache_" + std::to_string(getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("testbed_model_cache_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const std::string file = (dir / "scene.xml").string();
   const auto write = [&](double x) {

@@ -2,7 +2,7 @@
 // fixture rely on it), and its fatal errors become exceptions instead of a
 // prompt that waits on stdin.
 
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 
 #include <cmath>
 #include <string>

@@ -15,8 +15,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/mujoco_handles.h"
-#include "sim/mujoco_pose.h"
+#include "mujoco_adapter/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_pose.h"
 #include "tests/mujoco_test_fixture.h"
 #include "tests/test_helpers.h"
 

@@ -23,7 +23,7 @@
 #include <mujoco/mujoco.h>
 #include <unistd.h>
 
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 #include "sim/render/camera_spec.h"
 #include "sim/render/frame_sequence_writer.h"
 #include "sim/render/image.h"

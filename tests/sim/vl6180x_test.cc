@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "sim/mocap_body.h"
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 #include "tests/mujoco_test_fixture.h"
 
 namespace testbed::sim {

@@ -16,7 +16,7 @@
 #include "calib/geometric_model.h"
 #include "models/kinematics/robot_description.h"
 #include "sim/laser_tracker.h"
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 #include "sim/world_object.h"
 
 namespace testbed::runner {

@@ -1,4 +1,4 @@
-#include "sim/mujoco_inertia.h"
+#include "mujoco_adapter/mujoco_inertia.h"
 
 #include <stdexcept>
 #include <string>

@@ -1,4 +1,4 @@
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 
 #include <atomic>
 #include <filesystem>

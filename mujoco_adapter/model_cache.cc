@@ -1,4 +1,4 @@
-#include "sim/model_cache.h"
+#include "mujoco_adapter/model_cache.h"
 
 #include <chrono>
 #include <map>
@@ -41,9 +41,9 @@ MjModelPtr CompiledModelCopy(const std::string& key, const std::function<MjModel
     const std::lock_guard<std::mutex> hold(cache.mutex);
     ++cache.stats.compiles;
     cache.stats.locked_s += seconds;
-    compiled = cache.models
-                   .emplace(key, std::shared_ptr<const mjModel>(fresh.release(), MjModelDeleter()))
-                   .first->second;
+    compiled =
+        cache.models.emplace(key, std::shared_ptr<const mjModel>(fresh.release(), MjModelDeleter()))
+            .first->second;
   }
   mjModel* copy = mj_copyModel(nullptr, compiled.get());
   if (copy == nullptr) throw MujocoError("mj_copyModel failed");

@@ -11,7 +11,7 @@
 #include <functional>
 #include <string>
 
-#include "sim/mujoco_handles.h"
+#include "mujoco_adapter/mujoco_handles.h"
 
 namespace testbed::sim {
 

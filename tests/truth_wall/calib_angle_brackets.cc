@@ -1,0 +1,2 @@
+// Must not compile: calib/ may not see the simulated world.
+#include <sim/world.h>

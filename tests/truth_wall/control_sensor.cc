@@ -1,0 +1,2 @@
+// Must not compile: control/ sees the ToF readings, not the simulated sensor.
+#include "sim/vl6180x.h"

@@ -1,0 +1,1 @@
+int Estimate() { return 0; }

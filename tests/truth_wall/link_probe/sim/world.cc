@@ -1,0 +1,1 @@
+int SimulatedWorld() { return 1; }

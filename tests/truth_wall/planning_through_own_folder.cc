@@ -1,0 +1,2 @@
+// Must not compile: planning/ may not see the injected truth.
+#include "planning/../runner/world/truth.h"
