@@ -17,7 +17,10 @@ testbed_walled_library(testbed_calib FOLDER calib SEES models SOURCES
   solver_summary.cc
   circle_point_monte_carlo.cc
   observability.cc
+  readings_csv.cc
   tracker_readings.cc
+  circle_point_readings.cc
+  circle_point_pipeline.cc
   registered_identification.cc)
 target_link_libraries(testbed_calib PUBLIC testbed_models Ceres::ceres Eigen3::Eigen)
 testbed_target_defaults(testbed_calib)
@@ -27,6 +30,8 @@ set_source_files_properties(${TESTBED_VIEW_testbed_calib}/stacked_blocks.cc PROP
 if(TESTBED_BUILD_FUZZERS)
   # The readings parser is what the readings fuzzer explores
   # (tests/fuzz/readings_fuzz_target.cc): coverage for it alone.
-  set_source_files_properties(${TESTBED_VIEW_testbed_calib}/tracker_readings.cc PROPERTIES COMPILE_OPTIONS
-                              -fsanitize=fuzzer-no-link)
+  set_source_files_properties(${TESTBED_VIEW_testbed_calib}/readings_csv.cc
+                              ${TESTBED_VIEW_testbed_calib}/tracker_readings.cc
+                              ${TESTBED_VIEW_testbed_calib}/circle_point_readings.cc
+                              PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()

@@ -254,7 +254,7 @@ PoseSelection SelectDOptimalByRefactorisation(
 
 // W = Σ_t J_tᵀ J_t over the test poses, per test point.
 static Eigen::MatrixXd TestPoseWeight(const std::vector<Eigen::MatrixXd>& candidate_jacobians,
-                               const std::vector<Eigen::MatrixXd>& test_jacobians) {
+                                      const std::vector<Eigen::MatrixXd>& test_jacobians) {
   if (test_jacobians.empty())
     throw std::invalid_argument("the test-pose criterion needs test poses");
   const Eigen::Index P = candidate_jacobians.front().cols();

@@ -246,7 +246,8 @@ void UpdateBlockGrams(const Eigen::Ref<const Eigen::MatrixXd>& plus,
   const Eigen::Index n = blocks->row_offset.back();
   if (plus.rows() != n || minus.rows() != n)
     throw std::invalid_argument("UpdateBlockGrams: the products do not match the blocks");
-  if ((plus.cols() > 1 && plus.outerStride() != n) || (minus.cols() > 1 && minus.outerStride() != n))
+  if ((plus.cols() > 1 && plus.outerStride() != n) ||
+      (minus.cols() > 1 && minus.outerStride() != n))
     throw std::invalid_argument("UpdateBlockGrams: columns not one block height apart");
   // An empty side has no storage (a null pointer no offset may be added
   // to): it is given the other side's, which it never reads.

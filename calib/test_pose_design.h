@@ -48,8 +48,8 @@ class TestPoseDesign {
   /// candidate with !in[c] in index order, taking one only if its gain
   /// exceeds the best so far by `relative_threshold`·|gain of out| (so
   /// `out` itself when none does); its gain in *best_gain.
-  bool BestReplacement(int out, const std::vector<char>& in, double relative_threshold,
-                       int* best, double* best_gain);
+  bool BestReplacement(int out, const std::vector<char>& in, double relative_threshold, int* best,
+                       double* best_gain);
   /// The exact gain of candidate c with `out` removed (for checks).
   double RemovalGain(int out, int c);
   /// Replaces `out` by `in` in the design (rank updates of the blocks; M
@@ -77,8 +77,8 @@ class TestPoseDesign {
   double Gain(int c, double floor, bool* pruned) const;
   void UpdateTraces();
 
-  Eigen::MatrixXd J_;    ///< all candidates' rows, stacked
-  TallMatrix J_panels_;  ///< J_, packed for the products with it
+  Eigen::MatrixXd J_;                       ///< all candidates' rows, stacked
+  TallMatrix J_panels_;                     ///< J_, packed for the products with it
   Eigen::MatrixXd W_, W_root_, M_, M_inv_;  ///< W_root_·W_rootᵀ = W
   CandidateBlocks A_, T_;
   Eigen::VectorXd trace_T_;
@@ -87,7 +87,7 @@ class TestPoseDesign {
   int removal_out_ = -1;
   Eigen::MatrixXd Z_, Q_, ZS_, YS_;
   Eigen::MatrixXd YS2_, plus_, minus_;  ///< Swap's N-row work matrices
-  Eigen::VectorXd row_bound_, bound_;  ///< per row, per candidate (tr T_c(M₋))
+  Eigen::VectorXd row_bound_, bound_;   ///< per row, per candidate (tr T_c(M₋))
 };
 
 }  // namespace testbed::calib

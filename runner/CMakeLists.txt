@@ -30,6 +30,7 @@ add_library(testbed_runner
   steps/render_settings_parse.cc
   steps/track_joint_trajectory_step.cc
   steps/circle_point_step.cc
+  steps/circle_point_parse.cc
   steps/identify_eccentricity_step.cc
   steps/calibrate_geometry_step.cc
   steps/calibrate_compliance_step.cc
@@ -40,6 +41,10 @@ add_library(testbed_runner
   steps/calibration/geometry_from_readings.cc
   steps/calibration/pose_tour.cc
   steps/calibration/circle_point_series.cc
+  steps/calibration/circle_point_protocol.cc
+  steps/calibration/circle_point_report.cc
+  steps/calibration/seed_002_tables.cc
+  steps/calibration/readings_file.cc
   steps/calibration/measurement_frames.cc
   steps/plan_joint_path_step.cc
   steps/execute_trajectory_step.cc
@@ -78,6 +83,7 @@ add_library(testbed_runner
   world/simulated_robot.cc
   score/tracking_scores.cc
   score/workspace_scores.cc
+  score/circle_point_scores.cc
   world/laser_tracker_sensor.cc
   world/robot_geometry_errors.cc
   world/joint_eccentricity_errors.cc

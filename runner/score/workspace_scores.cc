@@ -42,4 +42,11 @@ void RecordWorkspaceScore(RunContext& context, const std::string& step, const st
   for (size_t k = 0; k < names.size(); ++k) context.SetMetric(step, names[k], values[k] * 1e3);
 }
 
+void RecordWorkspacePairErrors(RunContext& context, const std::string& step, const std::string& tag,
+                               const calib::DistanceErrors& pairs) {
+  const std::vector<std::string> names = WorkspaceMetricNames(tag);
+  context.SetMetric(step, names[0], pairs.average_m * 1e3);
+  context.SetMetric(step, names[1], pairs.max_m * 1e3);
+}
+
 }  // namespace testbed::runner::score

@@ -36,6 +36,11 @@ WorkspaceScore ScoreWorkspace(const std::vector<Eigen::Vector3d>& readings,
 void RecordWorkspaceScore(RunContext& context, const std::string& step, const std::string& tag,
                           const WorkspaceScore& score);
 
+/// Records the first two alone: the pair errors against the readings, for a
+/// run with no truth (readings from a file).
+void RecordWorkspacePairErrors(RunContext& context, const std::string& step, const std::string& tag,
+                               const calib::DistanceErrors& pairs);
+
 /// The metric names RecordWorkspaceScore writes for `tag`.
 std::vector<std::string> WorkspaceMetricNames(const std::string& tag);
 

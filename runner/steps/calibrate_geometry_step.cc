@@ -21,6 +21,7 @@
 #include "runner/steps/calibration/geometry_from_readings.h"
 #include "runner/steps/calibration/geometry_outputs.h"
 #include "runner/steps/calibration/measurement_frames.h"
+#include "runner/steps/calibration/readings_file.h"
 #include "runner/steps/calibration/model_export.h"
 #include "runner/world/laser_tracker_sensor.h"
 #include "runner/steps/step_docs.h"
@@ -234,22 +235,10 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
     }
   }
   if (auto readings = r.Optional("readings")) {
-    c.readings_path = ResolvePath(*readings);
-    // Read whole here, so that a malformed file stops the run before
-    // anything is written.
-    std::string text, why;
-    if (!models::IsRegularFile(c.readings_path)) {
-      readings->Fail("no readings file '" + c.readings_path + "'");
-    }
-    if (!models::ReadSmallTextFile(c.readings_path, &text, &why)) readings->Fail(why);
-    try {
-      c.readings = calib::ParseTrackerReadings(text, c.readings_path, d.num_joints(), c.reflectors);
-    } catch (const std::runtime_error& e) {
-      readings->Fail(e.what());
-    }
-    // The resolved document names it absolutely, so that a dump validates
-    // anywhere (as world.model and robots' descriptions).
-    YAML::Node(readings->node()) = c.readings_path;
+    c.readings = ReadReadingsFile(
+        *readings, &c.readings_path, [&](const std::string& text, const std::string& path) {
+          return calib::ParseTrackerReadings(text, path, d.num_joints(), c.reflectors);
+        });
   }
   c.cross_validation_folds = static_cast<int>(
       r.Integer("cross_validation_folds", c.cross_validation_folds, Range::Between(2, 100)));

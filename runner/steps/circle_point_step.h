@@ -14,22 +14,71 @@
 // Tables 5–7) and scores them on the same workspace poses.
 // Only the scoring blocks read the injected truth.
 
+// With `readings: FILE` nothing is measured: the readings come from the file
+// (calib/circle_point_readings.h) and nothing is scored against a truth.
+//
+// Parsing: circle_point_parse.cc; measuring: calibration/circle_point_protocol.h;
+// the estimator: calib/circle_point_pipeline.h; reporting and truth scores:
+// calibration/circle_point_report.h.
+
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "calib/circle_point.h"
+#include "calib/circle_point_readings.h"
+#include "runner/scenario/yaml_reader.h"
+#include "runner/steps/calibration/pose_tour.h"
+#include "runner/steps/render_settings_parse.h"
 #include "runner/steps/step.h"
 
 namespace testbed::runner {
 
-/// Tracker readings at multi-joint poses (encoder angles, tracker frame M).
-struct PoseReadings {
-  std::vector<Eigen::VectorXd> q;
-  std::vector<Eigen::Vector3d> p_M;
-  int requested = 0;  ///< poses visited (lost readings are not stored)
+/// One joint's sweep of the protocol (seed 002 Table 2).
+struct SweepSpec {
+  int joint = 0;  // 0-based
+  double start_rad = 0.0, end_rad = 0.0;
+  int points = 0;
+  Eigen::VectorXd hold_rad;  // the pose of the other joints
 };
+
+struct CirclePointConfig {
+  std::string robot, tracker, target_site;
+  std::vector<SweepSpec> sweeps;
+  std::vector<SweepSpec> validation_sweeps;  // hold-out readings, one run
+  double speed_fraction = 0.03;
+  double transfer_speed_fraction = 0.2;
+  double settle_s = 0.3;
+  std::vector<std::string> nest_sites;
+  std::vector<Eigen::Vector3d> nest_nominal_B;
+  int nest_readings = 5;
+  calib::CircleFitOptions fit;
+  int monte_carlo_trials = 0;
+  int runs = 1;       // repetitions of each sweep (Table 2's measured points are 2 runs)
+  int seed_test = 0;  // which of the seed's Table 3/4 columns to print beside ours
+  std::optional<PoseSetSpec> workspace;       // fresh poses for scoring, never fitted
+  std::optional<PoseSetSpec> identification;  // extra poses for identify_eccentricity
+  // Where the sites were named, for CheckModel.
+  std::optional<YamlValue> target_key, nests_key;
+  std::optional<RenderSettings> render;  // frames at its fps while the robot moves
+  /// `readings: FILE`: the readings, read at load; nothing is measured.
+  std::string readings_path;
+  std::optional<calib::CirclePointReadings> readings;
+};
+
+class CirclePointStep : public Step {
+ public:
+  explicit CirclePointStep(CirclePointConfig config) : c_(std::move(config)) {}
+  void Run(const std::string& name, RunContext& context) const override;
+  void CheckModel(const mjModel& model) const override;
+
+ private:
+  CirclePointConfig c_;
+};
+
+std::unique_ptr<Step> ParseCirclePoint(MapReader& r, const Scenario& scenario);
 
 /// What circle_point_calibration publishes under its step name.
 struct CirclePointArtifact {
@@ -44,15 +93,17 @@ struct CirclePointArtifact {
   std::vector<Eigen::VectorXd> validation_q;
   std::vector<Eigen::Vector3d> validation_p_M;
   /// `workspace_validation`: fresh multi-joint poses, never fitted; their
-  /// true positions are in the run's Truth under WorkspaceTruthKey(step).
-  PoseReadings workspace;
+  /// true positions are in the run's Truth under WorkspaceTruthKey(step)
+  /// when the readings were measured.
+  calib::PosePoints workspace;
   /// `identification_poses`: multi-joint poses for identify_eccentricity,
   /// which single-joint sweeps leave unobservable.
-  PoseReadings identification;
+  calib::PosePoints identification;
   /// The nominal reflector in the flange frame (the nominal model's target).
   Eigen::Vector3d nominal_reflector_F = Eigen::Vector3d::Zero();
+  /// False for readings from a file: no truth to score against.
+  bool measured = true;
 };
-
 /// The Truth key of a circle_point_calibration step's workspace positions.
 inline std::string WorkspaceTruthKey(const std::string& step) { return step + ".workspace"; }
 

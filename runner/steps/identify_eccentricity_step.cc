@@ -129,89 +129,13 @@ void PrintObservability(const calib::Observability& o, bool truncated) {
                 o.DescribeDropped(k, names).c_str());
 }
 
-void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context) const {
-  const CirclePointArtifact& art =
-      context.Artifact<CirclePointArtifact>(c_.from, "the circle point readings and model");
-  std::vector<Eigen::VectorXd> q;
-  std::vector<Eigen::Vector3d> p;
-  for (const calib::JointSweep& s : art.sweeps) {
-    q.insert(q.end(), s.q.begin(), s.q.end());
-    p.insert(p.end(), s.p_M.begin(), s.p_M.end());
-  }
-  // Multi-joint identification poses, if the protocol measured any.
-  q.insert(q.end(), art.identification.q.begin(), art.identification.q.end());
-  p.insert(p.end(), art.identification.p_M.begin(), art.identification.p_M.end());
-  std::vector<Eigen::Vector3d> fixed;
-  for (const int k : c_.fixed_circles) {
-    if (k >= static_cast<int>(art.result.circles.size())) {
-      throw std::runtime_error("fixed circle " + std::to_string(k + 1) + " does not exist");
-    }
-    fixed.push_back(art.result.circles[static_cast<size_t>(k)].center);
-  }
-  const calib::EccentricModel model(art.result.model.chain, art.result.reflector_F);
-  const auto wall0 = std::chrono::steady_clock::now();
-  calib::EccentricityResult result;
-  try {
-    result = calib::IdentifyEccentricity(model, q, p, fixed, c_.options);
-  } catch (const std::invalid_argument& e) {
-    throw StepFailure(std::string("eccentricity identification impossible: ") + e.what());
-  }
-  calib::RequireConverged(result.solver, "the eccentricity fit (Levenberg-Marquardt)");
-  const double solve_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  // The model to predict with: the fitted motion in the re-fitted frame.
-  const calib::EccentricModel fitted = calib::WithFrameCorrection(model, result);
-  RecordResiduals(context, name, art, q, p,
-                  calib::ModelPoints(art.result.model.chain, q, art.result.reflector_F),
-                  calib::EccentricModelPoints(fitted, q, result.parameters));
-
-  // Scoring: the injected eccentricities (truth), if any.
-  const int n = model.chain().num_joints();
-  const std::vector<sim::JointMotionErrors>* injection =
-      context.TruthForScoring().Eccentricity(art.robot);
-  const bool injected = injection != nullptr;
-  const std::vector<sim::JointMotionErrors> none(static_cast<size_t>(n));
-  const std::vector<sim::JointMotionErrors>& truth = injected ? *injection : none;
-  auto first = [](const sim::PeriodicError& e, int which) {
-    if (which == 0) return e.offset;
-    if (e.terms.empty()) return 0.0;
-    return which == 1 ? e.terms.front().amplitude : e.terms.front().phase_rad;
-  };
-  if (context.verbose()) {
-    std::printf("\n[%s] %s; solve %.2f s wall\n", name.c_str(), result.FullReport().c_str(),
-                solve_s);
-    PrintObservability(result.observability, c_.options.observable_only);
-  }
-  // Tables 5–7 layouts and the recovery of each error function, as data
-  // (report.json) and text (printed once per run).
-  const char* titles[3] = {"Table 5 layout. Eccentricity displacement parameters D",
-                           "Table 6 layout. Eccentricity amplitude parameters A",
-                           "Table 7 layout. Eccentricity phase difference parameters phi (rad)"};
-  const char* cols[5] = {"dx (mm)", "dy (mm)", "dz (mm)", "ex (deg)", "ey (deg)"};
-  for (int t = 0; t < 3; ++t) {
-    Table table{
-        std::string(titles[t]) + ": injected" + (injected ? "" : " (none)") + " / identified",
-        {"joint"},
-        {}};
-    for (const char* c : cols) table.columns.push_back(c);
-    const Eigen::MatrixXd& id = t == 0   ? result.parameters.D
-                                : t == 1 ? result.parameters.A
-                                         : result.parameters.phi;
-    for (int j = 0; j < n; ++j) {
-      std::vector<std::string> row = {std::to_string(j + 1)};
-      for (int k = 0; k < 5; ++k) {
-        const double unit = t == 2 ? 1.0 : (k < 3 ? 1e3 : 1.0 / kDeg);
-        row.push_back(
-            Fmt("%.6f",
-                first(truth[static_cast<size_t>(j)].errors[static_cast<size_t>(k)], t) * unit) +
-            " / " + Fmt("%.6f", id(j, k) * unit));
-      }
-      table.rows.push_back(std::move(row));
-    }
-    context.AddTable(std::move(table));
-  }
-  // Recovery: RMS over each joint's swept angles of identified − injected
-  // error function (um for dx dy dz, urad for ex ey).
+// Recovery of each error function: RMS over each joint's swept angles of
+// identified − injected (um for dx dy dz, urad for ex ey), as a table, the
+// function_error_rms_* metrics and one series per joint.
+void RecordRecovery(RunContext& context, const std::string& name, const CirclePointArtifact& art,
+                    const calib::EccentricityResult& result,
+                    const std::vector<sim::JointMotionErrors>& truth) {
+  const int n = static_cast<int>(art.sweeps.size());
   Table recovery{"RMS over each joint's sweep of identified - injected error function (um, urad)",
                  {"joint", "dx", "dy", "dz", "ex", "ey"},
                  {}};
@@ -258,6 +182,99 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
     }
   }
   context.AddTable(std::move(recovery));
+}
+
+void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context) const {
+  const CirclePointArtifact& art =
+      context.Artifact<CirclePointArtifact>(c_.from, "the circle point readings and model");
+  std::vector<Eigen::VectorXd> q;
+  std::vector<Eigen::Vector3d> p;
+  for (const calib::JointSweep& s : art.sweeps) {
+    q.insert(q.end(), s.q.begin(), s.q.end());
+    p.insert(p.end(), s.p_M.begin(), s.p_M.end());
+  }
+  // Multi-joint identification poses, if the protocol measured any.
+  q.insert(q.end(), art.identification.q.begin(), art.identification.q.end());
+  p.insert(p.end(), art.identification.p_M.begin(), art.identification.p_M.end());
+  std::vector<Eigen::Vector3d> fixed;
+  for (const int k : c_.fixed_circles) {
+    if (k >= static_cast<int>(art.result.circles.size())) {
+      throw std::runtime_error("fixed circle " + std::to_string(k + 1) + " does not exist");
+    }
+    fixed.push_back(art.result.circles[static_cast<size_t>(k)].center);
+  }
+  const calib::EccentricModel model(art.result.model.chain, art.result.reflector_F);
+  const auto wall0 = std::chrono::steady_clock::now();
+  calib::EccentricityResult result;
+  try {
+    result = calib::IdentifyEccentricity(model, q, p, fixed, c_.options);
+  } catch (const std::invalid_argument& e) {
+    throw StepFailure(std::string("eccentricity identification impossible: ") + e.what());
+  }
+  calib::RequireConverged(result.solver, "the eccentricity fit (Levenberg-Marquardt)");
+  const double solve_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  // The model to predict with: the fitted motion in the re-fitted frame.
+  const calib::EccentricModel fitted = calib::WithFrameCorrection(model, result);
+  RecordResiduals(context, name, art, q, p,
+                  calib::ModelPoints(art.result.model.chain, q, art.result.reflector_F),
+                  calib::EccentricModelPoints(fitted, q, result.parameters));
+
+  // Scoring: the injected eccentricities (truth), if any.
+  const int n = model.chain().num_joints();
+  // Readings from a file have no truth: the injected columns and the
+  // recovery of each error function are left out.
+  const std::vector<sim::JointMotionErrors>* injection =
+      art.measured ? context.TruthForScoring().Eccentricity(art.robot) : nullptr;
+  const bool injected = injection != nullptr;
+  const std::vector<sim::JointMotionErrors> none(static_cast<size_t>(n));
+  const std::vector<sim::JointMotionErrors>& truth = injected ? *injection : none;
+  auto first = [](const sim::PeriodicError& e, int which) {
+    if (which == 0) return e.offset;
+    if (e.terms.empty()) return 0.0;
+    return which == 1 ? e.terms.front().amplitude : e.terms.front().phase_rad;
+  };
+  if (context.verbose()) {
+    std::printf("\n[%s] %s; solve %.2f s wall\n", name.c_str(), result.FullReport().c_str(),
+                solve_s);
+    PrintObservability(result.observability, c_.options.observable_only);
+  }
+  // Tables 5–7 layouts and the recovery of each error function, as data
+  // (report.json) and text (printed once per run).
+  const char* titles[3] = {"Table 5 layout. Eccentricity displacement parameters D",
+                           "Table 6 layout. Eccentricity amplitude parameters A",
+                           "Table 7 layout. Eccentricity phase difference parameters phi (rad)"};
+  const char* cols[5] = {"dx (mm)", "dy (mm)", "dz (mm)", "ex (deg)", "ey (deg)"};
+  for (int t = 0; t < 3; ++t) {
+    std::string title = titles[t];
+    title.append(art.measured
+                     ? (injected ? ": injected / identified" : ": injected (none) / identified")
+                     : ": identified");
+    Table table{title, {"joint"}, {}};
+    for (const char* c : cols) table.columns.push_back(c);
+    const Eigen::MatrixXd& id = t == 0   ? result.parameters.D
+                                : t == 1 ? result.parameters.A
+                                         : result.parameters.phi;
+    for (int j = 0; j < n; ++j) {
+      std::vector<std::string> row = {std::to_string(j + 1)};
+      for (int k = 0; k < 5; ++k) {
+        const double unit = t == 2 ? 1.0 : (k < 3 ? 1e3 : 1.0 / kDeg);
+        std::string cell;
+        if (art.measured) {
+          cell = Fmt("%.6f",
+                     first(truth[static_cast<size_t>(j)].errors[static_cast<size_t>(k)], t) * unit);
+          cell.append(" / ");
+        }
+        cell.append(Fmt("%.6f", id(j, k) * unit));
+        row.push_back(cell);
+      }
+      table.rows.push_back(std::move(row));
+    }
+    context.AddTable(std::move(table));
+  }
+  // Recovery: RMS over each joint's swept angles of identified − injected
+  // error function (um for dx dy dz, urad for ex ey).
+  if (art.measured) RecordRecovery(context, name, art, result, truth);
   if (context.verbose())
     std::printf(
         "\nDistance error after: average %.4f mm, max %.4f mm (circle point: %.4f / %.4f; seed 002 "
@@ -278,7 +295,16 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
   }
   // Where the model is used: the circle point step's fresh workspace poses,
   // scored for the eccentric model beside the circle point one.
-  if (!art.workspace.q.empty()) {
+  if (!art.workspace.q.empty() && !art.measured) {
+    const calib::DistanceErrors cp = calib::PairwiseDistanceErrors(
+        art.workspace.p_M,
+        calib::ModelPoints(art.result.model.chain, art.workspace.q, art.result.reflector_F));
+    const calib::DistanceErrors ecc = calib::PairwiseDistanceErrors(
+        art.workspace.p_M, calib::EccentricModelPoints(fitted, art.workspace.q, result.parameters));
+    score::RecordWorkspacePairErrors(context, name, "", ecc);
+    score::RecordWorkspacePairErrors(context, name, "_cp", cp);
+    context.SetMetric(name, "workspace_pair_error_ratio_vs_cp", ecc.average_m / cp.average_m);
+  } else if (!art.workspace.q.empty()) {
     const std::vector<Eigen::Vector3d>& true_M =
         context.TruthForScoring().MeasuredPoints(WorkspaceTruthKey(c_.from));
     const score::WorkspaceScore cp = score::ScoreWorkspace(

@@ -38,12 +38,13 @@ class ReadingsRoundTripTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(root_); }
   // The bundled from-readings scenario on another file.
-  fs::path FromReadings(const std::string& readings) {
+  fs::path FromReadings(const std::string& readings,
+                        const std::string& scenario = "panda_calibration_from_readings",
+                        const std::string& step = "calibration") {
     const fs::path file = root_ / "from_readings.yaml";
-    std::ofstream(file) << "extends: " << TESTBED_SCENARIOS_DIR
-                        << "/panda_calibration_from_readings.yaml\n"
-                           "steps:\n  - name: calibration\n    readings: "
-                        << readings << "\n";
+    std::ofstream(file) << "extends: " << TESTBED_SCENARIOS_DIR << "/" << scenario
+                        << ".yaml\nsteps:\n  - name: " << step << "\n    readings: " << readings
+                        << "\n";
     return file;
   }
   fs::path root_;
@@ -72,6 +73,48 @@ TEST_F(ReadingsRoundTripTest, ARunsOwnReadingsGiveTheSameModel) {
   // No truth here: its metrics are absent, not zero.
   EXPECT_FALSE(metrics.contains("calibration.position_rms_after_true_mm"));
   EXPECT_FALSE(metrics.contains("calibration.parameter_error_max_sigma"));
+}
+
+// The circle point protocol's readings (nests, sweeps, hold-out sweeps,
+// workspace poses) fed back: the same table, the same eccentricities and
+// every metric that needs no truth equal to the last digit; the truth's
+// metrics absent.
+TEST_F(ReadingsRoundTripTest, CirclePointReadingsGiveTheSameTableAndEccentricities) {
+  const std::string smaller =
+      " --set steps.circle_point.runs=1 --set steps.circle_point.workspace_validation.poses=20"
+      " --set steps.circle_point.monte_carlo_trials=3";
+  const CommandResult measured =
+      RunCli("run --no-render " + std::string(TESTBED_SCENARIOS_DIR) +
+             "/kr5_circle_point_test2.yaml --out " + (root_ / "measured").string() + smaller);
+  ASSERT_TRUE(measured.exit_code == 0 || measured.exit_code == 1) << measured.output;
+  const fs::path readings = root_ / "measured" / "readings" / "circle_point.csv";
+  ASSERT_TRUE(fs::is_regular_file(readings));
+  const CommandResult fed = RunCli(
+      "run --no-render " +
+      FromReadings(readings.string(), "kr5_circle_point_from_readings", "circle_point").string() +
+      " --out " + (root_ / "fed").string() + " --set steps.circle_point.monte_carlo_trials=3");
+  ASSERT_TRUE(fed.exit_code == 0 || fed.exit_code == 1) << fed.output;
+  const std::string a = WithoutComments(root_ / "measured" / "models" / "circle_point_kr5.yaml");
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, WithoutComments(root_ / "fed" / "models" / "circle_point_kr5.yaml"));
+  const auto metrics = [&](const char* run) {
+    std::ifstream in(root_ / run / "report.json");
+    return nlohmann::json::parse(in)["metrics"];
+  };
+  const nlohmann::json m = metrics("measured"), f = metrics("fed");
+  int compared = 0;
+  for (const auto& [key, value] : f.items()) {
+    ASSERT_TRUE(m.contains(key)) << key;
+    EXPECT_EQ(value, m[key]) << key;
+    ++compared;
+  }
+  EXPECT_GE(compared, 50);
+  for (const char* truth :
+       {"circle_point.dh_max_abs_error_mm", "circle_point.workspace_position_rms_mm",
+        "eccentricity.function_error_rms_j1_dx_um", "eccentricity.workspace_position_rms_mm"}) {
+    EXPECT_TRUE(m.contains(truth)) << truth;
+    EXPECT_FALSE(f.contains(truth)) << truth;
+  }
 }
 
 TEST_F(ReadingsRoundTripTest, AMalformedFileStopsTheRunBeforeAnythingIsWritten) {

@@ -64,18 +64,31 @@ void RecordWorkspacePoses(RunContext& context, const std::string& step,
                           const std::vector<Eigen::Vector3d>& nominal_M,
                           const std::vector<Eigen::Vector3d>& cp_M) {
   const int joints = q.empty() ? 0 : static_cast<int>(q.front().size());
+  const bool truth = !true_M.empty();
   std::vector<std::string> columns = {"pose"};
   for (const std::string& c : NumberedColumns("q", joints, "rad")) columns.push_back(c);
-  for (const char* c : {"x_mm", "y_mm", "z_mm", "residual_nominal_mm", "residual_cp_mm",
-                        "error_nominal_mm", "error_cp_mm"})
+  for (const char* c : {"x_mm", "y_mm", "z_mm", "residual_nominal_mm", "residual_cp_mm"})
     columns.push_back(c);
+  if (truth) {
+    columns.push_back("error_nominal_mm");
+    columns.push_back("error_cp_mm");
+  }
   Series& series = context.AddSeries(step, "workspace", columns);
-  series.Plot(
-      {"Workspace poses: position error vs the true target, nominal and circle point "
-       "model (mm)",
-       "pose",
-       {"error_nominal_mm", "error_cp_mm"},
-       SeriesPlot::Kind::kScatter});
+  if (truth) {
+    series.Plot(
+        {"Workspace poses: position error vs the true target, nominal and circle point "
+         "model (mm)",
+         "pose",
+         {"error_nominal_mm", "error_cp_mm"},
+         SeriesPlot::Kind::kScatter});
+  } else {
+    series.Plot(
+        {"Workspace poses: residual against the reading, nominal and circle point "
+         "model (mm)",
+         "pose",
+         {"residual_nominal_mm", "residual_cp_mm"},
+         SeriesPlot::Kind::kScatter});
+  }
   if (!series.enabled()) return;
   std::vector<double> row;
   for (size_t i = 0; i < q.size(); ++i) {
@@ -84,8 +97,10 @@ void RecordWorkspacePoses(RunContext& context, const std::string& step,
     for (int a = 0; a < 3; ++a) row.push_back(1e3 * measured[i][a]);
     row.push_back(1e3 * (nominal_M[i] - measured[i]).norm());
     row.push_back(1e3 * (cp_M[i] - measured[i]).norm());
-    row.push_back(1e3 * (nominal_M[i] - true_M[i]).norm());
-    row.push_back(1e3 * (cp_M[i] - true_M[i]).norm());
+    if (truth) {
+      row.push_back(1e3 * (nominal_M[i] - true_M[i]).norm());
+      row.push_back(1e3 * (cp_M[i] - true_M[i]).norm());
+    }
     series.Append(row);
   }
 }

@@ -30,8 +30,8 @@ void RecordCirclePointReadings(RunContext& context, const std::string& step,
 /// Series `<step>_workspace`, one row per workspace pose the tracker saw:
 /// pose, q<i>_rad, x/y/z_mm (the reading), residual_nominal_mm and
 /// residual_cp_mm (model vs the reading), error_nominal_mm and error_cp_mm
-/// (model vs `true_M`, the target's true position: scoring only). All lists
-/// index the same poses.
+/// (model vs `true_M`, the target's true position: scoring only; absent when
+/// `true_M` is empty, readings from a file). All lists index the same poses.
 void RecordWorkspacePoses(RunContext& context, const std::string& step,
                           const std::vector<Eigen::VectorXd>& q,
                           const std::vector<Eigen::Vector3d>& measured,

@@ -25,7 +25,8 @@ std::string Fixed(double v) {
 std::vector<calib::PoseMeasurement> WithCovariances(std::vector<calib::PoseMeasurement> readings,
                                                     const sim::LaserTrackerOptions& spec) {
   for (calib::PoseMeasurement& m : readings) {
-    for (const Eigen::Vector3d& p : m.p_T) m.covariance_T.push_back(sim::CartesianCovariance(spec, p));
+    for (const Eigen::Vector3d& p : m.p_T)
+      m.covariance_T.push_back(sim::CartesianCovariance(spec, p));
   }
   return readings;
 }
@@ -77,8 +78,8 @@ void CalibrateGeometryFromReadings(const CalibrateGeometryConfig& c, const std::
   const calib::PositionErrorStats cv_before = calib::CrossValidatedPositionErrors(
       priors.registration, readings, options, c.cross_validation_folds);
   context.report_progress(0.9);
-  RecordReadings(context, step, "identification", description.num_joints(), before, after,
-                 readings, nullptr);
+  RecordReadings(context, step, "identification", description.num_joints(), before, after, readings,
+                 nullptr);
 
   const Eigen::VectorXd sigma = after.result.covariance.diagonal().cwiseSqrt();
   Table params{"Parameters of " + description.name + " from " +

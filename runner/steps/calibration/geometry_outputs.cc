@@ -7,6 +7,7 @@
 #include "runner/report/report.h"
 #include "runner/report/series.h"
 #include "runner/steps/calibration/model_export.h"
+#include "runner/steps/calibration/readings_file.h"
 
 namespace testbed::runner {
 
@@ -63,12 +64,7 @@ void SetPositionMetrics(RunContext& context, const std::string& step,
 
 std::string WriteTrackerReadingsFile(RunContext& context, const std::string& step,
                                      const std::vector<calib::PoseMeasurement>& readings) {
-  if (context.output_dir().empty()) return "";
-  const std::filesystem::path dir = std::filesystem::path(context.output_dir()) / "readings";
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / (step + ".csv")).string();
-  WriteFileAtomically(path, calib::FormatTrackerReadings(readings));
-  return path;
+  return WriteStepReadingsFile(context, step, calib::FormatTrackerReadings(readings));
 }
 
 void PublishCalibratedGeometry(RunContext& context, const std::string& step,

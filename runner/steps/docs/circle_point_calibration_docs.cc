@@ -43,7 +43,7 @@ std::vector<KeyDoc> CirclePointCalibrationKeys() {
       {"angles", "string", "", "table", "table or a controller_angles name of the robot",
        "the angle convention of start_deg, end_deg, hold_deg: the table's θ, or e.g. the KR5's "
        "kuka_controller (θ2 = −A2, θ3 = −A3)"},
-      {"sweeps", "list of map", "", kRequired, "one per joint, in joint order",
+      {"sweeps", "list of map", "", "(required without readings)", "one per joint, in joint order",
        "the measurement protocol (seed 002 Table 2): each joint rotated alone, the others held"},
   };
   AddSweepKeys("sweeps", &keys);
@@ -90,6 +90,12 @@ std::vector<KeyDoc> CirclePointCalibrationKeys() {
   keys.push_back({"render", "map", "", "", "",
                   "frames of the protocol as it runs, with the tracker beam at each reading",
                   &RenderKeys()});
+  keys.push_back({"readings", "string", "", "",
+                  "a circle point readings file (calib/circle_point_readings.h)",
+                  "analyse these readings (a user's own measurements, or a run's "
+                  "readings/<step>.csv) instead of measuring: the sweeps and poses are not "
+                  "driven, base_nests' sites need not exist, and nothing is scored against a "
+                  "truth (truth-scored metrics are absent)"});
   return keys;
 }
 
