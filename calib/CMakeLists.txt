@@ -21,6 +21,8 @@ testbed_walled_library(testbed_calib FOLDER calib SEES models SOURCES
   tracker_readings.cc
   circle_point_readings.cc
   circle_point_pipeline.cc
+  elastostatic_calibration.cc
+  compliance_readings.cc
   registered_identification.cc)
 target_link_libraries(testbed_calib PUBLIC testbed_models Ceres::ceres Eigen3::Eigen)
 testbed_target_defaults(testbed_calib)

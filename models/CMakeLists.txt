@@ -5,6 +5,7 @@ testbed_walled_library(testbed_models FOLDER models SOURCES
   kinematics/kinematic_chain.cc
   kinematics/camera_platform.cc
   kinematics/head_shape.cc
+  dynamics/rigid_body.cc
   description/shortest_decimal.cc)
 target_link_libraries(testbed_models PUBLIC Eigen3::Eigen)
 target_compile_definitions(testbed_models PUBLIC

@@ -57,5 +57,5 @@ check calib '^(calib|models)/'
 check planning '^(planning|models)/|^mujoco_adapter/'
 check control '^(control|models)/|^mujoco_adapter/'
 check models '^models/'
-check mujoco_adapter '^mujoco_adapter/'
+check mujoco_adapter '^(mujoco_adapter|models)/'
 exit $status

@@ -71,9 +71,9 @@ void ReadTrackerMeasurement(MapReader& r, const Scenario& scenario, std::string*
       "reflectors", *reflectors, Range::Between(1, static_cast<double>(d.reflector_sites.size()))));
 }
 
-sim::Payload ReadPayload(const YamlValue& value) {
+models::Payload ReadPayload(const YamlValue& value) {
   MapReader p(value);
-  sim::Payload payload;
+  models::Payload payload;
   payload.mass_kg = p.Required("mass_kg").AsNumber(Range::Between(0, 1000));
   payload.com_F_m = p.Vector("com_m", Eigen::Vector3d::Zero(), Range::Between(-2, 2));
   if (auto inertia = p.Optional("inertia_kgm2")) payload.inertia_F_kgm2 = ReadInertia(*inertia);

@@ -5,7 +5,7 @@
 
 #include "runner/scenario/scenario.h"
 #include "runner/scenario/yaml_reader.h"
-#include "mujoco_adapter/mujoco_inertia.h"
+#include "models/dynamics/rigid_body.h"
 
 namespace testbed::runner {
 
@@ -31,6 +31,6 @@ void ReadTrackerMeasurement(MapReader& reader, const Scenario& scenario, std::st
 
 /// Reads a payload map {mass_kg, com_m (flange frame), inertia_kgm2 ([ixx,
 /// iyy, izz] or six values, about the COM; default: a point mass)}.
-sim::Payload ReadPayload(const YamlValue& value);
+models::Payload ReadPayload(const YamlValue& value);
 
 }  // namespace testbed::runner

@@ -15,7 +15,8 @@
 #include "runner/scenario/scenario.h"
 #include "runner/steps/render_settings_parse.h"
 #include "runner/steps/step.h"
-#include "mujoco_adapter/mujoco_inertia.h"
+#include "calib/elastostatic_calibration.h"
+#include "models/dynamics/rigid_body.h"
 
 namespace testbed::runner {
 
@@ -29,12 +30,16 @@ struct CalibrateComplianceConfig {
   int validation_poses = 50;
   double joint_margin_rad = 0.05;
   /// The known loads mounted for identification (mass 0: the bare flange).
-  std::vector<sim::Payload> payloads;
+  std::vector<models::Payload> payloads;
   /// The load of the validation poses, never used in identification.
-  sim::Payload validation_payload;
+  models::Payload validation_payload;
   /// Stills of the measurement poses (the step poses the robot without
   /// stepping the physics): `frames` of them spread over every pose.
   std::optional<RenderSettings> render;
+  /// `readings: FILE`: the readings, read at load; nothing is designed or
+  /// measured, and nothing is scored against a truth.
+  std::string readings_path;
+  std::optional<calib::ComplianceReadings> readings;
 };
 
 class CalibrateComplianceStep : public Step {

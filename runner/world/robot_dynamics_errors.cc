@@ -36,7 +36,7 @@ struct Config {
   std::vector<LinkChange> links;
   std::optional<RandomLinks> random;
   Eigen::VectorXd coulomb_Nm, viscous_Nms_per_rad, armature_kgm2;
-  sim::Payload payload;
+  models::Payload payload;
   Eigen::VectorXd stiffness_Nm_per_rad, elastic_damping_Nms_per_rad;
   double stiffness_random_relative = 0.0;
   // Where the elastic keys were written, for CheckWorld's message.
@@ -44,7 +44,7 @@ struct Config {
   std::string elastic_key_path;
 };
 
-void Change(sim::BodyInertia* b, double mass_relative, const Eigen::Vector3d& com_offset,
+void Change(models::BodyInertia* b, double mass_relative, const Eigen::Vector3d& com_offset,
             double inertia_relative) {
   b->mass_kg *= 1.0 + mass_relative;
   b->com_m += com_offset;
@@ -72,7 +72,7 @@ class DynamicsErrors : public WorldFeature {
     CheckWorld(world);
     sim::ActualDynamics actual = sim::ReadDynamics(world, robot);
     for (const LinkChange& c : config_.links) {
-      sim::BodyInertia& b = actual.links[static_cast<size_t>(c.link)];
+      models::BodyInertia& b = actual.links[static_cast<size_t>(c.link)];
       if (c.mass_kg) b.mass_kg = *c.mass_kg;
       Change(&b, c.mass_relative, c.com_offset_m, c.inertia_relative);
     }
@@ -81,7 +81,7 @@ class DynamicsErrors : public WorldFeature {
     if (config_.random) {
       const RandomLinks& s = *config_.random;
       std::uniform_real_distribution<double> unit(-1.0, 1.0);
-      for (sim::BodyInertia& b : actual.links) {
+      for (models::BodyInertia& b : actual.links) {
         const double mass = s.mass_relative * unit(rng);
         Eigen::Vector3d com;
         for (int a = 0; a < 3; ++a) com[a] = s.com_m * unit(rng);

@@ -104,8 +104,8 @@ TEST_F(ComplianceTest, WithoutLoadTorquesTheComplianceHasNoEffect) {
 
 // The load torques −g(q) of a rigid arm carrying `payload` (the estimator's
 // model: here the nominal rigid Panda, exact for an arm without other errors).
-Eigen::VectorXd LoadTorques(sim::World& rigid, const std::vector<sim::BodyInertia>& links,
-                            const sim::Payload& payload, const Eigen::VectorXd& q_link) {
+Eigen::VectorXd LoadTorques(sim::World& rigid, const std::vector<models::BodyInertia>& links,
+                            const models::Payload& payload, const Eigen::VectorXd& q_link) {
   const sim::RobotBinding& robot = rigid.Robot("panda");
   sim::MountPayload(rigid, robot, links, payload);
   rigid.SetJointState(robot, q_link, Eigen::VectorXd::Zero(7));
@@ -117,8 +117,8 @@ Eigen::VectorXd LoadTorques(sim::World& rigid, const std::vector<sim::BodyInerti
 TEST_F(ComplianceTest, GravityLoadOnTheChainIsMujocosGravityTorque) {
   sim::World rigid = MakeWorld("panda.xml");
   const sim::RobotBinding& robot = rigid.Robot("panda");
-  const std::vector<sim::BodyInertia> links = sim::ReadDynamics(rigid, robot).links;
-  sim::Payload payload;
+  const std::vector<models::BodyInertia> links = sim::ReadDynamics(rigid, robot).links;
+  models::Payload payload;
   payload.mass_kg = 2.0;
   payload.com_F_m = {0.03, -0.02, 0.07};
   sim::MountPayload(rigid, robot, links, payload);
@@ -144,9 +144,9 @@ TEST_F(ComplianceTest, NoiselessIdentificationRecoversTheInjectedStiffness) {
   sim::World rigid = MakeWorld("panda.xml");
   const sim::RobotBinding& robot = elastic.Robot("panda");
   const sim::ActualDynamics truth = sim::ReadDynamics(elastic, robot);
-  const std::vector<sim::BodyInertia> rigid_links =
+  const std::vector<models::BodyInertia> rigid_links =
       sim::ReadDynamics(rigid, rigid.Robot("panda")).links;
-  sim::Payload light, heavy;
+  models::Payload light, heavy;
   light.mass_kg = 0.5;
   light.com_F_m = {0.0, 0.08, 0.04};
   heavy.mass_kg = 3.0;
@@ -158,10 +158,10 @@ TEST_F(ComplianceTest, NoiselessIdentificationRecoversTheInjectedStiffness) {
   elastic.SetJointState(robot, Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(7));
   std::mt19937_64 rng(5);
   std::vector<PoseMeasurement> data;
-  std::vector<const sim::Payload*> payload_of;
+  std::vector<const models::Payload*> payload_of;
   std::vector<Eigen::VectorXd> poses;
   for (int i = 0; i < 30; ++i) poses.push_back(RandomQ(rng));
-  for (const sim::Payload* payload : {&light, &heavy}) {
+  for (const models::Payload* payload : {&light, &heavy}) {
     sim::MountPayload(elastic, robot, truth.links, *payload);
     for (const Eigen::VectorXd& q : poses) {
       elastic.SetJointState(robot, q, Eigen::VectorXd::Zero(7));

@@ -117,6 +117,38 @@ TEST_F(ReadingsRoundTripTest, CirclePointReadingsGiveTheSameTableAndEccentriciti
   }
 }
 
+// The readings under known payloads fed back: the same compliances and
+// validation figures to the last digit; the stiffness errors absent.
+TEST_F(ReadingsRoundTripTest, ComplianceReadingsGiveTheSameModel) {
+  const CommandResult measured =
+      RunCli("run --no-render " + std::string(TESTBED_SCENARIOS_DIR) +
+             "/panda_elastostatic.yaml --out " + (root_ / "measured").string() +
+             " --set steps.compliance.candidates=120 --set steps.compliance.poses=20"
+             " --set steps.compliance.validation_poses=15");
+  ASSERT_TRUE(measured.exit_code == 0 || measured.exit_code == 1) << measured.output;
+  const fs::path readings = root_ / "measured" / "readings" / "compliance.csv";
+  ASSERT_TRUE(fs::is_regular_file(readings));
+  const CommandResult fed = RunCli(
+      "run --no-render " +
+      FromReadings(readings.string(), "panda_elastostatic_from_readings", "compliance").string() +
+      " --out " + (root_ / "fed").string());
+  ASSERT_TRUE(fed.exit_code == 0 || fed.exit_code == 1) << fed.output;
+  const auto metrics = [&](const char* run) {
+    std::ifstream in(root_ / run / "report.json");
+    return nlohmann::json::parse(in)["metrics"];
+  };
+  const nlohmann::json m = metrics("measured"), f = metrics("fed");
+  for (const char* key :
+       {"compliance.position_rms_payload_before_mm", "compliance.position_rms_payload_after_mm",
+        "compliance.position_rms_fit_mm", "compliance.condition_number", "compliance.measurements",
+        "compliance.compliances"}) {
+    ASSERT_TRUE(f.contains(key)) << key;
+    EXPECT_EQ(f[key], m[key]) << key;
+  }
+  EXPECT_TRUE(m.contains("compliance.stiffness_error_max_pct"));
+  EXPECT_FALSE(f.contains("compliance.stiffness_error_max_pct"));
+}
+
 TEST_F(ReadingsRoundTripTest, AMalformedFileStopsTheRunBeforeAnythingIsWritten) {
   std::ofstream(root_ / "bad.csv") << "pose,reflector,q1_rad,q2_rad,q3_rad,q4_rad,q5_rad,q6_rad,"
                                       "q7_rad,x_m,y_m,z_m\n0,0,0,0,0,-1.5,0,1.5,0,1,0.1,0.2\n"

@@ -9,6 +9,7 @@
 #include "calib/registered_identification.h"
 #include "runner/report/report.h"
 #include "runner/steps/calibration/geometry_outputs.h"
+#include "runner/steps/calibration/readings_file.h"
 #include "runner/world/laser_tracker_sensor.h"
 
 namespace testbed::runner {
@@ -18,17 +19,6 @@ std::string Fixed(double v) {
   char text[32];
   std::snprintf(text, sizeof(text), "%.4f", v);
   return text;
-}
-
-// The readings with the covariance the estimator assumes: the tracker's
-// datasheet at the measured point, as for a measured run.
-std::vector<calib::PoseMeasurement> WithCovariances(std::vector<calib::PoseMeasurement> readings,
-                                                    const sim::LaserTrackerOptions& spec) {
-  for (calib::PoseMeasurement& m : readings) {
-    for (const Eigen::Vector3d& p : m.p_T)
-      m.covariance_T.push_back(sim::CartesianCovariance(spec, p));
-  }
-  return readings;
 }
 
 }  // namespace
@@ -60,7 +50,7 @@ void CalibrateGeometryFromReadings(const CalibrateGeometryConfig& c, const std::
   const models::RobotDescription& description = context.scenario().Robot(c.robot);
   const TrackerSensor& sensor = FindTrackerSensor(context, c.tracker);
   const sim::LaserTrackerOptions& spec = sensor.tracker->options();  // the datasheet only
-  const std::vector<calib::PoseMeasurement> readings = WithCovariances(c.readings, spec);
+  const std::vector<calib::PoseMeasurement> readings = WithTrackerCovariances(c.readings, spec);
   const NominalCell cell(context.scenario().world.model_path, context.scenario().world.objects,
                          description, c.reflectors, sensor.X_WS_declared, spec);
   const GeometryPriors priors =

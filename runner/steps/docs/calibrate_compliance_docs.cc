@@ -39,6 +39,10 @@ std::vector<KeyDoc> CalibrateComplianceKeys() {
        "stills of the measurement poses with the tracker beams (frames spread over every pose; fps "
        "sets the video rate)",
        &RenderKeys()},
+      {"readings", "string", "", "", "a compliance readings file (calib/compliance_readings.h)",
+       "identify from these readings under the declared payloads (a user's own measurements, or "
+       "a run's readings/<step>.csv) instead of designing and measuring; nothing is scored "
+       "against a truth (the stiffness errors are absent)"},
   };
 }
 
