@@ -65,6 +65,10 @@ add_test(NAME truth_wall COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/truth_wall/truth_wa
          ${CMAKE_BINARY_DIR})
 # It runs the build tool on this tree: no other test may at the same time.
 set_tests_properties(truth_wall PROPERTIES LABELS layering RESOURCE_LOCK build_tree)
+# The contributor guide's picture of the targets is the build's own graph.
+add_test(NAME architecture_graph
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/architecture_graph.sh --check ${CMAKE_BINARY_DIR})
+set_tests_properties(architecture_graph PROPERTIES LABELS layering RESOURCE_LOCK build_tree)
 
 # Every scenario file is a regression test of its own expectations: it must
 # run headless and meet every bound (exit 0). Label "scenario".
