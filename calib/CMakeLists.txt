@@ -17,7 +17,6 @@ testbed_walled_library(testbed_calib FOLDER calib SEES models SOURCES
   solver_summary.cc
   circle_point_monte_carlo.cc
   observability.cc
-  readings_csv.cc
   tracker_readings.cc
   circle_point_readings.cc
   circle_point_pipeline.cc
@@ -32,8 +31,7 @@ set_source_files_properties(${TESTBED_VIEW_testbed_calib}/stacked_blocks.cc PROP
 if(TESTBED_BUILD_FUZZERS)
   # The readings parser is what the readings fuzzer explores
   # (tests/fuzz/readings_fuzz_target.cc): coverage for it alone.
-  set_source_files_properties(${TESTBED_VIEW_testbed_calib}/readings_csv.cc
-                              ${TESTBED_VIEW_testbed_calib}/tracker_readings.cc
+  set_source_files_properties(${TESTBED_VIEW_testbed_calib}/tracker_readings.cc
                               ${TESTBED_VIEW_testbed_calib}/circle_point_readings.cc
                               PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()

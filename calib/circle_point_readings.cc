@@ -4,13 +4,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "calib/readings_csv.h"
+#include "models/description/readings_csv.h"
 
 namespace testbed::calib {
 
-using readings_csv::Fail;
-using readings_csv::JointColumn;
-using readings_csv::Number;
+using models::readings_csv::Fail;
+using models::readings_csv::JointColumn;
+using models::readings_csv::Number;
 
 namespace {
 
@@ -96,7 +96,7 @@ CirclePointReadings ParseCirclePointReadings(const std::string& text, const std:
   std::istringstream in(text);
   std::string line;
   int line_number = 0;
-  std::optional<readings_csv::Header> header;
+  std::optional<models::readings_csv::Header> header;
   std::vector<size_t> q_column, p_column;
   size_t set_column = 0, index_column = 0;
   CirclePointReadings out;
@@ -104,10 +104,11 @@ CirclePointReadings ParseCirclePointReadings(const std::string& text, const std:
   SweepAssembler sweeps(num_joints, "sweep"), validation(num_joints, "validation");
   while (std::getline(in, line)) {
     ++line_number;
-    if (readings_csv::IsCommentOrBlank(line)) continue;
-    std::vector<std::string> cells = readings_csv::SplitCommas(line);
+    if (models::readings_csv::IsCommentOrBlank(line)) continue;
+    std::vector<std::string> cells = models::readings_csv::SplitCommas(line);
     if (!header) {
-      header.emplace(std::move(cells), line_number, source, "set, index", num_joints);
+      header.emplace(std::move(cells), line_number, source,
+                     models::readings_csv::PointColumns("set, index", num_joints), num_joints);
       set_column = header->Need("set");
       index_column = header->Need("index");
       q_column = header->JointColumns();
@@ -126,13 +127,13 @@ CirclePointReadings ParseCirclePointReadings(const std::string& text, const std:
     }
     const bool nest = set == "nest";
     const bool swept = set == "sweep" || set == "validation";
-    const long index = readings_csv::ParseInteger(
+    const long index = models::readings_csv::ParseInteger(
         cells[index_column], "index", nest ? 0 : (swept ? 1 : 0),
         nest ? num_nests - 1 : (swept ? num_joints : 1000000000L), source, line_number);
     Eigen::Vector3d p;
     for (int a = 0; a < 3; ++a) {
       const size_t c = p_column[static_cast<size_t>(a)];
-      p[a] = readings_csv::ParseNumber(cells[c], header->Name(c), source, line_number);
+      p[a] = models::readings_csv::ParseNumber(cells[c], header->Name(c), source, line_number);
     }
     if (nest) {
       for (const size_t c : q_column) {
@@ -145,7 +146,7 @@ CirclePointReadings ParseCirclePointReadings(const std::string& text, const std:
     Eigen::VectorXd q(num_joints);
     for (int i = 0; i < num_joints; ++i) {
       const size_t c = q_column[static_cast<size_t>(i)];
-      q[i] = readings_csv::ParseNumber(cells[c], header->Name(c), source, line_number);
+      q[i] = models::readings_csv::ParseNumber(cells[c], header->Name(c), source, line_number);
     }
     if (set == "sweep") {
       sweeps.Add(static_cast<int>(index) - 1, q, p, source, line_number);

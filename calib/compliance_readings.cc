@@ -3,12 +3,12 @@
 #include <optional>
 #include <sstream>
 
-#include "calib/readings_csv.h"
+#include "models/description/readings_csv.h"
 #include "calib/tracker_readings.h"
 
 namespace testbed::calib {
 
-using readings_csv::Fail;
+using models::readings_csv::Fail;
 
 std::string FormatComplianceReadings(const ComplianceReadings& readings) {
   std::string out =
@@ -26,7 +26,7 @@ std::string FormatComplianceReadings(const ComplianceReadings& readings) {
   size_t pose = 0, row_in_pose = 0;
   bool header = true;
   while (std::getline(rows, line)) {
-    if (readings_csv::IsCommentOrBlank(line)) continue;
+    if (models::readings_csv::IsCommentOrBlank(line)) continue;
     if (header) {
       out.append("set,payload,").append(line).append("\n");
       header = false;
@@ -52,7 +52,7 @@ ComplianceReadings ParseComplianceReadings(const std::string& text, const std::s
   // blanked so that line numbers stay the file's.
   std::istringstream in(text);
   std::string line, identification_text, validation_text;
-  std::optional<readings_csv::Header> header;
+  std::optional<models::readings_csv::Header> header;
   size_t set_column = 0, payload_column = 0, pose_column = 0;
   std::vector<int> payload_of;
   long last_pose = 0;
@@ -60,14 +60,17 @@ ComplianceReadings ParseComplianceReadings(const std::string& text, const std::s
   int line_number = 0;
   while (std::getline(in, line)) {
     ++line_number;
-    if (readings_csv::IsCommentOrBlank(line)) {
+    if (models::readings_csv::IsCommentOrBlank(line)) {
       identification_text += "#\n";
       validation_text += "#\n";
       continue;
     }
-    const std::vector<std::string> cells = readings_csv::SplitCommas(line);
+    const std::vector<std::string> cells = models::readings_csv::SplitCommas(line);
     if (!header) {
-      header.emplace(cells, line_number, source, "set, payload, pose, reflector", num_joints);
+      header.emplace(
+          cells, line_number, source,
+          models::readings_csv::PointColumns("set, payload, pose, reflector", num_joints),
+          num_joints);
       set_column = header->Need("set");
       payload_column = header->Need("payload");
       pose_column = header->Need("pose");
@@ -81,11 +84,11 @@ ComplianceReadings ParseComplianceReadings(const std::string& text, const std::s
       Fail(source, line_number, "set: expected identification or validation, got '" + set + "'");
     }
     const bool identification = set == "identification";
-    const long payload =
-        readings_csv::ParseInteger(cells[payload_column], "payload", 0,
-                                   identification ? num_payloads - 1 : 0, source, line_number);
-    const long pose = readings_csv::ParseInteger(cells[pose_column], "pose", -1000000000000000L,
-                                                 1000000000000000L, source, line_number);
+    const long payload = models::readings_csv::ParseInteger(cells[payload_column], "payload", 0,
+                                                            identification ? num_payloads - 1 : 0,
+                                                            source, line_number);
+    const long pose = models::readings_csv::ParseInteger(
+        cells[pose_column], "pose", -1000000000000000L, 1000000000000000L, source, line_number);
     const bool new_pose = last_set.empty() || pose != last_pose;
     if (!new_pose && set != last_set) {
       Fail(source, line_number, "pose " + std::to_string(pose) + ": rows of one pose in both sets");

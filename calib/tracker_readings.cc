@@ -9,15 +9,15 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "calib/readings_csv.h"
+#include "models/description/readings_csv.h"
 
 namespace testbed::calib {
 
-using readings_csv::Fail;
-using readings_csv::JointColumn;
-using readings_csv::Number;
-using readings_csv::ParseNumber;
-using readings_csv::SplitCommas;
+using models::readings_csv::Fail;
+using models::readings_csv::JointColumn;
+using models::readings_csv::Number;
+using models::readings_csv::ParseNumber;
+using models::readings_csv::SplitCommas;
 
 std::string FormatTrackerReadings(const std::vector<PoseMeasurement>& readings) {
   const int n = readings.empty() ? 0 : static_cast<int>(readings.front().q.size());
@@ -47,7 +47,7 @@ std::vector<PoseMeasurement> ParseTrackerReadings(const std::string& text,
   std::istringstream in(text);
   std::string line;
   int line_number = 0;
-  std::optional<readings_csv::Header> header;
+  std::optional<models::readings_csv::Header> header;
   std::vector<size_t> q_column;
   std::array<size_t, 3> p_column{};
   size_t pose_column = 0, reflector_column = 0;
@@ -56,10 +56,11 @@ std::vector<PoseMeasurement> ParseTrackerReadings(const std::string& text,
   std::vector<long> pose_ids;
   while (std::getline(in, line)) {
     ++line_number;
-    if (readings_csv::IsCommentOrBlank(line)) continue;
+    if (models::readings_csv::IsCommentOrBlank(line)) continue;
     std::vector<std::string> cells = SplitCommas(line);
     if (!header) {
-      header.emplace(std::move(cells), line_number, source, "pose, reflector", num_joints);
+      header.emplace(std::move(cells), line_number, source,
+                     models::readings_csv::PointColumns("pose, reflector", num_joints), num_joints);
       pose_column = header->Need("pose");
       reflector_column = header->Need("reflector");
       q_column = header->JointColumns();

@@ -19,6 +19,7 @@ testbed_walled_library(testbed_control FOLDER control SEES models mujoco_adapter
   safety_guard.cc
   head_approach.cc
   tolerance_band.cc
-  head_follow_controller.cc)
+  head_follow_controller.cc
+  tof_readings.cc)
 target_link_libraries(testbed_control PUBLIC testbed_models testbed_mujoco Eigen3::Eigen)
 testbed_target_defaults(testbed_control)

@@ -6,7 +6,8 @@ testbed_walled_library(testbed_models FOLDER models SOURCES
   kinematics/camera_platform.cc
   kinematics/head_shape.cc
   dynamics/rigid_body.cc
-  description/shortest_decimal.cc)
+  description/shortest_decimal.cc
+  description/readings_csv.cc)
 target_link_libraries(testbed_models PUBLIC Eigen3::Eigen)
 target_compile_definitions(testbed_models PUBLIC
   TESTBED_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -28,6 +29,9 @@ target_link_libraries(testbed_robot_description PUBLIC testbed_models Eigen3::Ei
   PRIVATE ${TESTBED_YAML_TARGET} testbed::urdfdom tinyxml2::tinyxml2)
 testbed_target_defaults(testbed_robot_description)
 if(TESTBED_BUILD_FUZZERS)
-  # Robot description files are read by the scenario loader the fuzzer explores.
+  # Robot description files are read by the scenario loader the fuzzer explores,
+  # readings files by the readings fuzzer.
   target_compile_options(testbed_robot_description PRIVATE -fsanitize=fuzzer-no-link)
+  set_source_files_properties(${TESTBED_VIEW_testbed_models}/description/readings_csv.cc
+                              PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()

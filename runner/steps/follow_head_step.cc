@@ -11,7 +11,9 @@
 #include "models/kinematics/camera_platform.h"
 #include "control/momentum_observer.h"
 #include "control/nominal_dynamics.h"
+#include "control/tof_readings.h"
 #include "runner/run/run_context.h"
+#include "runner/steps/calibration/readings_file.h"
 #include "runner/steps/follow_head_scores.h"
 #include "runner/steps/step_failure.h"
 #include "sim/contact_force.h"
@@ -274,6 +276,7 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
 
   Eigen::VectorXd q(n), dq(n);
   std::array<control::TofSample, 7> tof;
+  std::vector<control::TofReadingRow> tof_readings;
   bool started = false;
   double contact_run_s = 0.0;  // the current contact episode's length
   Series& series = AddFollowSeries(context, step_name);
@@ -290,7 +293,13 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
       world.ReadJointState(robot, &q, &dq);
       bool all_reported = true;
       for (int i = 0; i < 7; ++i) {
-        tof[static_cast<size_t>(i)] = ToControl(sensors.reading(i));
+        const control::TofSample sample = ToControl(sensors.reading(i));
+        // A new sample is a reading the controller sees (readings file).
+        const control::TofSample& last = tof[static_cast<size_t>(i)];
+        if (sample.stamp_s >= 0.0 &&
+            (sample.stamp_s != last.stamp_s || sample.status != last.status))
+          tof_readings.push_back({t, i, sample});
+        tof[static_cast<size_t>(i)] = sample;
         all_reported = all_reported && sensors.reading(i).stamp_s >= 0.0;
       }
       if (!started && all_reported) {
@@ -450,6 +459,7 @@ void FollowHeadStep::Run(const std::string& step_name, RunContext& context) cons
   }
   if (context.recorder()) context.recorder()->End();
   servo.HoldCurrent(world);
+  WriteStepReadingsFile(context, step_name, control::FormatTofReadings(tof_readings));
   if (!have_reference) {
     throw StepFailure("the controller never took a reference (mode " +
                       std::string(control::ModeName(controller.mode())) + ", fault " +

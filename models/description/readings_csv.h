@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace testbed::calib::readings_csv {
+namespace testbed::models::readings_csv {
 
 /// The cells of one line, trimmed of spaces, tabs and a CRLF line end; a
 /// trailing comma gives a last, empty cell.
@@ -20,6 +20,10 @@ bool IsCommentOrBlank(const std::string& line);
 
 /// "q<i>_rad", the column of joint i (1-based).
 std::string JointColumn(int i);
+
+/// "<leading>, q1_rad..q<n>_rad, x_m, y_m, z_m": the columns of a file of
+/// tracker points with joint encoders, for messages.
+std::string PointColumns(const std::string& leading, int num_joints);
 
 /// The shortest decimal that reads back as `x`.
 std::string Number(double x);
@@ -40,10 +44,10 @@ long ParseInteger(const std::string& cell, const std::string& column, long lo, l
 /// A readings file's header line: its columns by name.
 class Header {
  public:
-  /// `leading` names the file's own first columns in messages ("pose,
-  /// reflector"); the joint and point columns follow them.
-  Header(std::vector<std::string> cells, int line, std::string source, std::string leading,
-         int num_joints);
+  /// `expected` lists the columns for messages ("pose, reflector,
+  /// q1_rad..q7_rad, x_m, y_m, z_m"); `num_joints` is for JointColumns().
+  Header(std::vector<std::string> cells, int line, std::string source, std::string expected,
+         int num_joints = 0);
   /// The column `name`, or fails naming what the header should hold.
   size_t Need(const std::string& name) const;
   bool Has(const std::string& name) const { return column_.count(name) > 0; }
@@ -56,9 +60,9 @@ class Header {
  private:
   std::vector<std::string> cells_;
   int line_;
-  std::string source_, leading_;
+  std::string source_, expected_;
   int num_joints_;
   std::map<std::string, size_t> column_;
 };
 
-}  // namespace testbed::calib::readings_csv
+}  // namespace testbed::models::readings_csv

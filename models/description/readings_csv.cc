@@ -1,4 +1,4 @@
-#include "calib/readings_csv.h"
+#include "models/description/readings_csv.h"
 
 #include <charconv>
 #include <utility>
@@ -9,7 +9,7 @@
 
 #include "models/description/shortest_decimal.h"
 
-namespace testbed::calib::readings_csv {
+namespace testbed::models::readings_csv {
 
 std::vector<std::string> SplitCommas(const std::string& line) {
   std::vector<std::string> out;
@@ -35,6 +35,12 @@ std::string JointColumn(int i) {
   std::string name = "q";
   name.append(std::to_string(i)).append("_rad");
   return name;
+}
+
+std::string PointColumns(const std::string& leading, int num_joints) {
+  std::string out = leading;
+  out.append(", q1_rad..q").append(std::to_string(num_joints)).append("_rad, x_m, y_m, z_m");
+  return out;
 }
 
 std::string Number(double x) { return models::ShortestDecimal(x); }
@@ -66,12 +72,12 @@ long ParseInteger(const std::string& cell, const std::string& column, long lo, l
   return static_cast<long>(value);
 }
 
-Header::Header(std::vector<std::string> cells, int line, std::string source, std::string leading,
+Header::Header(std::vector<std::string> cells, int line, std::string source, std::string expected,
                int num_joints)
     : cells_(std::move(cells)),
       line_(line),
       source_(std::move(source)),
-      leading_(std::move(leading)),
+      expected_(std::move(expected)),
       num_joints_(num_joints) {
   for (size_t c = 0; c < cells_.size(); ++c) column_[cells_[c]] = c;
 }
@@ -79,9 +85,7 @@ Header::Header(std::vector<std::string> cells, int line, std::string source, std
 size_t Header::Need(const std::string& name) const {
   const auto it = column_.find(name);
   if (it == column_.end()) {
-    Fail(source_, line_,
-         "the header has no column '" + name + "' (expected " + leading_ + ", q1_rad..q" +
-             std::to_string(num_joints_) + "_rad, x_m, y_m, z_m)");
+    Fail(source_, line_, "the header has no column '" + name + "' (expected " + expected_ + ")");
   }
   return it->second;
 }
@@ -105,4 +109,4 @@ void Header::CheckRow(const std::vector<std::string>& cells, int line) const {
   }
 }
 
-}  // namespace testbed::calib::readings_csv
+}  // namespace testbed::models::readings_csv
