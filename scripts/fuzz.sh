@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Fuzzes the input formats with libFuzzer, one target after the other:
 #   scenario  the scenario loader and validator (tests/fuzz/scenario_fuzz_target.cc)
-#   readings  the tracker readings parser (tests/fuzz/readings_fuzz_target.cc)
+#   readings  the readings parsers: tracker, circle point, compliance, ToF
+#             (tests/fuzz/readings_fuzz_target.cc)
 # `scripts/fuzz.sh [SECONDS]` (default 60 per target) for a time-boxed run
 # with a random seed, or `scripts/fuzz.sh --runs N` for N executions per
 # target from seed 1 from the seeds alone: the same sequence of inputs on
@@ -77,5 +78,5 @@ fuzz_target() {  # name, seed files..., --, word files...
 fuzz_target scenario scenarios/*.yaml scenarios/base/*.yaml tests/fuzz/regressions/*.yaml -- \
   scenarios/*.yaml scenarios/base/*.yaml models/robots/*.yaml
 fuzz_target readings scenarios/data/*.csv tests/fuzz/regressions/readings/*.csv -- \
-  scenarios/data/*.csv
+  scenarios/data/*.csv tests/fuzz/regressions/readings/*.csv
 echo "fuzz: $what without a finding"
