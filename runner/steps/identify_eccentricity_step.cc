@@ -184,16 +184,124 @@ void RecordRecovery(RunContext& context, const std::string& name, const CirclePo
   context.AddTable(std::move(recovery));
 }
 
+// The first harmonic's part `which` (0: D, 1: A, 2: φ) of an injected error.
+double FirstHarmonic(const sim::PeriodicError& e, int which) {
+  if (which == 0) return e.offset;
+  if (e.terms.empty()) return 0.0;
+  return which == 1 ? e.terms.front().amplitude : e.terms.front().phase_rad;
+}
+
+// Tables 5–7 layouts, as data (report.json) and text (printed once per run):
+// injected / identified per entry, or identified alone without a truth.
+void ReportParameterTables(RunContext& context, const CirclePointArtifact& art,
+                           const calib::EccentricityResult& result,
+                           const std::vector<sim::JointMotionErrors>& truth, bool injected) {
+  const char* titles[3] = {"Table 5 layout. Eccentricity displacement parameters D",
+                           "Table 6 layout. Eccentricity amplitude parameters A",
+                           "Table 7 layout. Eccentricity phase difference parameters phi (rad)"};
+  const char* cols[5] = {"dx (mm)", "dy (mm)", "dz (mm)", "ex (deg)", "ey (deg)"};
+  const int n = static_cast<int>(truth.size());
+  for (int t = 0; t < 3; ++t) {
+    std::string title = titles[t];
+    title.append(art.measured
+                     ? (injected ? ": injected / identified" : ": injected (none) / identified")
+                     : ": identified");
+    Table table{title, {"joint"}, {}};
+    for (const char* c : cols) table.columns.push_back(c);
+    const Eigen::MatrixXd& id = t == 0   ? result.parameters.D
+                                : t == 1 ? result.parameters.A
+                                         : result.parameters.phi;
+    for (int j = 0; j < n; ++j) {
+      std::vector<std::string> row = {std::to_string(j + 1)};
+      for (int k = 0; k < 5; ++k) {
+        const double unit = t == 2 ? 1.0 : (k < 3 ? 1e3 : 1.0 / kDeg);
+        std::string cell;
+        if (art.measured) {
+          cell = Fmt("%.6f", FirstHarmonic(
+                                 truth[static_cast<size_t>(j)].errors[static_cast<size_t>(k)], t) *
+                                 unit);
+          cell.append(" / ");
+        }
+        cell.append(Fmt("%.6f", id(j, k) * unit));
+        row.push_back(cell);
+      }
+      table.rows.push_back(std::move(row));
+    }
+    context.AddTable(std::move(table));
+  }
+}
+
+// Where the model is used: the circle point step's fresh workspace poses,
+// scored for the eccentric model beside the circle point one: against the
+// readings (pairs), and against the truth when the readings were measured.
+void ScoreWorkspacePoses(RunContext& context, const std::string& name, const std::string& from,
+                         const CirclePointArtifact& art, const calib::EccentricModel& fitted,
+                         const calib::EccentricityResult& result) {
+  const calib::PosePoints& ws = art.workspace;
+  if (ws.q.empty()) return;
+  const std::vector<Eigen::Vector3d> cp_M =
+      calib::ModelPoints(art.result.model.chain, ws.q, art.result.reflector_F);
+  const std::vector<Eigen::Vector3d> ecc_M =
+      calib::EccentricModelPoints(fitted, ws.q, result.parameters);
+  if (!art.measured) {
+    const calib::DistanceErrors cp = calib::PairwiseDistanceErrors(ws.p_M, cp_M);
+    const calib::DistanceErrors ecc = calib::PairwiseDistanceErrors(ws.p_M, ecc_M);
+    score::RecordWorkspacePairErrors(context, name, "", ecc);
+    score::RecordWorkspacePairErrors(context, name, "_cp", cp);
+    context.SetMetric(name, "workspace_pair_error_ratio_vs_cp", ecc.average_m / cp.average_m);
+    return;
+  }
+  const std::vector<Eigen::Vector3d>& true_M =
+      context.TruthForScoring().MeasuredPoints(WorkspaceTruthKey(from));
+  const score::WorkspaceScore cp = score::ScoreWorkspace(ws.p_M, true_M, cp_M);
+  const score::WorkspaceScore ecc = score::ScoreWorkspace(ws.p_M, true_M, ecc_M);
+  if (context.verbose())
+    std::printf(
+        "Workspace (%d fresh multi-joint poses): pair distance error avg %.4f mm, max %.4f mm "
+        "(circle point %.4f / %.4f); position vs truth RMS %.4f mm, max %.4f mm (circle point "
+        "%.4f / %.4f)\n",
+        static_cast<int>(ws.q.size()), ecc.pairs.average_m * 1e3, ecc.pairs.max_m * 1e3,
+        cp.pairs.average_m * 1e3, cp.pairs.max_m * 1e3, ecc.position_rms_m * 1e3,
+        ecc.position_max_m * 1e3, cp.position_rms_m * 1e3, cp.position_max_m * 1e3);
+  score::RecordWorkspaceScore(context, name, "", ecc);
+  score::RecordWorkspaceScore(context, name, "_cp", cp);
+  context.SetMetric(name, "workspace_pair_error_ratio_vs_cp",
+                    ecc.pairs.average_m / cp.pairs.average_m);
+  context.SetMetric(name, "workspace_position_rms_ratio_vs_cp",
+                    ecc.position_rms_m / cp.position_rms_m);
+}
+
+// The fit's own figures: in-sample criterion, convergence, observability.
+void RecordFitMetrics(RunContext& context, const std::string& name, const CirclePointArtifact& art,
+                      const calib::EccentricityResult& result, int joints) {
+  context.SetMetric(name, "distance_error_avg_mm", result.after.average_m * 1e3);
+  context.SetMetric(name, "distance_error_max_mm", result.after.max_m * 1e3);
+  context.SetMetric(name, "improvement_over_cp_pct",
+                    100.0 * (art.cp_average_m - result.after.average_m) / result.after.average_m);
+  // Always 1 when the step completes (RequireConverged); kept for the
+  // scenario files that bound it.
+  context.SetMetric(name, "converged", result.solver.converged() ? 1.0 : 0.0);
+  context.SetMetric(name, "iterations", result.solver.iterations);
+  context.SetMetric(name, "parameters", 15.0 * joints);
+  context.SetMetric(name, "observable_parameters", result.observability.rank);
+  if (result.significant_components >= 0)
+    context.SetMetric(name, "significant_components", result.significant_components);
+  context.SetMetric(name, "condition_number", result.observability.condition_number());
+  context.SetMetric(name, "identified_condition_number",
+                    result.observability.identified_condition_number());
+}
+
 void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context) const {
   const CirclePointArtifact& art =
       context.Artifact<CirclePointArtifact>(c_.from, "the circle point readings and model");
+  // The fitted readings: the sweeps', then the multi-joint identification
+  // poses' (if the protocol measured any).
   std::vector<Eigen::VectorXd> q;
   std::vector<Eigen::Vector3d> p;
   for (const calib::JointSweep& s : art.sweeps) {
     q.insert(q.end(), s.q.begin(), s.q.end());
     p.insert(p.end(), s.p_M.begin(), s.p_M.end());
   }
-  // Multi-joint identification poses, if the protocol measured any.
   q.insert(q.end(), art.identification.q.begin(), art.identification.q.end());
   p.insert(p.end(), art.identification.p_M.begin(), art.identification.p_M.end());
   std::vector<Eigen::Vector3d> fixed;
@@ -220,136 +328,41 @@ void IdentifyEccentricityStep::Run(const std::string& name, RunContext& context)
                   calib::ModelPoints(art.result.model.chain, q, art.result.reflector_F),
                   calib::EccentricModelPoints(fitted, q, result.parameters));
 
-  // Scoring: the injected eccentricities (truth), if any.
+  // Scoring: the injected eccentricities (truth), if any; readings from a
+  // file have none, and the injected columns and the recovery of each error
+  // function are left out.
   const int n = model.chain().num_joints();
-  // Readings from a file have no truth: the injected columns and the
-  // recovery of each error function are left out.
   const std::vector<sim::JointMotionErrors>* injection =
       art.measured ? context.TruthForScoring().Eccentricity(art.robot) : nullptr;
-  const bool injected = injection != nullptr;
   const std::vector<sim::JointMotionErrors> none(static_cast<size_t>(n));
-  const std::vector<sim::JointMotionErrors>& truth = injected ? *injection : none;
-  auto first = [](const sim::PeriodicError& e, int which) {
-    if (which == 0) return e.offset;
-    if (e.terms.empty()) return 0.0;
-    return which == 1 ? e.terms.front().amplitude : e.terms.front().phase_rad;
-  };
+  const std::vector<sim::JointMotionErrors>& truth = injection ? *injection : none;
   if (context.verbose()) {
     std::printf("\n[%s] %s; solve %.2f s wall\n", name.c_str(), result.FullReport().c_str(),
                 solve_s);
     PrintObservability(result.observability, c_.options.observable_only);
   }
-  // Tables 5–7 layouts and the recovery of each error function, as data
-  // (report.json) and text (printed once per run).
-  const char* titles[3] = {"Table 5 layout. Eccentricity displacement parameters D",
-                           "Table 6 layout. Eccentricity amplitude parameters A",
-                           "Table 7 layout. Eccentricity phase difference parameters phi (rad)"};
-  const char* cols[5] = {"dx (mm)", "dy (mm)", "dz (mm)", "ex (deg)", "ey (deg)"};
-  for (int t = 0; t < 3; ++t) {
-    std::string title = titles[t];
-    title.append(art.measured
-                     ? (injected ? ": injected / identified" : ": injected (none) / identified")
-                     : ": identified");
-    Table table{title, {"joint"}, {}};
-    for (const char* c : cols) table.columns.push_back(c);
-    const Eigen::MatrixXd& id = t == 0   ? result.parameters.D
-                                : t == 1 ? result.parameters.A
-                                         : result.parameters.phi;
-    for (int j = 0; j < n; ++j) {
-      std::vector<std::string> row = {std::to_string(j + 1)};
-      for (int k = 0; k < 5; ++k) {
-        const double unit = t == 2 ? 1.0 : (k < 3 ? 1e3 : 1.0 / kDeg);
-        std::string cell;
-        if (art.measured) {
-          cell = Fmt("%.6f",
-                     first(truth[static_cast<size_t>(j)].errors[static_cast<size_t>(k)], t) * unit);
-          cell.append(" / ");
-        }
-        cell.append(Fmt("%.6f", id(j, k) * unit));
-        row.push_back(cell);
-      }
-      table.rows.push_back(std::move(row));
-    }
-    context.AddTable(std::move(table));
-  }
-  // Recovery: RMS over each joint's swept angles of identified − injected
-  // error function (um for dx dy dz, urad for ex ey).
+  ReportParameterTables(context, art, result, truth, injection != nullptr);
   if (art.measured) RecordRecovery(context, name, art, result, truth);
   if (context.verbose())
     std::printf(
         "\nDistance error after: average %.4f mm, max %.4f mm (circle point: %.4f / %.4f; seed 002 "
-        "test 2: "
-        "0.4031 / 1.4906 -> 0.1096 / 0.8673)\n",
+        "test 2: 0.4031 / 1.4906 -> 0.1096 / 0.8673)\n",
         result.after.average_m * 1e3, result.after.max_m * 1e3, art.cp_average_m * 1e3,
         art.cp_max_m * 1e3);
   // The hold-out readings of the circle point step, never fitted.
-  calib::DistanceErrors validation;
-  const bool validated = !art.validation_p_M.empty();
-  if (validated) {
-    validation = calib::PairwiseDistanceErrors(
+  if (!art.validation_p_M.empty()) {
+    const calib::DistanceErrors validation = calib::PairwiseDistanceErrors(
         art.validation_p_M,
         calib::EccentricModelPoints(fitted, art.validation_q, result.parameters));
     if (context.verbose())
       std::printf("Hold-out distance error: average %.4f mm, max %.4f mm (%ld pairs)\n",
                   validation.average_m * 1e3, validation.max_m * 1e3, validation.pairs);
-  }
-  // Where the model is used: the circle point step's fresh workspace poses,
-  // scored for the eccentric model beside the circle point one.
-  if (!art.workspace.q.empty() && !art.measured) {
-    const calib::DistanceErrors cp = calib::PairwiseDistanceErrors(
-        art.workspace.p_M,
-        calib::ModelPoints(art.result.model.chain, art.workspace.q, art.result.reflector_F));
-    const calib::DistanceErrors ecc = calib::PairwiseDistanceErrors(
-        art.workspace.p_M, calib::EccentricModelPoints(fitted, art.workspace.q, result.parameters));
-    score::RecordWorkspacePairErrors(context, name, "", ecc);
-    score::RecordWorkspacePairErrors(context, name, "_cp", cp);
-    context.SetMetric(name, "workspace_pair_error_ratio_vs_cp", ecc.average_m / cp.average_m);
-  } else if (!art.workspace.q.empty()) {
-    const std::vector<Eigen::Vector3d>& true_M =
-        context.TruthForScoring().MeasuredPoints(WorkspaceTruthKey(c_.from));
-    const score::WorkspaceScore cp = score::ScoreWorkspace(
-        art.workspace.p_M, true_M,
-        calib::ModelPoints(art.result.model.chain, art.workspace.q, art.result.reflector_F));
-    const score::WorkspaceScore ecc = score::ScoreWorkspace(
-        art.workspace.p_M, true_M,
-        calib::EccentricModelPoints(fitted, art.workspace.q, result.parameters));
-    if (context.verbose())
-      std::printf(
-          "Workspace (%d fresh multi-joint poses): pair distance error avg %.4f mm, max %.4f mm "
-          "(circle point %.4f / %.4f); position vs truth RMS %.4f mm, max %.4f mm (circle point "
-          "%.4f / %.4f)\n",
-          static_cast<int>(art.workspace.q.size()), ecc.pairs.average_m * 1e3,
-          ecc.pairs.max_m * 1e3, cp.pairs.average_m * 1e3, cp.pairs.max_m * 1e3,
-          ecc.position_rms_m * 1e3, ecc.position_max_m * 1e3, cp.position_rms_m * 1e3,
-          cp.position_max_m * 1e3);
-    score::RecordWorkspaceScore(context, name, "", ecc);
-    score::RecordWorkspaceScore(context, name, "_cp", cp);
-    context.SetMetric(name, "workspace_pair_error_ratio_vs_cp",
-                      ecc.pairs.average_m / cp.pairs.average_m);
-    context.SetMetric(name, "workspace_position_rms_ratio_vs_cp",
-                      ecc.position_rms_m / cp.position_rms_m);
-  }
-  std::fflush(stdout);
-
-  context.SetMetric(name, "distance_error_avg_mm", result.after.average_m * 1e3);
-  context.SetMetric(name, "distance_error_max_mm", result.after.max_m * 1e3);
-  context.SetMetric(name, "improvement_over_cp_pct",
-                    100.0 * (art.cp_average_m - result.after.average_m) / result.after.average_m);
-  // Always 1 when the step completes (RequireConverged above); kept for the
-  // scenario files that bound it.
-  context.SetMetric(name, "converged", result.solver.converged() ? 1.0 : 0.0);
-  context.SetMetric(name, "iterations", result.solver.iterations);
-  context.SetMetric(name, "parameters", 15.0 * n);
-  context.SetMetric(name, "observable_parameters", result.observability.rank);
-  if (result.significant_components >= 0)
-    context.SetMetric(name, "significant_components", result.significant_components);
-  context.SetMetric(name, "condition_number", result.observability.condition_number());
-  context.SetMetric(name, "identified_condition_number",
-                    result.observability.identified_condition_number());
-  if (validated) {
     context.SetMetric(name, "validation_distance_error_avg_mm", validation.average_m * 1e3);
     context.SetMetric(name, "validation_distance_error_max_mm", validation.max_m * 1e3);
   }
+  ScoreWorkspacePoses(context, name, c_.from, art, fitted, result);
+  std::fflush(stdout);
+  RecordFitMetrics(context, name, art, result, n);
 }
 
 }  // namespace
