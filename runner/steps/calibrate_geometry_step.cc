@@ -274,6 +274,179 @@ StepTypeInfo CalibrateGeometryStepType() {
           {"", CalibrateGeometryKeys()}};
 }
 
+namespace {
+
+// The estimator's plan on the nominal cell: candidate, test and validation
+// poses drawn (in that order from the step's stream), and the identification
+// Jacobians the designs select from.
+struct DesignPlan {
+  std::vector<CandidatePose> candidates, test, validation;
+  CandidateStats stats;  ///< of the candidates' draws
+  std::vector<Eigen::MatrixXd> J_candidates, J_test;
+  calib::PoseSelectionOptions selection;
+  std::vector<PoseDesign> designs;  ///< the step's design first
+
+  calib::PoseSelection Select(PoseDesign d) const {
+    switch (d) {
+      case PoseDesign::kDOptimal:
+        return calib::SelectDOptimal(J_candidates, selection);
+      case PoseDesign::kTestPose:
+        return calib::SelectTestPoseOptimal(J_candidates, J_test, selection);
+      case PoseDesign::kRandom:
+        break;
+    }
+    return calib::SelectRandom(static_cast<int>(candidates.size()), selection);
+  }
+};
+
+DesignPlan PlanDesigns(const CalibrateGeometryConfig& c, NominalCell& cell,
+                       const GeometricModel& prior, const sim::LaserTrackerOptions& spec,
+                       std::mt19937_64& rng) {
+  DesignPlan plan;
+  plan.candidates =
+      cell.Draw(c.candidates, c.max_candidate_draws, c.joint_margin_rad, rng, &plan.stats);
+  if (static_cast<int>(plan.candidates.size()) < c.poses) {
+    throw StepFailure("only " + std::to_string(plan.candidates.size()) +
+                      " usable candidate poses (" + std::to_string(plan.stats.colliding) +
+                      " colliding, " + std::to_string(plan.stats.invisible) +
+                      " invisible to the tracker, of " + std::to_string(plan.stats.drawn) +
+                      " drawn); need " + std::to_string(c.poses));
+  }
+  CandidateStats other_stats;
+  plan.test = cell.Draw(c.test_poses, c.max_candidate_draws, c.joint_margin_rad, rng, &other_stats);
+  plan.validation =
+      cell.Draw(c.validation_poses, c.max_candidate_draws, c.joint_margin_rad, rng, &other_stats);
+  if (static_cast<int>(plan.validation.size()) < c.validation_poses) {
+    throw StepFailure("could not draw " + std::to_string(c.validation_poses) +
+                      " visible validation poses");
+  }
+  for (const CandidatePose& p : plan.candidates)
+    plan.J_candidates.push_back(CandidateJacobian(prior, p, spec, true));
+  for (const CandidatePose& p : plan.test)
+    plan.J_test.push_back(CandidateJacobian(prior, p, spec, false));
+  plan.selection.num_poses = c.poses;
+  plan.selection.seed = rng();
+  plan.designs = {c.design};
+  if (c.compare_designs) {
+    for (PoseDesign d : {PoseDesign::kDOptimal, PoseDesign::kRandom, PoseDesign::kTestPose}) {
+      if (d != c.design) plan.designs.push_back(d);
+    }
+  }
+  return plan;
+}
+
+// What the truth says of the calibrated model: its true error at the
+// validation poses (every design's), the truth in the estimator's own
+// parameters, and the Cramér–Rao bound there.
+struct GeometryTruthScore {
+  std::vector<PoseMeasurement> validation;  ///< true points at the validation poses
+  std::vector<double> true_rms;             ///< per design
+  calib::PositionErrorStats after;
+  Eigen::VectorXd pi_true, error, sigma, crlb_sigma;
+};
+
+GeometryTruthScore ScoreGeometry(RunContext& context, const std::string& name,
+                                 const CalibrateGeometryConfig& c, const std::vector<int>& sites,
+                                 const std::vector<Estimate>& estimates,
+                                 const std::vector<PoseMeasurement>& data,
+                                 const std::vector<PoseMeasurement>& validation) {
+  sim::World& world = context.world();
+  const sim::RobotBinding& robot = world.Robot(c.robot);
+  const Estimate& after = estimates.front();
+  const Eigen::Isometry3d& X_WS_true = context.TruthForScoring().TrackerStation(c.tracker);
+  GeometryTruthScore s;
+  s.validation = TruePoints(world, robot, X_WS_true, sites, validation);
+  for (const Estimate& e : estimates)
+    s.true_rms.push_back(calib::PositionErrors(e, s.validation).rms);
+  s.after = calib::PositionErrors(after, s.validation);
+  std::vector<PoseMeasurement> truth_fit_set = TruePoints(world, robot, X_WS_true, sites, data);
+  truth_fit_set.insert(truth_fit_set.end(), s.validation.begin(), s.validation.end());
+  s.pi_true = TruthEquivalent(after.model, truth_fit_set, after.result.pi);
+  s.error = after.result.pi - s.pi_true;
+  s.sigma = after.result.covariance.diagonal().cwiseSqrt();
+  const Eigen::MatrixXd crlb = calib::FisherInformation(after.model, data, s.pi_true).inverse();
+  s.crlb_sigma = crlb.diagonal().cwiseSqrt();
+  context.RecordEstimation(name, {s.error, crlb.diagonal()});
+  return s;
+}
+
+// The parameter table (injected, estimated, σ, CRLB, |error|/σ) and its
+// parameter_error_* and sigma_over_crlb_max metrics.
+void ReportParameters(RunContext& context, const std::string& name,
+                      const models::RobotDescription& description, PoseDesign design,
+                      const Estimate& after, const GeometryTruthScore& t) {
+  const GeometricModel& model = after.model;
+  Table params{"Parameters of " + description.name + " (" + std::to_string(model.num_parameters()) +
+                   " irreducible, " + DesignName(design) + " poses; mm and mrad)",
+               {"parameter", "injected", "estimated", "sigma", "crlb", "|error|/sigma"},
+               {}};
+  double max_z = 0.0, sum_z2 = 0.0, max_ratio = 0.0;
+  for (int i = 0; i < model.num_parameters(); ++i) {
+    const double z = std::abs(t.error[i]) / t.sigma[i];
+    max_z = std::max(max_z, z);
+    sum_z2 += z * z;
+    max_ratio = std::max(max_ratio, t.sigma[i] / t.crlb_sigma[i]);
+    params.rows.push_back({model.parameters()[static_cast<size_t>(i)].name,
+                           Fmt("%+.4f", 1e3 * t.pi_true[i]), Fmt("%+.4f", 1e3 * after.result.pi[i]),
+                           Fmt("%.4f", 1e3 * t.sigma[i]), Fmt("%.4f", 1e3 * t.crlb_sigma[i]),
+                           Fmt("%.2f", z)});
+  }
+  context.AddTable(params);
+  context.SetMetric(name, "parameter_error_max_sigma", max_z);
+  context.SetMetric(name, "parameter_error_rms_sigma", std::sqrt(sum_z2 / model.num_parameters()));
+  context.SetMetric(name, "sigma_over_crlb_max", max_ratio);
+}
+
+// Seed 001's table of recovered vs actual errors, with its sign errors.
+void ReportSeedTable(RunContext& context, const std::string& name, const CalibrateGeometryConfig& c,
+                     const models::RobotDescription& description,
+                     const std::vector<CandidatePose>& candidates, const Estimate& after,
+                     const GeometryTruthScore& t) {
+  if (c.seed_table.empty()) return;
+  Table seed{"Seed 001 table: recovered vs actual errors (m, rad)",
+             {"parameter", "recovered", "actual", "sigma", "sign"},
+             {}};
+  double sign_errors = 0, max_z = 0;
+  for (const std::string& entry : c.seed_table) {
+    const auto [index, sign] = MapTableEntry(description, after.model, candidates, entry);
+    const double recovered = after.result.pi[index] * sign;
+    const double actual = t.pi_true[index] * sign;
+    const bool injected = std::abs(actual) > 1e-9;
+    const bool sign_ok = !injected || (recovered > 0) == (actual > 0);
+    if (!sign_ok && std::abs(actual) > 3 * t.sigma[index]) ++sign_errors;
+    max_z = std::max(max_z, std::abs(recovered - actual) / t.sigma[index]);
+    seed.rows.push_back(
+        {entry + " (" + after.model.parameters()[static_cast<size_t>(index)].name + ")",
+         Fmt("%+.7f", recovered), Fmt("%+.7f", actual), Fmt("%.1e", t.sigma[index]),
+         !injected ? "(none)"
+         : sign_ok ? "right"
+                   : "WRONG"});
+  }
+  context.AddTable(seed);
+  context.SetMetric(name, "seed_table_sign_errors", sign_errors);
+  context.SetMetric(name, "seed_table_error_max_sigma", max_z);
+}
+
+// The other designs against the step's: one draw's ratio of true RMS, and
+// the ratio the covariances predict (only the second is fit for an
+// expectation).
+void ReportDesignComparison(RunContext& context, const std::string& name,
+                            const std::vector<PoseDesign>& designs,
+                            const std::vector<double>& true_rms,
+                            const std::vector<double>& predicted_rms) {
+  for (size_t i = 1; i < designs.size(); ++i) {
+    if (designs[i] == PoseDesign::kDOptimal) continue;
+    const std::string which = designs[i] == PoseDesign::kRandom ? "random" : "test_pose";
+    context.SetMetric(name, "rms_ratio_" + which + "_vs_optimal", true_rms[i] / true_rms[0]);
+    context.RecordRatio(name, "rms_ratio_" + which + "_vs_optimal",
+                        {true_rms[i] * true_rms[i], true_rms[0] * true_rms[0]});
+    context.SetMetric(name, "predicted_rms_ratio_" + which + "_vs_optimal",
+                      predicted_rms[i] / predicted_rms[0]);
+  }
+}
+
+}  // namespace
+
 void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) const {
   const CalibrateGeometryConfig& c = config_;
   if (!c.readings_path.empty()) {
@@ -287,62 +460,15 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   sim::LaserTracker& tracker = *sensor.tracker;
   tracker.Reseed(context.Rng("steps." + name + ".tracker." + c.tracker)());
   const sim::LaserTrackerOptions& spec = tracker.options();  // noise and reflector type only
-  std::mt19937_64& rng = context.Rng("steps." + name);
 
   // ---- estimator: candidates and design on the nominal model ----
   NominalCell cell(context.scenario().world.model_path, context.scenario().world.objects,
                    description, c.reflectors, sensor.X_WS_declared, spec);
   const GeometryPriors priors =
       MakeGeometryPriors(description, cell, c.parameters, c.reflectors, sensor.X_WS_declared);
-  const GeometricModel& prior = priors.full;
-
-  CandidateStats stats;
   context.report_progress(0.0);
-  const std::vector<CandidatePose> candidates =
-      cell.Draw(c.candidates, c.max_candidate_draws, c.joint_margin_rad, rng, &stats);
-  if (static_cast<int>(candidates.size()) < c.poses) {
-    throw StepFailure("only " + std::to_string(candidates.size()) + " usable candidate poses (" +
-                      std::to_string(stats.colliding) + " colliding, " +
-                      std::to_string(stats.invisible) + " invisible to the tracker, of " +
-                      std::to_string(stats.drawn) + " drawn); need " + std::to_string(c.poses));
-  }
-  CandidateStats other_stats;
-  const std::vector<CandidatePose> test =
-      cell.Draw(c.test_poses, c.max_candidate_draws, c.joint_margin_rad, rng, &other_stats);
-  const std::vector<CandidatePose> validation =
-      cell.Draw(c.validation_poses, c.max_candidate_draws, c.joint_margin_rad, rng, &other_stats);
-  if (static_cast<int>(validation.size()) < c.validation_poses) {
-    throw StepFailure("could not draw " + std::to_string(c.validation_poses) +
-                      " visible validation poses");
-  }
-
-  std::vector<Eigen::MatrixXd> J_candidates;
-  for (const CandidatePose& p : candidates)
-    J_candidates.push_back(CandidateJacobian(prior, p, spec, true));
-  std::vector<Eigen::MatrixXd> J_test;
-  for (const CandidatePose& p : test) J_test.push_back(CandidateJacobian(prior, p, spec, false));
-  calib::PoseSelectionOptions selection;
-  selection.num_poses = c.poses;
-  selection.seed = rng();
+  const DesignPlan plan = PlanDesigns(c, cell, priors.full, spec, context.Rng("steps." + name));
   context.report_progress(0.1);
-
-  std::vector<PoseDesign> designs = {c.design};
-  if (c.compare_designs) {
-    for (PoseDesign d : {PoseDesign::kDOptimal, PoseDesign::kRandom, PoseDesign::kTestPose}) {
-      if (d != c.design) designs.push_back(d);
-    }
-  }
-  auto select = [&](PoseDesign d) {
-    switch (d) {
-      case PoseDesign::kDOptimal:
-        return calib::SelectDOptimal(J_candidates, selection);
-      case PoseDesign::kTestPose:
-        return calib::SelectTestPoseOptimal(J_candidates, J_test, selection);
-      case PoseDesign::kRandom:
-        break;
-    }
-    return calib::SelectRandom(static_cast<int>(candidates.size()), selection);
-  };
 
   // ---- measure and identify, per design ----
   std::vector<int> sites;
@@ -357,132 +483,56 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   // Frames: every design's poses, then the validation poses.
   MeasurementFrames frames(
       context, c.render, sensor.X_WS_declared.translation(),
-      static_cast<int>(designs.size()) * c.poses + static_cast<int>(validation.size()));
-  for (size_t i = 0; i < designs.size(); ++i) {
-    const calib::PoseSelection chosen = select(designs[i]);
-    const FramedSet shown{&frames, std::string(DesignName(designs[i])) + " design: pose"};
-    measured.push_back(Measure(world, robot, tracker, sites, candidates, chosen.selected, shown));
+      static_cast<int>(plan.designs.size()) * c.poses + static_cast<int>(plan.validation.size()));
+  for (size_t i = 0; i < plan.designs.size(); ++i) {
+    const calib::PoseSelection chosen = plan.Select(plan.designs[i]);
+    const FramedSet shown{&frames, std::string(DesignName(plan.designs[i])) + " design: pose"};
+    measured.push_back(
+        Measure(world, robot, tracker, sites, plan.candidates, chosen.selected, shown));
     estimates.push_back(calib::IdentifyRegistered(
-        prior, measured.back().poses, options,
-        std::string("identification (") + DesignName(designs[i]) + " poses)"));
-    context.report_progress(0.2 +
-                            0.6 * static_cast<double>(i + 1) / static_cast<double>(designs.size()));
+        priors.full, measured.back().poses, options,
+        std::string("identification (") + DesignName(plan.designs[i]) + " poses)"));
+    context.report_progress(0.2 + 0.6 * static_cast<double>(i + 1) /
+                                      static_cast<double>(plan.designs.size()));
   }
   const Estimate& after = estimates.front();
   const std::vector<PoseMeasurement>& data = measured.front().poses;
-
   // "Before": the nominal geometry with the base and reflectors registered.
   const Estimate before = calib::IdentifyRegistered(priors.registration, data, options,
                                                     "registration of the nominal model");
-
-  // Validation readings on fresh poses.
-  const MeasuredSet validation_set =
-      Measure(world, robot, tracker, sites, validation, All(static_cast<int>(validation.size())),
-              {&frames, "validation: pose"});
-  const calib::PositionErrorStats e_before = calib::PositionErrors(before, validation_set.poses);
-  const calib::PositionErrorStats e_after = calib::PositionErrors(after, validation_set.poses);
-  // What each design's covariance predicts at the validation poses: the
-  // comparison of designs without the spread of one noise draw.
+  // Validation readings on fresh poses, and what each design's covariance
+  // predicts there (the comparison of designs without one noise draw).
+  const MeasuredSet validation =
+      Measure(world, robot, tracker, sites, plan.validation,
+              All(static_cast<int>(plan.validation.size())), {&frames, "validation: pose"});
   std::vector<double> predicted_rms;
   for (const Estimate& e : estimates) {
-    predicted_rms.push_back(calib::PredictedPositionRms(e.model, e.result.pi, e.result.covariance,
-                                                        validation_set.poses));
+    predicted_rms.push_back(
+        calib::PredictedPositionRms(e.model, e.result.pi, e.result.covariance, validation.poses));
   }
 
-  // ---- scoring against the truth ----
-  const Eigen::Isometry3d& X_WS_true = context.TruthForScoring().TrackerStation(c.tracker);
-  const std::vector<PoseMeasurement> truth_validation =
-      TruePoints(world, robot, X_WS_true, sites, validation_set.poses);
-  std::vector<double> true_rms;
-  for (const Estimate& e : estimates)
-    true_rms.push_back(calib::PositionErrors(e, truth_validation).rms);
-  const calib::PositionErrorStats e_after_true = calib::PositionErrors(after, truth_validation);
+  // ---- scoring against the truth, tables, metrics ----
+  const GeometryTruthScore truth =
+      ScoreGeometry(context, name, c, sites, estimates, data, validation.poses);
   RecordReadings(context, name, "identification", robot.num_joints(), before, after, data, nullptr);
-  RecordReadings(context, name, "validation", robot.num_joints(), before, after,
-                 validation_set.poses, &truth_validation);
-
-  std::vector<PoseMeasurement> truth_fit_set = TruePoints(world, robot, X_WS_true, sites, data);
-  truth_fit_set.insert(truth_fit_set.end(), truth_validation.begin(), truth_validation.end());
-  const Eigen::VectorXd pi_true = TruthEquivalent(after.model, truth_fit_set, after.result.pi);
-  const Eigen::VectorXd error = after.result.pi - pi_true;
-  const Eigen::VectorXd sigma = after.result.covariance.diagonal().cwiseSqrt();
-  const Eigen::MatrixXd crlb = calib::FisherInformation(after.model, data, pi_true).inverse();
-  const Eigen::VectorXd crlb_sigma = crlb.diagonal().cwiseSqrt();
-  context.RecordEstimation(name, {error, crlb.diagonal()});
-
-  const double condition = calib::ScaledConditionNumber(after.model, data, after.result.pi);
-
-  // ---- tables ----
-  Table params{"Parameters of " + description.name + " (" + std::to_string(prior.num_parameters()) +
-                   " irreducible, " + DesignName(designs.front()) + " poses; mm and mrad)",
-               {"parameter", "injected", "estimated", "sigma", "crlb", "|error|/sigma"},
-               {}};
-  double max_z = 0.0, sum_z2 = 0.0, max_ratio = 0.0;
-  for (int i = 0; i < prior.num_parameters(); ++i) {
-    const double z = std::abs(error[i]) / sigma[i];
-    max_z = std::max(max_z, z);
-    sum_z2 += z * z;
-    max_ratio = std::max(max_ratio, sigma[i] / crlb_sigma[i]);
-    params.rows.push_back({prior.parameters()[static_cast<size_t>(i)].name,
-                           Fmt("%+.4f", 1e3 * pi_true[i]), Fmt("%+.4f", 1e3 * after.result.pi[i]),
-                           Fmt("%.4f", 1e3 * sigma[i]), Fmt("%.4f", 1e3 * crlb_sigma[i]),
-                           Fmt("%.2f", z)});
-  }
-  context.AddTable(params);
-
-  double seed_sign_errors = 0, seed_max_z = 0;
-  if (!c.seed_table.empty()) {
-    Table seed{"Seed 001 table: recovered vs actual errors (m, rad)",
-               {"parameter", "recovered", "actual", "sigma", "sign"},
-               {}};
-    for (const std::string& entry : c.seed_table) {
-      const auto [index, sign] = MapTableEntry(description, after.model, candidates, entry);
-      const double recovered = after.result.pi[index] * sign;
-      const double actual = pi_true[index] * sign;
-      const bool injected = std::abs(actual) > 1e-9;
-      const bool sign_ok = !injected || (recovered > 0) == (actual > 0);
-      if (!sign_ok && std::abs(actual) > 3 * sigma[index]) ++seed_sign_errors;
-      seed_max_z = std::max(seed_max_z, std::abs(recovered - actual) / sigma[index]);
-      seed.rows.push_back({entry + " (" + prior.parameters()[static_cast<size_t>(index)].name + ")",
-                           Fmt("%+.7f", recovered), Fmt("%+.7f", actual), Fmt("%.1e", sigma[index]),
-                           !injected ? "(none)"
-                           : sign_ok ? "right"
-                                     : "WRONG"});
-    }
-    context.AddTable(seed);
-  }
-
-  // ---- metrics ----
-  auto mm = [](double m) { return 1e3 * m; };
-  SetPositionMetrics(context, name, e_before, e_after,
-                     calib::ReadingNoiseRms(validation_set.poses));
-  context.SetMetric(name, "position_rms_after_true_mm", mm(e_after_true.rms));
-  context.SetMetric(name, "position_max_after_true_mm", mm(e_after_true.max));
-  context.SetMetric(name, "parameter_error_max_sigma", max_z);
-  context.SetMetric(name, "parameter_error_rms_sigma", std::sqrt(sum_z2 / prior.num_parameters()));
-  context.SetMetric(name, "sigma_over_crlb_max", max_ratio);
-  context.SetMetric(name, "condition_number", condition);
-  context.SetMetric(name, "parameters", prior.num_parameters());
+  RecordReadings(context, name, "validation", robot.num_joints(), before, after, validation.poses,
+                 &truth.validation);
+  ReportParameters(context, name, description, plan.designs.front(), after, truth);
+  ReportSeedTable(context, name, c, description, plan.candidates, after, truth);
+  SetPositionMetrics(context, name, calib::PositionErrors(before, validation.poses),
+                     calib::PositionErrors(after, validation.poses),
+                     calib::ReadingNoiseRms(validation.poses));
+  context.SetMetric(name, "position_rms_after_true_mm", 1e3 * truth.after.rms);
+  context.SetMetric(name, "position_max_after_true_mm", 1e3 * truth.after.max);
+  context.SetMetric(name, "condition_number",
+                    calib::ScaledConditionNumber(after.model, data, after.result.pi));
+  context.SetMetric(name, "parameters", priors.full.num_parameters());
   context.SetMetric(name, "measurements", static_cast<double>(data.size()));
-  context.SetMetric(name, "missed_readings", measured.front().missed + validation_set.missed);
-  context.SetMetric(name, "skipped_colliding", stats.colliding);
-  context.SetMetric(name, "skipped_invisible", stats.invisible);
-  context.SetMetric(name, "position_rms_after_predicted_mm", mm(predicted_rms[0]));
-  for (size_t i = 1; i < designs.size(); ++i) {
-    // One draw's ratio (against the truth) and the ratio the covariances
-    // predict; only the second is fit for an expectation.
-    if (designs[i] == PoseDesign::kDOptimal) continue;
-    const std::string which = designs[i] == PoseDesign::kRandom ? "random" : "test_pose";
-    context.SetMetric(name, "rms_ratio_" + which + "_vs_optimal", true_rms[i] / true_rms[0]);
-    context.RecordRatio(name, "rms_ratio_" + which + "_vs_optimal",
-                        {true_rms[i] * true_rms[i], true_rms[0] * true_rms[0]});
-    context.SetMetric(name, "predicted_rms_ratio_" + which + "_vs_optimal",
-                      predicted_rms[i] / predicted_rms[0]);
-  }
-  if (!c.seed_table.empty()) {
-    context.SetMetric(name, "seed_table_sign_errors", seed_sign_errors);
-    context.SetMetric(name, "seed_table_error_max_sigma", seed_max_z);
-  }
+  context.SetMetric(name, "missed_readings", measured.front().missed + validation.missed);
+  context.SetMetric(name, "skipped_colliding", plan.stats.colliding);
+  context.SetMetric(name, "skipped_invisible", plan.stats.invisible);
+  context.SetMetric(name, "position_rms_after_predicted_mm", 1e3 * predicted_rms[0]);
+  ReportDesignComparison(context, name, plan.designs, truth.true_rms, predicted_rms);
   // The readings the estimator saw, and the calibrated chain (in the world
   // frame, through the declared tracker pose the estimator knows).
   WriteTrackerReadingsFile(context, name, data);
