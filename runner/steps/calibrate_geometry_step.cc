@@ -445,6 +445,22 @@ void ReportDesignComparison(RunContext& context, const std::string& name,
   }
 }
 
+// The step's scalar figures besides the position errors and the tables.
+void RecordCounts(RunContext& context, const std::string& name, const DesignPlan& plan,
+                  const GeometryTruthScore& truth, const Estimate& after,
+                  const std::vector<PoseMeasurement>& data, int missed, double predicted_rms_mm) {
+  context.SetMetric(name, "position_rms_after_true_mm", 1e3 * truth.after.rms);
+  context.SetMetric(name, "position_max_after_true_mm", 1e3 * truth.after.max);
+  context.SetMetric(name, "condition_number",
+                    calib::ScaledConditionNumber(after.model, data, after.result.pi));
+  context.SetMetric(name, "parameters", after.model.num_parameters());
+  context.SetMetric(name, "measurements", static_cast<double>(data.size()));
+  context.SetMetric(name, "missed_readings", missed);
+  context.SetMetric(name, "skipped_colliding", plan.stats.colliding);
+  context.SetMetric(name, "skipped_invisible", plan.stats.invisible);
+  context.SetMetric(name, "position_rms_after_predicted_mm", predicted_rms_mm);
+}
+
 }  // namespace
 
 void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) const {
@@ -522,16 +538,8 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   SetPositionMetrics(context, name, calib::PositionErrors(before, validation.poses),
                      calib::PositionErrors(after, validation.poses),
                      calib::ReadingNoiseRms(validation.poses));
-  context.SetMetric(name, "position_rms_after_true_mm", 1e3 * truth.after.rms);
-  context.SetMetric(name, "position_max_after_true_mm", 1e3 * truth.after.max);
-  context.SetMetric(name, "condition_number",
-                    calib::ScaledConditionNumber(after.model, data, after.result.pi));
-  context.SetMetric(name, "parameters", priors.full.num_parameters());
-  context.SetMetric(name, "measurements", static_cast<double>(data.size()));
-  context.SetMetric(name, "missed_readings", measured.front().missed + validation.missed);
-  context.SetMetric(name, "skipped_colliding", plan.stats.colliding);
-  context.SetMetric(name, "skipped_invisible", plan.stats.invisible);
-  context.SetMetric(name, "position_rms_after_predicted_mm", 1e3 * predicted_rms[0]);
+  RecordCounts(context, name, plan, truth, after, data, measured.front().missed + validation.missed,
+               1e3 * predicted_rms[0]);
   ReportDesignComparison(context, name, plan.designs, truth.true_rms, predicted_rms);
   // The readings the estimator saw, and the calibrated chain (in the world
   // frame, through the declared tracker pose the estimator knows).
