@@ -10,7 +10,8 @@ testbed_walled_library(testbed_planning FOLDER planning SEES models mujoco_adapt
   benchmark_log.cc
   path_postprocessing.cc
   seed_task.cc
-  time_parameterization.cc)
+  time_parameterization.cc
+  motion_pipeline.cc)
 target_link_libraries(testbed_planning PUBLIC testbed_models testbed_robot_description
   testbed_mujoco testbed::ompl fcl Eigen3::Eigen)
 testbed_target_defaults(testbed_planning)

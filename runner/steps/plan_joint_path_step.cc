@@ -9,8 +9,7 @@
 #include <stdexcept>
 
 #include "models/kinematics/elementary_transforms.h"
-#include "planning/inverse_kinematics.h"
-#include "planning/path_postprocessing.h"
+#include "planning/motion_pipeline.h"
 #include "runner/run/run_context.h"
 #include "runner/steps/step_docs.h"
 #include "runner/steps/step_failure.h"
@@ -165,63 +164,57 @@ void PlanJointPathStep::Run(const std::string& step_name, RunContext& context) c
   };
 
   // One named stream per random task, so that each stays put when another
-  // changes how much it draws.
+  // changes how much it draws. IK: start from home, goal from the start
+  // solution (same arm posture).
   std::mt19937_64& ik_rng = context.Rng("steps." + step_name + ".ik");
   std::mt19937_64& shortcut_rng = context.Rng("steps." + step_name + ".shortcut");
-  planning::PlannerOptions planner_options = step.planner;
-  planner_options.seed =
+  planning::MotionRequest request;
+  request.planner = step.planner;
+  request.planner.seed =
       static_cast<std::uint32_t>(context.Rng("steps." + step_name + ".planner")() >> 32);
-
-  // IK: start from home, goal from the start solution (same arm posture).
   Eigen::Isometry3d X_target = chain.ToolPose(robot.q_home_rad);
   if (step.ee_rpy_rad) X_target = models::PoseFromXyzRpy(Eigen::Vector3d::Zero(), *step.ee_rpy_rad);
-  Eigen::Isometry3d X_start = X_target, X_goal = X_target;
-  X_start.translation() = step.start_m;
-  X_goal.translation() = step.goal_m;
-  const planning::IkResult ik_start = planning::SolveIk(
-      chain, robot.q_min_rad, robot.q_max_rad, X_start, robot.q_home_rad, ik_rng, {}, is_valid);
-  if (!ik_start.success) {
+  request.X_start = request.X_goal = X_target;
+  request.X_start.translation() = step.start_m;
+  request.X_goal.translation() = step.goal_m;
+  request.q_seed = robot.q_home_rad;
+  request.q_min = robot.q_min_rad;
+  request.q_max = robot.q_max_rad;
+  request.dq_max = step.velocity_scale * robot.dq_max_rad_s;
+  request.ddq_max = step.acceleration_scale * robot.ddq_max_rad_s2;
+  request.shortcut.iterations = step.shortcut_iterations;
+  request.shortcut.resolution_rad = step.planner.motion_resolution_rad;
+  request.bezier.blend_fraction = step.bezier_blend_fraction;
+  request.bezier.resolution_rad = step.planner.motion_resolution_rad;
+  request.timing.dt_s = step.dt_s;
+  const planning::MotionSummary planned =
+      planning::PlanMotion(chain, request, is_valid, ik_rng, shortcut_rng);
+  using Status = planning::MotionSummary::Status;
+  if (planned.status == Status::kStartUnreachable) {
     throw StepFailure("step '" + step_name + "': start " + Vec3(step.start_m) + ": " +
-                      ik_start.message);
+                      planned.message);
   }
-  const planning::IkResult ik_goal = planning::SolveIk(chain, robot.q_min_rad, robot.q_max_rad,
-                                                       X_goal, ik_start.q, ik_rng, {}, is_valid);
-  if (!ik_goal.success) {
+  if (planned.status == Status::kGoalUnreachable) {
     throw StepFailure("step '" + step_name + "': goal " + Vec3(step.goal_m) + ": " +
-                      ik_goal.message);
+                      planned.message);
   }
-
-  const planning::PlanResult plan = planning::PlanJointPath(
-      ik_start.q, ik_goal.q, robot.q_min_rad, robot.q_max_rad, is_valid, planner_options);
+  const planning::PlanResult& plan = planned.plan;
   // For the benchmark log, solved or not (a time is never a metric).
   context.RecordTiming(step_name, "planning_s", plan.planning_time_s);
   context.RecordTiming(step_name, "validity_checks", static_cast<double>(plan.validity_checks));
   // The wall-clock failsafe depends on the machine: an error, never data.
-  if (plan.status == planning::PlanResult::Status::kTimeout)
+  if (planned.status == Status::kTimeout)
     throw std::runtime_error("step '" + step_name + "': " + plan.message);
-  if (!plan.solved()) throw StepFailure("step '" + step_name + "': no path found: " + plan.message);
+  if (!planned.solved())
+    throw StepFailure("step '" + step_name + "': no path found: " + plan.message);
   if (context.verbose())
     std::printf("%s: %s in %.1f ms\n", step_name.c_str(), plan.message.c_str(),
                 1e3 * plan.planning_time_s);
   context.report_progress(0.5);
-
-  planning::ShortcutOptions shortcut_options;
-  shortcut_options.iterations = step.shortcut_iterations;
-  shortcut_options.resolution_rad = step.planner.motion_resolution_rad;
-  const planning::JointPath shortcut =
-      planning::ShortcutPath(plan.path, is_valid, shortcut_rng, shortcut_options);
-  planning::BezierOptions bezier_options;
-  bezier_options.blend_fraction = step.bezier_blend_fraction;
-  bezier_options.resolution_rad = step.planner.motion_resolution_rad;
-  planning::BezierStats bezier_stats;
-  const planning::JointPath smooth =
-      planning::BezierSmooth(shortcut, is_valid, bezier_options, &bezier_stats);
-
-  planning::TimeParameterizationOptions timing_options;
-  timing_options.dt_s = step.dt_s;
-  const planning::TimeParameterizationResult timed =
-      planning::TimeParameterize(smooth, step.velocity_scale * robot.dq_max_rad_s,
-                                 step.acceleration_scale * robot.ddq_max_rad_s2, timing_options);
+  const planning::JointPath& shortcut = planned.shortcut;
+  const planning::JointPath& smooth = planned.smooth;
+  const planning::TimeParameterizationResult& timed = planned.timed;
+  const planning::BezierStats& bezier_stats = planned.bezier;
 
   PlannedMotion motion{step.robot,      chain,     timed.trajectory, {}, step.start_m, step.goal_m,
                        collision_model, obstacles, robot.q_home_rad};
