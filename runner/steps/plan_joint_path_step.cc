@@ -127,6 +127,70 @@ StepTypeInfo PlanJointPathStepType() {
           {"", PlanJointPathKeys()}};
 }
 
+namespace {
+
+// The planned motion's series (waypoints, trajectory with its clearance)
+// and metrics; fills the motion's flange path.
+void RecordPlannedMotion(RunContext& context, const std::string& step_name,
+                         const planning::MotionSummary& planned, planning::CollisionWorld& world,
+                         PlannedMotion* motion) {
+  const planning::PlanResult& plan = planned.plan;
+  const planning::JointPath& shortcut = planned.shortcut;
+  const planning::JointPath& smooth = planned.smooth;
+  const planning::TimeParameterizationResult& timed = planned.timed;
+  const models::KinematicChain& chain = motion->chain;
+  const std::vector<planning::Obstacle>& obstacles = motion->obstacles;
+  const int n = chain.num_joints();
+  RecordWaypoints(context, step_name, "raw_path", plan.path, n);
+  RecordWaypoints(context, step_name, "shortcut_path", shortcut, n);
+  std::vector<std::string> columns = {"time_s"};
+  for (const std::string& q : NumberedColumns("q", n, "rad")) columns.push_back(q);
+  columns.push_back("clearance_mm");
+  Series& series = context.AddSeries(step_name, "trajectory", columns);
+  series.Plot({"Planned joint trajectory (rad)", "time_s", NumberedColumns("q", n, "rad")});
+  // Without obstacles the column is empty: a plot of it would hold no data.
+  if (!obstacles.empty())
+    series.Plot(
+        {"Obstacle clearance along the planned trajectory (mm)", "time_s", {"clearance_mm"}});
+  double clearance = std::numeric_limits<double>::infinity();
+  double self_distance = std::numeric_limits<double>::infinity();
+  models::ChainData data = chain.MakeData();
+  std::vector<double> row;
+  for (size_t k = 0; k < timed.trajectory.q.size(); ++k) {
+    const Eigen::VectorXd& q = timed.trajectory.q[k];
+    const double distance = world.ObstacleDistance(q);
+    clearance = std::min(clearance, distance);
+    self_distance = std::min(self_distance, world.SelfDistanceAtCurrent());
+    chain.ForwardKinematics(q, &data);
+    motion->ee_path_m.push_back(data.X_WT.translation());
+    if (series.enabled()) {
+      row = {timed.trajectory.dt_s * static_cast<double>(k)};
+      row.insert(row.end(), q.data(), q.data() + q.size());
+      row.push_back(obstacles.empty() ? std::numeric_limits<double>::quiet_NaN() : 1e3 * distance);
+      series.Append(row);
+    }
+  }
+  if (obstacles.empty()) clearance = 0.0;  // nothing to clear: report 0, never ∞
+
+  const double raw = planning::PathLength(plan.path);
+  const double final_length = planning::PathLength(smooth);
+  context.SetMetric(step_name, "path_length_raw_rad", raw);
+  context.SetMetric(step_name, "path_length_shortcut_rad", planning::PathLength(shortcut));
+  context.SetMetric(step_name, "path_length_final_rad", final_length);
+  context.SetMetric(step_name, "final_to_raw_length_ratio", raw > 0 ? final_length / raw : 1.0);
+  context.SetMetric(step_name, "min_clearance_mm", 1e3 * clearance);
+  context.SetMetric(step_name, "min_self_distance_mm",
+                    std::isfinite(self_distance) ? 1e3 * self_distance : 0.0);
+  context.SetMetric(step_name, "duration_s", timed.trajectory.duration_s());
+  context.SetMetric(step_name, "raw_waypoints", static_cast<double>(plan.path.size()));
+  context.SetMetric(step_name, "validity_checks", static_cast<double>(plan.validity_checks));
+  context.SetMetric(step_name, "smoothing_fallbacks", planned.bezier.fallbacks);
+  context.SetMetric(step_name, "max_velocity_ratio", timed.max_velocity_ratio);
+  context.SetMetric(step_name, "max_acceleration_ratio", timed.max_acceleration_ratio);
+}
+
+}  // namespace
+
 void PlanJointPathStep::Run(const std::string& step_name, RunContext& context) const {
   const PlanJointPathConfig& step = config_;
   const models::RobotDescription& robot = context.scenario().Robot(step.robot);
@@ -211,59 +275,10 @@ void PlanJointPathStep::Run(const std::string& step_name, RunContext& context) c
     std::printf("%s: %s in %.1f ms\n", step_name.c_str(), plan.message.c_str(),
                 1e3 * plan.planning_time_s);
   context.report_progress(0.5);
-  const planning::JointPath& shortcut = planned.shortcut;
-  const planning::JointPath& smooth = planned.smooth;
-  const planning::TimeParameterizationResult& timed = planned.timed;
-  const planning::BezierStats& bezier_stats = planned.bezier;
-
-  PlannedMotion motion{step.robot,      chain,     timed.trajectory, {}, step.start_m, step.goal_m,
-                       collision_model, obstacles, robot.q_home_rad};
-  RecordWaypoints(context, step_name, "raw_path", plan.path, n);
-  RecordWaypoints(context, step_name, "shortcut_path", shortcut, n);
-  std::vector<std::string> columns = {"time_s"};
-  for (const std::string& q : NumberedColumns("q", n, "rad")) columns.push_back(q);
-  columns.push_back("clearance_mm");
-  Series& series = context.AddSeries(step_name, "trajectory", columns);
-  series.Plot({"Planned joint trajectory (rad)", "time_s", NumberedColumns("q", n, "rad")});
-  // Without obstacles the column is empty: a plot of it would hold no data.
-  if (!obstacles.empty())
-    series.Plot(
-        {"Obstacle clearance along the planned trajectory (mm)", "time_s", {"clearance_mm"}});
-  double clearance = std::numeric_limits<double>::infinity();
-  double self_distance = std::numeric_limits<double>::infinity();
-  models::ChainData data = chain.MakeData();
-  std::vector<double> row;
-  for (size_t k = 0; k < timed.trajectory.q.size(); ++k) {
-    const Eigen::VectorXd& q = timed.trajectory.q[k];
-    const double distance = world.ObstacleDistance(q);
-    clearance = std::min(clearance, distance);
-    self_distance = std::min(self_distance, world.SelfDistanceAtCurrent());
-    chain.ForwardKinematics(q, &data);
-    motion.ee_path_m.push_back(data.X_WT.translation());
-    if (series.enabled()) {
-      row = {timed.trajectory.dt_s * static_cast<double>(k)};
-      row.insert(row.end(), q.data(), q.data() + q.size());
-      row.push_back(obstacles.empty() ? std::numeric_limits<double>::quiet_NaN() : 1e3 * distance);
-      series.Append(row);
-    }
-  }
-  if (obstacles.empty()) clearance = 0.0;  // nothing to clear: report 0, never ∞
-
-  const double raw = planning::PathLength(plan.path);
-  const double final_length = planning::PathLength(smooth);
-  context.SetMetric(step_name, "path_length_raw_rad", raw);
-  context.SetMetric(step_name, "path_length_shortcut_rad", planning::PathLength(shortcut));
-  context.SetMetric(step_name, "path_length_final_rad", final_length);
-  context.SetMetric(step_name, "final_to_raw_length_ratio", raw > 0 ? final_length / raw : 1.0);
-  context.SetMetric(step_name, "min_clearance_mm", 1e3 * clearance);
-  context.SetMetric(step_name, "min_self_distance_mm",
-                    std::isfinite(self_distance) ? 1e3 * self_distance : 0.0);
-  context.SetMetric(step_name, "duration_s", timed.trajectory.duration_s());
-  context.SetMetric(step_name, "raw_waypoints", static_cast<double>(plan.path.size()));
-  context.SetMetric(step_name, "validity_checks", static_cast<double>(plan.validity_checks));
-  context.SetMetric(step_name, "smoothing_fallbacks", bezier_stats.fallbacks);
-  context.SetMetric(step_name, "max_velocity_ratio", timed.max_velocity_ratio);
-  context.SetMetric(step_name, "max_acceleration_ratio", timed.max_acceleration_ratio);
+  PlannedMotion motion{step.robot,      chain,       planned.timed.trajectory, {},
+                       step.start_m,    step.goal_m, collision_model,          obstacles,
+                       robot.q_home_rad};
+  RecordPlannedMotion(context, step_name, planned, world, &motion);
   context.Publish(step_name, std::move(motion));
 }
 
