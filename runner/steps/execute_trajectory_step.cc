@@ -104,186 +104,208 @@ StepTypeInfo ExecuteTrajectoryStepType() {
           {"", ExecuteTrajectoryKeys()}};
 }
 
-void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& context) const {
-  const ExecuteTrajectoryConfig& step = config_;
-  const PlannedMotion& motion =
-      context.Artifact<PlannedMotion>(step.trajectory_step, "a planned motion");
-  sim::World& world = context.world();
-  const sim::RobotBinding& robot = world.Robot(motion.robot);
-  const models::RobotDescription& description = context.scenario().Robot(motion.robot);
-  const int n = robot.num_joints();
-  if (step.kp_Nm_per_rad.size() > 0 && step.kp_Nm_per_rad.size() != n) {
-    throw std::runtime_error("step '" + step_name + "': kp_Nm_per_rad needs " + std::to_string(n) +
-                             " values");
-  }
-  if (step.kd_Nms_per_rad.size() > 0 && step.kd_Nms_per_rad.size() != n) {
-    throw std::runtime_error("step '" + step_name + "': kd_Nms_per_rad needs " + std::to_string(n) +
-                             " values");
-  }
-  models::KinematicChain chain = motion.chain;
-  if (!step.model_step.empty()) {
-    chain = context.Artifact<models::KinematicChain>(step.model_step,
-                                                     "a kinematic model (models::KinematicChain)");
-  }
-  models::ChainData chain_data = chain.MakeData();
-  const SampledReference reference(motion.trajectory);
+namespace {
 
-  // Scoring world: the planner's shapes placed on the TRUE simulated bodies.
-  planning::CollisionWorld::Options scoring_options;
-  scoring_options.reference_q = motion.reference_q;
-  planning::CollisionWorld scoring(motion.collision_model, chain, motion.obstacles,
-                                   scoring_options);
-  std::vector<int> body_ids;
-  for (const std::string& body : motion.collision_model.link_bodies) {
-    const int id = mj_name2id(world.model(), mjOBJ_BODY, body.c_str());
-    if (id < 0) throw std::runtime_error("the simulated model has no body '" + body + "'");
-    body_ids.push_back(id);
-  }
-  std::vector<Eigen::Isometry3d> X_WL(body_ids.size());
-  auto true_clearance = [&]() {
-    const mjData* d = world.data();
-    for (size_t l = 0; l < body_ids.size(); ++l) {
-      const int b = body_ids[l];
-      Eigen::Isometry3d X_WBody = Eigen::Isometry3d::Identity();
-      X_WBody.translation() =
-          Eigen::Vector3d(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
-      X_WBody.linear() = Eigen::Quaterniond(d->xquat[4 * b], d->xquat[4 * b + 1],
-                                            d->xquat[4 * b + 2], d->xquat[4 * b + 3])
-                             .toRotationMatrix();
-      X_WL[l] = X_WBody * motion.collision_model.X_LBody[l].inverse();
-    }
-    scoring.SetLinkPoses(X_WL);
-    return scoring.ObstacleDistanceAtCurrent();
-  };
-
-  RobotServo& servo = context.Servo(motion.robot);
-  const int period =
-      static_cast<int>(std::lround(1.0 / (step.control_rate_hz * world.timestep_s())));
-  const double duration = reference.duration_s() + step.settle_s;
-  const long total_steps = std::lround(duration / world.timestep_s());
-
-  // Overlay for the rendered run: the intended flange path and its ends.
+// The intended flange path and its ends, drawn on the rendered run.
+sim::Overlay PathOverlay(const PlannedMotion& motion) {
   sim::Overlay overlay;
-  {
-    sim::Polyline line;
-    const size_t stride = std::max<size_t>(1, motion.ee_path_m.size() / 60);
-    for (size_t k = 0; k < motion.ee_path_m.size(); k += stride) {
-      const Eigen::Vector3d& p = motion.ee_path_m[k];
-      line.points.push_back({p.x(), p.y(), p.z()});
+  sim::Polyline line;
+  const size_t stride = std::max<size_t>(1, motion.ee_path_m.size() / 60);
+  for (size_t k = 0; k < motion.ee_path_m.size(); k += stride) {
+    const Eigen::Vector3d& p = motion.ee_path_m[k];
+    line.points.push_back({p.x(), p.y(), p.z()});
+  }
+  const Eigen::Vector3d& last = motion.ee_path_m.back();
+  line.points.push_back({last.x(), last.y(), last.z()});
+  line.rgba = {0.1f, 0.8f, 0.2f, 1.0f};
+  line.width = 0.006;
+  line.width_unit = sim::LineWidthUnit::kMeters;
+  overlay.polylines.push_back(line);
+  overlay.markers.push_back(
+      {{motion.start_target_m.x(), motion.start_target_m.y(), motion.start_target_m.z()},
+       0.012,
+       {0.2f, 0.4f, 1.0f, 1.0f}});
+  overlay.markers.push_back(
+      {{motion.goal_target_m.x(), motion.goal_target_m.y(), motion.goal_target_m.z()},
+       0.012,
+       {1.0f, 0.6f, 0.1f, 1.0f}});
+  return overlay;
+}
+
+// The planned motion run on the simulated robot under one feedforward at a
+// time, scored against the plan (joint and flange error) and the TRUE
+// clearance: the planner's shapes placed on the simulated bodies.
+class TrajectoryRuns {
+ public:
+  TrajectoryRuns(const ExecuteTrajectoryConfig& step, const std::string& step_name,
+                 RunContext& context, const PlannedMotion& motion,
+                 const models::KinematicChain& chain)
+      : step_(step),
+        step_name_(step_name),
+        context_(context),
+        motion_(motion),
+        world_(context.world()),
+        robot_(world_.Robot(motion.robot)),
+        description_(context.scenario().Robot(motion.robot)),
+        n_(robot_.num_joints()),
+        chain_(chain),
+        chain_data_(chain.MakeData()),
+        reference_(motion.trajectory),
+        scoring_(motion.collision_model, chain, motion.obstacles, ScoringOptions(motion)),
+        servo_(context.Servo(motion.robot)),
+        period_(static_cast<int>(std::lround(1.0 / (step.control_rate_hz * world_.timestep_s())))),
+        duration_(reference_.duration_s() + step.settle_s),
+        total_steps_(std::lround(duration_ / world_.timestep_s())),
+        overlay_(PathOverlay(motion)),
+        // The series: the computed-torque run, with the end-effector error of
+        // the two runs before it at the same ticks.
+        series_(
+            AddJointTrackingSeries(context, step_name, n_,
+                                   {"ee_error_gravity_only_mm", "ee_error_no_feedforward_mm",
+                                    "clearance_mm", "torque_ratio_max"},
+                                   {"ee_error_gravity_only_mm", "ee_error_no_feedforward_mm"})) {
+    for (const std::string& body : motion.collision_model.link_bodies) {
+      const int id = mj_name2id(world_.model(), mjOBJ_BODY, body.c_str());
+      if (id < 0) throw std::runtime_error("the simulated model has no body '" + body + "'");
+      body_ids_.push_back(id);
     }
-    const Eigen::Vector3d& last = motion.ee_path_m.back();
-    line.points.push_back({last.x(), last.y(), last.z()});
-    line.rgba = {0.1f, 0.8f, 0.2f, 1.0f};
-    line.width = 0.006;
-    line.width_unit = sim::LineWidthUnit::kMeters;
-    overlay.polylines.push_back(line);
-    overlay.markers.push_back(
-        {{motion.start_target_m.x(), motion.start_target_m.y(), motion.start_target_m.z()},
-         0.012,
-         {0.2f, 0.4f, 1.0f, 1.0f}});
-    overlay.markers.push_back(
-        {{motion.goal_target_m.x(), motion.goal_target_m.y(), motion.goal_target_m.z()},
-         0.012,
-         {1.0f, 0.6f, 0.1f, 1.0f}});
+    X_WL_.resize(body_ids_.size());
+    series_.Plot({"True clearance to obstacles (mm)", "time_s", {"clearance_mm"}});
+    series_.Plot({"Largest |torque| / limit over the joints", "time_s", {"torque_ratio_max"}});
   }
 
-  // The series: the computed-torque run, with the end-effector error of the
-  // two runs before it at the same ticks.
-  Series& series =
-      AddJointTrackingSeries(context, step_name, n,
-                             {"ee_error_gravity_only_mm", "ee_error_no_feedforward_mm",
-                              "clearance_mm", "torque_ratio_max"},
-                             {"ee_error_gravity_only_mm", "ee_error_no_feedforward_mm"});
-  series.Plot({"True clearance to obstacles (mm)", "time_s", {"clearance_mm"}});
-  series.Plot({"Largest |torque| / limit over the joints", "time_s", {"torque_ratio_max"}});
-  std::vector<double> row;
-  std::vector<double> extra;
-  const RunScore* earlier[2] = {nullptr, nullptr};  // gravity only, PD only
+  double duration_s() const { return duration_; }
+  int joints() const { return n_; }
+  /// One run from the trajectory's start; `earlier` (gravity only, PD only)
+  /// are the runs whose flange errors the recorded run's series carries.
+  RunScore Execute(Feedforward feedforward, bool render, int run_index,
+                   const RunScore* gravity_only = nullptr, const RunScore* pd_only = nullptr);
 
-  auto execute = [&](Feedforward feedforward, bool render, int run_index) {
-    RunScore score;
-    const bool record = render;
-    servo.Configure(step.kp_Nm_per_rad, step.kd_Nms_per_rad, feedforward);
-    world.SetJointState(robot, motion.trajectory.q.front(), Eigen::VectorXd::Zero(n));
-    servo.reference() = {Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n),
-                         Eigen::VectorXd::Zero(n)};
-    reference.Sample(0.0, &servo.reference());
-    if (render && context.recorder() && step.render) {
-      context.overlay().polylines = overlay.polylines;
-      context.overlay().markers = overlay.markers;
-      context.recorder()->Begin(world, *step.render);
-    }
-    Eigen::VectorXd q(n), dq(n);
-    double ee = 0.0;  // at the last control tick (m)
-    for (long k = 0; k < total_steps; ++k) {
-      const bool control_tick = k % period == 0;
-      if (control_tick) {
-        reference.Sample(static_cast<double>(k) * world.timestep_s(), &servo.reference());
-        world.ReadJointState(robot, &q, &dq);
-        const Eigen::VectorXd& q_ref = servo.reference().q;
-        score.joint_sq_sum += (q_ref - q).squaredNorm();
-        score.joint_max = std::max(score.joint_max, (q_ref - q).cwiseAbs().maxCoeff());
-        chain.ForwardKinematics(q_ref, &chain_data);
-        ee = (world.FlangePose(robot).translation() - chain_data.X_WT.translation()).norm();
-        score.ee_sq_sum += ee * ee;
-        score.ee_max = std::max(score.ee_max, ee);
-        const double clearance = true_clearance();
-        score.clearance_min = std::min(score.clearance_min, clearance);
-        if (series.enabled() && !record) score.ee_trace.push_back(ee);
-        if (record && context.capturing()) {
-          char status[96];
-          std::snprintf(status, sizeof(status), "joint error %.3f mrad\nflange error %.2f mm",
-                        1e3 * (q_ref - q).cwiseAbs().maxCoeff(), 1e3 * ee);
-          context.SetStatusText(status);
-        }
-        if (series.enabled() && record) {
-          const size_t tick = static_cast<size_t>(score.samples);
-          extra = {
-              1e3 * earlier[0]->ee_trace[tick], 1e3 * earlier[1]->ee_trace[tick],
-              std::isfinite(clearance) ? 1e3 * clearance : std::numeric_limits<double>::quiet_NaN(),
-              0.0};
-        }
-        ++score.samples;
-      }
-      context.StepPhysics(control_tick);
-      if (control_tick) {
-        double ratio = 0.0;
-        for (int i = 0; i < n; ++i) {
-          const double tau = world.data()->ctrl[robot.actuator_id[i]];
-          ratio = std::max(ratio, std::abs(tau) / description.tau_max_Nm[i]);
-        }
-        score.torque_ratio_max = std::max(score.torque_ratio_max, ratio);
-        if (record && series.enabled()) {
-          extra.back() = ratio;
-          AppendJointTracking(series, static_cast<double>(k) * world.timestep_s(),
-                              servo.reference().q, q, ee, extra, &row);
-        }
-      }
-      if ((k & 255) == 0) {
-        context.report_progress(
-            (run_index + static_cast<double>(k) / static_cast<double>(total_steps)) / 3.0);
-      }
-    }
-    if (render && context.recorder() && step.render) {
-      context.recorder()->End();
-      context.overlay().polylines.clear();
-      context.overlay().markers.clear();
-    }
-    score.clearance_min = std::min(score.clearance_min, true_clearance());
-    score.goal_error = (world.FlangePose(robot).translation() - motion.goal_target_m).norm();
-    return score;
-  };
+ private:
+  static planning::CollisionWorld::Options ScoringOptions(const PlannedMotion& motion) {
+    planning::CollisionWorld::Options options;
+    options.reference_q = motion.reference_q;
+    return options;
+  }
+  double TrueClearance();
 
-  // PD only and gravity only first; the computed-torque run last, rendered,
-  // so the world ends in its final state.
-  const RunScore none = execute(Feedforward::kNone, false, 0);
-  const RunScore gravity = execute(Feedforward::kGravity, false, 1);
-  earlier[0] = &gravity;
-  earlier[1] = &none;
-  const RunScore full = execute(Feedforward::kInverseDynamics, true, 2);
-  servo.Configure(step.kp_Nm_per_rad, step.kd_Nms_per_rad, Feedforward::kGravity);
-  servo.HoldCurrent(world);
+  const ExecuteTrajectoryConfig& step_;
+  const std::string& step_name_;
+  RunContext& context_;
+  const PlannedMotion& motion_;
+  sim::World& world_;
+  const sim::RobotBinding& robot_;
+  const models::RobotDescription& description_;
+  const int n_;
+  const models::KinematicChain& chain_;
+  models::ChainData chain_data_;
+  const SampledReference reference_;
+  planning::CollisionWorld scoring_;
+  RobotServo& servo_;
+  const int period_;
+  const double duration_;
+  const long total_steps_;
+  const sim::Overlay overlay_;
+  Series& series_;
+  std::vector<int> body_ids_;
+  std::vector<Eigen::Isometry3d> X_WL_;
+};
 
+double TrajectoryRuns::TrueClearance() {
+  const mjData* d = world_.data();
+  for (size_t l = 0; l < body_ids_.size(); ++l) {
+    const int b = body_ids_[l];
+    Eigen::Isometry3d X_WBody = Eigen::Isometry3d::Identity();
+    X_WBody.translation() = Eigen::Vector3d(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+    X_WBody.linear() = Eigen::Quaterniond(d->xquat[4 * b], d->xquat[4 * b + 1], d->xquat[4 * b + 2],
+                                          d->xquat[4 * b + 3])
+                           .toRotationMatrix();
+    X_WL_[l] = X_WBody * motion_.collision_model.X_LBody[l].inverse();
+  }
+  scoring_.SetLinkPoses(X_WL_);
+  return scoring_.ObstacleDistanceAtCurrent();
+}
+
+RunScore TrajectoryRuns::Execute(Feedforward feedforward, bool render, int run_index,
+                                 const RunScore* gravity_only, const RunScore* pd_only) {
+  const int n = n_;
+  RunScore score;
+  const bool record = render;
+  servo_.Configure(step_.kp_Nm_per_rad, step_.kd_Nms_per_rad, feedforward);
+  world_.SetJointState(robot_, motion_.trajectory.q.front(), Eigen::VectorXd::Zero(n));
+  servo_.reference() = {Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n),
+                        Eigen::VectorXd::Zero(n)};
+  reference_.Sample(0.0, &servo_.reference());
+  if (render && context_.recorder() && step_.render) {
+    context_.overlay().polylines = overlay_.polylines;
+    context_.overlay().markers = overlay_.markers;
+    context_.recorder()->Begin(world_, *step_.render);
+  }
+  Eigen::VectorXd q(n), dq(n);
+  std::vector<double> row, extra;
+  double ee = 0.0;  // at the last control tick (m)
+  for (long k = 0; k < total_steps_; ++k) {
+    const bool control_tick = k % period_ == 0;
+    if (control_tick) {
+      reference_.Sample(static_cast<double>(k) * world_.timestep_s(), &servo_.reference());
+      world_.ReadJointState(robot_, &q, &dq);
+      const Eigen::VectorXd& q_ref = servo_.reference().q;
+      score.joint_sq_sum += (q_ref - q).squaredNorm();
+      score.joint_max = std::max(score.joint_max, (q_ref - q).cwiseAbs().maxCoeff());
+      chain_.ForwardKinematics(q_ref, &chain_data_);
+      ee = (world_.FlangePose(robot_).translation() - chain_data_.X_WT.translation()).norm();
+      score.ee_sq_sum += ee * ee;
+      score.ee_max = std::max(score.ee_max, ee);
+      const double clearance = TrueClearance();
+      score.clearance_min = std::min(score.clearance_min, clearance);
+      if (series_.enabled() && !record) score.ee_trace.push_back(ee);
+      if (record && context_.capturing()) {
+        char status[96];
+        std::snprintf(status, sizeof(status), "joint error %.3f mrad\nflange error %.2f mm",
+                      1e3 * (q_ref - q).cwiseAbs().maxCoeff(), 1e3 * ee);
+        context_.SetStatusText(status);
+      }
+      if (series_.enabled() && record) {
+        const size_t tick = static_cast<size_t>(score.samples);
+        extra = {
+            1e3 * gravity_only->ee_trace[tick], 1e3 * pd_only->ee_trace[tick],
+            std::isfinite(clearance) ? 1e3 * clearance : std::numeric_limits<double>::quiet_NaN(),
+            0.0};
+      }
+      ++score.samples;
+    }
+    context_.StepPhysics(control_tick);
+    if (control_tick) {
+      double ratio = 0.0;
+      for (int i = 0; i < n; ++i) {
+        const double tau = world_.data()->ctrl[robot_.actuator_id[i]];
+        ratio = std::max(ratio, std::abs(tau) / description_.tau_max_Nm[i]);
+      }
+      score.torque_ratio_max = std::max(score.torque_ratio_max, ratio);
+      if (record && series_.enabled()) {
+        extra.back() = ratio;
+        AppendJointTracking(series_, static_cast<double>(k) * world_.timestep_s(),
+                            servo_.reference().q, q, ee, extra, &row);
+      }
+    }
+    if ((k & 255) == 0) {
+      context_.report_progress(
+          (run_index + static_cast<double>(k) / static_cast<double>(total_steps_)) / 3.0);
+    }
+  }
+  if (render && context_.recorder() && step_.render) {
+    context_.recorder()->End();
+    context_.overlay().polylines.clear();
+    context_.overlay().markers.clear();
+  }
+  score.clearance_min = std::min(score.clearance_min, TrueClearance());
+  score.goal_error = (world_.FlangePose(robot_).translation() - motion_.goal_target_m).norm();
+  return score;
+}
+
+void RecordRunMetrics(RunContext& context, const std::string& step_name, int n,
+                      const RunScore& none, const RunScore& gravity, const RunScore& full,
+                      double duration_s) {
   auto rms = [n](const RunScore& s) {
     return std::sqrt(s.joint_sq_sum / static_cast<double>(s.samples * n));
   };
@@ -301,7 +323,39 @@ void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& contex
   context.SetMetric(step_name, "min_clearance_mm", finite_mm(full.clearance_min));
   context.SetMetric(step_name, "min_clearance_no_feedforward_mm", finite_mm(none.clearance_min));
   context.SetMetric(step_name, "max_torque_ratio", full.torque_ratio_max);
-  context.SetMetric(step_name, "duration_s", duration);
+  context.SetMetric(step_name, "duration_s", duration_s);
+}
+
+}  // namespace
+
+void ExecuteTrajectoryStep::Run(const std::string& step_name, RunContext& context) const {
+  const ExecuteTrajectoryConfig& step = config_;
+  const PlannedMotion& motion =
+      context.Artifact<PlannedMotion>(step.trajectory_step, "a planned motion");
+  const int n = context.world().Robot(motion.robot).num_joints();
+  if (step.kp_Nm_per_rad.size() > 0 && step.kp_Nm_per_rad.size() != n) {
+    throw std::runtime_error("step '" + step_name + "': kp_Nm_per_rad needs " + std::to_string(n) +
+                             " values");
+  }
+  if (step.kd_Nms_per_rad.size() > 0 && step.kd_Nms_per_rad.size() != n) {
+    throw std::runtime_error("step '" + step_name + "': kd_Nms_per_rad needs " + std::to_string(n) +
+                             " values");
+  }
+  models::KinematicChain chain = motion.chain;
+  if (!step.model_step.empty()) {
+    chain = context.Artifact<models::KinematicChain>(step.model_step,
+                                                     "a kinematic model (models::KinematicChain)");
+  }
+  TrajectoryRuns runs(step, step_name, context, motion, chain);
+  // PD only and gravity only first; the computed-torque run last, rendered,
+  // so the world ends in its final state.
+  const RunScore none = runs.Execute(Feedforward::kNone, false, 0);
+  const RunScore gravity = runs.Execute(Feedforward::kGravity, false, 1);
+  const RunScore full = runs.Execute(Feedforward::kInverseDynamics, true, 2, &gravity, &none);
+  RobotServo& servo = context.Servo(motion.robot);
+  servo.Configure(step.kp_Nm_per_rad, step.kd_Nms_per_rad, Feedforward::kGravity);
+  servo.HoldCurrent(context.world());
+  RecordRunMetrics(context, step_name, n, none, gravity, full, runs.duration_s());
 }
 
 }  // namespace testbed::runner
