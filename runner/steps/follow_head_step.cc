@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 
+#include <optional>
 #include <random>
 
 #include "models/description/robot_catalog.h"
@@ -198,300 +200,392 @@ HeadTarget TargetAt(const sim::HeadTrajectory& path, const Eigen::Isometry3d& X_
 
 }  // namespace
 
-void FollowHeadStep::Run(const std::string& step_name, RunContext& context) const {
-  const FollowHeadConfig& cfg = config_;
-  sim::World& world = context.world();
-  mjModel* m = world.mutable_model();
-  mjData* d = world.mutable_data();
-  const sim::RobotBinding& robot = world.Robot(cfg.robot);
-  RobotServo& servo = context.Servo(cfg.robot);
-  servo.Configure(cfg.servo_kp_Nm_per_rad, cfg.servo_kd_Nms_per_rad, Feedforward::kGravity);
-  const models::CameraPlatformDesign& design = models::YumiCameraPlatform();
+namespace {
 
-  sim::NeckDrive head(m, "head", cfg.neck);
-  const int platform_body = mj_name2id(m, mjOBJ_BODY, "yumi_r_platform");
-  if (platform_body < 0) throw std::runtime_error("the model has no body 'yumi_r_platform'");
-  // Head–robot contact: the head against any part of the YuMi.
-  const sim::ContactForceMonitor contact =
-      sim::ContactForceMonitor::WithSubtree(m, "head", "yumi_body");
-  std::vector<std::string> names;
-  for (const models::TofMount& s : design.sensors) names.push_back(s.site);
-  std::vector<sim::Vl6180xOptions> sensor_options(cfg.sensors.begin(), cfg.sensors.end());
-  const double t0 = world.time_s();
+// The seven sensors' options on the run's clock: their phases from the
+// step's start, and the scripted disconnection.
+std::vector<sim::Vl6180xOptions> SensorOptions(const FollowHeadConfig& cfg, double t0) {
+  std::vector<sim::Vl6180xOptions> options(cfg.sensors.begin(), cfg.sensors.end());
   if (cfg.disconnect_sensor) {
-    sensor_options[static_cast<size_t>(*cfg.disconnect_sensor)].disconnect_time_s =
+    options[static_cast<size_t>(*cfg.disconnect_sensor)].disconnect_time_s =
         t0 + cfg.disconnect_time_s;
   }
-  for (auto& s : sensor_options) s.phase_s += t0;
-  sim::Vl6180xArray sensors(m, names, sensor_options, context.Rng("steps." + step_name + ".tof")());
-  std::mt19937_64& collision_rng = context.Rng("steps." + step_name + ".collision_detection");
-  std::normal_distribution<double> collision_noise(0.0, 1.0);
-  // The arm's collision detection: a momentum observer on the joint
-  // torques the drives report (the applied torque plus current-sensing
-  // noise), on the controller's own nominal model; the force it implies at
-  // the platform (where the head touches) is what the controller sees.
+  for (auto& s : options) s.phase_s += t0;
+  return options;
+}
+
+std::vector<std::string> SensorSites(const models::CameraPlatformDesign& design) {
+  std::vector<std::string> names;
+  for (const models::TofMount& s : design.sensors) names.push_back(s.site);
+  return names;
+}
+
+// One follow_head run: the rig (head, sensors, the arm's collision
+// detection, the controller) set up on the world, the 1 kHz loop with the
+// controller at its rate, and the traces the scoring reads.
+class HeadFollowRun {
+ public:
+  HeadFollowRun(const FollowHeadConfig& cfg, const std::string& step_name, RunContext& context);
+  void Simulate();
+  void Score();
+
+ private:
+  // The controller's tick: ToF samples, the drives' torques through the
+  // collision detection, the controller, the servo's reference.
+  void ControlTick(double t);
+  // What the scoring traces at a control tick once the path has begun.
+  void TraceTick(double t, double tp, const HeadTarget& target, const Eigen::Isometry3d& X_WH);
+  // The truth after every physics step: ranges, contact, the stop.
+  void TraceRanges(double tp);
+  void TraceContact(double t);
+
+  const FollowHeadConfig& cfg_;
+  const std::string& step_;
+  RunContext& context_;
+  sim::World& world_;
+  mjModel* m_;
+  mjData* d_;
+  const sim::RobotBinding& robot_;
+  RobotServo& servo_;
+  const models::CameraPlatformDesign& design_;
+  sim::NeckDrive head_;
+  const int platform_body_;
+  // Head–robot contact: the head against any part of the YuMi.
+  const sim::ContactForceMonitor contact_;
+  const double t0_;
+  sim::Vl6180xArray sensors_;
+  std::mt19937_64& collision_rng_;
+  std::normal_distribution<double> collision_noise_{0.0, 1.0};
+  // The arm's collision detection: a momentum observer on the joint torques
+  // the drives report (the applied torque plus current-sensing noise), on
+  // the controller's own nominal model; the force it implies at the platform
+  // (where the head touches) is what the controller sees.
+  control::NominalDynamics observer_model_;
+  control::MomentumObserver observer_;
+  control::FrameJacobianFilter jacobian_filter_;
+  models::KinematicChain platform_chain_;
+  models::ChainData platform_data_;
+  const int n_;
+  Eigen::VectorXd tau_motor_;
+  // Set up in the constructor's body, in order.
+  Eigen::Isometry3d X_WP0_, X_PH0_, X_WH0_;
+  MeasurementMap map_;
+  std::unique_ptr<sim::HeadTrajectory> path_;
+  std::optional<control::HeadFollowController> controller_;
+  int period_ = 1;
+  double h_ = 0.0, dt_ = 0.0, path_start_ = 0.0, duration_ = 0.0, t_loss_ = 0.0;
+  long total_steps_ = 0;
+  Series* series_ = nullptr;
+  // The loop's state.
+  FollowTraces tr_;
+  Eigen::Isometry3d X_PH_ref_;
+  bool have_reference_ = false;
+  Eigen::Vector3d p_at_event_ = Eigen::Vector3d::Zero();
+  double contact_force_ = 0.0;  // after the last physics step (N)
+  Eigen::VectorXd q_, dq_;
+  std::array<control::TofSample, 7> tof_;
+  std::vector<control::TofReadingRow> tof_readings_;
+  bool started_ = false;
+  double contact_run_s_ = 0.0;  // the current contact episode's length
+  std::vector<double> row_;
+};
+
+HeadFollowRun::HeadFollowRun(const FollowHeadConfig& cfg, const std::string& step_name,
+                             RunContext& context)
+    : cfg_(cfg),
+      step_(step_name),
+      context_(context),
+      world_(context.world()),
+      m_(world_.mutable_model()),
+      d_(world_.mutable_data()),
+      robot_(world_.Robot(cfg.robot)),
+      servo_(context.Servo(cfg.robot)),
+      design_(models::YumiCameraPlatform()),
+      head_(m_, "head", cfg.neck),
+      platform_body_(mj_name2id(m_, mjOBJ_BODY, "yumi_r_platform")),
+      contact_(sim::ContactForceMonitor::WithSubtree(m_, "head", "yumi_body")),
+      t0_(world_.time_s()),
+      sensors_(m_, SensorSites(design_), SensorOptions(cfg, t0_),
+               context.Rng("steps." + step_name + ".tof")()),
+      collision_rng_(context.Rng("steps." + step_name + ".collision_detection")),
+      observer_model_(context.scenario().world.model_path),
+      observer_(&observer_model_, observer_model_.AddArm(context.scenario().Robot(cfg.robot)),
+                cfg.collision_detection),
+      jacobian_filter_(observer_),
+      platform_chain_(context.scenario().Robot(cfg.robot).chain),
+      platform_data_(platform_chain_.MakeData()),
+      n_(robot_.num_joints()),
+      tau_motor_(n_),
+      q_(n_),
+      dq_(n_) {
+  servo_.Configure(cfg.servo_kp_Nm_per_rad, cfg.servo_kd_Nms_per_rad, Feedforward::kGravity);
+  if (platform_body_ < 0) throw std::runtime_error("the model has no body 'yumi_r_platform'");
   const models::RobotDescription& arm = context.scenario().Robot(cfg.robot);
-  control::NominalDynamics observer_model(context.scenario().world.model_path);
-  control::MomentumObserver observer(&observer_model, observer_model.AddArm(arm),
-                                     cfg.collision_detection);
-  control::FrameJacobianFilter jacobian_filter(observer);
-  models::KinematicChain platform_chain = arm.chain;
-  platform_chain.set_tool(arm.chain.X_NT() * design.X_FP);
-  models::ChainData platform_data = platform_chain.MakeData();
-  Eigen::VectorXd tau_motor(robot.num_joints());
-
+  platform_chain_.set_tool(arm.chain.X_NT() * design_.X_FP);
+  platform_data_ = platform_chain_.MakeData();
   // Start: the arm at rest at start_q, the head framed by the platform.
-  const int n = robot.num_joints();
-  world.SetJointState(robot, cfg.start_q_rad, Eigen::VectorXd::Zero(n));
-  servo.HoldCurrent(world);
-  const Eigen::Isometry3d X_WP0 = BodyPose(d, platform_body);
-  Eigen::Isometry3d X_PH0 = Eigen::Isometry3d::Identity();
-  X_PH0.translation() = kHeadInPlatformAtStart;
-  const Eigen::Isometry3d X_WH0 = X_WP0 * X_PH0;
-  const MeasurementMap map = LineariseMeasurement(world, head, sensors, X_WH0);
-  head.Teleport(m, d, X_WH0);
-  world.Forward();
-
-  const std::unique_ptr<sim::HeadTrajectory> path = MakeTrajectory(cfg, context, step_name);
+  world_.SetJointState(robot_, cfg.start_q_rad, Eigen::VectorXd::Zero(n_));
+  servo_.HoldCurrent(world_);
+  X_WP0_ = BodyPose(d_, platform_body_);
+  X_PH0_ = Eigen::Isometry3d::Identity();
+  X_PH0_.translation() = kHeadInPlatformAtStart;
+  X_WH0_ = X_WP0_ * X_PH0_;
+  map_ = LineariseMeasurement(world_, head_, sensors_, X_WH0_);
+  head_.Teleport(m_, d_, X_WH0_);
+  world_.Forward();
+  path_ = MakeTrajectory(cfg, context, step_name);
   // The fit knows the sensors' range: beyond it a ray reads no target.
   control::HeadFollowController::Options controller_options = cfg.controller;
   controller_options.head_fit.max_range_m = cfg.sensors.front().max_range_m;
-  control::HeadFollowController controller(context.scenario().Robot(cfg.robot), design,
-                                           controller_options);
-  const int period =
-      static_cast<int>(std::lround(1.0 / (cfg.control_rate_hz * world.timestep_s())));
-  const double h = 1.0 / cfg.control_rate_hz;
-  const double dt = world.timestep_s();
-  const double path_start = cfg.init_s;
-  const double duration = cfg.init_s + path->duration_s() + cfg.hold_s;
-  const long total_steps = std::lround(duration / dt);
-  if (context.recorder() && cfg.render) context.recorder()->Begin(world, *cfg.render);
+  controller_.emplace(arm, design_, controller_options);
+  period_ = static_cast<int>(std::lround(1.0 / (cfg.control_rate_hz * world_.timestep_s())));
+  h_ = 1.0 / cfg.control_rate_hz;
+  dt_ = world_.timestep_s();
+  path_start_ = cfg.init_s;
+  duration_ = cfg.init_s + path_->duration_s() + cfg.hold_s;
+  total_steps_ = std::lround(duration_ / dt_);
+  t_loss_ = cfg.disconnect_sensor ? cfg.disconnect_time_s : duration_ + 1.0;
+  X_PH_ref_ = X_PH0_;
+}
 
-  FollowTraces tr;
-  Eigen::Isometry3d X_PH_ref = X_PH0;
-  bool have_reference = false;
-  const double t_loss = cfg.disconnect_sensor ? cfg.disconnect_time_s : duration + 1.0;
-  Eigen::Vector3d p_at_event = Eigen::Vector3d::Zero();
-  double contact_force = 0.0;  // after the last physics step (N)
+void HeadFollowRun::ControlTick(double t) {
+  control::HeadFollowController& controller = *controller_;
+  world_.ReadJointState(robot_, &q_, &dq_);
+  bool all_reported = true;
+  for (int i = 0; i < 7; ++i) {
+    const control::TofSample sample = ToControl(sensors_.reading(i));
+    // A new sample is a reading the controller sees (readings file).
+    const control::TofSample& last = tof_[static_cast<size_t>(i)];
+    if (sample.stamp_s >= 0.0 && (sample.stamp_s != last.stamp_s || sample.status != last.status))
+      tof_readings_.push_back({t, i, sample});
+    tof_[static_cast<size_t>(i)] = sample;
+    all_reported = all_reported && sensors_.reading(i).stamp_s >= 0.0;
+  }
+  if (!started_ && all_reported) {
+    controller.Start(q_);
+    started_ = true;
+  }
+  // The torque that acted over the tick just ended (the servo's held
+  // command), as the drives measure it.
+  for (int i = 0; i < n_; ++i) {
+    tau_motor_[i] = d_->qfrc_actuator[robot_.dof_address[static_cast<size_t>(i)]] +
+                    cfg_.torque_noise_Nm * collision_noise_(collision_rng_);
+  }
+  platform_chain_.Jacobian(q_, &platform_data_);
+  Eigen::Matrix<double, 6, 1> wrench = Eigen::Matrix<double, 6, 1>::Zero();
+  if (!observer_.is_reset()) {
+    observer_.Reset(q_, dq_);
+    jacobian_filter_.Reset(platform_data_.J_WT);
+  } else {
+    const Eigen::VectorXd& r = observer_.Update(tau_motor_, q_, dq_, h_);
+    // Force and moment: the head touches the platform off its frame's
+    // origin (its edge, when the head turns), where the force alone would
+    // be misread; damped near the wrist's singular poses.
+    wrench = control::ExternalWrenchAtFrame(jacobian_filter_.Update(platform_data_.J_WT, h_), r);
+  }
+  const double external_force = wrench.head<3>().norm();
+  tr_.max_force_estimate_N = std::max(tr_.max_force_estimate_N, external_force);
+  controller.Step(tof_, t, q_, dq_, wrench.head<3>(), wrench.tail<3>());
+  // Detection latency: the first tick, from the first real contact above
+  // the limit on, at which the collision detection sees it.
+  if (tr_.first_contact_s >= 0.0 && tr_.first_contact_detect_s < 0.0 &&
+      external_force > cfg_.controller.safety.contact_force_limit_N) {
+    tr_.first_contact_detect_s = t;
+  }
+  if (started_) {
+    servo_.reference().q = controller.q_ref();
+    servo_.reference().dq = controller.dq_ref();
+    servo_.reference().ddq.setZero();
+  }
+  if (!have_reference_ && controller.mode() == control::HeadFollowController::Mode::kTracking) {
+    const control::Pose6 delta = map_.M.partialPivLu().solve(controller.reference_pose() - map_.m0);
+    X_PH_ref_ = X_PH0_ * Exp6(delta);
+    have_reference_ = true;
+  }
+  for (int i = 0; i < n_; ++i) {
+    tr_.min_joint_margin_rad =
+        std::min({tr_.min_joint_margin_rad, q_[i] - robot_.description->q_min_rad[i],
+                  robot_.description->q_max_rad[i] - q_[i]});
+  }
+}
 
-  Eigen::VectorXd q(n), dq(n);
-  std::array<control::TofSample, 7> tof;
-  std::vector<control::TofReadingRow> tof_readings;
-  bool started = false;
-  double contact_run_s = 0.0;  // the current contact episode's length
-  Series& series = AddFollowSeries(context, step_name);
-  std::vector<double> row;
-  for (long k = 0; k < total_steps; ++k) {
-    const double t = world.time_s() - t0;
-    const double tp = t - path_start;
-    const HeadTarget target = TargetAt(*path, X_WH0, tp, dt);
-    head.Apply(m, d, target.X_WH, target.twist, target.accel);
+void HeadFollowRun::TraceTick(double t, double tp, const HeadTarget& target,
+                              const Eigen::Isometry3d& X_WH) {
+  const control::HeadFollowController& controller = *controller_;
+  const Eigen::Isometry3d X_WP = BodyPose(d_, platform_body_);
+  const Eigen::Isometry3d X_PH = X_WP.inverse() * X_WH;
+  tr_.t.push_back(t);
+  tr_.e_pos.push_back(X_PH.translation() - X_PH_ref_.translation());
+  tr_.e_rot.push_back(RotationVector(X_PH.linear() * X_PH_ref_.linear().transpose()));
+  tr_.e_pos0.push_back(X_PH.translation() - X_PH0_.translation());
+  tr_.e_rot0.push_back(RotationVector(X_PH.linear() * X_PH0_.linear().transpose()));
+  // A platform that never moves from X_WP0, on the same head motion: the
+  // baseline the tracking must beat.
+  const Eigen::Isometry3d X_PH_static = X_WP0_.inverse() * target.X_WH;
+  tr_.e_pos_static.push_back(X_PH_static.translation() - X_PH0_.translation());
+  tr_.e_rot_static.push_back(RotationVector(X_PH_static.linear() * X_PH0_.linear().transpose()));
+  if (context_.capturing()) {
+    char status[112];
+    std::snprintf(status, sizeof(status), "position error %.2f mm\n%s",
+                  1e3 * tr_.e_pos.back().norm(), control::ModeName(controller.mode()));
+    context_.SetStatusText(status);
+  }
+  tr_.p_target.push_back((X_WH * X_PH_ref_.inverse()).translation());
+  tr_.p_actual.push_back(X_WP.translation());
+  mjtNum vel[6];
+  mj_objectVelocity(m_, d_, mjOBJ_BODY, platform_body_, vel, 0);
+  tr_.v_lin.push_back(Eigen::Vector3d(vel[3], vel[4], vel[5]));
+  // The head's own speed (start frame), by central differences.
+  const sim::HeadTrajectory::Offset6 dv =
+      (path_->OffsetAt(tp + 0.5 * h_) - path_->OffsetAt(tp - 0.5 * h_)) / h_;
+  if (tp + 0.5 * h_ <= path_->duration_s() && tp >= 0.5 * h_) {
+    tr_.head_v.push_back(dv.head<3>());
+    tr_.head_w.push_back(dv.tail<3>());
+  }
+  if (!series_->enabled()) return;
+  row_.assign(1, t);
+  auto add = [this](const Eigen::Vector3d& v, double scale) {
+    row_.insert(row_.end(), {scale * v.x(), scale * v.y(), scale * v.z()});
+  };
+  add(tr_.e_pos.back(), 1e3);
+  add(tr_.e_rot.back(), 1.0 / kDeg);
+  const control::Pose6 measured = controller.measured_pose() - controller.reference_pose();
+  const control::Pose6 estimated = controller.estimated_pose() - controller.reference_pose();
+  for (const control::Pose6* p : {&measured, &estimated}) {
+    add(p->head<3>(), 1e3);
+    add(p->tail<3>(), 1.0 / kDeg);
+  }
+  const std::array<double, 7> ranges = TrueRanges(sensors_, d_);
+  double closest = std::numeric_limits<double>::quiet_NaN();
+  for (double r : ranges) {
+    if (r >= 0.0) closest = std::isnan(closest) ? r : std::min(closest, r);
+  }
+  row_.insert(row_.end(), {1e3 * tr_.e_pos.back().norm(), tr_.e_rot.back().norm() / kDeg,
+                           1e3 * closest, contact_force_, static_cast<double>(controller.mode())});
+  series_->Append(row_);
+}
+
+void HeadFollowRun::TraceRanges(double tp) {
+  if (tp < 0.0) return;
+  bool out_of_range = false;
+  for (int i = 0; i < 7; ++i) {
+    const double r = sensors_.TrueRange(d_, i);
+    out_of_range = out_of_range || r < 0.0 || r > sensors_.options(i).max_range_m;
+  }
+  if (out_of_range && !controller_->supervisor().tripped()) tr_.out_of_range_s += dt_;
+  for (double r : TrueRanges(sensors_, d_)) {
+    if (r < 0.0) continue;
+    tr_.min_head_distance_m = std::min(tr_.min_head_distance_m, r);
+    if (tr_.event) tr_.min_distance_after_event_m = std::min(tr_.min_distance_after_event_m, r);
+  }
+}
+
+void HeadFollowRun::TraceContact(double t) {
+  contact_force_ = contact_.NormalForce(m_, d_);
+  tr_.max_contact_force_N = std::max(tr_.max_contact_force_N, contact_force_);
+  tr_.max_neck_force_N = std::max(tr_.max_neck_force_N, head_.NeckForce().norm());
+  if (controller_->supervisor().trips() > 0) {
+    tr_.max_contact_force_after_trip_N =
+        std::max(tr_.max_contact_force_after_trip_N, contact_force_);
+  }
+  contact_run_s_ = contact_force_ > 0.0 ? contact_run_s_ + dt_ : 0.0;
+  tr_.longest_contact_s = std::max(tr_.longest_contact_s, contact_run_s_);
+  if (contact_force_ > 0.0) tr_.contact_time_s += dt_;
+  if (tr_.first_contact_s < 0.0 && contact_force_ > cfg_.controller.safety.contact_force_limit_N) {
+    tr_.first_contact_s = t;
+  }
+}
+
+void HeadFollowRun::Simulate() {
+  const control::HeadFollowController& controller = *controller_;
+  if (context_.recorder() && cfg_.render) context_.recorder()->Begin(world_, *cfg_.render);
+  series_ = &AddFollowSeries(context_, step_);
+  for (long k = 0; k < total_steps_; ++k) {
+    const double t = world_.time_s() - t0_;
+    const double tp = t - path_start_;
+    const HeadTarget target = TargetAt(*path_, X_WH0_, tp, dt_);
+    head_.Apply(m_, d_, target.X_WH, target.twist, target.accel);
     // The head as it is (it yields to contact), for scoring.
-    const Eigen::Isometry3d X_WH = head.Pose(d);
-    const bool control_tick = k % period == 0;
+    const Eigen::Isometry3d X_WH = head_.Pose(d_);
+    const bool control_tick = k % period_ == 0;
     if (control_tick) {
-      world.ReadJointState(robot, &q, &dq);
-      bool all_reported = true;
-      for (int i = 0; i < 7; ++i) {
-        const control::TofSample sample = ToControl(sensors.reading(i));
-        // A new sample is a reading the controller sees (readings file).
-        const control::TofSample& last = tof[static_cast<size_t>(i)];
-        if (sample.stamp_s >= 0.0 &&
-            (sample.stamp_s != last.stamp_s || sample.status != last.status))
-          tof_readings.push_back({t, i, sample});
-        tof[static_cast<size_t>(i)] = sample;
-        all_reported = all_reported && sensors.reading(i).stamp_s >= 0.0;
-      }
-      if (!started && all_reported) {
-        controller.Start(q);
-        started = true;
-      }
-      // The torque that acted over the tick just ended (the servo's held
-      // command), as the drives measure it.
-      for (int i = 0; i < n; ++i) {
-        tau_motor[i] = d->qfrc_actuator[robot.dof_address[static_cast<size_t>(i)]] +
-                       cfg.torque_noise_Nm * collision_noise(collision_rng);
-      }
-      platform_chain.Jacobian(q, &platform_data);
-      Eigen::Matrix<double, 6, 1> wrench = Eigen::Matrix<double, 6, 1>::Zero();
-      if (!observer.is_reset()) {
-        observer.Reset(q, dq);
-        jacobian_filter.Reset(platform_data.J_WT);
-      } else {
-        const Eigen::VectorXd& r = observer.Update(tau_motor, q, dq, h);
-        // Force and moment: the head touches the platform off its frame's
-        // origin (its edge, when the head turns), where the force alone would
-        // be misread; damped near the wrist's singular poses.
-        wrench = control::ExternalWrenchAtFrame(jacobian_filter.Update(platform_data.J_WT, h), r);
-      }
-      const double external_force = wrench.head<3>().norm();
-      tr.max_force_estimate_N = std::max(tr.max_force_estimate_N, external_force);
-      controller.Step(tof, t, q, dq, wrench.head<3>(), wrench.tail<3>());
-      // Detection latency: the first tick, from the first real contact above
-      // the limit on, at which the collision detection sees it.
-      if (tr.first_contact_s >= 0.0 && tr.first_contact_detect_s < 0.0 &&
-          external_force > cfg.controller.safety.contact_force_limit_N) {
-        tr.first_contact_detect_s = t;
-      }
-      if (started) {
-        servo.reference().q = controller.q_ref();
-        servo.reference().dq = controller.dq_ref();
-        servo.reference().ddq.setZero();
-      }
-      if (!have_reference && controller.mode() == control::HeadFollowController::Mode::kTracking) {
-        const control::Pose6 delta =
-            map.M.partialPivLu().solve(controller.reference_pose() - map.m0);
-        X_PH_ref = X_PH0 * Exp6(delta);
-        have_reference = true;
-      }
-      for (int i = 0; i < n; ++i) {
-        tr.min_joint_margin_rad =
-            std::min({tr.min_joint_margin_rad, q[i] - robot.description->q_min_rad[i],
-                      robot.description->q_max_rad[i] - q[i]});
-      }
-      if (tp >= -1e-9) {
-        const Eigen::Isometry3d X_WP = BodyPose(d, platform_body);
-        const Eigen::Isometry3d X_PH = X_WP.inverse() * X_WH;
-        tr.t.push_back(t);
-        tr.e_pos.push_back(X_PH.translation() - X_PH_ref.translation());
-        tr.e_rot.push_back(RotationVector(X_PH.linear() * X_PH_ref.linear().transpose()));
-        tr.e_pos0.push_back(X_PH.translation() - X_PH0.translation());
-        tr.e_rot0.push_back(RotationVector(X_PH.linear() * X_PH0.linear().transpose()));
-        // A platform that never moves from X_WP0, on the same head motion:
-        // the baseline the tracking must beat.
-        const Eigen::Isometry3d X_PH_static = X_WP0.inverse() * target.X_WH;
-        tr.e_pos_static.push_back(X_PH_static.translation() - X_PH0.translation());
-        tr.e_rot_static.push_back(
-            RotationVector(X_PH_static.linear() * X_PH0.linear().transpose()));
-        if (context.capturing()) {
-          char status[112];
-          std::snprintf(status, sizeof(status), "position error %.2f mm\n%s",
-                        1e3 * tr.e_pos.back().norm(), control::ModeName(controller.mode()));
-          context.SetStatusText(status);
-        }
-        tr.p_target.push_back((X_WH * X_PH_ref.inverse()).translation());
-        tr.p_actual.push_back(X_WP.translation());
-        mjtNum vel[6];
-        mj_objectVelocity(m, d, mjOBJ_BODY, platform_body, vel, 0);
-        tr.v_lin.push_back(Eigen::Vector3d(vel[3], vel[4], vel[5]));
-        // The head's own speed (start frame), by central differences.
-        const sim::HeadTrajectory::Offset6 dv =
-            (path->OffsetAt(tp + 0.5 * h) - path->OffsetAt(tp - 0.5 * h)) / h;
-        if (tp + 0.5 * h <= path->duration_s() && tp >= 0.5 * h) {
-          tr.head_v.push_back(dv.head<3>());
-          tr.head_w.push_back(dv.tail<3>());
-        }
-        if (series.enabled()) {
-          row.assign(1, t);
-          auto add = [&row](const Eigen::Vector3d& v, double scale) {
-            row.insert(row.end(), {scale * v.x(), scale * v.y(), scale * v.z()});
-          };
-          add(tr.e_pos.back(), 1e3);
-          add(tr.e_rot.back(), 1.0 / kDeg);
-          const control::Pose6 measured = controller.measured_pose() - controller.reference_pose();
-          const control::Pose6 estimated =
-              controller.estimated_pose() - controller.reference_pose();
-          for (const control::Pose6* p : {&measured, &estimated}) {
-            add(p->head<3>(), 1e3);
-            add(p->tail<3>(), 1.0 / kDeg);
-          }
-          const std::array<double, 7> ranges = TrueRanges(sensors, d);
-          double closest = std::numeric_limits<double>::quiet_NaN();
-          for (double r : ranges) {
-            if (r >= 0.0) closest = std::isnan(closest) ? r : std::min(closest, r);
-          }
-          row.insert(row.end(),
-                     {1e3 * tr.e_pos.back().norm(), tr.e_rot.back().norm() / kDeg, 1e3 * closest,
-                      contact_force, static_cast<double>(controller.mode())});
-          series.Append(row);
-        }
-      }
+      ControlTick(t);
+      if (tp >= -1e-9) TraceTick(t, tp, target, X_WH);
       // The safety event: the disconnection, else the supervisor's trip.
-      if (!tr.event && (t >= t_loss - 1e-9 || controller.supervisor().tripped())) {
-        tr.event = true;
-        tr.event_time_s =
-            cfg.disconnect_sensor ? t_loss : controller.supervisor().first_trip_time_s();
-        tr.last_moving_time_s = tr.event_time_s;
-        p_at_event = BodyPose(d, platform_body).translation();
+      if (!tr_.event && (t >= t_loss_ - 1e-9 || controller.supervisor().tripped())) {
+        tr_.event = true;
+        tr_.event_time_s =
+            cfg_.disconnect_sensor ? t_loss_ : controller.supervisor().first_trip_time_s();
+        tr_.last_moving_time_s = tr_.event_time_s;
+        p_at_event_ = BodyPose(d_, platform_body_).translation();
       }
     }
     // The reaction to the event: until tracking resumes (if it does).
-    if (tr.event && controller.resumes() == 0) {
-      tr.stop_distance_m = std::max(tr.stop_distance_m,
-                                    (BodyPose(d, platform_body).translation() - p_at_event).norm());
-      if (Speed(m, d, platform_body, false) > kRestSpeed_m_s ||
-          Speed(m, d, platform_body, true) > kRestRate_rad_s) {
-        tr.last_moving_time_s = t;
+    if (tr_.event && controller.resumes() == 0) {
+      tr_.stop_distance_m = std::max(
+          tr_.stop_distance_m, (BodyPose(d_, platform_body_).translation() - p_at_event_).norm());
+      if (Speed(m_, d_, platform_body_, false) > kRestSpeed_m_s ||
+          Speed(m_, d_, platform_body_, true) > kRestRate_rad_s) {
+        tr_.last_moving_time_s = t;
       }
     }
-    if (tp >= 0.0) {
-      bool out_of_range = false;
-      for (int i = 0; i < 7; ++i) {
-        const double r = sensors.TrueRange(d, i);
-        out_of_range = out_of_range || r < 0.0 || r > sensors.options(i).max_range_m;
-      }
-      if (out_of_range && !controller.supervisor().tripped()) tr.out_of_range_s += dt;
-      for (double r : TrueRanges(sensors, d)) {
-        if (r < 0.0) continue;
-        tr.min_head_distance_m = std::min(tr.min_head_distance_m, r);
-        if (tr.event) tr.min_distance_after_event_m = std::min(tr.min_distance_after_event_m, r);
-      }
-    }
-    context.StepPhysics(control_tick);
+    TraceRanges(tp);
+    context_.StepPhysics(control_tick);
     // sensordata now holds the rangefinders at time t (computed before the
     // integration inside mj_step), and d->contact the contacts resolved.
-    sensors.Update(d, t0 + t);
-    contact_force = contact.NormalForce(m, d);
-    tr.max_contact_force_N = std::max(tr.max_contact_force_N, contact_force);
-    tr.max_neck_force_N = std::max(tr.max_neck_force_N, head.NeckForce().norm());
-    if (controller.supervisor().trips() > 0) {
-      tr.max_contact_force_after_trip_N =
-          std::max(tr.max_contact_force_after_trip_N, contact_force);
-    }
-    contact_run_s = contact_force > 0.0 ? contact_run_s + dt : 0.0;
-    tr.longest_contact_s = std::max(tr.longest_contact_s, contact_run_s);
-    if (contact_force > 0.0) tr.contact_time_s += dt;
-    if (tr.first_contact_s < 0.0 && contact_force > cfg.controller.safety.contact_force_limit_N) {
-      tr.first_contact_s = t;
-    }
+    sensors_.Update(d_, t0_ + t);
+    TraceContact(t);
     if ((k & 255) == 0)
-      context.report_progress(static_cast<double>(k) / static_cast<double>(total_steps));
+      context_.report_progress(static_cast<double>(k) / static_cast<double>(total_steps_));
   }
-  if (context.recorder()) context.recorder()->End();
-  servo.HoldCurrent(world);
-  WriteStepReadingsFile(context, step_name, control::FormatTofReadings(tof_readings));
-  if (!have_reference) {
+  if (context_.recorder()) context_.recorder()->End();
+  servo_.HoldCurrent(world_);
+  WriteStepReadingsFile(context_, step_, control::FormatTofReadings(tof_readings_));
+  if (!have_reference_) {
     throw StepFailure("the controller never took a reference (mode " +
                       std::string(control::ModeName(controller.mode())) + ", fault " +
                       control::FaultName(controller.supervisor().fault()) + ")");
   }
+}
 
+void HeadFollowRun::Score() {
+  const control::HeadFollowController& controller = *controller_;
   const control::SafetySupervisor& supervisor = controller.supervisor();
   FollowRunFacts facts;
-  facts.h_s = h;
-  facts.path_end_s = path_start + path->duration_s();
-  facts.duration_s = duration;
-  facts.reference_error_m = (X_PH_ref.translation() - X_PH0.translation()).norm();
-  facts.reference_error_rad = RotationVector(X_PH_ref.linear() * X_PH0.linear().transpose()).norm();
-  facts.reference_distance_m = *std::min_element(map.start_ranges.begin(), map.start_ranges.end());
-  facts.follow_end_s = tr.event ? tr.event_time_s : duration + 1.0;
+  facts.h_s = h_;
+  facts.path_end_s = path_start_ + path_->duration_s();
+  facts.duration_s = duration_;
+  facts.reference_error_m = (X_PH_ref_.translation() - X_PH0_.translation()).norm();
+  facts.reference_error_rad =
+      RotationVector(X_PH_ref_.linear() * X_PH0_.linear().transpose()).norm();
+  facts.reference_distance_m =
+      *std::min_element(map_.start_ranges.begin(), map_.start_ranges.end());
+  facts.follow_end_s = tr_.event ? tr_.event_time_s : duration_ + 1.0;
   facts.joint_limit_hits = controller.joint_limit_hits();
   facts.rejected_samples = controller.rejected_samples();
   facts.inconsistent_samples = controller.inconsistent_samples();
   facts.held_outliers = controller.held_outliers();
   facts.tested_samples = controller.tested_samples();
-  world.ReadJointState(robot, &q, &dq);
+  world_.ReadJointState(robot_, &q_, &dq_);
   facts.midrange_error_rad =
-      std::abs(q[cfg.controller.midrange_joint] - cfg.controller.midrange_reference_rad);
+      std::abs(q_[cfg_.controller.midrange_joint] - cfg_.controller.midrange_reference_rad);
   facts.tripped = supervisor.trips() > 0;
-  facts.disconnect = cfg.disconnect_sensor.has_value();
+  facts.disconnect = cfg_.disconnect_sensor.has_value();
   facts.trip_time_s = supervisor.first_trip_time_s();
   facts.fault_code = static_cast<int>(supervisor.first_fault());
   facts.trips = supervisor.trips();
   facts.resumes = controller.resumes();
-  facts.sensor_rate_hz = cfg.sensors[0].update_rate_hz;
-  facts.stale_limit_s = cfg.controller.safety.max_sample_age_s;
-  ScoreFollowRun(tr, facts, step_name, context);
+  facts.sensor_rate_hz = cfg_.sensors[0].update_rate_hz;
+  facts.stale_limit_s = cfg_.controller.safety.max_sample_age_s;
+  ScoreFollowRun(tr_, facts, step_, context_);
+}
+
+}  // namespace
+
+void FollowHeadStep::Run(const std::string& step_name, RunContext& context) const {
+  HeadFollowRun run(config_, step_name, context);
+  run.Simulate();
+  run.Score();
 }
 
 }  // namespace testbed::runner
