@@ -330,6 +330,114 @@ void ParseNeck(std::optional<YamlValue> value, sim::NeckOptions* n) {
   m.Finish();
 }
 
+// `filter:` the median outlier filter and the Kalman filters' poles.
+void ParseFilter(std::optional<YamlValue> value, control::HeadFollowController::Options* options) {
+  if (!value) return;
+  control::HeadFollowController::Options& o = *options;
+  MapReader m(*value);
+  o.median_enabled = m.Bool("median", o.median_enabled);
+  o.median_k_sigma = m.Number("median_k_sigma", o.median_k_sigma, Range::Positive());
+  o.median_window =
+      static_cast<int>(m.Integer("median_window", o.median_window, Range::Between(1, 1001)));
+  if (auto kp = m.Optional("kalman_position")) {
+    const Eigen::VectorXd v = kp->AsVector(2, Range::Between(0, 200));
+    o.kalman_position.kp_per_s = v[0];
+    o.kalman_position.kv_per_s = v[1];
+  }
+  if (auto ko = m.Optional("kalman_orientation")) {
+    const Eigen::VectorXd v = ko->AsVector(2, Range::Between(0, 200));
+    o.kalman_orientation.kp_per_s = v[0];
+    o.kalman_orientation.kv_per_s = v[1];
+  }
+  m.Finish();
+}
+
+// `control:` the rate, the poles, mid-ranging, bands and the pose model.
+void ParseControl(std::optional<YamlValue> value, const models::RobotDescription& arm,
+                  FollowHeadConfig* c) {
+  if (!value) return;
+  control::HeadFollowController::Options& o = c->controller;
+  MapReader m(*value);
+  c->control_rate_hz = m.Number("rate_hz", c->control_rate_hz, Range::Between(1, 1000));
+  o.position_pole_rad_s =
+      m.Number("position_pole_rad_s", o.position_pole_rad_s, Range::Between(0.01, 100));
+  o.orientation_pole_rad_s =
+      m.Number("orientation_pole_rad_s", o.orientation_pole_rad_s, Range::Between(0.01, 100));
+  o.derivative_filter_N =
+      m.Number("derivative_filter_N", o.derivative_filter_N, Range::Between(1, 1000));
+  o.midrange_gain_per_s =
+      m.Number("midrange_gain_per_s", o.midrange_gain_per_s, Range::Between(0, 100));
+  o.midrange_reference_rad = m.Number("midrange_reference_rad", o.midrange_reference_rad,
+                                      Range::Between(arm.q_min_rad[2], arm.q_max_rad[2]));
+  o.safety.stop_ramp_s = m.Number("stop_ramp_s", o.safety.stop_ramp_s, Range::Between(0.004, 1));
+  o.max_joint_accel_rad_s2 =
+      m.Number("max_joint_accel_rad_s2", o.max_joint_accel_rad_s2, Range::Between(0.1, 1000));
+  if (m.Has("position_band_mm")) {
+    const Eigen::Vector2d b = 1e-3 * Interval(m, "position_band_mm", {0, 0}, Range::Between(0, 20));
+    o.position_band = {b[0], b[1]};
+  }
+  if (m.Has("orientation_band_deg")) {
+    const Eigen::Vector2d b =
+        kDeg * Interval(m, "orientation_band_deg", {0, 0}, Range::Between(0, 20));
+    o.orientation_band = {b[0], b[1]};
+  }
+  if (m.Has("rotation_center_mm")) {
+    o.rotation_center_P =
+        1e-3 * m.Required("rotation_center_mm").AsVector(3, Range::Between(-500, 500));
+  }
+  const std::string current =
+      !o.fit_head_shape ? "flat" : (o.use_fitted_pose ? "head_shape" : "flat_checked");
+  const std::string pose_model = m.String("pose_model", current);
+  if (pose_model != "flat" && pose_model != "flat_checked" && pose_model != "head_shape") {
+    m.Required("pose_model")
+        .Fail("expected 'flat', 'flat_checked' or 'head_shape', got '" + pose_model + "'");
+  }
+  o.fit_head_shape = pose_model != "flat";
+  o.use_fitted_pose = pose_model == "head_shape";
+  o.head_fit.consistent_rms_m =
+      1e-3 *
+      m.Number("consistent_rms_mm", 1e3 * o.head_fit.consistent_rms_m, Range::Between(0.1, 50));
+  o.max_inconsistent_s =
+      m.Number("max_inconsistent_s", o.max_inconsistent_s, Range::Between(0.004, 10));
+  m.Finish();
+}
+
+// The rates, the controller's settings and the disconnection against the
+// step's timing; returns the step's end (s).
+double CheckTiming(MapReader& r, const Scenario& scenario, FollowHeadConfig* config) {
+  FollowHeadConfig& c = *config;
+  control::HeadFollowController::Options& o = c.controller;
+  const double physics_hz = 1.0 / scenario.world.timestep_s;
+  const double ratio = physics_hz / c.control_rate_hz;
+  if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1.0 - 1e-9) {
+    r.self().Fail("the physics rate (" + std::to_string(physics_hz) +
+                  " Hz) must be an integer multiple of control.rate_hz");
+  }
+  o.h_s = 1.0 / c.control_rate_hz;
+  o.init_samples = std::max(1, static_cast<int>(std::floor(0.9 * c.init_s * c.control_rate_hz)));
+  std::string why;
+  if (!o.IsValid(&why)) r.self().Fail("invalid controller settings: " + why);
+  if (c.disconnect_sensor && c.disconnect_time_s <= c.init_s) {
+    r.self().Fail(
+        "sensors.disconnect.time_s must come after init_s (the reference is taken first)");
+  }
+  // A disconnection after the step's end would never happen, and the
+  // sensor-loss metrics would silently be missing.
+  double path_s = 0.0;
+  for (const double d : c.path_durations_s) path_s += d;
+  if (c.motion) path_s = c.motion->duration_s;
+  const double end_s = c.init_s + path_s + c.hold_s;
+  if (c.disconnect_sensor && c.disconnect_time_s >= end_s) {
+    char text[160];
+    std::snprintf(text, sizeof(text),
+                  "sensors.disconnect.time_s (%g s) must come before the step's end at %g s "
+                  "(init_s + the head's motion + hold_s)",
+                  c.disconnect_time_s, end_s);
+    r.self().Fail(text);
+  }
+  return end_s;
+}
+
 std::unique_ptr<Step> ParseFollowHead(MapReader& r, const Scenario& scenario) {
   FollowHeadConfig c;
   const YamlValue robot = r.Required("robot");
@@ -369,70 +477,8 @@ std::unique_ptr<Step> ParseFollowHead(MapReader& r, const Scenario& scenario) {
   // (base/yumi_head_follow.yaml keeps the thesis's unchecked formulas).
   o.fit_head_shape = true;
   o.use_fitted_pose = false;
-  if (auto f = r.Optional("filter")) {
-    MapReader m(*f);
-    o.median_enabled = m.Bool("median", o.median_enabled);
-    o.median_k_sigma = m.Number("median_k_sigma", o.median_k_sigma, Range::Positive());
-    o.median_window =
-        static_cast<int>(m.Integer("median_window", o.median_window, Range::Between(1, 1001)));
-    if (auto kp = m.Optional("kalman_position")) {
-      const Eigen::VectorXd v = kp->AsVector(2, Range::Between(0, 200));
-      o.kalman_position.kp_per_s = v[0];
-      o.kalman_position.kv_per_s = v[1];
-    }
-    if (auto ko = m.Optional("kalman_orientation")) {
-      const Eigen::VectorXd v = ko->AsVector(2, Range::Between(0, 200));
-      o.kalman_orientation.kp_per_s = v[0];
-      o.kalman_orientation.kv_per_s = v[1];
-    }
-    m.Finish();
-  }
-  if (auto ctl = r.Optional("control")) {
-    MapReader m(*ctl);
-    c.control_rate_hz = m.Number("rate_hz", c.control_rate_hz, Range::Between(1, 1000));
-    o.position_pole_rad_s =
-        m.Number("position_pole_rad_s", o.position_pole_rad_s, Range::Between(0.01, 100));
-    o.orientation_pole_rad_s =
-        m.Number("orientation_pole_rad_s", o.orientation_pole_rad_s, Range::Between(0.01, 100));
-    o.derivative_filter_N =
-        m.Number("derivative_filter_N", o.derivative_filter_N, Range::Between(1, 1000));
-    o.midrange_gain_per_s =
-        m.Number("midrange_gain_per_s", o.midrange_gain_per_s, Range::Between(0, 100));
-    o.midrange_reference_rad = m.Number("midrange_reference_rad", o.midrange_reference_rad,
-                                        Range::Between(arm.q_min_rad[2], arm.q_max_rad[2]));
-    o.safety.stop_ramp_s = m.Number("stop_ramp_s", o.safety.stop_ramp_s, Range::Between(0.004, 1));
-    o.max_joint_accel_rad_s2 =
-        m.Number("max_joint_accel_rad_s2", o.max_joint_accel_rad_s2, Range::Between(0.1, 1000));
-    if (m.Has("position_band_mm")) {
-      const Eigen::Vector2d b =
-          1e-3 * Interval(m, "position_band_mm", {0, 0}, Range::Between(0, 20));
-      o.position_band = {b[0], b[1]};
-    }
-    if (m.Has("orientation_band_deg")) {
-      const Eigen::Vector2d b =
-          kDeg * Interval(m, "orientation_band_deg", {0, 0}, Range::Between(0, 20));
-      o.orientation_band = {b[0], b[1]};
-    }
-    if (m.Has("rotation_center_mm")) {
-      o.rotation_center_P =
-          1e-3 * m.Required("rotation_center_mm").AsVector(3, Range::Between(-500, 500));
-    }
-    const std::string current =
-        !o.fit_head_shape ? "flat" : (o.use_fitted_pose ? "head_shape" : "flat_checked");
-    const std::string pose_model = m.String("pose_model", current);
-    if (pose_model != "flat" && pose_model != "flat_checked" && pose_model != "head_shape") {
-      m.Required("pose_model")
-          .Fail("expected 'flat', 'flat_checked' or 'head_shape', got '" + pose_model + "'");
-    }
-    o.fit_head_shape = pose_model != "flat";
-    o.use_fitted_pose = pose_model == "head_shape";
-    o.head_fit.consistent_rms_m =
-        1e-3 *
-        m.Number("consistent_rms_mm", 1e3 * o.head_fit.consistent_rms_m, Range::Between(0.1, 50));
-    o.max_inconsistent_s =
-        m.Number("max_inconsistent_s", o.max_inconsistent_s, Range::Between(0.004, 10));
-    m.Finish();
-  }
+  ParseFilter(r.Optional("filter"), &o);
+  ParseControl(r.Optional("control"), arm, &c);
   ParseSafety(r.Optional("safety"), &c);
   ParseNeck(r.Optional("neck"), &c.neck);
   if (auto cd = r.Optional("collision_detection")) {
@@ -442,34 +488,7 @@ std::unique_ptr<Step> ParseFollowHead(MapReader& r, const Scenario& scenario) {
     c.torque_noise_Nm = m.Number("torque_noise_Nm", c.torque_noise_Nm, Range::Between(0, 10));
     m.Finish();
   }
-  const double physics_hz = 1.0 / scenario.world.timestep_s;
-  const double ratio = physics_hz / c.control_rate_hz;
-  if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1.0 - 1e-9) {
-    r.self().Fail("the physics rate (" + std::to_string(physics_hz) +
-                  " Hz) must be an integer multiple of control.rate_hz");
-  }
-  o.h_s = 1.0 / c.control_rate_hz;
-  o.init_samples = std::max(1, static_cast<int>(std::floor(0.9 * c.init_s * c.control_rate_hz)));
-  std::string why;
-  if (!o.IsValid(&why)) r.self().Fail("invalid controller settings: " + why);
-  if (c.disconnect_sensor && c.disconnect_time_s <= c.init_s) {
-    r.self().Fail(
-        "sensors.disconnect.time_s must come after init_s (the reference is taken first)");
-  }
-  // A disconnection after the step's end would never happen, and the
-  // sensor-loss metrics would silently be missing.
-  double path_s = 0.0;
-  for (const double d : c.path_durations_s) path_s += d;
-  if (c.motion) path_s = c.motion->duration_s;
-  const double end_s = c.init_s + path_s + c.hold_s;
-  if (c.disconnect_sensor && c.disconnect_time_s >= end_s) {
-    char text[160];
-    std::snprintf(text, sizeof(text),
-                  "sensors.disconnect.time_s (%g s) must come before the step's end at %g s "
-                  "(init_s + the head's motion + hold_s)",
-                  c.disconnect_time_s, end_s);
-    r.self().Fail(text);
-  }
+  const double end_s = CheckTiming(r, scenario, &c);
   if (auto render = r.Optional("render")) c.render = ParseRenderSettings(*render, end_s);
   return std::make_unique<FollowHeadStep>(std::move(c));
 }
