@@ -2,7 +2,8 @@
 # Sanitizer run (CI, after scripts/test.sh): configures and builds the CMake
 # preset "asan" (Clang, ASan + UBSan, recovery off, build-asan/), runs the
 # unit tests and the fuzz regressions (everything but the labels "scenario"
-# and "slurm") and a short scenario subset headless. Needs
+# and "slurm"), a short scenario subset headless and every subcommand
+# (scripts/sanitize_cli.sh). Needs
 # `scripts/install_deps.sh sanitize` (Clang and its runtimes). Any ASan, UBSan or LeakSanitizer report aborts its process
 # with a non-zero exit, so the script fails. Leaks of third-party libraries
 # only are suppressed in tests/sanitizers/lsan.supp.
@@ -32,4 +33,7 @@ for s in "${scenarios[@]}"; do
     exit 1
   }
 done
-echo "sanitize: clean (unit tests and ${#scenarios[@]} scenarios)"
+# Every subcommand (run in its forms, merge, compare, dump, validate,
+# describe) on the sanitized binary.
+scripts/sanitize_cli.sh build-asan/testbed "$root/build-asan/sanitize_cli"
+echo "sanitize: clean (unit tests, ${#scenarios[@]} scenarios and every subcommand)"

@@ -141,7 +141,6 @@ class TrajectoryRuns {
                  RunContext& context, const PlannedMotion& motion,
                  const models::KinematicChain& chain)
       : step_(step),
-        step_name_(step_name),
         context_(context),
         motion_(motion),
         world_(context.world()),
@@ -190,7 +189,6 @@ class TrajectoryRuns {
   double TrueClearance();
 
   const ExecuteTrajectoryConfig& step_;
-  const std::string& step_name_;
   RunContext& context_;
   const PlannedMotion& motion_;
   sim::World& world_;
