@@ -4,7 +4,18 @@
 #include <cmath>
 #include <string>
 
+#include <Eigen/Cholesky>
+
 namespace testbed::calib {
+
+ReadingNoise DatasheetNoise(const models::LaserTrackerOptions& spec) {
+  return [spec](const Eigen::Vector3d& p_S, std::mt19937_64& rng) {
+    const Eigen::Matrix3d L = models::CartesianCovariance(spec, p_S).llt().matrixL();
+    std::normal_distribution<double> unit(0.0, 1.0);
+    const double a = unit(rng), b = unit(rng), c = unit(rng);
+    return Eigen::Vector3d(p_S + L * Eigen::Vector3d(a, b, c));
+  };
+}
 
 std::vector<double> TableRowSigmas(const CirclePointResult& result,
                                    const std::vector<JointSweep>& sweeps,

@@ -13,12 +13,17 @@
 #include <Eigen/Geometry>
 
 #include "calib/circle_point.h"
+#include "models/instruments/laser_tracker_datasheet.h"
 
 namespace testbed::calib {
 
 /// One noisy reading of a point given in the measurement (tracker) frame.
 using ReadingNoise =
     std::function<Eigen::Vector3d(const Eigen::Vector3d& p_M, std::mt19937_64& rng)>;
+
+/// A reading's noise as the tracker's datasheet gives it: the Cartesian
+/// covariance at the point, drawn through its Cholesky factor.
+ReadingNoise DatasheetNoise(const models::LaserTrackerOptions& spec);
 
 struct TableMonteCarloOptions {
   int trials = 50;

@@ -127,4 +127,13 @@ std::vector<PoseMeasurement> ParseTrackerReadings(const std::string& text,
   return out;
 }
 
+std::vector<PoseMeasurement> WithDatasheetCovariances(std::vector<PoseMeasurement> readings,
+                                                      const models::LaserTrackerOptions& spec) {
+  for (PoseMeasurement& m : readings) {
+    for (const Eigen::Vector3d& p : m.p_T)
+      m.covariance_T.push_back(models::CartesianCovariance(spec, p));
+  }
+  return readings;
+}
+
 }  // namespace testbed::calib

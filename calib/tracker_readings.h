@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "calib/measurement.h"
+#include "models/instruments/laser_tracker_datasheet.h"
 
 namespace testbed::calib {
 
@@ -42,5 +43,11 @@ std::string FormatTrackerReadings(const std::vector<PoseMeasurement>& readings);
 std::vector<PoseMeasurement> ParseTrackerReadings(const std::string& text,
                                                   const std::string& source, int num_joints,
                                                   int num_reflectors);
+
+/// The readings with the covariance the estimator assumes: the tracker's
+/// datasheet at each measured point (a readings file holds none), as for a
+/// measured run.
+std::vector<PoseMeasurement> WithDatasheetCovariances(std::vector<PoseMeasurement> readings,
+                                                      const models::LaserTrackerOptions& spec);
 
 }  // namespace testbed::calib

@@ -6,6 +6,7 @@ testbed_walled_library(testbed_models FOLDER models SOURCES
   kinematics/camera_platform.cc
   kinematics/head_shape.cc
   dynamics/rigid_body.cc
+  instruments/laser_tracker_datasheet.cc
   description/shortest_decimal.cc
   description/readings_csv.cc)
 target_link_libraries(testbed_models PUBLIC Eigen3::Eigen)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "calib/tracker_readings.h"
 #include "calib/geometric_model.h"
 #include "calib/identification.h"
 #include "calib/pose_selection.h"
@@ -357,8 +358,8 @@ void CalibrateComplianceStep::Run(const std::string& name, RunContext& context) 
   int missed = 0;
   if (c.readings) {
     readings = *c.readings;
-    readings.identification = WithTrackerCovariances(readings.identification, spec);
-    readings.validation = WithTrackerCovariances(readings.validation, spec);
+    readings.identification = calib::WithDatasheetCovariances(readings.identification, spec);
+    readings.validation = calib::WithDatasheetCovariances(readings.validation, spec);
     std::vector<Eigen::VectorXd> poses;
     for (const PoseMeasurement& m : readings.identification) poses.push_back(m.q);
     priors.emplace(MakePriors(c, d, cell, sensor.X_WS_declared, load, poses));

@@ -24,16 +24,6 @@
 namespace testbed::runner {
 namespace {
 
-// A tracker reading's Cartesian noise for a point in the station frame, from
-// the datasheet (the Monte Carlo's synthetic readings).
-Eigen::Vector3d Noisy(const sim::LaserTrackerOptions& noise, const Eigen::Vector3d& p_S,
-                      std::mt19937_64& rng) {
-  const Eigen::Matrix3d L = sim::CartesianCovariance(noise, p_S).llt().matrixL();
-  std::normal_distribution<double> unit(0.0, 1.0);
-  const double a = unit(rng), b = unit(rng), c = unit(rng);
-  return p_S + L * Eigen::Vector3d(a, b, c);
-}
-
 // The readings per joint sweep, as a failed analysis names them
 // ("12/20, 0/20, …" when measured: kept / requested).
 std::string ReadingsPerJoint(const CirclePointConfig& c, const calib::CirclePointReadings& r,
@@ -107,10 +97,7 @@ void CirclePointStep::Run(const std::string& name, RunContext& context) const {
   options.nest_nominal_B = c_.nest_nominal_B;
   options.monte_carlo_trials = c_.monte_carlo_trials;
   options.monte_carlo_nest_readings = c_.nest_readings;
-  const sim::LaserTrackerOptions spec = sensor.tracker->options();
-  options.noise = [spec](const Eigen::Vector3d& p_M, std::mt19937_64& rng) {
-    return Noisy(spec, p_M, rng);
-  };
+  options.noise = calib::DatasheetNoise(sensor.tracker->options());
   const auto wall0 = std::chrono::steady_clock::now();
   calib::CirclePointSummary summary;
   try {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "calib/tracker_readings.h"
 #include "calib/identification.h"
 #include "calib/registered_identification.h"
 #include "runner/report/report.h"
@@ -50,7 +51,8 @@ void CalibrateGeometryFromReadings(const CalibrateGeometryConfig& c, const std::
   const models::RobotDescription& description = context.scenario().Robot(c.robot);
   const TrackerSensor& sensor = FindTrackerSensor(context, c.tracker);
   const sim::LaserTrackerOptions& spec = sensor.tracker->options();  // the datasheet only
-  const std::vector<calib::PoseMeasurement> readings = WithTrackerCovariances(c.readings, spec);
+  const std::vector<calib::PoseMeasurement> readings =
+      calib::WithDatasheetCovariances(c.readings, spec);
   const NominalCell cell(context.scenario().world.model_path, context.scenario().world.objects,
                          description, c.reflectors, sensor.X_WS_declared, spec);
   const GeometryPriors priors =

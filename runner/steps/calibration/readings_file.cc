@@ -4,7 +4,6 @@
 
 #include "runner/report/report.h"
 #include "runner/run/run_context.h"
-#include "sim/laser_tracker.h"
 
 namespace testbed::runner {
 
@@ -16,15 +15,6 @@ std::string WriteStepReadingsFile(RunContext& context, const std::string& step,
   const std::string path = (dir / (step + ".csv")).string();
   WriteFileAtomically(path, text);
   return path;
-}
-
-std::vector<calib::PoseMeasurement> WithTrackerCovariances(
-    std::vector<calib::PoseMeasurement> readings, const sim::LaserTrackerOptions& spec) {
-  for (calib::PoseMeasurement& m : readings) {
-    for (const Eigen::Vector3d& p : m.p_T)
-      m.covariance_T.push_back(sim::CartesianCovariance(spec, p));
-  }
-  return readings;
 }
 
 }  // namespace testbed::runner

@@ -7,18 +7,12 @@
 
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
-#include "calib/measurement.h"
 #include "models/description/text_file.h"
 #include "runner/scenario/scenario_fields.h"
 #include "runner/scenario/yaml_reader.h"
-
-namespace testbed::sim {
-struct LaserTrackerOptions;
-}
 
 namespace testbed::runner {
 
@@ -28,12 +22,6 @@ class RunContext;
 /// folder); returns the path, or "".
 std::string WriteStepReadingsFile(RunContext& context, const std::string& step,
                                   const std::string& text);
-
-/// The readings with the covariance the estimator assumes: the tracker's
-/// datasheet at each measured point (a readings file holds none), as for a
-/// measured run.
-std::vector<calib::PoseMeasurement> WithTrackerCovariances(
-    std::vector<calib::PoseMeasurement> readings, const sim::LaserTrackerOptions& spec);
 
 /// Reads the file `key` names into `*path` (resolved) and returns
 /// parse(text, path); a missing or unreadable file, or the parser's
