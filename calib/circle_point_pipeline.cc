@@ -58,12 +58,13 @@ CirclePointSummary CalibrateCirclePoint(const CirclePointReadings& readings,
                      "the circle fit of joint " + std::to_string(j + 1));
     s.ill_conditioned_circles += s.result.circles[j].status != CircleFit::Status::kOk;
   }
-  s.nominal_M = nominal;
-  s.nominal_M.set_base(s.X_MB);
+  // The "before" model: the nominal chain based at X_MB.
+  models::KinematicChain nominal_M = nominal;
+  nominal_M.set_base(s.X_MB);
   std::vector<Eigen::VectorXd> q;
   std::vector<Eigen::Vector3d> p_M;
   Concatenate(readings.sweeps, &q, &p_M);
-  s.in_sample = Criterion(q, p_M, s.nominal_M, options.reflector_nominal_F, s.result);
+  s.in_sample = Criterion(q, p_M, nominal_M, options.reflector_nominal_F, s.result);
   if (!readings.validation.empty()) {
     q.clear();
     p_M.clear();
@@ -72,10 +73,10 @@ CirclePointSummary CalibrateCirclePoint(const CirclePointReadings& readings,
       throw std::invalid_argument("the hold-out sweeps hold " + std::to_string(p_M.size()) +
                                   " readings, too few for a pair distance");
     }
-    s.validation = Criterion(q, p_M, s.nominal_M, options.reflector_nominal_F, s.result);
+    s.validation = Criterion(q, p_M, nominal_M, options.reflector_nominal_F, s.result);
   }
   if (readings.workspace.q.size() >= 2) {
-    s.workspace = Criterion(readings.workspace.q, readings.workspace.p_M, s.nominal_M,
+    s.workspace = Criterion(readings.workspace.q, readings.workspace.p_M, nominal_M,
                             options.reflector_nominal_F, s.result);
   }
   s.rows = Table3Rows(s.result.model.chain);

@@ -52,8 +52,6 @@ struct CirclePointSummary {
   std::optional<CirclePointCriterion> validation;  ///< with hold-out sweeps
   std::optional<CirclePointCriterion> workspace;   ///< with workspace poses (≥ 2)
   int ill_conditioned_circles = 0;
-  /// The nominal chain based at X_MB (the "before" model).
-  models::KinematicChain nominal_M{std::vector<models::JointGeometry>{}};
 };
 
 /// Runs the method on `readings` for the nominal chain. Throws

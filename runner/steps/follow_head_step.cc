@@ -214,6 +214,14 @@ std::vector<sim::Vl6180xOptions> SensorOptions(const FollowHeadConfig& cfg, doub
   return options;
 }
 
+// The arm's chain with the platform frame as its tool.
+models::KinematicChain PlatformChain(const models::RobotDescription& arm,
+                                     const models::CameraPlatformDesign& design) {
+  models::KinematicChain chain = arm.chain;
+  chain.set_tool(arm.chain.X_NT() * design.X_FP);
+  return chain;
+}
+
 std::vector<std::string> SensorSites(const models::CameraPlatformDesign& design) {
   std::vector<std::string> names;
   for (const models::TofMount& s : design.sensors) names.push_back(s.site);
@@ -312,7 +320,7 @@ HeadFollowRun::HeadFollowRun(const FollowHeadConfig& cfg, const std::string& ste
       observer_(&observer_model_, observer_model_.AddArm(context.scenario().Robot(cfg.robot)),
                 cfg.collision_detection),
       jacobian_filter_(observer_),
-      platform_chain_(context.scenario().Robot(cfg.robot).chain),
+      platform_chain_(PlatformChain(context.scenario().Robot(cfg.robot), design_)),
       platform_data_(platform_chain_.MakeData()),
       n_(robot_.num_joints()),
       tau_motor_(n_),
@@ -321,8 +329,6 @@ HeadFollowRun::HeadFollowRun(const FollowHeadConfig& cfg, const std::string& ste
   servo_.Configure(cfg.servo_kp_Nm_per_rad, cfg.servo_kd_Nms_per_rad, Feedforward::kGravity);
   if (platform_body_ < 0) throw std::runtime_error("the model has no body 'yumi_r_platform'");
   const models::RobotDescription& arm = context.scenario().Robot(cfg.robot);
-  platform_chain_.set_tool(arm.chain.X_NT() * design_.X_FP);
-  platform_data_ = platform_chain_.MakeData();
   // Start: the arm at rest at start_q, the head framed by the platform.
   world_.SetJointState(robot_, cfg.start_q_rad, Eigen::VectorXd::Zero(n_));
   servo_.HoldCurrent(world_);
