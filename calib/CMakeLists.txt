@@ -29,9 +29,10 @@ testbed_target_defaults(testbed_calib)
 # exactly where it says so (calib/stacked_blocks.h).
 set_source_files_properties(${TESTBED_VIEW_testbed_calib}/stacked_blocks.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 if(TESTBED_BUILD_FUZZERS)
-  # The readings parser is what the readings fuzzer explores
-  # (tests/fuzz/readings_fuzz_target.cc): coverage for it alone.
+  # The readings parsers are what the readings fuzzer explores
+  # (tests/fuzz/readings_fuzz_target.cc): coverage for them alone.
   set_source_files_properties(${TESTBED_VIEW_testbed_calib}/tracker_readings.cc
                               ${TESTBED_VIEW_testbed_calib}/circle_point_readings.cc
+                              ${TESTBED_VIEW_testbed_calib}/compliance_readings.cc
                               PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()

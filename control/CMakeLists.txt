@@ -23,3 +23,9 @@ testbed_walled_library(testbed_control FOLDER control SEES models mujoco_adapter
   tof_readings.cc)
 target_link_libraries(testbed_control PUBLIC testbed_models testbed_mujoco Eigen3::Eigen)
 testbed_target_defaults(testbed_control)
+if(TESTBED_BUILD_FUZZERS)
+  # The ToF readings parser is explored by the readings fuzzer
+  # (tests/fuzz/readings_fuzz_target.cc): coverage for it alone.
+  set_source_files_properties(${TESTBED_VIEW_testbed_control}/tof_readings.cc
+                              PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+endif()

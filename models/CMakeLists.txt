@@ -20,6 +20,7 @@ testbed_walled_library(testbed_robot_description FOLDER models SOURCES
   description/yaml_fields.cc
   description/text_file.cc
   description/data_directory.cc
+  description/element_names.cc
   description/robot_file.cc
   description/robot_file_writer.cc
   description/urdf_writer.cc

@@ -1,40 +1,87 @@
 #!/usr/bin/env bash
 # Fuzzes the input formats with libFuzzer, one target after the other:
-#   scenario  the scenario loader and validator (tests/fuzz/scenario_fuzz_target.cc)
-#   readings  the readings parsers: tracker, circle point, compliance, ToF
-#             (tests/fuzz/readings_fuzz_target.cc)
-# `scripts/fuzz.sh [SECONDS]` (default 60 per target) for a time-boxed run
-# with a random seed, or `scripts/fuzz.sh --runs N` for N executions per
-# target from seed 1 from the seeds alone: the same sequence of inputs on
-# every machine, what CI runs, so that a CI verdict depends neither on speed
-# nor on luck. Builds the targets in the "asan" tree (Clang, ASan + UBSan),
-# seeds each corpus from the bundled files and the regression files, and
-# uses a dictionary of every word the bundled files use plus the format's
-# own syntax, generated here so it cannot drift from the files. A finding
-# fails the script and is saved under build-asan/fuzz/<target>/findings/;
-# fix it, then keep the input as a regression file in tests/fuzz/regressions/
-# (readings: regressions/readings/); the ctests "fuzz_regressions" and
-# "readings_fuzz_regressions" replay them.
+#   scenario     the scenario loader and validator (scenario_fuzz_target.cc)
+#   readings     the readings parsers: tracker, circle point, compliance, ToF
+#   description  robot description files (description_fuzz_target.cc)
+#   urdf         the URDF chain reader (urdf_fuzz_target.cc)
+#   report       report.json as `compare` reads it (report_fuzz_target.cc)
+#   partial      partial.json as `merge` reads it (partial_fuzz_target.cc)
+#   overrides    --set / --sweep values on a bundled scenario
+#                (overrides_fuzz_target.cc)
+# (all under tests/fuzz/). Usage:
+#   scripts/fuzz.sh [SECONDS] [TARGET...]    a timed run per target (default
+#       60 s), random seed, the corpus kept between runs;
+#   scripts/fuzz.sh --runs N [TARGET...]     N executions per target from
+#       seed 1 and the seeds alone: the same inputs on every machine, what CI
+#       runs, so that a CI verdict depends neither on speed nor on luck;
+#   scripts/fuzz.sh --campaign [TARGET...]   1,000,000 executions per target
+#       from seed 1, then the corpus minimised (libFuzzer -merge=1) into
+#       build-asan/fuzz/<target>/corpus.min; the figures of each target
+#       (executions, time, rate, findings, corpus sizes) are appended to
+#       build-asan/fuzz/campaign.txt.
+# Builds the targets in the "asan" tree (Clang, ASan + UBSan), seeds each
+# corpus from the bundled files and the regression files, and uses a
+# dictionary of every word the bundled files use plus the format's own
+# syntax, generated here so it cannot drift from the files. A finding fails
+# the script and is saved under build-asan/fuzz/<target>/findings/; fix it,
+# then keep the input as a regression file in tests/fuzz/regressions/<target>/
+# (the scenario target's are tests/fuzz/regressions/*.yaml); the ctests
+# "<target>_fuzz_regressions" replay them with the seeds.
 set -euo pipefail
+shopt -s nullglob  # a target without regression files yet
 cd "$(dirname "$0")/.."
-if [ "${1:-}" = "--runs" ]; then
-  budget=(-runs="${2:?--runs needs a count}" -seed=1)
-  what="${2} executions per target from seed 1"
-else
-  budget=(-max_total_time="${1:-60}")
-  what="${1:-60} s per target"
-fi
+all_targets=(scenario readings description urdf report partial overrides)
+campaign=0
+case "${1:-}" in
+  --runs)
+    budget=(-runs="${2:?--runs needs a count}" -seed=1)
+    what="${2} executions per target from seed 1"
+    shift 2
+    ;;
+  --campaign)
+    campaign=1
+    budget=(-runs=1000000 -seed=1)
+    what="a campaign of 1,000,000 executions per target from seed 1"
+    shift
+    ;;
+  '' | [0-9]*)
+    budget=(-max_total_time="${1:-60}")
+    what="${1:-60} s per target"
+    [ $# -gt 0 ] && shift
+    ;;
+  *) budget=(-max_total_time=60) what="60 s per target" ;;
+esac
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=("${all_targets[@]}")
+for t in "${targets[@]}"; do
+  case " ${all_targets[*]} " in
+    *" $t "*) ;;
+    *) echo "fuzz.sh: unknown target '$t' (expected one of: ${all_targets[*]})" >&2; exit 2 ;;
+  esac
+done
 
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 
 cmake --preset asan >/dev/null
-cmake --build --preset asan --target scenario_fuzzer readings_fuzzer
+cmake --build --preset asan --target "${targets[@]/%/_fuzzer}"
 
 # The syntax tokens each format's dictionary adds to its words.
 yaml_tokens=(': ' '- ' '{' '}' '[' ']' ', ' '&a ' '*a' '<<: ' '!!str ' '!!binary ' '~' 'null'
              '.nan' '.inf' '-.inf' '1e308' '-1' '0' '0x10' '"' "'" '#' '|' '>' '---' '...' '%YAML 1.2')
 csv_tokens=(',' '\n' '\r\n' '#' 'nan' 'inf' '-inf' '1e308' '-1' '0' '0x10' '1e-320' ' ' '"')
+xml_tokens=('<' '>' '/>' '</' '="' '" ' '<?xml version="1.0"?>' '<!--' '-->' '&amp;' '&#0;'
+            '<robot name="r">' '<link name="' '<joint name="' '" type="revolute">'
+            '" type="continuous">' '" type="fixed">' '" type="prismatic">' '<parent link="'
+            '<child link="' '<origin xyz="' '" rpy="' '<axis xyz="' '<limit lower="' '" upper="'
+            '" velocity="' '" effort="' '<inertial>' '<mass value="' '<mimic joint="'
+            'nan' 'inf' '-inf' '1e308' '-1' '0' '0 0 0' '0 0 1' '1e-320')
+json_tokens=('{' '}' '[' ']' ': ' ', ' '"' '""' 'null' 'true' 'false' '1e308' '-1e308' '-1' '0'
+             '0.5' '2147483648' '-2147483649' '18446744073709551615' '18446744073709551616'
+             '"\u0000"' '[]' '{}')
+override_tokens=('set ' 'sweep ' 'file ' 'seed ' 'trials ' '\n' '=' ',' '[' ']' '{' '}' ': '
+                 ', ' '.' '[0]' '.0.' '~' 'null' '.nan' '.inf' '1e308' '-1' '0' '"' "'" '#'
+                 '18446744073709551615' '100000' '100001')
 
 fuzz_target() {  # name, seed files..., --, word files...
   local name=$1
@@ -50,7 +97,13 @@ fuzz_target() {  # name, seed files..., --, word files...
   mkdir -p "$work/corpus" "$work/findings"
   cp "${seeds[@]}" "$work/corpus/" 2>/dev/null || true
   local dict=$work/$name.dict tokens
-  if [ "$name" = scenario ]; then tokens=("${yaml_tokens[@]}"); else tokens=("${csv_tokens[@]}"); fi
+  case $name in
+    scenario | description) tokens=("${yaml_tokens[@]}") ;;
+    readings) tokens=("${csv_tokens[@]}") ;;
+    urdf) tokens=("${xml_tokens[@]}") ;;
+    report | partial) tokens=("${json_tokens[@]}") ;;
+    overrides) tokens=("${override_tokens[@]}") ;;
+  esac
   {
     grep -ohE '[A-Za-z_][A-Za-z0-9_]*' "${words[@]}" | sort -u | sed 's/.*/"&"/'
     for token in "${tokens[@]}"; do
@@ -59,12 +112,14 @@ fuzz_target() {  # name, seed files..., --, word files...
   } >"$dict"
   # -timeout: one input may take at most 10 s (a hang is a finding);
   # -rss_limit_mb: an input that makes the parser allocate 2 GB is a finding.
+  local started=$SECONDS status
   set +e
   "build-asan/tests/fuzz/${name}_fuzzer" "${budget[@]}" -timeout=10 -rss_limit_mb=2048 \
     -dict="$dict" -artifact_prefix="$work/findings/" -print_final_stats=1 "$work/corpus" \
     >"$work/last_run.log" 2>&1
-  local status=$?
+  status=$?
   set -e
+  local seconds=$((SECONDS - started))
   echo "fuzz $name:"
   grep -E "^(#[0-9]+ +DONE|stat::(number_of_executed_units|average_exec_per_sec|new_units_added|peak_rss_mb)|SUMMARY|[a-z]+ fuzzer:)" \
     "$work/last_run.log" || true
@@ -73,10 +128,45 @@ fuzz_target() {  # name, seed files..., --, word files...
     echo "fuzz: $name finding (exit $status), see $work/last_run.log and $work/findings/" >&2
     exit 1
   fi
+  if [ "$campaign" = 1 ]; then
+    # Corpus minimisation: the smallest set of inputs with the same coverage.
+    rm -rf "$work/corpus.min"
+    mkdir -p "$work/corpus.min"
+    "build-asan/tests/fuzz/${name}_fuzzer" -merge=1 -timeout=10 -rss_limit_mb=2048 \
+      "$work/corpus.min" "$work/corpus" >"$work/merge.log" 2>&1
+    stat() { grep -oE "^stat::$1: *[0-9]+" "$work/last_run.log" | grep -oE '[0-9]+$'; }
+    printf '%s %s: %s executions in %d s (%s/s), 0 findings, peak %s MB, corpus %d -> %d inputs\n' \
+      "$(date -u +%FT%TZ)" "$name" "$(stat number_of_executed_units)" "$seconds" \
+      "$(stat average_exec_per_sec)" "$(stat peak_rss_mb)" "$(ls "$work/corpus" | wc -l)" \
+      "$(ls "$work/corpus.min" | wc -l)" | tee -a build-asan/fuzz/campaign.txt
+  fi
 }
 
-fuzz_target scenario scenarios/*.yaml scenarios/base/*.yaml tests/fuzz/regressions/*.yaml -- \
-  scenarios/*.yaml scenarios/base/*.yaml models/robots/*.yaml
-fuzz_target readings scenarios/data/*.csv tests/fuzz/regressions/readings/*.csv -- \
-  scenarios/data/*.csv tests/fuzz/regressions/readings/*.csv
+here=tests/fuzz
+for target in "${targets[@]}"; do
+  case $target in
+    scenario)
+      fuzz_target scenario scenarios/*.yaml scenarios/base/*.yaml $here/regressions/*.yaml -- \
+        scenarios/*.yaml scenarios/base/*.yaml models/robots/*.yaml ;;
+    readings)
+      fuzz_target readings scenarios/data/*.csv $here/regressions/readings/*.csv -- \
+        scenarios/data/*.csv $here/regressions/readings/*.csv ;;
+    description)
+      fuzz_target description models/robots/*.yaml examples/robots/*/*.yaml tests/models/data/*.yaml \
+        tests/models/data/urdf/*.yaml $here/regressions/description/* -- \
+        models/robots/*.yaml models/robots/README.md examples/robots/*/*.yaml ;;
+    urdf)
+      fuzz_target urdf examples/robots/*/*.urdf tests/models/data/urdf/*.urdf $here/regressions/urdf/* -- \
+        examples/robots/*/*.urdf tests/models/data/urdf/*.urdf ;;
+    report)
+      fuzz_target report $here/seeds/report/*.json $here/regressions/report/* -- \
+        $here/seeds/report/*.json runner/report/baseline_compare.cc ;;
+    partial)
+      fuzz_target partial $here/seeds/partial/*.json $here/regressions/partial/* -- \
+        $here/seeds/partial/*.json runner/run/partial_result.cc ;;
+    overrides)
+      fuzz_target overrides $here/seeds/overrides/*.txt $here/regressions/overrides/* -- \
+        scenarios/*.yaml $here/seeds/overrides/*.txt ;;
+  esac
+done
 echo "fuzz: $what without a finding"

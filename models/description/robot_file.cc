@@ -5,6 +5,7 @@
 #include <numbers>
 #include <optional>
 
+#include "models/description/element_names.h"
 #include "models/description/text_file.h"
 #include "models/description/urdf_reader.h"
 #include "models/description/yaml_fields.h"
@@ -245,6 +246,33 @@ void UrdfMjcfDefaults(const UrdfChain& urdf, RobotDescription* r) {
   if (urdf.link_masses_kg.allFinite()) r->link_masses_kg = urdf.link_masses_kg;
 }
 
+void RequireElementName(const Field& where, const std::string& name) {
+  if (!IsElementName(name)) {
+    where.Fail(std::string("expected a name of ") + kElementNameRule + ", got " + QuotedName(name));
+  }
+}
+
+// MJCF elements of one kind share one namespace, and the URDF export names
+// its links and joints by them: a name given twice would merge two bodies
+// (joints, actuators, sites) into one, so it is refused at its key. `others`
+// are the names the list must not repeat either (the base body for the
+// links, the flange site for the reflectors), with what they are.
+void RequireDistinct(const Field& where, const std::vector<std::string>& names,
+                     const std::vector<std::pair<std::string, std::string>>& others = {}) {
+  for (size_t i = 0; i < names.size(); ++i) {
+    RequireElementName(where, names[i]);
+    for (size_t j = 0; j < i; ++j) {
+      if (names[j] == names[i]) {
+        where.Fail("expected distinct names, got '" + names[i] + "' twice");
+      }
+    }
+    for (const auto& [other, what] : others) {
+      if (other == names[i])
+        where.Fail("expected names other than the " + what + " '" + other + "'");
+    }
+  }
+}
+
 // mjcf: the names, all required, or with a URDF all optional (defaults
 // above; reflector sites then default to `<robot>_reflector<k>`).
 void ReadMjcfNames(const Field& value, bool from_urdf, RobotDescription* r) {
@@ -257,14 +285,25 @@ void ReadMjcfNames(const Field& value, bool from_urdf, RobotDescription* r) {
   if (auto files = f.Optional("model_files")) {
     for (const Field& file : files->Sequence()) r->model_files.push_back(file.String());
   }
-  if (auto v = key("base_body")) r->base_body = v->String();
-  if (auto v = key("flange_site")) r->flange_site = v->String();
+  if (auto v = key("base_body")) {
+    r->base_body = v->String();
+    RequireElementName(*v, r->base_body);
+  }
+  if (auto v = key("flange_site")) {
+    r->flange_site = v->String();
+    RequireElementName(*v, r->flange_site);
+  }
   if (auto v = key("link_bodies")) r->link_bodies = v->Strings(n);
   if (auto v = key("joints")) r->joint_names = v->Strings(n);
   if (auto v = key("actuators")) r->actuator_names = v->Strings(n);
   if (auto sites = f.Optional("reflector_sites")) {
     for (const Field& s : sites->Sequence()) r->reflector_sites.push_back(s.String());
+    RequireDistinct(*sites, r->reflector_sites, {{r->flange_site, "flange_site"}});
   }
+  if (auto v = f.Optional("link_bodies"))
+    RequireDistinct(*v, r->link_bodies, {{r->base_body, "base_body"}});
+  if (auto v = f.Optional("joints")) RequireDistinct(*v, r->joint_names);
+  if (auto v = f.Optional("actuators")) RequireDistinct(*v, r->actuator_names);
   // What `testbed mjcf` needs beyond the names (models/description/mjcf_writer.h).
   if (auto positions = f.Optional("reflector_positions_m")) {
     if (from_urdf && r->reflector_sites.empty()) {
@@ -297,7 +336,9 @@ RobotDescription LoadRobotDescription(const std::string& path) {
   Fields top(LoadYaml(path));
   RobotDescription r;
   r.source_file = path;
-  r.name = top.Required("name").String();
+  const Field name = top.Required("name");
+  r.name = name.String();
+  RequireElementName(name, r.name);
   // The chain from a joint table or from a URDF, one of the two.
   std::optional<UrdfChain> urdf;
   const std::optional<Field> kinematics = top.Optional("kinematics");

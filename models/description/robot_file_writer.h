@@ -3,7 +3,9 @@
 // LoadRobotDescription reads (models/robots/README.md), e.g. a calibrated
 // copy of a bundled robot. Numbers are written as the shortest decimal that
 // reads back as the same double, and angles in radians, so that reading the
-// file back gives the same chain, limits and gains.
+// file back gives the same limits and gains, and the same chain: exactly for
+// a convention table, to a few units in the last place for `transforms` rows
+// (their rotations pass through roll-pitch-yaw angles).
 
 #include <string>
 #include <vector>

@@ -12,6 +12,7 @@
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "models/description/element_names.h"
 #include "models/description/text_file.h"
 
 namespace testbed::models {
@@ -64,6 +65,57 @@ ElementLines FindLines(const std::string& text) {
 
 [[noreturn]] void Fail(const std::string& path, int line, const std::string& what) {
   throw RobotFileError(path + (line > 0 ? ":" + std::to_string(line) : "") + ": " + what);
+}
+
+// The joints' parent → child links must form a tree before urdfdom sees
+// them: it links a joint whose child is its parent, or a cycle of joints,
+// into shared pointers that own each other, refuses the file and leaks them.
+// Checked on the XML (tinyxml2), each refusal at the joint's line. A file
+// that is not well-formed XML is refused here too (urdfdom's own parser
+// reads some such files, into the same traps).
+void CheckJointTree(const std::string& path, const std::string& text) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+    Fail(path, doc.ErrorLineNum(), std::string("not well-formed XML: ") + doc.ErrorStr());
+  }
+  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  if (robot == nullptr) return;
+  std::map<std::string, std::pair<std::string, int>> parent_of;  // child → (parent, line)
+  for (const tinyxml2::XMLElement* joint = robot->FirstChildElement("joint"); joint != nullptr;
+       joint = joint->NextSiblingElement("joint")) {
+    const tinyxml2::XMLElement* parent = joint->FirstChildElement("parent");
+    const tinyxml2::XMLElement* child = joint->FirstChildElement("child");
+    const char* parent_link = parent ? parent->Attribute("link") : nullptr;
+    const char* child_link = child ? child->Attribute("link") : nullptr;
+    if (parent_link == nullptr || child_link == nullptr) continue;  // urdfdom's message
+    const int line = joint->GetLineNum();
+    const char* name = joint->Attribute("name");
+    const std::string joint_name = QuotedName(name ? name : "");
+    if (std::string(parent_link) == child_link) {
+      Fail(path, line,
+           "joint " + joint_name + ": its child link is its parent link " + QuotedName(child_link));
+    }
+    const auto [it, inserted] = parent_of.emplace(child_link, std::make_pair(parent_link, line));
+    if (!inserted) {
+      Fail(path, line,
+           "joint " + joint_name + ": link " + QuotedName(child_link) +
+               " is already the child of the joint at line " + std::to_string(it->second.second) +
+               " (a link has one parent)");
+    }
+  }
+  // With one parent per link, a cycle is a walk up that comes back.
+  for (const auto& [start, unused] : parent_of) {
+    std::string link = start;
+    for (size_t steps = 0; steps <= parent_of.size(); ++steps) {
+      const auto up = parent_of.find(link);
+      if (up == parent_of.end()) break;
+      link = up->second.first;
+      if (link == start) {
+        Fail(path, up->second.second,
+             "the joints form a cycle through link " + QuotedName(start) + " (a URDF is a tree)");
+      }
+    }
+  }
 }
 
 Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
@@ -122,6 +174,7 @@ const char* TypeName(int type) {
 UrdfChain ReadUrdfChain(const std::string& path, const UrdfChainOptions& options) {
   std::string text, why;
   if (!ReadSmallTextFile(path, &text, &why)) Fail(path, 0, why);
+  CheckJointTree(path, text);
   urdf::ModelInterfaceSharedPtr model;
   std::string parse_error;
   {
@@ -142,6 +195,11 @@ UrdfChain ReadUrdfChain(const std::string& path, const UrdfChainOptions& options
   out.base_link = options.base_link.empty() ? model->getRoot()->name : options.base_link;
   const urdf::LinkConstSharedPtr base = model->getLink(out.base_link);
   if (!base) Fail(path, 0, "no link '" + out.base_link + "' (urdf.base_link)");
+  if (!IsElementName(out.base_link)) {
+    Fail(path, lines.Link(out.base_link),
+         std::string("base link: expected a name of ") + kElementNameRule + ", got " +
+             QuotedName(out.base_link));
+  }
   out.tip_link = options.tip_link;
   if (out.tip_link.empty()) {
     std::vector<std::string> leaves;
@@ -149,8 +207,9 @@ UrdfChain ReadUrdfChain(const std::string& path, const UrdfChainOptions& options
     if (leaves.size() != 1) {
       std::string list;
       for (const std::string& l : leaves) list += (list.empty() ? "" : ", ") + l;
-      Fail(path, 0, "several tips below '" + out.base_link + "' (" + list +
-                        "): name the flange's link with urdf.tip_link");
+      Fail(path, 0,
+           "several tips below '" + out.base_link + "' (" + list +
+               "): name the flange's link with urdf.tip_link");
     }
     out.tip_link = leaves.front();
   }
@@ -174,7 +233,20 @@ UrdfChain ReadUrdfChain(const std::string& path, const UrdfChainOptions& options
   Eigen::Isometry3d pending = Eigen::Isometry3d::Identity();  // fixed joints since the last joint
   for (const urdf::JointConstSharedPtr& joint : path_joints) {
     const int line = lines.Joint(joint->name);
+    for (const std::string& name : {joint->name, joint->child_link_name}) {
+      if (!IsElementName(name)) {
+        Fail(path, line,
+             "joint " + QuotedName(joint->name) + ": expected names of " + kElementNameRule +
+                 ", got " + QuotedName(name));
+      }
+    }
     const Eigen::Isometry3d origin = ToIsometry(joint->parent_to_joint_origin_transform);
+    // Beyond a kilometre a number is a typo, and sums of such overflow.
+    if (!origin.matrix().allFinite() || origin.translation().cwiseAbs().maxCoeff() > 1e3) {
+      Fail(path, line,
+           "joint " + QuotedName(joint->name) +
+               ": expected an <origin> of finite numbers, within 1000 m");
+    }
     if (joint->type == urdf::Joint::FIXED) {
       pending = pending * origin;
       continue;
@@ -201,6 +273,11 @@ UrdfChain ReadUrdfChain(const std::string& path, const UrdfChainOptions& options
     pending = Eigen::Isometry3d::Identity();
 
     const bool ranged = joint->type == urdf::Joint::REVOLUTE && joint->limits;
+    if (ranged && !(std::isfinite(joint->limits->lower) && std::isfinite(joint->limits->upper) &&
+                    joint->limits->lower <= joint->limits->upper)) {
+      Fail(path, line,
+           "joint " + QuotedName(joint->name) + ": expected <limit> lower <= upper, both finite");
+    }
     q_min.push_back(ranged ? joint->limits->lower : kNaN);
     q_max.push_back(ranged ? joint->limits->upper : kNaN);
     dq_max.push_back(joint->limits ? Positive(joint->limits->velocity) : kNaN);
@@ -212,8 +289,9 @@ UrdfChain ReadUrdfChain(const std::string& path, const UrdfChainOptions& options
     out.joint_lines.push_back(line);
   }
   if (before.empty()) {
-    Fail(path, 0, "no revolute or continuous joint between '" + out.base_link + "' and '" +
-                      out.tip_link + "'");
+    Fail(path, 0,
+         "no revolute or continuous joint between '" + out.base_link + "' and '" + out.tip_link +
+             "'");
   }
   const size_t n = before.size();
   out.chain = KinematicChain::FromTransforms(std::move(before), std::move(after),

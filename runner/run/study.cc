@@ -1,5 +1,6 @@
 #include "runner/run/study.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <yaml-cpp/yaml.h>
@@ -77,6 +78,19 @@ Study PlanStudy(const StudyRequest& request) {
   }
   study.trials = request.trials.value_or(study.base.monte_carlo_trials);
   study.monte_carlo = study.base.monte_carlo_trials > 1 || study.trials > 1;
+
+  size_t grid = 1;
+  std::string sizes;
+  for (const SweepAxis& a : study.axes) {
+    grid = std::min(grid * a.values.size(), kMaxStudyPoints + 1);
+    if (!sizes.empty()) sizes += " x ";
+    sizes += std::to_string(a.values.size());
+  }
+  if (grid > kMaxStudyPoints) {
+    throw std::invalid_argument("sweep: the grid has more than " + std::to_string(kMaxStudyPoints) +
+                                " points (" + sizes +
+                                " values); split the study into several runs");
+  }
 
   // Odometer over the axes, the last one fastest.
   std::vector<size_t> index(study.axes.size(), 0);

@@ -54,9 +54,15 @@ struct Study {
 /// the option.
 SweepAxis ParseSweepOption(const std::string& option);
 
+/// The largest sweep grid a study takes: every point is a scenario load
+/// before anything runs, and points × trials (≤ 100,000) must stay an int
+/// job count. Larger studies split into several (or shard a Monte Carlo).
+constexpr size_t kMaxStudyPoints = 10000;
+
 /// Loads the scenario and every point of its grid (so that a bad value
 /// anywhere is reported before anything runs). Throws ScenarioError or
-/// std::invalid_argument with one message.
+/// std::invalid_argument with one message (a grid over kMaxStudyPoints is
+/// refused before any point is loaded).
 Study PlanStudy(const StudyRequest& request);
 
 }  // namespace testbed::runner

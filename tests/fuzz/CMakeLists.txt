@@ -1,41 +1,51 @@
-# The fuzz targets, each in two drivers:
+# The fuzz targets (<name>_fuzz_target.cc, one per input format), each in two
+# drivers:
 # - <name>_fuzz_replay, in every build: runs the target once over its
-#   regression files and seeds, as a ctest (label "fuzz"), so a finding
-#   stays fixed under GCC too;
+#   regression files and seeds, as the ctest <name>_fuzz_regressions (label
+#   "fuzz"), so a finding stays fixed under GCC too;
 # - <name>_fuzzer, with TESTBED_BUILD_FUZZERS (Clang, the "asan" preset):
 #   the libFuzzer binary that scripts/fuzz.sh runs.
-# Targets: scenario (the scenario loader and validator, scenario_fuzz_target.cc)
-# and readings (the tracker readings parser, readings_fuzz_target.cc).
+# Regression files: regressions/<name>/ (the scenario target's are
+# regressions/*.yaml); seeds written for a target: seeds/<name>/.
+if(TESTBED_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "TESTBED_BUILD_FUZZERS needs Clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}")
+endif()
+
 function(testbed_add_fuzz_driver target source)
-  add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/${source} ${ARGN})
+  add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/${source}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_support.cc ${ARGN})
   target_link_libraries(${target} PRIVATE testbed_runner)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${target} PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   testbed_target_defaults(${target})
 endfunction()
 
-testbed_add_fuzz_driver(scenario_fuzz_replay scenario_fuzz_target.cc
-                        ${CMAKE_CURRENT_SOURCE_DIR}/replay_main.cc)
-file(GLOB fuzz_regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/*.yaml)
-file(GLOB fuzz_seeds CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
-add_test(NAME fuzz_regressions COMMAND scenario_fuzz_replay ${fuzz_regressions} ${fuzz_seeds})
-# A hang (say, an input that expands without end) fails instead of stalling CI.
-set_tests_properties(fuzz_regressions PROPERTIES LABELS fuzz TIMEOUT 120)
-
-testbed_add_fuzz_driver(readings_fuzz_replay readings_fuzz_target.cc
-                        ${CMAKE_CURRENT_SOURCE_DIR}/replay_main.cc)
-file(GLOB readings_regressions CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/regressions/readings/*.csv)
-file(GLOB readings_seeds CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/data/*.csv)
-add_test(NAME readings_fuzz_regressions
-         COMMAND readings_fuzz_replay ${readings_regressions} ${readings_seeds})
-set_tests_properties(readings_fuzz_regressions PROPERTIES LABELS fuzz TIMEOUT 120)
-
-if(TESTBED_BUILD_FUZZERS)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "TESTBED_BUILD_FUZZERS needs Clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}")
+# testbed_add_fuzz_target(NAME INPUTS glob...): both drivers of
+# NAME_fuzz_target.cc and the ctest replaying INPUTS (globs).
+function(testbed_add_fuzz_target name)
+  file(GLOB inputs CONFIGURE_DEPENDS ${ARGN})
+  testbed_add_fuzz_driver(${name}_fuzz_replay ${name}_fuzz_target.cc
+                          ${CMAKE_CURRENT_SOURCE_DIR}/replay_main.cc)
+  add_test(NAME ${name}_fuzz_regressions COMMAND ${name}_fuzz_replay ${inputs})
+  # A hang (say, an input that expands without end) fails instead of stalling CI.
+  set_tests_properties(${name}_fuzz_regressions PROPERTIES LABELS fuzz TIMEOUT 120)
+  if(TESTBED_BUILD_FUZZERS)
+    testbed_add_fuzz_driver(${name}_fuzzer ${name}_fuzz_target.cc)
+    target_link_options(${name}_fuzzer PRIVATE -fsanitize=fuzzer)
   endif()
-  testbed_add_fuzz_driver(scenario_fuzzer scenario_fuzz_target.cc)
-  target_link_options(scenario_fuzzer PRIVATE -fsanitize=fuzzer)
-  testbed_add_fuzz_driver(readings_fuzzer readings_fuzz_target.cc)
-  target_link_options(readings_fuzzer PRIVATE -fsanitize=fuzzer)
-endif()
+endfunction()
+
+set(here ${CMAKE_CURRENT_SOURCE_DIR})
+testbed_add_fuzz_target(scenario ${here}/regressions/*.yaml ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
+testbed_add_fuzz_target(readings ${here}/regressions/readings/*.csv
+                        ${PROJECT_SOURCE_DIR}/scenarios/data/*.csv)
+testbed_add_fuzz_target(description ${here}/regressions/description/*
+                        ${PROJECT_SOURCE_DIR}/models/robots/*.yaml
+                        ${PROJECT_SOURCE_DIR}/examples/robots/*/*.yaml
+                        ${PROJECT_SOURCE_DIR}/tests/models/data/*.yaml
+                        ${PROJECT_SOURCE_DIR}/tests/models/data/urdf/*.yaml)
+testbed_add_fuzz_target(urdf ${here}/regressions/urdf/* ${PROJECT_SOURCE_DIR}/examples/robots/*/*.urdf
+                        ${PROJECT_SOURCE_DIR}/tests/models/data/urdf/*.urdf)
+testbed_add_fuzz_target(report ${here}/regressions/report/* ${here}/seeds/report/*.json)
+testbed_add_fuzz_target(partial ${here}/regressions/partial/* ${here}/seeds/partial/*.json)
+testbed_add_fuzz_target(overrides ${here}/regressions/overrides/* ${here}/seeds/overrides/*.txt)

@@ -8,19 +8,15 @@
 // `base`, `data` and `../models` point at the bundled ones, so a seed's
 // `extends: base/…` and relative paths resolve as they do in the repository.
 
-#include <unistd.h>
-
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 
 #include "models/description/robot_file_error.h"
 #include "runner/scenario/scenario_error.h"
 #include "runner/scenario/scenario_loader.h"
+#include "tests/fuzz/fuzz_support.h"
 
 namespace fs = std::filesystem;
 
@@ -29,19 +25,7 @@ namespace {
 fs::path g_input;  // the folder's scenarios/input.yaml
 fs::path g_dump;   // a loaded input's dump, loaded again
 
-void WriteFile(const fs::path& path, const char* data, size_t size) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(data, static_cast<std::streamsize>(size));
-  if (!out) {
-    std::fprintf(stderr, "scenario fuzzer: cannot write %s\n", path.c_str());
-    std::abort();
-  }
-}
-
-[[noreturn]] void Finding(const std::string& what) {
-  std::fprintf(stderr, "scenario fuzzer: %s\n", what.c_str());
-  std::abort();
-}
+[[noreturn]] void Finding(const std::string& what) { testbed::fuzz::Finding("scenario", what); }
 
 // Loads `path`: true with `*dump` set, or false after a ScenarioError (or a
 // RobotFileError for a loaded robot description). Bad input must end in one
@@ -65,34 +49,19 @@ bool Load(const fs::path& path, std::string* dump) {
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
-  const fs::path source(TESTBED_SOURCE_DIR);
-  const fs::path root = fs::temp_directory_path() / ("testbed_fuzz." + std::to_string(getpid()));
-  fs::create_directories(root / "scenarios");
-  for (const char* dir : {"base", "data"}) {
-    fs::create_directory_symlink(source / "scenarios" / dir, root / "scenarios" / dir);
-  }
-  fs::create_directory_symlink(source / "models", root / "models");
+  const fs::path root = testbed::fuzz::PrivateWorkspace("scenario");
   g_input = root / "scenarios" / "input.yaml";
   g_dump = root / "scenarios" / "dump.yaml";
-  // The folder goes when the process ends normally (libFuzzer's -runs or
-  // -max_total_time, or the replay driver).
-  static const struct Cleanup {
-    fs::path root;
-    ~Cleanup() {
-      std::error_code ignored;
-      fs::remove_all(root, ignored);
-    }
-  } cleanup{root};
   return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
-  WriteFile(g_input, reinterpret_cast<const char*>(data), size);
+  testbed::fuzz::WriteFile(g_input, reinterpret_cast<const char*>(data), size);
   std::string dump;
   if (!Load(g_input, &dump)) return 0;
 
   // The dump of a valid scenario is a valid scenario with the same dump.
-  WriteFile(g_dump, dump.data(), dump.size());
+  testbed::fuzz::WriteFile(g_dump, dump);
   std::string again;
   if (!Load(g_dump, &again)) Finding("the dump of a valid scenario does not load:\n" + dump);
   if (again != dump) Finding("the dump changed when loaded again:\n" + dump + "\n---\n" + again);

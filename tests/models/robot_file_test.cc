@@ -97,6 +97,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"bad_sign.yaml",
                 ":28:11: ", "controller_angles.mirrored.sign: expected +1 or -1 per joint"},
         BadFile{"bad_home_outside_limits.yaml", ":15:11: ", "home_deg: joint 2 is outside"},
+        BadFile{"bad_duplicate_name.yaml",
+                ":23:16: ", "mjcf.link_bodies: expected names other than the base_body 'base'"},
         BadFile{"no_such_file.yaml", ": ", "cannot open"}),
     [](const auto& param_info) {
       std::string name = param_info.param.file;

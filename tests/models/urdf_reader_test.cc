@@ -105,7 +105,8 @@ TEST_F(UrdfReaderTest, TheChainPutsTheFlangeWhereTheUrdfDoes) {
     for (int i = 0; i < 5; ++i) q[i] = angle(rng);
     const Eigen::Isometry3d want = AxesUrdfTool(q), got = u.chain.ToolPose(q);
     worst_p = std::max(worst_p, (want.translation() - got.translation()).norm());
-    worst_r = std::max(worst_r, Eigen::AngleAxisd(want.linear().transpose() * got.linear()).angle());
+    worst_r =
+        std::max(worst_r, Eigen::AngleAxisd(want.linear().transpose() * got.linear()).angle());
   }
   EXPECT_LT(worst_p, 1e-12);
   EXPECT_LT(worst_r, 1e-12);
@@ -114,15 +115,12 @@ TEST_F(UrdfReaderTest, TheChainPutsTheFlangeWhereTheUrdfDoes) {
   ChainData data = u.chain.MakeData();
   u.chain.Jacobian(q, &data);
   const Eigen::Vector3d axis_j4 = data.J_WT.block<3, 1>(3, 3);
-  const Eigen::Isometry3d to_l3b = Origin({0.1, 0, 0.05}, {0, 0, 0.3}) *
-                                   Origin({0, 0, 0.2}, Eigen::Vector3d::Zero()) *
-                                   Turn(Eigen::Vector3d::UnitZ(), 0.4) *
-                                   Origin({0, 0.05, 0.1}, {0.2, 0, 0}) *
-                                   Turn(Eigen::Vector3d::UnitY(), 0.4) *
-                                   Origin({0.3, 0, 0}, Eigen::Vector3d::Zero()) *
-                                   Turn(-Eigen::Vector3d::UnitX(), 0.4) *
-                                   Origin({0, 0, 0.05}, Eigen::Vector3d::Zero()) *
-                                   Origin({0.1, 0.02, 0}, {0, 0.4, 0});
+  const Eigen::Isometry3d to_l3b =
+      Origin({0.1, 0, 0.05}, {0, 0, 0.3}) * Origin({0, 0, 0.2}, Eigen::Vector3d::Zero()) *
+      Turn(Eigen::Vector3d::UnitZ(), 0.4) * Origin({0, 0.05, 0.1}, {0.2, 0, 0}) *
+      Turn(Eigen::Vector3d::UnitY(), 0.4) * Origin({0.3, 0, 0}, Eigen::Vector3d::Zero()) *
+      Turn(-Eigen::Vector3d::UnitX(), 0.4) * Origin({0, 0, 0.05}, Eigen::Vector3d::Zero()) *
+      Origin({0.1, 0.02, 0}, {0, 0.4, 0});
   EXPECT_LT((axis_j4 - to_l3b.linear() * Eigen::Vector3d(0.6, 0, 0.8)).norm(), 1e-12);
 }
 
@@ -154,7 +152,8 @@ TEST_F(UrdfReaderTest, AWrittenUrdfReadsBackToTheSameChain) {
     for (int trial = 0; trial < 1000; ++trial) {
       Eigen::VectorXd q(robot->num_joints());
       for (int i = 0; i < q.size(); ++i) {
-        q[i] = std::uniform_real_distribution<double>(robot->q_min_rad[i], robot->q_max_rad[i])(rng);
+        q[i] =
+            std::uniform_real_distribution<double>(robot->q_min_rad[i], robot->q_max_rad[i])(rng);
       }
       const Eigen::Isometry3d a = robot->chain.ToolPose(q), b = u.chain.ToolPose(q);
       worst = std::max({worst, (a.translation() - b.translation()).norm(),
@@ -184,7 +183,7 @@ TEST_F(UrdfReaderTest, UnsupportedJointsAreRefusedAtTheirLine) {
   const std::string at = "bad.urdf:" + std::to_string(line) + ": joint 'j3'";
 
   const std::string mimic = Edit(text, "<axis xyz=\"-1 0 0\"/>",
-                                "<axis xyz=\"-1 0 0\"/><mimic joint=\"j2\" multiplier=\"1\"/>");
+                                 "<axis xyz=\"-1 0 0\"/><mimic joint=\"j2\" multiplier=\"1\"/>");
   std::string why = Refusal(mimic, {"base", "tool0"});
   EXPECT_NE(why.find(at + " mimics 'j2'"), std::string::npos) << why;
 
@@ -195,12 +194,43 @@ TEST_F(UrdfReaderTest, UnsupportedJointsAreRefusedAtTheirLine) {
   why = Refusal(prismatic, {"base", "tool0"});
   EXPECT_NE(why.find(at + " is prismatic"), std::string::npos) << why;
 
-  why = Refusal("<robot name=\"x\"><link name=\"a\"/><joint name=\"j\" type=\"revolute\">"
-                "</robot>", {});
+  why = Refusal(
+      "<robot name=\"x\"><link name=\"a\"/><joint name=\"j\" type=\"revolute\">"
+      "</robot>",
+      {});
+  EXPECT_NE(why.find("bad.urdf:1: not well-formed XML"), std::string::npos) << why;
+  why = Refusal(
+      "<robot name=\"x\"><link name=\"a\"/><joint name=\"j\" type=\"revolute\"/>"
+      "</robot>",
+      {});
   EXPECT_NE(why.find("bad.urdf: not a URDF urdfdom reads"), std::string::npos) << why;
   why = Refusal("<robot name=\"x\"><link name=\"a\"/></robot>", {});
   EXPECT_NE(why.find("no revolute or continuous joint between 'a' and 'a'"), std::string::npos)
       << why;
+}
+
+// What urdfdom would link into pointers that own each other (and leak), or
+// what would make a chain of numbers no controller can use, is refused at
+// the joint's line before it gets there.
+TEST_F(UrdfReaderTest, ABrokenTreeOrNumbersAreRefusedAtTheJointsLine) {
+  const std::string text = Read(DataFile("axes.urdf"));
+  const auto refused = [&](const std::string& edited, const std::string& expected) {
+    const std::string why = Refusal(edited, {"base", "tool0"});
+    EXPECT_NE(why.find(expected), std::string::npos) << why;
+  };
+  const std::string j2_child = "<parent link=\"l1\"/><child link=\"l2\"/>";
+  refused(Edit(text, j2_child, "<parent link=\"l1\"/><child link=\"l1\"/>"),
+          "bad.urdf:27: joint 'j2': its child link is its parent link 'l1'");
+  refused(Edit(text, j2_child, "<parent link=\"l1\"/><child link=\"l3\"/>"),
+          "bad.urdf:37: joint 'j3': link 'l3' is already the child of the joint at line 27");
+  refused(Edit(text, j2_child, "<parent link=\"l5\"/><child link=\"l2\"/>"),
+          "the joints form a cycle through link");
+  refused(Edit(text, "<origin xyz=\"0 0.05 0.1\"", "<origin xyz=\"0 1e308 0.1\""),
+          "bad.urdf:27: joint 'j2': expected an <origin> of finite numbers, within 1000 m");
+  refused(Edit(text, "lower=\"-2\" upper=\"2\"", "lower=\"2\" upper=\"-2\""),
+          "bad.urdf:27: joint 'j2': expected <limit> lower <= upper, both finite");
+  refused(Edit(text, "<joint name=\"j2\"", "<joint name=\"j 2\""),
+          "bad.urdf:27: joint 'j 2': expected names of printable ASCII without spaces");
 }
 
 // A description file with a `urdf:` block: the URDF's chain, limits,

@@ -121,5 +121,31 @@ TEST(StudyOptionsTest, SweepValuesAreScalarsSeparatedByCommas) {
   }
 }
 
+// "key=first,first+1,…" with `count` integer values.
+std::string IntegerSweep(const std::string& key, int first, int count) {
+  std::string option = key + "=";
+  for (int i = 0; i < count; ++i) {
+    if (i > 0) option += ",";
+    option += std::to_string(first + i);
+  }
+  return option;
+}
+
+TEST(StudyOptionsTest, AGridOverTheBoundIsRefusedBeforeAnyPointIsLoaded) {
+  // 101 x 100 = 10,100 points: refused at once (loading them would take
+  // minutes), naming the axes' sizes.
+  StudyRequest request;
+  request.file = TESTBED_SCENARIOS_DIR "/smoke_panda.yaml";
+  request.sweeps = {IntegerSweep("steps.track.settle_s", 0, 101), IntegerSweep("seed", 1, 100)};
+  try {
+    PlanStudy(request);
+    FAIL() << "a 10,100-point grid was planned";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("more than 10000 points (101 x 100 values)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace testbed::runner
