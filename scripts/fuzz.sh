@@ -63,8 +63,14 @@ done
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 
-cmake --preset asan >/dev/null
-cmake --build --preset asan --target "${targets[@]/%/_fuzzer}"
+# One configure and build of the tree at a time: campaigns of different
+# targets may run side by side (one per core).
+mkdir -p build-asan
+(
+  flock 9
+  cmake --preset asan >/dev/null
+  cmake --build --preset asan --target "${targets[@]/%/_fuzzer}"
+) 9>build-asan/.fuzz_build.lock
 
 # The syntax tokens each format's dictionary adds to its words.
 yaml_tokens=(': ' '- ' '{' '}' '[' ']' ', ' '&a ' '*a' '<<: ' '!!str ' '!!binary ' '~' 'null'
@@ -153,19 +159,19 @@ for target in "${targets[@]}"; do
         scenarios/data/*.csv $here/regressions/readings/*.csv ;;
     description)
       fuzz_target description models/robots/*.yaml examples/robots/*/*.yaml tests/models/data/*.yaml \
-        tests/models/data/urdf/*.yaml $here/regressions/description/* -- \
+        tests/models/data/urdf/*.yaml $here/regressions/description/*.yaml -- \
         models/robots/*.yaml models/robots/README.md examples/robots/*/*.yaml ;;
     urdf)
-      fuzz_target urdf examples/robots/*/*.urdf tests/models/data/urdf/*.urdf $here/regressions/urdf/* -- \
+      fuzz_target urdf examples/robots/*/*.urdf tests/models/data/urdf/*.urdf $here/regressions/urdf/*.urdf -- \
         examples/robots/*/*.urdf tests/models/data/urdf/*.urdf ;;
     report)
-      fuzz_target report $here/seeds/report/*.json $here/regressions/report/* -- \
+      fuzz_target report $here/seeds/report/*.json $here/regressions/report/*.json -- \
         $here/seeds/report/*.json runner/report/baseline_compare.cc ;;
     partial)
-      fuzz_target partial $here/seeds/partial/*.json $here/regressions/partial/* -- \
+      fuzz_target partial $here/seeds/partial/*.json $here/regressions/partial/*.json -- \
         $here/seeds/partial/*.json runner/run/partial_result.cc ;;
     overrides)
-      fuzz_target overrides $here/seeds/overrides/*.txt $here/regressions/overrides/* -- \
+      fuzz_target overrides $here/seeds/overrides/*.txt $here/regressions/overrides/*.txt -- \
         scenarios/*.yaml $here/seeds/overrides/*.txt ;;
   esac
 done

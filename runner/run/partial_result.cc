@@ -17,6 +17,10 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 constexpr int kPartialFormat = 1;
+// The most shards --shard takes (six digits, study_runner.cc's ParseShard).
+constexpr int kMaxShardCount = 999999;
+// Rerun commands a merge with missing shards prints; the rest are counted.
+constexpr int kListedReruns = 20;
 
 Json TablesJson(const std::vector<Table>& tables) {
   Json j = Json::array();
@@ -177,6 +181,13 @@ Partial ReadPartial(const std::string& dir) {
     p.trials = j.at("trials").get<int>();
     p.fingerprint = j.at("fingerprint").get<std::string>();
     p.shard = {j.at("shard").at("index").get<int>(), j.at("shard").at("count").get<int>()};
+    if (p.shard.count < 1 || p.shard.count > kMaxShardCount || p.shard.index < 0 ||
+        p.shard.index >= p.shard.count) {
+      throw std::invalid_argument(p.path + ": shard " + std::to_string(p.shard.index) + "/" +
+                                  std::to_string(p.shard.count) +
+                                  " is not one --shard writes (0 <= index < count <= " +
+                                  std::to_string(kMaxShardCount) + ")");
+    }
     const Json& request = j.at("request");
     p.request.file = request.at("file").get<std::string>();
     p.request.overrides = request.at("overrides").get<std::vector<std::string>>();
@@ -225,14 +236,20 @@ std::vector<TrialResult> MergePartials(const std::vector<Partial>& partials, Stu
     const Shard shard{static_cast<int>(i), first.shard.count};
     const std::string dir = ExpectedShardDir(shard.index, partials, unfinished);
     const bool given = std::find(unfinished.begin(), unfinished.end(), dir) != unfinished.end();
-    missing += std::string(missing_count++ ? ", " : "") + std::to_string(i) + "/" +
-               std::to_string(shard.count) + (given ? " (" + dir + " has no partial.json)" : "");
-    reruns += "\n  " + RerunCommand(first.request, shard, dir);
+    if (missing_count++ < kListedReruns) {
+      missing += std::string(missing_count > 1 ? ", " : "") + std::to_string(i) + "/" +
+                 std::to_string(shard.count) + (given ? " (" + dir + " has no partial.json)" : "");
+      reruns += "\n  " + RerunCommand(first.request, shard, dir);
+    }
   }
   if (missing_count > 0) {
+    const std::string more = missing_count > kListedReruns
+                                 ? " and " + std::to_string(missing_count - kListedReruns) + " more"
+                                 : std::string();
     throw std::invalid_argument(
         "merge: " + std::to_string(missing_count) + " of " + std::to_string(first.shard.count) +
-        " shards did not finish: " + missing + ". Rerun each, then merge again:" + reruns);
+        " shards did not finish: " + missing + more + ". Rerun each, then merge again:" + reruns +
+        (more.empty() ? "" : "\n  (and so on for the other shards)"));
   }
   *study = PlanStudy(first.request);
   if (StudyFingerprint(*study) != first.fingerprint) {
@@ -244,9 +261,11 @@ std::vector<TrialResult> MergePartials(const std::vector<Partial>& partials, Stu
   std::vector<bool> seen(results.size(), false);
   for (const Partial& p : partials) {
     for (const TrialResult& r : p.results) {
-      const int job = r.Job(*study);
-      if (r.point < 0 || r.trial < 0 || r.trial >= study->trials || job >= study->jobs() ||
-          job % p.shard.count != p.shard.index || seen[static_cast<size_t>(job)]) {
+      // Point and trial in range first: the job number of any other would overflow.
+      const bool in_study = r.point >= 0 && r.point < static_cast<int>(study->points.size()) &&
+                            r.trial >= 0 && r.trial < study->trials;
+      const int job = in_study ? r.Job(*study) : -1;
+      if (!in_study || job % p.shard.count != p.shard.index || seen[static_cast<size_t>(job)]) {
         throw std::invalid_argument("merge: " + p.path +
                                     " holds a trial that does not belong to "
                                     "its shard (point " +

@@ -39,13 +39,13 @@ set(here ${CMAKE_CURRENT_SOURCE_DIR})
 testbed_add_fuzz_target(scenario ${here}/regressions/*.yaml ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
 testbed_add_fuzz_target(readings ${here}/regressions/readings/*.csv
                         ${PROJECT_SOURCE_DIR}/scenarios/data/*.csv)
-testbed_add_fuzz_target(description ${here}/regressions/description/*
+testbed_add_fuzz_target(description ${here}/regressions/description/*.yaml
                         ${PROJECT_SOURCE_DIR}/models/robots/*.yaml
                         ${PROJECT_SOURCE_DIR}/examples/robots/*/*.yaml
                         ${PROJECT_SOURCE_DIR}/tests/models/data/*.yaml
                         ${PROJECT_SOURCE_DIR}/tests/models/data/urdf/*.yaml)
-testbed_add_fuzz_target(urdf ${here}/regressions/urdf/* ${PROJECT_SOURCE_DIR}/examples/robots/*/*.urdf
+testbed_add_fuzz_target(urdf ${here}/regressions/urdf/*.urdf ${PROJECT_SOURCE_DIR}/examples/robots/*/*.urdf
                         ${PROJECT_SOURCE_DIR}/tests/models/data/urdf/*.urdf)
-testbed_add_fuzz_target(report ${here}/regressions/report/* ${here}/seeds/report/*.json)
-testbed_add_fuzz_target(partial ${here}/regressions/partial/* ${here}/seeds/partial/*.json)
-testbed_add_fuzz_target(overrides ${here}/regressions/overrides/* ${here}/seeds/overrides/*.txt)
+testbed_add_fuzz_target(report ${here}/regressions/report/*.json ${here}/seeds/report/*.json)
+testbed_add_fuzz_target(partial ${here}/regressions/partial/*.json ${here}/seeds/partial/*.json)
+testbed_add_fuzz_target(overrides ${here}/regressions/overrides/*.txt ${here}/seeds/overrides/*.txt)
