@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -51,6 +53,34 @@ Json ResultJson(const TrialResult& r) {
   return j;
 }
 
+// A field nlohmann would convert without a word: get<int>() of a float
+// (undefined behaviour past the type's range) or of a number out of range
+// (wrapped). The message names the key; ReadPartial adds the file.
+class FieldError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+template <class T>
+T IntegerAt(const Json& j, const char* key) {
+  const Json& v = j.at(key);
+  bool fits = false;
+  if (v.is_number_unsigned()) {
+    fits = std::cmp_less_equal(v.get<std::uint64_t>(), std::numeric_limits<T>::max());
+  } else if (v.is_number_integer()) {
+    const std::int64_t x = v.get<std::int64_t>();
+    fits = std::cmp_greater_equal(x, std::numeric_limits<T>::min()) &&
+           std::cmp_less_equal(x, std::numeric_limits<T>::max());
+  }
+  if (!fits) {
+    throw FieldError("expected \"" + std::string(key) + "\" to be an integer in [" +
+                     std::to_string(std::numeric_limits<T>::min()) + ", " +
+                     std::to_string(std::numeric_limits<T>::max()) + "], got " + v.dump());
+  }
+  return v.is_number_unsigned() ? static_cast<T>(v.get<std::uint64_t>())
+                                : static_cast<T>(v.get<std::int64_t>());
+}
+
 Eigen::VectorXd ToVector(const Json& j) {
   const std::vector<double> v = j.get<std::vector<double>>();
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
@@ -58,9 +88,9 @@ Eigen::VectorXd ToVector(const Json& j) {
 
 TrialResult ResultFromJson(const Json& j) {
   TrialResult r;
-  r.point = j.at("point").get<int>();
-  r.trial = j.at("trial").get<int>();
-  r.seed = j.at("seed").get<std::uint64_t>();
+  r.point = IntegerAt<int>(j, "point");
+  r.trial = IntegerAt<int>(j, "trial");
+  r.seed = IntegerAt<std::uint64_t>(j, "seed");
   for (const auto& [name, value] : j.at("metrics").items()) r.metrics[name] = value.get<double>();
   for (const auto& [step, e] : j.at("estimations").items()) {
     r.estimations[step] = {ToVector(e.at("errors")), ToVector(e.at("crlb_variances"))};
@@ -73,7 +103,7 @@ TrialResult ResultFromJson(const Json& j) {
                         t.at("columns").get<std::vector<std::string>>(),
                         t.at("rows").get<std::vector<std::vector<std::string>>>()});
   }
-  r.mujoco_warning_count = j.at("mujoco_warnings").at("count").get<int>();
+  r.mujoco_warning_count = IntegerAt<int>(j.at("mujoco_warnings"), "count");
   r.mujoco_warnings = j.at("mujoco_warnings").at("first").get<std::vector<std::string>>();
   if (j.contains("failure")) {
     r.failed_step = j.at("failure").at("step").get<std::string>();
@@ -173,14 +203,14 @@ Partial ReadPartial(const std::string& dir) {
   if (!in) throw std::invalid_argument(p.path + ": no partial result here (run --shard i/N first)");
   try {
     const Json j = Json::parse(in);
-    if (j.at("testbed_partial").get<int>() != kPartialFormat) {
+    if (IntegerAt<int>(j, "testbed_partial") != kPartialFormat) {
       throw std::invalid_argument(p.path + ": not a partial result of this testbed version");
     }
     p.scenario = j.at("scenario").get<std::string>();
-    p.seed = j.at("seed").get<std::uint64_t>();
-    p.trials = j.at("trials").get<int>();
+    p.seed = IntegerAt<std::uint64_t>(j, "seed");
+    p.trials = IntegerAt<int>(j, "trials");
     p.fingerprint = j.at("fingerprint").get<std::string>();
-    p.shard = {j.at("shard").at("index").get<int>(), j.at("shard").at("count").get<int>()};
+    p.shard = {IntegerAt<int>(j.at("shard"), "index"), IntegerAt<int>(j.at("shard"), "count")};
     if (p.shard.count < 1 || p.shard.count > kMaxShardCount || p.shard.index < 0 ||
         p.shard.index >= p.shard.count) {
       throw std::invalid_argument(p.path + ": shard " + std::to_string(p.shard.index) + "/" +
@@ -192,10 +222,12 @@ Partial ReadPartial(const std::string& dir) {
     p.request.file = request.at("file").get<std::string>();
     p.request.overrides = request.at("overrides").get<std::vector<std::string>>();
     p.request.sweeps = request.at("sweeps").get<std::vector<std::string>>();
-    if (!request.at("seed").is_null()) p.request.seed = request.at("seed").get<std::uint64_t>();
-    if (!request.at("trials").is_null()) p.request.trials = request.at("trials").get<int>();
+    if (!request.at("seed").is_null()) p.request.seed = IntegerAt<std::uint64_t>(request, "seed");
+    if (!request.at("trials").is_null()) p.request.trials = IntegerAt<int>(request, "trials");
     for (const Json& r : j.at("results")) p.results.push_back(ResultFromJson(r));
   } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(p.path + ": not a readable partial result: " + e.what());
+  } catch (const FieldError& e) {
     throw std::invalid_argument(p.path + ": not a readable partial result: " + e.what());
   }
   return p;

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -80,6 +81,20 @@ TEST_F(PartialResultTest, ATrialOutsideTheStudyIsRefusedWithoutOverflow) {
     EXPECT_NE(
         why.find("holds a trial that does not belong to its shard (point " + std::string(point)),
         std::string::npos)
+        << why;
+  }
+}
+
+TEST_F(PartialResultTest, IntegersAreReadCheckedNotConverted) {
+  for (const auto& [from, to, key] :
+       {std::tuple{"\"seed\": 1,", "\"seed\": 18446744073709551616,", "seed"},
+        std::tuple{"\"trials\": 1,", "\"trials\": 2.5,", "trials"},
+        std::tuple{"\"point\": 0", "\"point\": 2147483648", "point"},
+        std::tuple{"\"trial\": 0", "\"trial\": -2147483649", "trial"}}) {
+    const std::string why = Refusal(Replace(Seed(), from, to));
+    EXPECT_NE(why.find("partial.json: not a readable partial result: expected \"" +
+                       std::string(key) + "\" to be an integer in ["),
+              std::string::npos)
         << why;
   }
 }
