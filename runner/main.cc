@@ -301,10 +301,13 @@ int Run(const RunArgs& args, const std::vector<std::string>& overrides) {
       std::vector<testbed::runner::IndexEntry> index;
       for (size_t i = 0; i < planned.size(); ++i) {
         if (reports[i]) {
-          index.push_back(testbed::runner::IndexEntryOf(*reports[i], outcomes[i]->name));
+          index.push_back(testbed::runner::IndexEntryOf(
+              *reports[i], outcomes[i]->name, testbed::runner::PageSteps(planned[i].study->base)));
         } else if (outcomes[i]) {
-          index.push_back({outcomes[i]->name, "", outcomes[i]->name,
-                           "did not complete: " + outcomes[i]->error});
+          testbed::runner::IndexEntry entry;
+          entry.scenario = entry.folder = outcomes[i]->name;
+          entry.verdict = "did not complete: " + outcomes[i]->error;
+          index.push_back(entry);
         }
       }
       testbed::runner::WriteRunIndex(out_root, index);

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runner/report/html.h"
+#include "runner/report/page_summary.h"
 
 namespace testbed::runner {
 namespace {
@@ -129,34 +130,6 @@ std::vector<Json> SweepPlotsJson(const Report& report) {
   return plots;
 }
 
-void HtmlTable(const std::vector<std::string>& columns,
-               const std::vector<std::vector<std::string>>& rows, std::ostringstream& os,
-               const std::string& css_class = "") {
-  os << "<table" << (css_class.empty() ? "" : " class=\"" + css_class + "\"") << "><tr>";
-  for (const std::string& c : columns) os << "<th>" << HtmlEscape(c) << "</th>";
-  os << "</tr>\n";
-  for (const auto& row : rows) {
-    os << "<tr>";
-    for (const std::string& cell : row) {
-      const bool missed = cell.rfind("MISSED", 0) == 0;
-      os << (missed         ? "<td class=\"missed\">"
-             : cell == "ok" ? "<td class=\"ok\">"
-                            : "<td>")
-         << HtmlEscape(cell) << "</td>";
-    }
-    os << "</tr>\n";
-  }
-  os << "</table>\n";
-}
-
-void MetricTable(const std::map<std::string, double>& metrics,
-                 const std::vector<ExpectationResult>& expectations, std::ostringstream& os) {
-  std::vector<std::vector<std::string>> rows;
-  for (const MetricRow& r : MetricTableRows(metrics, expectations))
-    rows.push_back({r.metric, r.value, r.expected, r.verdict});
-  HtmlTable({"metric", "value", "expected", "verdict"}, rows, os, "metrics");
-}
-
 void Canvas(const Json& plot, std::ostringstream& os) {
   os << "<figure><figcaption>" << HtmlEscape(plot["title"].get<std::string>())
      << "</figcaption><canvas id=\"" << plot["id"].get<std::string>()
@@ -269,8 +242,14 @@ std::string ReportPageHtml(const Report& report, const PageContent& content) {
      << HtmlStyle() << kErrorCapture;
   if (content.chart_js) os << "<script src=\"chart.min.js\"></script>\n";
   os << "</head><body>\n<h1>" << HtmlEscape(report.scenario) << "</h1>\n<p>"
-     << HtmlEscape(report.description) << "</p>\n<p><span class=\"verdict "
-     << (report.passed ? "passed\">PASSED" : "failed\">FAILED") << "</span> seed " << report.seed;
+     << HtmlEscape(report.description) << "</p>\n";
+  SummaryBlockHtml(report, content.steps, os);
+  // The video, where there is one, is what a reader watches first.
+  if (content.video) {
+    os << "<video controls preload=\"metadata\" src=\"video.mp4\"></video>\n"
+          "<p class=\"note\"><a href=\"video.mp4\">video.mp4</a></p>\n";
+  }
+  os << "<p class=\"note\">Seed " << report.seed;
   if (report.trials > 1)
     os << ", " << report.trials << " Monte Carlo trials (metrics are summaries)";
   if (!report.points.empty()) os << ", " << report.points.size() << " sweep points";
@@ -288,7 +267,7 @@ std::string ReportPageHtml(const Report& report, const PageContent& content) {
   Json plots = Json::array();
   if (report.points.empty()) {
     os << "<h2>Metrics</h2>\n";
-    MetricTable(report.metrics, report.expectations, os);
+    GroupedMetricTablesHtml(report.metrics, report.expectations, content.steps, os);
   } else {
     os << "<h2>Sweep</h2>\n";
     for (const Json& plot : SweepPlotsJson(report)) {
@@ -307,7 +286,8 @@ std::string ReportPageHtml(const Report& report, const PageContent& content) {
     for (size_t p = 0; p < report.points.size(); ++p) {
       os << "<h3>Point " << p << ": " << HtmlEscape(PointLabel(report, report.points[p]))
          << "</h3>\n";
-      MetricTable(report.points[p].metrics, report.points[p].expectations, os);
+      GroupedMetricTablesHtml(report.points[p].metrics, report.points[p].expectations,
+                              content.steps, os);
     }
   }
 
@@ -339,10 +319,7 @@ std::string ReportPageHtml(const Report& report, const PageContent& content) {
   if (!content.frames.empty()) {
     os << "<h2>Frames</h2>\n<p class=\"note\">" << content.frames.size()
        << " frames in <a href=\"frames/\">frames/</a></p>\n";
-    if (content.video) {
-      os << "<video controls preload=\"metadata\" src=\"video.mp4\"></video>\n"
-            "<p class=\"note\"><a href=\"video.mp4\">video.mp4</a></p>\n";
-    }
+    if (content.video) os << "<p class=\"note\">The video is at the top of the page.</p>\n";
     os << "<div class=\"strip\">";
     const size_t n = content.frames.size();
     const size_t shown = std::min(n, kStripFrames);
@@ -374,9 +351,10 @@ std::string ChartJsSource() {
 }
 
 void WriteReportPage(const std::string& out_dir, const Report& report,
-                     const std::vector<Series>& series) {
+                     const std::vector<Series>& series, const std::vector<PageStep>& steps) {
   const fs::path out(out_dir);
   PageContent content;
+  content.steps = steps;
   for (const Series& s : series) {
     if (s.enabled()) content.series.push_back(&s);
   }

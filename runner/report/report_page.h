@@ -1,6 +1,7 @@
 #pragma once
 // DIR/index.html: the page a person reads instead of report.json. The
-// scenario, its metric table with expectations and verdicts, a sweep's
+// scenario, its summary (page_summary.h: verdict, expectations with margins,
+// headline metrics), its metric tables by step with units, a sweep's
 // metrics over its points, the report's tables, a plot per series plot and
 // a strip of the frames. The tables are plain HTML; the plots are drawn by
 // Chart.js (Debian's libjs-chart.js, copied beside the page as
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "runner/report/metric_meanings.h"
 #include "runner/report/report.h"
 #include "runner/report/series.h"
 
@@ -19,6 +21,7 @@ namespace testbed::runner {
 
 /// What the page shows besides the report.
 struct PageContent {
+  std::vector<PageStep> steps;  ///< the scenario's steps: units, meanings, headlines
   std::vector<const Series*> series;
   std::vector<std::string> frames;  ///< frame files, relative to the page
   bool chart_js = true;             ///< chart.min.js is beside the page
@@ -31,10 +34,11 @@ std::string ReportPageHtml(const Report& report, const PageContent& content);
 /// Where the build found Chart.js (empty if it did not).
 std::string ChartJsSource();
 
-/// Writes DIR/index.html (and copies chart.min.js beside it) for `report`,
-/// the enabled `series` and the frames in DIR/frames/; atomically.
+/// Writes DIR/index.html (and copies chart.min.js beside it) for `report`
+/// of a scenario with `steps`, the enabled `series` and the frames in
+/// DIR/frames/; atomically.
 void WriteReportPage(const std::string& out_dir, const Report& report,
-                     const std::vector<Series>& series);
+                     const std::vector<Series>& series, const std::vector<PageStep>& steps);
 
 /// The points a plot keeps of `x`, `y` (NaN: a gap): every row when there
 /// are at most 2 × buckets, else per bucket of consecutive rows the ones

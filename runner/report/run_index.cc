@@ -6,16 +6,43 @@
 
 namespace testbed::runner {
 
-IndexEntry IndexEntryOf(const Report& report, const std::string& folder) {
-  IndexEntry e{report.scenario, report.description, folder, report.passed ? "PASSED" : "FAILED"};
-  auto count = [&e](const std::vector<ExpectationResult>& expectations) {
+IndexEntry IndexEntryOf(const Report& report, const std::string& folder,
+                        const std::vector<PageStep>& steps) {
+  IndexEntry e;
+  e.scenario = report.scenario;
+  e.description = report.description;
+  e.folder = folder;
+  e.verdict = report.passed ? "PASSED" : "FAILED";
+  auto count = [&e](const std::vector<ExpectationResult>& expectations, const std::string& at) {
     for (const ExpectationResult& x : expectations) {
       ++e.expectations;
-      e.missed += !x.passed;
+      if (x.passed) continue;
+      ++e.missed;
+      std::string line = at;
+      line += x.judged.empty() ? x.metric : x.judged;
+      line += " = ";
+      line += x.value ? FormatValue(*x.value) : "not produced";
+      line += " (" + Bound(x) + ")";
+      e.missed_expectations.push_back(line);
     }
   };
-  count(report.expectations);
-  for (const PointReport& p : report.points) count(p.expectations);
+  count(report.expectations, "");
+  for (size_t p = 0; p < report.points.size(); ++p) {
+    count(report.points[p].expectations, "point " + std::to_string(p) + ": ");
+  }
+  for (const PageStep& step : steps) {
+    for (const std::string& metric : HeadlineMetrics(step.type)) {
+      const std::string name = step.name + "." + metric;
+      const auto value = report.metrics.find(report.trials > 1 ? name + ".mean" : name);
+      if (value == report.metrics.end()) continue;
+      const std::optional<MetricMeaning> m = MeaningOf(steps, name);
+      std::string line = name;
+      line += report.trials > 1 ? " (mean) = " : " = ";
+      line += FormatValue(value->second);
+      if (m && !m->unit.empty()) line += " " + m->unit;
+      e.headlines.push_back(line);
+    }
+  }
   return e;
 }
 
@@ -26,8 +53,8 @@ std::string RunIndexHtml(const std::vector<IndexEntry>& entries) {
   os << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
      << "<title>testbed run: " << entries.size() << " scenarios</title>\n"
      << HtmlStyle() << "</head><body>\n<h1>" << entries.size() << " scenarios, " << passed
-     << " passed</h1>\n<table><tr><th>scenario</th><th>verdict</th><th>expectations "
-        "missed</th><th>description</th></tr>\n";
+     << " passed</h1>\n<table class=\"index\"><tr><th>scenario</th><th>verdict</th>"
+        "<th>expectations missed</th><th>headline</th><th>description</th></tr>\n";
   for (const IndexEntry& e : entries) {
     const bool ok = e.verdict == "PASSED";
     const bool complete = ok || e.verdict == "FAILED";
@@ -36,6 +63,11 @@ std::string RunIndexHtml(const std::vector<IndexEntry>& entries) {
     os << HtmlEscape(e.scenario) << (complete ? "</a>" : "") << "</td><td class=\""
        << (ok ? "ok" : "missed") << "\">" << HtmlEscape(e.verdict) << "</td><td>";
     if (complete) os << e.missed << " of " << e.expectations;
+    for (const std::string& m : e.missed_expectations) os << "<br>" << HtmlEscape(m);
+    os << "</td><td>";
+    for (size_t h = 0; h < e.headlines.size(); ++h) {
+      os << (h ? "<br>" : "") << HtmlEscape(e.headlines[h]);
+    }
     os << "</td><td>" << HtmlEscape(e.description) << "</td></tr>\n";
   }
   os << "</table>\n</body></html>\n";

@@ -98,10 +98,11 @@ StudyRunResult RunStudy(const Study& study, const RunOptions& options) {
     outputs.report = TrialReport(study, results.front());
     outputs.trials_csv = csv;
     outputs.series = results.front().series;
+    outputs.steps = PageSteps(study.base);
     try {
       WriteSeriesFiles(options.out_dir, outputs.series);
       WriteFileAtomically((out / "trials.csv").string(), csv);
-      WriteReportPage(options.out_dir, outputs.report, outputs.series);
+      WriteReportPage(options.out_dir, outputs.report, outputs.series, outputs.steps);
       WriteFileAtomically((out / "report.json").string(), outputs.report.ToJson());
     } catch (...) {
       fs::remove_all(out / "series");

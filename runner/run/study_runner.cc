@@ -420,8 +420,15 @@ Report TrialReport(const Study& study, const TrialResult& r) {
   return report;
 }
 
+std::vector<PageStep> PageSteps(const Scenario& scenario) {
+  std::vector<PageStep> steps;
+  for (const StepSpec& step : scenario.steps) steps.push_back({step.name, step.type});
+  return steps;
+}
+
 StudyOutputs Summarize(const Study& study, const std::vector<TrialResult>& results) {
   StudyOutputs out;
+  out.steps = PageSteps(study.base);
   Report& report = out.report;
   report.scenario = study.base.name;
   report.description = study.base.description;
@@ -494,7 +501,7 @@ void WriteStudyOutputs(const std::string& out_dir, const StudyOutputs& outputs) 
   WriteSeriesFiles(out_dir, outputs.series);
   WriteFileAtomically((out / "trials.csv").string(), outputs.trials_csv);
   WriteFileAtomically((out / "summary.csv").string(), outputs.summary_csv);
-  WriteReportPage(out_dir, outputs.report, outputs.series);
+  WriteReportPage(out_dir, outputs.report, outputs.series, outputs.steps);
   WriteFileAtomically((out / "report.json").string(), outputs.report.ToJson());
 }
 

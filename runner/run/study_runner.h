@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "runner/report/metric_meanings.h"
 #include "runner/report/report.h"
 #include "runner/run/run_context.h"
 #include "runner/run/study.h"
@@ -106,8 +107,12 @@ struct StudyOutputs {
   Report report;
   std::string trials_csv;
   std::string summary_csv;
-  std::vector<Series> series;  ///< the first job's (none after a merge)
+  std::vector<Series> series;   ///< the first job's (none after a merge)
+  std::vector<PageStep> steps;  ///< the scenario's, for the report page
 };
+
+/// The scenario's steps as the report page names them.
+std::vector<PageStep> PageSteps(const Scenario& scenario);
 
 /// Summarises a complete study; `results` holds every job once, in job order.
 /// Summary statistics cover the trials that completed (a failed trial counts

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The report page in a real browser (headless Chromium): the page of a short
 # rendered run and of a small sweep must draw every plot with data, with no
-# console message or script error, and keep a screenshot. Then the check
-# itself is checked: the same page without chart.min.js, and with its plot
-# data emptied, must be reported as broken.
+# console message or script error, and keep a screenshot; the run's page
+# must open with its summary, listing every expectation of its report.json
+# before the metric tables. Then the check itself is checked: the same page
+# without chart.min.js, and with its plot data emptied, must be reported as
+# broken.
 #
 # usage: report_page_test.sh TESTBED SOURCE_DIR WORK_DIR
 # Exit 0 passed, 1 failed, 77 skipped (no chromium).
@@ -75,6 +77,35 @@ ran=$(date +%s%N)
 
 check_page run "$work/run"
 check_page sweep "$work/sweep"
+
+# The summary as the browser laid it out: one row per expectation of
+# report.json, in the section that comes before the metric tables.
+summary_check() {  # dom.html report.json
+  perl -MJSON::PP -0e '
+    open(my $d, "<", $ARGV[0]) or die; my $dom = do { local $/; <$d> };
+    open(my $r, "<", $ARGV[1]) or die; my $report = decode_json(do { local $/; <$r> });
+    my $want = scalar @{$report->{expectations}};
+    my ($summary) = $dom =~ /<section class="summary" id="summary">(.*?)<\/section>/s
+      or die "no summary section\n";
+    index($dom, "<section class=\"summary\"") < index($dom, "<h2>Metrics</h2>")
+      or die "the summary is not above the metric tables\n";
+    my ($table) = $summary =~ /<table class="expectations">(.*?)<\/table>/s
+      or die "no expectations table in the summary\n";
+    my $rows = () = $table =~ /<tr><td>/g;
+    $rows == $want or die "the summary lists $rows expectations, report.json has $want\n";
+    for my $e (@{$report->{expectations}}) {
+      my $m = $e->{judged_on} // $e->{metric};
+      index($table, "<td>$m</td>") >= 0 or die "expectation $m is not in the summary\n";
+    }
+    print "$rows expectations\n";
+  ' "$1" "$2"
+}
+if listed=$(summary_check "$work/run.dom.html" "$work/run/report.json" 2>&1); then
+  echo "ok   run summary: $listed"
+else
+  echo "FAIL run summary: $listed"
+  failed=1
+fi
 
 mkdir -p "$work/no_chart"
 cp "$work/run/index.html" "$work/no_chart/"

@@ -33,7 +33,7 @@ Report SmallReport() {
 TEST(ReportPageTest, ShowsVerdictsTablesAndEscapedText) {
   const std::string html = ReportPageHtml(SmallReport(), {});
   EXPECT_NE(html.find("a &lt;b&gt;bold&lt;/b&gt; &amp; &quot;quoted&quot; run"), std::string::npos);
-  EXPECT_NE(html.find("<td>track.joint_rms_rad</td><td>0.002</td><td>&lt;= 0.01</td><td "
+  EXPECT_NE(html.find("<td>track.joint_rms_rad</td><td>0.002</td><td></td><td>&lt;= 0.01</td><td "
                       "class=\"ok\">ok</td>"),
             std::string::npos)
       << html;
@@ -42,6 +42,56 @@ TEST(ReportPageTest, ShowsVerdictsTablesAndEscapedText) {
   EXPECT_NE(html.find("<h3>Table 3 layout &lt;/script&gt;</h3>"), std::string::npos);
   EXPECT_NE(html.find("<script src=\"chart.min.js\"></script>"), std::string::npos);
   EXPECT_NE(html.find("<pre id=\"status\">"), std::string::npos);
+}
+
+// What a person reads first: the verdict, each expectation with its value,
+// unit, bound and margin, then the step's headline metrics with units and
+// meanings from its metric table; the full table below, by step.
+TEST(ReportPageTest, TheSummaryComesFirstWithUnitsMarginsAndHeadlines) {
+  PageContent content;
+  content.steps = {{"track", "track_joint_trajectory"}};
+  const std::string html = ReportPageHtml(SmallReport(), content);
+  const size_t summary = html.find("<section class=\"summary\" id=\"summary\">");
+  const size_t metrics = html.find("<h2>Metrics</h2>");
+  ASSERT_NE(summary, std::string::npos);
+  ASSERT_NE(metrics, std::string::npos);
+  EXPECT_LT(summary, metrics);
+  EXPECT_NE(html.find("FAILED</span> 1 of 3 expectations met"), std::string::npos) << html;
+  // Value, unit, bound, margin (its share of the bound), verdict.
+  EXPECT_NE(html.find("<td>track.joint_rms_rad</td><td>0.002</td><td>rad</td><td>&lt;= 0.01</td>"
+                      "<td>0.008 (80%)</td><td class=\"ok\">ok</td>"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("<td>track.ee_max_error_mm</td><td>30</td><td>mm</td><td>&lt;= 20</td>"
+                      "<td>-10 (-50%)</td><td class=\"missed\">MISSED</td>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<td>track.nothing</td><td>-</td><td></td><td>&gt;= 1</td><td>-</td>"
+                      "<td class=\"missed\">MISSED (not produced)</td>"),
+            std::string::npos);
+  // The headline rows carry the metric table's unit and definition.
+  const size_t headline = html.find("<table class=\"headlines\">");
+  ASSERT_NE(headline, std::string::npos);
+  EXPECT_LT(headline, metrics);
+  EXPECT_NE(
+      html.find("<td>track</td><td>joint_rms_rad</td><td>0.002</td><td>rad</td><td>RMS", headline),
+      std::string::npos);
+  // The full table, under the step's name and type.
+  EXPECT_NE(
+      html.find("<h3>track <span class=\"note\">(track_joint_trajectory)</span></h3>", metrics),
+      std::string::npos);
+  EXPECT_NE(html.find("<td>joint_rms_rad</td><td>0.002</td><td>rad</td>", metrics),
+            std::string::npos);
+}
+
+TEST(ReportPageTest, TheVideoComesRightAfterTheSummary) {
+  PageContent content;
+  content.frames = {"frames/frame_00000.png"};
+  content.video = true;
+  const std::string html = ReportPageHtml(SmallReport(), content);
+  const size_t video = html.find("<video controls");
+  ASSERT_NE(video, std::string::npos);
+  EXPECT_LT(html.find("</section>"), video);
+  EXPECT_LT(video, html.find("<h2>Metrics</h2>"));
 }
 
 TEST(ReportPageTest, OneCanvasPerPlotWithItsDataEmbedded) {

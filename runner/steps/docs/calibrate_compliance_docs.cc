@@ -56,7 +56,8 @@ std::vector<MetricDoc> CalibrateComplianceMetrics() {
        "RMS distance of the geometric-only model (fitted to the same readings) from the tracker "
        "readings at the fresh validation poses under the held-out payload"},
       {"position_rms_payload_after_mm", "mm",
-       "the same for the geometry + compliances model (deflections from the declared payload)"},
+       "RMS distance of the geometry + compliances model (deflections from the declared payload) "
+       "from the tracker readings at the fresh validation poses under the held-out payload"},
       {"position_rms_payload_ratio", "",
        "position_rms_payload_before_mm / position_rms_payload_after_mm"},
       {"tracker_noise_rms_mm", "mm",

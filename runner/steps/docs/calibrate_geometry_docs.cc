@@ -54,19 +54,29 @@ std::vector<MetricDoc> CalibrateGeometryMetrics() {
       {"position_mean_before_mm", "mm",
        "mean distance, over the validation poses' readings, of the registered nominal model "
        "(geometry nominal, base and reflectors registered) from the tracker readings"},
-      {"position_rms_before_mm", "mm", "RMS of those distances"},
-      {"position_max_before_mm", "mm", "largest of those distances"},
+      {"position_rms_before_mm", "mm",
+       "RMS distance of the registered nominal model from the tracker readings at the validation "
+       "poses"},
+      {"position_max_before_mm", "mm",
+       "largest distance of the registered nominal model from the tracker readings at the "
+       "validation poses"},
       {"position_mean_after_mm", "mm",
        "mean distance of the calibrated model from the tracker readings at the validation poses "
        "(fresh, never fitted; includes the tracker noise); with readings, at each "
        "cross-validation fold's poses from the model fitted to the other folds (before: the "
        "same for the registered nominal model)"},
-      {"position_rms_after_mm", "mm", "RMS of those distances"},
-      {"position_max_after_mm", "mm", "largest of those distances"},
+      {"position_rms_after_mm", "mm",
+       "RMS distance of the calibrated model from the tracker readings at the validation poses "
+       "(includes the tracker noise; with readings, cross-validated)"},
+      {"position_max_after_mm", "mm",
+       "largest distance of the calibrated model from the tracker readings at the validation "
+       "poses"},
       {"position_rms_after_true_mm", "mm",
        "RMS distance of the calibrated model from the reflectors' true positions (in the true "
        "tracker frame) at the validation poses: the accuracy without noise"},
-      {"position_max_after_true_mm", "mm", "largest such distance"},
+      {"position_max_after_true_mm", "mm",
+       "largest distance of the calibrated model from the reflectors' true positions at the "
+       "validation poses"},
       {"tracker_noise_rms_mm", "mm",
        "√(mean trace of the readings' covariance) at the validation poses: the noise floor of the "
        "*_after_mm metrics"},
@@ -87,7 +97,8 @@ std::vector<MetricDoc> CalibrateGeometryMetrics() {
       {"predicted_rms_ratio_random_vs_optimal", "",
        "predicted validation RMS (each design's covariance at the validation poses), random / "
        "D-optimal: the comparison to put an expectation on"},
-      {"predicted_rms_ratio_test_pose_vs_optimal", "", "the same, test-pose / D-optimal"},
+      {"predicted_rms_ratio_test_pose_vs_optimal", "",
+       "predicted position RMS of the test-pose design / that of the D-optimal design"},
       {"condition_number", "", "condition number of the scaled identification Jacobian"},
       {"parameters", "", "identified parameters"},
       {"measurements", "", "identification poses with at least one reading"},

@@ -131,15 +131,22 @@ std::vector<MetricDoc> CirclePointCalibrationMetrics() {
       {"workspace_pair_error_avg_mm", "mm",
        "mean pair error of the circle point model against the readings at the fresh workspace "
        "poses"},
-      {"workspace_pair_error_max_mm", "mm", "largest such pair error"},
+      {"workspace_pair_error_max_mm", "mm",
+       "largest pair error of the circle point model at the fresh workspace poses"},
       {"workspace_position_rms_mm", "mm",
        "RMS over the fresh poses of the circle point model's target position vs its noise-free "
        "true position (tracker frame)"},
-      {"workspace_position_max_mm", "mm", "largest such position error"},
-      {"workspace_pair_error_avg_nominal_mm", "mm", "the same mean pair error, nominal model"},
-      {"workspace_pair_error_max_nominal_mm", "mm", "the same largest pair error, nominal model"},
-      {"workspace_position_rms_nominal_mm", "mm", "the same position RMS, nominal model"},
-      {"workspace_position_max_nominal_mm", "mm", "the same largest position error, nominal model"},
+      {"workspace_position_max_mm", "mm",
+       "largest position error of the circle point model at the fresh workspace poses"},
+      {"workspace_pair_error_avg_nominal_mm", "mm",
+       "mean pair error of the nominal model against the readings at the fresh workspace poses"},
+      {"workspace_pair_error_max_nominal_mm", "mm",
+       "largest pair error of the nominal model at the fresh workspace poses"},
+      {"workspace_position_rms_nominal_mm", "mm",
+       "RMS over the fresh poses of the nominal model's target position vs its noise-free true "
+       "position (tracker frame)"},
+      {"workspace_position_max_nominal_mm", "mm",
+       "largest position error of the nominal model at the fresh workspace poses"},
       {"identification_points", "", "identification poses read (with identification_poses)"},
       {"dh_max_abs_error_mm", "mm",
        "largest |identified − injected| over the table's length entries (the injected truth "

@@ -36,15 +36,19 @@ std::vector<MetricDoc> ExecuteTrajectoryMetrics() {
       {"ee_rms_error_mm", "mm",
        "RMS over ticks of the true simulated flange's distance from the intended path (the model's "
        "flange at the reference), computed-torque run"},
-      {"ee_max_error_mm", "mm", "largest such distance, computed-torque run"},
-      {"ee_max_error_no_feedforward_mm", "mm", "largest such distance under PD only"},
+      {"ee_max_error_mm", "mm",
+       "largest distance of the true flange from the intended path, computed-torque run"},
+      {"ee_max_error_no_feedforward_mm", "mm",
+       "largest distance of the true flange from the intended path, PD-only run"},
       {"goal_error_mm", "mm",
        "distance of the true flange at the end of the computed-torque run from the plan's goal "
        "target"},
       {"min_clearance_mm", "mm",
        "smallest true distance of the simulated arm (FCL on MuJoCo's body poses) from the "
-       "obstacles, computed-torque run; 0 without obstacles", true},
-      {"min_clearance_no_feedforward_mm", "mm", "the same under PD only", true},
+       "obstacles, computed-torque run; 0 without obstacles",
+       true},
+      {"min_clearance_no_feedforward_mm", "mm",
+       "smallest true distance of the simulated arm from the obstacles, PD-only run", true},
       {"max_torque_ratio", "", "largest |τ| / τ_max over ticks and joints, computed-torque run"},
       {"duration_s", "s", "the trajectory's duration plus settle_s"},
   };

@@ -129,11 +129,12 @@ std::vector<KeyDoc> FollowHeadKeys() {
        "the angle mid-ranging drives ABB joint 7 to"},
       {"control.stop_ramp_s", "number", "s", "0.04", "in [0.004, 1]",
        "a stop brings the joint velocity reference to zero along a raised cosine within this"},
-      {"control.position_band_mm", "vector[2]", "mm", "[0, 0]", "in [0, 20]; min <= max; [0, 0] off",
+      {"control.position_band_mm", "vector[2]", "mm", "[0, 0]",
+       "in [0, 20]; min <= max; [0, 0] off",
        "[enter, exit] of the position loop's tolerance band: it holds (comes to rest) while the "
        "estimated error stays below exit, tracks once it exceeds exit, until it is below enter"},
-      {"control.orientation_band_deg", "vector[2]", "deg", "[0, 0]",
-       "in [0, 20]; min <= max", "[enter, exit] of the orientation loop's tolerance band"},
+      {"control.orientation_band_deg", "vector[2]", "deg", "[0, 0]", "in [0, 20]; min <= max",
+       "[enter, exit] of the orientation loop's tolerance band"},
       {"control.max_joint_accel_rad_s2", "number", "rad/s²", "10", "in [0.1, 1000]",
        "bound on the change of the joint velocity reference while tracking, and the braking "
        "before a joint limit (√(2·a·distance))"},
@@ -230,7 +231,8 @@ std::vector<MetricDoc> FollowHeadMetrics() {
        "RMS of the head's true position in the true platform frame vs the pose the controller's "
        "reference stands for, " +
            span},
-      {"position_max_mm", "mm", "largest such position error"},
+      {"position_max_mm", "mm",
+       "largest error of the head's true position vs the pose the reference stands for"},
       {"position_median_mm", "mm", "median such position error"},
       {"orientation_rms_deg", "deg", "RMS of the orientation error (rotation vector), " + span},
       {"orientation_max_deg", "deg", "largest orientation error"},
@@ -280,7 +282,10 @@ std::vector<MetricDoc> FollowHeadMetrics() {
        "age beyond which the supervisor treats a sample as stale (latency + missed periods)"},
       {"max_contact_force_N", "N",
        "largest normal force between the head and any part of the robot (mj_contactForce)", true},
-      {"max_contact_force_after_trip_N", "N", "the same from the first trip on", true},
+      {"max_contact_force_after_trip_N", "N",
+       "largest normal force between the head and the robot from the first trip on (the safe "
+       "stop's own test)",
+       true},
       {"contact_time_s", "s", "time that force is non-zero", true},
       {"longest_contact_s", "s", "longest uninterrupted contact", true},
       {"max_force_estimate_N", "N", "largest force the collision detection estimated"},
@@ -293,15 +298,18 @@ std::vector<MetricDoc> FollowHeadMetrics() {
       {"resumes", "", "times tracking resumed after a trip"},
       {"position_rms_static_mm", "mm",
        "position RMS of a platform that never moves, on the same head motion, vs the head's "
-       "true start pose (" + span + ")"},
-      {"orientation_rms_static_deg", "deg", "the same for the orientation"},
+       "true start pose (" +
+           span + ")"},
+      {"orientation_rms_static_deg", "deg",
+       "orientation RMS of a platform that never moves, on the same head motion"},
       {"position_rms_vs_static_ratio", "",
        "position_rms_vs_start_mm / position_rms_static_mm: < 1 is better than standing still "
        "(absent when the head does not translate: below 1 µm RMS)"},
       {"orientation_rms_vs_static_ratio", "",
        "orientation_rms_vs_start_deg / orientation_rms_static_deg (absent when the head does "
        "not turn: below 1 µrad RMS)"},
-      {"min_head_distance_mm", "mm", "smallest true (noise-free) ToF range while the head moves", true},
+      {"min_head_distance_mm", "mm", "smallest true (noise-free) ToF range while the head moves",
+       true},
       {"out_of_range_s", "s",
        "time a true ray missed the head or saw it beyond the sensor's range, before any trip"},
       {"trip_time_s", "s", "step time of the supervisor's first trip (the duration if none)"},

@@ -38,7 +38,9 @@ std::vector<MetricDoc> TrackJointTrajectoryMetrics() {
        "RMS over control ticks of the distance between the true simulated flange and the nominal "
        "chain's flange at the reference (placed on the true base): joint errors and model errors "
        "together"},
-      {"ee_max_error_mm", "mm", "largest of those distances"},
+      {"ee_max_error_mm", "mm",
+       "largest distance over control ticks between the true flange and the nominal chain's "
+       "flange at the reference"},
       {"duration_s", "s", "simulated time of the step: the segments' durations plus settle_s"},
   };
 }
