@@ -20,4 +20,11 @@ struct PoseMeasurement {
   Eigen::VectorXd tau_Nm;
 };
 
+/// Reflector readings per pose, on average (0 for no pose).
+inline double ReadingsPerPose(const std::vector<PoseMeasurement>& poses) {
+  size_t readings = 0;
+  for (const PoseMeasurement& m : poses) readings += m.reflectors.size();
+  return poses.empty() ? 0.0 : static_cast<double>(readings) / static_cast<double>(poses.size());
+}
+
 }  // namespace testbed::calib

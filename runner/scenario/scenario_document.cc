@@ -248,8 +248,10 @@ std::vector<std::string> MetricPath(const YAML::Node& root, const std::vector<st
     for (size_t k = 1; k < end; ++k) metric += (k > 1 ? "." : "") + parts[k];
     return metric;
   };
+  // A block an earlier override removed is absent: a lookup of a missing key
+  // gives a node on which anything but a truth test throws.
   const YAML::Node block = root[parts[0]];
-  auto has = [&](const std::string& metric) { return block.IsMap() && block[metric]; };
+  auto has = [&](const std::string& metric) { return block && block.IsMap() && block[metric]; };
   const std::string whole = join(parts.size());
   const std::string& last = parts.back();
   if (!has(whole) && parts.size() > 2 && (last == low || last == high))

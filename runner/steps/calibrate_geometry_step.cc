@@ -213,6 +213,15 @@ std::unique_ptr<Step> Parse(MapReader& r, const Scenario& scenario) {
     else
       design->Fail("expected one of: d_optimal, test_pose, random; got '" + text + "'");
   }
+  if (auto reading = r.Optional("reflector_reading")) {
+    const std::string text = reading->AsString();
+    if (text == "all_visible")
+      c.reflector_reading = ReflectorReading::kAllVisible;
+    else if (text == "best")
+      c.reflector_reading = ReflectorReading::kBest;
+    else
+      reading->Fail("expected one of: all_visible, best; got '" + text + "'");
+  }
   c.compare_designs = r.Bool("compare_designs", c.compare_designs);
   c.test_poses = static_cast<int>(r.Integer("test_poses", c.test_poses, Range::Between(1, 10000)));
   c.validation_poses =
@@ -455,6 +464,7 @@ void RecordCounts(RunContext& context, const std::string& name, const DesignPlan
                     calib::ScaledConditionNumber(after.model, data, after.result.pi));
   context.SetMetric(name, "parameters", after.model.num_parameters());
   context.SetMetric(name, "measurements", static_cast<double>(data.size()));
+  context.SetMetric(name, "readings_per_pose", calib::ReadingsPerPose(data));
   context.SetMetric(name, "missed_readings", missed);
   context.SetMetric(name, "skipped_colliding", plan.stats.colliding);
   context.SetMetric(name, "skipped_invisible", plan.stats.invisible);
@@ -480,6 +490,7 @@ void CalibrateGeometryStep::Run(const std::string& name, RunContext& context) co
   // ---- estimator: candidates and design on the nominal model ----
   NominalCell cell(context.scenario().world.model_path, context.scenario().world.objects,
                    description, c.reflectors, sensor.X_WS_declared, spec);
+  cell.set_reflector_reading(c.reflector_reading);
   const GeometryPriors priors =
       MakeGeometryPriors(description, cell, c.parameters, c.reflectors, sensor.X_WS_declared);
   context.report_progress(0.0);

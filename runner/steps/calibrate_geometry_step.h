@@ -11,6 +11,7 @@
 
 #include "calib/measurement.h"
 #include "runner/scenario/scenario.h"
+#include "runner/steps/calibration/reflector_reading.h"
 #include "runner/steps/render_settings_parse.h"
 #include "runner/steps/step.h"
 
@@ -21,7 +22,8 @@ enum class PoseDesign { kDOptimal, kTestPose, kRandom };
 struct CalibrateGeometryConfig {
   std::string robot;
   std::string tracker;  ///< name of a laser_tracker sensor
-  int reflectors = 1;   ///< how many of the robot's reflector sites are read
+  int reflectors = 1;   ///< how many of the robot's reflector sites are used
+  ReflectorReading reflector_reading = ReflectorReading::kAllVisible;
   /// Free parameters: empty = the whole irreducible set.
   std::vector<std::string> parameters;
   int candidates = 1000;

@@ -10,6 +10,7 @@
 #include "planning/collision_world.h"
 #include "planning/time_parameterization.h"
 #include "runner/report/joint_tracking_series.h"
+#include "runner/run/overlay_text.h"
 #include "runner/run/run_context.h"
 #include "runner/steps/plan_joint_path_step.h"
 #include "runner/steps/render_settings_parse.h"
@@ -258,10 +259,7 @@ RunScore TrajectoryRuns::Execute(Feedforward feedforward, bool render, int run_i
       score.clearance_min = std::min(score.clearance_min, clearance);
       if (series_.enabled() && !record) score.ee_trace.push_back(ee);
       if (record && context_.capturing()) {
-        char status[96];
-        std::snprintf(status, sizeof(status), "joint error %.3f mrad\nflange error %.2f mm",
-                      1e3 * (q_ref - q).cwiseAbs().maxCoeff(), 1e3 * ee);
-        context_.SetStatusText(status);
+        context_.SetStatusText(TrackingStatusText((q_ref - q).cwiseAbs().maxCoeff(), ee));
       }
       if (series_.enabled() && record) {
         const size_t tick = static_cast<size_t>(score.samples);

@@ -8,6 +8,7 @@
 #include "control/joint_trajectory.h"
 #include "models/description/robot_catalog.h"
 #include "runner/report/joint_tracking_series.h"
+#include "runner/run/overlay_text.h"
 #include "runner/run/run_context.h"
 #include "runner/steps/render_settings_parse.h"
 #include "runner/steps/step_docs.h"
@@ -145,10 +146,7 @@ void TrackJointTrajectoryStep::Run(const std::string& step_name, RunContext& con
       AppendJointTracking(series, world.time_s() - t0, q_ref, q, ee, {}, &row);
       ++samples;
       if (context.capturing()) {
-        char status[96];
-        std::snprintf(status, sizeof(status), "joint error %.3f mrad\nflange error %.2f mm",
-                      1e3 * (q_ref - q).cwiseAbs().maxCoeff(), 1e3 * ee);
-        context.SetStatusText(status);
+        context.SetStatusText(TrackingStatusText((q_ref - q).cwiseAbs().maxCoeff(), ee));
       }
     }
     context.StepPhysics(control_tick);

@@ -164,6 +164,21 @@ TEST(ScenarioDocumentTest, NullOverrideRemovesAKeyAsUnderExtends) {
             "--set steps.track=null: steps[0]: null removes a key of a map; a list item stays");
 }
 
+// Found by the overrides fuzzer: an expectation addressed after an earlier
+// override removed the whole block threw yaml-cpp's InvalidNode, an error
+// without a location.
+TEST(ScenarioDocumentTest, AnExpectationAfterItsBlockWasRemovedIsAddedBack) {
+  const ScenarioDocument doc = LoadScenarioDocument(
+      // base.yaml has no tolerances: block; the expect: block is removed first.
+      Data("base.yaml"),
+      {"expect=~", "expect.track.joint_rms_rad.max=1", "tolerances.track.joint_rms_rad.rtol=0.1"});
+  EXPECT_EQ(doc.root["expect"].size(), 1u);
+  EXPECT_DOUBLE_EQ(doc.root["expect"]["track.joint_rms_rad"]["max"].as<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(doc.root["tolerances"]["track.joint_rms_rad"]["rtol"].as<double>(), 0.1);
+  EXPECT_EQ(LoadError(Data("base.yaml"), {"expect=~", "expect[=1"}),
+            "--set expect[=1: expect[: empty key in the path 'expect['");
+}
+
 TEST(ScenarioDocumentTest, BadOverridesAreClearErrors) {
   EXPECT_EQ(LoadError(Data("base.yaml"), {"steps.track.settle_s=-2"}),
             "--set steps.track.settle_s=-2: steps[0].settle_s: expected a number in [0, 3600], "

@@ -114,6 +114,7 @@ bool NominalCell::Collides(const Eigen::VectorXd& q) {
 std::vector<int> NominalCell::PredictVisible(const Eigen::VectorXd& q) {
   SetQ(q);
   std::vector<int> visible;
+  double best_facing = -2.0;  // cos of the incidence angle of the best reflector so far
   const Eigen::Vector3d o = X_WS_declared_.translation();
   for (size_t k = 0; k < reflector_sites_.size(); ++k) {
     const int site = reflector_sites_[k];
@@ -128,13 +129,19 @@ std::vector<int> NominalCell::PredictVisible(const Eigen::VectorXd& q) {
     const mjtNum hit = mj_ray(model_.get(), data_.get(), pnt, vec, nullptr, 1, -1, &geom);
     // A wider margin than the tracker's own: the real pose differs a little.
     if (hit >= 0 && hit < range - 5e-3) continue;
+    const Eigen::Vector3d normal(data_->site_xmat[9 * site + 2], data_->site_xmat[9 * site + 5],
+                                 data_->site_xmat[9 * site + 8]);
+    const double facing = normal.dot(-u);
     if (tracker_spec_.reflector == sim::ReflectorType::kStaticReflector) {
-      const Eigen::Vector3d normal(data_->site_xmat[9 * site + 2], data_->site_xmat[9 * site + 5],
-                                   data_->site_xmat[9 * site + 8]);
       // 2° inside the cone, for the same reason.
       const double limit =
           tracker_spec_.acceptance_half_angle_rad - 2.0 * 3.14159265358979323846 / 180.0;
-      if (normal.dot(-u) < std::cos(limit)) continue;
+      if (facing < std::cos(limit)) continue;
+    }
+    if (reflector_reading_ == ReflectorReading::kBest) {
+      if (facing <= best_facing) continue;
+      visible.clear();
+      best_facing = facing;
     }
     visible.push_back(static_cast<int>(k));
   }

@@ -17,6 +17,7 @@
 #include "models/kinematics/robot_description.h"
 #include "sim/laser_tracker.h"
 #include "mujoco_adapter/mujoco_handles.h"
+#include "runner/steps/calibration/reflector_reading.h"
 #include "sim/world_object.h"
 
 namespace testbed::runner {
@@ -39,6 +40,8 @@ class NominalCell {
   NominalCell(const std::string& mjcf_path, const std::vector<sim::WorldObject>& objects,
               const models::RobotDescription& robot, int num_reflectors,
               const Eigen::Isometry3d& X_WS_declared, const sim::LaserTrackerOptions& tracker_spec);
+
+  void set_reflector_reading(ReflectorReading reading) { reflector_reading_ = reading; }
 
   /// Nominal reflector positions in the flange frame.
   const std::vector<Eigen::Vector3d>& reflectors_F() const { return reflectors_F_; }
@@ -74,6 +77,7 @@ class NominalCell {
   std::vector<int> reflector_sites_;
   std::vector<int> link_of_body_;  ///< chain link index of each body, −1 for others
   std::vector<Eigen::Vector3d> reflectors_F_;
+  ReflectorReading reflector_reading_ = ReflectorReading::kAllVisible;
   Eigen::Isometry3d X_WB_;
   Eigen::Isometry3d X_WS_declared_;
   sim::LaserTrackerOptions tracker_spec_;

@@ -94,6 +94,7 @@ void CalibrateGeometryFromReadings(const CalibrateGeometryConfig& c, const std::
                     calib::ScaledConditionNumber(after.model, readings, after.result.pi));
   context.SetMetric(step, "parameters", priors.full.num_parameters());
   context.SetMetric(step, "measurements", static_cast<double>(readings.size()));
+  context.SetMetric(step, "readings_per_pose", calib::ReadingsPerPose(readings));
   context.SetMetric(step, "cross_validation_folds", c.cross_validation_folds);
   PublishCalibratedGeometry(context, step, c.robot, after, sensor.X_WS_declared, cell.X_WB());
 }

@@ -11,7 +11,14 @@ std::vector<KeyDoc> CalibrateGeometryKeys() {
       {"tracker", "string", "", kRequired, "a laser_tracker under world.sensors",
        "the tracker that measures the reflectors"},
       {"reflectors", "integer", "", "1", "(in [1, the robot's reflector sites])",
-       "how many of the robot's reflector sites are read at each pose"},
+       "how many of the robot's reflector sites are used (the first N). At each pose the tracker "
+       "reads those predicted visible from it (unobstructed; a static reflector also inside its "
+       "acceptance cone, so with the bundled plates' tilted reflectors about one in three), or "
+       "the best one (reflector_reading); readings_per_pose reports what was read"},
+      {"reflector_reading", "enum{all_visible|best}", "", "(all_visible)", "",
+       "which predicted-visible reflectors each pose reads: all of them, or only the one facing "
+       "the tracker most squarely (a study over reflectors then measures the choice of "
+       "reflector, one reading per pose)"},
       {"parameters", "list of string", "", "(the whole irreducible set)",
        "parameters of the irreducible model",
        "the free parameters to identify; naming an eliminated one is an error naming the rule"},
@@ -102,6 +109,8 @@ std::vector<MetricDoc> CalibrateGeometryMetrics() {
       {"condition_number", "", "condition number of the scaled identification Jacobian"},
       {"parameters", "", "identified parameters"},
       {"measurements", "", "identification poses with at least one reading"},
+      {"readings_per_pose", "",
+       "reflector readings per identification pose (mean; 1 with reflector_reading: best)"},
       {"missed_readings", "", "readings the tracker lost (identification and validation)"},
       {"skipped_colliding", "", "candidate draws rejected as colliding"},
       {"skipped_invisible", "", "candidate draws rejected as not visible from the tracker"},
