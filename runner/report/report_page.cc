@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -97,35 +98,83 @@ std::string PointLabel(const Report& report, const PointReport& point) {
   return label;
 }
 
-// A sweep: each expected metric over the points, with its bounds.
+// A metric's Monte Carlo spread at a point: its p05 and p95, if summarised.
+std::optional<std::pair<double, double>> Band(const PointReport& p, const std::string& base) {
+  const auto low = p.metrics.find(base + ".p05");
+  const auto high = p.metrics.find(base + ".p95");
+  if (low == p.metrics.end() || high == p.metrics.end()) return std::nullopt;
+  return std::make_pair(low->second, high->second);
+}
+
+// A sweep: each expected metric against the first swept key, one panel per
+// value of the other keys; under Monte Carlo the p05 – p95 band of the
+// trials around the judged value; each point coloured by its verdict on
+// that expectation; the bounds dashed.
 std::vector<Json> SweepPlotsJson(const Report& report) {
   std::vector<Json> plots;
-  std::set<std::string> seen;
   if (report.points.empty()) return plots;
-  std::string x;
-  for (size_t k = 0; k < report.sweep_keys.size(); ++k)
-    x += (k == 0 ? "" : ", ") + report.sweep_keys[k];
-  for (const ExpectationResult& e : report.points.front().expectations) {
+  // Panels: the points grouped by their values of keys 2, 3, …, in order.
+  std::vector<std::string> panel_names;
+  std::vector<std::vector<size_t>> panels;
+  for (size_t p = 0; p < report.points.size(); ++p) {
+    std::string name;
+    for (size_t k = 1; k < report.sweep_keys.size(); ++k) {
+      if (!name.empty()) name += ", ";
+      name += report.sweep_keys[k] + " = " + report.points[p].values[k];
+    }
+    const auto it = std::find(panel_names.begin(), panel_names.end(), name);
+    if (it == panel_names.end()) {
+      panel_names.push_back(name);
+      panels.push_back({p});
+    } else {
+      panels[static_cast<size_t>(it - panel_names.begin())].push_back(p);
+    }
+  }
+  std::set<std::string> seen;
+  for (size_t e_index = 0; e_index < report.points.front().expectations.size(); ++e_index) {
+    const ExpectationResult& e = report.points.front().expectations[e_index];
     const std::string metric = e.judged.empty() ? e.metric : e.judged;
     if (!seen.insert(metric).second) continue;
-    Json j;
-    j["id"] = "sweep" + std::to_string(plots.size());
-    j["title"] = metric + " over the sweep";
-    j["kind"] = "category";
-    j["x"] = x;
-    j["labels"] = Json::array();
-    Json values = Json::array(), low = Json::array(), high = Json::array();
-    for (const PointReport& p : report.points) {
-      j["labels"].push_back(PointLabel(report, p));
-      const auto it = p.metrics.find(metric);
-      values.push_back(it == p.metrics.end() ? Json(nullptr) : PlotNumber(it->second));
-      low.push_back(e.min ? PlotNumber(*e.min) : Json(nullptr));
-      high.push_back(e.max ? PlotNumber(*e.max) : Json(nullptr));
+    // The summarised metric a ".mean" (or ".max") judgement was made on.
+    const size_t dot = metric.rfind('.');
+    const std::string base = dot == std::string::npos ? metric : metric.substr(0, dot);
+    for (size_t panel = 0; panel < panels.size(); ++panel) {
+      Json j;
+      j["id"] = "sweep" + std::to_string(plots.size());
+      j["title"] = metric + " over " + report.sweep_keys.front() +
+                   (panel_names[panel].empty() ? "" : " (" + panel_names[panel] + ")");
+      j["kind"] = "category";
+      j["x"] = report.sweep_keys.front();
+      j["labels"] = Json::array();
+      Json values = Json::array(), verdicts = Json::array(), low = Json::array(),
+           high = Json::array(), band_low = Json::array(), band_high = Json::array();
+      bool banded = false;
+      for (size_t p : panels[panel]) {
+        const PointReport& point = report.points[p];
+        j["labels"].push_back(point.values.front());
+        const auto it = point.metrics.find(metric);
+        values.push_back(it == point.metrics.end() ? Json(nullptr) : PlotNumber(it->second));
+        const ExpectationResult* judged =
+            e_index < point.expectations.size() ? &point.expectations[e_index] : nullptr;
+        verdicts.push_back(judged != nullptr && judged->passed);
+        low.push_back(e.min ? PlotNumber(*e.min) : Json(nullptr));
+        high.push_back(e.max ? PlotNumber(*e.max) : Json(nullptr));
+        const auto band = base != metric ? Band(point, base) : std::nullopt;
+        banded = banded || band.has_value();
+        band_low.push_back(band ? PlotNumber(band->first) : Json(nullptr));
+        band_high.push_back(band ? PlotNumber(band->second) : Json(nullptr));
+      }
+      j["datasets"] =
+          Json::array({Json{{"label", metric}, {"values", values}, {"verdicts", verdicts}}});
+      if (banded) {
+        j["datasets"].push_back({{"label", base + " p05"}, {"values", band_low}, {"band", "low"}});
+        j["datasets"].push_back(
+            {{"label", base + " p95"}, {"values", band_high}, {"band", "high"}});
+      }
+      if (e.min) j["datasets"].push_back({{"label", "min"}, {"values", low}, {"dashed", true}});
+      if (e.max) j["datasets"].push_back({{"label", "max"}, {"values", high}, {"dashed", true}});
+      plots.push_back(j);
     }
-    j["datasets"] = Json::array({Json{{"label", metric}, {"values", values}}});
-    if (e.min) j["datasets"].push_back({{"label", "min"}, {"values", low}, {"dashed", true}});
-    if (e.max) j["datasets"].push_back({{"label", "max"}, {"values", high}, {"dashed", true}});
-    plots.push_back(j);
   }
   return plots;
 }
@@ -166,13 +215,23 @@ constexpr const char* kDrawScript = R"(<script>
       // A planned column (dashed) takes the colour of its measured twin.
       let solid = 0, dashed = 0;
       const datasets = p.datasets.map((d) => {
-        const color = palette[(d.dashed ? dashed++ : solid++) % palette.length];
-        return {
+        // A Monte Carlo band: grey lines, the area between them filled.
+        const color = d.band ? '#9e9e9e'
+                             : palette[(d.dashed ? dashed++ : solid++) % palette.length];
+        const set = {
           label: d.label, borderColor: color, backgroundColor: color, borderWidth: 1.5,
           borderDash: d.dashed ? [6, 3] : [],
-          pointRadius: p.kind === 'scatter' ? 2 : (p.kind === 'category' ? 3 : 0),
+          pointRadius: p.kind === 'scatter' ? 2 : (p.kind === 'category' && !d.band ? 3 : 0),
           data: categorical ? d.values : d.points.map((xy) => ({x: xy[0], y: xy[1]})),
         };
+        if (d.band === 'high') { set.fill = '-1'; set.backgroundColor = 'rgba(158,158,158,0.25)'; }
+        // Each point's verdict on the expectation: green met, red missed.
+        if (d.verdicts) {
+          set.pointRadius = 5;
+          set.pointBackgroundColor = d.verdicts.map((ok) => (ok ? '#2e7d32' : '#b00020'));
+          set.pointBorderColor = set.pointBackgroundColor;
+        }
+        return set;
       });
       const type = {line: 'line', scatter: 'scatter', bars: 'bar', category: 'line'}[p.kind];
       const x = {title: {display: true, text: p.x}};

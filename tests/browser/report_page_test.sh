@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The report page in a real browser (headless Chromium): the page of a short
-# rendered run and of a small sweep must draw every plot with data, with no
+# rendered run and of a small two-key Monte Carlo study must draw every
+# plot (its bands too) with data, with no
 # console message or script error, and keep a screenshot; the run's page
 # must open with its summary, listing every expectation of its report.json
 # before the metric tables. Then the check itself is checked: the same page
@@ -72,6 +73,7 @@ check_broken() {  # name page_dir expected-status-text
 start=$(date +%s%N)
 "$testbed" run "$fixture" --out "$work/run" >"$work/run.txt"
 "$testbed" run --no-render "$fixture" --sweep steps.track.control_rate_hz=250,500,1000 \
+  --sweep steps.track.settle_s=0,0.2 --trials 3 \
   --out "$work/sweep" >"$work/sweep.txt"
 ran=$(date +%s%N)
 

@@ -141,5 +141,42 @@ TEST(ReportPageTest, ASweepPlotsEachExpectedMetricOverItsPoints) {
             std::string::npos);
 }
 
+// A two-key Monte Carlo study: one panel per value of the second key, the
+// first key on the x axis, the p05 – p95 band of the trials, and each
+// point's verdict.
+TEST(ReportPageTest, AStudyPlotsBandsPerPanelWithVerdicts) {
+  Report r;
+  r.scenario = "study";
+  r.trials = 10;
+  r.sweep_keys = {"steps.calibration.poses", "steps.calibration.design"};
+  for (const char* design : {"d_optimal", "random"}) {
+    for (const char* poses : {"10", "40"}) {
+      PointReport p;
+      p.values = {poses, design};
+      const double mean = std::string(design) == "random" ? 0.3 : 0.1;
+      p.metrics = {
+          {"cal.rms_mm.mean", mean}, {"cal.rms_mm.p05", mean / 2}, {"cal.rms_mm.p95", 2 * mean}};
+      p.expectations = {{"cal.rms_mm", "cal.rms_mm.mean", std::nullopt, 0.2, mean, mean <= 0.2}};
+      p.passed = mean <= 0.2;
+      r.points.push_back(p);
+    }
+  }
+  const std::string html = ReportPageHtml(r, {});
+  EXPECT_EQ(Count(html, "<canvas "), 2u);
+  EXPECT_NE(html.find("cal.rms_mm.mean over steps.calibration.poses (steps.calibration.design = "
+                      "random)"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("\"labels\":[\"10\",\"40\"]"), std::string::npos);
+  EXPECT_NE(html.find("{\"label\":\"cal.rms_mm.mean\",\"values\":[0.3,0.3],\"verdicts\":[false,"
+                      "false]}"),
+            std::string::npos);
+  EXPECT_NE(html.find("{\"label\":\"cal.rms_mm p05\",\"values\":[0.05,0.05],\"band\":\"low\"}"),
+            std::string::npos);
+  EXPECT_NE(html.find("{\"label\":\"cal.rms_mm p95\",\"values\":[0.6,0.6],\"band\":\"high\"}"),
+            std::string::npos);
+  EXPECT_NE(html.find("2 of 4 sweep points met every expectation"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace testbed::runner
