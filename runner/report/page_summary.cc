@@ -121,12 +121,16 @@ void GroupedMetricTablesHtml(const std::map<std::string, double>& metrics,
                              const std::vector<PageStep>& steps, std::ostringstream& os) {
   // Rows in step order, then those of no documented step.
   std::vector<std::vector<std::vector<std::string>>> groups(steps.size() + 1);
+  std::vector<std::string> last_metric(groups.size());
   for (const MetricRow& r : MetricTableRows(metrics, expectations)) {
     const std::optional<MetricMeaning> m = MeaningOf(steps, r.metric);
     const size_t group = m ? static_cast<size_t>(m->step - steps.data()) : steps.size();
     const std::string shown = m ? r.metric.substr(m->step->name.size() + 1) : r.metric;
-    groups[group].push_back(
-        {shown, r.value, m ? m->unit : "", r.expected, r.verdict, m ? m->definition : ""});
+    // A metric's Monte Carlo summaries are consecutive rows: one meaning.
+    const bool repeated = m && last_metric[group] == m->metric;
+    if (m) last_metric[group] = m->metric;
+    groups[group].push_back({shown, r.value, m ? m->unit : "", r.expected, r.verdict,
+                             m && !repeated ? m->definition : ""});
   }
   for (size_t g = 0; g < groups.size(); ++g) {
     if (groups[g].empty()) continue;
