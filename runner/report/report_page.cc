@@ -88,6 +88,13 @@ Json SeriesPlotJson(const Series& s, const SeriesPlot& plot, const std::string& 
     }
     j["datasets"].push_back(d);
   }
+  // Events over time: on every plot whose x axis is the series' time.
+  if (plot.x == "time_s" && !s.events().empty()) {
+    j["events"] = Json::array();
+    for (const SeriesEvent& e : s.events()) {
+      j["events"].push_back(Json::array({PlotNumber(e.start), PlotNumber(e.end), e.label}));
+    }
+  }
   return j;
 }
 
@@ -234,6 +241,31 @@ constexpr const char* kDrawScript = R"(<script>
         return set;
       });
       const type = {line: 'line', scatter: 'scatter', bars: 'bar', category: 'line'}[p.kind];
+      // Events: a dashed line and its label at an instant, a shaded band
+      // over an interval; counted, so that the check below sees them drawn.
+      const events = {id: 'events', afterDatasetsDraw(chart) {
+        const xs = chart.scales.x, area = chart.chartArea, ctx = chart.ctx;
+        chart.$eventsDrawn = 0;
+        ctx.save();
+        ctx.font = '11px sans-serif';
+        for (const [start, end, label] of p.events || []) {
+          const x0 = xs.getPixelForValue(start), x1 = xs.getPixelForValue(end);
+          if (!(x1 >= area.left - 1 && x0 <= area.right + 1)) continue;
+          if (end > start) {
+            ctx.fillStyle = 'rgba(176,0,32,0.12)';
+            ctx.fillRect(x0, area.top, Math.max(x1 - x0, 1), area.bottom - area.top);
+          } else {
+            ctx.strokeStyle = '#b00020';
+            ctx.setLineDash([4, 3]);
+            ctx.beginPath(); ctx.moveTo(x0, area.top); ctx.lineTo(x0, area.bottom); ctx.stroke();
+            ctx.setLineDash([]);
+            ctx.fillStyle = '#b00020';
+            ctx.fillText(label, x0 + 3, area.top + 12 + 13 * (chart.$eventsDrawn % 4));
+          }
+          ++chart.$eventsDrawn;
+        }
+        ctx.restore();
+      }};
       const x = {title: {display: true, text: p.x}};
       if (!categorical) x.type = 'linear';
       const y = p.log_y ? {type: 'logarithmic'} : {};
@@ -241,12 +273,14 @@ constexpr const char* kDrawScript = R"(<script>
         type, data: categorical ? {labels: p.labels, datasets} : {datasets},
         options: {animation: false, responsive: false, spanGaps: false,
                   plugins: {legend: {labels: {boxWidth: 12}}}, scales: {x, y}},
+        plugins: [events],
       })});
     }
   } catch (e) {
     errors.push(String((e && e.stack) || e));
   }
   setTimeout(() => {
+    let events = 0;
     for (const {p, chart} of charts) {
       // Inside the plot area only: the legend's swatches are coloured too.
       const a = chart.chartArea, r = chart.currentDevicePixelRatio || 1;
@@ -258,9 +292,18 @@ constexpr const char* kDrawScript = R"(<script>
         if (px[i + 3] > 0 && hi - lo > 60) ++coloured;
       }
       if (coloured < 20) errors.push('plot "' + p.title + '" drew no data');
+      // Every event inside the plotted time range must have been drawn.
+      const xs = chart.scales.x;
+      const inside = (p.events || []).filter(([a, b]) => b >= xs.min && a <= xs.max).length;
+      if ((chart.$eventsDrawn || 0) < inside) {
+        errors.push('plot "' + p.title + '" drew ' + (chart.$eventsDrawn || 0) + ' of its ' +
+                    inside + ' events');
+      }
+      events += chart.$eventsDrawn || 0;
     }
     status.textContent = errors.length ? 'errors:\n' + errors.join('\n')
-                                       : 'ok: ' + charts.length + ' plots';
+                                       : 'ok: ' + charts.length + ' plots' +
+                                             (events ? ', ' + events + ' events marked' : '');
     status.className = errors.length ? 'bad' : 'good';
   }, 0);
 })();

@@ -33,6 +33,22 @@ void Series::Plot(SeriesPlot plot) {
   plots_.push_back(std::move(plot));
 }
 
+void Series::MarkSpan(double start, double end, std::string label) {
+  if (enabled_) events_.push_back({start, end, std::move(label)});
+}
+
+std::string Series::EventsCsv() const {
+  std::string text = "start_s,end_s,event\n";
+  for (const SeriesEvent& e : events_) {
+    std::string label = e.label;
+    for (char& c : label) {
+      if (c == ',' || c == '\n') c = ';';
+    }
+    text += SeriesNumber(e.start) + "," + SeriesNumber(e.end) + "," + label + "\n";
+  }
+  return text;
+}
+
 std::string SeriesNumber(double v) {
   if (!std::isfinite(v)) return "";
   char buf[32];
@@ -70,6 +86,9 @@ void WriteSeriesFiles(const std::string& out_dir, const std::vector<Series>& ser
     if (!created) std::filesystem::create_directories(dir);
     created = true;
     WriteFileAtomically((dir / (s.stem() + ".csv")).string(), s.ToCsv());
+    if (!s.events().empty()) {
+      WriteFileAtomically((dir / (s.stem() + ".events.csv")).string(), s.EventsCsv());
+    }
   }
 }
 

@@ -24,6 +24,15 @@ struct SeriesPlot {
   bool log_y = false;  ///< a logarithmic y axis (residuals spanning decades)
 };
 
+/// Something that happened during a series, drawn on its plots over time
+/// (x = time_s): an instant (end == start: a trip and its reason, a mode
+/// change, a sensor lost) or an interval (a contact).
+struct SeriesEvent {
+  double start = 0.0;
+  double end = 0.0;
+  std::string label;
+};
+
 class Series {
  public:
   /// `stem` names the file (`<step>_<what>`); a disabled series drops every
@@ -48,6 +57,14 @@ class Series {
   void Plot(SeriesPlot plot);
   const std::vector<SeriesPlot>& plots() const { return plots_; }
 
+  /// Records an event at x = `at` (the series' time_s), or over [start, end].
+  /// Nothing when the series is disabled.
+  void Mark(double at, std::string label) { MarkSpan(at, at, std::move(label)); }
+  void MarkSpan(double start, double end, std::string label);
+  const std::vector<SeriesEvent>& events() const { return events_; }
+  /// The events as CSV: start_s,end_s,event (commas in a label become ';').
+  std::string EventsCsv() const;
+
   /// The CSV text: the header, then one line per row, each number with 9
   /// significant digits (locale-independent, so the same run gives the same
   /// bytes), NaN as an empty field.
@@ -59,6 +76,7 @@ class Series {
   bool enabled_ = true;
   std::vector<double> values_;  // row-major
   std::vector<SeriesPlot> plots_;
+  std::vector<SeriesEvent> events_;
 };
 
 /// Column names `prefix1_unit`, …, `prefixN_unit` (e.g. q1_rad … q7_rad).
@@ -67,7 +85,8 @@ std::vector<std::string> NumberedColumns(const std::string& prefix, int n, const
 /// The text of one CSV number (see Series::ToCsv).
 std::string SeriesNumber(double v);
 
-/// Writes every enabled series as DIR/series/<stem>.csv (each atomically).
+/// Writes every enabled series as DIR/series/<stem>.csv, and its events (if
+/// any) as DIR/series/<stem>.events.csv (each atomically).
 void WriteSeriesFiles(const std::string& out_dir, const std::vector<Series>& series);
 
 }  // namespace testbed::runner

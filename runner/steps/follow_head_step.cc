@@ -296,6 +296,12 @@ class HeadFollowRun {
   bool started_ = false;
   double contact_run_s_ = 0.0;  // the current contact episode's length
   std::vector<double> row_;
+  // What the events series marks: changes since the last control tick.
+  void MarkEvents(double t);
+  int marked_trips_ = 0, marked_resumes_ = 0;
+  control::HeadFollowController::Mode marked_mode_ = control::HeadFollowController::Mode::kIdle;
+  bool marked_loss_ = false;
+  double contact_since_s_ = -1.0;  // start of the contact being traced, or < 0
 };
 
 HeadFollowRun::HeadFollowRun(const FollowHeadConfig& cfg, const std::string& step_name,
@@ -516,6 +522,7 @@ void HeadFollowRun::Simulate() {
     const bool control_tick = k % period_ == 0;
     if (control_tick) {
       ControlTick(t);
+      MarkEvents(t);
       if (tp >= -1e-9) TraceTick(t, tp, target, X_WH);
       // The safety event: the disconnection, else the supervisor's trip.
       if (!tr_.event && (t >= t_loss_ - 1e-9 || controller.supervisor().tripped())) {
@@ -541,9 +548,17 @@ void HeadFollowRun::Simulate() {
     // integration inside mj_step), and d->contact the contacts resolved.
     sensors_.Update(d_, t0_ + t);
     TraceContact(t);
+    // Contact intervals, for the plots.
+    if (contact_force_ > 0.0 && contact_since_s_ < 0.0) contact_since_s_ = t;
+    if (contact_force_ <= 0.0 && contact_since_s_ >= 0.0) {
+      series_->MarkSpan(contact_since_s_, t, "contact");
+      contact_since_s_ = -1.0;
+    }
     if ((k & 255) == 0)
       context_.report_progress(static_cast<double>(k) / static_cast<double>(total_steps_));
   }
+  if (contact_since_s_ >= 0.0)
+    series_->MarkSpan(contact_since_s_, world_.time_s() - t0_, "contact");
   if (context_.recorder()) context_.recorder()->End();
   servo_.HoldCurrent(world_);
   WriteStepReadingsFile(context_, step_, control::FormatTofReadings(tof_readings_));
@@ -551,6 +566,29 @@ void HeadFollowRun::Simulate() {
     throw StepFailure("the controller never took a reference (mode " +
                       std::string(control::ModeName(controller.mode())) + ", fault " +
                       control::FaultName(controller.supervisor().fault()) + ")");
+  }
+}
+
+// Trips with their fault, resumes, mode changes and the sensor's loss, at
+// the control tick they happen on.
+void HeadFollowRun::MarkEvents(double t) {
+  const control::HeadFollowController& controller = *controller_;
+  const control::SafetySupervisor& supervisor = controller.supervisor();
+  if (supervisor.trips() > marked_trips_) {
+    marked_trips_ = supervisor.trips();
+    series_->Mark(t, std::string("trip: ") + control::FaultName(supervisor.fault()));
+  }
+  if (controller.resumes() > marked_resumes_) {
+    marked_resumes_ = controller.resumes();
+    series_->Mark(t, "resume");
+  }
+  if (controller.mode() != marked_mode_) {
+    marked_mode_ = controller.mode();
+    series_->Mark(t, std::string("mode: ") + control::ModeName(marked_mode_));
+  }
+  if (cfg_.disconnect_sensor && !marked_loss_ && t >= t_loss_ - 1e-9) {
+    marked_loss_ = true;
+    series_->Mark(t_loss_, "sensor lost");
   }
 }
 

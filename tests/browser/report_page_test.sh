@@ -2,7 +2,9 @@
 # The report page in a real browser (headless Chromium): the page of a short
 # rendered run and of a small two-key Monte Carlo study must draw every
 # plot (its bands too) with data, with no
-# console message or script error, and keep a screenshot; the run's page
+# console message or script error, and keep a screenshot; the YuMi's
+# sensor-loss run must mark its events (trip, mode changes) on its time
+# plots; the run's page
 # must open with its summary, listing every expectation of its report.json
 # before the metric tables. Then the check itself is checked: the same page
 # without chart.min.js, and with its plot data emptied, must be reported as
@@ -45,7 +47,8 @@ check_page() {  # name page_dir
   load "$dir/index.html" "$work/$name.dom.html" "$work/$name.log" "$work/$name.png"
   local status
   status=$(status_of "$work/$name.dom.html")
-  if [ "$canvases" -lt 1 ] || [ "$status" != "ok: $canvases plots" ]; then
+  # "ok: N plots", or "ok: N plots, E events marked" where a plot has events.
+  if [ "$canvases" -lt 1 ] || [[ "$status" != "ok: $canvases plots" && "$status" != "ok: $canvases plots, "*" events marked" ]]; then
     echo "FAIL $name: $canvases canvases, status: $status"
     failed=1
   elif grep -q ':CONSOLE' "$work/$name.log"; then
@@ -75,10 +78,19 @@ start=$(date +%s%N)
 "$testbed" run --no-render "$fixture" --sweep steps.track.control_rate_hz=250,500,1000 \
   --sweep steps.track.settle_s=0,0.2 --trials 3 \
   --out "$work/sweep" >"$work/sweep.txt"
+"$testbed" run --no-render "$source_dir/scenarios/yumi_sensor_loss.yaml" --out "$work/events" \
+  >"$work/events.txt"
 ran=$(date +%s%N)
 
 check_page run "$work/run"
 check_page sweep "$work/sweep"
+check_page events "$work/events"
+# The sensor-loss run's trip and mode changes are marked on its time plots
+# (the page itself checks that each plot drew every event in its range).
+if [[ "$(status_of "$work/events.dom.html")" != *" events marked" ]]; then
+  echo "FAIL events: no event marked on the sensor-loss run's plots"
+  failed=1
+fi
 
 # The summary as the browser laid it out: one row per expectation of
 # report.json, in the section that comes before the metric tables.
@@ -118,6 +130,11 @@ cp "$work/run/chart.min.js" "$work/blank/"
 sed -e 's/"points":\[\[[^]]*\]\(,\[[^]]*\]\)*\]/"points":[]/g' "$work/run/index.html" \
   >"$work/blank/index.html"
 check_broken blank "$work/blank" "drew no data"
+
+mkdir -p "$work/no_events"
+cp "$work/events/chart.min.js" "$work/no_events/"
+sed -e 's/plugins: \[events\],//' "$work/events/index.html" >"$work/no_events/index.html"
+check_broken no_events "$work/no_events" "drew 0 of its"
 
 end=$(date +%s%N)
 awk -v a="$start" -v b="$ran" -v c="$end" 'BEGIN { printf "runs %.1f s, browser checks %.1f s\n", (b - a) / 1e9, (c - b) / 1e9 }'
