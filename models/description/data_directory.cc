@@ -38,7 +38,8 @@ Location Resolve() {
   const fs::path exe = fs::read_symlink("/proc/self/exe", error);
   if (!error) {
     const fs::path installed = exe.parent_path().parent_path() / "share" / "testbed" / "models";
-    if (IsDirectory(installed / "robots")) return {installed.lexically_normal().string(), "installed"};
+    if (IsDirectory(installed / "robots"))
+      return {installed.lexically_normal().string(), "installed"};
   }
   return {TESTBED_MODELS_DIR, "source tree"};
 }

@@ -93,15 +93,18 @@ std::string FormatMjcf(const RobotDescription& robot, const MjcfWriteOptions& op
   out += "  <option timestep=\"0.001\" integrator=\"implicit\" gravity=\"0 0 -9.81\"/>\n";
   out += "  <visual>\n    <global offwidth=\"1920\" offheight=\"1080\"/>\n  </visual>\n";
   out += "  <default>\n";
-  out += "    <!-- The project's contact convention: world geoms contype=1 conaffinity=3, robot\n"
-         "         geoms contype=2 conaffinity=1 (robot-robot contacts off; the planner checks "
-         "them). -->\n";
+  out +=
+      "    <!-- The project's contact convention: world geoms contype=1 conaffinity=3, robot\n"
+      "         geoms contype=2 conaffinity=1 (robot-robot contacts off; the planner checks "
+      "them). -->\n";
   out += "    <geom contype=\"1\" conaffinity=\"3\"/>\n";
   out += "    <default class=\"" + cls + "\">\n";
-  out += "      <joint type=\"hinge\" axis=\"0 0 1\" limited=\"true\" damping=\"1\" "
-         "armature=\"0.1\"/>\n";
-  out += "      <geom type=\"capsule\" contype=\"2\" conaffinity=\"1\" condim=\"3\" "
-         "rgba=\"0.74 0.78 0.86 1\"/>\n";
+  out +=
+      "      <joint type=\"hinge\" axis=\"0 0 1\" limited=\"true\" damping=\"1\" "
+      "armature=\"0.1\"/>\n";
+  out +=
+      "      <geom type=\"capsule\" contype=\"2\" conaffinity=\"1\" condim=\"3\" "
+      "rgba=\"0.74 0.78 0.86 1\"/>\n";
   out += "      <site type=\"sphere\" size=\"0.0075\" rgba=\"0.85 0.85 0.2 1\"/>\n";
   out += "    </default>\n";
   out += "  </default>\n";
@@ -111,14 +114,15 @@ std::string FormatMjcf(const RobotDescription& robot, const MjcfWriteOptions& op
   const double plate = r + 0.01;
   out += "    <geom name=\"floor\" type=\"plane\" pos=\"0 0 " + Number(-plate) +
          "\" size=\"3 3 0.05\" rgba=\"0.30 0.33 0.36 1\"/>\n";
-  out += "    <light name=\"key_light\" directional=\"true\" pos=\"2 -1 4\" dir=\"-0.4 0.2 -1\"/>\n";
+  out +=
+      "    <light name=\"key_light\" directional=\"true\" pos=\"2 -1 4\" dir=\"-0.4 0.2 -1\"/>\n";
   // The camera: 2.5 reaches away, 25° up, looking at the middle of the reach.
   const Eigen::Vector3d target(0.0, 0.0, 0.4 * reach);
   const double az = -60.0 * std::numbers::pi / 180.0, el = 25.0 * std::numbers::pi / 180.0;
   const Eigen::Vector3d eye =
-      target + 2.5 * reach *
-                   Eigen::Vector3d(std::cos(az) * std::cos(el), std::sin(az) * std::cos(el),
-                                   std::sin(el));
+      target +
+      2.5 * reach *
+          Eigen::Vector3d(std::cos(az) * std::cos(el), std::sin(az) * std::cos(el), std::sin(el));
   const Eigen::Vector3d forward = (target - eye).normalized();
   const Eigen::Vector3d x_axis = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
   const Eigen::Vector3d y_axis = (-forward).cross(x_axis);
@@ -146,8 +150,9 @@ std::string FormatMjcf(const RobotDescription& robot, const MjcfWriteOptions& op
            Number(robot.q_min_rad[i]) + " " + Number(robot.q_max_rad[i]) + "\"/>\n";
     const Eigen::Vector3d end = to_next[k].translation();
     const double length = end.norm();
-    const double mass = robot.link_masses_kg.size() == n ? robot.link_masses_kg[i]
-                                                         : kDensity_kg_m3 * CapsuleVolume(r, length);
+    const double mass = robot.link_masses_kg.size() == n
+                            ? robot.link_masses_kg[i]
+                            : kDensity_kg_m3 * CapsuleVolume(r, length);
     if (length > kCoincident_m) {
       out += indent + "<geom class=\"" + cls + "\" fromto=\"0 0 0 " + Triple(end) + "\" size=\"" +
              Number(r) + "\" mass=\"" + Number(mass) + "\"/>\n";

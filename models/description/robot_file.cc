@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "models/description/element_names.h"
+#include "models/description/shortest_decimal.h"
 #include "models/description/text_file.h"
 #include "models/description/urdf_reader.h"
 #include "models/description/yaml_fields.h"
@@ -25,6 +26,26 @@ void RequirePositive(const Field& where, const Eigen::VectorXd& v) {
     if (!(v[i] > 0.0))
       where.Fail("expected positive values, entry " + std::to_string(i) + " is not");
   }
+}
+
+// Beyond a kilometre a length is a typo, and the URDF export (whose reader
+// holds the same bound) would refuse the robot.
+constexpr double kMaxLength_m = 1000.0;
+
+double Length(const Field& v) {
+  const double x = v.Number();
+  if (!(std::abs(x) <= kMaxLength_m)) {
+    v.Fail("expected a length within 1000 m, got " + ShortestDecimal(x));
+  }
+  return x;
+}
+
+Eigen::Vector3d Position(const Field& v) {
+  const Eigen::Vector3d p = v.Vector(3);
+  if (!(p.cwiseAbs().maxCoeff() <= kMaxLength_m)) {
+    v.Fail("expected coordinates within 1000 m");
+  }
+  return p;
 }
 
 // An angle given as `key_deg` or `key_rad`.
@@ -50,7 +71,7 @@ Eigen::VectorXd Angles(Fields& f, const std::string& key, const std::string& per
 // translation, so that a tool offset is the same matrix as TransZ(d).
 Eigen::Isometry3d ReadPose(const Field& value) {
   Fields f(value);
-  const Eigen::Vector3d p = f.Required("position_m").Vector(3);
+  const Eigen::Vector3d p = Position(f.Required("position_m"));
   std::string suffix;
   const Field angles = f.OneOf("rpy", "_deg", "_rad", &suffix);
   const Eigen::Vector3d rpy = angles.Vector(3) * Scale(suffix);
@@ -96,9 +117,9 @@ JointRow ReadJoint(const Field& row) {
   } else {
     convention.Fail("expected dh, mdh, hayati or transforms, got '" + c + "'");
   }
-  j.a_m = f.Required("a_m").Number();
+  j.a_m = Length(f.Required("a_m"));
   j.alpha_rad = Angle(f, "alpha");
-  j.d_m = f.Required("d_m").Number();
+  j.d_m = Length(f.Required("d_m"));
   j.theta_offset_rad = Angle(f, "theta");
   if (j.convention == JointConvention::kHayati) j.beta_rad = Angle(f, "beta");
   f.Finish();
@@ -313,8 +334,7 @@ void ReadMjcfNames(const Field& value, bool from_urdf, RobotDescription* r) {
     }
     const int sites = static_cast<int>(r->reflector_sites.size());
     for (const Field& p : positions->Sequence(sites)) {
-      const Eigen::VectorXd v = p.Vector(3);
-      r->reflector_positions_m.emplace_back(v[0], v[1], v[2]);
+      r->reflector_positions_m.push_back(Position(p));
     }
   }
   if (auto radius = f.Optional("link_radius_m")) {

@@ -241,11 +241,12 @@ UrdfChain ReadUrdfChain(const std::string& path, const UrdfChainOptions& options
       }
     }
     const Eigen::Isometry3d origin = ToIsometry(joint->parent_to_joint_origin_transform);
-    // Beyond a kilometre a number is a typo, and sums of such overflow.
-    if (!origin.matrix().allFinite() || origin.translation().cwiseAbs().maxCoeff() > 1e3) {
+    // Beyond 10 km a number is a typo, and sums of such overflow (a
+    // description's lengths, each within 1 km, give origins well inside).
+    if (!origin.matrix().allFinite() || origin.translation().cwiseAbs().maxCoeff() > 1e4) {
       Fail(path, line,
            "joint " + QuotedName(joint->name) +
-               ": expected an <origin> of finite numbers, within 1000 m");
+               ": expected an <origin> of finite numbers, within 10 km");
     }
     if (joint->type == urdf::Joint::FIXED) {
       pending = pending * origin;

@@ -72,7 +72,8 @@ std::string FormatUrdf(const RobotDescription& robot, const UrdfWriteOptions& op
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<size_t>(i);
     const Eigen::Isometry3d origin =
-        pending * chain.before_joint(i) * Eigen::AngleAxisd(chain.theta_offset(i), Eigen::Vector3d::UnitZ());
+        pending * chain.before_joint(i) *
+        Eigen::AngleAxisd(chain.theta_offset(i), Eigen::Vector3d::UnitZ());
     out += "  <link name=\"" + robot.link_bodies[k] + "\"/>\n";
     out += "  <joint name=\"" + robot.joint_names[k] + "\" type=\"revolute\">\n";
     out += "    <parent link=\"" + parent + "\"/>\n";

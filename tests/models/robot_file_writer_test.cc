@@ -123,8 +123,8 @@ TEST(RobotFileWriterTest, EveryBundledRobotReadsBackExactly) {
 // What `testbed mjcf` reads beyond the names reads back too.
 TEST(RobotFileWriterTest, TheGenerationKeysReadBackExactly) {
   RobotDescription robot = RobotByName("ur5e");
-  robot.reflector_positions_m = {{0.07, 0.0, 0.03}, {-0.035, 0.0606218, 0.03},
-                                 {-0.035, -0.0606218, 0.03}};
+  robot.reflector_positions_m = {
+      {0.07, 0.0, 0.03}, {-0.035, 0.0606218, 0.03}, {-0.035, -0.0606218, 0.03}};
   robot.link_radius_m = 0.05;
   robot.link_masses_kg = Eigen::VectorXd::LinSpaced(6, 3.7, 0.25);
   const RobotDescription read = WriteAndRead(robot, "robot_file_writer_generation.yaml");

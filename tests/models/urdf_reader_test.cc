@@ -226,7 +226,7 @@ TEST_F(UrdfReaderTest, ABrokenTreeOrNumbersAreRefusedAtTheJointsLine) {
   refused(Edit(text, j2_child, "<parent link=\"l5\"/><child link=\"l2\"/>"),
           "the joints form a cycle through link");
   refused(Edit(text, "<origin xyz=\"0 0.05 0.1\"", "<origin xyz=\"0 1e308 0.1\""),
-          "bad.urdf:27: joint 'j2': expected an <origin> of finite numbers, within 1000 m");
+          "bad.urdf:27: joint 'j2': expected an <origin> of finite numbers, within 10 km");
   refused(Edit(text, "lower=\"-2\" upper=\"2\"", "lower=\"2\" upper=\"-2\""),
           "bad.urdf:27: joint 'j2': expected <limit> lower <= upper, both finite");
   refused(Edit(text, "<joint name=\"j2\"", "<joint name=\"j 2\""),
