@@ -24,7 +24,7 @@ steps:
       width_px: 640
       height_px: 480
       fps: 10
-      frames: 48
+      frames: 47
 expect:
   # Gravity feedforward leaves only the inertial torques to the PD loop: at
   # ~1 rad/s and these gains the lag stays at a few mrad.
