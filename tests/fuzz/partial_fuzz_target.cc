@@ -3,8 +3,9 @@
 // ScenarioError out. Each input is the partial.json of a shard folder; once
 // read, it is merged alone and given twice (which must be refused), and a
 // merge that succeeds must write a partial that reads back to the same
-// bytes. A relative `request.file` resolves against the repository, so the
-// seeds (shards of smoke_panda) reach the merge itself. Anything else is a
+// bytes. A relative `request.file` resolves against the repository and a
+// fingerprint of "*" is the study's own, so the seeds (shards of
+// smoke_panda) reach the merge itself. Anything else is a
 // finding: a crash, a sanitizer report, another exception type (a JSON
 // library error, a length_error from a size taken from the file), an empty
 // message, a hang or 2 GB.
@@ -55,6 +56,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   }
   if (fs::path(partial.request.file).is_relative()) {
     partial.request.file = (fs::path(TESTBED_SOURCE_DIR) / partial.request.file).string();
+  }
+  // "*" stands for the study's own fingerprint, which holds the scenario's
+  // resolved document (absolute paths, the bundled file's current text): so
+  // that the seed reaches the merge wherever the repository is.
+  if (partial.fingerprint == "*") {
+    testbed::runner::Study planned;
+    if (Refused([&] { planned = testbed::runner::PlanStudy(partial.request); }, "plan")) return 0;
+    partial.fingerprint = testbed::runner::StudyFingerprint(planned);
   }
   testbed::runner::Study study;
   if (!Refused(

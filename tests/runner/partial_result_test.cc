@@ -43,6 +43,8 @@ class PartialResultTest : public ::testing::Test {
     try {
       Partial p = ReadPartial(dir_.string());
       p.request.file = std::string(TESTBED_SCENARIOS_DIR) + "/smoke_panda.yaml";
+      // The seed's "*": the study's own fingerprint (it holds absolute paths).
+      if (p.fingerprint == "*") p.fingerprint = StudyFingerprint(PlanStudy(p.request));
       Study study;
       MergePartials({p}, &study);
     } catch (const std::invalid_argument& e) {
