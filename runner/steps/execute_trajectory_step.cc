@@ -243,6 +243,8 @@ RunScore TrajectoryRuns::Execute(Feedforward feedforward, bool render, int run_i
   Eigen::VectorXd q(n), dq(n);
   std::vector<double> row, extra;
   double ee = 0.0;  // at the last control tick (m)
+  const bool mark = record && series_.enabled();
+  double closest_s = 0.0, saturated_since_s = -1.0;
   for (long k = 0; k < total_steps_; ++k) {
     const bool control_tick = k % period_ == 0;
     if (control_tick) {
@@ -256,6 +258,7 @@ RunScore TrajectoryRuns::Execute(Feedforward feedforward, bool render, int run_i
       score.ee_sq_sum += ee * ee;
       score.ee_max = std::max(score.ee_max, ee);
       const double clearance = TrueClearance();
+      if (clearance < score.clearance_min) closest_s = static_cast<double>(k) * world_.timestep_s();
       score.clearance_min = std::min(score.clearance_min, clearance);
       if (series_.enabled() && !record) score.ee_trace.push_back(ee);
       if (record && context_.capturing()) {
@@ -278,6 +281,12 @@ RunScore TrajectoryRuns::Execute(Feedforward feedforward, bool render, int run_i
         ratio = std::max(ratio, std::abs(tau) / description_.tau_max_Nm[i]);
       }
       score.torque_ratio_max = std::max(score.torque_ratio_max, ratio);
+      const double t = static_cast<double>(k) * world_.timestep_s();
+      if (mark && ratio >= 1.0 && saturated_since_s < 0.0) saturated_since_s = t;
+      if (mark && ratio < 1.0 && saturated_since_s >= 0.0) {
+        series_.MarkSpan(saturated_since_s, t, "torque at its limit");
+        saturated_since_s = -1.0;
+      }
       if (record && series_.enabled()) {
         extra.back() = ratio;
         AppendJointTracking(series_, static_cast<double>(k) * world_.timestep_s(),
@@ -295,6 +304,12 @@ RunScore TrajectoryRuns::Execute(Feedforward feedforward, bool render, int run_i
     context_.overlay().markers.clear();
   }
   score.clearance_min = std::min(score.clearance_min, TrueClearance());
+  if (mark) {
+    if (saturated_since_s >= 0.0)
+      series_.MarkSpan(saturated_since_s, duration_, "torque at its limit");
+    series_.Mark(reference_.duration_s(), "motion ends, settling");
+    if (std::isfinite(score.clearance_min)) series_.Mark(closest_s, "closest approach");
+  }
   score.goal_error = (world_.FlangePose(robot_).translation() - motion_.goal_target_m).norm();
   return score;
 }

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "control/joint_trajectory.h"
 #include "models/description/robot_catalog.h"
@@ -82,6 +84,17 @@ std::unique_ptr<Step> ParseTrackJointTrajectory(MapReader& r, const Scenario& sc
   return std::make_unique<TrackJointTrajectoryStep>(std::move(step));
 }
 
+// The segment boundaries on the time plots: where each waypoint is due and
+// where the settling after the last one begins.
+void MarkWaypoints(const std::vector<double>& segment_durations_s, Series* series) {
+  double t = 0.0;
+  for (size_t i = 0; i < segment_durations_s.size(); ++i) {
+    t += segment_durations_s[i];
+    const bool last = i + 1 == segment_durations_s.size();
+    series->Mark(t, "waypoint " + std::to_string(i + 2) + (last ? ", settling" : ""));
+  }
+}
+
 }  // namespace
 
 StepTypeInfo TrackJointTrajectoryStepType() {
@@ -127,6 +140,7 @@ void TrackJointTrajectoryStep::Run(const std::string& step_name, RunContext& con
   long samples = 0;
   Eigen::VectorXd q(n), dq(n);
   Series& series = AddJointTrackingSeries(context, step_name, n);
+  MarkWaypoints(step.segment_durations_s, &series);
   std::vector<double> row;
   const double t0 = world.time_s();
   for (long k = 0; k < total_steps; ++k) {

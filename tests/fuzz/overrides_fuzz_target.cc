@@ -9,8 +9,9 @@
 // one ScenarioError / std::invalid_argument with a message. A study's first
 // point, dumped, must load back to the same bytes. Anything else is a
 // finding: a crash, a sanitizer report, another exception type, an empty
-// message, a hang or 2 GB. Inputs whose --sweep values give more than 16
-// points are skipped, as their cost is the loads' (each point is loaded);
+// message, a hang or 2 GB. Inputs whose --sweep values give more than 4
+// points (a 2 x 2 grid) are skipped: every point is loaded, so a larger grid
+// costs loads without reaching other code;
 // the grid's bound itself is a unit test's (tests/runner/study_test.cc).
 
 #include <cstdint>
@@ -61,7 +62,7 @@ bool ReadRequest(const std::string& text, runner::StudyRequest* request) {
         grid *= runner::ParseSweepOption(value).values.size();
       } catch (const std::invalid_argument&) {
       }
-      if (grid > 16) return false;
+      if (grid > 4) return false;
     } else if (verb == "file") {
       const fs::path bundled = fs::path(TESTBED_SOURCE_DIR) / "scenarios" / value;
       if (value.find('/') == std::string::npos && bundled.extension() == ".yaml" &&
