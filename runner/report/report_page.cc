@@ -115,9 +115,10 @@ std::optional<std::pair<double, double>> Band(const PointReport& p, const std::s
 
 // A sweep: each expected metric against the first swept key, one panel per
 // value of the other keys; under Monte Carlo the p05 – p95 band of the
-// trials around the judged value; each point coloured by its verdict on
-// that expectation; the bounds dashed.
-std::vector<Json> SweepPlotsJson(const Report& report) {
+// trials around the judged value, and every trial as a point (hidden until
+// its legend entry is clicked); each point coloured by its verdict on that
+// expectation; the bounds dashed.
+std::vector<Json> SweepPlotsJson(const Report& report, const TrialValues& trials) {
   std::vector<Json> plots;
   if (report.points.empty()) return plots;
   // Panels: the points grouped by their values of keys 2, 3, …, in order.
@@ -154,11 +155,19 @@ std::vector<Json> SweepPlotsJson(const Report& report) {
       j["x"] = report.sweep_keys.front();
       j["labels"] = Json::array();
       Json values = Json::array(), verdicts = Json::array(), low = Json::array(),
-           high = Json::array(), band_low = Json::array(), band_high = Json::array();
+           high = Json::array(), band_low = Json::array(), band_high = Json::array(),
+           trial_points = Json::array();
       bool banded = false;
       for (size_t p : panels[panel]) {
         const PointReport& point = report.points[p];
         j["labels"].push_back(point.values.front());
+        if (p < trials.size() && base != metric) {
+          const auto values_of = trials[p].find(base);
+          if (values_of != trials[p].end()) {
+            for (const double v : values_of->second)
+              trial_points.push_back(Json::array({point.values.front(), PlotNumber(v)}));
+          }
+        }
         const auto it = point.metrics.find(metric);
         values.push_back(it == point.metrics.end() ? Json(nullptr) : PlotNumber(it->second));
         const ExpectationResult* judged =
@@ -177,6 +186,9 @@ std::vector<Json> SweepPlotsJson(const Report& report) {
         j["datasets"].push_back({{"label", base + " p05"}, {"values", band_low}, {"band", "low"}});
         j["datasets"].push_back(
             {{"label", base + " p95"}, {"values", band_high}, {"band", "high"}});
+      }
+      if (!trial_points.empty()) {
+        j["datasets"].push_back({{"label", base + " per trial"}, {"trials", trial_points}});
       }
       if (e.min) j["datasets"].push_back({{"label", "min"}, {"values", low}, {"dashed", true}});
       if (e.max) j["datasets"].push_back({{"label", "max"}, {"values", high}, {"dashed", true}});
@@ -231,6 +243,13 @@ constexpr const char* kDrawScript = R"(<script>
           pointRadius: p.kind === 'scatter' ? 2 : (p.kind === 'category' && !d.band ? 3 : 0),
           data: categorical ? d.values : d.points.map((xy) => ({x: xy[0], y: xy[1]})),
         };
+        // Every trial of a study: small points over the category, shown on
+        // demand (a click on the legend entry).
+        if (d.trials) {
+          Object.assign(set, {data: d.trials.map(([x, y]) => ({x, y})), showLine: false,
+                              pointRadius: 2.5, hidden: true, borderColor: 'rgba(90,90,90,0.6)',
+                              backgroundColor: 'rgba(90,90,90,0.45)'});
+        }
         if (d.band === 'high') { set.fill = '-1'; set.backgroundColor = 'rgba(158,158,158,0.25)'; }
         // Each point's verdict on the expectation: green met, red missed.
         if (d.verdicts) {
@@ -372,7 +391,7 @@ std::string ReportPageHtml(const Report& report, const PageContent& content) {
     GroupedMetricTablesHtml(report.metrics, report.expectations, content.steps, os);
   } else {
     os << "<h2>Sweep</h2>\n";
-    for (const Json& plot : SweepPlotsJson(report)) {
+    for (const Json& plot : SweepPlotsJson(report, content.trials)) {
       Canvas(plot, os);
       plots.push_back(plot);
     }
@@ -453,10 +472,12 @@ std::string ChartJsSource() {
 }
 
 void WriteReportPage(const std::string& out_dir, const Report& report,
-                     const std::vector<Series>& series, const std::vector<PageStep>& steps) {
+                     const std::vector<Series>& series, const std::vector<PageStep>& steps,
+                     const TrialValues& trials) {
   const fs::path out(out_dir);
   PageContent content;
   content.steps = steps;
+  content.trials = trials;
   for (const Series& s : series) {
     if (s.enabled()) content.series.push_back(&s);
   }

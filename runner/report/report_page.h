@@ -10,6 +10,7 @@
 // <pre id="status">: "ok: N plots" or the errors (script errors,
 // console.error, a plot with no data pixels), which the browser test reads.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,12 +21,17 @@
 namespace testbed::runner {
 
 /// What the page shows besides the report.
+/// Per sweep point, each metric's value in every trial that completed (in
+/// trial order): the points a study plot shows on demand.
+using TrialValues = std::vector<std::map<std::string, std::vector<double>>>;
+
 struct PageContent {
   std::vector<PageStep> steps;  ///< the scenario's steps: units, meanings, headlines
   std::vector<const Series*> series;
   std::vector<std::string> frames;  ///< frame files, relative to the page
   bool chart_js = true;             ///< chart.min.js is beside the page
   bool video = false;               ///< video.mp4 is beside the page (run --video)
+  TrialValues trials;               ///< a Monte Carlo study's trials, per point
 };
 
 /// The page's HTML (no dates or times: the same run gives the same bytes).
@@ -38,7 +44,8 @@ std::string ChartJsSource();
 /// of a scenario with `steps`, the enabled `series` and the frames in
 /// DIR/frames/; atomically.
 void WriteReportPage(const std::string& out_dir, const Report& report,
-                     const std::vector<Series>& series, const std::vector<PageStep>& steps);
+                     const std::vector<Series>& series, const std::vector<PageStep>& steps,
+                     const TrialValues& trials = {});
 
 /// The points a plot keeps of `x`, `y` (NaN: a gap): every row when there
 /// are at most 2 × buckets, else per bucket of consecutive rows the ones

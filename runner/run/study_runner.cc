@@ -449,8 +449,12 @@ StudyOutputs Summarize(const Study& study, const std::vector<TrialResult>& resul
     // The statistics are those of the trials that completed: a failed
     // trial counts in the success rates only.
     MonteCarloSummary summary;
+    std::map<std::string, std::vector<double>>& trial_values = out.trials.emplace_back();
     for (const TrialResult& r : trials) {
-      if (!r.failed()) summary.AddTrial(r.metrics, r.estimations, r.ratios);
+      if (r.failed()) continue;
+      summary.AddTrial(r.metrics, r.estimations, r.ratios);
+      if (!study.monte_carlo) continue;
+      for (const auto& [name, value] : r.metrics) trial_values[name].push_back(value);
     }
     PointReport point;
     point.values = study.points[p].values;
@@ -501,7 +505,7 @@ void WriteStudyOutputs(const std::string& out_dir, const StudyOutputs& outputs) 
   WriteSeriesFiles(out_dir, outputs.series);
   WriteFileAtomically((out / "trials.csv").string(), outputs.trials_csv);
   WriteFileAtomically((out / "summary.csv").string(), outputs.summary_csv);
-  WriteReportPage(out_dir, outputs.report, outputs.series, outputs.steps);
+  WriteReportPage(out_dir, outputs.report, outputs.series, outputs.steps, outputs.trials);
   WriteFileAtomically((out / "report.json").string(), outputs.report.ToJson());
 }
 

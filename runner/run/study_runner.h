@@ -13,6 +13,7 @@
 
 #include "runner/report/metric_meanings.h"
 #include "runner/report/report.h"
+#include "runner/report/report_page.h"
 #include "runner/run/run_context.h"
 #include "runner/run/study.h"
 
@@ -109,6 +110,7 @@ struct StudyOutputs {
   std::string summary_csv;
   std::vector<Series> series;   ///< the first job's (none after a merge)
   std::vector<PageStep> steps;  ///< the scenario's, for the report page
+  TrialValues trials;           ///< per point, each completed trial's metrics
 };
 
 /// The scenario's steps as the report page names them.

@@ -142,8 +142,8 @@ TEST(ReportPageTest, ASweepPlotsEachExpectedMetricOverItsPoints) {
 }
 
 // A two-key Monte Carlo study: one panel per value of the second key, the
-// first key on the x axis, the p05 – p95 band of the trials, and each
-// point's verdict.
+// first key on the x axis, the p05 – p95 band of the trials, every trial on
+// demand, and each point's verdict.
 TEST(ReportPageTest, AStudyPlotsBandsPerPanelWithVerdicts) {
   Report r;
   r.scenario = "study";
@@ -161,8 +161,17 @@ TEST(ReportPageTest, AStudyPlotsBandsPerPanelWithVerdicts) {
       r.points.push_back(p);
     }
   }
-  const std::string html = ReportPageHtml(r, {});
+  PageContent content;
+  for (size_t p = 0; p < r.points.size(); ++p)
+    content.trials.push_back({{"cal.rms_mm", {0.01 * static_cast<double>(p + 1), 0.5}}});
+  const std::string html = ReportPageHtml(r, content);
   EXPECT_EQ(Count(html, "<canvas "), 2u);
+  // Every trial as a point of its category, drawn when asked for.
+  EXPECT_NE(html.find("{\"label\":\"cal.rms_mm per trial\",\"trials\":[[\"10\",0.03],[\"10\",0.5],"
+                      "[\"40\",0.04],[\"40\",0.5]]}"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("hidden: true"), std::string::npos);
   EXPECT_NE(html.find("cal.rms_mm.mean over steps.calibration.poses (steps.calibration.design = "
                       "random)"),
             std::string::npos)
