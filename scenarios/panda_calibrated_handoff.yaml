@@ -46,6 +46,12 @@ steps:
     type: execute_trajectory
     trajectory: plan
     settle_s: 0.3
+    render:                    # the calibrated robot's run (the view of panda_planning)
+      camera: {lookat_m: [0.35, 0.0, 0.4], distance_m: 1.5, azimuth_deg: 200, elevation_deg: -55}
+      width_px: 480
+      height_px: 360
+      fps: 20
+      quality: fast
 expect:
   control.min_clearance_mm: {min: 0.0}
   # A tenth of the nominal description's 2.7 mm (panda_pipeline's ratio 10).

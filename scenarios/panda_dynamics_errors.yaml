@@ -47,6 +47,12 @@ steps:
     type: execute_trajectory
     trajectory: plan
     settle_s: 0.3
+    render:                    # the feedforward run (the view of panda_planning)
+      camera: {lookat_m: [0.35, 0.0, 0.4], distance_m: 1.5, azimuth_deg: 200, elevation_deg: -55}
+      width_px: 480
+      height_px: 360
+      fps: 20
+      quality: fast
 # Over 100 Monte Carlo trials (testbed run --trials 100: new plans, new
 # dynamics draws): feedforward joint RMS 9.2e-3-1.2e-2 rad; PD alone is
 # 2.5-11x worse (median 6.1x: the ratio depends on the path the planner

@@ -47,6 +47,8 @@ steps:
     control:
       position_pole_rad_s: 4.0
       orientation_pole_rad_s: 0.05
+    render:
+      frames: 300   # the first 60 s of the 190 (at the base's 5 fps)
 expect:
   follow.max_contact_force_N: {max: 10}
   follow.tripped: {max: 0}

@@ -60,7 +60,12 @@ for t in "${targets[@]}"; do
   esac
 done
 
-export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+# A campaign records two frames of each allocation's stack, not 30: recording
+# them is 30 % of an execution over the scenario loader (ASan's stack depot),
+# and a finding is replayed with full stacks by its regression ctest.
+context=""
+[ "$campaign" = 1 ] && context=":malloc_context_size=2"
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1${context}${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 
 # One configure and build of the tree at a time: campaigns of different

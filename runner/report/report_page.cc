@@ -224,6 +224,19 @@ constexpr const char* kDrawScript = R"(<script>
   const palette = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2',
                    '#17becf', '#bcbd22', '#7f7f7f'];
   const charts = [];
+  // Coloured pixels inside the plot area (the legend's swatches are
+  // coloured too): a plot whose data drew has some.
+  const colouredPixels = (chart) => {
+    const a = chart.chartArea, r = chart.currentDevicePixelRatio || 1;
+    const px = chart.ctx.getImageData(a.left * r, a.top * r, (a.right - a.left) * r,
+                                      (a.bottom - a.top) * r).data;
+    let coloured = 0;
+    for (let i = 0; i < px.length; i += 4) {
+      const hi = Math.max(px[i], px[i + 1], px[i + 2]), lo = Math.min(px[i], px[i + 1], px[i + 2]);
+      if (px[i + 3] > 0 && hi - lo > 60) ++coloured;
+    }
+    return coloured;
+  };
   try {
     const data = JSON.parse(document.getElementById('page-data').textContent);
     if (typeof Chart === 'undefined') {
@@ -263,6 +276,8 @@ constexpr const char* kDrawScript = R"(<script>
       // Events: a dashed line and its label at an instant, a shaded band
       // over an interval; counted, so that the check below sees them drawn.
       const events = {id: 'events', afterDatasetsDraw(chart) {
+        // The data's pixels are counted before the events are drawn over them.
+        chart.$dataPixels = colouredPixels(chart);
         const xs = chart.scales.x, area = chart.chartArea, ctx = chart.ctx;
         chart.$eventsDrawn = 0;
         ctx.save();
@@ -301,16 +316,7 @@ constexpr const char* kDrawScript = R"(<script>
   setTimeout(() => {
     let events = 0;
     for (const {p, chart} of charts) {
-      // Inside the plot area only: the legend's swatches are coloured too.
-      const a = chart.chartArea, r = chart.currentDevicePixelRatio || 1;
-      const px = chart.ctx.getImageData(a.left * r, a.top * r, (a.right - a.left) * r,
-                                        (a.bottom - a.top) * r).data;
-      let coloured = 0;
-      for (let i = 0; i < px.length; i += 4) {
-        const hi = Math.max(px[i], px[i + 1], px[i + 2]), lo = Math.min(px[i], px[i + 1], px[i + 2]);
-        if (px[i + 3] > 0 && hi - lo > 60) ++coloured;
-      }
-      if (coloured < 20) errors.push('plot "' + p.title + '" drew no data');
+      if ((chart.$dataPixels || 0) < 20) errors.push('plot "' + p.title + '" drew no data');
       // Every event inside the plotted time range must have been drawn.
       const xs = chart.scales.x;
       const inside = (p.events || []).filter(([a, b]) => b >= xs.min && a <= xs.max).length;

@@ -3,17 +3,27 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/render/auto_framing.h"
+
 namespace testbed::runner {
 namespace {
 
-sim::CameraSpec ToCameraSpec(const RenderSettings& s) {
-  if (!s.camera.empty()) return sim::NamedCamera{s.camera};
-  sim::FreeCamera free;
-  free.lookat = {s.lookat_m.x(), s.lookat_m.y(), s.lookat_m.z()};
-  free.distance = s.distance_m;
-  free.azimuth_deg = s.azimuth_deg;
-  free.elevation_deg = s.elevation_deg;
-  return free;
+// The free camera of `s`, what it leaves open framed on the world as it is
+// and what the overlay draws: the robots (as they sweep about their bases),
+// the instruments and the overlay's lines and markers fill the frame.
+sim::FreeCamera FramedCamera(const RenderSettings& s, const sim::World& world,
+                             const sim::Overlay& overlay) {
+  sim::FramingRequest request;
+  for (const sim::RobotBinding& robot : world.robots())
+    request.swept_bases.push_back(robot.base_body);
+  if (s.lookat_m) request.lookat = {s.lookat_m->x(), s.lookat_m->y(), s.lookat_m->z()};
+  request.distance = s.distance_m;
+  request.azimuth_deg = s.azimuth_deg;
+  request.elevation_deg = s.elevation_deg;
+  request.aspect = static_cast<double>(s.width_px) / static_cast<double>(s.height_px);
+  return sim::FramingCamera(
+      world.model(), sim::VisibleBalls(world.model(), world.data(), request.swept_bases, overlay),
+      request);
 }
 
 }  // namespace
@@ -55,7 +65,8 @@ void FrameRecorder::Start(const sim::World& world, const RenderSettings& setting
   }
   if (first_fps_ == 0.0) first_fps_ = settings.fps;
   settings_ = settings;
-  camera_ = ToCameraSpec(settings);
+  frame_at_first_capture_ = settings.camera.empty();
+  if (!frame_at_first_capture_) camera_ = sim::NamedCamera{settings.camera};
   active_ = true;
   frames_in_step_ = 0;
   stills_total_ = 0;
@@ -88,6 +99,10 @@ void FrameRecorder::Capture(const sim::World& world, const sim::Overlay& overlay
   // The render block's show_rangefinders flag draws MuJoCo's rangefinder
   // rays whatever overlay the step passes.
   if (settings_.show_rangefinders) frame.show_rangefinder_rays = true;
+  if (frame_at_first_capture_) {
+    camera_ = FramedCamera(settings_, world, overlay);
+    frame_at_first_capture_ = false;
+  }
   sim::Image image;
   renderer_->Render(world.data(), camera_, frame, &image);
   writer_->Push(std::move(image));

@@ -55,6 +55,7 @@ class FrameRecorder {
   std::unique_ptr<sim::FrameSequenceWriter> writer_;
   RenderSettings settings_;
   sim::CameraSpec camera_;
+  bool frame_at_first_capture_ = false;  ///< camera_ is auto-framed when the first frame is taken
   bool active_ = false;
   double next_frame_time_s_ = 0.0;
   int frames_in_step_ = 0;

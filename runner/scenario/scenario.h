@@ -27,8 +27,11 @@ struct RenderSettings {
   /// Where the camera was named, to report a name the model lacks.
   SourceLocation camera_where;
   std::string camera_key_path;
-  Eigen::Vector3d lookat_m = Eigen::Vector3d(0.0, 0.0, 0.5);
-  double distance_m = 2.5;
+  /// The free camera; what is not given is auto-framed at the first frame
+  /// (sim/render/auto_framing.h: the robots, instruments and overlay fill
+  /// the frame).
+  std::optional<Eigen::Vector3d> lookat_m;
+  std::optional<double> distance_m;
   double azimuth_deg = 135.0;
   double elevation_deg = -20.0;
   int width_px = 640;

@@ -11,14 +11,16 @@ RenderSettings ParseRenderSettings(const YamlValue& value, std::optional<double>
   MapReader r(value, &RenderKeys());
   RenderSettings s;
   if (auto camera = r.Optional("camera")) {
-    if (camera->node().IsScalar()) {
+    if (camera->node().IsScalar() && camera->AsString() == "auto") {
+      // The free camera, auto-framed at its default angles.
+    } else if (camera->node().IsScalar()) {
       s.camera = camera->AsString();
       s.camera_where = camera->where();
       s.camera_key_path = camera->key_path();
     } else {
       MapReader c(*camera);
-      s.lookat_m = c.Vector("lookat_m", s.lookat_m);
-      s.distance_m = c.Number("distance_m", s.distance_m, Range::Positive());
+      if (auto lookat = c.Optional("lookat_m")) s.lookat_m = Eigen::Vector3d(lookat->AsVector(3));
+      if (c.Optional("distance_m")) s.distance_m = c.Number("distance_m", 1.0, Range::Positive());
       s.azimuth_deg = c.Number("azimuth_deg", s.azimuth_deg, Range::Between(-360, 360));
       s.elevation_deg = c.Number("elevation_deg", s.elevation_deg, Range::Between(-90, 90));
       c.Finish();

@@ -110,9 +110,11 @@ steps:
     # The first 30 s of the protocol in real time: the base nests read at
     # home, then joint 1's sweep, the tracker's beam on the target while it
     # settles for each reading.
+    # The free camera auto-framed on the robot, its sweeps and the tracker;
+    # 16:9, as robot and tracker stand side by side.
     render:
-      camera: {lookat_m: [0.9, 0.5, 0.45], distance_m: 2.7, azimuth_deg: 120, elevation_deg: -20}
-      width_px: 480
+      camera: {azimuth_deg: 145, elevation_deg: -20}
+      width_px: 640
       height_px: 360
       fps: 4
       frames: 120

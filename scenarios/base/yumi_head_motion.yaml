@@ -81,3 +81,12 @@ steps:
       retreat_distance_mm: 45
       retreat_speed_mm_s: 400
       missed_samples: 1
+    # The head, the platform and its ToF beams, side on; every 0.2 s of the
+    # motion (the page's strip and `run --video` show the trips and resumes).
+    render:
+      camera: head_view
+      width_px: 320
+      height_px: 240
+      fps: 5
+      show_rangefinders: true
+      quality: fast

@@ -4,6 +4,7 @@
 add_library(testbed_render
   offscreen_gl_context.cc
   offscreen_renderer.cc
+  auto_framing.cc
   png_writer.cc
   frame_sequence_writer.cc)
 target_include_directories(testbed_render PUBLIC ${PROJECT_SOURCE_DIR})

@@ -55,6 +55,26 @@ TEST(CalibrationFramesTest, StillsWithBeamAndTheSameReport) {
   fs::remove_all(root);
 }
 
+// `camera: auto` frames the robot and the tracker's station (a yellow
+// marker the explicit view of the file leaves small): both in the frame.
+TEST(CalibrationFramesTest, TheAutoFramedCameraShowsTheStationAndTheBeams) {
+  const fs::path root = FreshTempDir("calibration_frames_auto");
+  const auto run = RunCli("run " + RunnerData("calibration_render.yaml") +
+                          " --set steps.calibration.render.camera=auto"
+                          " --set steps.calibration.render.frames=1 --out " +
+                          root.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const testbed::sim::Image image =
+      testbed::sim::ReadPng((root / "frames/frame_00000.png").string());
+  fs::remove_all(root);
+  int station = 0;
+  for (size_t i = 0; i + 2 < image.rgb.size(); i += 3) {
+    if (image.rgb[i] > 150 && image.rgb[i + 1] > 150 && image.rgb[i + 2] < 90) ++station;
+  }
+  EXPECT_GT(station, 20);
+  EXPECT_GT(BeamPixels(image), 40);
+}
+
 TEST(CalibrationFramesTest, UnknownCameraIsRefusedAtItsKey) {
   const auto result = RunCli("validate " + RunnerData("calibration_render.yaml") +
                              " --set steps.calibration.render.camera=no_such_camera");

@@ -7,13 +7,16 @@ namespace testbed::runner {
 const KeyTable& RenderKeys() {
   static const KeyTable keys{
       "render",
-      {{"camera", "string | map", "", "(the free camera below)", "",
-        "a named MJCF camera of the model (testbed describe cameras MODEL lists them), or a map "
-        "placing the free camera"},
-       {"camera.lookat_m", "vector[3]", "m", "[0, 0, 0.5]", "",
-        "the point the free camera looks at, world frame"},
-       {"camera.distance_m", "number", "m", "2.5", "> 0",
-        "the free camera's distance from lookat_m"},
+      {{"camera", "string | map", "", "auto", "",
+        "a named MJCF camera of the model (testbed describe cameras MODEL lists them); auto, the "
+        "free camera auto-framed; or a map placing the free camera"},
+       {"camera.lookat_m", "vector[3]", "m", "(auto-framed)", "",
+        "the point the free camera looks at, world frame; auto: the centre of the box around the "
+        "robots (each as the cylinder it sweeps about its base), the instruments and what the "
+        "step draws, at the first frame"},
+       {"camera.distance_m", "number", "m", "(auto-framed)", "> 0",
+        "the free camera's distance from lookat_m; auto: the nearest at which that box fills "
+        "the frame (5 % margin)"},
        {"camera.azimuth_deg", "number", "deg", "135", "in [-360, 360]",
         "the free camera's azimuth about the world z axis"},
        {"camera.elevation_deg", "number", "deg", "-20", "in [-90, 90]",
