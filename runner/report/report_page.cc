@@ -425,7 +425,7 @@ std::string ReportPageHtml(const Report& report, const PageContent& content) {
   }
 
   if (!content.series.empty()) {
-    os << "<h2>Series</h2>\n<p class=\"note\">Files in <a href=\"series/\">series/</a>";
+    os << "<h2 id=\"series\">Series</h2>\n<p class=\"note\">Files in <a href=\"series/\">series/</a>";
     if (report.trials > 1 || !report.points.empty())
       os << " (of the first run: trial 0" << (report.points.empty() ? "" : " of point 0") << ")";
     os << "; plots keep each bucket's smallest and largest value when a series has more than "
