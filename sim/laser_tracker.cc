@@ -10,8 +10,8 @@ Eigen::Vector3d TrackerReading::Cartesian() const {
 }
 
 LaserTracker::LaserTracker(const Eigen::Isometry3d& X_WS, const LaserTrackerOptions& options,
-                           std::uint64_t seed)
-    : X_WS_(X_WS), options_(options), rng_(seed) {
+                           std::uint64_t seed, const TrackerSystematics& systematics)
+    : X_WS_(X_WS), options_(options), systematics_(systematics), rng_(seed) {
   std::string why;
   if (!options_.IsValid(&why)) throw std::invalid_argument("laser tracker: " + why);
 }
@@ -55,9 +55,15 @@ TrackerReading LaserTracker::Measure(const World& world, int site) {
   std::normal_distribution<double> unit(0.0, 1.0);
   const double r = p_S.norm();
   const double sr = options_.distance_sigma_m + options_.distance_sigma_ppm * 1e-6 * r;
-  reading.distance_m = r + sr * unit(rng_);
-  reading.azimuth_rad = std::atan2(p_S.y(), p_S.x()) + options_.azimuth_sigma_rad * unit(rng_);
-  reading.elevation_rad = std::asin(p_S.z() / r) + options_.elevation_sigma_rad * unit(rng_);
+  const TrackerSystematics& e = systematics_;
+  const double azimuth = std::atan2(p_S.y(), p_S.x()), elevation = std::asin(p_S.z() / r);
+  reading.distance_m = r * (1.0 + 1e-6 * e.scale_ppm) + e.distance_offset_m + sr * unit(rng_);
+  reading.azimuth_rad = azimuth +
+                        e.azimuth_error_rad * std::sin(2.0 * azimuth + e.azimuth_phase_rad) +
+                        options_.azimuth_sigma_rad * unit(rng_);
+  reading.elevation_rad =
+      elevation + e.elevation_error_rad * std::sin(2.0 * elevation + e.elevation_phase_rad) +
+      options_.elevation_sigma_rad * unit(rng_);
   return reading;
 }
 

@@ -36,13 +36,28 @@ struct TrackerReading {
   Eigen::Vector3d Cartesian() const;
 };
 
+/// A tracker's systematic errors (the truth of one instrument on one day;
+/// the datasheet an estimator sees holds only the noise): the ADM's zero
+/// offset, a range scale error (air refraction from a wrong temperature:
+/// about 0.93 ppm per kelvin, Edlén's equation) and each angle encoder's
+/// second-harmonic error (an encoder's eccentricity is calibrated out; what
+/// remains repeats twice per turn).
+struct TrackerSystematics {
+  double distance_offset_m = 0.0;
+  double scale_ppm = 0.0;
+  double azimuth_error_rad = 0.0;  ///< amplitude of the 2nd harmonic in azimuth
+  double azimuth_phase_rad = 0.0;
+  double elevation_error_rad = 0.0;  ///< amplitude of the 2nd harmonic in elevation
+  double elevation_phase_rad = 0.0;
+};
+
 class LaserTracker {
  public:
   /// A station at X_WS (the truth: it has no getter, so code holding the
   /// tracker cannot read where it really stands). Throws
   /// std::invalid_argument on invalid options.
   LaserTracker(const Eigen::Isometry3d& X_WS, const LaserTrackerOptions& options,
-               std::uint64_t seed);
+               std::uint64_t seed, const TrackerSystematics& systematics = {});
 
   const LaserTrackerOptions& options() const { return options_; }
   /// Restarts the noise sequence, so that each user of a shared tracker gets
@@ -60,6 +75,7 @@ class LaserTracker {
  private:
   Eigen::Isometry3d X_WS_;
   LaserTrackerOptions options_;
+  TrackerSystematics systematics_;
   std::mt19937_64 rng_;
   int blocked_ = 0;
   int outside_acceptance_ = 0;

@@ -19,7 +19,25 @@ struct LaserTrackerConfig {
   double placement_sigma_m = 0.02;
   double placement_sigma_rad = 1.0 * kDeg;
   sim::LaserTrackerOptions noise;
+  /// σ of each systematic error, drawn once per run (the phases uniformly).
+  sim::TrackerSystematics systematic_sigma;
+  bool systematic = false;
 };
+
+// One instrument's systematic errors, drawn from the configured σ.
+sim::TrackerSystematics DrawSystematics(const sim::TrackerSystematics& sigma,
+                                        std::mt19937_64& rng) {
+  std::normal_distribution<double> unit(0.0, 1.0);
+  std::uniform_real_distribution<double> phase(-3.14159265358979323846, 3.14159265358979323846);
+  sim::TrackerSystematics e;
+  e.distance_offset_m = sigma.distance_offset_m * unit(rng);
+  e.scale_ppm = sigma.scale_ppm * unit(rng);
+  e.azimuth_error_rad = sigma.azimuth_error_rad * unit(rng);
+  e.azimuth_phase_rad = phase(rng);
+  e.elevation_error_rad = sigma.elevation_error_rad * unit(rng);
+  e.elevation_phase_rad = phase(rng);
+  return e;
+}
 
 class LaserTrackerFeature : public WorldFeature {
  public:
@@ -37,7 +55,13 @@ class LaserTrackerFeature : public WorldFeature {
     const Eigen::Vector3d dp = draw3(config_.placement_sigma_m);
     const Eigen::Vector3d dr = draw3(config_.placement_sigma_rad);
     const Eigen::Isometry3d X_WS_true = sensor.X_WS_declared * models::PoseFromXyzRpy(dp, dr);
-    sensor.tracker = std::make_shared<sim::LaserTracker>(X_WS_true, config_.noise, rng());
+    // Drawn after the station, from the same stream: a file without
+    // systematics keeps its draws.
+    const sim::TrackerSystematics systematics = config_.systematic
+                                                    ? DrawSystematics(config_.systematic_sigma, rng)
+                                                    : sim::TrackerSystematics{};
+    sensor.tracker =
+        std::make_shared<sim::LaserTracker>(X_WS_true, config_.noise, rng(), systematics);
     truth.SetTrackerStation(config_.name, X_WS_true);
     context.Publish("sensor:" + config_.name, sensor);
   }
@@ -45,6 +69,27 @@ class LaserTrackerFeature : public WorldFeature {
  private:
   LaserTrackerConfig config_;
 };
+
+// `systematic:` — each σ with the source of its magnitude: a systematic
+// error without a cited magnitude is a guess the results would inherit.
+void ParseSystematics(const YamlValue& value, LaserTrackerConfig* c) {
+  MapReader m(value);
+  const YamlValue source = m.Required("source");
+  if (source.AsString().empty()) source.Fail("name where the magnitudes come from");
+  sim::TrackerSystematics& s = c->systematic_sigma;
+  s.distance_offset_m = 1e-6 * m.Number("distance_offset_um", 0.0, Range::Between(0, 1000));
+  s.scale_ppm = m.Number("scale_ppm", 0.0, Range::Between(0, 100));
+  s.azimuth_error_rad = 1e-6 * m.Number("azimuth_error_urad", 0.0, Range::Between(0, 1000));
+  s.elevation_error_rad = 1e-6 * m.Number("elevation_error_urad", 0.0, Range::Between(0, 1000));
+  m.Finish();
+  if (s.distance_offset_m == 0.0 && s.scale_ppm == 0.0 && s.azimuth_error_rad == 0.0 &&
+      s.elevation_error_rad == 0.0) {
+    value.Fail(
+        "switches the tracker's systematic errors on without a magnitude (give "
+        "distance_offset_um, scale_ppm, azimuth_error_urad or elevation_error_urad)");
+  }
+  c->systematic = true;
+}
 
 std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario&) {
   LaserTrackerConfig c;
@@ -90,6 +135,7 @@ std::unique_ptr<WorldFeature> Parse(MapReader& r, const Scenario&) {
   n.acceptance_half_angle_rad =
       r.Number("acceptance_half_angle_deg", acceptance_deg, Range::Between(1, 90)) * kDeg;
   n.max_range_m = r.Number("max_range_m", n.max_range_m, Range::Between(0.1, 100));
+  if (auto systematic = r.Optional("systematic")) ParseSystematics(*systematic, &c);
   return std::make_unique<LaserTrackerFeature>(std::move(c));
 }
 

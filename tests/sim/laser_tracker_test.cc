@@ -1,6 +1,9 @@
 // The virtual laser tracker: unbiased readings whose scatter matches the
 // specified spherical noise, the line of sight, the static reflector's
-// acceptance cone, and seeded determinism.
+// acceptance cone, seeded determinism, and the systematic errors a real
+// instrument adds (ADM offset, range scale, encoder second harmonics).
+
+#include <cmath>
 
 #include <gtest/gtest.h>
 
@@ -35,9 +38,11 @@ LaserTrackerOptions ActiveTarget() {
 // the station really stands: the true pose has no getter, and the options an
 // estimator reads for the noise carry no pose. Checked at compile time.
 template <class T>
-concept ExposesStation = requires(const T& t) { t.X_WS(); } ||
-                         requires(const T& t) { t.options().X_WS; } ||
-                         requires(const T& t) { t.station(); };
+concept ExposesStation = requires(const T& t) {
+  t.X_WS();
+}
+|| requires(const T& t) { t.options().X_WS; }
+|| requires(const T& t) { t.station(); };
 static_assert(!ExposesStation<LaserTracker>);
 
 // Fails the test on any MuJoCo warning.
@@ -118,6 +123,34 @@ TEST_F(LaserTrackerTest, SameSeedSameReadings) {
     const TrackerReading rb = b.Measure(world, site);
     EXPECT_EQ(ra.distance_m, rb.distance_m);
     EXPECT_EQ(ra.azimuth_rad, rb.azimuth_rad);
+  }
+}
+
+// With the same seed, the readings of an instrument with systematic errors
+// differ from the ideal one's by exactly the modelled terms (the noise
+// draws are the same).
+TEST_F(LaserTrackerTest, SystematicErrorsShiftEachReadingByTheirModel) {
+  World world = MakeWorld();
+  TrackerSystematics e;
+  e.distance_offset_m = 12e-6;
+  e.scale_ppm = 0.8;
+  e.azimuth_error_rad = 5e-6;
+  e.azimuth_phase_rad = 0.3;
+  e.elevation_error_rad = 4e-6;
+  e.elevation_phase_rad = -1.1;
+  LaserTracker ideal(kFacingPanda, ActiveTarget(), 7);
+  LaserTracker real(kFacingPanda, ActiveTarget(), 7, e);
+  const int site = Site(world, "panda_reflector1");
+  const Eigen::Vector3d p_W(Eigen::Map<const Eigen::Vector3d>(world.data()->site_xpos + 3 * site));
+  const Eigen::Vector3d p_S = kFacingPanda.inverse() * p_W;
+  const double r = p_S.norm(), azimuth = std::atan2(p_S.y(), p_S.x());
+  const double elevation = std::asin(p_S.z() / r);
+  for (int i = 0; i < 3; ++i) {
+    const TrackerReading a = ideal.Measure(world, site), b = real.Measure(world, site);
+    ASSERT_TRUE(a.ok() && b.ok());
+    EXPECT_NEAR(b.distance_m - a.distance_m, 0.8e-6 * r + 12e-6, 1e-12);
+    EXPECT_NEAR(b.azimuth_rad - a.azimuth_rad, 5e-6 * std::sin(2 * azimuth + 0.3), 1e-15);
+    EXPECT_NEAR(b.elevation_rad - a.elevation_rad, 4e-6 * std::sin(2 * elevation - 1.1), 1e-15);
   }
 }
 

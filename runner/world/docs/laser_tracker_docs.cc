@@ -31,6 +31,20 @@ std::vector<KeyDoc> LaserTrackerSensorKeys() {
        "half-angle of a static reflector's acceptance cone about its axis"},
       {"max_range_m", "number", "m", "15", "in [0.1, 100]",
        "readings farther than this are lost (API laser tracker 3, seed 002)"},
+      {"systematic", "map", "", "", "",
+       "the instrument's systematic errors, drawn once per run (Gaussian σ; the estimators "
+       "see only the noise above); at least one magnitude, and its source"},
+      {"systematic.source", "string", "", kRequired, "not empty",
+       "where the magnitudes come from (datasheet, paper)"},
+      {"systematic.distance_offset_um", "number", "µm", "0", "in [0, 1000]",
+       "σ of the ADM's zero offset (added to every distance)"},
+      {"systematic.scale_ppm", "number", "ppm", "0", "in [0, 100]",
+       "σ of the range scale error (refraction: about 0.93 ppm per kelvin of air temperature "
+       "error)"},
+      {"systematic.azimuth_error_urad", "number", "µrad", "0", "in [0, 1000]",
+       "σ of the amplitude of the azimuth encoder's second-harmonic error (phase uniform)"},
+      {"systematic.elevation_error_urad", "number", "µrad", "0", "in [0, 1000]",
+       "σ of the amplitude of the elevation encoder's second-harmonic error"},
   };
 }
 
