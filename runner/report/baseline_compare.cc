@@ -102,6 +102,16 @@ Section ReadSection(const Json& j, const fs::path& file) {
   return s;
 }
 
+// The report's "scenario" (the name its lines are reported under).
+std::string ScenarioName(const Json& report, const fs::path& dir) {
+  if (!report.is_object() || !report.contains("scenario")) return "scenario";
+  if (!report.at("scenario").is_string()) {
+    throw std::invalid_argument((dir / "report.json").string() +
+                                ": not a report.json: expected \"scenario\" to be a string");
+  }
+  return report.at("scenario").get<std::string>();
+}
+
 std::vector<std::pair<std::string, Section>> ReadSections(const Json& j, const fs::path& file) {
   std::vector<std::pair<std::string, Section>> sections;
   if (!j.contains("points")) {
@@ -114,6 +124,12 @@ std::vector<std::pair<std::string, Section>> ReadSections(const Json& j, const f
                                 "an array");
   }
   for (const Json& point : j.at("points")) {
+    if (!point.is_object() || (point.contains("point") && !point.at("point").is_number_integer()) ||
+        (point.contains("values") && !point.at("values").is_object())) {
+      throw std::invalid_argument(file.string() +
+                                  ": not a report.json: expected each point to be an object "
+                                  "with an integer \"point\" and an object \"values\"");
+    }
     std::string label = "point " + std::to_string(point.value("point", 0)) + " (";
     bool first = true;
     // items() of a temporary would dangle: the values object is kept here.
@@ -248,7 +264,7 @@ Comparison CompareRunDirs(const std::string& baseline_dir, const std::string& ru
   Comparison out;
   out.provenance_differences = DifferingProvenance(old_root, new_root);
   if (fs::is_regular_file(old_root / "report.json")) {
-    const std::string name = ReadReport(old_root / "report.json").value("scenario", "scenario");
+    const std::string name = ScenarioName(ReadReport(old_root / "report.json"), old_root);
     CompareScenario(name, old_root / "report.json", new_root / "report.json", options, &out);
     return out;
   }

@@ -355,6 +355,27 @@ TEST_F(CompareTest, BadFoldersAreRefusedWithTheirPath) {
   EXPECT_NE(r.output.find("new/report.json: not a report.json"), std::string::npos) << r.output;
 }
 
+// JSON of the right syntax and the wrong types is refused with what was
+// expected, never a JSON library error (each found by the report fuzzer).
+TEST_F(CompareTest, WrongTypesAreRefusedWithWhatWasExpected) {
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"scenario": "s", "metrics": {}, "scenario": {"x": 1}})",
+       "expected \"scenario\" to be a string"},
+      {R"({"scenario": "s", "points": ["x"]})", "expected each point to be an object"},
+      {R"({"scenario": "s", "points": [{"point": "0", "values": {}, "metrics": {}}]})",
+       "with an integer \"point\""},
+  };
+  for (const auto& [text, expected] : cases) {
+    WriteFile(root_ / "old" / "report.json", text);
+    try {
+      CompareRunDirs((root_ / "old").string(), (root_ / "old").string(), {});
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST_F(CompareTest, TheCliExitsOneOnARegressionAndComparesMultiFileRuns) {
   // A multi-file run's layout: DIR/<scenario>/report.json.
   WriteReport(root_ / "base_multi" / "s", 1.0, 5.0, 3.0);
