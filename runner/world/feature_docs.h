@@ -11,6 +11,7 @@ namespace testbed::runner {
 std::vector<KeyDoc> RobotGeometryErrorsKeys();
 std::vector<KeyDoc> JointEccentricityErrorsKeys();
 std::vector<KeyDoc> RobotDynamicsErrorsKeys();
+std::vector<KeyDoc> ThermalDriftErrorsKeys();
 std::vector<KeyDoc> LaserTrackerSensorKeys();
 
 }  // namespace testbed::runner

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 
 #include "models/description/robot_catalog.h"
 #include "runner/run/run_context.h"
@@ -47,6 +48,11 @@ class EccentricityErrors : public WorldFeature {
   void Apply(RunContext& context, std::mt19937_64& rng, Truth& truth) const override {
     sim::World& world = context.world();
     const sim::RobotBinding& robot = world.Robot(config_.robot);
+    if (truth.HasThermalDrift(config_.robot)) {
+      throw std::invalid_argument("world.errors: the " + config_.robot +
+                                  "'s joint_eccentricity entry must come before its "
+                                  "thermal_drift (it rewrites the links every step)");
+    }
     // The joint frames the simulated robot really has: those of an earlier
     // robot_geometry entry, else the nominal ones.
     const sim::ActualGeometry* geometry = truth.Geometry(config_.robot);

@@ -8,6 +8,7 @@
 // every read is a visible `TruthForScoring()`.
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,10 @@ class Truth {
   void SetEccentricity(const std::string& robot, std::vector<sim::JointMotionErrors> errors);
   void SetDynamics(const std::string& robot, sim::ActualDynamics dynamics);
   void SetTrackerStation(const std::string& tracker, const Eigen::Isometry3d& X_WS);
+  /// The robot's links drift thermally (a later joint_eccentricity entry
+  /// would undo it: its hook rewrites the links each step).
+  void SetThermalDrift(const std::string& robot) { thermal_drift_.insert(robot); }
+  bool HasThermalDrift(const std::string& robot) const { return thermal_drift_.count(robot) > 0; }
   /// The true positions of a set of measured points (e.g. a step's workspace
   /// readings, in that tracker's frame), under a key the step documents.
   void SetMeasuredPoints(const std::string& key, std::vector<Eigen::Vector3d> points);
@@ -50,6 +55,7 @@ class Truth {
   std::map<std::string, std::vector<sim::JointMotionErrors>> eccentricity_;
   std::map<std::string, sim::ActualDynamics> dynamics_;
   std::map<std::string, Eigen::Isometry3d> tracker_stations_;
+  std::set<std::string> thermal_drift_;
   std::map<std::string, std::vector<Eigen::Vector3d>> measured_points_;
 };
 

@@ -7,6 +7,7 @@
 #include "runner/world/laser_tracker_sensor.h"
 #include "runner/world/robot_dynamics_errors.h"
 #include "runner/world/robot_geometry_errors.h"
+#include "runner/world/thermal_drift_errors.h"
 
 namespace testbed::runner {
 
@@ -39,6 +40,7 @@ const std::vector<WorldFeatureType>& ErrorTypes() {
       Registered(RobotGeometryErrorsType(), "error"),
       Registered(JointEccentricityErrorsType(), "error"),
       Registered(RobotDynamicsErrorsType(), "error"),
+      Registered(ThermalDriftErrorsType(), "error"),
   };
   return types;
 }
