@@ -64,9 +64,12 @@ bool ReadRequest(const std::string& text, runner::StudyRequest* request) {
       }
       if (grid > 4) return false;
     } else if (verb == "file") {
+      // The error_code overload: a name longer than the system allows is no
+      // bundled file (the throwing one ended the campaign at 308,646).
       const fs::path bundled = fs::path(TESTBED_SOURCE_DIR) / "scenarios" / value;
+      std::error_code no_such_file;
       if (value.find('/') == std::string::npos && bundled.extension() == ".yaml" &&
-          fs::is_regular_file(bundled)) {
+          fs::is_regular_file(bundled, no_such_file)) {
         request->file = (g_scenarios / value).string();
       }
     } else if (verb == "seed" || verb == "trials") {
