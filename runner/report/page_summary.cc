@@ -80,6 +80,47 @@ void HeadlinesTable(const Report& report, const std::vector<PageStep>& steps,
   HtmlTable(columns, rows, os, "headlines");
 }
 
+// A study: each expectation over the sweep points, with how many met it and
+// its worst point (the smallest margin; a point that did not produce the
+// metric is the worst).
+void StudyExpectationsTable(const Report& report, const std::vector<PageStep>& steps,
+                            std::ostringstream& os) {
+  const std::vector<ExpectationResult>& first = report.points.front().expectations;
+  std::vector<std::vector<std::string>> rows;
+  for (size_t e = 0; e < first.size(); ++e) {
+    int met = 0, counted = 0;
+    const PointReport* worst = nullptr;
+    const ExpectationResult* worst_e = nullptr;
+    double worst_margin = std::numeric_limits<double>::infinity();
+    for (const PointReport& p : report.points) {
+      if (e >= p.expectations.size()) continue;
+      const ExpectationResult& x = p.expectations[e];
+      ++counted;
+      met += x.passed ? 1 : 0;
+      const double margin = std::isnan(ExpectationMargin(x))
+                                ? -std::numeric_limits<double>::infinity()
+                                : ExpectationMargin(x);
+      if (worst_e == nullptr || margin < worst_margin) {
+        worst = &p;
+        worst_e = &x;
+        worst_margin = margin;
+      }
+    }
+    if (worst_e == nullptr) continue;
+    std::string label;
+    for (size_t k = 0; k < report.sweep_keys.size() && k < worst->values.size(); ++k)
+      label += (k == 0 ? "" : ", ") + report.sweep_keys[k] + " = " + worst->values[k];
+    const std::string& judged = worst_e->judged.empty() ? worst_e->metric : worst_e->judged;
+    rows.push_back({judged, std::to_string(met) + " of " + std::to_string(counted), label,
+                    worst_e->value ? FormatValue(*worst_e->value) : "-", UnitOf(steps, judged),
+                    Bound(*worst_e), MarginText(*worst_e)});
+  }
+  if (rows.empty()) return;
+  os << "<h2>Expectations over the sweep points</h2>\n";
+  HtmlTable({"expectation", "points met", "worst point", "value", "unit", "bound", "margin"}, rows,
+            os, "expectations");
+}
+
 }  // namespace
 
 double ExpectationMargin(const ExpectationResult& e) {
@@ -112,6 +153,8 @@ void SummaryBlockHtml(const Report& report, const std::vector<PageStep>& steps,
       ExpectationsTable(report, steps, os);
     }
     HeadlinesTable(report, steps, os);
+  } else {
+    StudyExpectationsTable(report, steps, os);
   }
   os << "</section>\n";
 }

@@ -185,6 +185,15 @@ TEST(ReportPageTest, AStudyPlotsBandsPerPanelWithVerdicts) {
   EXPECT_NE(html.find("{\"label\":\"cal.rms_mm p95\",\"values\":[0.6,0.6],\"band\":\"high\"}"),
             std::string::npos);
   EXPECT_NE(html.find("2 of 4 sweep points met every expectation"), std::string::npos);
+  // The summary names each expectation's worst point, before the plots.
+  const size_t summary = html.find("<h2>Expectations over the sweep points</h2>");
+  ASSERT_NE(summary, std::string::npos) << html;
+  EXPECT_LT(summary, html.find("<h2>Sweep</h2>"));
+  EXPECT_NE(html.find("<td>cal.rms_mm.mean</td><td>2 of 4</td><td>steps.calibration.poses = 10, "
+                      "steps.calibration.design = random</td><td>0.3</td>",
+                      summary),
+            std::string::npos)
+      << html.substr(summary, 1200);
 }
 
 }  // namespace
