@@ -1,5 +1,6 @@
 #include "models/description/robot_file_writer.h"
 
+#include <cctype>
 #include <numbers>
 #include <stdexcept>
 
@@ -18,9 +19,35 @@ std::string List(const Eigen::VectorXd& v) {
   return out + "]";
 }
 
+// A name as YAML reads it back: plain where it can be (every bundled name),
+// double-quoted otherwise. A description's names are element names
+// (element_names.h): printable ASCII, no quotes, but YAML's flow and comment
+// characters ([ ] { } , # : …) are allowed, and plain they would change the
+// document's structure.
+std::string Scalar(const std::string& name) {
+  static const char* const kWords[] = {"null",  "Null",  "NULL", "true", "True", "TRUE", "false",
+                                       "False", "FALSE", "yes",  "Yes",  "YES",  "no",   "No",
+                                       "NO",    "on",    "On",   "ON",   "off",  "Off",  "OFF",
+                                       "y",     "Y",     "n",    "N"};
+  bool plain =
+      !name.empty() && (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_');
+  for (const char c : name) {
+    plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' ||
+                      c == '.' || c == '/');
+  }
+  for (const char* word : kWords) plain = plain && name != word;
+  if (plain) return name;
+  std::string quoted = "\"";
+  for (const char c : name) {
+    if (c == '\\' || c == '"') quoted += '\\';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
 std::string Names(const std::vector<std::string>& names) {
   std::string out = "[";
-  for (size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
+  for (size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + Scalar(names[i]);
   return out + "]";
 }
 
@@ -95,7 +122,7 @@ std::string FormatRobotDescription(const RobotDescription& r,
                                    const RobotFileWriteOptions& options) {
   std::string out;
   for (const std::string& line : options.header_comments) out += "# " + line + "\n";
-  out += "name: " + r.name + "\n\n";
+  out += "name: " + Scalar(r.name) + "\n\n";
   out += Kinematics(r.chain) + "\n";
   out += "limits:\n";
   out += "  q_min_rad: " + List(r.q_min_rad) + "\n";
@@ -109,8 +136,8 @@ std::string FormatRobotDescription(const RobotDescription& r,
   out += "  kd_Nms_per_rad: " + List(r.kd_Nms_per_rad) + "\n\n";
   out += "mjcf:\n";
   if (!r.model_files.empty()) out += "  model_files: " + Names(r.model_files) + "\n";
-  out += "  base_body: " + r.base_body + "\n";
-  out += "  flange_site: " + r.flange_site + "\n";
+  out += "  base_body: " + Scalar(r.base_body) + "\n";
+  out += "  flange_site: " + Scalar(r.flange_site) + "\n";
   out += "  link_bodies: " + Names(r.link_bodies) + "\n";
   out += "  joints: " + Names(r.joint_names) + "\n";
   out += "  actuators: " + Names(r.actuator_names) + "\n";
@@ -127,7 +154,7 @@ std::string FormatRobotDescription(const RobotDescription& r,
   if (!r.controller_angles.empty()) {
     out += "\ncontroller_angles:\n";
     for (const auto& [name, c] : r.controller_angles) {
-      out += "  " + name + ":\n";
+      out += "  " + Scalar(name) + ":\n";
       out += "    sign: " + List(c.sign) + "\n";
       out += "    offset_rad: " + List(c.offset_rad) + "\n";
     }

@@ -133,5 +133,24 @@ TEST(RobotFileWriterTest, TheGenerationKeysReadBackExactly) {
   EXPECT_EQ(read.link_masses_kg, robot.link_masses_kg);
 }
 
+// Names with YAML's flow and comment characters (element names allow them)
+// are quoted, so the file reads back to the same names (found by the
+// description fuzzer: `name: a/xes_ar}` made `[a/xes_ar}_reflector1, …]`
+// unreadable); YAML's words stay strings.
+TEST(RobotFileWriterTest, NamesWithYamlSyntaxReadBackExactly) {
+  RobotDescription robot = RobotByName("ur5e");
+  robot.name = "a/xes_ar}";
+  robot.flange_site = "a/x}_flange";
+  robot.base_body = "null";
+  robot.joint_names[0] = "j[1],#x:y";
+  robot.reflector_sites = {"r\\1", "-r2", "{r3}"};
+  const RobotDescription read = WriteAndRead(robot, "robot_file_writer_names.yaml");
+  EXPECT_EQ(read.name, robot.name);
+  EXPECT_EQ(read.flange_site, robot.flange_site);
+  EXPECT_EQ(read.base_body, robot.base_body);
+  EXPECT_EQ(read.joint_names, robot.joint_names);
+  EXPECT_EQ(read.reflector_sites, robot.reflector_sites);
+}
+
 }  // namespace
 }  // namespace testbed::models
