@@ -1,5 +1,6 @@
 #include "models/description/robot_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -304,7 +305,17 @@ void ReadMjcfNames(const Field& value, bool from_urdf, RobotDescription* r) {
   };
   // The bundled MJCF files tests/models checks: none for a robot of one's own.
   if (auto files = f.Optional("model_files")) {
-    for (const Field& file : files->Sequence()) r->model_files.push_back(file.String());
+    for (const Field& file : files->Sequence()) {
+      r->model_files.push_back(file.String());
+      // A control character (a NUL above all) names no file, and no YAML
+      // scalar writes it back.
+      const std::string& name = r->model_files.back();
+      if (name.empty() || std::any_of(name.begin(), name.end(), [](char c) {
+            return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+          })) {
+        file.Fail("expected a file name without control characters");
+      }
+    }
   }
   if (auto v = key("base_body")) {
     r->base_body = v->String();

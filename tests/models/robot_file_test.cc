@@ -99,6 +99,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"bad_home_outside_limits.yaml", ":15:11: ", "home_deg: joint 2 is outside"},
         BadFile{"bad_duplicate_name.yaml",
                 ":23:16: ", "mjcf.link_bodies: expected names other than the base_body 'base'"},
+        BadFile{"bad_model_file_name.yaml",
+                ":21:17: ", "mjcf.model_files[0]: expected a file name without control characters"},
         BadFile{"no_such_file.yaml", ": ", "cannot open"}),
     [](const auto& param_info) {
       std::string name = param_info.param.file;
